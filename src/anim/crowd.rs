@@ -202,8 +202,11 @@ impl Crowd {
         let j = self.joints();
         match &self.poses {
             Poses::Mat4 { world, .. } => world[c * j + joint].w_axis.truncate(),
-            Poses::VecQuat { world, .. } => world[c * j + joint].translation,
-            Poses::Soa { world, .. } => world[(c / LANES) * j + joint].lane(c % LANES).translation,
+            Poses::VecQuat { world, .. } => world[c * j + joint].translation.into(),
+            Poses::Soa { world, .. } => world[(c / LANES) * j + joint]
+                .lane(c % LANES)
+                .translation
+                .into(),
         }
     }
 }

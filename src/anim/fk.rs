@@ -1,8 +1,8 @@
 //! Forward kinematics: local poses → world transforms, in the three layouts the talk compares.
 //!
 //! * [`fk_mat4`]: a 4×4 matrix per joint (16 floats, like `D3DXMATRIX`), world = parent · local.
-//! * [`fk_vec_quat`]: a translation + rotation per joint (7 floats; glam pads [`Transform`] to 8
-//!   for alignment), world rotation = parent rotation · local rotation, world translation =
+//! * [`fk_vec_quat`]: a translation + rotation per joint (7 floats, stored as 8: see
+//!   [`Transform`]), world rotation = parent rotation · local rotation, world translation =
 //!   parent translation + parent rotation · local translation.
 //! * [`fk_soa`]: the Vec3 + Quat chain on [`LANES`] frames at once, one `[f32; LANES]` array per
 //!   component ("frames in SIMD lanes"). The arrays are plain Rust and the compiler vectorises
@@ -12,16 +12,23 @@
 //! one forward loop. [`world_positions`] is the everyday entry point (viewer, `kaiten fk`).
 
 use crate::mocap::{PoseRef, Skeleton};
-use glam::{Mat4, Quat, Vec3};
+use glam::{Mat4, Quat, Vec3, Vec3A};
 
 /// Parent index of a root joint in the flat parent arrays.
 pub const NO_PARENT: u32 = u32::MAX;
 
 /// A rigid transform: rotation then translation (no scale; bones are rigid).
+///
+/// The translation is a [`Vec3A`] (x, y, z plus a fourth lane glam keeps equal to a real value),
+/// not a [`Vec3`] followed by 4 bytes of padding. Both take 32 bytes with the 16-byte aligned
+/// `Quat`, but padding is undefined memory, and LLVM loads it as the fourth SIMD lane of
+/// `rotation * translation`: whatever the allocator left there is computed on. A denormal left
+/// there made the chain 7× slower (5.1 → 38 µs per 20 frames), which is why the FK-speed demo's
+/// Vec3+Quat time once differed from `kaiten bench fk` on the same file (docs/fk-speed.md).
 #[derive(Clone, Copy, Debug, PartialEq)]
 pub struct Transform {
-    /// Translation.
-    pub translation: Vec3,
+    /// Translation (the fourth lane is not part of it).
+    pub translation: Vec3A,
     /// Unit rotation.
     pub rotation: Quat,
 }
@@ -29,9 +36,18 @@ pub struct Transform {
 impl Transform {
     /// The identity transform.
     pub const IDENTITY: Transform = Transform {
-        translation: Vec3::ZERO,
+        translation: Vec3A::ZERO,
         rotation: Quat::IDENTITY,
     };
+
+    /// The transform that rotates by `rotation`, then moves by `translation`.
+    #[inline]
+    pub fn new(translation: Vec3, rotation: Quat) -> Transform {
+        Transform {
+            translation: translation.into(),
+            rotation,
+        }
+    }
 
     /// `self · rhs`: `rhs` expressed in this transform's frame.
     #[inline]
@@ -45,7 +61,7 @@ impl Transform {
     /// Where point `p` (in this transform's local frame) lands.
     #[inline]
     pub fn transform_point(self, p: Vec3) -> Vec3 {
-        self.translation + self.rotation * p
+        (self.translation + self.rotation * Vec3A::from(p)).into()
     }
 }
 
@@ -55,10 +71,7 @@ pub fn world_transforms(skeleton: &Skeleton, pose: PoseRef<'_>) -> Vec<Transform
         .translations
         .iter()
         .zip(pose.rotations)
-        .map(|(&translation, &rotation)| Transform {
-            translation,
-            rotation,
-        })
+        .map(|(&translation, &rotation)| Transform::new(translation, rotation))
         .collect();
     let mut world = vec![Transform::IDENTITY; locals.len()];
     fk_vec_quat(&skeleton.parent_indices(), &locals, &mut world);
@@ -69,7 +82,7 @@ pub fn world_transforms(skeleton: &Skeleton, pose: PoseRef<'_>) -> Vec<Transform
 /// (the order of [`Skeleton::point_names`]).
 pub fn world_positions(skeleton: &Skeleton, pose: PoseRef<'_>) -> Vec<Vec3> {
     let world = world_transforms(skeleton, pose);
-    let mut out: Vec<Vec3> = world.iter().map(|t| t.translation).collect();
+    let mut out: Vec<Vec3> = world.iter().map(|t| t.translation.into()).collect();
     out.extend(
         skeleton
             .end_sites
@@ -130,7 +143,7 @@ impl SoaTransform {
     /// Lane `k` as a [`Transform`].
     pub fn lane(&self, k: usize) -> Transform {
         Transform {
-            translation: Vec3::new(self.t[0][k], self.t[1][k], self.t[2][k]),
+            translation: Vec3A::new(self.t[0][k], self.t[1][k], self.t[2][k]),
             rotation: Quat::from_xyzw(self.q[0][k], self.q[1][k], self.q[2][k], self.q[3][k]),
         }
     }
@@ -254,16 +267,16 @@ impl Workload {
         let mut vec_quat_locals = Vec::with_capacity(frames * joints);
         for f in 0..frames {
             let pose = clip.frame((first + f) % n);
-            vec_quat_locals.extend(pose.translations.iter().zip(pose.rotations).map(
-                |(&translation, &rotation)| Transform {
-                    translation,
-                    rotation,
-                },
-            ));
+            vec_quat_locals.extend(
+                pose.translations
+                    .iter()
+                    .zip(pose.rotations)
+                    .map(|(&translation, &rotation)| Transform::new(translation, rotation)),
+            );
         }
         let mat4_locals = vec_quat_locals
             .iter()
-            .map(|t| Mat4::from_rotation_translation(t.rotation, t.translation))
+            .map(|t| Mat4::from_rotation_translation(t.rotation, t.translation.into()))
             .collect();
         let blocks = frames.div_ceil(LANES);
         let mut soa_locals = vec![SoaTransform::IDENTITY; blocks * joints];

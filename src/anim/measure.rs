@@ -96,10 +96,7 @@ impl Posed {
             locals.clear();
             locals.extend((0..joints).map(|j| {
                 let (translation, rotation) = local(f, j);
-                Transform {
-                    translation,
-                    rotation,
-                }
+                Transform::new(translation, rotation)
             }));
             fk_vec_quat(&parents, &locals, out);
         }
@@ -118,7 +115,7 @@ impl Posed {
     /// the order of [`Skeleton::point_names`]), in the file's units.
     pub fn points(&self) -> impl Iterator<Item = Vec3> + '_ {
         self.world.chunks_exact(self.joints).flat_map(|frame| {
-            frame.iter().map(|t| t.translation).chain(
+            frame.iter().map(|t| Vec3::from(t.translation)).chain(
                 self.end_sites
                     .iter()
                     .map(|&(p, o)| frame[p].transform_point(o)),
