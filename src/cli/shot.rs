@@ -100,24 +100,30 @@ pub fn run(args: Args) -> anyhow::Result<ExitCode> {
 
 /// Renders `frames` frames of demo `id` and, with `print`, reports CPU frame times.
 fn time_frames(headless: &mut Headless, id: &str, frames: usize, print: bool) {
-    let mut cpu_ms: Vec<f64> = (0..frames)
+    // (CPU ms, CPU + GPU wait ms) of each frame.
+    let (mut cpu_ms, mut total_ms): (Vec<f64>, Vec<f64>) = (0..frames)
         .map(|_| {
+            let start = std::time::Instant::now();
             let out = headless.frame(STEP_SECS);
             // Wait so frames do not pile up in the driver; the wait is outside the CPU time.
             headless.wait();
-            out.cpu_secs * 1e3
+            (out.cpu_secs * 1e3, start.elapsed().as_secs_f64() * 1e3)
         })
-        .collect();
+        .unzip();
     if !print {
         return;
     }
-    cpu_ms.sort_by(f64::total_cmp);
-    let pick = |q: f64| cpu_ms[((cpu_ms.len() - 1) as f64 * q).round() as usize];
+    let pick = |v: &mut Vec<f64>, q: f64| {
+        v.sort_by(f64::total_cmp);
+        v[((v.len() - 1) as f64 * q).round() as usize]
+    };
     let [w, h] = headless.size();
     println!(
-        "{id}: {frames} frames at {w}x{h}: CPU frame time median {:.3} ms, p95 {:.3} ms ({})",
-        pick(0.5),
-        pick(0.95),
+        "{id}: {frames} frames at {w}x{h}: CPU frame time median {:.3} ms, p95 {:.3} ms; \
+         with the GPU wait median {:.3} ms ({})",
+        pick(&mut cpu_ms, 0.5),
+        pick(&mut cpu_ms, 0.95),
+        pick(&mut total_ms, 0.5),
         headless.gpu().label()
     );
 }
