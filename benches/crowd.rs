@@ -1,6 +1,7 @@
 //! Crowd FK: 10,000 characters of the built-in 31-joint skeleton, each at its own phase of the
 //! dance, per layout, on one core (the FK-speed demo's crowd mode; goal: FK ≤ 8 ms per frame in
-//! release), plus the gather step and the FK on all cores (rayon's default pool) for scale.
+//! release), plus the gather step, the FK on all cores (rayon's default pool) for scale, and
+//! the CPU side of drawing it: reading every joint's position out for the line batch.
 //! Run: `cargo bench --bench crowd`.
 
 use criterion::{Criterion, Throughput, criterion_group, criterion_main};
@@ -26,6 +27,10 @@ fn crowd(c: &mut Criterion) {
         let threads = pool.current_num_threads();
         g.bench_function(format!("fk_{threads}_threads/{name}"), |b| {
             b.iter(|| crowd.fk(Some(&pool)))
+        });
+        let mut points = Vec::new();
+        g.bench_function(format!("positions_1_thread/{name}"), |b| {
+            b.iter(|| crowd.positions(&mut points))
         });
         let mut frame = 0;
         g.bench_function(format!("gather_1_thread/{name}"), |b| {

@@ -6,7 +6,7 @@ mod mocap_common;
 
 use egui::Key;
 use kaiten::anim::crowd::Crowd;
-use kaiten::anim::fk::{Layout, Workload, world_positions};
+use kaiten::anim::fk::{Layout, NO_PARENT, Workload, world_positions};
 use kaiten::anim::fk_bench::{DEFAULT_FRAMES, DEFAULT_SAMPLES, FkBenchReport, bench_layouts};
 use kaiten::demos::fk_speed::{FkSpeed, OVERLAY_DASHES};
 use kaiten::demos::{Demo, Shared};
@@ -24,6 +24,25 @@ fn check_crowd(motion: &Motion, n: usize) {
     let mut crowd = Crowd::new(&motion.skeleton, &motion.clip, n);
     let tol = 1e-5 * motion.skeleton.body_height();
     let frames = motion.clip.frame_count();
+    // Every bone of every character once, as (parent, child) points of that character.
+    let parents = motion.skeleton.parent_indices();
+    let pairs = crowd.bone_pairs();
+    let bones = parents.iter().filter(|&&p| p != NO_PARENT).count();
+    assert_eq!(pairs.len(), 2 * n * bones);
+    for (b, pair) in pairs.chunks_exact(2).enumerate() {
+        let (c, j) = (
+            pair[1] as usize / crowd.joints(),
+            pair[1] as usize % crowd.joints(),
+        );
+        assert_eq!(c, b / bones, "bone {b} belongs to another character");
+        assert_eq!(
+            pair[0],
+            (c * crowd.joints()) as u32 + parents[j],
+            "bone {b}"
+        );
+    }
+    let children: std::collections::HashSet<u32> = pairs.chunks_exact(2).map(|p| p[1]).collect();
+    assert_eq!(children.len(), n * bones, "a bone is drawn twice");
     for frame in [0, 7, frames - 1, frames + 3] {
         let expected: Vec<Vec<glam::Vec3>> = (0..n)
             .map(|c| {
@@ -35,9 +54,12 @@ fn check_crowd(motion: &Motion, n: usize) {
             for threads in [None, Some(&pool)] {
                 crowd.pose(frame, layout, threads);
                 assert_eq!(crowd.layout(), layout);
+                let mut positions = Vec::new();
+                crowd.positions(&mut positions);
+                assert_eq!(positions.len(), n * crowd.joints());
                 for (c, points) in expected.iter().enumerate() {
                     for (j, want) in points.iter().take(crowd.joints()).enumerate() {
-                        let got = crowd.position(c, j);
+                        let got = positions[c * crowd.joints() + j];
                         assert!(
                             got.distance(*want) <= tol,
                             "{} frame {frame} character {c} joint {j}: {got} vs {want}",
@@ -259,16 +281,39 @@ fn crowd_mode_poses_and_draws_every_character_each_frame() {
 
     let mut draw = DrawData::default();
     demo.scene(&mut draw, &shared);
-    assert_eq!(
-        draw.lines.len(),
-        150 * 30,
-        "30 bones per 31-joint character"
+    assert!(draw.lines.is_empty(), "the crowd is one line batch");
+    let batch = draw.line_batch.as_ref().expect("the crowd's line batch");
+    assert_eq!(batch.points.len(), 150 * 31, "31 joints per character");
+    assert_eq!(batch.pairs.len(), 2 * 150 * 30, "30 bones per character");
+    assert!(
+        batch
+            .pairs
+            .iter()
+            .all(|&i| (i as usize) < batch.points.len())
     );
-    // Characters stand apart on a grid: their roots' bones are not all in one place.
-    let (lo, hi) = draw.lines.iter().fold((f32::MAX, f32::MIN), |(lo, hi), l| {
-        (lo.min(l.a.x), hi.max(l.a.x))
-    });
+    // Characters stand apart on a grid: their roots are not all in one place.
+    let (lo, hi) = batch
+        .points
+        .iter()
+        .step_by(31)
+        .fold((f32::MAX, f32::MIN), |(lo, hi), p| {
+            (lo.min(p.x), hi.max(p.x))
+        });
     assert!(hi - lo > 5.0 * procedural::dance().skeleton.body_height());
+    // The pairs are uploaded once per crowd size: the next frame shares them.
+    demo.update(1.0 / 60.0);
+    let mut next = DrawData::default();
+    demo.scene(&mut next, &shared);
+    let shared_pairs = next.line_batch.as_ref().map(|b| b.pairs.clone());
+    assert!(shared_pairs.is_some_and(|p| std::sync::Arc::ptr_eq(&p, &batch.pairs)));
+    // ] steps the crowd up to the next size.
+    assert!(demo.key(Key::CloseBracket));
+    assert_eq!(demo.crowd().map(|c| c.characters()), Some(150));
+    demo.update(1.0 / 60.0);
+    assert_eq!(demo.crowd().map(|c| c.characters()), Some(1_000));
+    assert!(demo.key(Key::OpenBracket));
+    demo.update(1.0 / 60.0);
+    assert_eq!(demo.crowd().map(|c| c.characters()), Some(100));
 
     // L cycles the layout; the next frame poses in it.
     assert!(demo.key(Key::L));
@@ -278,4 +323,69 @@ fn crowd_mode_poses_and_draws_every_character_each_frame() {
     assert!(demo.key(Key::C));
     demo.update(1.0 / 60.0);
     assert!(demo.crowd().is_none());
+}
+
+#[test]
+fn overlay_stays_in_place_on_a_clip_that_travels() {
+    let walk = procedural::walk(1.5, 0.0);
+    let height = walk.skeleton.body_height();
+    let mut demo = FkSpeed::new();
+    let shared = Shared::default();
+    assert!(demo.open_motion(&walk, "walk"));
+    // To 90 % of the clip (the timeline loops): two gait cycles, over 1.7 body heights walked.
+    let steps = (0.9 * walk.clip.duration_secs() * 60.0) as usize;
+    for _ in 0..steps {
+        demo.update(1.0 / 60.0);
+    }
+    let mut draw = DrawData::default();
+    demo.scene(&mut draw, &shared);
+    let (centre, _) = draw.bounds().expect("a skeleton");
+    // Drawn in place, it stays over the origin.
+    assert!(
+        centre.x.hypot(centre.z) < 0.5 * height,
+        "centre {centre} with body height {height}"
+    );
+}
+
+/// Pixels of the 3D view's middle whose colour is the SoA green (the crowd's colour), in an
+/// RGBA8 shot of `size`.
+fn green_pixels(rgba: &[u8], size: [u32; 2]) -> usize {
+    let [w, h] = size;
+    rgba.chunks_exact(4)
+        .enumerate()
+        .filter(|(i, px)| {
+            let (x, y) = (*i as u32 % w, *i as u32 / w);
+            let middle = (w * 3 / 10..w * 6 / 10).contains(&x) && (h / 10..h / 2).contains(&y);
+            let (r, g, b) = (i32::from(px[0]), i32::from(px[1]), i32::from(px[2]));
+            middle && g > 80 && g > r + 40 && g > b + 40
+        })
+        .count()
+}
+
+#[test]
+fn crowd_line_batch_reaches_the_screen() {
+    let size = [960, 540];
+    let mut headless = kaiten::headless::Headless::new(size).expect("a GPU adapter");
+    headless
+        .viewer()
+        .select("fk-speed")
+        .expect("the fk-speed demo");
+    // L: from SoA to Mat4 (orange): no green in the view.
+    for key in [Key::C, Key::L] {
+        headless.press(key);
+    }
+    let orange = headless.shot("fk-speed", 0.5).expect("a shot");
+    assert_eq!(
+        green_pixels(&orange, size),
+        0,
+        "no green lines in a Mat4 crowd"
+    );
+    // L twice more: Vec3+Quat, then SoA (green), 1,000 characters filling the view.
+    for key in [Key::L, Key::L] {
+        headless.press(key);
+    }
+    let green = headless.shot("fk-speed", 0.0).expect("a shot");
+    let n = green_pixels(&green, size);
+    // 22,525 on llvmpipe (GL and Vulkan) at this size.
+    assert!(n > 10_000, "{n} green pixels from 1,000 characters");
 }

@@ -8,7 +8,9 @@
 //! [`fk_vec_quat`], [`fk_soa`]) the FK bench times. Characters play whole clip frames (no
 //! interpolation) so the gather step stays a copy and the FK figure is not hidden under it.
 
-use super::fk::{LANES, Layout, SoaTransform, Transform, Workload, fk_mat4, fk_soa, fk_vec_quat};
+use super::fk::{
+    LANES, Layout, NO_PARENT, SoaTransform, Transform, Workload, fk_mat4, fk_soa, fk_vec_quat,
+};
 use crate::mocap::{Clip, Skeleton};
 use glam::{Mat4, Vec3};
 use rayon::prelude::*;
@@ -197,17 +199,48 @@ impl Crowd {
         }
     }
 
-    /// World position of joint `joint` of character `c` after the last [`Crowd::pose`].
-    pub fn position(&self, c: usize, joint: usize) -> Vec3 {
-        let j = self.joints();
+    /// World position of every joint of every character after the last [`Crowd::pose`], into
+    /// `out` (cleared first): character `c`'s joint `j` at `c * joints + j`. One pass per
+    /// layout, so drawing 10,000 characters costs about a millisecond.
+    pub fn positions(&self, out: &mut Vec<Vec3>) {
+        out.clear();
         match &self.poses {
-            Poses::Mat4 { world, .. } => world[c * j + joint].w_axis.truncate(),
-            Poses::VecQuat { world, .. } => world[c * j + joint].translation.into(),
-            Poses::Soa { world, .. } => world[(c / LANES) * j + joint]
-                .lane(c % LANES)
-                .translation
-                .into(),
+            Poses::Mat4 { world, .. } => out.extend(world.iter().map(|m| m.w_axis.truncate())),
+            Poses::VecQuat { world, .. } => {
+                out.extend(world.iter().map(|t| Vec3::from(t.translation)))
+            }
+            Poses::Soa { world, .. } => {
+                let n = self.characters();
+                out.reserve(n * self.joints());
+                for (b, block) in world.chunks_exact(self.joints()).enumerate() {
+                    // Lanes past the last character are padding.
+                    for k in 0..LANES.min(n - b * LANES) {
+                        out.extend(
+                            block
+                                .iter()
+                                .map(|w| Vec3::new(w.t[0][k], w.t[1][k], w.t[2][k])),
+                        );
+                    }
+                }
+            }
         }
+    }
+
+    /// The bones of every character as index pairs (parent, child) into the points of
+    /// [`Crowd::positions`]: what the crowd's line batch draws.
+    pub fn bone_pairs(&self) -> Vec<u32> {
+        let j = self.joints();
+        (0..self.characters())
+            .flat_map(|c| {
+                let base = (c * j) as u32;
+                self.clip
+                    .parents
+                    .iter()
+                    .enumerate()
+                    .filter(|&(_, &p)| p != NO_PARENT)
+                    .flat_map(move |(i, &p)| [base + p, base + i as u32])
+            })
+            .collect()
     }
 }
 

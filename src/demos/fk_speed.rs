@@ -12,19 +12,21 @@
 //!   is one straight striped line; a layout that disagreed would break its stripes off.
 //! * Crowd (C): N characters on the clip ([`Crowd`]), each at its own phase, posed every frame
 //!   in the selected layout (L), optionally on a rayon pool (T), with the FK time per frame
-//!   plotted live. The crowd is drawn as one batch of line segments.
+//!   plotted live. `[` and `]` step N through 1, 10, …, 10,000, 20,000. The crowd is drawn as
+//!   one [`LineBatch`]: every joint is sent to the GPU once, and the bones are index pairs
+//!   uploaded only when N changes.
 
 use super::{Demo, Shared};
 use crate::anim::crowd::{Crowd, CrowdTiming};
 use crate::anim::fk::{Layout, Workload};
 use crate::anim::fk_bench::{DEFAULT_FRAMES, DEFAULT_SAMPLES, FkBenchReport, bench_layouts};
 use crate::mocap::{Motion, procedural};
-use crate::render::DrawData;
+use crate::render::{DrawData, LineBatch};
 use crate::ui::{Readout, Timeline};
 use egui_plot::{Bar, BarChart, Line, Plot, PlotPoints};
 use glam::Vec3;
 use std::collections::VecDeque;
-use std::sync::mpsc;
+use std::sync::{Arc, mpsc};
 
 /// Linear RGBA of each layout (Mat4, Vec3+Quat, SoA), in the 3D view and the charts.
 pub const LAYOUT_COLORS: [[f32; 4]; 3] = [
@@ -44,6 +46,9 @@ const BUILT_IN_NAME: &str = "dance (built-in)";
 
 /// Largest crowd the slider offers.
 pub const MAX_CHARACTERS: usize = 20_000;
+
+/// Crowd sizes the presenter keys `[` and `]` step through.
+pub const CROWD_STEPS: [usize; 6] = [1, 10, 100, 1_000, 10_000, MAX_CHARACTERS];
 
 /// Crowd frames kept for the live plot.
 const HISTORY: usize = 300;
@@ -77,6 +82,8 @@ pub struct FkSpeed {
     thread_count: usize,
     pool: Option<rayon::ThreadPool>,
     history: VecDeque<CrowdTiming>,
+    /// The crowd's bones as index pairs ([`Crowd::bone_pairs`]), rebuilt with the crowd.
+    crowd_pairs: Arc<[u32]>,
     reframe: bool,
 }
 
@@ -106,6 +113,7 @@ impl FkSpeed {
             thread_count: std::thread::available_parallelism().map_or(1, |n| n.get()),
             pool: None,
             history: VecDeque::new(),
+            crowd_pairs: Arc::new([]),
             reframe: false,
         };
         demo.refresh();
@@ -225,8 +233,10 @@ impl FkSpeed {
         let crowd = self
             .crowd
             .get_or_insert_with(|| Crowd::new(&self.motion.skeleton, &self.motion.clip, 0));
+        // A new crowd (new clip) starts with none, so this also runs after a clip change.
         if crowd.characters() != self.characters {
             crowd.set_characters(self.characters);
+            self.crowd_pairs = crowd.bone_pairs().into();
             self.history.clear();
         }
         if crowd.layout() != self.layout {
@@ -556,34 +566,36 @@ impl Demo for FkSpeed {
             let spacing = height * 0.6;
             let side = (crowd.characters() as f32).sqrt().ceil();
             draw.grid_spacing = Some(spacing * side.max(4.0) / 20.0 * 1.2);
-            let color = LAYOUT_COLORS[layout_index(crowd.layout())];
-            let joints = crowd.joints();
-            let parents = &self.parents[..joints];
+            let mut points = Vec::new();
+            crowd.positions(&mut points);
             let cell = grid(crowd.characters(), spacing);
-            draw.lines.reserve(crowd.characters() * joints);
-            for c in 0..crowd.characters() {
+            for (c, character) in points.chunks_exact_mut(crowd.joints()).enumerate() {
                 // In place: the character's root stays over its grid cell.
-                let root = crowd.position(c, 0);
+                let root = character[0];
                 let shift = cell(c) - Vec3::new(root.x, 0.0, root.z);
-                for (j, parent) in parents.iter().enumerate() {
-                    if let Some(p) = *parent {
-                        draw.line(
-                            crowd.position(c, p) + shift,
-                            crowd.position(c, j) + shift,
-                            color,
-                            1.5,
-                        );
-                    }
+                for p in character {
+                    *p += shift;
                 }
             }
+            draw.line_batch = Some(LineBatch {
+                points,
+                pairs: self.crowd_pairs.clone(),
+                color: LAYOUT_COLORS[layout_index(crowd.layout())],
+            });
             return;
         }
         draw.grid_spacing = Some(height / 4.0);
+        // In place, like the crowd: a clip that travels (CMU jumps) stays in view.
+        let root = self.overlay[0].first().copied().unwrap_or(Vec3::ZERO);
+        let shift = -Vec3::new(root.x, 0.0, root.z);
         for (j, parent) in self.parents.iter().enumerate() {
             let Some(p) = *parent else { continue };
             for k in 0..OVERLAY_DASHES {
                 let layout = k % Layout::ALL.len();
-                let (from, to) = (self.overlay[layout][p], self.overlay[layout][j]);
+                let (from, to) = (
+                    self.overlay[layout][p] + shift,
+                    self.overlay[layout][j] + shift,
+                );
                 let at = |t: usize| from.lerp(to, t as f32 / OVERLAY_DASHES as f32);
                 draw.line(at(k), at(k + 1), LAYOUT_COLORS[layout], OVERLAY_WIDTH_PX);
             }
@@ -643,6 +655,15 @@ impl Demo for FkSpeed {
             egui::Key::T => {
                 let threads = self.pool.is_none().then_some(self.thread_count);
                 self.set_threads(threads);
+            }
+            egui::Key::OpenBracket | egui::Key::CloseBracket => {
+                let n = self.characters;
+                let step = if key == egui::Key::CloseBracket {
+                    CROWD_STEPS.into_iter().find(|&s| s > n)
+                } else {
+                    CROWD_STEPS.into_iter().rev().find(|&s| s < n)
+                };
+                self.set_crowd(true, step.unwrap_or(n), self.layout);
             }
             _ => return false,
         }

@@ -2,6 +2,7 @@
 //! ground grid, axes and the gimbal gizmo.
 
 use glam::{Mat4, Quat, Vec2, Vec3};
+use std::sync::Arc;
 
 /// The meshes the mesh renderer holds.
 #[derive(Clone, Copy, Debug, PartialEq, Eq)]
@@ -53,6 +54,20 @@ pub struct LineSegment {
     pub width_px: f32,
 }
 
+/// Many 1-pixel lines between shared points: every point is sent and transformed once, and a
+/// line is a pair of indices. This is how the FK crowd is drawn: 10,000 skeletons are 310,000
+/// points and 300,000 lines in one indexed draw, against 1.8 million vertices as thick segments.
+#[derive(Clone, Debug, PartialEq)]
+pub struct LineBatch {
+    /// The points, in world space.
+    pub points: Vec<Vec3>,
+    /// Index pairs into `points`, one pair per line. Shared, because it changes far less often
+    /// than the points: the renderer uploads it again only when it is another `Arc`.
+    pub pairs: Arc<[u32]>,
+    /// Linear RGBA of every line.
+    pub color: [f32; 4],
+}
+
 /// Everything one frame of the 3D view shows; rebuilt every frame.
 #[derive(Clone, Debug, Default, PartialEq)]
 pub struct DrawData {
@@ -60,6 +75,8 @@ pub struct DrawData {
     pub meshes: Vec<MeshInstance>,
     /// Line segments.
     pub lines: Vec<LineSegment>,
+    /// A batch of thin lines between shared points (the crowd), if any.
+    pub line_batch: Option<LineBatch>,
     /// Cell size of the ground grid on y = 0 (20×20 cells), or `None` for no grid. The grid is
     /// not part of [`DrawData::bounds`].
     pub grid_spacing: Option<f32>,
@@ -226,6 +243,10 @@ impl DrawData {
             lo = lo.min(l.a).min(l.b);
             hi = hi.max(l.a).max(l.b);
         }
+        for &p in self.line_batch.iter().flat_map(|b| &b.points) {
+            lo = lo.min(p);
+            hi = hi.max(p);
+        }
         (lo.x <= hi.x).then(|| ((lo + hi) * 0.5, (hi - lo).length() * 0.5))
     }
 
@@ -238,6 +259,9 @@ impl DrawData {
                 .lines
                 .iter()
                 .all(|l| l.a.is_finite() && l.b.is_finite() && l.width_px.is_finite())
+            && self.line_batch.iter().all(|b| {
+                b.points.iter().all(|p| p.is_finite()) && b.color.iter().all(|c| c.is_finite())
+            })
     }
 }
 

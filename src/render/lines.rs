@@ -1,6 +1,9 @@
-//! The line renderer: thick screen-space segments, one instance each. Shader: shaders/lines.wgsl.
+//! The line renderers: thick screen-space segments, one instance each (shaders/lines.wgsl), and
+//! the line batch, 1-pixel lines between shared points in one indexed draw
+//! (shaders/line_batch.wgsl).
 
-use super::{DynamicBuffer, Gpu, LineSegment, PipelineSpec, scene_pipeline};
+use super::{DynamicBuffer, Gpu, LineBatch, LineSegment, PipelineSpec, scene_pipeline};
+use std::sync::Arc;
 
 /// Keep in sync with `Segment` in shaders/lines.wgsl.
 #[repr(C)]
@@ -33,6 +36,7 @@ impl LineRenderer {
             label: "lines",
             module: &module,
             buffers: &buffers,
+            topology: wgpu::PrimitiveTopology::TriangleList,
             cull_mode: None,
             depth_write: true,
         };
@@ -64,5 +68,83 @@ impl LineRenderer {
         pass.set_pipeline(&self.pipeline);
         pass.set_vertex_buffer(0, self.segments.buffer.slice(..));
         pass.draw(0..6, 0..self.count);
+    }
+}
+
+/// Owns the line-batch pipeline, its point and index buffers, and the batch colour (a
+/// one-instance vertex buffer, so the pipeline needs no bind group of its own).
+pub(super) struct LineBatchRenderer {
+    pipeline: wgpu::RenderPipeline,
+    points: DynamicBuffer,
+    pairs: DynamicBuffer,
+    color: DynamicBuffer,
+    /// The index pairs last uploaded: a frame with the same `Arc` skips the upload.
+    uploaded_pairs: Option<Arc<[u32]>>,
+    index_count: u32,
+}
+
+impl LineBatchRenderer {
+    pub(super) fn new(device: &wgpu::Device, layout: &wgpu::PipelineLayout, samples: u32) -> Self {
+        let module = device.create_shader_module(wgpu::ShaderModuleDescriptor {
+            label: Some("line_batch.wgsl"),
+            source: wgpu::ShaderSource::Wgsl(include_str!("../../shaders/line_batch.wgsl").into()),
+        });
+        let buffers = [
+            Some(wgpu::VertexBufferLayout {
+                array_stride: std::mem::size_of::<glam::Vec3>() as u64,
+                step_mode: wgpu::VertexStepMode::Vertex,
+                attributes: &wgpu::vertex_attr_array![0 => Float32x3],
+            }),
+            Some(wgpu::VertexBufferLayout {
+                array_stride: std::mem::size_of::<[f32; 4]>() as u64,
+                step_mode: wgpu::VertexStepMode::Instance,
+                attributes: &wgpu::vertex_attr_array![1 => Float32x4],
+            }),
+        ];
+        let spec = PipelineSpec {
+            label: "line batch",
+            module: &module,
+            buffers: &buffers,
+            topology: wgpu::PrimitiveTopology::LineList,
+            cull_mode: None,
+            depth_write: true,
+        };
+        Self {
+            pipeline: scene_pipeline(device, layout, samples, spec),
+            points: DynamicBuffer::new(device, "line batch points"),
+            pairs: DynamicBuffer::with_usage(device, "line batch pairs", wgpu::BufferUsages::INDEX),
+            color: DynamicBuffer::new(device, "line batch colour"),
+            uploaded_pairs: None,
+            index_count: 0,
+        }
+    }
+
+    pub(super) fn prepare(&mut self, gpu: &Gpu, batch: Option<&LineBatch>) {
+        let Some(batch) = batch.filter(|b| !b.points.is_empty() && !b.pairs.is_empty()) else {
+            self.index_count = 0;
+            return;
+        };
+        self.points.write(gpu, bytemuck::cast_slice(&batch.points));
+        self.color.write(gpu, bytemuck::bytes_of(&batch.color));
+        let fresh = self
+            .uploaded_pairs
+            .as_ref()
+            .is_some_and(|p| Arc::ptr_eq(p, &batch.pairs));
+        if !fresh {
+            self.pairs.write(gpu, bytemuck::cast_slice(&batch.pairs));
+            self.uploaded_pairs = Some(batch.pairs.clone());
+        }
+        self.index_count = (batch.pairs.len() / 2 * 2) as u32;
+    }
+
+    pub(super) fn draw(&self, pass: &mut wgpu::RenderPass<'_>) {
+        if self.index_count == 0 {
+            return;
+        }
+        pass.set_pipeline(&self.pipeline);
+        pass.set_vertex_buffer(0, self.points.buffer.slice(..));
+        pass.set_vertex_buffer(1, self.color.buffer.slice(..));
+        pass.set_index_buffer(self.pairs.buffer.slice(..), wgpu::IndexFormat::Uint32);
+        pass.draw_indexed(0..self.index_count, 0, 0..1);
     }
 }

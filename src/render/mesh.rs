@@ -122,6 +122,7 @@ impl MeshRenderer {
                 label: if transparent { "mesh ghost" } else { "mesh" },
                 module: &module,
                 buffers: &buffers,
+                topology: wgpu::PrimitiveTopology::TriangleList,
                 // Ghosts cull back faces so a see-through pose shows one layer, not its inside.
                 cull_mode: transparent.then_some(wgpu::Face::Back),
                 depth_write: !transparent,

@@ -21,7 +21,7 @@ pub mod offscreen;
 pub mod shapes;
 
 pub use camera::{OrbitCamera, Ray};
-pub use draw::{DrawData, LineSegment, MeshInstance, MeshKind};
+pub use draw::{DrawData, LineBatch, LineSegment, MeshInstance, MeshKind};
 
 use crate::mesh::MeshData;
 
@@ -176,6 +176,7 @@ pub struct Renderers {
     camera_bind_group: wgpu::BindGroup,
     meshes: mesh::MeshRenderer,
     lines: lines::LineRenderer,
+    line_batch: lines::LineBatchRenderer,
     target: Option<SceneTarget>,
 }
 
@@ -223,6 +224,7 @@ impl Renderers {
             camera_bind_group,
             meshes: mesh::MeshRenderer::new(device, &layout, samples, subject),
             lines: lines::LineRenderer::new(device, &layout, samples),
+            line_batch: lines::LineBatchRenderer::new(device, &layout, samples),
             target: None,
         }
     }
@@ -269,6 +271,7 @@ impl Renderers {
             }
             None => self.lines.prepare(gpu, &draw.lines),
         }
+        self.line_batch.prepare(gpu, draw.line_batch.as_ref());
 
         let Some(target) = self.target.as_ref() else {
             unreachable!("target created above")
@@ -305,34 +308,49 @@ impl Renderers {
             // Opaque meshes, then lines, then see-through ghosts over both.
             self.meshes.draw_opaque(&mut pass);
             self.lines.draw(&mut pass);
+            self.line_batch.draw(&mut pass);
             self.meshes.draw_transparent(&mut pass);
         }
         (&target.resolved, recreated)
     }
 }
 
-/// A growable vertex/instance buffer rewritten every frame.
+/// A growable vertex (or index) buffer rewritten every frame.
 struct DynamicBuffer {
     label: &'static str,
+    usage: wgpu::BufferUsages,
     buffer: wgpu::Buffer,
     capacity: u64,
 }
 
 impl DynamicBuffer {
+    /// A vertex buffer.
     fn new(device: &wgpu::Device, label: &'static str) -> Self {
+        Self::with_usage(device, label, wgpu::BufferUsages::VERTEX)
+    }
+
+    /// A buffer for `usage` (`VERTEX` or `INDEX`).
+    fn with_usage(device: &wgpu::Device, label: &'static str, usage: wgpu::BufferUsages) -> Self {
         let capacity = 4096;
+        let usage = usage | wgpu::BufferUsages::COPY_DST;
         Self {
             label,
-            buffer: Self::create(device, label, capacity),
+            usage,
+            buffer: Self::create(device, label, usage, capacity),
             capacity,
         }
     }
 
-    fn create(device: &wgpu::Device, label: &str, size: u64) -> wgpu::Buffer {
+    fn create(
+        device: &wgpu::Device,
+        label: &str,
+        usage: wgpu::BufferUsages,
+        size: u64,
+    ) -> wgpu::Buffer {
         device.create_buffer(&wgpu::BufferDescriptor {
             label: Some(label),
             size,
-            usage: wgpu::BufferUsages::VERTEX | wgpu::BufferUsages::COPY_DST,
+            usage,
             mapped_at_creation: false,
         })
     }
@@ -342,7 +360,7 @@ impl DynamicBuffer {
         let needed = bytes.len() as u64;
         if needed > self.capacity {
             self.capacity = needed.next_power_of_two();
-            self.buffer = Self::create(&gpu.device, self.label, self.capacity);
+            self.buffer = Self::create(&gpu.device, self.label, self.usage, self.capacity);
         }
         if !bytes.is_empty() {
             gpu.queue.write_buffer(&self.buffer, 0, bytes);
@@ -357,6 +375,8 @@ struct PipelineSpec<'a> {
     label: &'static str,
     module: &'a wgpu::ShaderModule,
     buffers: &'a [Option<wgpu::VertexBufferLayout<'a>>],
+    /// Triangles for meshes and thick segments, lines for the line batch.
+    topology: wgpu::PrimitiveTopology,
     cull_mode: Option<wgpu::Face>,
     /// Ghosts test depth but do not write it.
     depth_write: bool,
@@ -379,6 +399,7 @@ fn scene_pipeline(
             buffers: spec.buffers,
         },
         primitive: wgpu::PrimitiveState {
+            topology: spec.topology,
             cull_mode: spec.cull_mode,
             ..Default::default()
         },
