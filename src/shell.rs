@@ -527,6 +527,10 @@ impl Viewer {
                 let height = (ui.available_height() * 0.4).clamp(140.0, 320.0);
                 egui::Panel::bottom("curves")
                     .exact_size(height)
+                    // Its separator line would run on across the controls panel (egui draws
+                    // it below later panels only), striking through the readouts; the 3D
+                    // view's edge marks the boundary anyway.
+                    .show_separator_line(false)
                     .show(ui, |ui| {
                         if let Some(t) = demo.timeline() {
                             t.ui(ui);
