@@ -10,6 +10,7 @@
 //! ghosts where results are still coming) and show a "computing…" line until the answer is in.
 //! Only the demo on show is updated, so a demo that is never opened never computes.
 
+use super::egui_color;
 use crate::anim::fk;
 use crate::anim::measure::CM_PER_CMU_UNIT;
 use crate::mocap::{Clip, Motion, PoseRef, Skeleton, Wrap, procedural};
@@ -30,11 +31,6 @@ pub const EXPMAP_BLUE: [f32; 4] = [0.12, 0.35, 0.95, 1.0];
 pub const QUAT_GREEN: [f32; 4] = [0.15, 0.65, 0.25, 1.0];
 /// The noisy input (F-curves only).
 pub const NOISY_AMBER: [f32; 4] = [0.85, 0.55, 0.08, 1.0];
-
-/// A linear RGBA colour of the 3D view as an egui colour, for legends and curves.
-pub fn egui_color(c: [f32; 4]) -> egui::Color32 {
-    egui::Rgba::from_rgb(c[0], c[1], c[2]).into()
-}
 
 /// A colour swatch in the current row: which skeleton a control or label is about.
 pub fn swatch(ui: &mut egui::Ui, color: [f32; 4]) {

@@ -11,10 +11,8 @@
 //! so window and CLI agree (tested). Fits (three spaces), reconstructions and the sweep each run
 //! on a [`Worker`] thread with a progress line.
 
-use super::comparison::{
-    EULER, EXPMAP_BLUE, ORIGINAL_GREY, QUAT_GREEN, Source, Worker, egui_color, swatch,
-};
-use super::{Demo, Shared, comparison::Lineup};
+use super::comparison::{EULER, EXPMAP_BLUE, ORIGINAL_GREY, QUAT_GREEN, Source, Worker, swatch};
+use super::{Demo, Shared, comparison::Lineup, egui_color};
 use crate::anim::compression::{ACL_CMU, Compressed, CompressionReport, Pca, sweep_components};
 use crate::anim::curves::{Space, joint_convention, joint_rotations};
 use crate::mocap::Motion;

@@ -16,7 +16,7 @@
 //!   one [`LineBatch`]: every joint is sent to the GPU once, and the bones are index pairs
 //!   uploaded only when N changes.
 
-use super::{Demo, Shared};
+use super::{Demo, Shared, egui_color};
 use crate::anim::crowd::{Crowd, CrowdTiming};
 use crate::anim::fk::{Layout, Workload};
 use crate::anim::fk_bench::{DEFAULT_FRAMES, DEFAULT_SAMPLES, FkBenchReport, bench_layouts};
@@ -439,11 +439,6 @@ fn grid(n: usize, spacing: f32) -> impl Fn(usize) -> Vec3 {
 /// Position of `layout` in [`Layout::ALL`] (and in the colour and width tables).
 fn layout_index(layout: Layout) -> usize {
     Layout::ALL.iter().position(|&l| l == layout).unwrap_or(0)
-}
-
-/// A linear RGBA colour for egui.
-fn egui_color(c: [f32; 4]) -> egui::Color32 {
-    egui::Rgba::from_rgba_unmultiplied(c[0], c[1], c[2], c[3]).into()
 }
 
 impl Demo for FkSpeed {

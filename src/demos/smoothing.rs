@@ -15,9 +15,9 @@
 //! original.
 
 use super::comparison::{
-    EULER, EXPMAP_BLUE, NOISY_AMBER, ORIGINAL_GREY, QUAT_GREEN, Source, Worker, egui_color, swatch,
+    EULER, EXPMAP_BLUE, NOISY_AMBER, ORIGINAL_GREY, QUAT_GREEN, Source, Worker, swatch,
 };
-use super::{Demo, Shared, comparison::Lineup};
+use super::{Demo, Shared, comparison::Lineup, egui_color};
 use crate::anim::curves::{Space, joint_convention, joint_rotations};
 use crate::anim::smoothing::{Filter, Kernel, Smoothed, SmoothingSession};
 use crate::mocap::Motion;
