@@ -142,6 +142,9 @@ impl Composition {
             .height(200.0)
             .legend(egui_plot::Legend::default().position(egui_plot::Corner::LeftTop))
             .include_y(0.0)
+            // At least 1°: coaxial rotations commute, and their errors (~1e-14° of rounding)
+            // should lie flat on zero, not fill the plot.
+            .include_y(1.0)
             .include_x(0.0)
             .include_x(180.0)
             .allow_scroll(false)
