@@ -264,7 +264,7 @@ fn crowd_mode_poses_and_draws_every_character_each_frame() {
     assert_eq!(demo.history().count(), 5, "one FK timing per frame");
     assert!(
         demo.history()
-            .all(|t| t.fk_secs > 0.0 && t.gather_secs > 0.0)
+            .all(|t| t.pose.fk_secs > 0.0 && t.pose.gather_secs > 0.0 && t.draw_prep_secs > 0.0)
     );
     let crowd = demo.crowd().expect("crowd on");
     assert_eq!((crowd.characters(), crowd.layout()), (150, Layout::Soa));

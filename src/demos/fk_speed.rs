@@ -14,7 +14,8 @@
 //!   in the selected layout (L), optionally on a rayon pool (T), with the FK time per frame
 //!   plotted live. `[` and `]` step N through 1, 10, …, 10,000, 20,000. The crowd is drawn as
 //!   one [`LineBatch`]: every joint is sent to the GPU once, and the bones are index pairs
-//!   uploaded only when N changes.
+//!   uploaded only when N changes. Reading the positions out for it ("draw prep", the CPU side
+//!   of drawing) is timed and plotted beside FK and gather.
 
 use super::{Demo, Shared, egui_color};
 use crate::anim::crowd::{Crowd, CrowdTiming};
@@ -27,6 +28,7 @@ use egui_plot::{Bar, BarChart, Line, Plot, PlotPoints};
 use glam::Vec3;
 use std::collections::VecDeque;
 use std::sync::{Arc, mpsc};
+use std::time::Instant;
 
 /// Linear RGBA of each layout (Mat4, Vec3+Quat, SoA), in the 3D view and the charts.
 pub const LAYOUT_COLORS: [[f32; 4]; 3] = [
@@ -49,6 +51,16 @@ pub const MAX_CHARACTERS: usize = 20_000;
 
 /// Crowd sizes the presenter keys `[` and `]` step through.
 pub const CROWD_STEPS: [usize; 6] = [1, 10, 100, 1_000, 10_000, MAX_CHARACTERS];
+
+/// Seconds of the timed steps of one crowd frame.
+#[derive(Clone, Copy, Debug, Default, PartialEq)]
+pub struct CrowdFrameTiming {
+    /// The crowd's own steps: gather and FK.
+    pub pose: CrowdTiming,
+    /// Reading every joint's world position out and standing each character on its grid cell:
+    /// the CPU side of drawing the crowd.
+    pub draw_prep_secs: f64,
+}
 
 /// Crowd frames kept for the live plot.
 const HISTORY: usize = 300;
@@ -81,9 +93,12 @@ pub struct FkSpeed {
     /// Threads asked for when threading is on.
     thread_count: usize,
     pool: Option<rayon::ThreadPool>,
-    history: VecDeque<CrowdTiming>,
+    history: VecDeque<CrowdFrameTiming>,
     /// The crowd's bones as index pairs ([`Crowd::bone_pairs`]), rebuilt with the crowd.
     crowd_pairs: Arc<[u32]>,
+    /// The posed crowd's joint positions, each character over its grid cell: the line batch's
+    /// points. Shared with the frame's draw data, and refilled in place once that is dropped.
+    crowd_points: Arc<Vec<Vec3>>,
     reframe: bool,
 }
 
@@ -114,6 +129,7 @@ impl FkSpeed {
             pool: None,
             history: VecDeque::new(),
             crowd_pairs: Arc::new([]),
+            crowd_points: Arc::default(),
             reframe: false,
         };
         demo.refresh();
@@ -197,7 +213,7 @@ impl FkSpeed {
     }
 
     /// The crowd's timings, oldest first (the live plot).
-    pub fn history(&self) -> impl Iterator<Item = &CrowdTiming> {
+    pub fn history(&self) -> impl Iterator<Item = &CrowdFrameTiming> {
         self.history.iter()
     }
 
@@ -242,7 +258,23 @@ impl FkSpeed {
         if crowd.layout() != self.layout {
             self.history.clear();
         }
-        let timing = crowd.pose(frame, self.layout, self.pool.as_ref());
+        let pose = crowd.pose(frame, self.layout, self.pool.as_ref());
+        let start = Instant::now();
+        let points = Arc::make_mut(&mut self.crowd_points);
+        crowd.positions(points);
+        let cell = grid(crowd.characters(), crowd_spacing(&self.motion));
+        for (c, character) in points.chunks_exact_mut(crowd.joints()).enumerate() {
+            // In place: the character's root stays over its grid cell.
+            let root = character[0];
+            let shift = cell(c) - Vec3::new(root.x, 0.0, root.z);
+            for p in character {
+                *p += shift;
+            }
+        }
+        let timing = CrowdFrameTiming {
+            pose,
+            draw_prep_secs: start.elapsed().as_secs_f64(),
+        };
         if self.history.len() == HISTORY {
             self.history.pop_front();
         }
@@ -250,7 +282,7 @@ impl FkSpeed {
     }
 
     /// Median over the last [`READOUT_FRAMES`] crowd frames of `pick`, in milliseconds.
-    fn recent_ms(&self, pick: fn(&CrowdTiming) -> f64) -> f64 {
+    fn recent_ms(&self, pick: fn(&CrowdFrameTiming) -> f64) -> f64 {
         let mut v: Vec<f64> = self
             .history
             .iter()
@@ -380,14 +412,16 @@ impl FkSpeed {
             return;
         }
         ui.label(format!(
-            "{} × {} joints, {} · {} thread{} · FK {:.2} ms, gather {:.2} ms (median of last {READOUT_FRAMES})",
+            "{} × {} joints, {} · {} thread{} · FK {:.2} ms, gather {:.2} ms, draw prep {:.2} ms \
+             (medians of the last {READOUT_FRAMES})",
             self.characters,
             self.motion.skeleton.joint_count(),
             self.layout.name(),
             self.threads(),
             if self.threads() == 1 { "" } else { "s" },
-            self.recent_ms(|t| t.fk_secs),
-            self.recent_ms(|t| t.gather_secs),
+            self.recent_ms(|t| t.pose.fk_secs),
+            self.recent_ms(|t| t.pose.gather_secs),
+            self.recent_ms(|t| t.draw_prep_secs),
         ));
         if cfg!(debug_assertions) {
             ui.colored_label(
@@ -395,7 +429,7 @@ impl FkSpeed {
                 "Debug build: these times mean nothing.",
             );
         }
-        let series = |pick: fn(&CrowdTiming) -> f64| -> PlotPoints<'static> {
+        let series = |pick: fn(&CrowdFrameTiming) -> f64| -> PlotPoints<'static> {
             self.history
                 .iter()
                 .enumerate()
@@ -412,17 +446,27 @@ impl FkSpeed {
             .legend(egui_plot::Legend::default())
             .show(ui, |plot| {
                 plot.line(
-                    Line::new("FK", series(|t| t.fk_secs))
+                    Line::new("FK", series(|t| t.pose.fk_secs))
                         .color(egui_color(LAYOUT_COLORS[layout_index(self.layout)]))
                         .width(1.5),
                 );
                 plot.line(
-                    Line::new("gather", series(|t| t.gather_secs))
+                    Line::new("gather", series(|t| t.pose.gather_secs))
                         .color(egui::Color32::from_gray(150))
+                        .width(1.0),
+                );
+                plot.line(
+                    Line::new("draw prep", series(|t| t.draw_prep_secs))
+                        .color(egui::Color32::from_rgb(200, 120, 220))
                         .width(1.0),
                 );
             });
     }
+}
+
+/// Distance between neighbouring characters of the crowd.
+fn crowd_spacing(motion: &Motion) -> f32 {
+    motion.skeleton.body_height() * 0.6
 }
 
 /// Where each of `n` characters stands: a square grid centred on the origin, `spacing` apart.
@@ -558,22 +602,10 @@ impl Demo for FkSpeed {
     fn scene(&self, draw: &mut DrawData, _shared: &Shared) {
         let height = self.motion.skeleton.body_height();
         if let Some(crowd) = self.crowd() {
-            let spacing = height * 0.6;
             let side = (crowd.characters() as f32).sqrt().ceil();
-            draw.grid_spacing = Some(spacing * side.max(4.0) / 20.0 * 1.2);
-            let mut points = Vec::new();
-            crowd.positions(&mut points);
-            let cell = grid(crowd.characters(), spacing);
-            for (c, character) in points.chunks_exact_mut(crowd.joints()).enumerate() {
-                // In place: the character's root stays over its grid cell.
-                let root = character[0];
-                let shift = cell(c) - Vec3::new(root.x, 0.0, root.z);
-                for p in character {
-                    *p += shift;
-                }
-            }
+            draw.grid_spacing = Some(crowd_spacing(&self.motion) * side.max(4.0) / 20.0 * 1.2);
             draw.line_batch = Some(LineBatch {
-                points,
+                points: self.crowd_points.clone(),
                 pairs: self.crowd_pairs.clone(),
                 color: LAYOUT_COLORS[layout_index(crowd.layout())],
             });
@@ -618,11 +650,16 @@ impl Demo for FkSpeed {
         }
         if self.crowd_on {
             let joint_frames = (self.characters * self.motion.skeleton.joint_count()) as f64;
-            let fk_ms = self.recent_ms(|t| t.fk_secs);
+            let fk_ms = self.recent_ms(|t| t.pose.fk_secs);
             out.push(Readout::new("crowd FK", fk_ms, "ms"));
             out.push(Readout::new(
                 "crowd gather",
-                self.recent_ms(|t| t.gather_secs),
+                self.recent_ms(|t| t.pose.gather_secs),
+                "ms",
+            ));
+            out.push(Readout::new(
+                "crowd draw prep",
+                self.recent_ms(|t| t.draw_prep_secs),
                 "ms",
             ));
             out.push(Readout::new(

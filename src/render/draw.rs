@@ -59,8 +59,9 @@ pub struct LineSegment {
 /// points and 300,000 lines in one indexed draw, against 1.8 million vertices as thick segments.
 #[derive(Clone, Debug, PartialEq)]
 pub struct LineBatch {
-    /// The points, in world space.
-    pub points: Vec<Vec3>,
+    /// The points, in world space. Shared, so a demo can keep them between frames (and refill
+    /// them in place) without a copy into the draw data.
+    pub points: Arc<Vec<Vec3>>,
     /// Index pairs into `points`, one pair per line. Shared, because it changes far less often
     /// than the points: the renderer uploads it again only when it is another `Arc`.
     pub pairs: Arc<[u32]>,
@@ -243,7 +244,7 @@ impl DrawData {
             lo = lo.min(l.a).min(l.b);
             hi = hi.max(l.a).max(l.b);
         }
-        for &p in self.line_batch.iter().flat_map(|b| &b.points) {
+        for &p in self.line_batch.iter().flat_map(|b| b.points.iter()) {
             lo = lo.min(p);
             hi = hi.max(p);
         }

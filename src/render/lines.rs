@@ -124,7 +124,8 @@ impl LineBatchRenderer {
             self.index_count = 0;
             return;
         };
-        self.points.write(gpu, bytemuck::cast_slice(&batch.points));
+        self.points
+            .write(gpu, bytemuck::cast_slice(batch.points.as_slice()));
         self.color.write(gpu, bytemuck::bytes_of(&batch.color));
         let fresh = self
             .uploaded_pairs
