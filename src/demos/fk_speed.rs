@@ -558,7 +558,7 @@ impl Demo for FkSpeed {
                 .add(
                     egui::Slider::new(&mut n, 1..=MAX_CHARACTERS)
                         .logarithmic(true)
-                        .text("characters"),
+                        .text("characters ([ ])"),
                 )
                 .changed()
             {
