@@ -45,7 +45,8 @@ pub struct FrameOutput {
     pub cpu_secs: f64,
 }
 
-/// The presenter keys, for the help overlay and the README.
+/// The shell's own keys, the same in every demo (each demo's own come from
+/// [`Demo::keys`]); the help overlay and README's key table show them.
 pub const KEYS: &[(&str, &str)] = &[
     ("Left Right / PageUp PageDown", "previous / next demo"),
     ("1 - 9", "jump to demo"),
@@ -57,29 +58,36 @@ pub const KEYS: &[(&str, &str)] = &[
     ("Ctrl+= / Ctrl+-", "UI scale"),
     ("S", "save a PNG of the window"),
     ("F1 or ?", "this help"),
-    ("V / M", "quiz: reveal the 3D view / next motion"),
-    (
-        "R / C / L / T",
-        "fk-speed: run the benchmark / crowd / crowd layout / threads",
-    ),
-    (
-        "G / W / T",
-        "playground: middle angle to gimbal lock / wiggle / trade-off table",
-    ),
-    ("P", "orientation, averaging, rigid-body: next preset"),
-    ("T / R", "rigid-body: bunny or T-handle / restart"),
-    (
-        "T / P",
-        "blend space: turning pair / move the blend point along a path",
-    ),
-    (
-        "J L I K U O / N / T / R / B",
-        "ik: nudge target / next handle / gimbal trap / reset / blue",
-    ),
     (
         "mouse",
         "left-drag orbit, wheel zoom, right/middle-drag pan, click picks a joint",
     ),
+];
+
+/// The keys the shell takes before a demo sees them ([`KEYS`] as `egui::Key`s): a demo must
+/// not declare these.
+pub const SHELL_KEYS: &[Key] = &[
+    Key::ArrowLeft,
+    Key::ArrowRight,
+    Key::PageUp,
+    Key::PageDown,
+    Key::Space,
+    Key::E,
+    Key::H,
+    Key::F,
+    Key::F1,
+    Key::F11,
+    Key::Escape,
+    Key::S,
+    Key::Num1,
+    Key::Num2,
+    Key::Num3,
+    Key::Num4,
+    Key::Num5,
+    Key::Num6,
+    Key::Num7,
+    Key::Num8,
+    Key::Num9,
 ];
 
 /// Frame statistics for the status line, refreshed twice a second.
@@ -190,6 +198,16 @@ impl Viewer {
     /// True while the current demo waits for background work ([`Demo::busy`]).
     pub fn busy(&self) -> bool {
         self.demos[self.current].busy()
+    }
+
+    /// Hides wall-clock figures ([`Shared::deterministic`]): the snapshot tests' mode.
+    pub fn set_deterministic(&mut self, on: bool) {
+        self.shared.deterministic = on;
+    }
+
+    /// The current demo's readouts.
+    pub fn readouts(&self) -> Vec<crate::ui::Readout> {
+        self.demos[self.current].readouts()
     }
 
     /// Steps the current demo's simulation only (no UI, no GPU): `kaiten shot --time`.
@@ -511,12 +529,21 @@ impl Viewer {
             egui::Panel::right("controls")
                 .default_size(300.0)
                 .show(ui, |ui| {
+                    let keys = demo.keys();
+                    if !keys.is_empty() {
+                        let line: Vec<String> = keys
+                            .iter()
+                            .map(|k| format!("{} {}", k.names(), k.does))
+                            .collect();
+                        ui.label(egui::RichText::new(line.join(" · ")).weak().small());
+                        ui.separator();
+                    }
                     egui::ScrollArea::vertical().show(ui, |ui| {
                         demo.ui(ui, &self.shared);
                         let readouts = demo.readouts();
                         if !readouts.is_empty() {
                             ui.separator();
-                            ui::readouts::show(ui, &readouts);
+                            ui::readouts::show(ui, &readouts, self.shared.deterministic);
                         }
                     });
                 });
@@ -554,6 +581,17 @@ impl Viewer {
                             for (key, what) in KEYS {
                                 ui.strong(*key);
                                 ui.label(*what);
+                                ui.end_row();
+                            }
+                            let entry = &REGISTRY[self.current];
+                            for (i, k) in self.demos[self.current].keys().iter().enumerate() {
+                                if i == 0 {
+                                    ui.end_row();
+                                    ui.strong(entry.title);
+                                    ui.end_row();
+                                }
+                                ui.strong(k.names());
+                                ui.label(k.does);
                                 ui.end_row();
                             }
                         });

@@ -7,12 +7,12 @@ use kaiten::demos::Demo;
 use kaiten::demos::blend_space::{BlendSpaceDemo, Preset};
 use kaiten::ui::Readout;
 
-/// The readouts whose label starts with `prefix`.
-fn with_prefix(readouts: &[Readout], prefix: &str) -> Vec<Readout> {
+/// The numbers of the readouts whose id starts with `prefix`, with their ids.
+fn with_prefix(readouts: &[Readout], prefix: &str) -> Vec<(String, f64)> {
     readouts
         .iter()
-        .filter(|r| r.label.starts_with(prefix))
-        .cloned()
+        .filter(|r| r.id.starts_with(prefix))
+        .map(|r| (r.id.clone(), r.value.number().expect("a number")))
         .collect()
 }
 
@@ -26,30 +26,25 @@ fn at_a_sequence_point_weights_are_one_hot_and_every_method_agrees() {
         for (i, &p) in points.iter().enumerate() {
             demo.set_point(p);
             let readouts = demo.readouts();
-            let weights = with_prefix(&readouts, "weight ");
+            let weights = with_prefix(&readouts, "weight-");
             assert_eq!(weights.len(), 1, "{scheme:?} at point {i}: {weights:?}");
-            assert_eq!(weights[0].value, 1.0, "{scheme:?} at point {i}");
+            assert_eq!(weights[0].1, 1.0, "{scheme:?} at point {i}");
             assert_eq!(demo.weights()[i], 1.0);
-            let deviations = with_prefix(&readouts, "Δ ");
+            let deviations = with_prefix(&readouts, "delta-");
             // nlerp, quaternion + expmap, naive Euler; now and over the cycle. Not exactly 0:
             // between two frames the naive blend interpolates the channels and the others the
             // frames' quaternions (measured: walks ≤ 0.0015°, dance 0.0105°, the jump's fast
             // swing 0.31°), so the naive bound is looser.
             assert_eq!(deviations.len(), 6, "{deviations:?}");
-            for d in deviations {
-                let bound = if d.label.contains("naive") {
-                    worst_naive_deg = worst_naive_deg.max(d.value);
+            for (id, value) in deviations {
+                let bound = if id.contains("naive") {
+                    worst_naive_deg = worst_naive_deg.max(value);
                     0.5
                 } else {
-                    worst_deg = worst_deg.max(d.value);
+                    worst_deg = worst_deg.max(value);
                     1e-4
                 };
-                assert!(
-                    d.value < bound,
-                    "{scheme:?} at point {i}: {} = {}°",
-                    d.label,
-                    d.value
-                );
+                assert!(value < bound, "{scheme:?} at point {i}: {id} = {value}°");
             }
         }
     }
@@ -63,25 +58,20 @@ fn on_the_turning_pair_the_naive_euler_blend_strays_and_the_talks_form_does_not(
     let mut demo = BlendSpaceDemo::new();
     demo.load(Preset::TurningPair);
     let readouts = demo.readouts();
-    let value = |label: &str| {
-        readouts
-            .iter()
-            .find(|r| r.label == label)
-            .unwrap_or_else(|| panic!("no readout {label:?} in {readouts:?}"))
-            .value
-    };
-    let weights: Vec<f64> = with_prefix(&readouts, "weight ")
+    let value =
+        |id: &str| kaiten::ui::readouts::number(&readouts, id).unwrap_or_else(|e| panic!("{e}"));
+    let weights: Vec<f64> = with_prefix(&readouts, "weight-")
         .iter()
-        .map(|r| r.value)
+        .map(|r| r.1)
         .collect();
     assert_eq!(weights.len(), 2);
     assert!(
         (weights[0] - 0.7).abs() < 1e-9 && (weights[1] - 0.3).abs() < 1e-9,
         "{weights:?}"
     );
-    let naive = value("Δ naive Euler cycle max");
-    let expmap = value("Δ quat+expmap cycle max");
-    let nlerp = value("Δ nlerp cycle max");
+    let naive = value("delta-naive-euler-cycle-max");
+    let expmap = value("delta-quat-expmap-cycle-max");
+    let nlerp = value("delta-nlerp-cycle-max");
     println!(
         "turning pair 0.3/0.7: naive {naive:.2}°, quat+expmap {expmap:.2e}°, nlerp {nlerp:.2e}°"
     );
@@ -91,7 +81,7 @@ fn on_the_turning_pair_the_naive_euler_blend_strays_and_the_talks_form_does_not(
         "two inputs: the talk's form is the geodesic blend: {expmap}°"
     );
     assert!(nlerp < 0.05, "{nlerp}°");
-    assert!(value("foot sliding/contact, mean") > 0.0);
+    assert!(value("foot-sliding-mean") > 0.0);
 }
 
 #[test]

@@ -3,12 +3,8 @@
 use kaiten::demos::Demo;
 use kaiten::demos::rigid_body::RigidBodyDemo;
 
-fn readout(demo: &RigidBodyDemo, label: &str) -> f64 {
-    demo.readouts()
-        .into_iter()
-        .find(|r| r.label == label)
-        .unwrap_or_else(|| panic!("no readout {label:?}"))
-        .value
+fn readout(demo: &RigidBodyDemo, id: &str) -> f64 {
+    demo.number(id).unwrap_or_else(|e| panic!("{e}"))
 }
 
 fn run(demo: &mut RigidBodyDemo, secs: f32) {
@@ -24,13 +20,13 @@ fn readouts_show_conservation_drift_and_the_flip_period() {
     assert!((readout(&demo, "time") - 20.0).abs() < 1e-9);
     // Lie splitting conserves |L| to rounding; RK4 to high order; explicit Euler gains energy
     // and the implicit step loses it.
-    assert!(readout(&demo, "Lie splitting |L| drift").abs() < 1e-9);
-    assert!(readout(&demo, "RK4 |L| drift").abs() < 1e-3);
-    assert!(readout(&demo, "explicit Euler energy drift") > 1.0);
-    assert!(readout(&demo, "implicit gyroscopic energy drift") < -1.0);
-    let analytic = readout(&demo, "flip period (analytic)");
+    assert!(readout(&demo, "lie-splitting-momentum-drift").abs() < 1e-9);
+    assert!(readout(&demo, "rk4-momentum-drift").abs() < 1e-3);
+    assert!(readout(&demo, "explicit-euler-energy-drift") > 1.0);
+    assert!(readout(&demo, "implicit-gyroscopic-energy-drift") < -1.0);
+    let analytic = readout(&demo, "flip-period-analytic");
     eprintln!("analytic flip period {analytic} s");
-    let measured = readout(&demo, "flip period (measured, ω plot body)");
+    let measured = readout(&demo, "flip-period-measured");
     assert!(
         (measured / analytic - 1.0).abs() < 0.05,
         "measured flip period {measured} s vs analytic {analytic} s"
@@ -52,11 +48,15 @@ fn scrubbing_back_replays_the_same_run() {
     let (a, b) = (scrubbed.readouts(), fresh.readouts());
     assert_eq!(a.len(), b.len());
     for (x, y) in a.iter().zip(&b) {
-        assert_eq!(x.label, y.label);
+        assert_eq!(x.id, y.id);
+        let (xv, yv) = (x.value.number(), y.value.number());
         assert!(
-            (x.value - y.value).abs() < 1e-9,
-            "{}: {} vs {}",
-            x.label,
+            match (xv, yv) {
+                (Some(a), Some(b)) => (a - b).abs() < 1e-9,
+                _ => x.value == y.value,
+            },
+            "{}: {:?} vs {:?}",
+            x.id,
             x.value,
             y.value
         );
@@ -69,8 +69,8 @@ fn dragging_a_body_gives_every_body_the_same_impulse_and_is_replayed() {
     use kaiten::render::Ray;
     let mut demo = RigidBodyDemo::new();
     run(&mut demo, 1.0);
-    let energy_before = readout(&demo, "Lie splitting energy drift");
-    let momentum_before = readout(&demo, "|L|");
+    let energy_before = readout(&demo, "lie-splitting-energy-drift");
+    let momentum_before = readout(&demo, "angular-momentum");
     // The middle body sits at (0, 1.4, 0); grab it from the front, off-centre, and drag sideways.
     let ray = |x: f32| Ray {
         origin: Vec3::new(x, 1.7, 10.0),
@@ -81,20 +81,28 @@ fn dragging_a_body_gives_every_body_the_same_impulse_and_is_replayed() {
     run(&mut demo, 0.5);
     // Drift is measured against the conserving body after an impulse, so it stays near zero,
     // while the impulse itself shows in the absolute numbers of every body alike.
-    assert!(readout(&demo, "Lie splitting |L| drift").abs() < 1e-9);
+    assert!(readout(&demo, "lie-splitting-momentum-drift").abs() < 1e-9);
     assert!(energy_before.abs() < 1e-3);
-    let momentum_after = readout(&demo, "|L|");
+    let momentum_after = readout(&demo, "angular-momentum");
     assert!(
         (momentum_after / momentum_before - 1.0).abs() > 0.01,
         "the drag changed |L| only from {momentum_before} to {momentum_after}"
     );
     // Replaying from the start (scrub to 0 and back) reproduces the dragged run exactly.
-    let after: Vec<f64> = demo.readouts().iter().map(|r| r.value).collect();
+    let after: Vec<f64> = demo
+        .readouts()
+        .iter()
+        .filter_map(|r| r.value.number())
+        .collect();
     demo.timeline().unwrap().time_secs = 0.0;
     demo.update(0.0);
     demo.timeline().unwrap().time_secs = 1.5;
     demo.update(0.0);
-    let replayed: Vec<f64> = demo.readouts().iter().map(|r| r.value).collect();
+    let replayed: Vec<f64> = demo
+        .readouts()
+        .iter()
+        .filter_map(|r| r.value.number())
+        .collect();
     for (a, b) in after.iter().zip(&replayed) {
         assert!((a - b).abs() < 1e-9, "{a} vs {b}");
     }

@@ -168,15 +168,9 @@ fn run_key_benchmarks_off_the_ui_thread_with_the_library_routine() {
     for l in &report.layouts {
         assert!(l.q1_us <= l.median_us && l.median_us <= l.q3_us, "{l:?}");
         assert!(l.median_us > 0.0 && l.median_us.is_finite(), "{l:?}");
-        let label = format!("{} µs/{} fr", l.layout, report.frames);
-        let shown = readouts
-            .iter()
-            .find(|r| r.label == label)
-            .unwrap_or_else(|| panic!("no readout {label:?} in {readouts:?}"));
-        assert_eq!(
-            shown.value, l.median_us,
-            "the readout is the report's median"
-        );
+        let id = format!("{}-us", kaiten::ui::readouts::slug(l.layout));
+        let shown = kaiten::ui::readouts::number(&readouts, &id).unwrap_or_else(|e| panic!("{e}"));
+        assert_eq!(shown, l.median_us, "the readout is the report's median");
     }
 }
 
@@ -221,12 +215,7 @@ fn overlay_draws_three_identical_skeletons_one_colour_each() {
     for _ in 0..90 {
         demo.update(1.0 / 60.0);
     }
-    let gap = demo
-        .readouts()
-        .into_iter()
-        .find(|r| r.label == "layouts' max gap")
-        .expect("gap readout")
-        .value;
+    let gap = demo.number("layouts-max-gap").expect("gap readout");
     assert!(
         (0.0..1.0).contains(&gap),
         "layouts differ by {gap} ppm of height"
@@ -269,15 +258,10 @@ fn crowd_mode_poses_and_draws_every_character_each_frame() {
     let crowd = demo.crowd().expect("crowd on");
     assert_eq!((crowd.characters(), crowd.layout()), (150, Layout::Soa));
     let readouts = demo.readouts();
-    let value = |label: &str| {
-        readouts
-            .iter()
-            .find(|r| r.label == label)
-            .unwrap_or_else(|| panic!("no readout {label}"))
-            .value
-    };
+    let value =
+        |id: &str| kaiten::ui::readouts::number(&readouts, id).unwrap_or_else(|e| panic!("{e}"));
     assert_eq!(value("threads"), 2.0);
-    assert!(value("crowd FK") > 0.0);
+    assert!(value("crowd-fk") > 0.0);
 
     let mut draw = DrawData::default();
     demo.scene(&mut draw, &shared);

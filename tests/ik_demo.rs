@@ -9,13 +9,9 @@ use kaiten::mocap::procedural;
 use kaiten::render::Ray;
 use std::process::Command;
 
-/// The readout `label` of `demo`.
-fn readout(demo: &IkDemo, label: &str) -> f64 {
-    demo.readouts()
-        .into_iter()
-        .find(|r| r.label == label)
-        .unwrap_or_else(|| panic!("no readout {label:?}"))
-        .value
+/// The readout `id` of `demo`.
+fn readout(demo: &IkDemo, id: &str) -> f64 {
+    demo.number(id).unwrap_or_else(|e| panic!("{e}"))
 }
 
 /// `kaiten ik --builtin dance ARGS --json`, parsed.
@@ -49,13 +45,13 @@ fn assert_agrees_with_cli(demo: &IkDemo, what: &str) {
             .iter()
             .map(|e| e["residual_mm"].as_f64().expect("residual_mm"))
             .fold(0.0, f64::max);
-        let demo_mm = readout(demo, &format!("{name} residual"));
+        let demo_mm = readout(demo, &format!("{}-residual", name.to_lowercase()));
         assert!(
             (demo_mm - cli_mm).abs() <= 1e-9 * cli_mm.max(1.0),
             "{what}, {name}: demo {demo_mm} mm, kaiten ik {cli_mm} mm ({args:?})"
         );
         assert_eq!(
-            readout(demo, &format!("{name} iterations")),
+            readout(demo, &format!("{}-iterations", name.to_lowercase())),
             doc["iterations"].as_f64().expect("iterations"),
             "{what}, {name}: iterations ({args:?})"
         );
@@ -81,14 +77,14 @@ fn trap_preset_shows_euler_stuck_while_expmap_converges() {
     let mut demo = IkDemo::new();
     assert!(demo.key(egui::Key::T), "T is the demo's trap key");
     demo.update(1.0 / 60.0);
-    let euler_mm = readout(&demo, "Euler residual");
-    let expmap_mm = readout(&demo, "expmap residual");
-    let incremental_mm = readout(&demo, "incremental residual");
+    let euler_mm = readout(&demo, "euler-residual");
+    let expmap_mm = readout(&demo, "expmap-residual");
+    let incremental_mm = readout(&demo, "incremental-residual");
     assert!(
         euler_mm > 100.0,
         "Euler should stall far away: {euler_mm} mm"
     );
-    assert_eq!(readout(&demo, "Euler iterations"), 0.0, "Euler cannot step");
+    assert_eq!(readout(&demo, "euler-iterations"), 0.0, "Euler cannot step");
     assert!(expmap_mm < 0.1, "expmap converges: {expmap_mm} mm");
     assert!(
         incremental_mm < 0.1,
@@ -97,7 +93,7 @@ fn trap_preset_shows_euler_stuck_while_expmap_converges() {
     assert!(euler_mm > 1000.0 * expmap_mm);
     // R goes back to the clip frame, where both solve the default targets.
     assert!(demo.key(egui::Key::R));
-    assert!(readout(&demo, "Euler residual") < 1.0);
+    assert!(readout(&demo, "euler-residual") < 1.0);
 }
 
 #[test]
@@ -160,7 +156,7 @@ fn a_grabbed_handle_follows_the_pointer_and_both_solvers_follow_it() {
             start + delta.as_dvec3()
         );
         for name in ["Euler", "expmap"] {
-            let mm = readout(&demo, &format!("{name} residual"));
+            let mm = readout(&demo, &format!("{}-residual", name.to_lowercase()));
             assert!(mm < 0.5, "{name} follows: {mm} mm");
         }
     }
@@ -171,7 +167,7 @@ fn a_grabbed_handle_follows_the_pointer_and_both_solvers_follow_it() {
     let (_, after) = demo.targets()[0].clone();
     let mm = kaiten::anim::ik::millimetre(&skel_of_dance());
     assert!(((before.x - after.x) / mm - 20.0).abs() < 1e-9);
-    assert!(readout(&demo, "expmap residual") < 0.5);
+    assert!(readout(&demo, "expmap-residual") < 0.5);
 }
 
 fn skel_of_dance() -> kaiten::mocap::Skeleton {

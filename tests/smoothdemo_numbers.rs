@@ -32,14 +32,9 @@ fn settle(demo: &mut dyn Demo) {
     }
 }
 
-/// The readout `label` on show.
-fn readout(demo: &dyn Demo, label: &str) -> f64 {
-    let readouts = demo.readouts();
-    readouts
-        .iter()
-        .find(|r| r.label == label)
-        .unwrap_or_else(|| panic!("no readout {label:?} in {readouts:?}"))
-        .value
+/// The readout `id` on show.
+fn readout(demo: &dyn Demo, id: &str) -> f64 {
+    demo.number(id).unwrap_or_else(|e| panic!("{e}"))
 }
 
 /// The CLI's JSON document.
@@ -78,37 +73,23 @@ fn assert_smoothing_agrees(demo: &SmoothingDemo, doc: &serde_json::Value, spaces
             space.name(),
         );
     }
-    let labels = [
-        (Space::Euler, "Euler (raw)"),
-        (Space::EulerUnwrapped, "Euler (unwrapped)"),
-        (Space::Expmap, "expmap (Lee–Shin)"),
-        (Space::Quat, "quaternion"),
-    ];
-    for (space, label) in labels.iter().filter(|(s, _)| spaces.contains(s)) {
+    for space in spaces {
         let r = result(doc, space.name());
-        let at = |what: &str| format!("{label}: {what}");
-        assert_close(
-            readout(demo, &at("RMS error")),
-            &r["error"]["rms_cm"],
-            &at("RMS"),
-        );
-        assert_close(
-            readout(demo, &at("max error")),
-            &r["error"]["max_cm"],
-            &at("max"),
-        );
+        let at = |what: &str| format!("{}-{what}", space.name());
+        assert_close(readout(demo, &at("rms")), &r["error"]["rms_cm"], &at("rms"));
+        assert_close(readout(demo, &at("max")), &r["error"]["max_cm"], &at("max"));
         assert_close(
             readout(demo, &at("jitter")),
             &r["jitter_deg_per_sec2"],
             &at("jitter"),
         );
         assert_close(
-            readout(demo, "noisy: RMS error"),
+            readout(demo, "noisy-rms"),
             &r["noisy_error"]["rms_cm"],
             "noisy RMS",
         );
         assert_close(
-            readout(demo, "noisy jitter"),
+            readout(demo, "noisy-jitter"),
             &r["noisy_jitter_deg_per_sec2"],
             "noisy jitter",
         );
@@ -174,11 +155,9 @@ fn the_default_shows_the_raw_euler_flip_that_expmap_avoids() {
     assert_smoothing_agrees(&demo, &doc, &[Space::Euler, Space::Expmap]);
     // The body flips over in red (measured: 168 cm worst, 23 cm RMS); blue stays within
     // centimetres (16 cm worst, in the fast turn, 1.1 cm RMS).
-    let euler = |what: &str| readout(&demo, &format!("Euler (raw): {what}"));
-    let expmap = |what: &str| readout(&demo, &format!("expmap (Lee–Shin): {what}"));
-    assert!(euler("max error") > 100.0);
-    assert!(expmap("max error") < 25.0);
-    assert!(expmap("RMS error") < 0.1 * euler("RMS error"));
+    assert!(readout(&demo, "euler-max") > 100.0);
+    assert!(readout(&demo, "expmap-max") < 25.0);
+    assert!(readout(&demo, "expmap-rms") < 0.1 * readout(&demo, "euler-rms"));
 }
 
 /// Checks the compression readouts and reports of `demo` against `doc`.
@@ -192,31 +171,24 @@ fn assert_compression_agrees(demo: &CompressionDemo, doc: &serde_json::Value, sp
             space.name(),
         );
     }
-    for (space, label) in [
-        (Space::EulerUnwrapped, "Euler"),
-        (Space::Expmap, "expmap"),
-        (Space::Quat, "quaternion"),
-    ] {
-        if !spaces.contains(&space) {
-            continue;
-        }
+    for space in spaces {
         let r = result(doc, space.name());
-        let at = |what: &str| format!("{label}: {what}");
+        let at = |what: &str| format!("{}-{what}", space.name());
         assert_close(readout(demo, &at("ratio")), &r["ratio"], &at("ratio"));
         assert_close(
-            readout(demo, &at("vertex max")),
+            readout(demo, &at("vertex-max")),
             &r["vertex_error"]["max_cm"],
-            &at("vertex max"),
+            &at("vertex-max"),
         );
         assert_close(
-            readout(demo, &at("vertex p99")),
+            readout(demo, &at("vertex-p99")),
             &r["vertex_error"]["p99_cm"],
-            &at("vertex p99"),
+            &at("vertex-p99"),
         );
         assert_close(
-            readout(demo, &at("joint max")),
+            readout(demo, &at("joint-max")),
             &r["joint_error"]["max_cm"],
-            &at("joint max"),
+            &at("joint-max"),
         );
     }
 }

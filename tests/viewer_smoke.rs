@@ -4,6 +4,7 @@
 use kaiten::demos::{REGISTRY, Shared};
 use kaiten::render::DrawData;
 use kaiten::ui::Representation;
+use kaiten::ui::readouts::slug;
 
 /// The talk's order of demo ids (ARCHITECTURE / issue 4); the registry must be a subsequence.
 const TALK_ORDER: [&str; 13] = [
@@ -44,7 +45,10 @@ fn registry_ids_are_known_unique_and_in_talk_order() {
 fn every_demo_stays_finite_for_300_frames() {
     for entry in REGISTRY {
         for representation in [Representation::Euler, Representation::Both] {
-            let shared = Shared { representation };
+            let shared = Shared {
+                representation,
+                ..Shared::default()
+            };
             let mut demo = (entry.build)();
             if let Some(t) = demo.timeline() {
                 t.speed = 1.7; // cover more of each clip, including a wrap-around
@@ -63,15 +67,27 @@ fn every_demo_stays_finite_for_300_frames() {
                     "{}: non-finite draw data at frame {frame}",
                     entry.id
                 );
-                for r in demo.readouts() {
+                let readouts = demo.readouts();
+                for r in &readouts {
                     assert!(
                         r.value.is_finite(),
-                        "{}: readout {} = {} at frame {frame}",
+                        "{}: readout {} = {:?} at frame {frame}",
                         entry.id,
-                        r.label,
+                        r.id,
                         r.value
                     );
+                    assert_eq!(
+                        slug(&r.id),
+                        r.id,
+                        "{}: readout ids are kebab-case",
+                        entry.id
+                    );
                 }
+                let mut ids: Vec<&str> = readouts.iter().map(|r| r.id.as_str()).collect();
+                ids.sort_unstable();
+                let n = ids.len();
+                ids.dedup();
+                assert_eq!(ids.len(), n, "{}: readout ids are unique", entry.id);
             }
         }
     }

@@ -32,6 +32,11 @@ pub struct Args {
     /// Print median and p95 CPU frame time of the --frames frames (GPU wait excluded).
     #[arg(long)]
     timing: bool,
+    /// After the shot, print the demo's readouts as JSON on stdout (id, label, value, unit,
+    /// kind): an object with --demo, an array of them with --all. The PNG paths then go to
+    /// stderr; --out may be left out.
+    #[arg(long)]
+    readouts: bool,
     /// Presenter keys to press first (before --frames and the shot), comma-separated egui key
     /// names (e.g. V,E).
     #[arg(long, value_delimiter = ',', value_parser = parse_key)]
@@ -62,7 +67,9 @@ fn parse_key(s: &str) -> Result<egui::Key, String> {
 pub fn run(args: Args) -> anyhow::Result<ExitCode> {
     let jobs: Vec<(&str, PathBuf)> = match (&args.demo, &args.all, &args.out) {
         (Some(id), None, Some(out)) => vec![(id.as_str(), out.clone())],
-        (Some(id), None, None) if args.timing => vec![(id.as_str(), PathBuf::new())],
+        (Some(id), None, None) if args.timing || args.readouts => {
+            vec![(id.as_str(), PathBuf::new())]
+        }
         (None, Some(dir), _) => {
             std::fs::create_dir_all(dir)
                 .with_context(|| format!("{}: cannot create", dir.display()))?;
@@ -72,7 +79,7 @@ pub fn run(args: Args) -> anyhow::Result<ExitCode> {
                 .collect()
         }
         _ => bail!(
-            "kaiten shot needs --demo ID --out FILE.png, --demo ID --frames N --timing, or --all DIR"
+            "kaiten shot needs --demo ID --out FILE.png, --demo ID --frames N --timing, --demo ID --readouts, or --all DIR"
         ),
     };
     let mut headless = Headless::new(args.size)?;
@@ -80,6 +87,7 @@ pub fn run(args: Args) -> anyhow::Result<ExitCode> {
     if !files.is_empty() {
         headless.open(&files)?;
     }
+    let mut documents = Vec::new();
     for (id, out) in jobs {
         headless.viewer().select(id).map_err(anyhow::Error::msg)?;
         for &key in &args.keys {
@@ -88,14 +96,41 @@ pub fn run(args: Args) -> anyhow::Result<ExitCode> {
         if args.frames > 0 {
             time_frames(&mut headless, id, args.frames, args.timing);
         }
-        if out.as_os_str().is_empty() {
+        if out.as_os_str().is_empty() && !args.readouts {
             continue;
         }
         let rgba = headless.shot(id, args.time)?;
-        save_png(&out, headless.size(), &rgba)?;
-        println!("{}", out.display());
+        if !out.as_os_str().is_empty() {
+            save_png(&out, headless.size(), &rgba)?;
+            if args.readouts {
+                eprintln!("{}", out.display());
+            } else {
+                println!("{}", out.display());
+            }
+        }
+        if args.readouts {
+            documents.push(readouts_json(&mut headless, id, args.time));
+        }
+    }
+    if args.readouts {
+        let doc = match (args.all.is_some(), documents.pop()) {
+            (false, Some(one)) => one,
+            (_, last) => serde_json::Value::Array(documents.into_iter().chain(last).collect()),
+        };
+        println!("{}", serde_json::to_string_pretty(&doc)?);
     }
     Ok(ExitCode::SUCCESS)
+}
+
+/// The readouts of the demo on show: `{"demo", "time_secs", "readouts": [...]}`.
+fn readouts_json(headless: &mut Headless, id: &str, time_secs: f32) -> serde_json::Value {
+    let readouts: Vec<_> = headless
+        .viewer()
+        .readouts()
+        .iter()
+        .map(|r| r.to_json())
+        .collect();
+    serde_json::json!({ "demo": id, "time_secs": time_secs, "readouts": readouts })
 }
 
 /// Renders `frames` frames of demo `id` and, with `print`, reports CPU frame times.

@@ -12,7 +12,7 @@
 //!
 //! The global Euler/expmap switch does not apply: no method here uses Euler angles.
 
-use super::{BUNNY, CENTRE, Demo, NOSE_IN_MODEL, Shared, egui_color};
+use super::{BUNNY, CENTRE, Demo, DemoKey, NOSE_IN_MODEL, Shared, egui_color};
 use crate::render::draw::EXPMAP_WHITE;
 use crate::render::{DrawData, MeshKind};
 use crate::rotation::average::{karcher_mean, log_space_mean, markley_mean, weighted_nlerp};
@@ -312,6 +312,13 @@ impl Demo for Averaging {
         dot(draw, b.karcher, EXPMAP_WHITE, 0.075);
     }
 
+    fn keys(&self) -> &'static [DemoKey] {
+        &[DemoKey {
+            keys: &[egui::Key::P],
+            does: "next preset",
+        }]
+    }
+
     fn key(&mut self, key: egui::Key) -> bool {
         if key != egui::Key::P {
             return false;
@@ -326,15 +333,26 @@ impl Demo for Averaging {
         };
         let err = |q: DQuat| angle_between(q, b.karcher).to_degrees();
         vec![
-            Readout::new("weighted sum: off Karcher", err(b.nlerp), "°"),
-            Readout::new(
+            Readout::quantity(
+                "weighted-sum-off-karcher",
+                "weighted sum: off Karcher",
+                err(b.nlerp),
+                "°",
+            ),
+            Readout::quantity(
+                "log-space-off-karcher",
                 format!("log space (ref key {}): off Karcher", self.reference + 1),
                 err(b.log_space),
                 "°",
             ),
-            Readout::new("Markley: off Karcher", err(b.markley), "°"),
-            Readout::new("Karcher iterations", b.iterations as f64, ""),
-            Readout::new("Karcher converged", f64::from(u8::from(b.converged)), ""),
+            Readout::quantity(
+                "markley-off-karcher",
+                "Markley: off Karcher",
+                err(b.markley),
+                "°",
+            ),
+            Readout::count("karcher-iterations", "Karcher iterations", b.iterations),
+            Readout::flag("karcher-converged", "Karcher converged", b.converged),
         ]
     }
 }
@@ -342,34 +360,49 @@ impl Demo for Averaging {
 #[cfg(test)]
 mod tests {
     use super::*;
-    use crate::demos::readout;
+
+    /// The number of readout `id`.
+    fn readout(d: &Averaging, id: &str) -> f64 {
+        d.number(id).unwrap_or_else(|e| panic!("{e}"))
+    }
 
     #[test]
     fn close_keys_agree_and_spread_keys_drift() {
         let mut d = Averaging::new();
         d.load(1);
-        for m in ["weighted sum", "log space", "Markley"] {
+        for m in [
+            "weighted-sum-off-karcher",
+            "log-space-off-karcher",
+            "markley-off-karcher",
+        ] {
             assert!(readout(&d, m) < 0.5, "{m}: {}", readout(&d, m));
         }
-        assert_eq!(readout(&d, "Karcher converged"), 1.0);
+        assert!(matches!(
+            crate::ui::readouts::find(&d.readouts(), "karcher-converged").map(|r| &r.value),
+            Some(crate::ui::Value::Flag(true))
+        ));
         d.load(2);
         // Spread keys: every cheap method is off, by degrees (Markley and log space by > 10°).
-        assert!(readout(&d, "weighted sum") > 1.0);
-        assert!(readout(&d, "log space") > 10.0);
-        assert!(readout(&d, "Markley") > 10.0);
-        assert!(readout(&d, "Karcher iterations") > 3.0);
+        assert!(readout(&d, "weighted-sum-off-karcher") > 1.0);
+        assert!(readout(&d, "log-space-off-karcher") > 10.0);
+        assert!(readout(&d, "markley-off-karcher") > 10.0);
+        assert!(readout(&d, "karcher-iterations") > 3.0);
     }
 
     #[test]
     fn one_weight_gives_that_key_for_every_method() {
         let mut d = Averaging::new();
         d.set_weights(&[0.0, 1.0, 0.0]);
-        for m in ["weighted sum", "log space", "Markley"] {
+        for m in [
+            "weighted-sum-off-karcher",
+            "log-space-off-karcher",
+            "markley-off-karcher",
+        ] {
             assert!(readout(&d, m) < 1e-6, "{m}");
         }
         // Two keys, equal weights, about the first: log space is exact on their arc.
         d.set_weights(&[1.0, 1.0, 0.0]);
-        assert!(readout(&d, "log space") < 1e-6);
+        assert!(readout(&d, "log-space-off-karcher") < 1e-6);
         // All weights zero: no blend, no readouts, no panic.
         d.set_weights(&[0.0; 3]);
         assert!(d.readouts().is_empty());

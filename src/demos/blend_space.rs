@@ -18,7 +18,7 @@
 //! sliding, the F-curves) take several milliseconds, so they are recomputed only when the
 //! weights changed, at most every [`ANALYSIS_INTERVAL_SECS`].
 
-use super::{Demo, Shared};
+use super::{Demo, DemoKey, Shared};
 use crate::anim::blend_space::{
     BlendSpace, Features, FootSliding, MethodDeviation, PlaneAxes, Playback, PoseBlend,
     WeightScheme, turning_pair,
@@ -30,6 +30,7 @@ use crate::render::{
     draw::{EULER_RED, EXPMAP_WHITE},
 };
 use crate::rotation::{Axis, EulerConvention};
+use crate::ui::readouts::slug;
 use crate::ui::{FCurvePanel, Readout, Timeline};
 use egui::{Color32, Pos2, Rect, Sense, Stroke, pos2, vec2};
 use glam::{DQuat, DVec2, Vec2, Vec3};
@@ -855,26 +856,30 @@ impl Demo for BlendSpaceDemo {
     fn readouts(&self) -> Vec<Readout> {
         let mut out = Vec::new();
         for d in &self.deviations {
-            out.push(Readout::new(
+            out.push(Readout::quantity(
+                format!("delta-{}-now", slug(method_short(d.method))),
                 format!("Δ {} now", method_short(d.method)),
                 d.max_deg,
                 "°",
             ));
         }
         for d in &self.analysis.cycle_max {
-            out.push(Readout::new(
+            out.push(Readout::quantity(
+                format!("delta-{}-cycle-max", slug(method_short(d.method))),
                 format!("Δ {} cycle max", method_short(d.method)),
                 d.max_deg,
                 "°",
             ));
         }
         if let Some(s) = self.analysis.sliding {
-            out.push(Readout::new(
+            out.push(Readout::quantity(
+                "foot-sliding-mean",
                 "foot sliding/contact, mean",
                 s.mean_cm_per_contact,
                 "cm",
             ));
-            out.push(Readout::new(
+            out.push(Readout::quantity(
+                "foot-sliding-max",
                 "foot sliding/contact, max",
                 s.max_cm_per_contact,
                 "cm",
@@ -890,18 +895,32 @@ impl Demo for BlendSpaceDemo {
         weights.sort_by(|a, b| b.1.total_cmp(&a.1));
         for (i, w) in weights {
             let name = &self.space.sequences()[i].name;
-            out.push(Readout::new(
+            out.push(Readout::quantity(
+                format!("weight-{}", slug(name)),
                 format!("weight {}", Self::short_label(name)),
                 w,
                 "",
             ));
         }
-        out.push(Readout::new("phase", self.playback.phase, ""));
+        out.push(Readout::quantity("phase", "phase", self.playback.phase, ""));
         out
     }
 
     fn timeline(&mut self) -> Option<&mut Timeline> {
         Some(&mut self.timeline)
+    }
+
+    fn keys(&self) -> &'static [DemoKey] {
+        &[
+            DemoKey {
+                keys: &[egui::Key::T],
+                does: "the turning pair",
+            },
+            DemoKey {
+                keys: &[egui::Key::P],
+                does: "move the blend point along a path",
+            },
+        ]
     }
 
     fn key(&mut self, key: egui::Key) -> bool {

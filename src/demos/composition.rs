@@ -230,27 +230,32 @@ impl Demo for Composition {
             .angle_between(self.rotations[1].axis)
             .to_degrees();
         vec![
-            Readout::new(
+            Readout::quantity(
+                "axes-angle",
                 "angle between the axes",
                 if axes_deg.is_finite() { axes_deg } else { 0.0 },
                 "°",
             ),
-            Readout::new(
+            Readout::quantity(
+                "product-order-gap",
                 "q0·q1 vs q1·q0 (order)",
                 angle_between(q0 * q1, q1 * q0).to_degrees(),
                 "°",
             ),
-            Readout::new(
+            Readout::quantity(
+                "sum-order-gap",
                 "sum(q0,q1) vs sum(q1,q0) (order)",
                 angle_between(expmap_add(q0, q1), expmap_add(q1, q0)).to_degrees(),
                 "°",
             ),
-            Readout::new(
+            Readout::quantity(
+                "sum-error-vs-q0q1",
                 "sum error vs q0·q1",
                 expmap_add_error(q0, q1).to_degrees(),
                 "°",
             ),
-            Readout::new(
+            Readout::quantity(
+                "sum-error-vs-q1q0",
                 "sum error vs q1·q0",
                 expmap_add_error(q1, q0).to_degrees(),
                 "°",
@@ -262,7 +267,6 @@ impl Demo for Composition {
 #[cfg(test)]
 mod tests {
     use super::*;
-    use crate::demos::readout;
 
     #[test]
     fn coaxial_rotations_compose_exactly_by_addition() {
@@ -273,19 +277,19 @@ mod tests {
             DVec3::new(1.0, 2.0, 0.5),
             -130.0,
         );
-        assert!(readout(&d, "sum error vs q0·q1") < 1e-9);
-        assert!(readout(&d, "q0·q1 vs q1·q0 (order)") < 1e-9);
+        assert!(d.number("sum-error-vs-q0q1").unwrap() < 1e-9);
+        assert!(d.number("product-order-gap").unwrap() < 1e-9);
     }
 
     #[test]
     fn the_sum_ignores_order_and_the_product_does_not() {
         let d = Composition::new();
-        assert!(readout(&d, "sum(q0,q1) vs sum(q1,q0) (order)") == 0.0);
-        let order = readout(&d, "q0·q1 vs q1·q0 (order)");
+        assert!(d.number("sum-order-gap").unwrap() == 0.0);
+        let order = d.number("product-order-gap").unwrap();
         assert!(order > 30.0, "{order}");
         // The sum sits between the two orders: its error is the same against each.
-        let e01 = readout(&d, "sum error vs q0·q1");
-        let e10 = readout(&d, "sum error vs q1·q0");
+        let e01 = d.number("sum-error-vs-q0q1").unwrap();
+        let e10 = d.number("sum-error-vs-q1q0").unwrap();
         assert!(e01 > 5.0 && (e01 - e10).abs() < 1e-9, "{e01} {e10}");
         assert!(e01 < order);
     }

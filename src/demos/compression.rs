@@ -557,18 +557,27 @@ impl Demo for CompressionDemo {
             };
             let r = &c.report;
             let name = space_label(space);
-            out.push(Readout::new(format!("{name}: ratio"), r.ratio, ": 1"));
-            out.push(Readout::new(
+            let id = space.name();
+            out.push(Readout::quantity(
+                format!("{id}-ratio"),
+                format!("{name}: ratio"),
+                r.ratio,
+                ": 1",
+            ));
+            out.push(Readout::quantity(
+                format!("{id}-vertex-max"),
                 format!("{name}: vertex max"),
                 r.vertex_error.max_cm,
                 "cm",
             ));
-            out.push(Readout::new(
+            out.push(Readout::quantity(
+                format!("{id}-vertex-p99"),
                 format!("{name}: vertex p99"),
                 r.vertex_error.p99_cm,
                 "cm",
             ));
-            out.push(Readout::new(
+            out.push(Readout::quantity(
+                format!("{id}-joint-max"),
                 format!("{name}: joint max"),
                 r.joint_error.max_cm,
                 "cm",

@@ -17,12 +17,13 @@
 //!   uploaded only when N changes. Reading the positions out for it ("draw prep", the CPU side
 //!   of drawing) is timed and plotted beside FK and gather.
 
-use super::{Demo, Shared, egui_color};
+use super::{Demo, DemoKey, Shared, egui_color};
 use crate::anim::crowd::{Crowd, CrowdTiming};
 use crate::anim::fk::{Layout, Workload};
 use crate::anim::fk_bench::{DEFAULT_FRAMES, DEFAULT_SAMPLES, FkBenchReport, bench_layouts};
 use crate::mocap::{Motion, procedural};
 use crate::render::{DrawData, LineBatch};
+use crate::ui::readouts::slug;
 use crate::ui::{Readout, Timeline};
 use egui_plot::{Bar, BarChart, Line, Plot, PlotPoints};
 use glam::Vec3;
@@ -632,8 +633,9 @@ impl Demo for FkSpeed {
     fn readouts(&self) -> Vec<Readout> {
         let height = f64::from(self.motion.skeleton.body_height().max(1e-6));
         let mut out = vec![
-            Readout::new("time", f64::from(self.timeline.time_secs), "s"),
-            Readout::new(
+            Readout::quantity("time", "time", f64::from(self.timeline.time_secs), "s"),
+            Readout::quantity(
+                "layouts-max-gap",
                 "layouts' max gap",
                 f64::from(self.layout_gap) / height * 1e6,
                 "ppm of height",
@@ -641,7 +643,8 @@ impl Demo for FkSpeed {
         ];
         if let Some(report) = self.report() {
             for l in &report.layouts {
-                out.push(Readout::new(
+                out.push(Readout::timing(
+                    format!("{}-us", slug(l.layout)),
                     format!("{} µs/{} fr", l.layout, report.frames),
                     l.median_us,
                     "µs",
@@ -651,29 +654,57 @@ impl Demo for FkSpeed {
         if self.crowd_on {
             let joint_frames = (self.characters * self.motion.skeleton.joint_count()) as f64;
             let fk_ms = self.recent_ms(|t| t.pose.fk_secs);
-            out.push(Readout::new("crowd FK", fk_ms, "ms"));
-            out.push(Readout::new(
+            out.push(Readout::timing("crowd-fk", "crowd FK", fk_ms, "ms"));
+            out.push(Readout::timing(
+                "crowd-gather",
                 "crowd gather",
                 self.recent_ms(|t| t.pose.gather_secs),
                 "ms",
             ));
-            out.push(Readout::new(
+            out.push(Readout::timing(
+                "crowd-draw-prep",
                 "crowd draw prep",
                 self.recent_ms(|t| t.draw_prep_secs),
                 "ms",
             ));
-            out.push(Readout::new(
+            out.push(Readout::timing(
+                "crowd-fk-per-joint",
                 "crowd FK per joint",
                 fk_ms * 1e6 / joint_frames,
                 "ns",
             ));
-            out.push(Readout::new("threads", self.threads() as f64, ""));
+            out.push(Readout::count("threads", "threads", self.threads()));
         }
         out
     }
 
     fn timeline(&mut self) -> Option<&mut Timeline> {
         Some(&mut self.timeline)
+    }
+
+    fn keys(&self) -> &'static [DemoKey] {
+        &[
+            DemoKey {
+                keys: &[egui::Key::R],
+                does: "run the benchmark",
+            },
+            DemoKey {
+                keys: &[egui::Key::C],
+                does: "crowd on / off",
+            },
+            DemoKey {
+                keys: &[egui::Key::L],
+                does: "crowd layout",
+            },
+            DemoKey {
+                keys: &[egui::Key::T],
+                does: "crowd threads",
+            },
+            DemoKey {
+                keys: &[egui::Key::OpenBracket, egui::Key::CloseBracket],
+                does: "fewer / more characters",
+            },
+        ]
     }
 
     fn key(&mut self, key: egui::Key) -> bool {

@@ -10,7 +10,7 @@
 //! readouts agree with `kaiten ik FILE --frame N --root ROOT --target ... --param P`
 //! ([`IkDemo::cli_args`] spells that command out; a test runs it).
 
-use super::{Demo, Shared};
+use super::{Demo, DemoKey, Shared};
 use crate::anim::fk;
 use crate::anim::ik::{
     self, Chain, Effector, GimbalTrap, Param, Settings, Solution, Solver, millimetre, pose_ref,
@@ -21,6 +21,7 @@ use crate::render::{DrawData, Ray};
 use crate::rotation::RotVec;
 use crate::rotation::rotvec::unwrap_rotvecs;
 use crate::ui::fcurves::CURVE_COLORS;
+use crate::ui::readouts::slug;
 use crate::ui::{Readout, Timeline};
 use egui_plot::{Line, Plot, PlotPoints, Points};
 use glam::{DVec3, Mat4, Quat, Vec3};
@@ -596,22 +597,28 @@ impl Demo for IkDemo {
         let mm = millimetre(&self.motion.skeleton);
         let mut out = Vec::new();
         if self.start == Start::ClipFrame {
-            out.push(Readout::new("start frame", self.frame_index() as f64, ""));
+            out.push(Readout::count(
+                "start-frame",
+                "start frame",
+                self.frame_index(),
+            ));
         }
         // White first, as the talk presents them.
         for lane in self.lanes.iter().rev() {
             let Some(sol) = &lane.solution else { continue };
-            out.push(Readout::new(
+            out.push(Readout::quantity(
+                format!("{}-residual", slug(lane.name)),
                 format!("{} residual", lane.name),
                 sol.max_residual() / mm,
                 "mm",
             ));
-            out.push(Readout::new(
+            out.push(Readout::count(
+                format!("{}-iterations", slug(lane.name)),
                 format!("{} iterations", lane.name),
-                sol.iterations as f64,
-                "",
+                sol.iterations,
             ));
-            out.push(Readout::new(
+            out.push(Readout::timing(
+                format!("{}-solve", slug(lane.name)),
                 format!("{} solve", lane.name),
                 sol.elapsed_secs * 1e6,
                 "µs",
@@ -622,6 +629,39 @@ impl Demo for IkDemo {
 
     fn timeline(&mut self) -> Option<&mut Timeline> {
         Some(&mut self.timeline)
+    }
+
+    fn keys(&self) -> &'static [DemoKey] {
+        &[
+            DemoKey {
+                keys: &[egui::Key::J, egui::Key::L],
+                does: "nudge the handle along x",
+            },
+            DemoKey {
+                keys: &[egui::Key::K, egui::Key::I],
+                does: "nudge the handle along y",
+            },
+            DemoKey {
+                keys: &[egui::Key::U, egui::Key::O],
+                does: "nudge the handle along z",
+            },
+            DemoKey {
+                keys: &[egui::Key::N],
+                does: "next handle",
+            },
+            DemoKey {
+                keys: &[egui::Key::T],
+                does: "start in the gimbal trap",
+            },
+            DemoKey {
+                keys: &[egui::Key::R],
+                does: "start from the clip's frame",
+            },
+            DemoKey {
+                keys: &[egui::Key::B],
+                does: "blue: incremental q·exp(δ)",
+            },
+        ]
     }
 
     fn key(&mut self, key: egui::Key) -> bool {

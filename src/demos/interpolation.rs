@@ -18,6 +18,7 @@ use crate::render::{DrawData, Ray};
 use crate::rotation::interpolate::{lerp_euler, lerp_expmap};
 use crate::rotation::quat::{angle_between, nlerp, slerp};
 use crate::rotation::{Axis, EulerConvention, unwrap_sequence};
+use crate::ui::readouts::slug;
 use crate::ui::{Readout, Timeline};
 use egui_plot::{Line, Plot, PlotPoints, VLine};
 use glam::{DQuat, DVec3, Vec3};
@@ -324,16 +325,18 @@ impl Demo for Interpolation {
 
     fn readouts(&self) -> Vec<Readout> {
         let (_, _, path, timing) = self.deviations;
-        let mut out = vec![Readout::new("t", self.t(), "")];
+        let mut out = vec![Readout::quantity("t", "t", self.t(), "")];
         for (m, deg) in Method::ALL.iter().zip(path) {
-            out.push(Readout::new(
+            out.push(Readout::quantity(
+                format!("{}-off-path", slug(m.name())),
                 format!("{}: off the slerp path", m.name()),
                 deg,
                 "°",
             ));
         }
         for (m, deg) in Method::ALL.iter().zip(timing) {
-            out.push(Readout::new(
+            out.push(Readout::quantity(
+                format!("{}-off-timing", slug(m.name())),
                 format!("{}: off slerp at same t", m.name()),
                 deg,
                 "°",
@@ -372,18 +375,17 @@ impl Demo for Interpolation {
 #[cfg(test)]
 mod tests {
     use super::*;
-    use crate::demos::readout;
 
     #[test]
     fn slerp_and_nlerp_share_the_arc_and_the_linear_paths_leave_it() {
         let d = Interpolation::new();
-        assert!(readout(&d, "slerp: off the slerp path") < 1e-6);
-        assert!(readout(&d, "slerp: off slerp at same t") < 1e-9);
+        assert!(d.number("slerp-off-path").unwrap() < 1e-6);
+        assert!(d.number("slerp-off-timing").unwrap() < 1e-9);
         // nlerp is the same arc (path deviation 0) at another speed (timing deviation > 0).
-        assert!(readout(&d, "nlerp: off the slerp path") < 1e-5);
-        assert!(readout(&d, "nlerp: off slerp at same t") > 0.5);
-        assert!(readout(&d, "linear Euler: off the slerp path") > 5.0);
-        assert!(readout(&d, "linear expmap: off the slerp path") > 1.0);
+        assert!(d.number("nlerp-off-path").unwrap() < 1e-5);
+        assert!(d.number("nlerp-off-timing").unwrap() > 0.5);
+        assert!(d.number("linear-euler-off-path").unwrap() > 5.0);
+        assert!(d.number("linear-expmap-off-path").unwrap() > 1.0);
     }
 
     #[test]
@@ -392,8 +394,8 @@ mod tests {
         d.set_keys(DQuat::from_rotation_z(-0.4), DQuat::from_rotation_z(1.9));
         d.set_convention("XYZ".parse().expect("valid"));
         for m in Method::ALL {
-            let label = format!("{}: off the slerp path", m.name());
-            assert!(readout(&d, &label) < 1e-5, "{label}");
+            let id = format!("{}-off-path", slug(m.name()));
+            assert!(d.number(&id).unwrap() < 1e-5, "{id}");
         }
         // Slerp's speed is the keys' angle, constant.
         for [_, speed] in d.speeds_deg(Method::Slerp) {

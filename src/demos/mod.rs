@@ -121,20 +121,31 @@ pub fn euler_deg_editor(
     changed
 }
 
-/// The value of the first readout of `demo` whose label starts with `label` (tests check the
-/// numbers a demo shows through this).
-#[cfg(test)]
-pub(crate) fn readout(demo: &dyn Demo, label: &str) -> f64 {
-    demo.readouts()
-        .into_iter()
-        .find(|r| r.label.starts_with(label))
-        .map(|r| r.value)
-        .unwrap_or_else(|| panic!("no readout starting {label:?}"))
-}
-
 /// A linear RGBA colour as egui's (sRGB) colour, so plots and 2D views match the 3D ghosts.
 pub fn egui_color(linear: [f32; 4]) -> egui::Color32 {
     egui::Rgba::from_rgb(linear[0], linear[1], linear[2]).into()
+}
+
+/// A key (or a group of keys doing one thing) a demo takes. [`Demo::keys`] is the one list:
+/// the F1 overlay, the key line of the demo's panel and README's key tables come from it, and a
+/// test checks that the demo's [`Demo::key`] takes exactly these.
+#[derive(Clone, Copy, Debug)]
+pub struct DemoKey {
+    /// The keys, e.g. `[J, L]` for a pair that nudges left and right.
+    pub keys: &'static [egui::Key],
+    /// What they do, in a few words.
+    pub does: &'static str,
+}
+
+impl DemoKey {
+    /// The keys as a person reads them: "J L", "[ ]", "P".
+    pub fn names(&self) -> String {
+        self.keys
+            .iter()
+            .map(|k| k.symbol_or_name())
+            .collect::<Vec<_>>()
+            .join(" ")
+    }
 }
 
 /// State of the shell that every demo may read.
@@ -142,6 +153,9 @@ pub fn egui_color(linear: [f32; 4]) -> egui::Color32 {
 pub struct Shared {
     /// The global Euler / expmap / both switch (key E).
     pub representation: Representation,
+    /// Wall-clock figures (timings) are hidden, so that the same state always draws the same
+    /// picture: the snapshot tests' mode.
+    pub deterministic: bool,
 }
 
 /// One demo. The shell calls, per frame: [`Demo::update`] (unless paused by the demo's own
@@ -161,9 +175,15 @@ pub trait Demo {
     /// Pushes this frame's 3D content.
     fn scene(&self, draw: &mut DrawData, shared: &Shared);
 
-    /// Numbers shown under the controls; the smoke test checks they stay finite.
+    /// What the demo shows as figures, typed and with stable ids (the panel under the
+    /// controls, `kaiten shot --readouts`, the tests); the smoke test checks they stay finite.
     fn readouts(&self) -> Vec<Readout> {
         Vec::new()
+    }
+
+    /// The number of readout `id` (a count as f64); the error lists the ids there are.
+    fn number(&self, id: &str) -> Result<f64, String> {
+        crate::ui::readouts::number(&self.readouts(), id)
     }
 
     /// The demo's playback, if it plays something (drives the bottom panel and Space).
@@ -176,7 +196,13 @@ pub trait Demo {
         false
     }
 
-    /// A key the shell does not use itself; returns true if the demo used it.
+    /// The keys this demo takes ([`DemoKey`]); default: none.
+    fn keys(&self) -> &'static [DemoKey] {
+        &[]
+    }
+
+    /// A key the shell does not use itself; returns true if the demo used it. Takes exactly
+    /// the keys of [`Demo::keys`].
     fn key(&mut self, _key: egui::Key) -> bool {
         false
     }

@@ -194,10 +194,10 @@ impl Demo for MotionViewer {
     fn readouts(&self) -> Vec<Readout> {
         let root = self.positions.first().copied().unwrap_or(Vec3::ZERO);
         vec![
-            Readout::new("time", f64::from(self.timeline.time_secs), "s"),
-            Readout::new("root x", f64::from(root.x), ""),
-            Readout::new("root y", f64::from(root.y), ""),
-            Readout::new("root z", f64::from(root.z), ""),
+            Readout::quantity("time", "time", f64::from(self.timeline.time_secs), "s"),
+            Readout::quantity("root-x", "root x", f64::from(root.x), ""),
+            Readout::quantity("root-y", "root y", f64::from(root.y), ""),
+            Readout::quantity("root-z", "root z", f64::from(root.z), ""),
         ]
     }
 

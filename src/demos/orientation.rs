@@ -10,7 +10,7 @@
 //! components with and without hemisphere continuity. The readouts give each curve's largest
 //! step between samples: the jumps are what "raw" means.
 
-use super::{BUNNY, CENTRE, Demo, Shared, egui_color};
+use super::{BUNNY, CENTRE, Demo, DemoKey, Shared, egui_color};
 use crate::render::DrawData;
 use crate::render::draw::SELECTED;
 use crate::rotation::quat::{angle_between, canonical, unwrap_hemispheres};
@@ -339,28 +339,68 @@ impl Demo for OrientationDemo {
         let u = f64::from(self.timeline.time_secs) / PERIOD_SECS;
         let s = &self.steps;
         vec![
-            Readout::new(
+            Readout::quantity(
+                "orientations-apart",
                 "A, B as orientations: apart",
                 angle_between(qa, qb).to_degrees(),
                 "°",
             ),
-            Readout::new(
+            Readout::quantity(
+                "rotations-differ",
                 "A, B as rotations: differ by",
                 (self.a_deg - self.b_deg).abs(),
                 "°",
             ),
-            Readout::new("spin so far (rotation)", u * SPIN_TURNS * 360.0, "°"),
-            Readout::new("largest step: Euler raw", s.euler_raw_deg, "°"),
-            Readout::new("largest step: Euler unwrapped", s.euler_unwrapped_deg, "°"),
-            Readout::new("largest step: rotvec raw", s.rotvec_raw_deg, "°"),
-            Readout::new(
+            Readout::quantity(
+                "spin-so-far",
+                "spin so far (rotation)",
+                u * SPIN_TURNS * 360.0,
+                "°",
+            ),
+            Readout::quantity(
+                "step-euler-raw",
+                "largest step: Euler raw",
+                s.euler_raw_deg,
+                "°",
+            ),
+            Readout::quantity(
+                "step-euler-unwrapped",
+                "largest step: Euler unwrapped",
+                s.euler_unwrapped_deg,
+                "°",
+            ),
+            Readout::quantity(
+                "step-rotvec-raw",
+                "largest step: rotvec raw",
+                s.rotvec_raw_deg,
+                "°",
+            ),
+            Readout::quantity(
+                "step-rotvec-unwrapped",
                 "largest step: rotvec unwrapped",
                 s.rotvec_unwrapped_deg,
                 "°",
             ),
-            Readout::new("largest step: quat canonical", s.quat_canonical, ""),
-            Readout::new("largest step: quat continuous", s.quat_continuous, ""),
+            Readout::quantity(
+                "step-quat-canonical",
+                "largest step: quat canonical",
+                s.quat_canonical,
+                "",
+            ),
+            Readout::quantity(
+                "step-quat-continuous",
+                "largest step: quat continuous",
+                s.quat_continuous,
+                "",
+            ),
         ]
+    }
+
+    fn keys(&self) -> &'static [DemoKey] {
+        &[DemoKey {
+            keys: &[egui::Key::P],
+            does: "next pair of angles",
+        }]
     }
 
     fn key(&mut self, key: egui::Key) -> bool {
@@ -383,18 +423,22 @@ impl Demo for OrientationDemo {
 #[cfg(test)]
 mod tests {
     use super::*;
-    use crate::demos::readout;
+
+    /// The number of readout `id`.
+    fn readout(d: &OrientationDemo, id: &str) -> f64 {
+        d.number(id).unwrap_or_else(|e| panic!("{e}"))
+    }
 
     #[test]
     fn presets_are_one_orientation_but_different_rotations() {
         let mut d = OrientationDemo::new();
         for (_, a, b) in PRESETS {
             d.set_angles(a, b);
-            assert!(readout(&d, "A, B as orientations: apart") < 1e-9);
-            assert!((readout(&d, "A, B as rotations: differ by") - 360.0).abs() < 1e-9);
+            assert!(readout(&d, "orientations-apart") < 1e-9);
+            assert!((readout(&d, "rotations-differ") - 360.0).abs() < 1e-9);
         }
         d.set_angles(90.0, 180.0);
-        assert!((readout(&d, "A, B as orientations: apart") - 90.0).abs() < 1e-9);
+        assert!((readout(&d, "orientations-apart") - 90.0).abs() < 1e-9);
     }
 
     #[test]
@@ -403,12 +447,12 @@ mod tests {
         // 2.5 turns in 360 steps: 2.5° per step along the axis. Raw Euler angles jump by about
         // a full turn; unwrapped they are continuous, but their steps peak (about 25°) where
         // the middle angle passes near ±90° and the outer two spin fast.
-        assert!(readout(&d, "largest step: Euler raw") > 300.0);
-        assert!(readout(&d, "largest step: Euler unwrapped") < 30.0);
-        assert!(readout(&d, "largest step: rotvec raw") > 180.0);
-        assert!(readout(&d, "largest step: rotvec unwrapped") < 3.0);
+        assert!(readout(&d, "step-euler-raw") > 300.0);
+        assert!(readout(&d, "step-euler-unwrapped") < 30.0);
+        assert!(readout(&d, "step-rotvec-raw") > 180.0);
+        assert!(readout(&d, "step-rotvec-unwrapped") < 3.0);
         // A canonical quaternion flips sign as w crosses 0: a component jumps by about 2·|axis|.
-        assert!(readout(&d, "largest step: quat canonical") > 1.0);
-        assert!(readout(&d, "largest step: quat continuous") < 0.05);
+        assert!(readout(&d, "step-quat-canonical") > 1.0);
+        assert!(readout(&d, "step-quat-continuous") < 0.05);
     }
 }

@@ -10,7 +10,7 @@
 //! The global switch (E) picks the 3D gizmo: Euler shows the gimbal rings, expmap the rotation
 //! vector as an arrow (axis × angle), both shows both.
 
-use super::{BUNNY, CENTRE, Demo, Shared};
+use super::{BUNNY, CENTRE, Demo, DemoKey, Shared};
 use crate::render::DrawData;
 use crate::render::draw::{EXPMAP_WHITE, SELECTED};
 use crate::rotation::compare::{Cost, Describes, TABLE};
@@ -531,17 +531,36 @@ impl Demo for Playground {
         let (scale, _) = self.unit();
         let unit = if self.degrees { "°" } else { "rad" };
         vec![
-            Readout::new(
+            Readout::quantity(
+                "euler-middle-angle",
                 format!("Euler {} middle angle", self.conv),
                 self.euler.y * scale,
                 unit,
             ),
-            Readout::new(
+            Readout::quantity(
+                "outer-axes-apart",
                 "axes of sliders 1 and 3 apart",
                 self.slider_axes_angle_deg(),
                 "°",
             ),
-            Readout::new("rotation angle", self.angle * scale, unit),
+            Readout::quantity("rotation-angle", "rotation angle", self.angle * scale, unit),
+        ]
+    }
+
+    fn keys(&self) -> &'static [DemoKey] {
+        &[
+            DemoKey {
+                keys: &[egui::Key::G],
+                does: "middle angle to gimbal lock",
+            },
+            DemoKey {
+                keys: &[egui::Key::W],
+                does: "wiggle slider 1 then 3",
+            },
+            DemoKey {
+                keys: &[egui::Key::T],
+                does: "trade-off table",
+            },
         ]
     }
 
@@ -568,7 +587,6 @@ impl Demo for Playground {
 #[cfg(test)]
 mod tests {
     use super::*;
-    use crate::demos::readout;
 
     #[test]
     fn every_editor_gives_the_same_orientation() {
@@ -595,24 +613,24 @@ mod tests {
             "{}",
             p.euler
         );
-        assert!((readout(&p, "rotation angle") - 180.0).abs() < 1e-9);
+        assert!((p.number("rotation-angle").unwrap() - 180.0).abs() < 1e-9);
     }
 
     #[test]
     fn the_lock_readout_is_zero_at_ninety_degrees_only() {
         let mut p = Playground::new();
-        let open = readout(&p, "axes of sliders 1 and 3");
+        let open = p.number("outer-axes-apart").unwrap();
         // XYZ at middle 60°: the first and third axes are 30° apart.
         assert!((open - 30.0).abs() < 1e-3, "{open}");
         assert!(p.key(egui::Key::G));
-        assert!(readout(&p, "axes of sliders 1 and 3") < 1e-3);
-        assert!((readout(&p, "Euler XYZ middle angle") - 90.0).abs() < 1e-9);
+        assert!(p.number("outer-axes-apart").unwrap() < 1e-3);
+        assert!((p.number("euler-middle-angle").unwrap() - 90.0).abs() < 1e-9);
         // A proper order locks at 0 instead.
         let zxz: EulerConvention = "ZXZ".parse().expect("valid");
         p.set_euler(zxz, DVec3::new(0.3, 0.8, 0.2));
-        assert!(readout(&p, "axes of sliders 1 and 3") > 40.0);
+        assert!(p.number("outer-axes-apart").unwrap() > 40.0);
         p.key(egui::Key::G);
-        assert!(readout(&p, "axes of sliders 1 and 3") < 1e-3);
+        assert!(p.number("outer-axes-apart").unwrap() < 1e-3);
     }
 
     #[test]

@@ -9,7 +9,7 @@
 //! 3. two full turns about the vertical: raw Euler curves jump and fold (orientation, one value
 //!    per pose), unwrapped ones are straight (rotation, 720° is not 0°).
 
-use super::{BUNNY, CENTRE, Demo, Shared};
+use super::{BUNNY, CENTRE, Demo, DemoKey, Shared};
 use crate::render::{DrawData, draw::SELECTED};
 use crate::rotation::{Axis, EulerConvention};
 use crate::ui::{FCurvePanel, Readout, Timeline};
@@ -129,7 +129,6 @@ impl Demo for Quiz {
                 self.select(i);
             }
         }
-        ui.label("M: next motion");
         ui.add_space(6.0);
         let label = if self.revealed {
             "Hide the 3D view (V)"
@@ -175,19 +174,22 @@ impl Demo for Quiz {
         let conv = self.curves.convention;
         let angles = conv.extract(self.rotation).angles;
         let rotvec = crate::rotation::RotVec::from_quat(self.rotation);
-        let mut out = vec![Readout::new(
+        let mut out = vec![Readout::quantity(
+            "time",
             "time",
             f64::from(self.timeline.time_secs),
             "s",
         )];
         for (k, axis) in conv.axes.iter().enumerate() {
-            out.push(Readout::new(
+            out.push(Readout::quantity(
+                format!("euler-{}", k + 1),
                 format!("Euler {conv} {} ({})", axis.letter(), k + 1),
                 angles[k].to_degrees(),
                 "°",
             ));
         }
-        out.push(Readout::new(
+        out.push(Readout::quantity(
+            "expmap-angle",
             "expmap angle",
             rotvec.angle().to_degrees(),
             "°",
@@ -201,6 +203,19 @@ impl Demo for Quiz {
 
     fn view_hidden(&self) -> bool {
         !self.revealed
+    }
+
+    fn keys(&self) -> &'static [DemoKey] {
+        &[
+            DemoKey {
+                keys: &[egui::Key::V],
+                does: "reveal / hide the 3D view",
+            },
+            DemoKey {
+                keys: &[egui::Key::M],
+                does: "next motion",
+            },
+        ]
     }
 
     fn key(&mut self, key: egui::Key) -> bool {

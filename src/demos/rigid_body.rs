@@ -8,12 +8,13 @@
 //! (the simulation is deterministic, and torque impulses dragged in are replayed at their
 //! times), so a presenter can scrub to the flip.
 
-use super::{Demo, Shared};
+use super::{Demo, DemoKey, Shared};
 use crate::mesh::MeshData;
 use crate::physics::mass::MassProperties;
 use crate::physics::rigid_body::{Integrator, RigidBody, torque_free_period};
 use crate::physics::shapes::{T_HANDLE_BOXES, TriangleMesh};
 use crate::render::{DrawData, MeshKind, Ray};
+use crate::ui::readouts::slug;
 use crate::ui::{Readout, Timeline};
 use egui_plot::{Legend, Line, Plot, PlotPoints, VLine};
 use glam::{DMat3, DQuat, DVec3, Mat4, Quat, Vec3};
@@ -504,30 +505,38 @@ impl Demo for RigidBodyDemo {
     }
 
     fn readouts(&self) -> Vec<Readout> {
-        let mut out = vec![Readout::new("time", self.sim_time_secs(), "s")];
+        let mut out = vec![Readout::quantity("time", "time", self.sim_time_secs(), "s")];
         if let Ok(m) = &self.mass {
-            out.push(Readout::new("mass", m.mass, "kg"));
-            out.push(Readout::new("volume", m.volume, "m³"));
+            out.push(Readout::quantity("mass", "mass", m.mass, "kg"));
+            out.push(Readout::quantity("volume", "volume", m.volume, "m³"));
         }
         // The exact motion's values, from the body that conserves them.
         let exact = self.bodies[3];
-        out.push(Readout::new(
+        out.push(Readout::quantity(
+            "angular-momentum",
             "|L|",
             exact.angular_momentum_in_world().length(),
             "kg·m²/s",
         ));
-        out.push(Readout::new("kinetic energy", exact.kinetic_energy(), "J"));
+        out.push(Readout::quantity(
+            "kinetic-energy",
+            "kinetic energy",
+            exact.kinetic_energy(),
+            "J",
+        ));
         let last = self.samples.last();
         for (k, integrator) in Integrator::ALL.iter().enumerate() {
             let (e, l) = last.map_or((0.0, 0.0), |s| {
                 (s.energy_drift_pct[k], s.momentum_drift_pct[k])
             });
-            out.push(Readout::new(
+            out.push(Readout::quantity(
+                format!("{}-energy-drift", slug(integrator.label())),
                 format!("{} energy drift", integrator.label()),
                 e,
                 "%",
             ));
-            out.push(Readout::new(
+            out.push(Readout::quantity(
+                format!("{}-momentum-drift", slug(integrator.label())),
                 format!("{} |L| drift", integrator.label()),
                 l,
                 "%",
@@ -538,10 +547,20 @@ impl Demo for RigidBodyDemo {
             if let Some(t) =
                 torque_free_period(start.principal_moments, self.preset.omega_in_body())
             {
-                out.push(Readout::new("flip period (analytic)", t, "s"));
+                out.push(Readout::quantity(
+                    "flip-period-analytic",
+                    "flip period (analytic)",
+                    t,
+                    "s",
+                ));
             }
             if let Some(t) = self.measured_flip_period() {
-                out.push(Readout::new("flip period (measured, ω plot body)", t, "s"));
+                out.push(Readout::quantity(
+                    "flip-period-measured",
+                    "flip period (measured, ω plot body)",
+                    t,
+                    "s",
+                ));
             }
         }
         out
@@ -549,6 +568,23 @@ impl Demo for RigidBodyDemo {
 
     fn timeline(&mut self) -> Option<&mut Timeline> {
         Some(&mut self.timeline)
+    }
+
+    fn keys(&self) -> &'static [DemoKey] {
+        &[
+            DemoKey {
+                keys: &[egui::Key::P],
+                does: "next preset",
+            },
+            DemoKey {
+                keys: &[egui::Key::T],
+                does: "bunny or T-handle",
+            },
+            DemoKey {
+                keys: &[egui::Key::R],
+                does: "restart",
+            },
+        ]
     }
 
     fn key(&mut self, key: egui::Key) -> bool {

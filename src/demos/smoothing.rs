@@ -379,34 +379,40 @@ impl Demo for SmoothingDemo {
         };
         let noisy = first.readout.noisy_error;
         let mut out = vec![
-            Readout::new("noisy: RMS error", noisy.rms_cm, "cm"),
-            Readout::new("noisy: max error", noisy.max_cm, "cm"),
+            Readout::quantity("noisy-rms", "noisy: RMS error", noisy.rms_cm, "cm"),
+            Readout::quantity("noisy-max", "noisy: max error", noisy.max_cm, "cm"),
         ];
         for run in &shown.runs {
             let r = &run.readout;
             let name = space_label(r.space);
-            out.push(Readout::new(
+            let id = r.space.name();
+            out.push(Readout::quantity(
+                format!("{id}-rms"),
                 format!("{name}: RMS error"),
                 r.error.rms_cm,
                 "cm",
             ));
-            out.push(Readout::new(
+            out.push(Readout::quantity(
+                format!("{id}-max"),
                 format!("{name}: max error"),
                 r.error.max_cm,
                 "cm",
             ));
-            out.push(Readout::new(
+            out.push(Readout::quantity(
+                format!("{id}-jitter"),
                 format!("{name}: jitter"),
                 r.jitter_deg_per_sec2,
                 "°/s²",
             ));
         }
-        out.push(Readout::new(
+        out.push(Readout::quantity(
+            "clean-jitter",
             "clean jitter",
             first.readout.clean_jitter_deg_per_sec2,
             "°/s²",
         ));
-        out.push(Readout::new(
+        out.push(Readout::quantity(
+            "noisy-jitter",
             "noisy jitter",
             first.readout.noisy_jitter_deg_per_sec2,
             "°/s²",

@@ -8,5 +8,5 @@ pub mod timeline;
 
 pub use compare::{Track, TrackComparison};
 pub use fcurves::{FCurvePanel, Representation};
-pub use readouts::Readout;
+pub use readouts::{Readout, Value};
 pub use timeline::Timeline;

@@ -1,37 +1,305 @@
-//! Named numbers a demo shows beside the 3D view (and that the smoke test checks are finite).
+//! Typed readouts: the numbers, counts, flags and texts a demo shows beside the 3D view.
+//!
+//! A readout has a stable `id` (kebab-case, never translated, what tests and
+//! `kaiten shot --readouts` address it by), a display `label`, and a typed [`Value`]. The one
+//! formatting rule for an audience lives here ([`Value::display`]): significant digits that mean
+//! something, integers for counts, yes/no for flags, never "-0".
 
-/// One labelled value.
+use serde_json::json;
+
+/// What a readout holds.
 #[derive(Clone, Debug, PartialEq)]
-pub struct Readout {
-    /// What it is.
-    pub label: String,
-    /// The value.
-    pub value: f64,
-    /// Unit shown after it ("°", "ms", ...).
-    pub unit: &'static str,
+pub enum Value {
+    /// A computed quantity and its unit ("°", "cm", "" for a plain ratio); reproducible run to
+    /// run.
+    Quantity {
+        /// The value.
+        value: f64,
+        /// Its unit.
+        unit: &'static str,
+    },
+    /// A wall-clock measurement (µs per solve, ms per frame): differs run to run, so the
+    /// deterministic mode of the snapshot tests hides it.
+    Timing {
+        /// The value.
+        value: f64,
+        /// Its unit.
+        unit: &'static str,
+    },
+    /// A count (iterations, threads, a frame index).
+    Count(u64),
+    /// A yes/no fact (converged, locked).
+    Flag(bool),
+    /// A name or a short phrase.
+    Text(String),
 }
 
-impl Readout {
-    /// A readout.
-    pub fn new(label: impl Into<String>, value: f64, unit: &'static str) -> Self {
-        Self {
-            label: label.into(),
-            value,
-            unit,
+impl Value {
+    /// The kind as written in JSON: `quantity`, `timing`, `count`, `flag` or `text`.
+    pub fn kind(&self) -> &'static str {
+        match self {
+            Value::Quantity { .. } => "quantity",
+            Value::Timing { .. } => "timing",
+            Value::Count(_) => "count",
+            Value::Flag(_) => "flag",
+            Value::Text(_) => "text",
+        }
+    }
+
+    /// The number it holds (a count as f64), if it is one.
+    pub fn number(&self) -> Option<f64> {
+        match *self {
+            Value::Quantity { value, .. } | Value::Timing { value, .. } => Some(value),
+            Value::Count(n) => Some(n as f64),
+            Value::Flag(_) | Value::Text(_) => None,
+        }
+    }
+
+    /// The unit ("" for counts, flags and texts).
+    pub fn unit(&self) -> &'static str {
+        match *self {
+            Value::Quantity { unit, .. } | Value::Timing { unit, .. } => unit,
+            _ => "",
+        }
+    }
+
+    /// False for a quantity or timing that is NaN or infinite (the smoke test's check).
+    pub fn is_finite(&self) -> bool {
+        self.number().is_none_or(f64::is_finite)
+    }
+
+    /// The value as a person reads it, with its unit: see [`format_number`].
+    pub fn display(&self) -> String {
+        let with_unit = |s: String, unit: &str| match unit {
+            "" => s,
+            u if u.starts_with(':') || u == "%" || u == "°" => format!("{s}{u}"),
+            u => format!("{s} {u}"),
+        };
+        match self {
+            Value::Quantity { value, unit } | Value::Timing { value, unit } => {
+                with_unit(format_number(*value), unit)
+            }
+            Value::Count(n) => n.to_string(),
+            Value::Flag(b) => if *b { "yes" } else { "no" }.to_string(),
+            Value::Text(t) => t.clone(),
         }
     }
 }
 
-/// Shows readouts as a two-column grid.
-pub fn show(ui: &mut egui::Ui, readouts: &[Readout]) {
+/// Significant digits of a shown quantity.
+const SIGNIFICANT: i32 = 4;
+
+/// `value` with [`SIGNIFICANT`] significant digits for an audience: fixed notation from 1e-3 to
+/// below 1e6 (379.2, 41.03, 0.05123, 12345), scientific outside it (3.0e-11, 1.2e+07), "0" for
+/// zero and for anything that rounds to it, never "-0"; "NaN", "∞" and "-∞" as themselves.
+pub fn format_number(value: f64) -> String {
+    if value.is_nan() {
+        return "NaN".into();
+    }
+    if value.is_infinite() {
+        return if value > 0.0 { "∞" } else { "-∞" }.into();
+    }
+    if value == 0.0 {
+        return "0".into();
+    }
+    let magnitude = value.abs().log10().floor() as i32;
+    if !(-3..6).contains(&magnitude) {
+        return format!("{:.*e}", (SIGNIFICANT - 1) as usize, value);
+    }
+    let decimals = (SIGNIFICANT - 1 - magnitude).max(0) as usize;
+    let s = format!("{value:.decimals$}");
+    // Rounding can leave "-0.000" for tiny negatives in range: show it as 0.
+    if s.trim_start_matches('-')
+        .chars()
+        .all(|c| c == '0' || c == '.')
+    {
+        "0".into()
+    } else {
+        s
+    }
+}
+
+/// One readout.
+#[derive(Clone, Debug, PartialEq)]
+pub struct Readout {
+    /// Stable id (kebab-case; `kaiten shot --readouts`, tests).
+    pub id: String,
+    /// What a person reads beside the value.
+    pub label: String,
+    /// The value.
+    pub value: Value,
+}
+
+impl Readout {
+    /// A quantity `value` in `unit`.
+    pub fn quantity(
+        id: impl Into<String>,
+        label: impl Into<String>,
+        value: f64,
+        unit: &'static str,
+    ) -> Self {
+        Self::with(id, label, Value::Quantity { value, unit })
+    }
+
+    /// A wall-clock measurement `value` in `unit` (hidden in deterministic mode).
+    pub fn timing(
+        id: impl Into<String>,
+        label: impl Into<String>,
+        value: f64,
+        unit: &'static str,
+    ) -> Self {
+        Self::with(id, label, Value::Timing { value, unit })
+    }
+
+    /// A count.
+    pub fn count(id: impl Into<String>, label: impl Into<String>, n: usize) -> Self {
+        Self::with(id, label, Value::Count(n as u64))
+    }
+
+    /// A yes/no flag.
+    pub fn flag(id: impl Into<String>, label: impl Into<String>, b: bool) -> Self {
+        Self::with(id, label, Value::Flag(b))
+    }
+
+    /// A text.
+    pub fn text(id: impl Into<String>, label: impl Into<String>, text: impl Into<String>) -> Self {
+        Self::with(id, label, Value::Text(text.into()))
+    }
+
+    fn with(id: impl Into<String>, label: impl Into<String>, value: Value) -> Self {
+        Self {
+            id: id.into(),
+            label: label.into(),
+            value,
+        }
+    }
+
+    /// The JSON object of `kaiten shot --readouts`: id, label, value, unit, kind.
+    pub fn to_json(&self) -> serde_json::Value {
+        let value = match &self.value {
+            Value::Quantity { value, .. } | Value::Timing { value, .. } => json!(value),
+            Value::Count(n) => json!(n),
+            Value::Flag(b) => json!(b),
+            Value::Text(t) => json!(t),
+        };
+        json!({
+            "id": self.id,
+            "label": self.label,
+            "value": value,
+            "unit": self.value.unit(),
+            "kind": self.value.kind(),
+        })
+    }
+}
+
+/// A readout id made from a display name: lower case, every run of other characters one `-`
+/// ("Vec3+Quat" → "vec3-quat", "linear Euler" → "linear-euler").
+pub fn slug(name: &str) -> String {
+    let mut out = String::with_capacity(name.len());
+    for c in name.chars() {
+        if c.is_alphanumeric() {
+            out.extend(c.to_lowercase());
+        } else if !out.is_empty() && !out.ends_with('-') {
+            out.push('-');
+        }
+    }
+    out.trim_end_matches('-').to_string()
+}
+
+/// The readout `id` of `readouts`.
+pub fn find<'a>(readouts: &'a [Readout], id: &str) -> Option<&'a Readout> {
+    readouts.iter().find(|r| r.id == id)
+}
+
+/// The number of readout `id`; the error lists the ids there are (what a test prints).
+pub fn number(readouts: &[Readout], id: &str) -> Result<f64, String> {
+    let r = find(readouts, id).ok_or_else(|| {
+        let ids: Vec<&str> = readouts.iter().map(|r| r.id.as_str()).collect();
+        format!("no readout {id:?}; there are {ids:?}")
+    })?;
+    r.value
+        .number()
+        .ok_or_else(|| format!("readout {id:?} is a {}, not a number", r.value.kind()))
+}
+
+/// Shows readouts as a two-column grid; with `deterministic`, timings read "(timing)" so that
+/// pictures of the same state are the same.
+pub fn show(ui: &mut egui::Ui, readouts: &[Readout], deterministic: bool) {
     egui::Grid::new("readouts")
         .num_columns(2)
         .striped(true)
         .show(ui, |ui| {
             for r in readouts {
                 ui.label(&r.label);
-                ui.monospace(format!("{:>9.3} {}", r.value, r.unit));
+                let text = match r.value {
+                    Value::Timing { .. } if deterministic => "(timing)".to_string(),
+                    _ => r.value.display(),
+                };
+                ui.monospace(text);
                 ui.end_row();
             }
         });
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    #[test]
+    fn numbers_have_four_significant_digits_and_no_negative_zero() {
+        assert_eq!(format_number(379.234), "379.2");
+        assert_eq!(format_number(41.0312), "41.03");
+        assert_eq!(format_number(0.051234), "0.05123");
+        assert_eq!(format_number(12345.6), "12346");
+        assert_eq!(format_number(3.0e-11), "3.000e-11");
+        assert_eq!(format_number(-0.0), "0");
+        assert_eq!(format_number(-0.00000001), "-1.000e-8");
+        assert_eq!(format_number(-0.00099999), "-1.000e-3");
+        assert_eq!(format_number(-0.0012344), "-0.001234");
+        assert_eq!(format_number(0.0), "0");
+        assert_eq!(format_number(-2.5), "-2.500");
+        assert_eq!(format_number(f64::INFINITY), "∞");
+    }
+
+    #[test]
+    fn counts_and_flags_are_not_floats() {
+        assert_eq!(Readout::count("i", "iterations", 3).value.display(), "3");
+        assert_eq!(Readout::flag("c", "converged", true).value.display(), "yes");
+        assert_eq!(
+            Readout::quantity("a", "angle", 41.03, "°").value.display(),
+            "41.03°"
+        );
+        assert_eq!(
+            Readout::quantity("r", "residual", 379.0, "mm")
+                .value
+                .display(),
+            "379.0 mm"
+        );
+    }
+
+    #[test]
+    fn json_carries_id_kind_and_unit() {
+        let j = Readout::count("karcher-iterations", "Karcher iterations", 3).to_json();
+        assert_eq!(j["id"], "karcher-iterations");
+        assert_eq!(j["kind"], "count");
+        assert_eq!(j["value"], 3);
+        let j = Readout::timing("solve", "solve", 12.5, "µs").to_json();
+        assert_eq!(j["kind"], "timing");
+        assert_eq!(j["unit"], "µs");
+    }
+
+    #[test]
+    fn slugs_are_kebab_case() {
+        assert_eq!(slug("Vec3+Quat"), "vec3-quat");
+        assert_eq!(slug("linear Euler"), "linear-euler");
+        assert_eq!(slug("quat+expmap"), "quat-expmap");
+        assert_eq!(slug("RK4"), "rk4");
+    }
+
+    #[test]
+    fn number_names_the_ids_there_are() {
+        let r = [Readout::quantity("a", "A", 1.0, "")];
+        assert_eq!(number(&r, "a"), Ok(1.0));
+        assert!(number(&r, "b").unwrap_err().contains("\"a\""));
+    }
 }

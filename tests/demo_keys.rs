@@ -1,0 +1,88 @@
+//! Each demo's keys are declared once ([`Demo::keys`]): the demo takes exactly those, none of
+//! them is a shell key, and README's key tables are the same lists.
+
+use kaiten::demos::REGISTRY;
+use kaiten::shell::{KEYS, SHELL_KEYS};
+
+/// Every key a demo could be given: the letters and the punctuation keys.
+fn candidates() -> Vec<egui::Key> {
+    use egui::Key;
+    let mut keys: Vec<Key> = ('A'..='Z')
+        .map(|c| Key::from_name(&c.to_string()).expect("a letter key"))
+        .collect();
+    keys.extend([
+        Key::OpenBracket,
+        Key::CloseBracket,
+        Key::Minus,
+        Key::Plus,
+        Key::Equals,
+        Key::Comma,
+        Key::Period,
+        Key::Slash,
+        Key::Backspace,
+        Key::Tab,
+        Key::Enter,
+    ]);
+    keys.retain(|k| !SHELL_KEYS.contains(k));
+    keys
+}
+
+#[test]
+fn every_demo_takes_exactly_the_keys_it_declares() {
+    for entry in REGISTRY {
+        let mut demo = (entry.build)();
+        let declared: Vec<egui::Key> = demo
+            .keys()
+            .iter()
+            .flat_map(|k| k.keys.iter().copied())
+            .collect();
+        for k in &declared {
+            assert!(
+                !SHELL_KEYS.contains(k),
+                "{}: {k:?} is the shell's, the demo never sees it",
+                entry.id
+            );
+        }
+        for key in candidates() {
+            assert_eq!(
+                demo.key(key),
+                declared.contains(&key),
+                "{}: {key:?} is {}declared but the demo {} it",
+                entry.id,
+                if declared.contains(&key) { "" } else { "not " },
+                if declared.contains(&key) {
+                    "ignores"
+                } else {
+                    "takes"
+                }
+            );
+        }
+    }
+}
+
+/// README's two key tables as they must read, generated from the code.
+fn expected_tables() -> [String; 2] {
+    let mut shell = String::from("| key | does |\n|---|---|\n");
+    for (key, what) in KEYS {
+        shell += &format!("| {key} | {what} |\n");
+    }
+    let mut out = String::from("| demo | keys | does |\n|---|---|---|\n");
+    for entry in REGISTRY {
+        for k in (entry.build)().keys() {
+            out += &format!("| `{}` | {} | {} |\n", entry.id, k.names(), k.does);
+        }
+    }
+    [shell, out]
+}
+
+#[test]
+fn readme_key_tables_are_the_declared_keys() {
+    let readme = std::fs::read_to_string(concat!(env!("CARGO_MANIFEST_DIR"), "/README.md"))
+        .expect("README.md");
+    for expected in expected_tables() {
+        assert!(
+            readme.replace("\r\n", "\n").contains(&expected),
+            "README.md's key table differs from the code; it should read:\n\n{expected}"
+        );
+    }
+}
