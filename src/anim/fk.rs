@@ -66,7 +66,16 @@ impl Transform {
 }
 
 /// World transform of every joint of `pose` (Vec3 + Quat chain).
+///
+/// # Panics
+///
+/// In debug builds, if the pose does not have one translation and one rotation per joint.
 pub fn world_transforms(skeleton: &Skeleton, pose: PoseRef<'_>) -> Vec<Transform> {
+    debug_assert_eq!(
+        pose.translations.len(),
+        pose.rotations.len(),
+        "FK: translations and rotations per joint"
+    );
     let locals: Vec<Transform> = pose
         .translations
         .iter()
@@ -92,8 +101,34 @@ pub fn world_positions(skeleton: &Skeleton, pose: PoseRef<'_>) -> Vec<Vec3> {
     out
 }
 
+/// Checks (debug builds only) what every FK chain assumes: one local and one world entry per
+/// joint, and each joint's parent earlier in the list (or [`NO_PARENT`]), so one forward loop
+/// sees every parent finished.
+#[inline]
+pub fn debug_check_chain(parents: &[u32], locals: usize, world: usize) {
+    debug_assert!(
+        locals == parents.len() && world == parents.len(),
+        "FK: {} parents, {locals} locals, {world} world entries",
+        parents.len()
+    );
+    debug_assert!(
+        parents
+            .iter()
+            .enumerate()
+            .all(|(j, &p)| p == NO_PARENT || (p as usize) < j),
+        "FK: a joint's parent must come before it"
+    );
+}
+
 /// Mat4 chain: `world[j] = world[parent[j]] · local[j]`. Parents must come first.
+///
+/// # Panics
+///
+/// In debug builds, if `locals` or `world` is not as long as `parents`, or a joint's parent
+/// does not come before it ([`debug_check_chain`]); release builds trust the caller (the
+/// skeleton readers guarantee both).
 pub fn fk_mat4(parents: &[u32], locals: &[Mat4], world: &mut [Mat4]) {
+    debug_check_chain(parents, locals.len(), world.len());
     for (j, (&p, local)) in parents.iter().zip(locals).enumerate() {
         world[j] = if p == NO_PARENT {
             *local
@@ -104,7 +139,14 @@ pub fn fk_mat4(parents: &[u32], locals: &[Mat4], world: &mut [Mat4]) {
 }
 
 /// Vec3 + Quat chain: `world[j] = world[parent[j]] · local[j]`. Parents must come first.
+///
+/// # Panics
+///
+/// In debug builds, if `locals` or `world` is not as long as `parents`, or a joint's parent
+/// does not come before it ([`debug_check_chain`]); release builds trust the caller (the
+/// skeleton readers guarantee both).
 pub fn fk_vec_quat(parents: &[u32], locals: &[Transform], world: &mut [Transform]) {
+    debug_check_chain(parents, locals.len(), world.len());
     for (j, (&p, local)) in parents.iter().zip(locals).enumerate() {
         world[j] = if p == NO_PARENT {
             *local
@@ -116,7 +158,8 @@ pub fn fk_vec_quat(parents: &[u32], locals: &[Transform], world: &mut [Transform
 
 /// Frames per SoA block: one SIMD register of f32 per component. 4 on the default x86-64
 /// target (SSE2); 8 where AVX is enabled (e.g. `-C target-cpu=native`). Measured: on SSE2, 4
-/// lanes beat 8 and 16; with AVX, 8 lanes are about 1.6× faster than 4 (NOTES-mocap.md).
+/// lanes beat 8 and 16; with AVX, 8 lanes are about 1.6× faster than 4 (measured on the 2-core
+/// VM when the lane count was chosen).
 #[cfg(not(target_feature = "avx"))]
 pub const LANES: usize = 4;
 /// Frames per SoA block (AVX build: 8 f32 lanes per register).
@@ -211,7 +254,14 @@ pub const FLOPS_PER_JOINT_FRAME: usize = 61;
 
 /// SoA chain on one block of [`LANES`] frames: `world[j] = world[parent[j]] · local[j]` in every
 /// lane. Same arithmetic as [`Transform::mul_transform`], written over lanes so it vectorises.
+///
+/// # Panics
+///
+/// In debug builds, if `locals` or `world` is not as long as `parents`, or a joint's parent
+/// does not come before it ([`debug_check_chain`]); release builds trust the caller (the
+/// skeleton readers guarantee both).
 pub fn fk_soa(parents: &[u32], locals: &[SoaTransform], world: &mut [SoaTransform]) {
+    debug_check_chain(parents, locals.len(), world.len());
     for (j, (&p, l)) in parents.iter().zip(locals).enumerate() {
         if p == NO_PARENT {
             world[j] = *l;
@@ -364,5 +414,24 @@ impl Workload {
             }));
         }
         out
+    }
+}
+
+#[cfg(all(test, debug_assertions))]
+mod tests {
+    use super::*;
+
+    #[test]
+    #[should_panic(expected = "parents, 1 locals")]
+    fn a_short_locals_list_is_caught() {
+        let mut world = [Mat4::IDENTITY; 2];
+        fk_mat4(&[NO_PARENT, 0], &[Mat4::IDENTITY], &mut world);
+    }
+
+    #[test]
+    #[should_panic(expected = "parent must come before")]
+    fn a_child_before_its_parent_is_caught() {
+        let mut world = [Transform::IDENTITY; 2];
+        fk_vec_quat(&[1, NO_PARENT], &[Transform::IDENTITY; 2], &mut world);
     }
 }
