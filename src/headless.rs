@@ -58,6 +58,12 @@ impl Headless {
         })
     }
 
+    /// Hides wall-clock figures, so that a state always renders the same picture (the snapshot
+    /// tests' mode; [`crate::demos::Shared::deterministic`]).
+    pub fn set_deterministic(&mut self, on: bool) {
+        self.viewer.set_deterministic(on);
+    }
+
     /// The viewer (to select a demo, open files).
     pub fn viewer(&mut self) -> &mut Viewer {
         &mut self.viewer

@@ -529,21 +529,23 @@ impl Viewer {
             egui::Panel::right("controls")
                 .default_size(300.0)
                 .show(ui, |ui| {
-                    let keys = demo.keys();
-                    if !keys.is_empty() {
-                        let line: Vec<String> = keys
-                            .iter()
-                            .map(|k| format!("{} {}", k.names(), k.does))
-                            .collect();
-                        ui.label(egui::RichText::new(line.join(" · ")).weak().small());
-                        ui.separator();
-                    }
                     egui::ScrollArea::vertical().show(ui, |ui| {
                         demo.ui(ui, &self.shared);
                         let readouts = demo.readouts();
                         if !readouts.is_empty() {
                             ui.separator();
                             ui::readouts::show(ui, &readouts, self.shared.deterministic);
+                        }
+                        let keys = demo.keys();
+                        if !keys.is_empty() {
+                            ui.separator();
+                            egui::Grid::new("demo keys").num_columns(2).show(ui, |ui| {
+                                for k in keys {
+                                    ui.strong(k.names());
+                                    ui.label(k.does);
+                                    ui.end_row();
+                                }
+                            });
                         }
                     });
                 });

@@ -1,9 +1,13 @@
 //! Golden PNGs of every registered demo through the headless path (the window's own frame
 //! function), and the presenter keys driven headlessly.
 //!
-//! Set `KAITEN_UPDATE_SNAPSHOTS=1` to rewrite tests/snapshots/*.png. On a mismatch the actual
-//! image and a difference image are written under the test's target tmp dir and named in the
-//! failure message.
+//! Each shot is taken in the deterministic mode (wall-clock figures hidden) and compared twice:
+//! its pixels with tests/snapshots/NAME.png, and the readouts on show with
+//! tests/snapshots/NAME.readouts.json (every id, kind and value; timings by id and kind only).
+//!
+//! Set `KAITEN_UPDATE_SNAPSHOTS=1` to rewrite both. On a pixel mismatch the actual image and a
+//! difference image are written under the test's target tmp dir and named in the failure
+//! message.
 
 use kaiten::demos::REGISTRY;
 use kaiten::headless::{Headless, save_png};
@@ -18,10 +22,14 @@ const STATUS_STRIP_PX: u32 = 28;
 /// renders on lavapipe Vulkan differ in at most 21 pixels, all but one by <= 8; so 24 leaves
 /// room for another mesa version's rounding on MSAA edges without hiding real changes.
 const CHANNEL_TOLERANCE: u8 = 24;
-/// Share of compared pixels allowed to differ. GL vs Vulkan above: 0.0002% beyond the channel
-/// tolerance. Moving the playhead by 0.05 s (3 frames) changes 0.7% (quiz) and 1.0% (motion),
-/// so 0.2% catches a pose, layout or colour change while tolerating driver noise.
-const MAX_DIFFERING_SHARE: f64 = 0.002;
+/// Pixels allowed to differ beyond the channel tolerance. GL vs Vulkan above: at most 21. One
+/// readout's value written differently changes about 46 (measured at 960x540: the IK demo's
+/// three solve timings shown vs hidden differ in 138 pixels), so 40 lets driver noise through
+/// and fails on a changed readout; `a_changed_readout_fails_the_pixel_comparison` checks it.
+const MAX_DIFFERING_PX: usize = 40;
+/// Relative tolerance of a readout's value against its golden file (the values are computed
+/// in f64 by deterministic code; this absorbs only formatting of the last digit).
+const READOUT_TOLERANCE: f64 = 1e-9;
 
 /// (snapshot name, demo id, keys pressed first)
 fn cases() -> Vec<(String, &'static str, Vec<egui::Key>)> {
@@ -84,8 +92,7 @@ fn compare(name: &str, actual: &[u8], reference: &Path) -> Result<(), String> {
             [worst, worst, worst, 255]
         });
     }
-    let share = differing as f64 / f64::from(SIZE[0] * compared_rows);
-    if share <= MAX_DIFFERING_SHARE {
+    if differing <= MAX_DIFFERING_PX {
         return Ok(());
     }
     let out = PathBuf::from(env!("CARGO_TARGET_TMPDIR")).join("snapshot-failures");
@@ -95,12 +102,51 @@ fn compare(name: &str, actual: &[u8], reference: &Path) -> Result<(), String> {
     save_png(&actual_path, SIZE, actual).map_err(|e| e.to_string())?;
     save_png(&diff_path, SIZE, &diff).map_err(|e| e.to_string())?;
     Err(format!(
-        "{name}: {:.3}% of pixels differ (allowed {:.3}%); see {} and {}",
-        share * 100.0,
-        MAX_DIFFERING_SHARE * 100.0,
+        "{name}: {differing} pixels differ (allowed {MAX_DIFFERING_PX}); see {} and {}",
         actual_path.display(),
         diff_path.display()
     ))
+}
+
+/// Compares the readouts on show (`kaiten shot --readouts` objects) with the golden file.
+fn compare_readouts(
+    name: &str,
+    actual: &[serde_json::Value],
+    reference: &Path,
+) -> Result<(), String> {
+    let text = std::fs::read_to_string(reference).map_err(|e| {
+        format!(
+            "{name}: cannot read {}: {e} (KAITEN_UPDATE_SNAPSHOTS=1 writes it)",
+            reference.display()
+        )
+    })?;
+    let expected: Vec<serde_json::Value> =
+        serde_json::from_str(&text).map_err(|e| format!("{}: {e}", reference.display()))?;
+    let ids = |v: &[serde_json::Value]| -> Vec<String> {
+        v.iter().map(|r| r["id"].to_string()).collect()
+    };
+    if ids(actual) != ids(&expected) {
+        return Err(format!(
+            "{name}: readouts {:?}, expected {:?}",
+            ids(actual),
+            ids(&expected)
+        ));
+    }
+    for (a, e) in actual.iter().zip(&expected) {
+        let same = a["kind"] == e["kind"]
+            && a["unit"] == e["unit"]
+            && match (a["value"].as_f64(), e["value"].as_f64()) {
+                _ if a["kind"] == "timing" => true,
+                (Some(x), Some(y)) => {
+                    (x - y).abs() <= READOUT_TOLERANCE * x.abs().max(y.abs()).max(1.0)
+                }
+                _ => a["value"] == e["value"],
+            };
+        if !same {
+            return Err(format!("{name}: readout {} is {a}, expected {e}", a["id"]));
+        }
+    }
+    Ok(())
 }
 
 #[test]
@@ -110,20 +156,55 @@ fn every_demo_matches_its_snapshot() {
     for (name, id, keys) in cases() {
         // A fresh viewer per shot, so one shot's keys cannot leak into the next.
         let mut headless = Headless::new(SIZE).expect("a GPU adapter (llvmpipe is enough)");
+        headless.set_deterministic(true);
         for key in keys {
             headless.press(key);
         }
         let rgba = headless.shot(id, 1.0).expect("shot renders");
+        let readouts: Vec<serde_json::Value> = headless
+            .viewer()
+            .readouts()
+            .iter()
+            .map(|r| r.to_json())
+            .collect();
         let reference = snapshot_dir().join(format!("{name}.png"));
+        let readouts_reference = snapshot_dir().join(format!("{name}.readouts.json"));
         if update {
             save_png(&reference, SIZE, &rgba).expect("writes the snapshot");
+            let json = serde_json::to_string_pretty(&readouts).expect("JSON");
+            std::fs::write(&readouts_reference, json + "\n").expect("writes the readouts");
             continue;
         }
         if let Err(message) = compare(&name, &rgba, &reference) {
             failures.push(message);
         }
+        if let Err(message) = compare_readouts(&name, &readouts, &readouts_reference) {
+            failures.push(message);
+        }
     }
     assert!(failures.is_empty(), "{}", failures.join("\n"));
+}
+
+#[test]
+fn a_changed_readout_fails_the_pixel_comparison() {
+    // The IK demo's solve timings, hidden in the deterministic mode, shown otherwise: the same
+    // state with three readouts written differently must not pass as the same picture.
+    let shot = |deterministic| {
+        let mut headless = Headless::new(SIZE).expect("a GPU adapter");
+        headless.set_deterministic(deterministic);
+        headless.shot("ik", 1.0).expect("shot renders")
+    };
+    let hidden = shot(true);
+    let reference = PathBuf::from(env!("CARGO_TARGET_TMPDIR")).join("ik-timings-hidden.png");
+    save_png(&reference, SIZE, &hidden).expect("writes");
+    assert!(
+        compare("ik-same", &shot(true), &reference).is_ok(),
+        "same state, same picture"
+    );
+    assert!(
+        compare("ik-timings-shown", &shot(false), &reference).is_err(),
+        "changed readouts must fail the comparison"
+    );
 }
 
 #[test]

@@ -47,17 +47,6 @@ const HAND_NAMES: [&str; 2] = ["LeftHand", "RightHand"];
 /// Root of the chain of the clip and rest starts (spine and arms move, legs stay).
 const CHAIN_ROOT: &str = "LowerBack";
 
-/// The demo's keys (none of them the shell's), listed on screen.
-pub const KEYS: &[(&str, &str)] = &[
-    ("drag a green handle", "move the target in the camera plane"),
-    ("J L / I K / U O", "nudge the active handle along x / y / z"),
-    ("N", "next handle"),
-    ("T", "gimbal-trap preset"),
-    ("R", "back to the clip frame, targets reset"),
-    ("B", "blue skeleton (incremental) on/off"),
-    ("Space", "play the clip (the start pose follows it)"),
-];
-
 /// Where each solve starts.
 #[derive(Clone, Copy, Debug, PartialEq, Eq)]
 enum Start {
@@ -474,15 +463,6 @@ impl Demo for IkDemo {
                     ui.selectable_value(&mut self.selected_joint, j, &skel.joints[j].name);
                 }
             });
-        egui::CollapsingHeader::new("keys").show(ui, |ui| {
-            egui::Grid::new("ik keys").num_columns(2).show(ui, |ui| {
-                for (key, what) in KEYS {
-                    ui.strong(*key);
-                    ui.label(*what);
-                    ui.end_row();
-                }
-            });
-        });
     }
 
     fn bottom_ui(&mut self, ui: &mut egui::Ui, shared: &Shared) {
@@ -655,7 +635,7 @@ impl Demo for IkDemo {
             },
             DemoKey {
                 keys: &[egui::Key::R],
-                does: "start from the clip's frame",
+                does: "back to the clip's frame, targets reset",
             },
             DemoKey {
                 keys: &[egui::Key::B],
