@@ -614,7 +614,9 @@ impl Viewer {
                 rect.center(),
                 egui::Align2::CENTER_CENTER,
                 "?",
-                egui::FontId::proportional(rect.height().min(rect.width()) * 0.4),
+                // A window so small that the panels leave no view must not ask egui for a
+                // 0 px font (it panics).
+                egui::FontId::proportional((rect.height().min(rect.width()) * 0.4).max(1.0)),
                 egui::Color32::from_gray(70),
             );
             ui.painter().text(
