@@ -205,6 +205,11 @@ impl Viewer {
         self.shared.deterministic = on;
     }
 
+    /// Where the 3D view was laid out in the last frame (points).
+    pub fn view_rect(&self) -> egui::Rect {
+        self.view_rect
+    }
+
     /// The current demo's readouts.
     pub fn readouts(&self) -> Vec<crate::ui::Readout> {
         self.demos[self.current].readouts()
@@ -526,7 +531,9 @@ impl Viewer {
                     ));
                 });
             let demo = &mut self.demos[self.current];
-            egui::Panel::right("controls")
+            // One panel (and so one remembered width) per demo: a wide table in one demo must
+            // not widen the panel of every later one.
+            egui::Panel::right(egui::Id::new(("controls", self.current)))
                 .default_size(300.0)
                 .show(ui, |ui| {
                     egui::ScrollArea::vertical().show(ui, |ui| {

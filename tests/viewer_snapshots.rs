@@ -268,3 +268,29 @@ fn presenter_keys_switch_demos_and_a_bad_file_keeps_the_demo() {
     );
     headless.frame(0.0);
 }
+
+#[test]
+fn a_wide_table_in_one_demo_does_not_widen_the_next_ones_panel() {
+    let view_width = |keys: &[egui::Key]| {
+        let mut headless = Headless::new(SIZE).expect("a GPU adapter");
+        headless.viewer().select("playground").expect("a demo");
+        for &key in keys {
+            headless.press(key);
+            for _ in 0..3 {
+                headless.frame(0.0);
+            }
+        }
+        headless.press(egui::Key::ArrowRight);
+        for _ in 0..3 {
+            headless.frame(0.0);
+        }
+        assert_eq!(headless.viewer().current_id(), "orientation");
+        headless.viewer().view_rect().width()
+    };
+    // T opens the playground's trade-off table (wider than the default panel).
+    let (plain, after_table) = (view_width(&[]), view_width(&[egui::Key::T]));
+    assert_eq!(
+        plain, after_table,
+        "the next demo's 3D view keeps its width"
+    );
+}
