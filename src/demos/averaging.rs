@@ -13,13 +13,14 @@
 //! The global Euler/expmap switch does not apply: no method here uses Euler angles.
 
 use super::{BUNNY, CENTRE, Demo, NOSE_IN_MODEL, Shared, egui_color};
-use crate::render::draw::EXPMAP_WHITE;
 use crate::render::{DrawData, MeshKind};
 use crate::rotation::average::{karcher_mean, log_space_mean, markley_mean, weighted_nlerp};
 use crate::rotation::quat::angle_between;
 use crate::rotation::{Axis, EulerConvention};
 use crate::ui::Readout;
-use glam::{DQuat, DVec3, Mat4, Vec3};
+use crate::ui::palette::{self, EXPMAP_WHITE};
+use crate::ui::plane::Plane;
+use glam::{DQuat, DVec2, DVec3, Mat4, Vec3};
 
 /// Radius of the sphere the nose dots sit on.
 const NOSE_RADIUS: f32 = 1.35;
@@ -28,9 +29,9 @@ const KEY_RING_RADIUS: f32 = 2.7;
 /// The convention of the key editors.
 const XYZ: EulerConvention = EulerConvention::intrinsic([Axis::X, Axis::Y, Axis::Z]);
 /// Colours of the three approximations (linear).
-const NLERP_COLOR: [f32; 4] = [0.2, 0.75, 1.0, 1.0];
-const LOG_COLOR: [f32; 4] = [0.3, 0.9, 0.3, 1.0];
-const MARKLEY_COLOR: [f32; 4] = [0.85, 0.3, 1.0, 1.0];
+const NLERP_COLOR: [f32; 4] = palette::NLERP_CYAN;
+const LOG_COLOR: [f32; 4] = palette::LOG_GREEN;
+const MARKLEY_COLOR: [f32; 4] = palette::MARKLEY_VIOLET;
 /// Fewest and most keys.
 const MIN_KEYS: usize = 3;
 const MAX_KEYS: usize = 5;
@@ -164,35 +165,37 @@ impl Averaging {
         CENTRE + Vec3::new(-phi.cos() * KEY_RING_RADIUS, 1.4 * phi.sin() - 0.2, -1.2)
     }
 
-    /// The barycentric triangle of three weights: click or drag to set them.
+    /// The barycentric triangle of three weights, on a [`Plane`] canvas of the unit square
+    /// (corners 1, 2, 3 at its bottom left, bottom right and top middle): click or drag to set
+    /// them.
     fn triangle_ui(&mut self, ui: &mut egui::Ui) {
         let size = ui.available_width().min(220.0);
-        let (response, painter) =
-            ui.allocate_painter(egui::vec2(size, size * 0.9), egui::Sense::click_and_drag());
-        let rect = response.rect.shrink(14.0);
-        let corners = [rect.left_bottom(), rect.right_bottom(), rect.center_top()];
-        let stroke = egui::Stroke::new(1.5, egui::Color32::from_gray(150));
-        painter.add(egui::Shape::closed_line(corners.to_vec(), stroke));
-        for (k, c) in corners.iter().enumerate() {
-            painter.text(
-                *c + egui::vec2(0.0, if k == 2 { -8.0 } else { 8.0 }),
+        let canvas = Plane::new(DVec2::ZERO, DVec2::ONE)
+            .width(size)
+            .aspect(0.9)
+            .margins(14.0, 14.0, 14.0, 14.0)
+            .show(ui);
+        let corners = [
+            DVec2::new(0.0, 0.0),
+            DVec2::new(1.0, 0.0),
+            DVec2::new(0.5, 1.0),
+        ];
+        canvas.closed_path(&corners, egui::Stroke::new(1.5, palette::FIGURE_STROKE));
+        for (k, &c) in corners.iter().enumerate() {
+            canvas.painter.text(
+                canvas.to_screen(c) + egui::vec2(0.0, if k == 2 { -8.0 } else { 8.0 }),
                 egui::Align2::CENTER_CENTER,
                 format!("{}", k + 1),
                 egui::FontId::proportional(13.0),
-                egui::Color32::from_gray(200),
+                palette::FIGURE_LABEL,
             );
         }
+        let response = &canvas.response;
         if let Some(pos) = response.interact_pointer_pos()
             && (response.dragged() || response.clicked())
         {
             // Barycentric coordinates of the pointer, clamped into the triangle.
-            let [a, b, c] = corners.map(|p| egui::vec2(p.x, p.y));
-            let p = egui::vec2(pos.x, pos.y);
-            let cross = |u: egui::Vec2, v: egui::Vec2| u.x * v.y - u.y * v.x;
-            let area = cross(b - a, c - a);
-            let l1 = cross(b - p, c - p) / area;
-            let l2 = cross(c - p, a - p) / area;
-            let l = [l1, l2, 1.0 - l1 - l2].map(|x| f64::from(x.max(0.0)));
+            let l = barycentric(corners, canvas.map.to_plane(pos)).map(|x| x.max(0.0));
             let sum: f64 = l.iter().sum();
             if sum > 0.0 {
                 self.set_weights(&l.map(|x| x / sum));
@@ -203,12 +206,20 @@ impl Averaging {
             let dot = corners
                 .iter()
                 .zip(&self.weights)
-                .fold(egui::Vec2::ZERO, |acc, (c, w)| {
-                    acc + c.to_vec2() * (*w / total) as f32
-                });
-            painter.circle_filled(dot.to_pos2(), 6.0, egui::Color32::WHITE);
+                .fold(DVec2::ZERO, |acc, (c, w)| acc + *c * (*w / total));
+            canvas
+                .painter
+                .circle_filled(canvas.to_screen(dot), 6.0, egui::Color32::WHITE);
         }
     }
+}
+
+/// Barycentric coordinates of `p` in triangle `[a, b, c]`.
+fn barycentric([a, b, c]: [DVec2; 3], p: DVec2) -> [f64; 3] {
+    let area = (b - a).perp_dot(c - a);
+    let l1 = (b - p).perp_dot(c - p) / area;
+    let l2 = (c - p).perp_dot(a - p) / area;
+    [l1, l2, 1.0 - l1 - l2]
 }
 
 impl Demo for Averaging {
@@ -276,7 +287,7 @@ impl Demo for Averaging {
             ui.colored_label(egui_color(color), name);
         }
         if let Err(message) = &self.blends {
-            ui.colored_label(egui::Color32::from_rgb(255, 120, 90), message);
+            ui.colored_label(palette::ERROR_RED, message);
         }
     }
 
@@ -290,10 +301,10 @@ impl Demo for Averaging {
             draw.mesh(
                 MeshKind::Subject,
                 Mat4::from_scale_rotation_translation(Vec3::splat(0.55), key.as_quat(), pos),
-                [0.6, 0.6, 0.62, 0.35],
+                palette::KEY_GHOST,
             );
-            dot(draw, key, [0.55, 0.55, 0.58, 1.0], 0.05);
-            draw.line(pos, Self::nose(key), [0.3, 0.3, 0.32, 1.0], 1.0);
+            dot(draw, key, palette::KEY_DOT, 0.05);
+            draw.line(pos, Self::nose(key), palette::KEY_LEAD, 1.0);
         }
         super::nose_sphere(draw, NOSE_RADIUS);
         let Ok(b) = &self.blends else { return };

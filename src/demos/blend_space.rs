@@ -25,13 +25,12 @@ use crate::anim::blend_space::{
 };
 use crate::anim::fk;
 use crate::mocap::PoseRef;
-use crate::render::{
-    DrawData, Ray,
-    draw::{EULER_RED, EXPMAP_WHITE},
-};
+use crate::render::{DrawData, Ray};
 use crate::rotation::{Axis, EulerConvention};
+use crate::ui::palette::{self, EULER_RED, EXPMAP_WHITE};
+use crate::ui::plane::{AxisTicks, Grab, Heatmap, Plane, PlaneEvent, padded_bounds};
 use crate::ui::{FCurvePanel, Readout, Timeline};
-use egui::{Color32, Pos2, Rect, Sense, Stroke, pos2, vec2};
+use egui::{Color32, Pos2, Stroke, vec2};
 use glam::{DQuat, DVec2, Vec2, Vec3};
 use std::f64::consts::TAU;
 
@@ -117,13 +116,6 @@ impl Preset {
     }
 }
 
-/// What a drag on the canvas moves.
-#[derive(Clone, Copy, Debug, PartialEq)]
-enum Drag {
-    Blend,
-    Sequence(usize),
-}
-
 /// The cycle readouts and curves, recomputed when the weights change (throttled).
 #[derive(Clone, Debug, Default)]
 struct Analysis {
@@ -141,12 +133,6 @@ struct Analysis {
     cycle_secs: f64,
     /// Bumped on each recomputation (the F-curve cache key).
     generation: u64,
-}
-
-/// The heatmap texture and what it shows.
-struct Heatmap {
-    key: (WeightScheme, usize, u64),
-    texture: egui::TextureHandle,
 }
 
 /// The blend-space demo.
@@ -181,8 +167,9 @@ pub struct BlendSpaceDemo {
     deviations: Vec<MethodDeviation>,
     analysis: Analysis,
     curves: FCurvePanel,
-    heatmap: Option<Heatmap>,
-    drag: Option<Drag>,
+    heatmap: Heatmap<(WeightScheme, usize, u64)>,
+    /// What a drag on the canvas holds: a sequence point or the blend point (background).
+    drag: Option<Grab>,
     error: Option<String>,
 }
 
@@ -229,7 +216,7 @@ impl BlendSpaceDemo {
             deviations: Vec::new(),
             analysis: Analysis::default(),
             curves: FCurvePanel::new(zyx, true),
-            heatmap: None,
+            heatmap: Heatmap::default(),
             drag: None,
             error: None,
         };
@@ -257,7 +244,7 @@ impl BlendSpaceDemo {
             .chain(skeleton.end_sites.iter().map(|e| Some(e.parent)))
             .collect();
         self.body_height = skeleton.body_height();
-        self.joint_radius = self.body_height * 0.012;
+        self.joint_radius = self.body_height * palette::JOINT_RADIUS_FACTOR;
         self.selected = skeleton
             .joints
             .iter()
@@ -355,38 +342,41 @@ impl BlendSpaceDemo {
         }
     }
 
-    /// The plane canvas: heatmap, triangulation, hull, points, the blend point, axes.
+    /// The plane canvas ([`Plane`]): heatmap, triangulation, hull, path, points, the blend
+    /// point, axes in feature units; a drag starting on a sequence point moves it, else the
+    /// blend point; a click picks a sequence for the heatmap or puts the blend point.
     fn plane_ui(&mut self, ui: &mut egui::Ui) {
-        let width = ui.available_width().max(120.0);
-        let (response, painter) =
-            ui.allocate_painter(vec2(width, width * 0.86), Sense::click_and_drag());
-        let plot = Rect::from_min_max(
-            response.rect.min + vec2(30.0, 16.0),
-            response.rect.max - vec2(6.0, 28.0),
-        );
         let (lo, hi) = self.view;
-        let to_screen = |p: DVec2| {
-            let u = (p - lo) / (hi - lo);
-            pos2(
-                plot.min.x + u.x as f32 * plot.width(),
-                plot.max.y - u.y as f32 * plot.height(),
-            )
-        };
-        let to_plane = |s: Pos2| {
-            let u = DVec2::new(
-                f64::from((s.x - plot.min.x) / plot.width()),
-                f64::from((plot.max.y - s.y) / plot.height()),
-            );
-            (lo + u * (hi - lo)).clamp(lo, hi)
-        };
+        let axes = self.space.axes();
+        let (f_lo, f_hi) = (axes.features_at(lo), axes.features_at(hi));
+        let canvas = Plane::new(lo, hi)
+            .margins(30.0, 16.0, 6.0, 28.0)
+            .x_axis(AxisTicks {
+                label: PlaneAxes::X_LABEL,
+                lo: f_lo.mean_speed_mps,
+                hi: f_hi.mean_speed_mps,
+                format: |v| format!("{v:.1}"),
+            })
+            .y_axis(AxisTicks {
+                label: PlaneAxes::Y_LABEL,
+                lo: f_lo.turn_rate_deg_per_sec,
+                hi: f_hi.turn_rate_deg_per_sec,
+                format: |v| format!("{v:+.0}"),
+            })
+            .show(ui);
 
-        self.heatmap_texture(ui.ctx());
-        if let Some(h) = &self.heatmap {
-            let uv = Rect::from_min_max(pos2(0.0, 0.0), pos2(1.0, 1.0));
-            painter.image(h.texture.id(), plot, uv, Color32::WHITE);
+        let key = (self.scheme, self.heat_sequence, self.layout_generation);
+        let (layout, scheme, sequence) = (self.space.layout(), self.scheme, self.heat_sequence);
+        self.heatmap.update(ui.ctx(), key, || {
+            let grid = layout.weight_grid(scheme, sequence, lo, hi, HEATMAP_CELLS, HEATMAP_CELLS);
+            (grid.nx, grid.ny, grid.values)
+        });
+        if let Some(texture) = self.heatmap.texture() {
+            canvas.heatmap(texture);
         }
-        let layout = self.space.layout();
-        let points: Vec<Pos2> = layout.points().iter().map(|&p| to_screen(p)).collect();
+        let painter = &canvas.painter;
+        let plane_points = layout.points().to_vec();
+        let points: Vec<Pos2> = plane_points.iter().map(|&p| canvas.to_screen(p)).collect();
         let edge = Stroke::new(1.0, Color32::from_white_alpha(70));
         if self.scheme == WeightScheme::Barycentric {
             for [a, b, c] in layout.triangles() {
@@ -395,18 +385,13 @@ impl BlendSpaceDemo {
                 }
             }
         }
-        let hull: Vec<Pos2> = layout.hull().iter().map(|&i| points[i]).collect();
-        let hull_stroke = Stroke::new(1.5, Color32::from_white_alpha(150));
-        if hull.len() > 2 {
-            painter.add(egui::Shape::closed_line(hull, hull_stroke));
-        } else {
-            painter.line(hull, hull_stroke);
-        }
+        let hull: Vec<DVec2> = layout.hull().iter().map(|&i| plane_points[i]).collect();
+        canvas.closed_path(&hull, Stroke::new(1.5, Color32::from_white_alpha(150)));
         if self.animate {
-            let path: Vec<Pos2> = (0..=64)
-                .map(|k| to_screen(self.preset.path(&self.space, f64::from(k) * 0.25)))
+            let path: Vec<DVec2> = (0..=64)
+                .map(|k| self.preset.path(&self.space, f64::from(k) * 0.25))
                 .collect();
-            painter.line(path, Stroke::new(1.0, Color32::from_rgb(255, 190, 40)));
+            canvas.path(&path, Stroke::new(1.0, palette::WARNING_AMBER));
         }
         let font = egui::FontId::proportional(10.5);
         for (i, (s, &p)) in self.space.sequences().iter().zip(&points).enumerate() {
@@ -416,9 +401,9 @@ impl BlendSpaceDemo {
             }
             let picked = i == self.heat_sequence;
             let fill = if picked {
-                Color32::from_rgb(255, 190, 40)
+                palette::WARNING_AMBER
             } else {
-                Color32::from_gray(230)
+                palette::PLANE_POINT
             };
             painter.circle_filled(p, 4.0, fill);
             painter.circle_stroke(p, 4.0, Stroke::new(1.0, Color32::BLACK));
@@ -431,211 +416,35 @@ impl BlendSpaceDemo {
                 fill,
             );
         }
-        let b = to_screen(self.point);
+        let b = canvas.to_screen(self.point);
+        let marker = Stroke::new(1.5, palette::PLANE_MARKER);
         painter.circle_stroke(b, 7.0, Stroke::new(2.5, Color32::BLACK));
-        painter.circle_stroke(b, 7.0, Stroke::new(1.5, Color32::from_rgb(255, 80, 60)));
-        painter.line_segment(
-            [b - vec2(10.0, 0.0), b + vec2(10.0, 0.0)],
-            Stroke::new(1.5, Color32::from_rgb(255, 80, 60)),
-        );
-        painter.line_segment(
-            [b - vec2(0.0, 10.0), b + vec2(0.0, 10.0)],
-            Stroke::new(1.5, Color32::from_rgb(255, 80, 60)),
-        );
-        self.axes_ui(&painter, plot);
+        painter.circle_stroke(b, 7.0, marker);
+        painter.line_segment([b - vec2(10.0, 0.0), b + vec2(10.0, 0.0)], marker);
+        painter.line_segment([b - vec2(0.0, 10.0), b + vec2(0.0, 10.0)], marker);
 
-        // Interaction: a drag starting on a sequence point moves it, else the blend point.
-        let nearest = |s: Pos2| {
-            points
-                .iter()
-                .enumerate()
-                .map(|(i, p)| (i, p.distance(s)))
-                .filter(|&(_, d)| d <= PICK_PX)
-                .min_by(|a, b| a.1.total_cmp(&b.1))
-                .map(|(i, _)| i)
-        };
-        if response.drag_started()
-            && let Some(origin) = ui.input(|i| i.pointer.press_origin())
-        {
-            self.drag = Some(match nearest(origin) {
-                Some(i) => {
+        for event in canvas.interact(ui, &mut self.drag, &plane_points, PICK_PX) {
+            match event {
+                PlaneEvent::DragStarted(Grab::Point(i))
+                | PlaneEvent::Clicked(Grab::Point(i), _) => {
                     self.heat_sequence = i;
-                    Drag::Sequence(i)
                 }
-                None => Drag::Blend,
-            });
-        }
-        if let (Some(drag), Some(pos)) = (self.drag, response.interact_pointer_pos())
-            && response.dragged()
-        {
-            match drag {
-                Drag::Blend => {
+                PlaneEvent::DragStarted(Grab::Background) => {}
+                PlaneEvent::Dragged(Grab::Background, p)
+                | PlaneEvent::Clicked(Grab::Background, p) => {
                     self.animate = false;
-                    self.point = to_plane(pos);
+                    self.point = p;
                 }
-                Drag::Sequence(i) => {
+                PlaneEvent::Dragged(Grab::Point(i), p) => {
                     // Refused onto another point: then the point stays where it was.
-                    if self.space.move_point(i, to_plane(pos)).is_ok() {
+                    if self.space.move_point(i, p).is_ok() {
                         self.layout_generation += 1;
                     }
                 }
             }
         }
-        if response.drag_stopped() {
-            self.drag = None;
-        }
-        if response.clicked()
-            && let Some(pos) = response.interact_pointer_pos()
-        {
-            match nearest(pos) {
-                Some(i) => self.heat_sequence = i,
-                None => {
-                    self.animate = false;
-                    self.point = to_plane(pos);
-                }
-            }
-        }
+        canvas.finish();
     }
-
-    /// Tick labels in feature units on both axes, and the axis titles.
-    fn axes_ui(&self, painter: &egui::Painter, plot: Rect) {
-        let (lo, hi) = self.view;
-        let axes = self.space.axes();
-        let (f_lo, f_hi) = (axes.features_at(lo), axes.features_at(hi));
-        let text = Color32::from_gray(190);
-        let font = egui::FontId::proportional(10.0);
-        let ticks = |a: f64, b: f64| {
-            let step = nice_step((b - a) / 4.0);
-            let first = (a / step).ceil() as i64;
-            let last = (b / step).floor() as i64;
-            (first..=last).map(move |k| k as f64 * step)
-        };
-        for v in ticks(f_lo.mean_speed_mps, f_hi.mean_speed_mps) {
-            let u = (v - f_lo.mean_speed_mps) / (f_hi.mean_speed_mps - f_lo.mean_speed_mps);
-            let x = plot.min.x + u as f32 * plot.width();
-            painter.line_segment(
-                [pos2(x, plot.max.y), pos2(x, plot.max.y + 3.0)],
-                Stroke::new(1.0, text),
-            );
-            painter.text(
-                pos2(x, plot.max.y + 3.0),
-                egui::Align2::CENTER_TOP,
-                format!("{v:.1}"),
-                font.clone(),
-                text,
-            );
-        }
-        let (t_lo, t_hi) = (f_lo.turn_rate_deg_per_sec, f_hi.turn_rate_deg_per_sec);
-        for v in ticks(t_lo, t_hi) {
-            let u = (v - t_lo) / (t_hi - t_lo);
-            let y = plot.max.y - u as f32 * plot.height();
-            painter.line_segment(
-                [pos2(plot.min.x - 3.0, y), pos2(plot.min.x, y)],
-                Stroke::new(1.0, text),
-            );
-            painter.text(
-                pos2(plot.min.x - 4.0, y),
-                egui::Align2::RIGHT_CENTER,
-                format!("{v:+.0}"),
-                font.clone(),
-                text,
-            );
-        }
-        painter.text(
-            pos2(plot.center().x, plot.max.y + 15.0),
-            egui::Align2::CENTER_TOP,
-            PlaneAxes::X_LABEL,
-            font.clone(),
-            text,
-        );
-        painter.text(
-            plot.left_top() - vec2(26.0, 3.0),
-            egui::Align2::LEFT_BOTTOM,
-            PlaneAxes::Y_LABEL,
-            font,
-            text,
-        );
-        painter.rect_stroke(
-            plot,
-            0.0,
-            Stroke::new(1.0, Color32::from_gray(90)),
-            egui::StrokeKind::Inside,
-        );
-    }
-
-    /// (Re)builds the heatmap texture when the scheme, the picked sequence or the layout
-    /// changed.
-    fn heatmap_texture(&mut self, ctx: &egui::Context) {
-        let key = (self.scheme, self.heat_sequence, self.layout_generation);
-        if self.heatmap.as_ref().is_some_and(|h| h.key == key) {
-            return;
-        }
-        let (lo, hi) = self.view;
-        let grid = self.space.layout().weight_grid(
-            self.scheme,
-            self.heat_sequence,
-            lo,
-            hi,
-            HEATMAP_CELLS,
-            HEATMAP_CELLS,
-        );
-        // Grid row 0 is the plane's bottom; image row 0 is the top.
-        let pixels = (0..grid.ny)
-            .rev()
-            .flat_map(|row| (0..grid.nx).map(move |col| (row, col)))
-            .map(|(row, col)| heat_colour(grid.values[row * grid.nx + col]))
-            .collect();
-        let image = egui::ColorImage::new([grid.nx, grid.ny], pixels);
-        let options = egui::TextureOptions::LINEAR;
-        match &mut self.heatmap {
-            Some(h) => {
-                h.texture.set(image, options);
-                h.key = key;
-            }
-            None => {
-                self.heatmap = Some(Heatmap {
-                    key,
-                    texture: ctx.load_texture("blend heatmap", image, options),
-                });
-            }
-        }
-    }
-}
-
-/// The bounding box of `points` padded by 12% of its size (at least 0.1 plane units) on each
-/// side.
-fn padded_bounds(points: &[DVec2]) -> (DVec2, DVec2) {
-    let lo = points.iter().copied().fold(DVec2::INFINITY, DVec2::min);
-    let hi = points.iter().copied().fold(DVec2::NEG_INFINITY, DVec2::max);
-    let pad = ((hi - lo) * 0.12).max(DVec2::splat(0.1));
-    (lo - pad, hi + pad)
-}
-
-/// 1, 2 or 5 times a power of ten, the nearest at or above `raw` (for tick spacing).
-fn nice_step(raw: f64) -> f64 {
-    if !(raw.is_finite() && raw > 0.0) {
-        return 1.0;
-    }
-    let base = 10f64.powf(raw.log10().floor());
-    [1.0, 2.0, 5.0, 10.0]
-        .into_iter()
-        .map(|m| m * base)
-        .find(|&s| s >= raw)
-        .unwrap_or(10.0 * base)
-}
-
-/// A dark-blue → teal → yellow ramp for a weight in [0, 1].
-fn heat_colour(w: f32) -> Color32 {
-    const STOPS: [[f32; 3]; 3] = [
-        [18.0, 22.0, 40.0],
-        [20.0, 120.0, 130.0],
-        [250.0, 215.0, 70.0],
-    ];
-    let x = w.clamp(0.0, 1.0) * 2.0;
-    let k = (x.floor() as usize).min(1);
-    let t = x - k as f32;
-    let c = |i: usize| (STOPS[k][i] + (STOPS[k + 1][i] - STOPS[k][i]) * t) as u8;
-    Color32::from_rgb(c(0), c(1), c(2))
 }
 
 impl Demo for BlendSpaceDemo {
@@ -787,7 +596,7 @@ impl Demo for BlendSpaceDemo {
              Δ = largest per-joint angle from the Karcher mean."
         ));
         if let Some(e) = &self.error {
-            ui.colored_label(Color32::from_rgb(255, 120, 100), e);
+            ui.colored_label(palette::ERROR_RED, e);
         }
     }
 
@@ -834,8 +643,7 @@ impl Demo for BlendSpaceDemo {
             && let Some(naive) = &self.naive_positions
         {
             let (offset, colour) = if self.naive_overlaid {
-                let [r, g, b, _] = EULER_RED;
-                (Vec3::ZERO, [r, g, b, 0.45])
+                (Vec3::ZERO, palette::with_alpha(EULER_RED, 0.45))
             } else {
                 (Vec3::X * self.body_height * 0.6, EULER_RED)
             };
@@ -849,7 +657,7 @@ impl Demo for BlendSpaceDemo {
         }
         let lift = Vec3::Y * self.body_height * 0.003;
         let trail: Vec<Vec3> = self.trail.iter().map(|&p| p - self.root + lift).collect();
-        draw.polyline(&trail, [1.0, 0.75, 0.1, 1.0], 2.0);
+        draw.polyline(&trail, palette::TRAIL_AMBER, 2.0);
     }
 
     fn readouts(&self) -> Vec<Readout> {

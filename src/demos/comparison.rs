@@ -14,23 +14,13 @@ use super::egui_color;
 use crate::anim::fk;
 use crate::anim::measure::CM_PER_CMU_UNIT;
 use crate::mocap::{Clip, Motion, PoseRef, Skeleton, Wrap, procedural};
-use crate::render::{DrawData, Ray, draw::EULER_RED};
+use crate::render::{DrawData, Ray};
 use crate::ui::Timeline;
+use crate::ui::palette;
 use glam::Vec3;
 use std::sync::Arc;
 use std::sync::atomic::{AtomicUsize, Ordering};
 use std::sync::mpsc::{Receiver, TryRecvError, channel};
-
-/// The original (reference) skeleton.
-pub const ORIGINAL_GREY: [f32; 4] = [0.55, 0.55, 0.53, 1.0];
-/// The Euler result (the talk's red).
-pub const EULER: [f32; 4] = EULER_RED;
-/// The expmap result.
-pub const EXPMAP_BLUE: [f32; 4] = [0.12, 0.35, 0.95, 1.0];
-/// The quaternion-components result, the optional fourth.
-pub const QUAT_GREEN: [f32; 4] = [0.15, 0.65, 0.25, 1.0];
-/// The noisy input (F-curves only).
-pub const NOISY_AMBER: [f32; 4] = [0.85, 0.55, 0.08, 1.0];
 
 /// A colour swatch in the current row: which skeleton a control or label is about.
 pub fn swatch(ui: &mut egui::Ui, color: [f32; 4]) {
@@ -228,7 +218,7 @@ impl<T: Send + 'static> Worker<T> {
                 };
             });
         } else if let Some(error) = &self.error {
-            ui.colored_label(egui::Color32::from_rgb(255, 120, 90), error);
+            ui.colored_label(palette::ERROR_RED, error);
         }
     }
 }
@@ -279,7 +269,7 @@ impl Lineup {
                 .chain(skeleton.end_sites.iter().map(|e| Some(e.parent)))
                 .collect(),
             joints: skeleton.joint_count(),
-            joint_radius: height * 0.012,
+            joint_radius: height * palette::JOINT_RADIUS_FACTOR,
             spacing: height * 0.9,
             layout: Layout::default(),
             figures: Vec::new(),

@@ -11,11 +11,11 @@
 
 use super::{BUNNY, CENTRE, Demo, Shared, egui_color};
 use crate::render::DrawData;
-use crate::render::draw::EXPMAP_WHITE;
 use crate::rotation::AxisAngle;
 use crate::rotation::interpolate::{expmap_add, expmap_add_error};
 use crate::rotation::quat::angle_between;
 use crate::ui::Readout;
+use crate::ui::palette::{self, EULER_RED, EXPMAP_WHITE};
 use egui_plot::{Line, Plot, PlotPoints, Points};
 use glam::{DQuat, DVec3, Vec3};
 
@@ -24,9 +24,9 @@ const SPACING: f32 = 2.4;
 /// Samples of the error plot.
 const PLOT_SAMPLES: usize = 90;
 /// Colours of q0 and q1 (their axes in 3D, their editors).
-const ROTATION_COLORS: [[f32; 4]; 2] = [[1.0, 0.55, 0.1, 1.0], [0.2, 0.75, 1.0, 1.0]];
+const ROTATION_COLORS: [[f32; 4]; 2] = [palette::Q0_ORANGE, palette::NLERP_CYAN];
 /// Plot colours: the sum's error, the products' order difference.
-const PLOT_COLORS: [[f32; 4]; 2] = [EXPMAP_WHITE, [0.85, 0.12, 0.1, 1.0]];
+const PLOT_COLORS: [[f32; 4]; 2] = [EXPMAP_WHITE, EULER_RED];
 
 /// One rotation of the pair, edited as an axis and an angle.
 #[derive(Clone, Copy, Debug, PartialEq)]
@@ -201,12 +201,7 @@ impl Demo for Composition {
         super::bunny(draw, q1 * q0, right, BUNNY);
         super::bunny(draw, sum, CENTRE, EXPMAP_WHITE);
         for pos in [left, right] {
-            super::bunny(
-                draw,
-                sum,
-                pos,
-                [EXPMAP_WHITE[0], EXPMAP_WHITE[1], EXPMAP_WHITE[2], 0.28],
-            );
+            super::bunny(draw, sum, pos, palette::with_alpha(EXPMAP_WHITE, 0.28));
         }
         // The two rotation axes through the middle bunny, in the colours of their editors.
         for (k, r) in self.rotations.iter().enumerate() {

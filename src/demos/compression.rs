@@ -11,12 +11,13 @@
 //! so window and CLI agree (tested). Fits (three spaces), reconstructions and the sweep each run
 //! on a [`Worker`] thread with a progress line.
 
-use super::comparison::{EULER, EXPMAP_BLUE, ORIGINAL_GREY, QUAT_GREEN, Source, Worker, swatch};
+use super::comparison::{Source, Worker, swatch};
 use super::{Demo, Shared, comparison::Lineup, egui_color};
 use crate::anim::compression::{ACL_CMU, Compressed, CompressionReport, Pca, sweep_components};
 use crate::anim::curves::{Space, joint_convention, joint_rotations};
 use crate::mocap::Motion;
 use crate::render::{DrawData, Ray};
+use crate::ui::palette::{self, EULER_RED, EXPMAP_FILTERED_BLUE, ORIGINAL_GREY, QUAT_GREEN};
 use crate::ui::{Readout, Timeline, Track, TrackComparison};
 use egui_plot::{HoverPosition, Legend, Line, MarkerShape, Plot, PlotPoints, Points, Text};
 use std::sync::Arc;
@@ -126,8 +127,8 @@ fn space_detail(space: Space) -> &'static str {
 /// Colour of a compression space.
 fn space_color(space: Space) -> [f32; 4] {
     match space {
-        Space::Euler | Space::EulerUnwrapped => EULER,
-        Space::Expmap => EXPMAP_BLUE,
+        Space::Euler | Space::EulerUnwrapped => EULER_RED,
+        Space::Expmap => EXPMAP_FILTERED_BLUE,
         Space::Quat => QUAT_GREEN,
     }
 }
@@ -457,7 +458,7 @@ impl CompressionDemo {
                     ACL_CMU.max_error_cm
                 };
                 let acl = [acl_error.log10(), ACL_CMU.ratio.log10()];
-                let acl_color = egui::Color32::from_rgb(230, 200, 60);
+                let acl_color = palette::REFERENCE_GOLD;
                 let acl_name = "ACL 2.0 (another method)";
                 plot.points(
                     Points::new(acl_name, PlotPoints::from(acl))
@@ -514,7 +515,7 @@ impl Demo for CompressionDemo {
         self.recon_worker.status_ui(ui);
         self.sweep_worker.status_ui(ui);
         if let Some(Err(e)) = self.fits.as_ref().map(|f| &f.pcas) {
-            ui.colored_label(egui::Color32::from_rgb(255, 120, 90), e);
+            ui.colored_label(palette::ERROR_RED, e);
         }
         let raw = self.shown_result(Space::Expmap).map(|c| c.report);
         if let Some(r) = raw {

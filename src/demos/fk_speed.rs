@@ -31,11 +31,7 @@ use std::sync::{Arc, mpsc};
 use std::time::Instant;
 
 /// Linear RGBA of each layout (Mat4, Vec3+Quat, SoA), in the 3D view and the charts.
-pub const LAYOUT_COLORS: [[f32; 4]; 3] = [
-    [0.95, 0.42, 0.04, 1.0],
-    [0.12, 0.42, 1.0, 1.0],
-    [0.25, 0.85, 0.2, 1.0],
-];
+pub use crate::ui::palette::LAYOUT_COLORS;
 
 /// Dashes per bone of the overlaid skeleton; dash k is drawn from layout k mod 3.
 pub const OVERLAY_DASHES: usize = 6;
@@ -367,7 +363,7 @@ impl FkSpeed {
         };
         if report.profile == "debug" {
             ui.colored_label(
-                egui::Color32::from_rgb(255, 70, 60),
+                crate::ui::palette::ERROR_RED,
                 "Debug build: these numbers mean nothing. Run kaiten built with --release.",
             );
         }
@@ -425,7 +421,7 @@ impl FkSpeed {
         ));
         if cfg!(debug_assertions) {
             ui.colored_label(
-                egui::Color32::from_rgb(255, 70, 60),
+                crate::ui::palette::ERROR_RED,
                 "Debug build: these times mean nothing.",
             );
         }
@@ -452,12 +448,12 @@ impl FkSpeed {
                 );
                 plot.line(
                     Line::new("gather", series(|t| t.pose.gather_secs))
-                        .color(egui::Color32::from_gray(150))
+                        .color(crate::ui::palette::SECONDARY_SERIES)
                         .width(1.0),
                 );
                 plot.line(
                     Line::new("draw prep", series(|t| t.draw_prep_secs))
-                        .color(egui::Color32::from_rgb(200, 120, 220))
+                        .color(crate::ui::palette::TERTIARY_SERIES)
                         .width(1.0),
                 );
             });
@@ -529,7 +525,7 @@ impl Demo for FkSpeed {
             }
         });
         if let Some(problem) = &self.problem {
-            ui.colored_label(egui::Color32::from_rgb(255, 70, 60), problem);
+            ui.colored_label(crate::ui::palette::ERROR_RED, problem);
         }
         ui.label("The pose from each layout, overlaid as alternating dashes:");
         for (i, layout) in Layout::ALL.iter().enumerate() {

@@ -16,11 +16,12 @@ use crate::anim::ik::{
     self, Chain, Effector, GimbalTrap, Param, Settings, Solution, Solver, millimetre, pose_ref,
 };
 use crate::mocap::{Motion, Pose, Skeleton, procedural};
-use crate::render::draw::{EULER_RED, EXPMAP_WHITE, INCREMENTAL_BLUE, MeshKind, SELECTED};
+use crate::render::draw::MeshKind;
 use crate::render::{DrawData, Ray};
-use crate::rotation::RotVec;
-use crate::rotation::rotvec::unwrap_rotvecs;
-use crate::ui::fcurves::CURVE_COLORS;
+use crate::ui::fcurves::{Channels, ParamTrack, track_plots};
+use crate::ui::palette::{
+    self, EULER_RED, EXPMAP_WHITE, HANDLE_GREEN, INCREMENTAL_BLUE, SELECTED, egui_color,
+};
 use crate::ui::{Readout, Timeline};
 use egui_plot::{Line, Plot, PlotPoints, Points};
 use glam::{DVec3, Mat4, Quat, Vec3};
@@ -33,9 +34,6 @@ const LANES: [(Param, &str, [f32; 4]); 3] = [
     (Param::Euler, "Euler", EULER_RED),
     (Param::ExpMap, "expmap", EXPMAP_WHITE),
 ];
-
-/// Colour of the target handles.
-const HANDLE_GREEN: [f32; 4] = [0.2, 0.85, 0.35, 1.0];
 
 /// How many recent solves the F-curves keep (4 s at 60 Hz).
 const CURVE_SAMPLES: usize = 240;
@@ -163,7 +161,7 @@ impl IkDemo {
             .map(|j| j.parent)
             .chain(skel.end_sites.iter().map(|e| Some(e.parent)))
             .collect();
-        self.joint_radius = skel.body_height() * 0.012;
+        self.joint_radius = skel.body_height() * palette::JOINT_RADIUS_FACTOR;
         self.trap = ik::gimbal_trap(skel);
         self.chain_root = skel.find(CHAIN_ROOT).unwrap_or(0);
         self.selected_joint = skel.find("LeftArm").unwrap_or(0);
@@ -405,23 +403,17 @@ impl IkDemo {
                     // Markers too: a stalled solve (0 iterations) is a single point.
                     plot.points(
                         Points::new(lane.name, PlotPoints::from(points.clone()))
-                            .color(color32(lane.color))
+                            .color(egui_color(lane.color))
                             .radius(3.0),
                     );
                     plot.line(
                         Line::new(lane.name, PlotPoints::from(points))
-                            .color(color32(lane.color))
+                            .color(egui_color(lane.color))
                             .width(2.0),
                     );
                 }
             });
     }
-}
-
-/// An sRGB-ish egui colour for a linear draw colour (the plots match the 3D skeletons).
-fn color32(c: [f32; 4]) -> egui::Color32 {
-    let [r, g, b] = [c[0], c[1], c[2]].map(|x| (x.clamp(0.0, 1.0).powf(1.0 / 2.2) * 255.0) as u8);
-    egui::Color32::from_rgb(r, g, b)
 }
 
 impl Demo for IkDemo {
@@ -454,11 +446,11 @@ impl Demo for IkDemo {
         if self.start == Start::Trap
             && let Some(trap) = &self.trap
         {
-            ui.colored_label(egui::Color32::from_rgb(255, 190, 40), trap.explanation);
+            ui.colored_label(palette::WARNING_AMBER, trap.explanation);
         }
         ui.checkbox(&mut self.show_blue, "blue: incremental q·exp(δ) (B)");
         if let Some(e) = &self.error {
-            ui.colored_label(egui::Color32::from_rgb(255, 110, 90), e);
+            ui.colored_label(palette::ERROR_RED, e);
         }
         let skel = &self.motion.skeleton;
         ui.label(format!(
@@ -492,70 +484,28 @@ impl Demo for IkDemo {
             skel.joints[joint].name, CURVE_SAMPLES
         ));
         let conv = ik::joint_convention(skel, joint);
-        let plots: Vec<(&Lane, String, [String; 3])> = self
+        let tracks: Vec<ParamTrack> = self
             .lanes
             .iter()
             .filter(|l| l.param != Param::Incremental && self.visible(l.param, shared))
-            .map(|l| match l.param {
-                Param::Euler => (
-                    l,
-                    format!("red: Euler {conv} angles (°)"),
-                    conv.axes.map(|a| a.letter().to_string()),
-                ),
-                _ => (
-                    l,
-                    "white: expmap rotation vector (°)".into(),
-                    ["x", "y", "z"].map(String::from),
-                ),
+            .map(|l| {
+                let samples = l.curve.iter().copied().collect();
+                match l.param {
+                    Param::Euler => ParamTrack::new(
+                        format!("red: Euler {conv} angles (°)"),
+                        Channels::Euler(conv),
+                        samples,
+                    ),
+                    _ => ParamTrack::new(
+                        "white: expmap rotation vector (°)",
+                        Channels::RotVec,
+                        samples,
+                    )
+                    .unwrapped(),
+                }
             })
             .collect();
-        let width = ui.available_width() / plots.len().max(1) as f32;
-        let height = ui.available_height().max(80.0);
-        ui.horizontal(|ui| {
-            for (lane, title, labels) in plots {
-                let mut samples: Vec<(f64, [f64; 3])> = lane.curve.iter().copied().collect();
-                if lane.param != Param::Euler {
-                    // Rotation vectors come back with |v| ≤ 180°; make the curve continuous.
-                    let mut v: Vec<RotVec> = samples
-                        .iter()
-                        .map(|(_, d)| RotVec(DVec3::from_array(*d).map(f64::to_radians)))
-                        .collect();
-                    unwrap_rotvecs(&mut v);
-                    for (s, r) in samples.iter_mut().zip(v) {
-                        s.1 = r.0.map(f64::to_degrees).to_array();
-                    }
-                }
-                ui.vertical(|ui| {
-                    ui.set_width(width - 8.0);
-                    ui.label(&title);
-                    Plot::new(title.as_str())
-                        .height(height - 24.0)
-                        .legend(egui_plot::Legend::default())
-                        .allow_scroll(false)
-                        .show(ui, |plot| {
-                            for (k, label) in labels.iter().enumerate() {
-                                let points: Vec<[f64; 2]> =
-                                    samples.iter().map(|(t, v)| [*t, v[k]]).collect();
-                                let axis = ["X", "Y", "Z"]
-                                    .iter()
-                                    .position(|a| a.eq_ignore_ascii_case(label))
-                                    .unwrap_or(k);
-                                // Position in the label keeps a proper order's (ZXZ) curves apart.
-                                let name = if lane.param == Param::Euler {
-                                    format!("{label} ({})", k + 1)
-                                } else {
-                                    label.clone()
-                                };
-                                plot.line(
-                                    Line::new(name, PlotPoints::from(points))
-                                        .color(CURVE_COLORS[axis])
-                                        .width(1.5),
-                                );
-                            }
-                        });
-                });
-            }
-        });
+        track_plots(ui, &tracks, None);
     }
 
     fn scene(&self, draw: &mut DrawData, shared: &Shared) {

@@ -13,11 +13,11 @@
 //! a ghost bunny following it beside the slerp bunny (Euler, expmap or both).
 
 use super::{BUNNY, CENTRE, Demo, NOSE_IN_MODEL, Shared, egui_color};
-use crate::render::draw::{EULER_RED, EXPMAP_WHITE};
 use crate::render::{DrawData, Ray};
 use crate::rotation::interpolate::{lerp_euler, lerp_expmap};
 use crate::rotation::quat::{angle_between, nlerp, slerp};
 use crate::rotation::{Axis, EulerConvention, unwrap_sequence};
+use crate::ui::palette::{self, EULER_RED, EXPMAP_WHITE, SELECTED};
 use crate::ui::{Readout, Timeline};
 use egui_plot::{Line, Plot, PlotPoints, VLine};
 use glam::{DQuat, DVec3, Vec3};
@@ -65,8 +65,8 @@ impl Method {
     /// Colour (linear): Euler red and expmap white as in the talk.
     fn color(self) -> [f32; 4] {
         match self {
-            Method::Slerp => [1.0, 0.72, 0.1, 1.0],
-            Method::Nlerp => [0.2, 0.75, 1.0, 1.0],
+            Method::Slerp => palette::SLERP_AMBER,
+            Method::Nlerp => palette::NLERP_CYAN,
             Method::Euler => EULER_RED,
             Method::Expmap => EXPMAP_WHITE,
         }
@@ -286,7 +286,7 @@ impl Demo for Interpolation {
                             .width(if m == Method::Slerp { 3.0 } else { 1.5 }),
                     );
                 }
-                plot.vline(VLine::new("", t).color(egui::Color32::from_gray(220)));
+                plot.vline(VLine::new("", t).color(palette::PLAYHEAD));
             });
     }
 
@@ -298,16 +298,20 @@ impl Demo for Interpolation {
             .into_iter()
             .filter(|&m| Self::ghosted(m, shared))
         {
-            let [r, g, b, _] = m.color();
-            super::bunny(draw, self.at(m, t), CENTRE, [r, g, b, 0.3]);
+            super::bunny(
+                draw,
+                self.at(m, t),
+                CENTRE,
+                palette::with_alpha(m.color(), 0.3),
+            );
         }
         for (k, &key) in self.keys.iter().enumerate() {
-            let shade = if k == 0 { 0.55 } else { 0.9 };
-            super::bunny(draw, key, CENTRE, [shade, shade, shade, 0.18]);
+            let shade = palette::KEY_GREYS[usize::from(k > 0)];
+            super::bunny(draw, key, CENTRE, palette::grey(shade, 0.18));
             let color = if self.dragging == Some(k) {
-                crate::render::draw::SELECTED
+                SELECTED
             } else {
-                [shade, shade, shade, 1.0]
+                palette::grey(shade, 1.0)
             };
             super::sphere(draw, Self::nose(key), HANDLE_RADIUS, color);
         }

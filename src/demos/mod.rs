@@ -30,8 +30,10 @@ use glam::{DQuat, DVec3, Mat4, Vec3};
 
 /// Where the bunny demos put their subject (above the grid).
 pub const CENTRE: Vec3 = Vec3::new(0.0, 1.2, 0.0);
-/// The bunny's own colour (linear).
-pub const BUNNY: [f32; 4] = [0.78, 0.72, 0.62, 1.0];
+/// The bunny's own colour (linear), from the palette.
+pub use crate::ui::palette::BUNNY;
+/// Linear → egui colour, from the palette (demos call it as `super::egui_color`).
+pub use crate::ui::palette::egui_color;
 /// The tip of the bunny's nose in its model space (the bundled mesh, normalised to a unit
 /// sphere, faces −X): the point whose path the interpolation and averaging demos trace.
 pub const NOSE_IN_MODEL: DVec3 = DVec3::new(-0.746, 0.140, 0.212);
@@ -69,7 +71,7 @@ pub fn sphere(draw: &mut DrawData, centre: Vec3, radius: f32, color: [f32; 4]) {
 
 /// The translucent sphere the nose paths and dots of a demo lie on.
 pub fn nose_sphere(draw: &mut DrawData, radius: f32) {
-    sphere(draw, CENTRE, radius, [0.35, 0.4, 0.5, 0.07]);
+    sphere(draw, CENTRE, radius, crate::ui::palette::NOSE_SPHERE);
 }
 
 /// A combo box of the 24 Euler conventions (`id` keeps two on one screen apart); true if the
@@ -130,11 +132,6 @@ pub(crate) fn readout(demo: &dyn Demo, label: &str) -> f64 {
         .find(|r| r.label.starts_with(label))
         .map(|r| r.value)
         .unwrap_or_else(|| panic!("no readout starting {label:?}"))
-}
-
-/// A linear RGBA colour as egui's (sRGB) colour, so plots and 2D views match the 3D ghosts.
-pub fn egui_color(linear: [f32; 4]) -> egui::Color32 {
-    egui::Rgba::from_rgb(linear[0], linear[1], linear[2]).into()
 }
 
 /// State of the shell that every demo may read.

@@ -5,8 +5,9 @@
 use super::{Demo, Shared};
 use crate::anim::fk;
 use crate::mocap::{Channel, Joint, Motion, PoseRef, Wrap, procedural};
-use crate::render::{DrawData, Ray, draw::EXPMAP_WHITE};
+use crate::render::{DrawData, Ray};
 use crate::rotation::{Axis, EulerConvention};
+use crate::ui::palette::{EXPMAP_WHITE, JOINT_RADIUS_FACTOR};
 use crate::ui::{FCurvePanel, Readout, Timeline};
 use glam::{DQuat, Vec3};
 
@@ -74,7 +75,7 @@ impl MotionViewer {
     fn refresh(&mut self) {
         let skeleton = &self.motion.skeleton;
         self.parents = skeleton.point_parents();
-        self.joint_radius = skeleton.body_height() * 0.012;
+        self.joint_radius = skeleton.body_height() * JOINT_RADIUS_FACTOR;
         self.timeline = Timeline::new(self.motion.clip.duration_secs());
         self.select(0);
         self.generation += 1;

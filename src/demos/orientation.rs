@@ -12,10 +12,10 @@
 
 use super::{BUNNY, CENTRE, Demo, Shared, egui_color};
 use crate::render::DrawData;
-use crate::render::draw::SELECTED;
 use crate::rotation::quat::{angle_between, canonical, unwrap_hemispheres};
 use crate::rotation::{Axis, EulerConvention};
 use crate::ui::fcurves::Curves;
+use crate::ui::palette::{self, CURVE_COLORS, PAIR_CYAN, PAIR_ORANGE, SELECTED};
 use crate::ui::{FCurvePanel, Readout, Timeline};
 use egui_plot::{Line, Plot, PlotPoints, VLine};
 use glam::{DQuat, DVec3, Vec3};
@@ -32,8 +32,8 @@ const TURN_SECS: f64 = 1.5;
 const A_POS: Vec3 = Vec3::new(-2.6, 1.2, 0.0);
 const B_POS: Vec3 = Vec3::new(2.6, 1.2, 0.0);
 /// Colours of A and B (linear), in 3D and 2D.
-const A_COLOR: [f32; 4] = [1.0, 0.45, 0.1, 1.0];
-const B_COLOR: [f32; 4] = [0.1, 0.7, 1.0, 1.0];
+const A_COLOR: [f32; 4] = PAIR_ORANGE;
+const B_COLOR: [f32; 4] = PAIR_CYAN;
 /// The Euler convention the curves open in.
 const XYZ: EulerConvention = EulerConvention::intrinsic([Axis::X, Axis::Y, Axis::Z]);
 
@@ -163,17 +163,17 @@ impl OrientationDemo {
         let rect = response.rect;
         let c = rect.center();
         let r = size * 0.45;
-        painter.circle_stroke(c, r, egui::Stroke::new(1.5, egui::Color32::from_gray(150)));
+        painter.circle_stroke(c, r, egui::Stroke::new(1.5, palette::FIGURE_STROKE));
         painter.line_segment(
             [c, c + egui::vec2(r * 1.05, 0.0)],
-            egui::Stroke::new(1.0, egui::Color32::from_gray(90)),
+            egui::Stroke::new(1.0, palette::FIGURE_GUIDE),
         );
         painter.text(
             c + egui::vec2(r * 1.05, -8.0),
             egui::Align2::RIGHT_BOTTOM,
             "0°",
             egui::FontId::proportional(12.0),
-            egui::Color32::from_gray(150),
+            palette::FIGURE_STROKE,
         );
         for (deg, color, name) in [(self.a_deg, A_COLOR, "A"), (self.b_deg, B_COLOR, "B")] {
             let color = egui_color(color);
@@ -216,12 +216,6 @@ impl OrientationDemo {
         });
         let qs = plotted_quats(self.continuous);
         let dt = 1.0 / SAMPLES_PER_SEC;
-        let colors = [
-            egui::Color32::from_rgb(235, 80, 70),
-            egui::Color32::from_rgb(90, 200, 80),
-            egui::Color32::from_rgb(80, 140, 255),
-            egui::Color32::from_gray(220),
-        ];
         Plot::new("orientation quaternion")
             .height((ui.available_height() - 4.0).max(60.0))
             .legend(egui_plot::Legend::default())
@@ -237,13 +231,12 @@ impl OrientationDemo {
                         .collect();
                     plot.line(
                         Line::new(*name, PlotPoints::from(points))
-                            .color(colors[k])
+                            .color(CURVE_COLORS[k])
                             .width(1.5),
                     );
                 }
                 plot.vline(
-                    VLine::new("", f64::from(self.timeline.time_secs))
-                        .color(egui::Color32::from_gray(220)),
+                    VLine::new("", f64::from(self.timeline.time_secs)).color(palette::PLAYHEAD),
                 );
             });
     }

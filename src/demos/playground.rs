@@ -12,10 +12,10 @@
 
 use super::{BUNNY, CENTRE, Demo, Shared};
 use crate::render::DrawData;
-use crate::render::draw::{EXPMAP_WHITE, SELECTED};
 use crate::rotation::compare::{Cost, Describes, TABLE};
 use crate::rotation::{Axis, AxisAngle, EulerConvention, LogQuat, RotVec};
 use crate::ui::Readout;
+use crate::ui::palette::{self, EXPMAP_WHITE, SELECTED};
 use glam::{DMat3, DQuat, DVec3};
 use std::hint::black_box;
 use std::time::Instant;
@@ -480,11 +480,11 @@ impl Demo for Playground {
         let locked = self.slider_axes_angle_deg() < LOCK_WARN_DEG;
         let (color, text) = if locked {
             (
-                egui::Color32::from_rgb(255, 170, 30),
+                palette::LOCK_ORANGE,
                 "GIMBAL LOCK: sliders 1 and 3 turn the same axis",
             )
         } else {
-            (egui::Color32::from_gray(120), "no gimbal lock")
+            (palette::QUIET_TEXT, "no gimbal lock")
         };
         ui.colored_label(color, egui::RichText::new(text).strong());
         ui.horizontal(|ui| {

@@ -10,8 +10,9 @@
 //!    per pose), unwrapped ones are straight (rotation, 720° is not 0°).
 
 use super::{BUNNY, CENTRE, Demo, Shared};
-use crate::render::{DrawData, draw::SELECTED};
+use crate::render::DrawData;
 use crate::rotation::{Axis, EulerConvention};
+use crate::ui::palette::{SELECTED, START_GHOST};
 use crate::ui::{FCurvePanel, Readout, Timeline};
 use glam::{DQuat, DVec3};
 use std::f64::consts::TAU;
@@ -163,7 +164,7 @@ impl Demo for Quiz {
         draw.grid_spacing = Some(0.5);
         super::bunny(draw, self.rotation, CENTRE, BUNNY);
         // A ghost of the starting orientation, so the rotation so far can be read off.
-        super::bunny(draw, glam::DQuat::IDENTITY, CENTRE, [0.45, 0.6, 0.9, 0.22]);
+        super::bunny(draw, glam::DQuat::IDENTITY, CENTRE, START_GHOST);
         super::gimbal(draw, CENTRE, 1.55, self.curves.convention, self.rotation);
         if let Some(axis) = MOTIONS[self.motion].axis {
             let axis = axis.normalize().as_vec3();

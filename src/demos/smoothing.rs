@@ -14,14 +14,13 @@
 //! filter averages across the jumps and the red body flips over, while the blue one follows the
 //! original.
 
-use super::comparison::{
-    EULER, EXPMAP_BLUE, NOISY_AMBER, ORIGINAL_GREY, QUAT_GREEN, Source, Worker, swatch,
-};
+use super::comparison::{Source, Worker, swatch};
 use super::{Demo, Shared, comparison::Lineup, egui_color};
 use crate::anim::curves::{Space, joint_convention, joint_rotations};
 use crate::anim::smoothing::{Filter, Kernel, Smoothed, SmoothingSession};
 use crate::mocap::Motion;
 use crate::render::{DrawData, Ray};
+use crate::ui::palette::{EULER_RED, EXPMAP_FILTERED_BLUE, NOISY_AMBER, ORIGINAL_GREY, QUAT_GREEN};
 use crate::ui::{Readout, Timeline, Track, TrackComparison};
 use std::sync::Arc;
 
@@ -124,8 +123,8 @@ fn space_label(space: Space) -> &'static str {
 /// Colour of a smoothing space's skeleton.
 fn space_color(space: Space) -> [f32; 4] {
     match space {
-        Space::Euler | Space::EulerUnwrapped => EULER,
-        Space::Expmap => EXPMAP_BLUE,
+        Space::Euler | Space::EulerUnwrapped => EULER_RED,
+        Space::Expmap => EXPMAP_FILTERED_BLUE,
         Space::Quat => QUAT_GREEN,
     }
 }
@@ -284,14 +283,14 @@ impl SmoothingDemo {
             ui.label("original (clean)");
         });
         ui.horizontal(|ui| {
-            swatch(ui, EULER);
+            swatch(ui, EULER_RED);
             ui.selectable_value(&mut s.euler_space, Space::Euler, "raw Euler")
                 .on_hover_text("each channel as extracted frame by frame: jumps at ±180° are filtered like motion");
             ui.selectable_value(&mut s.euler_space, Space::EulerUnwrapped, "unwrapped Euler")
                 .on_hover_text("Blender's Euler filter first, then each channel");
         });
         ui.horizontal(|ui| {
-            swatch(ui, EXPMAP_BLUE);
+            swatch(ui, EXPMAP_FILTERED_BLUE);
             ui.label("expmap: Lee & Shin 2002")
                 .on_hover_text("filters the logs of frame-to-frame displacements and integrates back: stays on the rotation group, independent of coordinates");
         });

@@ -1,6 +1,7 @@
 //! Per-frame draw data: what demos push for the renderers, with builders for skeletons, the
 //! ground grid, axes and the gimbal gizmo.
 
+use crate::ui::palette;
 use glam::{Mat4, Quat, Vec2, Vec3};
 use std::sync::Arc;
 
@@ -87,20 +88,9 @@ pub struct DrawData {
     pub grid_offset: Vec2,
 }
 
-/// The skeleton colour of expmap results (the talk's white).
-pub const EXPMAP_WHITE: [f32; 4] = [0.92, 0.92, 0.90, 1.0];
-/// The skeleton colour of Euler results (the talk's red).
-pub const EULER_RED: [f32; 4] = [0.85, 0.12, 0.10, 1.0];
-/// The skeleton colour of the incremental quaternion + expmap results (the optional third form).
-pub const INCREMENTAL_BLUE: [f32; 4] = [0.2, 0.4, 1.0, 1.0];
-/// Highlight of a selected joint or handle.
-pub const SELECTED: [f32; 4] = [1.0, 0.75, 0.1, 1.0];
-/// X, Y, Z axis colours (linear).
-pub const AXIS_COLORS: [[f32; 4]; 3] = [
-    [0.9, 0.1, 0.08, 1.0],
-    [0.15, 0.75, 0.1, 1.0],
-    [0.1, 0.3, 1.0, 1.0],
-];
+/// The viewer's own colours (selection highlight, axes), from the one palette. The talk's
+/// colours (white expmap, red Euler, ...) are not render's: a demo passes them in.
+pub use crate::ui::palette::{AXIS_COLORS, SELECTED};
 
 impl DrawData {
     /// Adds a mesh instance.
@@ -280,9 +270,9 @@ pub(super) fn grid_segments(half_cells: i32, spacing: f32, offset: Vec2) -> Vec<
     for i in -half_cells..=half_cells {
         let v = i as f32 * spacing;
         let (color_x, color_z, width_px) = if i == 0 && offset == Vec2::ZERO {
-            ([0.5, 0.08, 0.06, 1.0], [0.06, 0.12, 0.5, 1.0], 2.0)
+            (palette::GRID_X_AXIS, palette::GRID_Z_AXIS, 2.0)
         } else {
-            ([0.09, 0.09, 0.1, 1.0], [0.09, 0.09, 0.1, 1.0], 1.0)
+            (palette::GRID_LINE, palette::GRID_LINE, 1.0)
         };
         lines.push(LineSegment {
             a: Vec3::new(-extent, 0.0, v) + shift,

@@ -10,6 +10,7 @@
 
 use super::Representation;
 use super::fcurves::Curves;
+use super::palette;
 use crate::rotation::EulerConvention;
 use egui_plot::{Line, Plot, PlotPoint, PlotPoints, VLine};
 use glam::{DQuat, DVec3};
@@ -136,10 +137,7 @@ impl TrackComparison {
                                             .width(1.4),
                                     );
                                 }
-                                plot.vline(
-                                    VLine::new("", playhead_secs)
-                                        .color(egui::Color32::from_gray(220)),
-                                );
+                                plot.vline(VLine::new("", playhead_secs).color(palette::PLAYHEAD));
                             });
                     });
                 }

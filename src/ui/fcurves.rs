@@ -6,7 +6,13 @@
 //! a spin jumps at ±180°); "unwrapped" is the same orientations made continuous
 //! ([`unwrap_sequence`] for Euler, [`unwrap_rotvecs`] for the rotation vector), i.e. the
 //! rotation rather than the orientation.
+//!
+//! The plotting itself is [`track_plots`]: one plot per [`ParamTrack`] (three parameters of
+//! one joint over time, Euler angles or a rotation vector), side by side. The panel feeds it
+//! the curves it extracts from rotations; a demo that has parameters already (the IK solvers')
+//! hands its tracks to it directly.
 
+use super::palette::{self, CURVE_COLORS};
 use crate::rotation::rotvec::unwrap_rotvecs;
 use crate::rotation::{EulerConvention, RotVec, unwrap_sequence};
 use egui_plot::{Line, Plot, PlotPoints, VLine};
@@ -97,12 +103,115 @@ impl Curves {
     }
 }
 
-/// X, Y, Z curve colours (as the 3D axes); demos plotting their own curves use them too.
-pub const CURVE_COLORS: [egui::Color32; 3] = [
-    egui::Color32::from_rgb(235, 80, 70),
-    egui::Color32::from_rgb(90, 200, 80),
-    egui::Color32::from_rgb(80, 140, 255),
-];
+/// What the three parameters of a [`ParamTrack`] are.
+#[derive(Clone, Copy, Debug, PartialEq, Eq)]
+pub enum Channels {
+    /// Euler angles of this convention, in its axis order.
+    Euler(EulerConvention),
+    /// A rotation vector's x, y, z.
+    RotVec,
+}
+
+impl Channels {
+    /// Curve names: the axis letter and, for Euler angles, the position (which keeps the two
+    /// curves of a proper order such as ZXZ apart); x, y, z for a rotation vector.
+    pub fn names(self) -> [String; 3] {
+        match self {
+            Channels::Euler(conv) => {
+                let [a, b, c] = conv.axes;
+                [(a, 1), (b, 2), (c, 3)].map(|(axis, k)| format!("{} ({k})", axis.letter()))
+            }
+            Channels::RotVec => ["x", "y", "z"].map(String::from),
+        }
+    }
+
+    /// Which of X, Y, Z each curve is about (its colour in [`CURVE_COLORS`]).
+    pub fn axes(self) -> [usize; 3] {
+        match self {
+            Channels::Euler(conv) => conv.axes.map(|a| a as usize),
+            Channels::RotVec => [0, 1, 2],
+        }
+    }
+}
+
+/// A parameter track: one plot's worth, the three parameters of one joint (degrees) over time.
+#[derive(Clone, Debug, PartialEq)]
+pub struct ParamTrack {
+    /// The plot's title.
+    pub title: String,
+    /// What the parameters are (names and colours of the curves).
+    pub channels: Channels,
+    /// (time, the three parameters in degrees), oldest first.
+    pub samples: Vec<(f64, [f64; 3])>,
+}
+
+impl ParamTrack {
+    /// A track of `samples` titled `title`.
+    pub fn new(
+        title: impl Into<String>,
+        channels: Channels,
+        samples: Vec<(f64, [f64; 3])>,
+    ) -> Self {
+        Self {
+            title: title.into(),
+            channels,
+            samples,
+        }
+    }
+
+    /// The track made continuous where it is a rotation vector: solvers and extraction give
+    /// |v| ≤ 180°, so a spin jumps; [`unwrap_rotvecs`] takes the equivalent vector nearest the
+    /// previous one. Euler tracks are returned as they are.
+    pub fn unwrapped(mut self) -> Self {
+        if self.channels == Channels::RotVec {
+            let mut v: Vec<RotVec> = self
+                .samples
+                .iter()
+                .map(|(_, d)| RotVec(DVec3::from_array(*d).map(f64::to_radians)))
+                .collect();
+            unwrap_rotvecs(&mut v);
+            for (s, r) in self.samples.iter_mut().zip(v) {
+                s.1 = r.0.map(f64::to_degrees).to_array();
+            }
+        }
+        self
+    }
+}
+
+/// The plots of `tracks` side by side, filling the space left (three curves each, coloured by
+/// axis, with a legend), and a playhead at `playhead_secs` if given.
+pub fn track_plots(ui: &mut egui::Ui, tracks: &[ParamTrack], playhead_secs: Option<f64>) {
+    let width = ui.available_width() / tracks.len().max(1) as f32;
+    let height = ui.available_height().max(80.0);
+    ui.horizontal(|ui| {
+        for track in tracks {
+            ui.vertical(|ui| {
+                ui.set_width(width - 8.0);
+                ui.label(&track.title);
+                Plot::new(track.title.as_str())
+                    .height(height - 24.0)
+                    .legend(egui_plot::Legend::default())
+                    .allow_scroll(false)
+                    .show(ui, |plot| {
+                        let axes = track.channels.axes();
+                        for (k, name) in track.channels.names().into_iter().enumerate() {
+                            let points: Vec<[f64; 2]> =
+                                track.samples.iter().map(|(t, v)| [*t, v[k]]).collect();
+                            plot.line(
+                                Line::new(name, PlotPoints::from(points))
+                                    .color(CURVE_COLORS[axes[k]])
+                                    .width(1.5),
+                            );
+                        }
+                        if let Some(t) = playhead_secs {
+                            // An empty name keeps the playhead out of the legend.
+                            plot.vline(VLine::new("", t).color(palette::PLAYHEAD));
+                        }
+                    });
+            });
+        }
+    });
+}
 
 /// Settings and a cache of the curves of the track on show.
 #[derive(Clone, Debug)]
@@ -177,70 +286,74 @@ impl FCurvePanel {
         let curves = self.curves(key, dt_secs, rotations);
         if curves.gimbal_lock_samples > 0 && representation.shows_euler() {
             ui.colored_label(
-                egui::Color32::from_rgb(255, 190, 40),
+                palette::WARNING_AMBER,
                 format!("gimbal lock at {} samples", curves.gimbal_lock_samples),
             );
         }
-        let plots: Vec<(&str, &[DVec3], [String; 3])> = [
+        let samples = |values: &[DVec3]| -> Vec<(f64, [f64; 3])> {
+            curves
+                .times_secs
+                .iter()
+                .zip(values)
+                .map(|(&t, v)| (t, v.to_array()))
+                .collect()
+        };
+        let tracks: Vec<ParamTrack> = [
             representation.shows_euler().then(|| {
-                // Position in the label keeps the two curves of a proper order (ZXZ) apart.
-                let [a, b, c] = convention.axes;
-                let names =
-                    [(a, 1), (b, 2), (c, 3)].map(|(axis, k)| format!("{} ({k})", axis.letter()));
-                ("Euler angles (°)", curves.euler_deg.as_slice(), names)
+                ParamTrack::new(
+                    "Euler angles (°)",
+                    Channels::Euler(convention),
+                    samples(&curves.euler_deg),
+                )
             }),
             representation.shows_expmap().then(|| {
-                (
+                ParamTrack::new(
                     "expmap: rotation vector (°)",
-                    curves.rotvec_deg.as_slice(),
-                    ["x".into(), "y".into(), "z".into()],
+                    Channels::RotVec,
+                    samples(&curves.rotvec_deg),
                 )
             }),
         ]
         .into_iter()
         .flatten()
         .collect();
-        let width = ui.available_width() / plots.len().max(1) as f32;
-        let height = ui.available_height().max(80.0);
-        ui.horizontal(|ui| {
-            for (name, values, labels) in plots {
-                ui.vertical(|ui| {
-                    ui.set_width(width - 8.0);
-                    ui.label(name);
-                    Plot::new(name)
-                        .height(height - 24.0)
-                        .legend(egui_plot::Legend::default())
-                        .allow_scroll(false)
-                        .show(ui, |plot| {
-                            for (k, label) in labels.iter().enumerate() {
-                                let points: Vec<[f64; 2]> = curves
-                                    .times_secs
-                                    .iter()
-                                    .zip(values)
-                                    .map(|(&t, v)| [t, v[k]])
-                                    .collect();
-                                plot.line(
-                                    Line::new(label.as_str(), PlotPoints::from(points))
-                                        .color(CURVE_COLORS[label_axis(label)])
-                                        .width(1.5),
-                                );
-                            }
-                            // An empty name keeps the playhead out of the legend.
-                            plot.vline(
-                                VLine::new("", playhead_secs).color(egui::Color32::from_gray(220)),
-                            );
-                        });
-                });
-            }
-        });
+        track_plots(ui, &tracks, Some(playhead_secs));
     }
 }
 
-/// Axis index of a curve label ("x"/"X" → 0, ...), for its colour.
-fn label_axis(label: &str) -> usize {
-    match label.chars().next().map(|c| c.to_ascii_uppercase()) {
-        Some('Y') => 1,
-        Some('Z') => 2,
-        _ => 0,
+#[cfg(test)]
+mod tests {
+    use super::*;
+    use crate::rotation::Axis;
+
+    #[test]
+    fn euler_channels_name_and_colour_by_axis_and_position() {
+        let zxz = EulerConvention::intrinsic([Axis::Z, Axis::X, Axis::Z]);
+        let c = Channels::Euler(zxz);
+        assert_eq!(c.names(), ["Z (1)", "X (2)", "Z (3)"].map(String::from));
+        assert_eq!(c.axes(), [2, 0, 2]);
+        assert_eq!(Channels::RotVec.axes(), [0, 1, 2]);
+    }
+
+    #[test]
+    fn rotvec_tracks_unwrap_across_the_half_turn() {
+        // A spin about z through 180°: extraction flips to −179°, the unwrapped track goes on.
+        let track = ParamTrack::new(
+            "spin",
+            Channels::RotVec,
+            vec![(0.0, [0.0, 0.0, 178.0]), (1.0, [0.0, 0.0, -179.0])],
+        )
+        .unwrapped();
+        assert!(
+            (track.samples[1].1[2] - 181.0).abs() < 1e-6,
+            "{:?}",
+            track.samples
+        );
+        let euler = ParamTrack::new(
+            "e",
+            Channels::Euler(EulerConvention::intrinsic([Axis::X, Axis::Y, Axis::Z])),
+            vec![(0.0, [0.0, 0.0, 178.0]), (1.0, [0.0, 0.0, -179.0])],
+        );
+        assert_eq!(euler.clone().unwrapped(), euler);
     }
 }

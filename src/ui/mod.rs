@@ -1,8 +1,11 @@
-//! egui widgets shared by the demos and the shell: the F-curve panel (egui_plot), the timeline
-//! and readouts. No wgpu here; the 3D view is an egui image the shell places.
+//! egui widgets shared by the demos and the shell: the F-curve panel (egui_plot), the 2D plane
+//! canvas, the timeline, readouts, and the palette every colour comes from. No wgpu here; the
+//! 3D view is an egui image the shell places.
 
 pub mod compare;
 pub mod fcurves;
+pub mod palette;
+pub mod plane;
 pub mod readouts;
 pub mod timeline;
 
