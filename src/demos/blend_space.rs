@@ -377,7 +377,7 @@ impl BlendSpaceDemo {
         let painter = &canvas.painter;
         let plane_points = layout.points().to_vec();
         let points: Vec<Pos2> = plane_points.iter().map(|&p| canvas.to_screen(p)).collect();
-        let edge = Stroke::new(1.0, Color32::from_white_alpha(70));
+        let edge = Stroke::new(1.0, palette::PLANE_EDGE);
         if self.scheme == WeightScheme::Barycentric {
             for [a, b, c] in layout.triangles() {
                 for (i, j) in [(a, b), (b, c), (c, a)] {
@@ -386,7 +386,7 @@ impl BlendSpaceDemo {
             }
         }
         let hull: Vec<DVec2> = layout.hull().iter().map(|&i| plane_points[i]).collect();
-        canvas.closed_path(&hull, Stroke::new(1.5, Color32::from_white_alpha(150)));
+        canvas.closed_path(&hull, Stroke::new(1.5, palette::PLANE_HULL));
         if self.animate {
             let path: Vec<DVec2> = (0..=64)
                 .map(|k| self.preset.path(&self.space, f64::from(k) * 0.25))
@@ -397,7 +397,7 @@ impl BlendSpaceDemo {
         for (i, (s, &p)) in self.space.sequences().iter().zip(&points).enumerate() {
             let w = self.weights.get(i).copied().unwrap_or(0.0) as f32;
             if w > 0.0 {
-                painter.circle_filled(p, 4.0 + 9.0 * w, Color32::from_white_alpha(60));
+                painter.circle_filled(p, 4.0 + 9.0 * w, palette::PLANE_HALO);
             }
             let picked = i == self.heat_sequence;
             let fill = if picked {

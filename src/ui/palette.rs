@@ -125,6 +125,12 @@ pub const PLANE_TEXT: Color32 = Color32::from_gray(190);
 pub const PLANE_FRAME: Color32 = Color32::from_gray(90);
 /// A point on a plane canvas.
 pub const PLANE_POINT: Color32 = Color32::from_gray(230);
+/// Edges between points on a plane canvas (a triangulation).
+pub const PLANE_EDGE: Color32 = white_alpha(70);
+/// The outline round the points on a plane canvas (a convex hull).
+pub const PLANE_HULL: Color32 = white_alpha(150);
+/// The halo of a point, sized by its weight.
+pub const PLANE_HALO: Color32 = white_alpha(60);
 /// The draggable marker on a plane canvas (the blend point).
 pub const PLANE_MARKER: Color32 = Color32::from_rgb(255, 80, 60);
 /// Stops of the heat ramp (dark blue → teal → yellow), sRGB.
@@ -133,6 +139,11 @@ pub const HEAT_STOPS: [[f32; 3]; 3] = [
     [20.0, 120.0, 130.0],
     [250.0, 215.0, 70.0],
 ];
+
+/// White at alpha `a` ([`Color32::from_white_alpha`], which is not const).
+const fn white_alpha(a: u8) -> Color32 {
+    Color32::from_rgba_premultiplied(a, a, a, a)
+}
 
 /// A linear RGBA colour as egui's (sRGB) colour, so plots and 2D views match the 3D ghosts.
 pub fn egui_color(linear: [f32; 4]) -> Color32 {
@@ -176,6 +187,11 @@ mod tests {
         assert_eq!(heat(1.0), Color32::from_rgb(250, 215, 70));
         assert_eq!(heat(-3.0), heat(0.0));
         assert_eq!(heat(0.5), Color32::from_rgb(20, 120, 130));
+    }
+
+    #[test]
+    fn white_alpha_is_eguis() {
+        assert_eq!(PLANE_HULL, Color32::from_white_alpha(150));
     }
 
     #[test]
