@@ -14,10 +14,10 @@ use super::{BUNNY, CENTRE, Demo, Shared, egui_color};
 use crate::render::DrawData;
 use crate::rotation::quat::{angle_between, canonical, unwrap_hemispheres};
 use crate::rotation::{Axis, EulerConvention};
-use crate::ui::fcurves::Curves;
+use crate::ui::fcurves::{Curves, Series, draw_series};
 use crate::ui::palette::{self, CURVE_COLORS, PAIR_CYAN, PAIR_ORANGE, SELECTED};
 use crate::ui::{FCurvePanel, Readout, Timeline};
-use egui_plot::{Line, Plot, PlotPoints, VLine};
+use egui_plot::{Plot, PlotPoint};
 use glam::{DQuat, DVec3, Vec3};
 
 /// Length of the spin.
@@ -216,29 +216,28 @@ impl OrientationDemo {
         });
         let qs = plotted_quats(self.continuous);
         let dt = 1.0 / SAMPLES_PER_SEC;
+        let names = ["x", "y", "z", "w"];
+        let points: [Vec<PlotPoint>; 4] = [0, 1, 2, 3].map(|k| {
+            qs.iter()
+                .enumerate()
+                .map(|(i, q)| PlotPoint::new(i as f64 * dt, q.to_array()[k]))
+                .collect()
+        });
+        let series: Vec<Series> = (0..4)
+            .map(|k| Series {
+                label: names[k],
+                color: CURVE_COLORS[k],
+                points: &points[k],
+            })
+            .collect();
+        let playhead = f64::from(self.timeline.time_secs);
         Plot::new("orientation quaternion")
             .height((ui.available_height() - 4.0).max(60.0))
             .legend(egui_plot::Legend::default())
             .include_y(-1.0)
             .include_y(1.0)
             .allow_scroll(false)
-            .show(ui, |plot| {
-                for (k, name) in ["x", "y", "z", "w"].iter().enumerate() {
-                    let points: Vec<[f64; 2]> = qs
-                        .iter()
-                        .enumerate()
-                        .map(|(i, q)| [i as f64 * dt, q.to_array()[k]])
-                        .collect();
-                    plot.line(
-                        Line::new(*name, PlotPoints::from(points))
-                            .color(CURVE_COLORS[k])
-                            .width(1.5),
-                    );
-                }
-                plot.vline(
-                    VLine::new("", f64::from(self.timeline.time_secs)).color(palette::PLAYHEAD),
-                );
-            });
+            .show(ui, |plot| draw_series(plot, &series, 1.5, Some(playhead)));
     }
 }
 

@@ -1,6 +1,7 @@
 //! Overlaid F-curves of one joint in several clips (an original and versions of it: noisy,
-//! filtered, reconstructed): one small plot per curve component, one colour per clip, a shared
-//! time axis and the playhead. Where [`super::FCurvePanel`] shows the three components of one
+//! filtered, reconstructed): one small plot per curve component, one colour per clip (one
+//! [`super::fcurves::Series`] each, drawn by [`super::fcurves::draw_series`] like every F-curve
+//! plot), a shared time axis and the playhead. Where [`super::FCurvePanel`] shows the three components of one
 //! track together, this shows one component of every track together, which is what a
 //! comparison needs.
 //!
@@ -9,10 +10,9 @@
 //! while a 2,752-frame CMU clip costs a few hundred points per curve instead of thousands.
 
 use super::Representation;
-use super::fcurves::Curves;
-use super::palette;
+use super::fcurves::{Curves, Series, draw_series};
 use crate::rotation::EulerConvention;
-use egui_plot::{Line, Plot, PlotPoint, PlotPoints, VLine};
+use egui_plot::{Plot, PlotPoint};
 use glam::{DQuat, DVec3};
 
 /// Buckets per curve when thinning (two points each).
@@ -129,15 +129,15 @@ impl TrackComparison {
                             .link_cursor(group, [true, false])
                             .allow_scroll(false)
                             .show(ui, |plot| {
-                                for p in prepared {
-                                    let points = if euler { &p.euler[k] } else { &p.rotvec[k] };
-                                    plot.line(
-                                        Line::new(p.label.as_str(), PlotPoints::Borrowed(points))
-                                            .color(p.color)
-                                            .width(1.4),
-                                    );
-                                }
-                                plot.vline(VLine::new("", playhead_secs).color(palette::PLAYHEAD));
+                                let series: Vec<Series> = prepared
+                                    .iter()
+                                    .map(|p| Series {
+                                        label: &p.label,
+                                        color: p.color,
+                                        points: if euler { &p.euler[k] } else { &p.rotvec[k] },
+                                    })
+                                    .collect();
+                                draw_series(plot, &series, 1.4, Some(playhead_secs));
                             });
                     });
                 }

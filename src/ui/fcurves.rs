@@ -15,7 +15,7 @@
 use super::palette::{self, CURVE_COLORS};
 use crate::rotation::rotvec::unwrap_rotvecs;
 use crate::rotation::{EulerConvention, RotVec, unwrap_sequence};
-use egui_plot::{Line, Plot, PlotPoints, VLine};
+use egui_plot::{Line, Plot, PlotPoint, PlotPoints, PlotUi, VLine};
 use glam::{DQuat, DVec3};
 
 /// Which rotation curves to show; one global switch (key E) that every demo reads.
@@ -178,6 +178,39 @@ impl ParamTrack {
     }
 }
 
+/// A named series of values over time in one colour: one curve of a plot (a parameter of a
+/// [`ParamTrack`], or one clip's component in a [`super::TrackComparison`]).
+#[derive(Clone, Copy, Debug)]
+pub struct Series<'a> {
+    /// Legend text.
+    pub label: &'a str,
+    /// Curve colour.
+    pub color: egui::Color32,
+    /// (time, value) points.
+    pub points: &'a [PlotPoint],
+}
+
+/// Draws `series` as lines `width` wide into `plot`, and a playhead at `playhead_secs` if
+/// given (with an empty name, which keeps it out of the legend). Every F-curve plot draws its
+/// curves through here.
+pub fn draw_series<'a>(
+    plot: &mut PlotUi<'a>,
+    series: &[Series<'a>],
+    width: f32,
+    playhead_secs: Option<f64>,
+) {
+    for s in series {
+        plot.line(
+            Line::new(s.label, PlotPoints::Borrowed(s.points))
+                .color(s.color)
+                .width(width),
+        );
+    }
+    if let Some(t) = playhead_secs {
+        plot.vline(VLine::new("", t).color(palette::PLAYHEAD));
+    }
+}
+
 /// The plots of `tracks` side by side, filling the space left (three curves each, coloured by
 /// axis, with a legend), and a playhead at `playhead_secs` if given.
 pub fn track_plots(ui: &mut egui::Ui, tracks: &[ParamTrack], playhead_secs: Option<f64>) {
@@ -185,6 +218,22 @@ pub fn track_plots(ui: &mut egui::Ui, tracks: &[ParamTrack], playhead_secs: Opti
     let height = ui.available_height().max(80.0);
     ui.horizontal(|ui| {
         for track in tracks {
+            let names = track.channels.names();
+            let points: [Vec<PlotPoint>; 3] = [0, 1, 2].map(|k| {
+                track
+                    .samples
+                    .iter()
+                    .map(|(t, v)| PlotPoint::new(*t, v[k]))
+                    .collect()
+            });
+            let axes = track.channels.axes();
+            let series: Vec<Series> = (0..3)
+                .map(|k| Series {
+                    label: &names[k],
+                    color: CURVE_COLORS[axes[k]],
+                    points: &points[k],
+                })
+                .collect();
             ui.vertical(|ui| {
                 ui.set_width(width - 8.0);
                 ui.label(&track.title);
@@ -192,22 +241,7 @@ pub fn track_plots(ui: &mut egui::Ui, tracks: &[ParamTrack], playhead_secs: Opti
                     .height(height - 24.0)
                     .legend(egui_plot::Legend::default())
                     .allow_scroll(false)
-                    .show(ui, |plot| {
-                        let axes = track.channels.axes();
-                        for (k, name) in track.channels.names().into_iter().enumerate() {
-                            let points: Vec<[f64; 2]> =
-                                track.samples.iter().map(|(t, v)| [*t, v[k]]).collect();
-                            plot.line(
-                                Line::new(name, PlotPoints::from(points))
-                                    .color(CURVE_COLORS[axes[k]])
-                                    .width(1.5),
-                            );
-                        }
-                        if let Some(t) = playhead_secs {
-                            // An empty name keeps the playhead out of the legend.
-                            plot.vline(VLine::new("", t).color(palette::PLAYHEAD));
-                        }
-                    });
+                    .show(ui, |plot| draw_series(plot, &series, 1.5, playhead_secs));
             });
         }
     });
