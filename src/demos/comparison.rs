@@ -10,7 +10,6 @@
 //! ghosts where results are still coming) and show a "computing…" line until the answer is in.
 //! Only the demo on show is updated, so a demo that is never opened never computes.
 
-use super::egui_color;
 use crate::anim::fk;
 use crate::anim::measure::CM_PER_CMU_UNIT;
 use crate::mocap::{Clip, Motion, PoseRef, Skeleton, Wrap, procedural};
@@ -21,12 +20,6 @@ use glam::Vec3;
 use std::sync::Arc;
 use std::sync::atomic::{AtomicUsize, Ordering};
 use std::sync::mpsc::{Receiver, TryRecvError, channel};
-
-/// A colour swatch in the current row: which skeleton a control or label is about.
-pub fn swatch(ui: &mut egui::Ui, color: [f32; 4]) {
-    let (rect, _) = ui.allocate_exact_size(egui::vec2(14.0, 14.0), egui::Sense::hover());
-    ui.painter().rect_filled(rect, 3.0, egui_color(color));
-}
 
 /// The clip a demo works on and the length unit its errors are reported in.
 #[derive(Clone, Debug)]

@@ -11,13 +11,14 @@
 //! so window and CLI agree (tested). Fits (three spaces), reconstructions and the sweep each run
 //! on a [`Worker`] thread with a progress line.
 
-use super::comparison::{Source, Worker, swatch};
+use super::comparison::{Source, Worker};
 use super::{Demo, Shared, comparison::Lineup, egui_color};
 use crate::anim::compression::{ACL_CMU, Compressed, CompressionReport, Pca, sweep_components};
 use crate::anim::curves::{Space, joint_convention, joint_rotations};
 use crate::mocap::Motion;
 use crate::render::{DrawData, Ray};
 use crate::ui::palette::{self, EULER_RED, EXPMAP_FILTERED_BLUE, ORIGINAL_GREY, QUAT_GREEN};
+use crate::ui::widgets::swatch;
 use crate::ui::{Readout, Timeline, Track, TrackComparison};
 use egui_plot::{HoverPosition, Legend, Line, MarkerShape, Plot, PlotPoints, Points, Text};
 use std::sync::Arc;

@@ -14,13 +14,14 @@
 //! filter averages across the jumps and the red body flips over, while the blue one follows the
 //! original.
 
-use super::comparison::{Source, Worker, swatch};
+use super::comparison::{Source, Worker};
 use super::{Demo, Shared, comparison::Lineup, egui_color};
 use crate::anim::curves::{Space, joint_convention, joint_rotations};
 use crate::anim::smoothing::{Filter, Kernel, Smoothed, SmoothingSession};
 use crate::mocap::Motion;
 use crate::render::{DrawData, Ray};
 use crate::ui::palette::{EULER_RED, EXPMAP_FILTERED_BLUE, NOISY_AMBER, ORIGINAL_GREY, QUAT_GREEN};
+use crate::ui::widgets::swatch;
 use crate::ui::{Readout, Timeline, Track, TrackComparison};
 use std::sync::Arc;
 

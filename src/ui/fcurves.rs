@@ -304,14 +304,7 @@ impl FCurvePanel {
         ui.horizontal(|ui| {
             ui.strong(title);
             ui.separator();
-            egui::ComboBox::from_id_salt("euler convention")
-                .selected_text(format!("Euler {}", self.convention))
-                .show_ui(ui, |ui| {
-                    for conv in EulerConvention::ALL {
-                        let kind = if conv.intrinsic { "intrinsic" } else { "extrinsic" };
-                        ui.selectable_value(&mut self.convention, conv, format!("{conv} ({kind})"));
-                    }
-                });
+            super::widgets::convention_picker(ui, "euler convention", &mut self.convention);
             ui.checkbox(&mut self.unwrap, "unwrapped")
                 .on_hover_text("raw: each frame extracted on its own (orientation); unwrapped: continuous (rotation)");
             ui.label(format!("showing {} (E)", representation.label()));

@@ -8,6 +8,7 @@ pub mod palette;
 pub mod plane;
 pub mod readouts;
 pub mod timeline;
+pub mod widgets;
 
 pub use compare::{Track, TrackComparison};
 pub use fcurves::{FCurvePanel, Representation};
