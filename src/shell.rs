@@ -533,7 +533,7 @@ impl Viewer {
             let demo = &mut self.demos[self.current];
             // One panel (and so one remembered width) per demo: a wide table in one demo must
             // not widen the panel of every later one.
-            egui::Panel::right(egui::Id::new(("controls", self.current)))
+            egui::Panel::right(("controls", self.current))
                 .default_size(300.0)
                 .show(ui, |ui| {
                     egui::ScrollArea::vertical().show(ui, |ui| {

@@ -30,8 +30,10 @@ use glam::{DQuat, DVec3, Mat4, Vec3};
 
 /// Where the bunny demos put their subject (above the grid).
 pub const CENTRE: Vec3 = Vec3::new(0.0, 1.2, 0.0);
-/// The bunny's own colour (linear).
-pub const BUNNY: [f32; 4] = [0.78, 0.72, 0.62, 1.0];
+/// The bunny's own colour (linear), from the palette.
+pub use crate::ui::palette::BUNNY;
+/// Linear → egui colour, from the palette (demos call it as `super::egui_color`).
+pub use crate::ui::palette::egui_color;
 /// The tip of the bunny's nose in its model space (the bundled mesh, normalised to a unit
 /// sphere, faces −X): the point whose path the interpolation and averaging demos trace.
 pub const NOSE_IN_MODEL: DVec3 = DVec3::new(-0.746, 0.140, 0.212);
@@ -69,62 +71,12 @@ pub fn sphere(draw: &mut DrawData, centre: Vec3, radius: f32, color: [f32; 4]) {
 
 /// The translucent sphere the nose paths and dots of a demo lie on.
 pub fn nose_sphere(draw: &mut DrawData, radius: f32) {
-    sphere(draw, CENTRE, radius, [0.35, 0.4, 0.5, 0.07]);
+    sphere(draw, CENTRE, radius, crate::ui::palette::NOSE_SPHERE);
 }
 
-/// A combo box of the 24 Euler conventions (`id` keeps two on one screen apart); true if the
-/// choice changed.
-pub fn convention_picker(ui: &mut egui::Ui, id: &str, conv: &mut EulerConvention) -> bool {
-    let before = *conv;
-    egui::ComboBox::from_id_salt(id)
-        .selected_text(format!("Euler {conv}"))
-        .show_ui(ui, |ui| {
-            for c in EulerConvention::ALL {
-                let kind = if c.intrinsic {
-                    "intrinsic"
-                } else {
-                    "extrinsic"
-                };
-                ui.selectable_value(conv, c, format!("{c} ({kind})"));
-            }
-        });
-    *conv != before
-}
-
-/// One row editing orientation `q` as Euler angles of `conv` in degrees (a curve editor's key);
-/// true if it changed.
-pub fn euler_deg_editor(
-    ui: &mut egui::Ui,
-    label: &str,
-    conv: EulerConvention,
-    q: &mut DQuat,
-) -> bool {
-    let mut deg = conv.extract(*q).angles * (180.0 / std::f64::consts::PI);
-    let mut changed = false;
-    ui.horizontal(|ui| {
-        ui.label(label);
-        for (i, axis) in conv.axes.iter().enumerate() {
-            ui.label(axis.letter().to_string());
-            changed |= ui
-                .add(
-                    egui::DragValue::new(&mut deg[i])
-                        .speed(0.5)
-                        .suffix("°")
-                        .max_decimals(1),
-                )
-                .changed();
-        }
-    });
-    if changed {
-        *q = conv.to_quat(deg * (std::f64::consts::PI / 180.0));
-    }
-    changed
-}
-
-/// A linear RGBA colour as egui's (sRGB) colour, so plots and 2D views match the 3D ghosts.
-pub fn egui_color(linear: [f32; 4]) -> egui::Color32 {
-    egui::Rgba::from_rgb(linear[0], linear[1], linear[2]).into()
-}
+/// The Euler convention picker and the Euler-angle key editor, from `ui/` (demos call them as
+/// `super::convention_picker`, `super::euler_deg_editor`).
+pub use crate::ui::widgets::{convention_picker, euler_deg_editor};
 
 /// A key (or a group of keys doing one thing) a demo takes. [`Demo::keys`] is the one list:
 /// the F1 overlay, the key line of the demo's panel and README's key tables come from it, and a
