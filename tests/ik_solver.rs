@@ -8,7 +8,7 @@ use glam::{DQuat, DVec3};
 use ik_common::{effector_world, perturbed, rng};
 use kaiten::anim::ik::{
     Chain, Effector, IkError, Method, OrientationGoal, Param, Settings, Solver, State, gimbal_trap,
-    joint_convention, left_jacobian, millimetre, pose_ref, rest_pose,
+    left_jacobian, millimetre, pose_ref, rest_pose,
 };
 use kaiten::mocap::{Pose, Skeleton, procedural};
 use kaiten::rotation::RotVec;
@@ -267,7 +267,9 @@ fn several_effectors_with_orientation_goals_converge_with_dls_and_sdls() {
             for j in chain.active_joints() {
                 let p = &sol.joint_params[j];
                 let q = match param {
-                    Param::Euler => joint_convention(skel, j).to_quat(DVec3::new(p[0], p[1], p[2])),
+                    Param::Euler => skel
+                        .joint_convention(j)
+                        .to_quat(DVec3::new(p[0], p[1], p[2])),
                     Param::ExpMap | Param::Incremental => {
                         RotVec(DVec3::new(p[0], p[1], p[2])).to_quat()
                     }

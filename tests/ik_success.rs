@@ -9,9 +9,7 @@ mod ik_common;
 mod mocap_common;
 
 use ik_common::{effector_world, median, perturbed, rng};
-use kaiten::anim::ik::{
-    Chain, Effector, Param, Settings, Solver, joint_convention, millimetre, pose_ref,
-};
+use kaiten::anim::ik::{Chain, Effector, Param, Settings, Solver, millimetre, pose_ref};
 use kaiten::mocap::{Motion, bvh, procedural};
 use rand::RngExt;
 
@@ -47,7 +45,7 @@ fn run(
             let mut start = motion.clip.frame(frame).to_pose();
             if near_lock {
                 let arm = skel.find("LeftArm").expect("CMU layout has LeftArm");
-                let conv = joint_convention(skel, arm);
+                let conv = skel.joint_convention(arm);
                 let mut e = conv.extract(start.rotations[arm].as_dquat()).angles;
                 let sign = if rng.random_bool(0.5) { 1.0 } else { -1.0 };
                 e.y = sign * (90.0 - rng.random_range(0.0..2.0f64)).to_radians();

@@ -26,7 +26,6 @@
 use crate::anim::fk::world_positions;
 use crate::mocap::{ChannelOrder, Clip, Motion, Skeleton};
 use crate::rotation::euler::Axis;
-use crate::rotation::euler::EulerConvention;
 use glam::{DQuat, DVec2, DVec3, Quat};
 
 /// Contact height tolerance: fraction of [`Skeleton::body_height`] above the local floor. A
@@ -503,10 +502,7 @@ pub fn exported_channels(motion: &Motion) -> Result<Motion, crate::mocap::ClipEr
         if a == b || b == c || a == c {
             continue;
         }
-        let convention = EulerConvention {
-            axes: [a, b, c],
-            intrinsic: true,
-        };
+        let convention = skeleton.joint_convention(j);
         let mut previous: Option<DVec3> = None;
         for f in 0..clip.frame_count() {
             let q: Quat = clip.frame(f).rotations[j];

@@ -27,9 +27,7 @@
 //! [`Pca::fit`] does the heavy part once per clip and space; changing k or B ([`Pca::compress`])
 //! only reconstructs, runs FK and measures, so a slider can call it directly.
 
-use crate::anim::curves::{
-    Space, clip_with_rotations, decode, encode, joint_conventions, joint_rotations,
-};
+use crate::anim::curves::{Space, clip_with_rotations, decode, encode, joint_rotations};
 use crate::anim::measure::{ErrorStats, Posed, VIRTUAL_VERTEX_CM};
 use crate::mocap::{Channel, Clip, Skeleton};
 use crate::rotation::EulerConvention;
@@ -159,7 +157,7 @@ impl Pca {
         space: Space,
         cm_per_unit: f64,
     ) -> Result<Pca, CompressionError> {
-        let conventions = joint_conventions(skeleton);
+        let conventions = skeleton.joint_conventions();
         let frames = clip.frame_count();
         let dims = space.dims();
         let width = dims * skeleton.joint_count();

@@ -6,10 +6,10 @@
 //! Deviation from ARCHITECTURE.md: this file (and [`crate::anim::measure`]) is not in the
 //! planned layout; it holds what the smoothing and compression modules share.
 
-use crate::mocap::{Channel, ChannelOrder, Clip, Skeleton};
+use crate::mocap::{Channel, Clip, Skeleton};
 use crate::rotation::quat::unwrap_hemispheres;
 use crate::rotation::rotvec::unwrap_rotvecs;
-use crate::rotation::{Axis, EulerConvention, RotVec, unwrap_sequence};
+use crate::rotation::{EulerConvention, RotVec, unwrap_sequence};
 use glam::{DQuat, DVec3, Quat};
 use std::ops::Range;
 
@@ -17,7 +17,8 @@ use std::ops::Range;
 #[derive(Clone, Copy, Debug, PartialEq, Eq, Hash, serde::Serialize)]
 #[serde(rename_all = "kebab-case")]
 pub enum Space {
-    /// Euler angles in the joint's own channel order, each frame extracted on its own (first and
+    /// Euler angles in the joint's own convention ([`Skeleton::joint_convention`], the file's
+    /// channel order), each frame extracted on its own (first and
     /// third angle in [−180°, 180°], middle one in [−90°, 90°]): what a per-frame exporter
     /// writes. A spin past ±180° (or a middle angle past ±90°) jumps here.
     Euler,
@@ -56,47 +57,6 @@ impl Space {
     pub fn dims(self) -> usize {
         if self == Space::Quat { 4 } else { 3 }
     }
-}
-
-/// The Euler convention a joint's rotation is written in: its rotation channels in file order,
-/// intrinsic for BVH, extrinsic for ASF/AMC DOF order (a proper order such as `ZXZ` is kept).
-/// A joint with fewer than three rotation channels (ASF bones with 1 or 2 DOFs, or none), or
-/// with an unusable list (an axis twice in a row, more than three), gets its distinct axes in
-/// file order completed with the missing ones in X, Y, Z order. For ASF bones the angles are
-/// those of the local rotation C·M·C⁻¹ itself, not of the file's M (the skeleton does not keep
-/// C), so rebuilt ASF channels are not the file's numbers.
-pub fn joint_convention(skeleton: &Skeleton, joint: usize) -> EulerConvention {
-    let listed: Vec<Axis> = skeleton.joints[joint]
-        .channels
-        .iter()
-        .filter_map(|ch| match *ch {
-            Channel::Rotation(a) => Some(a),
-            Channel::Position(_) => None,
-        })
-        .collect();
-    let axes = match listed[..] {
-        [a, b, c] if a != b && b != c => [a, b, c],
-        _ => {
-            let mut axes: Vec<Axis> = Vec::with_capacity(3);
-            for a in listed.into_iter().chain([Axis::X, Axis::Y, Axis::Z]) {
-                if !axes.contains(&a) {
-                    axes.push(a);
-                }
-            }
-            [axes[0], axes[1], axes[2]]
-        }
-    };
-    match skeleton.channel_order {
-        ChannelOrder::Intrinsic => EulerConvention::intrinsic(axes),
-        ChannelOrder::AsfAxis => EulerConvention::extrinsic(axes),
-    }
-}
-
-/// [`joint_convention`] of every joint.
-pub fn joint_conventions(skeleton: &Skeleton) -> Vec<EulerConvention> {
-    (0..skeleton.joint_count())
-        .map(|j| joint_convention(skeleton, j))
-        .collect()
 }
 
 /// Joint `joint`'s local rotation in every frame, in f64.
@@ -162,13 +122,15 @@ pub fn decode(space: Space, conv: EulerConvention, coords: &[f64]) -> Vec<DQuat>
 /// A clip like `template` (same skeleton, frame time and translations) with new local
 /// rotations, given joint by joint (`per_joint[j][frame]`). Its raw channels are rebuilt from
 /// the rotations: position channels from the translations, rotation channels (degrees) from
-/// the joint's [`joint_convention`] angles, unwrapped over time as `bvh::write` does, so the
-/// F-curves of a result clip read like a file's. A rotation channel takes the angle of its own
-/// axis (for proper orders, whose first and third axes agree, the angle at its position).
+/// the joint's [`Skeleton::joint_convention`] angles, unwrapped over time as `bvh::write` does,
+/// so the F-curves of a result clip read like a file's (for ASF bones with a non-zero `axis`
+/// they are the angles of the local rotation C·M·C⁻¹, not of the file's M: the skeleton does
+/// not keep C). A rotation channel takes the angle of its own axis (for proper orders, whose
+/// first and third axes agree, the angle at its position).
 pub fn clip_with_rotations(skeleton: &Skeleton, template: &Clip, per_joint: &[Vec<DQuat>]) -> Clip {
     let frames = template.frame_count();
     let joints = skeleton.joint_count();
-    let conventions = joint_conventions(skeleton);
+    let conventions = skeleton.joint_conventions();
     let curves: Vec<Vec<f64>> = per_joint
         .iter()
         .zip(&conventions)

@@ -6,10 +6,14 @@
 //! and takes the damped least-squares step Δθ = Jᵀ(JJᵀ + λ²I)⁻¹e (Buss), or Buss & Kim's
 //! selectively damped step ([`Method::Sdls`]). The parameterisations ([`Param`]):
 //!
-//! * [`Param::Euler`]: three Euler angles per joint in the joint's own channel order (BVH:
-//!   intrinsic in channel order; ASF: extrinsic in DOF order, without the bone's axis
-//!   conjugation, see below). At a middle angle of ±90° two axes coincide and J loses a column
-//!   direction: the gimbal trap ([`gimbal_trap`]).
+//! * [`Param::Euler`]: three Euler angles per joint in [`Skeleton::joint_convention`], the
+//!   convention every demo reads the joint by (BVH: intrinsic in channel order; ASF: extrinsic
+//!   in DOF order, applied to the local rotation without the bone's axis conjugation C).
+//!   Joints with fewer than three rotation channels get that function's completion, so an ASF
+//!   bone with 1 or 2 DOFs keeps its DOF axes (plus the missing ones, all three free here); a
+//!   joint without rotation channels is solved in intrinsic ZYX, the CMU files' order, as
+//!   before. At a middle angle of ±90° two
+//!   axes coincide and J loses a column direction: the gimbal trap ([`gimbal_trap`]).
 //! * [`Param::ExpMap`]: the joint's rotation vector v (Grassia's expmap, [`RotVec`]); its
 //!   Jacobian is SO(3)'s left Jacobian J_l(v), singular only at |v| = 2π, so v is replaced by
 //!   its equivalent of angle 2π − |v| whenever |v| > π (Grassia's reparameterisation).
@@ -40,7 +44,7 @@
 //! (the file's angles are those of C⁻¹·R·C): the lock points are the DOF order's, in the parent
 //! frame.
 
-use crate::mocap::{ChannelOrder, Pose, PoseRef, Skeleton, skeleton::Channel};
+use crate::mocap::{Pose, PoseRef, Skeleton};
 use crate::rotation::{AxisAngle, EulerConvention, RotVec, quat::angle_between};
 use glam::{DMat3, DQuat, DVec3};
 use nalgebra::{DMatrix, DVector};
@@ -349,6 +353,7 @@ impl Chain {
 #[derive(Clone, Debug)]
 pub struct Solver {
     parents: Vec<Option<usize>>,
+    /// [`Skeleton::joint_conventions`]: the Euler parameters' convention per joint.
     conventions: Vec<EulerConvention>,
     chain: Chain,
     max_angle_rad: Vec<Option<f64>>,
@@ -385,36 +390,6 @@ impl Solution {
     }
 }
 
-/// The Euler convention of a joint: its three rotation channels (BVH: intrinsic in channel
-/// order; ASF: extrinsic in DOF order). Joints without exactly three distinct-neighbour
-/// rotation channels use intrinsic `ZYX`, the CMU files' order.
-pub fn joint_convention(skeleton: &Skeleton, joint: usize) -> EulerConvention {
-    let zyx = EulerConvention::intrinsic([
-        crate::rotation::Axis::Z,
-        crate::rotation::Axis::Y,
-        crate::rotation::Axis::X,
-    ]);
-    let Some(j) = skeleton.joints.get(joint) else {
-        return zyx;
-    };
-    let axes: Vec<_> = j
-        .channels
-        .iter()
-        .filter_map(|c| match c {
-            Channel::Rotation(a) => Some(*a),
-            Channel::Position(_) => None,
-        })
-        .collect();
-    let [a, b, c] = axes[..] else { return zyx };
-    if a == b || b == c {
-        return zyx;
-    }
-    match skeleton.channel_order {
-        ChannelOrder::Intrinsic => EulerConvention::intrinsic([a, b, c]),
-        ChannelOrder::AsfAxis => EulerConvention::extrinsic([a, b, c]),
-    }
-}
-
 impl Solver {
     /// A solver for `skeleton` moving the joints of `chain`.
     pub fn new(skeleton: &Skeleton, chain: Chain, settings: Settings) -> Result<Solver, IkError> {
@@ -438,7 +413,7 @@ impl Solver {
         chain.active.resize(n, false);
         Ok(Solver {
             parents: skeleton.joints.iter().map(|j| j.parent).collect(),
-            conventions: (0..n).map(|j| joint_convention(skeleton, j)).collect(),
+            conventions: skeleton.joint_conventions(),
             chain,
             max_angle_rad: vec![None; n],
             settings,
@@ -1161,7 +1136,7 @@ pub struct GimbalTrap {
 pub fn gimbal_trap(skeleton: &Skeleton) -> Option<GimbalTrap> {
     let joint = skeleton.find("LeftArm")?;
     let hand = skeleton.find("LeftHand")?;
-    let conv = joint_convention(skeleton, joint);
+    let conv = skeleton.joint_convention(joint);
     let middle = if conv.is_proper() { 0.0 } else { FRAC_PI_2 };
     let q = conv.to_quat(DVec3::new(0.0, middle, 0.0));
     let mut start = rest_pose(skeleton);

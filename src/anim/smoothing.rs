@@ -20,9 +20,7 @@
 //!
 //! Root translation and other position channels are neither noised nor filtered.
 
-use crate::anim::curves::{
-    Space, clip_with_rotations, decode, encode, joint_conventions, joint_rotations,
-};
+use crate::anim::curves::{Space, clip_with_rotations, decode, encode, joint_rotations};
 use crate::anim::measure::{ErrorStats, Posed, jitter_deg_per_sec2};
 use crate::mocap::{Clip, Skeleton};
 use crate::rotation::{EulerConvention, LogQuat, RotVec};
@@ -161,7 +159,8 @@ pub fn filter_rotations(
 
 /// Every joint's rotations of `clip` filtered in `space`; translations unchanged.
 pub fn smooth_clip(skeleton: &Skeleton, clip: &Clip, space: Space, filter: &Filter) -> Clip {
-    let per_joint: Vec<Vec<DQuat>> = joint_conventions(skeleton)
+    let per_joint: Vec<Vec<DQuat>> = skeleton
+        .joint_conventions()
         .into_iter()
         .enumerate()
         .map(|(j, conv)| filter_rotations(space, conv, filter, &joint_rotations(clip, j)))

@@ -14,7 +14,7 @@
 use super::comparison::{EULER, EXPMAP_BLUE, ORIGINAL_GREY, QUAT_GREEN, Source, Worker, swatch};
 use super::{Demo, Shared, comparison::Lineup, egui_color};
 use crate::anim::compression::{ACL_CMU, Compressed, CompressionReport, Pca, sweep_components};
-use crate::anim::curves::{Space, joint_convention, joint_rotations};
+use crate::anim::curves::{Space, joint_rotations};
 use crate::mocap::Motion;
 use crate::render::{DrawData, Ray};
 use crate::ui::{Readout, Timeline, Track, TrackComparison};
@@ -611,7 +611,7 @@ impl CompressionDemo {
         let skeleton = &self.source.motion.skeleton;
         let j = self.lineup.joint(skeleton);
         let title = format!("{} · local rotation", skeleton.joints[j].name);
-        let convention = joint_convention(skeleton, j);
+        let convention = skeleton.joint_convention(j);
         let key = (self.shown_count << 1 | u64::from(self.settings.quat)) << 16 | j as u64;
         let (source, shown, spaces) = (&self.source, &self.shown, self.settings.spaces());
         let tracks = || {

@@ -491,7 +491,7 @@ impl Demo for IkDemo {
             "{} · solved parameters, last {} solves (Euler angles jump; expmap stays smooth)",
             skel.joints[joint].name, CURVE_SAMPLES
         ));
-        let conv = ik::joint_convention(skel, joint);
+        let conv = skel.joint_convention(joint);
         let plots: Vec<(&Lane, String, [String; 3])> = self
             .lanes
             .iter()

@@ -4,7 +4,7 @@
 
 use super::{Demo, Shared};
 use crate::anim::fk;
-use crate::mocap::{Channel, Joint, Motion, PoseRef, Wrap, procedural};
+use crate::mocap::{Motion, PoseRef, Wrap, procedural};
 use crate::render::{DrawData, Ray, draw::EXPMAP_WHITE};
 use crate::rotation::{Axis, EulerConvention};
 use crate::ui::{FCurvePanel, Readout, Timeline};
@@ -81,12 +81,14 @@ impl MotionViewer {
         self.update(0.0);
     }
 
-    /// Selects joint `i`; its curves switch to its own channel order (joints of one file may
-    /// differ: the root is often ZYX and the rest ZXY); the menu can change that afterwards.
+    /// Selects joint `i`; its curves switch to its own convention,
+    /// [`crate::mocap::Skeleton::joint_convention`] (joints of one file may differ: the root is
+    /// often ZYX and the rest ZXY; ASF DOF orders are extrinsic); the menu can change that
+    /// afterwards.
     fn select(&mut self, i: usize) {
         self.selected = i;
-        if let Some(conv) = self.motion.skeleton.joints.get(i).and_then(file_convention) {
-            self.curves.convention = conv;
+        if i < self.motion.skeleton.joint_count() {
+            self.curves.convention = self.motion.skeleton.joint_convention(i);
         }
     }
 
@@ -96,22 +98,6 @@ impl MotionViewer {
             .map(|f| clip.frame(f).rotations[self.selected].as_dquat())
             .collect()
     }
-}
-
-/// The intrinsic Euler convention of a joint's three rotation channels in file order (a BVH
-/// "Zrotation Xrotation Yrotation" is intrinsic ZXY), so the curves start in the file's own
-/// convention; `None` unless the joint has exactly three rotation channels forming a valid order.
-fn file_convention(joint: &Joint) -> Option<EulerConvention> {
-    let axes: Vec<Axis> = joint
-        .channels
-        .iter()
-        .filter_map(|c| match c {
-            Channel::Rotation(axis) => Some(*axis),
-            Channel::Position(_) => None,
-        })
-        .collect();
-    let axes: [Axis; 3] = axes.try_into().ok()?;
-    (axes[0] != axes[1] && axes[1] != axes[2]).then_some(EulerConvention::intrinsic(axes))
 }
 
 impl Demo for MotionViewer {
@@ -225,31 +211,75 @@ impl Demo for MotionViewer {
 mod tests {
     use super::*;
 
-    fn joint(channels: Vec<Channel>) -> Joint {
-        Joint {
-            name: "j".into(),
-            parent: None,
-            offset: Vec3::ZERO,
-            channels,
-        }
+    use crate::mocap::{Channel, ChannelOrder, Clip, Joint, Skeleton};
+    use glam::Quat;
+
+    /// A motion of four joints with 3, 2, 1 and no rotation channels, in `order`.
+    fn motion(order: ChannelOrder) -> Motion {
+        use Channel::{Position as P, Rotation as R};
+        let layouts = [
+            vec![
+                P(Axis::X),
+                P(Axis::Y),
+                P(Axis::Z),
+                R(Axis::Z),
+                R(Axis::X),
+                R(Axis::Y),
+            ],
+            vec![R(Axis::Y), R(Axis::Z)],
+            vec![R(Axis::X)],
+            vec![],
+        ];
+        let joints: Vec<Joint> = layouts
+            .into_iter()
+            .enumerate()
+            .map(|(i, channels)| Joint {
+                name: format!("j{i}"),
+                parent: i.checked_sub(1),
+                offset: Vec3::Y,
+                channels,
+            })
+            .collect();
+        let skeleton = Skeleton {
+            joints,
+            end_sites: Vec::new(),
+            channel_order: order,
+        };
+        let n = skeleton.joint_count();
+        let clip = Clip::from_parts(
+            &skeleton,
+            1.0 / 30.0,
+            vec![Vec3::ZERO; n],
+            vec![Quat::IDENTITY; n],
+            vec![0.0; skeleton.channel_count()],
+        )
+        .expect("shapes match");
+        Motion { skeleton, clip }
     }
 
     #[test]
-    fn file_convention_reads_rotation_channels_in_file_order() {
-        use Channel::{Position as P, Rotation as R};
-        let root = joint(vec![
-            P(Axis::X),
-            P(Axis::Y),
-            P(Axis::Z),
-            R(Axis::Z),
-            R(Axis::X),
-            R(Axis::Y),
-        ]);
-        assert_eq!(file_convention(&root), Some("ZXY".parse().expect("valid")));
-        assert_eq!(file_convention(&joint(vec![R(Axis::X), R(Axis::Y)])), None);
-        assert_eq!(
-            file_convention(&joint(vec![R(Axis::X), R(Axis::X), R(Axis::Y)])),
-            None
-        );
+    fn curves_use_the_skeletons_joint_convention_for_bvh_and_asf() {
+        for order in [ChannelOrder::Intrinsic, ChannelOrder::AsfAxis] {
+            let m = motion(order);
+            let skeleton = m.skeleton.clone();
+            let mut viewer = MotionViewer::new();
+            viewer.show(m, "test".into());
+            for j in 0..skeleton.joint_count() {
+                viewer.select(j);
+                assert_eq!(
+                    viewer.curves.convention,
+                    skeleton.joint_convention(j),
+                    "{order:?} joint {j}"
+                );
+            }
+            // The root's ZXY channels: intrinsic for BVH, extrinsic for ASF DOF order.
+            viewer.select(0);
+            let want = if order == ChannelOrder::Intrinsic {
+                "ZXY"
+            } else {
+                "zxy"
+            };
+            assert_eq!(viewer.curves.convention.to_string(), want);
+        }
     }
 }

@@ -18,7 +18,7 @@ use super::comparison::{
     EULER, EXPMAP_BLUE, NOISY_AMBER, ORIGINAL_GREY, QUAT_GREEN, Source, Worker, swatch,
 };
 use super::{Demo, Shared, comparison::Lineup, egui_color};
-use crate::anim::curves::{Space, joint_convention, joint_rotations};
+use crate::anim::curves::{Space, joint_rotations};
 use crate::anim::smoothing::{Filter, Kernel, Smoothed, SmoothingSession};
 use crate::mocap::Motion;
 use crate::render::{DrawData, Ray};
@@ -351,7 +351,7 @@ impl Demo for SmoothingDemo {
         let skeleton = &self.source.motion.skeleton;
         let j = self.lineup.joint(skeleton);
         let title = format!("{} · local rotation", skeleton.joints[j].name);
-        let convention = joint_convention(skeleton, j);
+        let convention = skeleton.joint_convention(j);
         let key = self.shown_count << 16 | j as u64;
         let (source, shown) = (&self.source, self.shown.as_ref());
         self.curves.ui(

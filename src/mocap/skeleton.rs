@@ -1,7 +1,7 @@
 //! The skeleton: joints stored parents-first, each with a name, a rest offset from its parent and
 //! the channel layout it had in its file, plus End Sites as named leaf points.
 
-use crate::rotation::euler::Axis;
+use crate::rotation::euler::{Axis, EulerConvention};
 use glam::Vec3;
 
 /// One column of a joint's raw channel data, as named in the file.
@@ -90,6 +90,82 @@ pub struct Skeleton {
 }
 
 impl Skeleton {
+    /// The Euler convention joint `joint`'s rotation is written in: the one rule every demo and
+    /// tool (F-curves, smoothing, compression, IK, the motion viewer) reads a joint's angles by.
+    ///
+    /// The file's own rotation channels, in file order, composed as the reader composes them:
+    /// intrinsic for BVH ([`ChannelOrder::Intrinsic`]: `Zrotation Xrotation Yrotation` is
+    /// intrinsic `ZXY`, R = Rz·Rx·Ry), extrinsic for ASF/AMC DOF order ([`ChannelOrder::AsfAxis`]:
+    /// `rx ry rz` is extrinsic `xyz`, M = Rz·Ry·Rx). So `to_quat` of a frame's channel values
+    /// (radians) rebuilds the reader's rotation exactly: the BVH joint's local rotation, and the
+    /// ASF bone's DOF rotation M, of which the stored local rotation is C·M·C⁻¹ (C the bone's
+    /// `axis`, [`crate::mocap::asf_amc::Asf::axis`]; the skeleton does not keep C, so for a bone
+    /// with a non-zero `axis` the angles of the stored rotation are not the AMC numbers).
+    ///
+    /// Joints with fewer rotation channels are completed so that the channels present keep
+    /// their values and the added angles read 0 (`extract` of such a rotation gives the file's
+    /// values, mod 360°, and exact zeros elsewhere):
+    /// - two channels `a b`: the missing axis goes in the *middle* (`a m b`), so the middle
+    ///   angle is always 0, never near gimbal lock, and extraction is unique;
+    /// - one channel `a`: `a` first, then the other two axes in cyclic order (X → `XYZ`,
+    ///   Y → `YZX`, Z → `ZXY`): the last two angles are 0;
+    /// - no rotation channels (the joint never rotates in its file): intrinsic `ZYX`, the CMU
+    ///   files' order, for both formats. Only tools that pose such a joint themselves (IK with
+    ///   Euler parameters) see this choice; it is a plain Tait–Bryan order, so it is singular
+    ///   only at a middle angle of ±90°.
+    ///
+    /// A list that is no Euler order (the same axis twice in a row, or more than three rotation
+    /// channels) is reduced to its distinct axes in file order and completed as above; such a
+    /// joint's channels cannot be read back one by one (repeated axes add up).
+    ///
+    /// With three channels whose middle angle lies outside [−90°, 90°] (Tait–Bryan) the file
+    /// chose the other of the two triples of that orientation
+    /// ([`EulerConvention::second_solution`]); extraction returns the principal one.
+    pub fn joint_convention(&self, joint: usize) -> EulerConvention {
+        use Axis::{X, Y, Z};
+        let zyx = EulerConvention::intrinsic([Z, Y, X]);
+        let Some(j) = self.joints.get(joint) else {
+            return zyx;
+        };
+        let listed: Vec<Axis> = j
+            .channels
+            .iter()
+            .filter_map(|ch| match *ch {
+                Channel::Rotation(a) => Some(a),
+                Channel::Position(_) => None,
+            })
+            .collect();
+        let axes = match listed[..] {
+            [a, b, c] if a != b && b != c => [a, b, c],
+            _ => {
+                let mut distinct: Vec<Axis> = Vec::with_capacity(3);
+                for a in listed {
+                    if !distinct.contains(&a) {
+                        distinct.push(a);
+                    }
+                }
+                let next = |a: Axis| [Y, Z, X][a.index()];
+                match distinct[..] {
+                    [] => return zyx,
+                    [a] => [a, next(a), next(next(a))],
+                    [a, b] => [a, [X, Y, Z][3 - a.index() - b.index()], b],
+                    [a, b, c, ..] => [a, b, c],
+                }
+            }
+        };
+        match self.channel_order {
+            ChannelOrder::Intrinsic => EulerConvention::intrinsic(axes),
+            ChannelOrder::AsfAxis => EulerConvention::extrinsic(axes),
+        }
+    }
+
+    /// [`Skeleton::joint_convention`] of every joint, in joint order.
+    pub fn joint_conventions(&self) -> Vec<EulerConvention> {
+        (0..self.joints.len())
+            .map(|j| self.joint_convention(j))
+            .collect()
+    }
+
     /// Number of joints (End Sites not counted).
     pub fn joint_count(&self) -> usize {
         self.joints.len()
