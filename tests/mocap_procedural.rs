@@ -168,3 +168,62 @@ fn jump_leaves_the_floor() {
     assert!(peak > 0.15, "feet rise {peak} m");
     assert!(lows[0].abs() < 0.02 && lows[lows.len() - 1].abs() < 0.02);
 }
+
+/// The motion viewer's unwrapped expmap curve of the dance's Hips: the two pirouettes take the
+/// rotation vector out to the 4π shell (720°), where the Hips sit near the identity while the
+/// side steps sway them a few degrees about Z. The curve's angle |v| must stay continuous there
+/// (it used to fall from 720° to ~0° while the Euler Y curve stayed at 720°): frame to frame it
+/// changes by no more than the true rotation between the frames.
+#[test]
+fn dance_hips_unwrapped_expmap_angle_stays_continuous_at_720_degrees() {
+    use glam::DQuat;
+    use kaiten::anim::curves::{Space, encode};
+    use kaiten::rotation::quat::angle_between;
+    use kaiten::ui::fcurves::Curves;
+    let m = procedural::dance();
+    let hips = m.skeleton.find("Hips").expect("CMU naming");
+    let qs: Vec<DQuat> = (0..m.clip.frame_count())
+        .map(|f| m.clip.frame(f).rotations[hips].as_dquat())
+        .collect();
+    let conv = m.skeleton.joint_convention(hips);
+    let curves = Curves::new(&qs, m.clip.frame_time_secs() as f64, conv, true);
+    let euler_y = curves.euler_deg.last().expect("frames")[1];
+    assert!((euler_y - 720.0).abs() < 1e-3, "Euler Y ends at {euler_y}°");
+    let angles: Vec<f64> = curves.rotvec_deg.iter().map(|v| v.length()).collect();
+    let mut worst = 0.0f64;
+    for n in 1..qs.len() {
+        let step = angle_between(qs[n - 1], qs[n]).to_degrees();
+        let jump = (angles[n] - angles[n - 1]).abs();
+        worst = worst.max(jump - step);
+        assert!(
+            jump <= step + 1e-6,
+            "frame {n}: |v| goes {:.3}° → {:.3}° for a {step:.3}° rotation",
+            angles[n - 1],
+            angles[n]
+        );
+    }
+    // After the turns the angle stays on the 720° shell, within the few degrees of sway.
+    let start = (4.3 * procedural::FPS) as usize;
+    for (n, a) in angles.iter().enumerate().skip(start) {
+        assert!((a - 720.0).abs() < 10.0, "frame {n}: |v| = {a:.3}°");
+    }
+    // The smoothing and compression curves (Space::Expmap) unwrap the same way.
+    let coords = encode(Space::Expmap, conv, &qs);
+    for (n, c) in coords.chunks_exact(3).enumerate() {
+        let a = glam::DVec3::new(c[0], c[1], c[2]).length().to_degrees();
+        assert!(
+            (a - angles[n]).abs() < 1e-9,
+            "frame {n}: {a} vs {}",
+            angles[n]
+        );
+    }
+    eprintln!(
+        "Hips |v|: {:.3}° at the end of the turns, {:.3}..{:.3}° over the side steps; worst step excess {worst:.2e}°",
+        angles[start],
+        angles[start..]
+            .iter()
+            .copied()
+            .fold(f64::INFINITY, f64::min),
+        angles[start..].iter().copied().fold(0.0, f64::max),
+    );
+}
