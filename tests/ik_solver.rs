@@ -3,6 +3,7 @@
 //! trap, several effectors with orientation goals, SDLS, joint limits and input errors.
 
 mod ik_common;
+mod mocap_common;
 
 use glam::{DQuat, DVec3};
 use ik_common::{effector_world, perturbed, rng};
@@ -376,4 +377,47 @@ fn bad_input_is_an_error_not_a_panic() {
         solver.solve(pose_ref(&short), &[]),
         Err(IkError::PoseShape { .. })
     ));
+}
+
+/// IK's Euler parameters are angles in `Skeleton::joint_convention`, the convention the curves
+/// and the motion viewer read, also on ASF bones with 1 and 2 DOFs (extrinsic DOF order,
+/// completed; IK used intrinsic ZYX for those before): the reported parameters rebuild each
+/// solved rotation through it.
+#[test]
+fn euler_parameters_are_in_the_skeletons_joint_convention_on_asf_bones() {
+    let Some(dir) = mocap_common::mocap_dir() else {
+        return;
+    };
+    let m = kaiten::mocap::asf_amc::load(&dir.join("cmu_01.asf"), &dir.join("cmu_01_01.amc"))
+        .unwrap_or_else(|e| panic!("{e}"));
+    let skel = &m.skeleton;
+    let root = skel.find("lclavicle").expect("CMU ASF"); // dof ry rz
+    let tip = skel.find("lhand").expect("CMU ASF"); // dof rx rz
+    // lclavicle (2 DOFs), lhumerus (3), lradius (1), lwrist (1), lhand (2).
+    let chain = Chain::from_root(skel, root, &[tip]).expect("lclavicle is above lhand");
+    let start = m.clip.frame(300).to_pose();
+    let here = effector_world(skel, &start, &Effector::at_joint(tip, DVec3::ZERO));
+    let goal = Effector::at_joint(tip, here + DVec3::new(0.6, 0.4, -0.3));
+    let solver = Solver::new(
+        skel,
+        chain.clone(),
+        Settings::for_skeleton(skel, Param::Euler),
+    )
+    .expect("ok");
+    let sol = solver.solve(pose_ref(&start), &[goal]).expect("valid");
+    assert!(sol.converged, "residuals {:?}", sol.residuals);
+    let mut checked = 0;
+    for j in chain.active_joints() {
+        let p = &sol.joint_params[j];
+        let conv = skel.joint_convention(j);
+        let q = conv.to_quat(DVec3::new(p[0], p[1], p[2]));
+        let got = sol.pose.rotations[j].as_dquat();
+        assert!(
+            angle_between(q, got) < 1e-5,
+            "{} ({conv}): parameters {p:?} do not rebuild the solved rotation",
+            skel.joints[j].name
+        );
+        checked += 1;
+    }
+    assert_eq!(checked, 5);
 }
