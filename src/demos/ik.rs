@@ -464,7 +464,7 @@ impl Demo for IkDemo {
             "{} · solved parameters, last {} solves (Euler angles jump; expmap stays smooth)",
             skel.joints[joint].name, CURVE_SAMPLES
         ));
-        let conv = ik::joint_convention(skel, joint);
+        let conv = skel.joint_convention(joint);
         let tracks: Vec<ParamTrack> = self
             .lanes
             .iter()
