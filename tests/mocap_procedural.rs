@@ -217,23 +217,13 @@ fn dance_hips_unwrapped_expmap_angle_stays_continuous_at_720_degrees() {
             angles[n]
         );
     }
-    // The vector itself must jump where the sway starts: every point of the 4π sphere is the
-    // identity, and the sway's axis (Z) is not the spin's (Y). Reported, not asserted.
-    let (jump_frame, vector_jump) = (1..qs.len())
-        .map(|n| {
-            (
-                n,
-                (curves.rotvec_deg[n] - curves.rotvec_deg[n - 1]).length(),
-            )
-        })
-        .fold((0, 0.0), |a, b| if b.1 > a.1 { b } else { a });
-    let side_steps = &angles[start..];
     eprintln!(
-        "Hips |v|: {:.3}° at the end of the turns, {:.3}..{:.3}° over the side steps; worst step excess {worst:.2e}°; largest vector step {vector_jump:.1}° at frame {jump_frame} ({:?} → {:?})",
+        "Hips |v|: {:.3}° at the end of the turns, {:.3}..{:.3}° over the side steps; worst step excess {worst:.2e}°",
         angles[start],
-        side_steps.iter().copied().fold(f64::INFINITY, f64::min),
-        side_steps.iter().copied().fold(0.0, f64::max),
-        curves.rotvec_deg[jump_frame - 1],
-        curves.rotvec_deg[jump_frame],
+        angles[start..]
+            .iter()
+            .copied()
+            .fold(f64::INFINITY, f64::min),
+        angles[start..].iter().copied().fold(0.0, f64::max),
     );
 }
