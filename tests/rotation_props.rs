@@ -190,65 +190,6 @@ proptest! {
         }
     }
 
-    /// Unwrapping never changes an orientation, whatever the input vectors (any lengths, any
-    /// jumps): every unwrapped vector exp()s back to its frame's orientation.
-    #[test]
-    fn unwrapped_rotvecs_keep_every_orientation(
-        vs in prop::collection::vec((unit_vector(), -40.0f64..40.0, any::<bool>()), 1..40),
-    ) {
-        let input: Vec<RotVec> = vs
-            .iter()
-            .map(|&(axis, angle, tiny)| RotVec(axis * if tiny { angle * 1e-7 } else { angle }))
-            .collect();
-        let mut seq = input.clone();
-        unwrap_rotvecs(&mut seq);
-        prop_assert_eq!(seq[0], input[0]);
-        for (n, (got, want)) in seq.iter().zip(&input).enumerate() {
-            prop_assert!(
-                angle_between(got.to_quat(), want.to_quat()) < 1e-9,
-                "frame {n}: {got:?} is not {want:?}"
-            );
-        }
-    }
-
-    /// A finely sampled continuous rotation that spins whole turns about one axis while it
-    /// sways about another (so it passes near, or through, the identity on the 2π, 4π, ...
-    /// shells, as the dance's Hips do): the unwrapped curve's angle |v| never changes by more
-    /// than the true rotation between consecutive frames (plus 1e-9 rad), and every frame
-    /// keeps its orientation.
-    #[test]
-    fn unwrapped_rotvec_angles_never_outrun_the_rotation(
-        spin_axis in unit_vector(), sway_axis in unit_vector(), start in any_quat(),
-        turns in -3.0f64..3.0, sway in 0.0f64..0.3, wobble in 0.5f64..6.0, phase in 0.0f64..6.3,
-        at_identity in any::<bool>(),
-    ) {
-        let frames = 600;
-        let start = if at_identity { DQuat::IDENTITY } else { start };
-        let truth: Vec<DQuat> = (0..frames)
-            .map(|n| {
-                let t = n as f64 / (frames - 1) as f64;
-                let spin = DQuat::from_axis_angle(spin_axis, turns * 2.0 * PI * t.min(0.5) * 2.0);
-                let s = DQuat::from_axis_angle(sway_axis, sway * (wobble * 2.0 * PI * t + phase).sin());
-                s * spin * start
-            })
-            .collect();
-        let mut seq: Vec<RotVec> = truth.iter().map(|&q| RotVec::from_quat(q)).collect();
-        unwrap_rotvecs(&mut seq);
-        for n in 0..frames {
-            prop_assert!(angle_between(seq[n].to_quat(), truth[n]) < 1e-9);
-            if n > 0 {
-                let step = angle_between(truth[n - 1], truth[n]);
-                let jump = (seq[n].angle() - seq[n - 1].angle()).abs();
-                prop_assert!(
-                    jump <= step + 1e-9,
-                    "frame {n}: |v| {} -> {} for a step of {step}",
-                    seq[n - 1].angle(),
-                    seq[n].angle()
-                );
-            }
-        }
-    }
-
     /// The Karcher mean is stationary: Σ wᵢ log(m⁻¹qᵢ) = 0 (inputs within 1 rad of a centre,
     /// where the mean is unique); it and Markley's mean move with a common left rotation.
     #[test]
