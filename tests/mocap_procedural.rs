@@ -168,3 +168,52 @@ fn jump_leaves_the_floor() {
     assert!(peak > 0.15, "feet rise {peak} m");
     assert!(lows[0].abs() < 0.02 && lows[lows.len() - 1].abs() < 0.02);
 }
+
+/// The dance's Hips spin two turns about Y (the unwrapped rotation vector reaches 720° along
+/// Y) and then sway a few degrees about Z near the identity. No continuous expmap curve exists
+/// there: every lift of a small Z sway lies on the Z axis, far from (0, 720°, 0), and the whole
+/// 4π sphere is the identity. The unwrapped curve takes the nearest lift, so it drops to the
+/// 0 shell in one step (a jump of about 720°); holding the angle at 720° instead would swing
+/// the vector onto ±Z at 720° (a jump of 720°·√2 ≈ 1018°). This test pins both facts: the jump
+/// is forced (no lift of that frame is within 700° of the previous vector) and minimal.
+#[test]
+fn dance_hips_expmap_jump_at_the_720_degree_identity_is_forced_and_minimal() {
+    use glam::DQuat;
+    use kaiten::rotation::RotVec;
+    use kaiten::rotation::quat::angle_between;
+    use kaiten::ui::fcurves::Curves;
+    let m = procedural::dance();
+    let hips = m.skeleton.find("Hips").expect("CMU naming");
+    let qs: Vec<DQuat> = (0..m.clip.frame_count())
+        .map(|f| m.clip.frame(f).rotations[hips].as_dquat())
+        .collect();
+    let conv = m.skeleton.joint_convention(hips);
+    let curves = Curves::new(&qs, m.clip.frame_time_secs() as f64, conv, true);
+    let v = &curves.rotvec_deg;
+    let (n, jump) = (1..v.len())
+        .map(|n| (n, (v[n] - v[n - 1]).length()))
+        .max_by(|a, b| a.1.total_cmp(&b.1))
+        .expect("frames");
+    let step = angle_between(qs[n - 1], qs[n]).to_degrees();
+    eprintln!(
+        "Hips: largest expmap step at frame {n}: {jump:.1}° for a {step:.3}° rotation, |v| {:.1}° -> {:.1}°",
+        v[n - 1].length(),
+        v[n].length()
+    );
+    assert!(step < 5.0, "the orientation itself moves little: {step}°");
+    let here = RotVec::from_quat(qs[n]);
+    let axis = here.0 / here.angle();
+    let previous = v[n - 1] * std::f64::consts::PI / 180.0;
+    let nearest = (-6..=6)
+        .map(|k| (axis * (here.angle() + f64::from(k) * std::f64::consts::TAU) - previous).length())
+        .fold(f64::INFINITY, f64::min)
+        .to_degrees();
+    assert!(
+        nearest > 700.0,
+        "a lift within {nearest}° would make it continuous"
+    );
+    assert!(
+        (jump - nearest).abs() < 1e-6,
+        "the curve takes the nearest lift: {jump} vs {nearest}"
+    );
+}

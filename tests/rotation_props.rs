@@ -45,6 +45,40 @@ fn forms(conv: EulerConvention) -> [Format; 6] {
 }
 
 proptest! {
+    /// Unwrapping never changes an orientation, whatever the input vectors (any lengths, any
+    /// jumps), and each frame is the lift nearest the previous unwrapped vector: no other
+    /// v + 2πk·v̂ lies closer.
+    #[test]
+    fn unwrapped_rotvecs_keep_every_orientation_and_take_the_nearest_lift(
+        vs in prop::collection::vec((unit_vector(), -40.0f64..40.0, any::<bool>()), 1..40),
+    ) {
+        let input: Vec<RotVec> = vs
+            .iter()
+            .map(|&(axis, angle, tiny)| RotVec(axis * if tiny { angle * 1e-7 } else { angle }))
+            .collect();
+        let mut seq = input.clone();
+        unwrap_rotvecs(&mut seq);
+        prop_assert_eq!(seq[0], input[0]);
+        for (n, (got, want)) in seq.iter().zip(&input).enumerate() {
+            prop_assert!(
+                angle_between(got.to_quat(), want.to_quat()) < 1e-9,
+                "frame {n}: {got:?} is not {want:?}"
+            );
+            if n == 0 || want.angle() == 0.0 {
+                continue;
+            }
+            let axis = want.0 / want.angle();
+            let jump = (got.0 - seq[n - 1].0).length();
+            for k in -8..=8 {
+                let other = axis * (want.angle() + f64::from(k) * 2.0 * PI);
+                prop_assert!(
+                    jump <= (other - seq[n - 1].0).length() + 1e-9,
+                    "frame {n}: lift k = {k} is nearer than {got:?}"
+                );
+            }
+        }
+    }
+
     #[test]
     fn round_trip_between_every_pair_of_forms(q in any_quat(), conv in any_convention()) {
         // q -> form a -> rotation -> form b -> rotation, in radians and in degrees.

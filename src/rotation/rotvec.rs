@@ -64,6 +64,11 @@ impl RotVec {
 /// Makes a sequence of rotation vectors continuous in place: each frame is replaced by the
 /// [`RotVec::nearest_equivalent`] of the previous frame's (already unwrapped) vector. Every
 /// frame keeps its orientation; the first frame is unchanged.
+///
+/// Where no continuous curve exists it takes the smallest jump: after whole turns
+/// (|v| = 2πk, k ≥ 1) a rotation passing near the identity with a new axis has every lift far
+/// from the previous vector (the whole 2πk sphere is the identity), and the nearest is usually
+/// on the 0 shell. docs/rotation.md has the measured case (the built-in dance's Hips).
 pub fn unwrap_rotvecs(vs: &mut [RotVec]) {
     for n in 1..vs.len() {
         vs[n] = vs[n].nearest_equivalent(vs[n - 1]);
