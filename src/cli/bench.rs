@@ -1,6 +1,6 @@
 //! `kaiten bench fk`: the talk's FK table (µs per 20 frames per layout) on this machine.
 
-use super::fk::{Source, describe};
+use super::motion::{MotionArgs, describe};
 use kaiten::anim::fk::Workload;
 use kaiten::anim::fk_bench::{DEFAULT_FRAMES, DEFAULT_SAMPLES, bench_layouts};
 use std::process::ExitCode;
@@ -25,7 +25,7 @@ Examples:
 #[derive(clap::Args)]
 pub struct FkArgs {
     #[command(flatten)]
-    source: Source,
+    source: MotionArgs,
     /// Frames per FK pass (taken from the start of the clip, wrapping if it is shorter).
     #[arg(long, default_value_t = DEFAULT_FRAMES as u32, value_parser = clap::value_parser!(u32).range(1..=100_000))]
     frames: u32,

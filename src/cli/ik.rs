@@ -3,7 +3,7 @@
 //! world positions of every joint and End Site. The demo's readouts come from the same
 //! [`Solver::solve`].
 
-use crate::cli::fk::Source;
+use crate::cli::motion::MotionArgs;
 use anyhow::{Context, bail};
 use glam::DVec3;
 use kaiten::anim::fk::world_positions;
@@ -30,7 +30,7 @@ Examples:
   kaiten ik --trap --param expmap     # ... expmap converges")]
 pub struct Args {
     #[command(flatten)]
-    pub source: Source,
+    pub source: MotionArgs,
     /// Start from this frame (0-based).
     #[arg(long, default_value_t = 0)]
     pub frame: usize,
@@ -171,7 +171,7 @@ pub fn run(args: Args) -> anyhow::Result<ExitCode> {
                 bail!(
                     "--frame {}: {} has {frames} frames (0..{})",
                     args.frame,
-                    crate::cli::fk::describe(args.source.file.as_deref()),
+                    crate::cli::motion::describe(args.source.file.as_deref()),
                     frames - 1
                 );
             }

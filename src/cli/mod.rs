@@ -5,6 +5,7 @@ pub mod compress;
 pub mod convert;
 pub mod fk;
 pub mod ik;
+pub mod motion;
 pub mod shot;
 pub mod smooth;
 

@@ -1,7 +1,7 @@
 //! `kaiten smooth`: noise a clip's joint rotations, filter them in one or all four spaces and
 //! print the errors (cm) and jitter the smoothing demo shows.
 
-use super::fk::{Source, describe, parse_frames};
+use super::motion::{MotionArgs, describe, parse_frames};
 use anyhow::bail;
 use kaiten::anim::curves::{Space, clip_frames};
 use kaiten::anim::measure::CM_PER_CMU_UNIT;
@@ -15,7 +15,7 @@ use std::process::ExitCode;
 #[derive(clap::Args, Debug)]
 pub struct ClipArgs {
     #[command(flatten)]
-    pub source: Source,
+    pub source: MotionArgs,
     /// Frames A:B, 0-based, half-open (A: or :B leave that end open). Default: all.
     #[arg(long, value_name = "A:B")]
     pub frames: Option<String>,

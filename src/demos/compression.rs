@@ -11,14 +11,15 @@
 //! so window and CLI agree (tested). Fits (three spaces), reconstructions and the sweep each run
 //! on a [`Worker`] thread with a progress line.
 
-use super::comparison::{Source, Worker};
-use super::{Demo, Shared, comparison::Lineup, egui_color};
+use super::lineup::WorkingClip;
+use super::{Demo, Shared, egui_color, lineup::Lineup};
 use crate::anim::compression::{ACL_CMU, Compressed, CompressionReport, Pca, sweep_components};
 use crate::anim::curves::{Space, joint_rotations};
 use crate::mocap::Motion;
 use crate::render::{DrawData, Ray};
 use crate::ui::palette::{self, EULER_RED, EXPMAP_FILTERED_BLUE, ORIGINAL_GREY, QUAT_GREEN};
 use crate::ui::widgets::swatch;
+use crate::ui::worker::Worker;
 use crate::ui::{Readout, Timeline, Track, TrackComparison};
 use egui_plot::{HoverPosition, Legend, Line, MarkerShape, Plot, PlotPoints, Points, Text};
 use std::sync::Arc;
@@ -83,7 +84,7 @@ struct Sweep {
 
 /// The compression demo.
 pub struct CompressionDemo {
-    source: Source,
+    source: WorkingClip,
     settings: CompressionSettings,
     fits: Option<Fits>,
     fit_requested: Option<FitKey>,
@@ -152,7 +153,7 @@ impl CompressionDemo {
     /// The demo on the built-in dance with the default settings; nothing is computed until it
     /// is first updated.
     pub fn new() -> Self {
-        let source = Source::builtin();
+        let source = WorkingClip::builtin();
         Self {
             lineup: Lineup::new(&source.motion),
             source,

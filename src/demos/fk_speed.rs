@@ -24,11 +24,12 @@ use crate::anim::fk_bench::{DEFAULT_FRAMES, DEFAULT_SAMPLES, FkBenchReport, benc
 use crate::mocap::{Motion, procedural};
 use crate::render::{DrawData, LineBatch};
 use crate::ui::readouts::slug;
+use crate::ui::worker::Worker;
 use crate::ui::{Readout, Timeline};
 use egui_plot::{Bar, BarChart, Line, Plot, PlotPoints};
 use glam::Vec3;
 use std::collections::VecDeque;
-use std::sync::{Arc, mpsc};
+use std::sync::Arc;
 use std::time::Instant;
 
 /// Linear RGBA of each layout (Mat4, Vec3+Quat, SoA), in the 3D view and the charts.
@@ -78,8 +79,8 @@ pub struct FkSpeed {
     layout_gap: f32,
     /// The last benchmark and the clip it ran on.
     report: Option<(FkBenchReport, String)>,
-    /// The running benchmark's answer, if one runs.
-    running: Option<mpsc::Receiver<FkBenchReport>>,
+    /// The benchmark, run in the background.
+    bench: Worker<FkBenchReport>,
     /// Why the last benchmark or thread pool could not start.
     problem: Option<String>,
     crowd_on: bool,
@@ -116,7 +117,7 @@ impl FkSpeed {
             overlay: [Vec::new(), Vec::new(), Vec::new()],
             layout_gap: 0.0,
             report: None,
-            running: None,
+            bench: Worker::default(),
             problem: None,
             crowd_on: false,
             crowd: None,
@@ -154,29 +155,18 @@ impl FkSpeed {
     /// Starts the benchmark on a background thread (nothing if one is running): the same
     /// workload and routine as `kaiten bench fk` with its defaults.
     pub fn start_benchmark(&mut self) {
-        if self.running.is_some() {
+        if self.bench.busy() {
             return;
         }
         let work = Workload::new(&self.motion.skeleton, &self.motion.clip, 0, DEFAULT_FRAMES);
-        let (tx, rx) = mpsc::channel();
-        let spawned = std::thread::Builder::new()
-            .name("fk-bench".into())
-            .spawn(move || {
-                // The receiver is gone only if the demo was dropped; nothing to report then.
-                let _ = tx.send(bench_layouts(&work, DEFAULT_SAMPLES));
-            });
-        match spawned {
-            Ok(_) => {
-                self.running = Some(rx);
-                self.problem = None;
-            }
-            Err(e) => self.problem = Some(format!("cannot start the benchmark thread: {e}")),
-        }
+        self.bench.request("benchmark running", move |_| {
+            bench_layouts(&work, DEFAULT_SAMPLES)
+        });
     }
 
     /// True while a benchmark runs.
     pub fn benchmarking(&self) -> bool {
-        self.running.is_some()
+        self.bench.busy()
     }
 
     /// The last benchmark's report.
@@ -227,17 +217,8 @@ impl FkSpeed {
     }
 
     fn poll_benchmark(&mut self) {
-        let Some(rx) = &self.running else { return };
-        match rx.try_recv() {
-            Ok(report) => {
-                self.report = Some((report, self.name.clone()));
-                self.running = None;
-            }
-            Err(mpsc::TryRecvError::Empty) => {}
-            Err(mpsc::TryRecvError::Disconnected) => {
-                self.running = None;
-                self.problem = Some("the benchmark thread stopped without a result".into());
-            }
+        if let Some(report) = self.bench.poll() {
+            self.report = Some((report, self.name.clone()));
         }
     }
 
@@ -495,7 +476,7 @@ impl Demo for FkSpeed {
             .map(|((v, m), s)| v.distance(*m).max(v.distance(*s)))
             .fold(0.0, f32::max);
         // The crowd pauses while the benchmark runs, so the two do not share the cores.
-        if self.crowd_on && self.running.is_none() {
+        if self.crowd_on && !self.bench.busy() {
             self.pose_crowd();
         }
     }
@@ -515,15 +496,12 @@ impl Demo for FkSpeed {
         ui.separator();
         ui.horizontal(|ui| {
             let run = ui
-                .add_enabled(self.running.is_none(), egui::Button::new("Run benchmark"))
+                .add_enabled(!self.bench.busy(), egui::Button::new("Run benchmark"))
                 .on_hover_text("R");
             if run.clicked() {
                 self.start_benchmark();
             }
-            if self.running.is_some() {
-                ui.spinner();
-                ui.label("running…");
-            }
+            self.bench.status_ui(ui);
         });
         if let Some(problem) = &self.problem {
             ui.colored_label(crate::ui::palette::ERROR_RED, problem);

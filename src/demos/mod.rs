@@ -8,12 +8,12 @@
 
 pub mod averaging;
 pub mod blend_space;
-pub mod comparison;
 pub mod composition;
 pub mod compression;
 pub mod fk_speed;
 pub mod ik;
 pub mod interpolation;
+pub mod lineup;
 pub mod motion;
 pub mod orientation;
 pub mod playground;

@@ -4,7 +4,7 @@
 //! singular value the first and third rings line up and the lock indicator lights, and the
 //! wiggle control moves slider 1, then slider 3: near the lock both turn the bunny the same way.
 //!
-//! Beside it the talk's trade-off table ([`crate::rotation::compare::TABLE`]) with nanoseconds
+//! Beside it the talk's trade-off table ([`crate::rotation::tradeoffs::TABLE`]) with nanoseconds
 //! measured live when the demo is built, with the operations of `benches/rotation.rs`.
 //!
 //! The global switch (E) picks the 3D gizmo: Euler shows the gimbal rings, expmap the rotation
@@ -12,7 +12,7 @@
 
 use super::{BUNNY, CENTRE, Demo, DemoKey, Shared};
 use crate::render::DrawData;
-use crate::rotation::compare::{Cost, Describes, TABLE};
+use crate::rotation::tradeoffs::{Cost, Describes, TABLE};
 use crate::rotation::{Axis, AxisAngle, EulerConvention, LogQuat, RotVec};
 use crate::ui::Readout;
 use crate::ui::palette::{self, EXPMAP_WHITE, SELECTED};
@@ -34,7 +34,7 @@ const TIMING_ROUNDS: usize = 9;
 
 /// Which editor changed the orientation (the others are refreshed from it).
 #[derive(Clone, Copy, PartialEq, Eq)]
-enum Source {
+enum Edited {
     Euler,
     Quat,
     AxisAngle,
@@ -190,7 +190,7 @@ impl Playground {
             show_table: false,
             measured: Measured::now(),
         };
-        p.set(XYZ.to_quat(euler), Source::Euler);
+        p.set(XYZ.to_quat(euler), Edited::Euler);
         p
     }
 
@@ -208,13 +208,13 @@ impl Playground {
     pub fn set_euler(&mut self, conv: EulerConvention, angles: DVec3) {
         self.conv = conv;
         self.euler = angles;
-        self.set(conv.to_quat(angles), Source::Euler);
+        self.set(conv.to_quat(angles), Edited::Euler);
     }
 
     /// Sets the quaternion, as its editor does.
     pub fn set_quat(&mut self, q: DQuat) {
         self.quat = q;
-        self.set(q.normalize(), Source::Quat);
+        self.set(q.normalize(), Edited::Quat);
     }
 
     /// Turns the wiggle on or off.
@@ -224,28 +224,28 @@ impl Playground {
     }
 
     /// Stores `q` and refreshes every editor but `source`.
-    fn set(&mut self, q: DQuat, source: Source) {
+    fn set(&mut self, q: DQuat, source: Edited) {
         if !q.is_finite() {
             return;
         }
         self.q = q;
-        if source != Source::Euler {
+        if source != Edited::Euler {
             self.euler = self.conv.extract(q).angles;
         }
-        if source != Source::Quat {
+        if source != Edited::Quat {
             self.quat = q;
         }
-        if source != Source::AxisAngle {
+        if source != Edited::AxisAngle {
             let aa = AxisAngle::from_quat(q);
             (self.axis, self.angle) = (aa.axis, aa.angle);
         }
-        if source != Source::RotVec {
+        if source != Edited::RotVec {
             self.rotvec = RotVec::from_quat(q).0;
         }
-        if source != Source::Log {
+        if source != Edited::Log {
             self.log = LogQuat::from_orientation(q).0;
         }
-        if source != Source::Matrix {
+        if source != Edited::Matrix {
             self.matrix = DMat3::from_quat(q);
         }
     }
@@ -341,7 +341,7 @@ impl Playground {
             }
         }
         if changed {
-            self.set(self.conv.to_quat(self.euler), Source::Euler);
+            self.set(self.conv.to_quat(self.euler), Edited::Euler);
         }
 
         ui.strong("Quaternion (x, y, z, w)");
@@ -361,7 +361,7 @@ impl Playground {
         });
         if changed && DQuat::from_array(quat).length() > 1e-9 {
             self.quat = DQuat::from_array(quat);
-            self.set(self.quat.normalize(), Source::Quat);
+            self.set(self.quat.normalize(), Edited::Quat);
         }
         ui.label(format!(
             "|q| as typed: {:.4} (normalised for use)",
@@ -380,16 +380,16 @@ impl Playground {
             .changed();
         if axis_changed && let Ok(aa) = AxisAngle::new(self.axis, angle / scale) {
             self.angle = aa.angle;
-            self.set(aa.to_quat(), Source::AxisAngle);
+            self.set(aa.to_quat(), Edited::AxisAngle);
         }
 
         ui.strong("Rotation vector (axis × angle)");
         if Self::vec3_editor(ui, &mut self.rotvec, scale, suffix) {
-            self.set(RotVec(self.rotvec).to_quat(), Source::RotVec);
+            self.set(RotVec(self.rotvec).to_quat(), Edited::RotVec);
         }
         ui.strong("Half-angle log (the talk's expmap)");
         if Self::vec3_editor(ui, &mut self.log, scale, suffix) {
-            self.set(LogQuat(self.log).to_quat(), Source::Log);
+            self.set(LogQuat(self.log).to_quat(), Edited::Log);
         }
 
         ui.strong("Matrix (rows)");
@@ -413,7 +413,7 @@ impl Playground {
             });
         }
         if changed {
-            self.set(nearest_rotation(self.matrix), Source::Matrix);
+            self.set(nearest_rotation(self.matrix), Edited::Matrix);
         }
         ui.label("An edited matrix is re-orthonormalised (nearest rotation).");
     }

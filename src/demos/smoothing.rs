@@ -14,14 +14,15 @@
 //! filter averages across the jumps and the red body flips over, while the blue one follows the
 //! original.
 
-use super::comparison::{Source, Worker};
-use super::{Demo, Shared, comparison::Lineup, egui_color};
+use super::lineup::WorkingClip;
+use super::{Demo, Shared, egui_color, lineup::Lineup};
 use crate::anim::curves::{Space, joint_rotations};
 use crate::anim::smoothing::{Filter, Kernel, Smoothed, SmoothingSession};
 use crate::mocap::Motion;
 use crate::render::{DrawData, Ray};
 use crate::ui::palette::{EULER_RED, EXPMAP_FILTERED_BLUE, NOISY_AMBER, ORIGINAL_GREY, QUAT_GREEN};
 use crate::ui::widgets::swatch;
+use crate::ui::worker::Worker;
 use crate::ui::{Readout, Timeline, Track, TrackComparison};
 use std::sync::Arc;
 
@@ -94,7 +95,7 @@ struct Outcome {
 
 /// The smoothing demo.
 pub struct SmoothingDemo {
-    source: Source,
+    source: WorkingClip,
     settings: SmoothingSettings,
     requested: Option<Key>,
     shown: Option<Outcome>,
@@ -134,7 +135,7 @@ impl SmoothingDemo {
     /// The demo on the built-in dance with the default settings; nothing is computed until it
     /// is first updated.
     pub fn new() -> Self {
-        let source = Source::builtin();
+        let source = WorkingClip::builtin();
         Self {
             lineup: Lineup::new(&source.motion),
             source,
@@ -217,7 +218,7 @@ impl SmoothingDemo {
 
     /// The tracks of the F-curve plots of joint `j`: original, noisy, then each filtered clip
     /// of `shown` (or the original alone before the first result).
-    fn tracks(source: &Source, shown: Option<&Outcome>, j: usize) -> Vec<Track> {
+    fn tracks(source: &WorkingClip, shown: Option<&Outcome>, j: usize) -> Vec<Track> {
         let Some(shown) = shown else {
             return vec![Track {
                 label: "original".into(),

@@ -19,12 +19,12 @@
 
 pub mod average;
 pub mod axis_angle;
-pub mod compare;
 pub mod euler;
 pub mod format;
 pub mod interpolate;
 pub mod quat;
 pub mod rotvec;
+pub mod tradeoffs;
 
 pub use axis_angle::AxisAngle;
 pub use euler::{Axis, EulerAngles, EulerConvention, unwrap_sequence};

@@ -2,15 +2,16 @@
 //! canvas, the timeline, readouts, and the palette every colour comes from. No wgpu here; the
 //! 3D view is an egui image the shell places.
 
-pub mod compare;
 pub mod fcurves;
 pub mod palette;
 pub mod plane;
 pub mod readouts;
 pub mod timeline;
+pub mod tracks;
 pub mod widgets;
+pub mod worker;
 
-pub use compare::{Track, TrackComparison};
 pub use fcurves::{FCurvePanel, Representation};
 pub use readouts::{Readout, Value};
 pub use timeline::Timeline;
+pub use tracks::{Track, TrackComparison};

@@ -1,0 +1,137 @@
+//! One background job at a time for a demo: [`Worker`] runs the heavy library calls (a
+//! smoothing run, a PCA fit, a rate–distortion sweep, the FK benchmark) off the UI thread and
+//! shows a spinner line while they run.
+//!
+//! Why: a smoothing run of a CMU clip or a PCA fit takes 20–90 ms in release and a sweep or the
+//! benchmark several times that, too long for a frame. A demo hands the call to its worker,
+//! keeps drawing what it has and polls for the answer in `update`. Only the demo on show is
+//! updated, so a demo that is never opened never computes.
+
+use crate::ui::palette;
+use std::sync::Arc;
+use std::sync::atomic::{AtomicUsize, Ordering};
+use std::sync::mpsc::{Receiver, TryRecvError, channel};
+
+/// How far a background job has got: `done` of `total` steps.
+#[derive(Debug, Default)]
+pub struct Progress {
+    done: AtomicUsize,
+    total: AtomicUsize,
+}
+
+impl Progress {
+    /// Sets the number of steps the job will take.
+    pub fn set_total(&self, total: usize) {
+        self.total.store(total, Ordering::Relaxed);
+    }
+
+    /// One more step done.
+    pub fn step(&self) {
+        self.done.fetch_add(1, Ordering::Relaxed);
+    }
+
+    /// (done, total).
+    pub fn get(&self) -> (usize, usize) {
+        (
+            self.done.load(Ordering::Relaxed),
+            self.total.load(Ordering::Relaxed),
+        )
+    }
+}
+
+/// A job for a [`Worker`]: what it computes, reporting progress.
+type Job<T> = Box<dyn FnOnce(&Progress) -> T + Send>;
+
+/// One background job at a time, latest request wins: a request while a job runs waits as the
+/// pending one (replacing any older pending one), so dragging a slider never piles up threads on
+/// a two-core machine. Results come back through [`Worker::poll`], called from `update`.
+pub struct Worker<T> {
+    running: Option<(Receiver<T>, Arc<Progress>, String)>,
+    pending: Option<(String, Job<T>)>,
+    error: Option<String>,
+}
+
+impl<T: Send + 'static> Default for Worker<T> {
+    fn default() -> Self {
+        Self {
+            running: None,
+            pending: None,
+            error: None,
+        }
+    }
+}
+
+impl<T: Send + 'static> Worker<T> {
+    /// Runs `job` on a worker thread now, or after the running one (`label` names it in the
+    /// "computing…" line).
+    pub fn request(
+        &mut self,
+        label: impl Into<String>,
+        job: impl FnOnce(&Progress) -> T + Send + 'static,
+    ) {
+        let (label, job): (String, Job<T>) = (label.into(), Box::new(job));
+        if self.running.is_some() {
+            self.pending = Some((label, job));
+        } else {
+            self.start(label, job);
+        }
+    }
+
+    fn start(&mut self, label: String, job: Job<T>) {
+        let (tx, rx) = channel();
+        let progress = Arc::new(Progress::default());
+        let shared = progress.clone();
+        let spawned = std::thread::Builder::new()
+            .name("kaiten-worker".into())
+            // A failed send means the demo is gone; nobody wants the result.
+            .spawn(move || drop(tx.send(job(&shared))));
+        match spawned {
+            Ok(_) => self.running = Some((rx, progress, label)),
+            Err(e) => self.error = Some(format!("{label}: cannot start a worker thread: {e}")),
+        }
+    }
+
+    /// The finished job's result, if one finished since the last call; starts the pending job.
+    /// A job that panicked gives `None` and leaves its message in [`Worker::error`].
+    pub fn poll(&mut self) -> Option<T> {
+        let (rx, _, label) = self.running.as_ref()?;
+        let result = match rx.try_recv() {
+            Ok(value) => Some(value),
+            Err(TryRecvError::Empty) => return None,
+            Err(TryRecvError::Disconnected) => {
+                self.error = Some(format!("{label}: the computation failed"));
+                None
+            }
+        };
+        self.running = None;
+        if let Some((label, job)) = self.pending.take() {
+            self.start(label, job);
+        }
+        result
+    }
+
+    /// Whether a job is running (or waiting).
+    pub fn busy(&self) -> bool {
+        self.running.is_some()
+    }
+
+    /// Why the last job gave no result, if it did not.
+    pub fn error(&self) -> Option<&str> {
+        self.error.as_deref()
+    }
+
+    /// A spinner and "label… done/total" while a job runs, or the last error.
+    pub fn status_ui(&self, ui: &mut egui::Ui) {
+        if let Some((_, progress, label)) = &self.running {
+            ui.horizontal(|ui| {
+                ui.spinner();
+                match progress.get() {
+                    (done, total) if total > 1 => ui.label(format!("{label}… {done}/{total}")),
+                    _ => ui.label(format!("{label}…")),
+                };
+            });
+        } else if let Some(error) = &self.error {
+            ui.colored_label(palette::ERROR_RED, error);
+        }
+    }
+}
