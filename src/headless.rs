@@ -18,9 +18,12 @@ pub enum HeadlessError {
     /// No GPU (not even a software one).
     #[error(transparent)]
     Render(#[from] RenderError),
-    /// A demo id or a file was rejected.
+    /// A demo id was rejected.
     #[error("{0}")]
     Input(String),
+    /// A file could not be opened.
+    #[error(transparent)]
+    Open(#[from] crate::shell::OpenError),
     /// The frame could not be read back from the GPU.
     #[error("reading the frame back from the GPU failed")]
     Readback,
@@ -78,7 +81,7 @@ impl Headless {
     pub fn open(&mut self, paths: &[std::path::PathBuf]) -> Result<(), HeadlessError> {
         self.viewer
             .open(&self.gpu, paths)
-            .map_err(HeadlessError::Input)
+            .map_err(HeadlessError::Open)
     }
 
     /// Queues a key press (and release) for the next frame, as if typed in the window.

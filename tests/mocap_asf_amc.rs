@@ -215,3 +215,23 @@ fn every_asf_amc_pair_loads_with_the_readme_counts() {
         assert_eq!(with_dof, 29, "{asf}");
     }
 }
+
+#[test]
+fn an_amc_alone_finds_its_skeleton_by_name_or_says_why_not() {
+    let dir = std::path::PathBuf::from(env!("CARGO_TARGET_TMPDIR")).join("find-asf");
+    let _ = std::fs::remove_dir_all(&dir);
+    std::fs::create_dir_all(&dir).expect("a temp dir");
+    let amc = dir.join("86_01.amc");
+    std::fs::write(&amc, ":FULLY-SPECIFIED\n").expect("writes");
+    let err = kaiten::mocap::find_asf(&amc).unwrap_err();
+    assert!(
+        matches!(err, kaiten::mocap::MocapError::Unsupported { .. }),
+        "{err:?}"
+    );
+    assert!(err.to_string().contains("86_01.amc"), "{err}");
+    for name in ["86.asf", "12.asf"] {
+        std::fs::write(dir.join(name), "").expect("writes");
+    }
+    let found = kaiten::mocap::find_asf(&amc).expect("the prefixed one");
+    assert_eq!(found.file_name().and_then(|n| n.to_str()), Some("86.asf"));
+}

@@ -252,11 +252,21 @@ fn presenter_keys_switch_demos_and_a_bad_file_keeps_the_demo() {
     let bad = PathBuf::from(env!("CARGO_TARGET_TMPDIR")).join("bad.bvh");
     std::fs::write(&bad, "HIERARCHY\nROOT Hips\n{\n  OFFSET 0 zero 0\n")
         .expect("writes a temp file");
-    let err = headless
-        .open(std::slice::from_ref(&bad))
-        .unwrap_err()
-        .to_string();
-    assert!(err.contains("bad.bvh"), "error names the file: {err}");
+    let err = headless.open(std::slice::from_ref(&bad)).unwrap_err();
+    assert!(
+        matches!(
+            &err,
+            kaiten::headless::HeadlessError::Open(kaiten::shell::OpenError::Mocap(
+                kaiten::mocap::MocapError::Parse { line: 4, .. }
+            ))
+        ),
+        "the reader's own typed error, at line 4: {err:?}"
+    );
+    let err = err.to_string();
+    assert!(
+        err.contains("bad.bvh:4"),
+        "error names the file and line: {err}"
+    );
     assert_eq!(
         headless.viewer().current_id(),
         on_show,

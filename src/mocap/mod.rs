@@ -55,6 +55,42 @@ pub fn load(path: &Path, asf: Option<&Path>) -> Result<Motion, MocapError> {
     }
 }
 
+/// The skeleton file for an AMC dropped alone: an `.asf` in the same folder whose name starts
+/// the AMC's (CMU: `86.asf` for `86_01.amc`), or the only `.asf` there.
+pub fn find_asf(amc: &Path) -> Result<PathBuf, MocapError> {
+    let dir = amc
+        .parent()
+        .filter(|d| !d.as_os_str().is_empty())
+        .unwrap_or(Path::new("."));
+    let stem = amc
+        .file_stem()
+        .map(|s| s.to_string_lossy().into_owned())
+        .unwrap_or_default();
+    let entries = std::fs::read_dir(dir).map_err(|e| MocapError::Io {
+        path: dir.to_path_buf(),
+        reason: e,
+    })?;
+    let asfs: Vec<PathBuf> = entries
+        .filter_map(|e| e.ok().map(|e| e.path()))
+        .filter(|p| p.extension().is_some_and(|e| e.eq_ignore_ascii_case("asf")))
+        .collect();
+    let prefixed = asfs
+        .iter()
+        .filter(|p| {
+            p.file_stem()
+                .is_some_and(|s| stem.starts_with(&*s.to_string_lossy()))
+        })
+        .max_by_key(|p| p.as_os_str().len());
+    match (prefixed, asfs.as_slice()) {
+        (Some(p), _) => Ok(p.clone()),
+        (None, [only]) => Ok(only.clone()),
+        _ => Err(MocapError::Unsupported {
+            path: amc.to_path_buf(),
+            message: "no matching .asf skeleton next to it; open it with its .asf (kaiten --amc FILE --asf FILE)".into(),
+        }),
+    }
+}
+
 /// Why a mocap file could not be read.
 #[derive(Debug, thiserror::Error)]
 pub enum MocapError {

@@ -1,0 +1,124 @@
+//! Key routing: the shell's own keys (the same in every demo), then the demo's
+//! ([`crate::demos::Demo::key`]).
+
+use super::Viewer;
+use egui::Key;
+
+/// The shell's own keys, the same in every demo (each demo's own come from
+/// [`Demo::keys`]); the help overlay and README's key table show them.
+pub const KEYS: &[(&str, &str)] = &[
+    ("Left Right / PageUp PageDown", "previous / next demo"),
+    ("1 - 9", "jump to demo"),
+    ("Space", "play / pause"),
+    ("E", "curves: Euler, expmap, both"),
+    ("H", "hide panels (clean 3D view)"),
+    ("F", "frame the subject"),
+    ("F11", "fullscreen"),
+    ("Ctrl+= / Ctrl+-", "UI scale"),
+    ("S", "save a PNG of the window"),
+    ("F1 or ?", "this help"),
+    (
+        "mouse",
+        "left-drag orbit, wheel zoom, right/middle-drag pan, click picks a joint",
+    ),
+];
+
+/// The keys the shell takes before a demo sees them ([`KEYS`] as `egui::Key`s): a demo must
+/// not declare these.
+pub const SHELL_KEYS: &[Key] = &[
+    Key::ArrowLeft,
+    Key::ArrowRight,
+    Key::PageUp,
+    Key::PageDown,
+    Key::Space,
+    Key::E,
+    Key::H,
+    Key::F,
+    Key::F1,
+    Key::F11,
+    Key::Escape,
+    Key::S,
+    Key::Num1,
+    Key::Num2,
+    Key::Num3,
+    Key::Num4,
+    Key::Num5,
+    Key::Num6,
+    Key::Num7,
+    Key::Num8,
+    Key::Num9,
+];
+
+impl Viewer {
+    /// The presenter keys, read from this frame's raw events (once per frame, before egui runs,
+    /// so a multi-pass egui frame cannot apply them twice). Ignored while a text field (or a
+    /// number being typed) has focus and when Ctrl/Cmd/Alt is held (egui's own zoom shortcuts).
+    pub(super) fn handle_keys(&mut self, events: &[egui::Event]) {
+        if self.ctx.text_edit_focused() {
+            return;
+        }
+        // Any other focused widget (reached with Tab) gives its focus up: otherwise egui would
+        // also take Space as a click on it and the arrows as focus moves.
+        if let Some(id) = self.ctx.memory(|m| m.focused()) {
+            self.ctx.memory_mut(|m| m.surrender_focus(id));
+        }
+        for event in events {
+            match event {
+                egui::Event::Key {
+                    key,
+                    pressed: true,
+                    repeat: false,
+                    modifiers,
+                    ..
+                } if !(modifiers.command || modifiers.ctrl || modifiers.alt) => self.key(*key),
+                egui::Event::Text(t) if t == "?" => self.help = !self.help,
+                _ => {}
+            }
+        }
+    }
+
+    fn key(&mut self, key: Key) {
+        let n = self.demos.len();
+        match key {
+            Key::ArrowLeft | Key::PageUp => self.current = (self.current + n - 1) % n,
+            Key::ArrowRight | Key::PageDown => self.current = (self.current + 1) % n,
+            Key::Space => {
+                if let Some(t) = self.demos[self.current].timeline() {
+                    t.playing = !t.playing;
+                }
+            }
+            Key::E => self.shared.representation = self.shared.representation.next(),
+            Key::H => self.panels_hidden = !self.panels_hidden,
+            Key::F => self.needs_framing[self.current] = true,
+            Key::F1 => self.help = !self.help,
+            Key::Escape => self.help = false,
+            Key::F11 => self.keys_out.toggle_fullscreen = true,
+            Key::S => self.keys_out.save_png = true,
+            _ => {
+                if let Some(digit) = digit(key) {
+                    if digit >= 1 && digit <= n {
+                        self.current = digit - 1;
+                    }
+                } else {
+                    self.demos[self.current].key(key);
+                }
+            }
+        }
+    }
+}
+
+/// 1–9 for the digit keys, `None` for other keys.
+fn digit(key: Key) -> Option<usize> {
+    const DIGITS: [Key; 9] = [
+        Key::Num1,
+        Key::Num2,
+        Key::Num3,
+        Key::Num4,
+        Key::Num5,
+        Key::Num6,
+        Key::Num7,
+        Key::Num8,
+        Key::Num9,
+    ];
+    DIGITS.iter().position(|&k| k == key).map(|i| i + 1)
+}

@@ -1,0 +1,320 @@
+//! The shell: the one frame function the window (`app.rs`) and `kaiten shot` (`headless.rs`)
+//! both call, so what the tests see is what a presenter sees.
+//!
+//! Layout: left the demo list; centre the 3D view (an egui image of the renderers' offscreen
+//! target, the one way the 3D view is shown); right the current demo's controls and readouts;
+//! bottom the timeline and the demo's F-curves; a status line under everything.
+//!
+//! By job: this file is the frame plumbing (the one frame function, the viewer's state);
+//! `keys` routes keys, `layout` lays out the panels, `view` is the 3D view and its mouse, and
+//! `open` opens files.
+//!
+//! Deviation from ARCHITECTURE.md: this file is not in its layout. The frame function needs the
+//! demos, the renderers and egui together, and both the window and headless call it, so it
+//! lives between them (`app/headless → shell → demos`) rather than inside either.
+
+use crate::demos::{self, Demo, REGISTRY, Shared};
+use crate::mesh;
+mod keys;
+mod layout;
+mod open;
+mod view;
+
+pub use keys::{KEYS, SHELL_KEYS};
+pub use open::OpenError;
+
+use crate::render::{DrawData, Gpu, OrbitCamera, Renderers};
+use glam::Vec3;
+use std::time::Instant;
+
+/// One frame's input: egui's events plus the target's size.
+pub struct FrameInput {
+    /// Events, time and screen rectangle (in points).
+    pub raw: egui::RawInput,
+    /// Seconds since the last frame (the demos' `update` step).
+    pub dt_secs: f32,
+    /// Target size in pixels.
+    pub size_px: [u32; 2],
+}
+
+/// What a frame asks of its host besides presenting.
+#[derive(Default)]
+pub struct FrameOutput {
+    /// egui's requests (cursor, clipboard, viewport commands).
+    pub platform: egui::PlatformOutput,
+    /// F11 was pressed.
+    pub toggle_fullscreen: bool,
+    /// S was pressed: save a PNG of the window.
+    pub save_png: bool,
+    /// egui asked to close (Ctrl+Q).
+    pub close: bool,
+    /// CPU time of the frame: input, demo update, UI, draw data and command encoding; not the
+    /// submit, the GPU or presenting.
+    pub cpu_secs: f64,
+}
+
+/// Frame statistics for the status line, refreshed twice a second.
+#[derive(Default)]
+struct Stats {
+    fps: f64,
+    cpu_ms: f64,
+    frames: u32,
+    wall_secs: f64,
+    cpu_secs: f64,
+}
+
+impl Stats {
+    /// Adds one frame of `dt_secs` wall time and `cpu_secs` CPU time; every half second the
+    /// shown figures become the averages over that half second.
+    fn add(&mut self, dt_secs: f64, cpu_secs: f64) {
+        self.frames += 1;
+        self.wall_secs += dt_secs;
+        self.cpu_secs += cpu_secs;
+        if self.wall_secs >= 0.5 {
+            self.fps = f64::from(self.frames) / self.wall_secs;
+            self.cpu_ms = self.cpu_secs / f64::from(self.frames) * 1e3;
+            *self = Stats {
+                fps: self.fps,
+                cpu_ms: self.cpu_ms,
+                ..Stats::default()
+            };
+        }
+    }
+}
+
+/// The whole viewer: demos, camera, renderers and egui.
+pub struct Viewer {
+    ctx: egui::Context,
+    egui_renderer: egui_wgpu::Renderer,
+    renderers: Renderers,
+    demos: Vec<Box<dyn Demo>>,
+    /// One camera per demo.
+    cameras: Vec<OrbitCamera>,
+    /// Per demo: frame the camera on its content at the next frame (first show, F, new file).
+    needs_framing: Vec<bool>,
+    current: usize,
+    shared: Shared,
+    panels_hidden: bool,
+    help: bool,
+    error: Option<String>,
+    scene_texture: Option<egui::TextureId>,
+    view_rect: egui::Rect,
+    drag_captured: bool,
+    bounds: Option<(Vec3, f32)>,
+    stats: Stats,
+    adapter: String,
+    keys_out: FrameOutput,
+}
+
+impl Viewer {
+    /// A viewer drawing into targets of `target_format`, on the first demo.
+    pub fn new(gpu: &Gpu, target_format: wgpu::TextureFormat) -> Self {
+        let ctx = egui::Context::default();
+        ctx.set_visuals(egui::Visuals::dark());
+        let egui_renderer = egui_wgpu::Renderer::new(
+            &gpu.device,
+            target_format,
+            egui_wgpu::RendererOptions::default(),
+        );
+        let renderers = Renderers::new(gpu, &mesh::MeshData::bunny());
+        let adapter = format!("{} · MSAA {}×", gpu.label(), renderers.sample_count());
+        Self {
+            ctx,
+            egui_renderer,
+            renderers,
+            demos: REGISTRY.iter().map(|e| (e.build)()).collect(),
+            cameras: vec![OrbitCamera::default(); REGISTRY.len()],
+            needs_framing: vec![true; REGISTRY.len()],
+            current: 0,
+            shared: Shared::default(),
+            panels_hidden: false,
+            help: false,
+            error: None,
+            scene_texture: None,
+            view_rect: egui::Rect::NOTHING,
+            drag_captured: false,
+            bounds: None,
+            stats: Stats::default(),
+            adapter,
+            keys_out: FrameOutput::default(),
+        }
+    }
+
+    /// Switches to demo `id`; an unknown id is an error listing the known ones.
+    pub fn select(&mut self, id: &str) -> Result<(), String> {
+        let index = demos::index_of(id)
+            .ok_or_else(|| format!("unknown demo {id:?}; demos: {}", demos::ids()))?;
+        self.current = index;
+        Ok(())
+    }
+
+    /// The egui context (the window's egui-winit state feeds it).
+    pub fn egui_ctx(&self) -> &egui::Context {
+        &self.ctx
+    }
+
+    /// Id of the demo on show.
+    pub fn current_id(&self) -> &'static str {
+        REGISTRY[self.current].id
+    }
+
+    /// True while the current demo waits for background work ([`Demo::busy`]).
+    pub fn busy(&self) -> bool {
+        self.demos[self.current].busy()
+    }
+
+    /// Hides wall-clock figures ([`Shared::deterministic`]): the snapshot tests' mode.
+    pub fn set_deterministic(&mut self, on: bool) {
+        self.shared.deterministic = on;
+    }
+
+    /// Where the 3D view was laid out in the last frame (points).
+    pub fn view_rect(&self) -> egui::Rect {
+        self.view_rect
+    }
+
+    /// The current demo's readouts.
+    pub fn readouts(&self) -> Vec<crate::ui::Readout> {
+        self.demos[self.current].readouts()
+    }
+
+    /// Steps the current demo's simulation only (no UI, no GPU): `kaiten shot --time`.
+    pub fn step(&mut self, dt_secs: f32) {
+        self.demos[self.current].update(dt_secs);
+    }
+
+    /// The error shown in the window, if any (a file that failed to open).
+    pub fn error(&self) -> Option<&str> {
+        self.error.as_deref()
+    }
+
+    /// Runs one frame: keys, demo update, egui, draw data, the 3D view and egui rendered into
+    /// `target` (a surface or offscreen texture of the format given to [`Viewer::new`]).
+    pub fn frame(
+        &mut self,
+        gpu: &Gpu,
+        input: FrameInput,
+        target: &wgpu::TextureView,
+    ) -> FrameOutput {
+        let start = Instant::now();
+        self.keys_out = FrameOutput::default();
+        self.handle_keys(&input.raw.events);
+        // A stall (window dragged, machine busy) must not make the demos jump far ahead.
+        let dt = input.dt_secs.clamp(0.0, 0.25);
+        self.demos[self.current].update(dt);
+
+        let ctx = self.ctx.clone();
+        let mut full = ctx.run_ui(input.raw, |ui| self.ui(ui));
+
+        let mut draw = DrawData::default();
+        self.demos[self.current].scene(&mut draw, &self.shared);
+        self.bounds = draw.bounds();
+        if self.demos[self.current].take_reframe() {
+            self.needs_framing[self.current] = true;
+        }
+        let camera = self.camera_for_frame();
+
+        let ppp = full.pixels_per_point;
+        let mut encoder = gpu
+            .device
+            .create_command_encoder(&wgpu::CommandEncoderDescriptor {
+                label: Some("frame"),
+            });
+        let view_px = [
+            (self.view_rect.width() * ppp).round().max(0.0) as u32,
+            (self.view_rect.height() * ppp).round().max(0.0) as u32,
+        ];
+        if view_px[0] > 0 && view_px[1] > 0 && !self.demos[self.current].view_hidden() {
+            let (view, recreated) =
+                self.renderers
+                    .render_scene(gpu, &mut encoder, view_px, &camera, &draw);
+            if recreated {
+                match self.scene_texture {
+                    Some(id) => self.egui_renderer.update_egui_texture_from_wgpu_texture(
+                        &gpu.device,
+                        view,
+                        wgpu::FilterMode::Linear,
+                        id,
+                    ),
+                    None => {
+                        self.scene_texture = Some(self.egui_renderer.register_native_texture(
+                            &gpu.device,
+                            view,
+                            wgpu::FilterMode::Linear,
+                        ));
+                    }
+                }
+            }
+        }
+
+        let primitives = ctx.tessellate(std::mem::take(&mut full.shapes), ppp);
+        for (id, deltas) in full.textures_delta.set.drain() {
+            for delta in deltas {
+                self.egui_renderer
+                    .update_texture(&gpu.device, &gpu.queue, id, &delta);
+            }
+        }
+        let screen = egui_wgpu::ScreenDescriptor {
+            size_in_pixels: input.size_px,
+            pixels_per_point: ppp,
+        };
+        let mut buffers = self.egui_renderer.update_buffers(
+            &gpu.device,
+            &gpu.queue,
+            &mut encoder,
+            &primitives,
+            &screen,
+        );
+        {
+            let mut pass = encoder
+                .begin_render_pass(&wgpu::RenderPassDescriptor {
+                    label: Some("egui"),
+                    color_attachments: &[Some(wgpu::RenderPassColorAttachment {
+                        view: target,
+                        resolve_target: None,
+                        ops: wgpu::Operations {
+                            load: wgpu::LoadOp::Clear(wgpu::Color::BLACK),
+                            store: wgpu::StoreOp::Store,
+                        },
+                        depth_slice: None,
+                    })],
+                    depth_stencil_attachment: None,
+                    timestamp_writes: None,
+                    occlusion_query_set: None,
+                    multiview_mask: None,
+                })
+                .forget_lifetime();
+            self.egui_renderer.render(&mut pass, &primitives, &screen);
+        }
+        for id in full.textures_delta.free.drain() {
+            self.egui_renderer.free_texture(&id);
+        }
+        buffers.push(encoder.finish());
+        let cpu_secs = start.elapsed().as_secs_f64();
+        gpu.queue.submit(buffers);
+
+        self.stats.add(f64::from(input.dt_secs), cpu_secs);
+        let close = full.viewport_output.values().any(|v| {
+            v.commands
+                .iter()
+                .any(|c| matches!(c, egui::ViewportCommand::Close))
+        });
+        FrameOutput {
+            platform: full.platform_output,
+            close,
+            cpu_secs,
+            ..std::mem::take(&mut self.keys_out)
+        }
+    }
+
+    /// The current demo's camera, framed on its content when asked (first show, F, new file).
+    fn camera_for_frame(&mut self) -> OrbitCamera {
+        let camera = &mut self.cameras[self.current];
+        if std::mem::take(&mut self.needs_framing[self.current])
+            && let Some((centre, radius)) = self.bounds
+        {
+            camera.frame(centre, radius);
+        }
+        *camera
+    }
+}

@@ -1,0 +1,112 @@
+//! The central 3D view: the renderers' image, the mouse (orbit, pan, zoom, picking and dragging
+//! handed to the demo as rays) and the banner of a file that failed to open.
+
+use super::Viewer;
+use crate::render::OrbitCamera;
+use egui::{PointerButton, Sense};
+use glam::Vec2;
+
+impl Viewer {
+    /// The central 3D view with its mouse handling and the error banner.
+    pub(super) fn view(&mut self, ui: &mut egui::Ui) {
+        let rect = ui.max_rect();
+        self.view_rect = rect;
+        let response = ui.allocate_rect(rect, Sense::click_and_drag());
+        let demo = &mut self.demos[self.current];
+        if demo.view_hidden() {
+            ui.painter()
+                .rect_filled(rect, 0.0, egui::Color32::from_rgb(12, 13, 17));
+            ui.painter().text(
+                rect.center(),
+                egui::Align2::CENTER_CENTER,
+                "?",
+                // A window so small that the panels leave no view must not ask egui for a
+                // 0 px font (it panics).
+                egui::FontId::proportional((rect.height().min(rect.width()) * 0.4).max(1.0)),
+                egui::Color32::from_gray(70),
+            );
+            ui.painter().text(
+                rect.center_bottom() - egui::vec2(0.0, 24.0),
+                egui::Align2::CENTER_CENTER,
+                "3D view hidden: V reveals it",
+                egui::FontId::proportional(16.0),
+                egui::Color32::from_gray(140),
+            );
+        } else if let Some(texture) = self.scene_texture {
+            let uv = egui::Rect::from_min_max(egui::pos2(0.0, 0.0), egui::pos2(1.0, 1.0));
+            ui.painter().image(texture, rect, uv, egui::Color32::WHITE);
+        }
+
+        let ray_at = |pos: egui::Pos2, camera: &OrbitCamera| {
+            let ndc = Vec2::new(
+                (pos.x - rect.min.x) / rect.width().max(1.0) * 2.0 - 1.0,
+                1.0 - (pos.y - rect.min.y) / rect.height().max(1.0) * 2.0,
+            );
+            camera.ray(ndc, rect.width() / rect.height().max(1.0))
+        };
+        let camera = &mut self.cameras[self.current];
+        if response.clicked()
+            && let Some(pos) = response.interact_pointer_pos()
+        {
+            demo.pointer_pressed(ray_at(pos, camera));
+        }
+        if response.drag_started_by(PointerButton::Primary) {
+            let origin = ui.input(|i| i.pointer.press_origin());
+            self.drag_captured = origin.is_some_and(|p| demo.pointer_pressed(ray_at(p, camera)));
+        }
+        let delta = response.drag_delta();
+        let delta = Vec2::new(delta.x, delta.y);
+        if response.dragged_by(PointerButton::Primary) {
+            if self.drag_captured {
+                if let Some(pos) = response.interact_pointer_pos() {
+                    demo.pointer_dragged(ray_at(pos, camera));
+                }
+            } else {
+                camera.orbit(delta);
+            }
+        }
+        if response.dragged_by(PointerButton::Secondary)
+            || response.dragged_by(PointerButton::Middle)
+        {
+            camera.pan(delta, rect.height());
+        }
+        if response.drag_stopped() {
+            self.drag_captured = false;
+        }
+        if response.hovered() {
+            let scroll = ui.input(|i| i.smooth_scroll_delta.y);
+            if scroll != 0.0 {
+                camera.zoom(scroll);
+            }
+        }
+        if response.double_clicked() {
+            self.needs_framing[self.current] = true;
+        }
+
+        if let Some(message) = self.error.clone() {
+            let banner = egui::Rect::from_min_size(
+                rect.min + egui::vec2(8.0, 8.0),
+                egui::vec2(rect.width() - 16.0, 0.0),
+            );
+            let mut dismissed = false;
+            ui.scope_builder(egui::UiBuilder::new().max_rect(banner), |ui| {
+                egui::Frame::new()
+                    .fill(egui::Color32::from_rgb(90, 20, 20))
+                    .inner_margin(8.0)
+                    .corner_radius(4.0)
+                    .show(ui, |ui| {
+                        ui.horizontal_wrapped(|ui| {
+                            ui.colored_label(
+                                egui::Color32::WHITE,
+                                format!("Could not open: {message}"),
+                            );
+                            dismissed = ui.button("dismiss").clicked();
+                        });
+                    });
+            });
+            if dismissed {
+                self.error = None;
+            }
+        }
+    }
+}
