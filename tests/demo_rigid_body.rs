@@ -99,3 +99,91 @@ fn dragging_a_body_gives_every_body_the_same_impulse_and_is_replayed() {
         assert!((a - b).abs() < 1e-9, "{a} vs {b}");
     }
 }
+
+/// The Euler-angle-rates body shares explicit Euler's ω update, so its energy and |L| curves are
+/// explicit Euler's; what tells it apart is its orientation, measured against the reference
+/// (RK4 at dt/16). On the gimbal-lock preset the ZYX pitch passes ±90° twice a turn and the
+/// rate map's 1/cos(pitch) throws the Euler-angle body off at each pass.
+#[test]
+fn gimbal_lock_preset_breaks_only_the_euler_angle_rates() {
+    let mut demo = RigidBodyDemo::new();
+    // The default preset is the intermediate-axis flip; the next one is the gimbal-lock spin.
+    assert!(demo.key(egui::Key::P));
+    run(&mut demo, 10.0);
+    let error = |name: &str| readout(&demo, &format!("{name} orientation error"));
+    let [explicit, implicit, rk4, lie, naive] = [
+        "explicit Euler",
+        "implicit gyroscopic",
+        "RK4",
+        "Lie splitting",
+        "Euler-angle rates",
+    ]
+    .map(error);
+    eprintln!(
+        "orientation error after 10 s: explicit Euler {explicit:.4}°, implicit {implicit:.4}°, \
+         RK4 {rk4:.2e}°, Lie splitting {lie:.4}°, Euler-angle rates {naive:.2}°"
+    );
+    // The quaternion integrators stay on the reference; the Euler-angle one is tens of degrees off.
+    assert!(rk4 < 0.01, "RK4 {rk4}°");
+    assert!(lie < 0.5, "Lie splitting {lie}°");
+    assert!(naive > 10.0, "Euler-angle rates only {naive}° off");
+    // Same ω update, different orientation: the Euler-angle body is not explicit Euler's twin.
+    assert!(
+        naive > explicit + 10.0,
+        "Euler-angle rates {naive}° vs explicit Euler {explicit}°"
+    );
+    // Its energy and |L| drift are explicit Euler's, by construction.
+    for what in ["energy drift", "|L| drift"] {
+        let a = readout(&demo, &format!("explicit Euler {what}"));
+        let b = readout(&demo, &format!("Euler-angle rates {what}"));
+        assert!((a - b).abs() < 1e-9, "{what}: {a} vs {b}");
+    }
+}
+
+/// The Euler-angle body's error is made where the pitch passes ±90°, in jumps, not spread over
+/// the turn: nearly all of its growth falls in the frames where the reference's |pitch| is above
+/// 75° (about a sixth of the time), and it is as close as explicit Euler before the first pass.
+#[test]
+fn euler_angle_error_jumps_where_the_pitch_passes_ninety_degrees() {
+    let mut demo = RigidBodyDemo::new();
+    assert!(demo.key(egui::Key::P));
+    let naive = |demo: &RigidBodyDemo| readout(demo, "Euler-angle rates orientation error");
+    let pitch = |demo: &RigidBodyDemo| readout(demo, "reference pitch (ZYX)").abs();
+    let (mut near, mut far, mut near_frames) = (0.0f64, 0.0f64, 0usize);
+    let (mut before_first_pass, mut passed, mut max_pitch) = (0.0f64, false, 0.0f64);
+    let (mut error, mut p) = (naive(&demo), pitch(&demo));
+    let frames = 600;
+    for _ in 0..frames {
+        demo.update(1.0 / 60.0);
+        let (e, q) = (naive(&demo), pitch(&demo));
+        let grew = (e - error).max(0.0);
+        if p.max(q) > 75.0 {
+            near += grew;
+            near_frames += 1;
+            passed = passed || q > 85.0;
+        } else {
+            far += grew;
+        }
+        if !passed {
+            before_first_pass = before_first_pass.max(e);
+        }
+        max_pitch = max_pitch.max(q);
+        (error, p) = (e, q);
+    }
+    eprintln!(
+        "Euler-angle rates over 10 s: error grew {near:.2}° in the {near_frames} of {frames} \
+         frames with |pitch| > 75°, {far:.2}° in the others; {before_first_pass:.3}° before the \
+         first pass; max sampled |pitch| {max_pitch:.2}°"
+    );
+    assert!(max_pitch > 85.0, "the pitch only reached {max_pitch}°");
+    assert!(near_frames < frames / 4);
+    assert!(near > 10.0, "only {near}° of growth near the singularity");
+    assert!(
+        near > 4.0 * far,
+        "{near}° near the singularity, {far}° elsewhere"
+    );
+    assert!(
+        before_first_pass < 0.1,
+        "{before_first_pass}° before the first pass"
+    );
+}

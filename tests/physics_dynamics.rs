@@ -2,7 +2,9 @@
 //! shows on purpose (explicit Euler gains energy; Euler-angle rates break at gimbal lock).
 
 use glam::{DQuat, DVec3};
-use kaiten::physics::rigid_body::{Integrator, RigidBody, torque_free_period};
+use kaiten::physics::rigid_body::{
+    Integrator, RigidBody, orientation_error, torque_free_period, zyx_angles,
+};
 
 const DT: f64 = 1.0 / 120.0;
 /// A T-handle-like body: three clearly distinct moments.
@@ -177,4 +179,85 @@ fn euler_angle_rates_work_away_from_gimbal_lock_and_break_near_it() {
     );
     assert!(calm.to_degrees() < 0.5);
     assert!(locked > 10.0 * calm.max(1e-6));
+}
+
+#[test]
+fn orientation_error_is_the_angle_between_poses_whatever_the_sign() {
+    let a = DQuat::from_scaled_axis(DVec3::new(0.3, -0.2, 0.5));
+    let turn = DQuat::from_axis_angle(DVec3::new(1.0, 2.0, 2.0).normalize(), 0.25);
+    assert!((orientation_error(a, a * turn) - 0.25).abs() < 1e-12);
+    assert!((orientation_error(a, -(a * turn)) - 0.25).abs() < 1e-12);
+    assert!(orientation_error(a, a) < 1e-15);
+    // Precise near zero, where acos of a dot product loses half the digits.
+    let tiny = DQuat::from_rotation_z(1e-9);
+    assert!((orientation_error(a, a * tiny) / 1e-9 - 1.0).abs() < 1e-6);
+}
+
+/// The demo's gimbal-lock preset with moments 1, 2, 3: a major-axis spin (4 rad/s, a 2 % wobble
+/// about the intermediate axis) with L along world +y and the minor axis starting along world x,
+/// so the minor axis sweeps through world ∓z and the ZYX pitch through ±90° twice a turn. Every
+/// integrator against RK4 at dt/16 over 20 s; the Euler-angle body's error is made at the passes.
+#[test]
+fn euler_angle_rates_break_where_the_pitch_passes_ninety_degrees() {
+    let omega = DVec3::new(0.0, 0.08, 4.0);
+    let l = MOMENTS * omega;
+    let start = RigidBody::new(
+        MOMENTS,
+        DQuat::from_rotation_x(l.y.atan2(l.z) - std::f64::consts::FRAC_PI_2),
+        omega,
+    );
+    let up = start.angular_momentum_in_world().normalize();
+    assert!((up - DVec3::Y).length() < 1e-12, "L points along {up}");
+    let mut bodies = Integrator::ALL.map(|_| start);
+    let mut reference = start;
+    let mut worst = [0.0f64; 5];
+    let mut max_pitch = 0.0f64;
+    // The Euler-angle body's error growth in steps near the singularity and elsewhere.
+    let (mut previous, mut near, mut far) = (0.0f64, 0.0f64, 0.0f64);
+    for _ in 0..2400 {
+        for (body, integrator) in bodies.iter_mut().zip(Integrator::ALL) {
+            body.step(integrator, DT, DVec3::ZERO);
+        }
+        let mut step_pitch = 0.0f64;
+        for _ in 0..16 {
+            reference.step(Integrator::Rk4, DT / 16.0, DVec3::ZERO);
+            step_pitch = step_pitch.max(zyx_angles(reference.world_from_body).y.abs());
+        }
+        max_pitch = max_pitch.max(step_pitch);
+        for (w, body) in worst.iter_mut().zip(&bodies) {
+            *w = w.max(orientation_error(
+                body.world_from_body,
+                reference.world_from_body,
+            ));
+        }
+        let error = orientation_error(bodies[4].world_from_body, reference.world_from_body);
+        if step_pitch.to_degrees() > 75.0 {
+            near += (error - previous).max(0.0);
+        } else {
+            far += (error - previous).max(0.0);
+        }
+        previous = error;
+    }
+    let worst = worst.map(f64::to_degrees);
+    let (near, far) = (near.to_degrees(), far.to_degrees());
+    eprintln!(
+        "max |pitch| of the reference {:.3}°; Euler-angle error growth {near:.2}° with \
+         |pitch| > 75°, {far:.2}° elsewhere",
+        max_pitch.to_degrees()
+    );
+    for (integrator, w) in Integrator::ALL.iter().zip(worst) {
+        eprintln!("  {}: worst orientation error {w:.4}°", integrator.label());
+    }
+    assert!(max_pitch.to_degrees() > 89.5);
+    let [explicit, implicit, rk4, lie, naive] = worst;
+    assert!(rk4 < 0.01 && lie < 0.05, "RK4 {rk4}°, Lie {lie}°");
+    assert!(naive > 4.0, "Euler-angle rates only {naive}° off");
+    assert!(
+        naive > 4.0 * explicit.max(implicit),
+        "{naive}° vs {explicit}°, {implicit}°"
+    );
+    assert!(
+        near > 2.5 * far,
+        "{near}° near the singularity, {far}° elsewhere"
+    );
 }

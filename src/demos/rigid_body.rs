@@ -2,7 +2,9 @@
 //! (or a T-handle, or any OBJ opened), with the pose kept as a quaternion and the angular
 //! velocity as a rotation vector per second (expmap). Five integrators run side by side on the
 //! same start state, one body each, left to right; the plots show how each one's kinetic energy
-//! and |L| drift. The intermediate-axis preset shows the Dzhanibekov flip.
+//! and |L| drift, and how far each one's orientation is from a reference solution (RK4 at
+//! dt/16, run alongside). The intermediate-axis preset shows the Dzhanibekov flip; the
+//! gimbal-lock preset turns the pitch through ±90°, where the Euler-angle rates break down.
 //!
 //! The timeline is the simulation clock. Moving it backwards replays the run from the start
 //! (the simulation is deterministic, and torque impulses dragged in are replayed at their
@@ -11,7 +13,9 @@
 use super::{Demo, Shared};
 use crate::mesh::MeshData;
 use crate::physics::mass::MassProperties;
-use crate::physics::rigid_body::{Integrator, RigidBody, torque_free_period};
+use crate::physics::rigid_body::{
+    Integrator, RigidBody, orientation_error, torque_free_period, zyx_angles,
+};
 use crate::physics::shapes::{T_HANDLE_BOXES, TriangleMesh};
 use crate::render::{DrawData, MeshKind, Ray};
 use crate::ui::{Readout, Timeline};
@@ -20,6 +24,8 @@ use glam::{DMat3, DQuat, DVec3, Mat4, Quat, Vec3};
 
 /// Fixed simulation step (the issue's dt = 1/120 s).
 pub const DT_SECS: f64 = 1.0 / 120.0;
+/// RK4 steps of the reference solution per simulation step (it runs at dt/16).
+pub const REFERENCE_SUBSTEPS: u32 = 16;
 /// Density of the solid: water, with the mesh scaled to a bounding radius of 1 m.
 pub const DENSITY_KG_PER_M3: f64 = 1000.0;
 /// Length of the timeline (the run restarts when it loops).
@@ -60,13 +66,20 @@ pub enum Preset {
     MinorAxis,
     /// Spin about the intermediate axis with a small wobble: the Dzhanibekov flip.
     IntermediateAxis,
+    /// A major-axis spin with a 2% wobble about the intermediate axis, turned so that the
+    /// angular momentum is vertical (world +y) and the minor axis starts along world x: the
+    /// minor axis then sweeps the horizontal plane (to within a third of a degree of nutation)
+    /// and points along world ∓z twice per turn, where the ZYX pitch is ±90° and the
+    /// Euler-angle rate map divides by cos(pitch) = 0.
+    GimbalLock,
 }
 
 impl Preset {
-    const ALL: [Preset; 3] = [
+    const ALL: [Preset; 4] = [
         Preset::MajorAxis,
         Preset::MinorAxis,
         Preset::IntermediateAxis,
+        Preset::GimbalLock,
     ];
 
     fn label(self) -> &'static str {
@@ -74,6 +87,21 @@ impl Preset {
             Preset::MajorAxis => "spin: major axis (stable)",
             Preset::MinorAxis => "spin: minor axis (stable)",
             Preset::IntermediateAxis => "spin: intermediate axis (flip)",
+            Preset::GimbalLock => "spin: pitch ±90° (gimbal lock)",
+        }
+    }
+
+    /// Start orientation (world from body). The principal frame as modelled, except for the
+    /// gimbal-lock preset: a turn about body x (the minor axis, left along world x) that takes
+    /// the body-frame angular momentum (0, I₂ω₂, I₃ω₃) to world +y, so that the minor axis
+    /// stays (nearly) perpendicular to L, in the horizontal plane, through world ∓z.
+    fn start_orientation(self, principal_axes: DMat3, principal_moments: DVec3) -> DQuat {
+        match self {
+            Preset::GimbalLock => {
+                let l = principal_moments * self.omega_in_body();
+                DQuat::from_rotation_x(l.y.atan2(l.z) - std::f64::consts::FRAC_PI_2)
+            }
+            _ => DQuat::from_mat3(&principal_axes),
         }
     }
 
@@ -84,6 +112,7 @@ impl Preset {
             Preset::MinorAxis => DVec3::new(4.0, wobble, wobble),
             Preset::IntermediateAxis => DVec3::new(wobble, 4.0, wobble),
             Preset::MajorAxis => DVec3::new(wobble, wobble, 4.0),
+            Preset::GimbalLock => DVec3::new(0.0, wobble, 4.0),
         }
     }
 }
@@ -96,6 +125,8 @@ struct Sample {
     energy_drift_pct: [f64; 5],
     /// |L| drift in percent, per integrator.
     momentum_drift_pct: [f64; 5],
+    /// Angle between each integrator's orientation and the reference solution's, in degrees.
+    orientation_error_deg: [f64; 5],
     /// Body-frame ω of the integrator shown in the ω plot.
     omega: DVec3,
 }
@@ -127,6 +158,8 @@ pub struct RigidBodyDemo {
     shown: [bool; 5],
     omega_plot: usize,
     bodies: [RigidBody; 5],
+    /// The reference solution: RK4 at dt / [`REFERENCE_SUBSTEPS`], same start and impulses.
+    reference: RigidBody,
     step: u64,
     impulses: Vec<Impulse>,
     samples: Vec<Sample>,
@@ -156,6 +189,7 @@ impl RigidBodyDemo {
             shown: [true; 5],
             omega_plot: 2,
             bodies: [RigidBody::new(DVec3::ONE, DQuat::IDENTITY, DVec3::ZERO); 5],
+            reference: RigidBody::new(DVec3::ONE, DQuat::IDENTITY, DVec3::ZERO),
             step: 0,
             impulses: Vec::new(),
             samples: Vec::new(),
@@ -195,10 +229,12 @@ impl RigidBodyDemo {
             // A mesh with no volume: a unit sphere stands in, and the panel says why.
             Err(_) => (DVec3::ONE, DMat3::IDENTITY),
         };
-        // World from body starts as the principal frame, so the mesh first appears as modelled.
-        let start = DQuat::from_mat3(&axes);
+        // World from body starts as the principal frame, so the mesh first appears as modelled
+        // (the gimbal-lock preset turns it so that it spins about the vertical).
+        let start = self.preset.start_orientation(axes, moments);
         let body = RigidBody::new(moments, start, self.preset.omega_in_body());
         self.bodies = [body; 5];
+        self.reference = body;
         self.step = 0;
         self.start_energy = body.kinetic_energy();
         self.start_momentum = body.angular_momentum_in_world().length();
@@ -213,12 +249,16 @@ impl RigidBodyDemo {
     /// Advances every body by one fixed step, applying the impulses dragged in at this step.
     fn step_once(&mut self) {
         for impulse in self.impulses.iter().filter(|i| i.step == self.step) {
-            for body in &mut self.bodies {
+            for body in self.bodies.iter_mut().chain([&mut self.reference]) {
                 body.apply_angular_impulse(impulse.angular_impulse_in_world);
             }
         }
         for (body, integrator) in self.bodies.iter_mut().zip(Integrator::ALL) {
             body.step(integrator, DT_SECS, DVec3::ZERO);
+        }
+        let h = DT_SECS / f64::from(REFERENCE_SUBSTEPS);
+        for _ in 0..REFERENCE_SUBSTEPS {
+            self.reference.step(Integrator::Rk4, h, DVec3::ZERO);
         }
         self.step += 1;
         let every = (1.0 / (SAMPLES_PER_SEC * DT_SECS)).round() as u64;
@@ -252,6 +292,9 @@ impl RigidBodyDemo {
             momentum_drift_pct: self
                 .bodies
                 .map(|b| pct(b.angular_momentum_in_world().length(), l0)),
+            orientation_error_deg: self.bodies.map(|b| {
+                orientation_error(b.world_from_body, self.reference.world_from_body).to_degrees()
+            }),
             omega: self.bodies[self.omega_plot].omega_in_body,
         });
     }
@@ -335,8 +378,8 @@ impl Demo for RigidBodyDemo {
         ui.heading("Rigid body: quaternion pose, expmap ω");
         ui.label(
             "I·dω/dt + ω × (I·ω) = τ in the principal frame; the pose q turns by exp(ω·dt) \
-             each step. Five integrators, same start, left to right. Drag a body to give all of \
-             them the same torque impulse.",
+             each step. Five integrators, same start, left to right, each measured against a \
+             reference (RK4 at dt/16). Drag a body to give all of them the same torque impulse.",
         );
         ui.add_space(4.0);
         ui.horizontal(|ui| {
@@ -391,40 +434,45 @@ impl Demo for RigidBodyDemo {
     }
 
     fn bottom_ui(&mut self, ui: &mut egui::Ui, _shared: &Shared) {
-        let width = ui.available_width() / 3.0 - 8.0;
+        let width = ui.available_width() / 4.0 - 8.0;
         let height = ui.available_height().max(80.0) - 24.0;
         let now = self.sim_time_secs();
-        let plots: [(&str, SampleValue); 2] = [
+        let plots: [(&str, SampleValue); 3] = [
             ("kinetic energy drift (%)", |s, k| s.energy_drift_pct[k]),
             ("|L| drift (%)", |s, k| s.momentum_drift_pct[k]),
+            ("orientation error (°)", |s, k| s.orientation_error_deg[k]),
         ];
         ui.horizontal(|ui| {
-            for (title, value) in plots {
+            for (p, (title, value)) in plots.into_iter().enumerate() {
                 ui.vertical(|ui| {
                     ui.set_width(width);
                     ui.label(title);
-                    Plot::new(title)
-                        .height(height)
-                        .legend(Legend::default())
-                        .allow_scroll(false)
-                        .show(ui, |plot| {
-                            for (k, integrator) in Integrator::ALL.iter().enumerate() {
-                                if !self.shown[k] {
-                                    continue;
-                                }
-                                let points: Vec<[f64; 2]> = self
-                                    .samples
-                                    .iter()
-                                    .map(|s| [s.time_secs, value(s, k)])
-                                    .collect();
-                                plot.line(
-                                    Line::new(integrator.label(), PlotPoints::from(points))
-                                        .color(color32(COLORS[k]))
-                                        .width(1.5),
-                                );
+                    let plot = Plot::new(title).height(height).allow_scroll(false);
+                    // One legend for the three plots that share the integrators' colours (the
+                    // panel's swatches name them too), so the narrow plots stay readable.
+                    let plot = if p == 0 {
+                        plot.legend(Legend::default().text_style(egui::TextStyle::Small))
+                    } else {
+                        plot
+                    };
+                    plot.show(ui, |plot| {
+                        for (k, integrator) in Integrator::ALL.iter().enumerate() {
+                            if !self.shown[k] {
+                                continue;
                             }
-                            plot.vline(VLine::new("", now).color(egui::Color32::from_gray(200)));
-                        });
+                            let points: Vec<[f64; 2]> = self
+                                .samples
+                                .iter()
+                                .map(|s| [s.time_secs, value(s, k)])
+                                .collect();
+                            plot.line(
+                                Line::new(integrator.label(), PlotPoints::from(points))
+                                    .color(color32(COLORS[k]))
+                                    .width(1.5),
+                            );
+                        }
+                        plot.vline(VLine::new("", now).color(egui::Color32::from_gray(200)));
+                    });
                 });
             }
             ui.vertical(|ui| {
@@ -533,6 +581,24 @@ impl Demo for RigidBodyDemo {
                 "%",
             ));
         }
+        // The orientations against the reference, now (not at the last sample), so the numbers
+        // match the bodies drawn.
+        for (k, integrator) in Integrator::ALL.iter().enumerate() {
+            let error = orientation_error(
+                self.bodies[k].world_from_body,
+                self.reference.world_from_body,
+            );
+            out.push(Readout::new(
+                format!("{} orientation error", integrator.label()),
+                error.to_degrees(),
+                "°",
+            ));
+        }
+        out.push(Readout::new(
+            "reference pitch (ZYX)",
+            zyx_angles(self.reference.world_from_body).y.to_degrees(),
+            "°",
+        ));
         let start = self.bodies[self.omega_plot];
         if self.preset == Preset::IntermediateAxis {
             if let Some(t) =

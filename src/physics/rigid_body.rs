@@ -197,6 +197,14 @@ impl RigidBody {
     }
 }
 
+/// The angle in radians (0..π) of the rotation that takes orientation `a` to orientation `b`:
+/// how far apart two bodies' poses are, whichever of ±q each quaternion holds. Computed as
+/// 2·atan2(|v|, |w|) of a⁻¹·b, which keeps its precision near 0 (unlike acos of a dot product).
+pub fn orientation_error(a: DQuat, b: DQuat) -> f64 {
+    let d = a.inverse() * b;
+    2.0 * DVec3::new(d.x, d.y, d.z).length().atan2(d.w.abs())
+}
+
 /// Cross-product matrix: `skew(a) * b == a.cross(b)`.
 fn skew(a: DVec3) -> glam::DMat3 {
     glam::DMat3::from_cols(
@@ -206,8 +214,9 @@ fn skew(a: DVec3) -> glam::DMat3 {
     )
 }
 
-/// Intrinsic ZYX angles of a quaternion (yaw, pitch, roll), for the naive integrator's state.
-fn zyx_angles(q: DQuat) -> DVec3 {
+/// Intrinsic ZYX angles of a quaternion (yaw, pitch, roll), radians: the naive integrator's
+/// state. Its rates are singular where the pitch is ±90°.
+pub fn zyx_angles(q: DQuat) -> DVec3 {
     NAIVE_CONVENTION.extract(q).angles
 }
 
