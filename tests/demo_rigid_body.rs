@@ -187,3 +187,51 @@ fn euler_angle_error_jumps_where_the_pitch_passes_ninety_degrees() {
         "{before_first_pass}° before the first pass"
     );
 }
+
+/// The real Stanford scan (`$KAITEN_DATA_DIR/bunny/stanford-bunny.obj`, default
+/// `../shared/data`), loaded as `--mesh` loads it; `None` with a note when it is absent outside
+/// CI, a panic under CI (as the other real-data tests do).
+fn stanford_scan() -> Option<kaiten::mesh::MeshData> {
+    let root = std::env::var_os("KAITEN_DATA_DIR")
+        .map(std::path::PathBuf::from)
+        .unwrap_or_else(|| {
+            std::path::PathBuf::from(concat!(env!("CARGO_MANIFEST_DIR"), "/../shared/data"))
+        });
+    let path = root.join("bunny/stanford-bunny.obj");
+    if !path.is_file() {
+        assert_ne!(
+            std::env::var("CI").as_deref(),
+            Ok("true"),
+            "{} missing under CI",
+            path.display()
+        );
+        eprintln!("skipping: {} is absent", path.display());
+        return None;
+    }
+    Some(kaiten::mesh::load_obj(&path).expect("the Stanford scan loads"))
+}
+
+/// The scan's five holes are closed before the mass properties, so the demo has mass and
+/// inertia for it and the intermediate-axis preset flips with the analytic period.
+#[test]
+fn the_stanford_scan_is_closed_and_flips_with_its_analytic_period() {
+    let Some(scan) = stanford_scan() else {
+        return;
+    };
+    let mut demo = RigidBodyDemo::new();
+    demo.open_mesh(&scan);
+    run(&mut demo, 40.0);
+    assert_eq!(readout(&demo, "holes closed"), 5.0);
+    let (mass, volume) = (readout(&demo, "mass"), readout(&demo, "volume"));
+    assert!(mass.is_finite() && mass > 0.0 && volume > 0.0);
+    assert!((mass - 1000.0 * volume).abs() < 1e-9);
+    let analytic = readout(&demo, "flip period (analytic)");
+    let measured = readout(&demo, "flip period (measured, ω plot body)");
+    eprintln!("Stanford scan: {mass:.2} kg, flip period {measured:.4} s, analytic {analytic:.4} s");
+    assert!(
+        (measured / analytic - 1.0).abs() < 0.01,
+        "measured flip period {measured} s vs analytic {analytic} s"
+    );
+    // The flip is real: the energy of the non-conserving bodies moves, as on the bundled bunny.
+    assert!(readout(&demo, "explicit Euler energy drift") > 1.0);
+}

@@ -334,3 +334,86 @@ fn t_handle_is_closed_and_has_three_distinct_moments() {
     let [i1, i2, i3] = props.principal_moments.to_array();
     assert!(i2 > 1.2 * i1 && i3 > 1.1 * i2, "moments {i1} {i2} {i3}");
 }
+
+/// The real Stanford scan (`$KAITEN_DATA_DIR/bunny/stanford-bunny.obj`, default
+/// `../shared/data` from the crate root), as kaiten loads it; `None` with a note when it is
+/// absent outside CI, a panic under CI (as the other real-data tests do).
+fn stanford_scan() -> Option<TriangleMesh> {
+    let root = std::env::var_os("KAITEN_DATA_DIR")
+        .map(std::path::PathBuf::from)
+        .unwrap_or_else(|| {
+            std::path::PathBuf::from(concat!(env!("CARGO_MANIFEST_DIR"), "/../shared/data"))
+        });
+    let path = root.join("bunny/stanford-bunny.obj");
+    if !path.is_file() {
+        assert_ne!(
+            std::env::var("CI").as_deref(),
+            Ok("true"),
+            "{} missing under CI",
+            path.display()
+        );
+        eprintln!("skipping: {} is absent", path.display());
+        return None;
+    }
+    let mesh = kaiten::mesh::load_obj(&path).expect("the Stanford scan loads");
+    Some(TriangleMesh {
+        positions: mesh
+            .positions
+            .iter()
+            .map(|&p| glam::Vec3::from(p).as_dvec3())
+            .collect(),
+        triangles: mesh
+            .indices
+            .chunks_exact(3)
+            .map(|t| [t[0], t[1], t[2]])
+            .collect(),
+    })
+}
+
+/// The scan has five holes in its base (Stanford's own description): 223 open edges, so no
+/// mass properties, until each hole is closed by a fan.
+#[test]
+fn the_stanford_scan_is_closed_by_five_fans_and_gets_mass_properties() {
+    let Some(mut mesh) = stanford_scan() else {
+        return;
+    };
+    assert_eq!(
+        MassProperties::from_mesh(&mesh.positions, &mesh.triangles, 1000.0),
+        Err(MassError::NotClosed { open_edges: 223 })
+    );
+    let triangles_before = mesh.triangles.len();
+    assert_eq!(mesh.close_holes(), 5);
+    // One fan triangle per boundary edge.
+    assert_eq!(mesh.triangles.len(), triangles_before + 223);
+    let props = MassProperties::from_mesh(&mesh.positions, &mesh.triangles, 1000.0)
+        .expect("closed after the fans");
+    let moments = props.principal_moments;
+    eprintln!(
+        "Stanford scan closed: volume {:.5} m³, mass {:.2} kg, principal moments {:.2} {:.2} {:.2} kg·m²",
+        props.volume, props.mass, moments.x, moments.y, moments.z
+    );
+    assert!(props.mass.is_finite() && props.mass > 0.0);
+    assert!(moments.is_finite() && moments.x > 0.0);
+    assert!(moments.x < moments.y && moments.y < moments.z);
+    // The bundled bunny is a decimation of the same scan, normalised the same way: the two
+    // solids agree closely (the fans add a sliver of base, the decimation shaves the surface).
+    let (positions, triangles) = kaiten_test_bunny();
+    let bundled = MassProperties::from_mesh(&positions, &triangles, 1000.0).unwrap();
+    eprintln!(
+        "  bundled bunny: volume {:.5} m³ ({:+.2}%), moments {:.2} {:.2} {:.2}",
+        bundled.volume,
+        100.0 * (bundled.volume / props.volume - 1.0),
+        bundled.principal_moments.x,
+        bundled.principal_moments.y,
+        bundled.principal_moments.z
+    );
+    assert_close(props.volume, bundled.volume, 0.03, "scan vs bundled volume");
+    for i in 0..3 {
+        assert_close(
+            moments[i],
+            bundled.principal_moments[i],
+            0.05,
+            "scan vs bundled moment",
+        );
+    }
+}

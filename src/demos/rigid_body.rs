@@ -5,6 +5,8 @@
 //! and |L| drift, and how far each one's orientation is from a reference solution (RK4 at
 //! dt/16, run alongside). The intermediate-axis preset shows the Dzhanibekov flip; the
 //! gimbal-lock preset turns the pitch through ±90°, where the Euler-angle rates break down.
+//! A mesh with holes (the real Stanford scan) is closed by a fan per hole before its mass
+//! properties are computed.
 //!
 //! The timeline is the simulation clock. Moving it backwards replays the run from the start
 //! (the simulation is deterministic, and torque impulses dragged in are replayed at their
@@ -160,6 +162,8 @@ pub struct RigidBodyDemo {
     bodies: [RigidBody; 5],
     /// The reference solution: RK4 at dt / [`REFERENCE_SUBSTEPS`], same start and impulses.
     reference: RigidBody,
+    /// Boundary loops of the subject mesh closed (a fan each) before the mass properties.
+    holes_closed: usize,
     step: u64,
     impulses: Vec<Impulse>,
     samples: Vec<Sample>,
@@ -190,6 +194,7 @@ impl RigidBodyDemo {
             omega_plot: 2,
             bodies: [RigidBody::new(DVec3::ONE, DQuat::IDENTITY, DVec3::ZERO); 5],
             reference: RigidBody::new(DVec3::ONE, DQuat::IDENTITY, DVec3::ZERO),
+            holes_closed: 0,
             step: 0,
             impulses: Vec::new(),
             samples: Vec::new(),
@@ -205,10 +210,13 @@ impl RigidBodyDemo {
 
     /// Recomputes the mass properties of the current subject and restarts the run.
     fn rebuild(&mut self) {
-        let mesh = match self.subject {
+        let mut mesh = match self.subject {
             Subject::Mesh => self.subject_mesh.clone(),
             Subject::THandle => TriangleMesh::t_handle(),
         };
+        // A scan with holes (the real Stanford bunny has five in its base) bounds no volume
+        // until they are closed; the fans are not drawn, only integrated.
+        self.holes_closed = mesh.close_holes();
         self.mass = MassProperties::from_mesh(&mesh.positions, &mesh.triangles, DENSITY_KG_PER_M3)
             .map_err(|e| e.to_string());
         let com = self.mass.as_ref().map_or(DVec3::ZERO, |m| m.center_of_mass);
@@ -416,6 +424,15 @@ impl Demo for RigidBodyDemo {
                 }
             });
         }
+        if self.holes_closed > 0 && self.subject == Subject::Mesh {
+            ui.add_space(4.0);
+            ui.label(format!(
+                "closed {} hole{} of the mesh (a fan around each boundary loop's centroid) \
+                 before the mass properties",
+                self.holes_closed,
+                if self.holes_closed == 1 { "" } else { "s" }
+            ));
+        }
         match &self.mass {
             Ok(m) => {
                 ui.add_space(4.0);
@@ -553,6 +570,9 @@ impl Demo for RigidBodyDemo {
 
     fn readouts(&self) -> Vec<Readout> {
         let mut out = vec![Readout::new("time", self.sim_time_secs(), "s")];
+        if self.holes_closed > 0 {
+            out.push(Readout::new("holes closed", self.holes_closed as f64, ""));
+        }
         if let Ok(m) = &self.mass {
             out.push(Readout::new("mass", m.mass, "kg"));
             out.push(Readout::new("volume", m.volume, "m³"));
