@@ -585,21 +585,18 @@ impl Demo for RigidBodyDemo {
             "kg·m²/s",
         ));
         out.push(Readout::new("kinetic energy", exact.kinetic_energy(), "J"));
-        let last = self.samples.last();
-        for (k, integrator) in Integrator::ALL.iter().enumerate() {
-            let (e, l) = last.map_or((0.0, 0.0), |s| {
-                (s.energy_drift_pct[k], s.momentum_drift_pct[k])
-            });
-            out.push(Readout::new(
-                format!("{} energy drift", integrator.label()),
-                e,
-                "%",
-            ));
-            out.push(Readout::new(
-                format!("{} |L| drift", integrator.label()),
-                l,
-                "%",
-            ));
+        // The flip period and the orientation errors first, where the panel shows them without
+        // scrolling; the drifts after.
+        let start = self.bodies[self.omega_plot];
+        if self.preset == Preset::IntermediateAxis {
+            if let Some(t) =
+                torque_free_period(start.principal_moments, self.preset.omega_in_body())
+            {
+                out.push(Readout::new("flip period (analytic)", t, "s"));
+            }
+            if let Some(t) = self.measured_flip_period() {
+                out.push(Readout::new("flip period (measured, ω plot body)", t, "s"));
+            }
         }
         // The orientations against the reference, now (not at the last sample), so the numbers
         // match the bodies drawn.
@@ -619,16 +616,21 @@ impl Demo for RigidBodyDemo {
             zyx_angles(self.reference.world_from_body).y.to_degrees(),
             "°",
         ));
-        let start = self.bodies[self.omega_plot];
-        if self.preset == Preset::IntermediateAxis {
-            if let Some(t) =
-                torque_free_period(start.principal_moments, self.preset.omega_in_body())
-            {
-                out.push(Readout::new("flip period (analytic)", t, "s"));
-            }
-            if let Some(t) = self.measured_flip_period() {
-                out.push(Readout::new("flip period (measured, ω plot body)", t, "s"));
-            }
+        let last = self.samples.last();
+        for (k, integrator) in Integrator::ALL.iter().enumerate() {
+            let (e, l) = last.map_or((0.0, 0.0), |s| {
+                (s.energy_drift_pct[k], s.momentum_drift_pct[k])
+            });
+            out.push(Readout::new(
+                format!("{} energy drift", integrator.label()),
+                e,
+                "%",
+            ));
+            out.push(Readout::new(
+                format!("{} |L| drift", integrator.label()),
+                l,
+                "%",
+            ));
         }
         out
     }
