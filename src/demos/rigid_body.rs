@@ -387,7 +387,8 @@ impl Demo for RigidBodyDemo {
         ui.label(
             "I·dω/dt + ω × (I·ω) = τ in the principal frame; the pose q turns by exp(ω·dt) \
              each step. Five integrators, same start, left to right, each measured against a \
-             reference (RK4 at dt/16). Drag a body to give all of them the same torque impulse.",
+             reference (RK4 at dt/16); the swatches give their colours in the plots. Drag a body \
+             to give all of them the same torque impulse.",
         );
         ui.add_space(4.0);
         ui.horizontal(|ui| {
@@ -452,7 +453,12 @@ impl Demo for RigidBodyDemo {
 
     fn bottom_ui(&mut self, ui: &mut egui::Ui, _shared: &Shared) {
         let width = ui.available_width() / 4.0 - 8.0;
-        let height = ui.available_height().max(80.0) - 24.0;
+        // Each plot takes the height its title leaves (a narrow window wraps the titles), so the
+        // panel never grows over the timeline above it.
+        let total_height = ui.available_height();
+        let spacing = ui.spacing().item_spacing.y;
+        let plot_height =
+            |title: egui::Response| (total_height - title.rect.height() - spacing - 4.0).max(40.0);
         let now = self.sim_time_secs();
         let plots: [(&str, SampleValue); 3] = [
             ("kinetic energy drift (%)", |s, k| s.energy_drift_pct[k]),
@@ -460,18 +466,15 @@ impl Demo for RigidBodyDemo {
             ("orientation error (°)", |s, k| s.orientation_error_deg[k]),
         ];
         ui.horizontal(|ui| {
-            for (p, (title, value)) in plots.into_iter().enumerate() {
+            for (title, value) in plots {
                 ui.vertical(|ui| {
                     ui.set_width(width);
-                    ui.label(title);
-                    let plot = Plot::new(title).height(height).allow_scroll(false);
-                    // One legend for the three plots that share the integrators' colours (the
-                    // panel's swatches name them too), so the narrow plots stay readable.
-                    let plot = if p == 0 {
-                        plot.legend(Legend::default().text_style(egui::TextStyle::Small))
-                    } else {
-                        plot
-                    };
+                    let title_label = ui.label(title);
+                    // No legend: four plots share the width, a legend would hide the curves,
+                    // and the panel's swatches beside the integrators' names are the key.
+                    let plot = Plot::new(title)
+                        .height(plot_height(title_label))
+                        .allow_scroll(false);
                     plot.show(ui, |plot| {
                         for (k, integrator) in Integrator::ALL.iter().enumerate() {
                             if !self.shown[k] {
@@ -498,29 +501,35 @@ impl Demo for RigidBodyDemo {
                     "ω in body frame (rad/s), {}",
                     Integrator::ALL[self.omega_plot].label()
                 );
-                ui.label(&title);
-                Plot::new("omega in body")
-                    .height(height)
-                    .legend(Legend::default())
-                    .allow_scroll(false)
-                    .show(ui, |plot| {
-                        for (k, name) in ["ω₁ (minor)", "ω₂ (intermediate)", "ω₃ (major)"]
+                let title_label = ui.label(&title);
+                let plot = Plot::new("omega in body")
+                    .height(plot_height(title_label))
+                    .allow_scroll(false);
+                // The legend only where it fits beside the curves (a narrow window drew it
+                // over the next plot); the colours are the principal axes' in the 3D view.
+                let plot = if width >= 160.0 {
+                    plot.legend(Legend::default())
+                } else {
+                    plot
+                };
+                plot.show(ui, |plot| {
+                    for (k, name) in ["ω₁ (minor)", "ω₂ (intermediate)", "ω₃ (major)"]
+                        .iter()
+                        .enumerate()
+                    {
+                        let points: Vec<[f64; 2]> = self
+                            .samples
                             .iter()
-                            .enumerate()
-                        {
-                            let points: Vec<[f64; 2]> = self
-                                .samples
-                                .iter()
-                                .map(|s| [s.time_secs, s.omega[k]])
-                                .collect();
-                            plot.line(
-                                Line::new(*name, PlotPoints::from(points))
-                                    .color(color32(crate::render::draw::AXIS_COLORS[k]))
-                                    .width(1.5),
-                            );
-                        }
-                        plot.vline(VLine::new("", now).color(egui::Color32::from_gray(200)));
-                    });
+                            .map(|s| [s.time_secs, s.omega[k]])
+                            .collect();
+                        plot.line(
+                            Line::new(*name, PlotPoints::from(points))
+                                .color(color32(crate::render::draw::AXIS_COLORS[k]))
+                                .width(1.5),
+                        );
+                    }
+                    plot.vline(VLine::new("", now).color(egui::Color32::from_gray(200)));
+                });
             });
         });
     }
