@@ -20,6 +20,7 @@ use crate::physics::rigid_body::{
 };
 use crate::physics::shapes::{T_HANDLE_BOXES, TriangleMesh};
 use crate::render::{DrawData, MeshKind, Ray};
+use crate::ui::palette;
 use crate::ui::readouts::slug;
 use crate::ui::{Readout, Timeline};
 use egui_plot::{Legend, Line, Plot, PlotPoints, VLine};
@@ -43,13 +44,7 @@ const HEIGHT: f32 = 1.4;
 const DRAG_GAIN: f64 = 3.0;
 
 /// Colour of each integrator's body and curves, in [`Integrator::ALL`] order.
-const COLORS: [[f32; 4]; 5] = [
-    [0.90, 0.25, 0.20, 1.0],
-    [0.95, 0.60, 0.15, 1.0],
-    [0.92, 0.92, 0.90, 1.0],
-    [0.30, 0.55, 1.00, 1.0],
-    [0.70, 0.40, 0.90, 1.0],
-];
+const COLORS: [[f32; 4]; 5] = palette::INTEGRATOR_COLORS;
 
 /// The solid being simulated.
 #[derive(Clone, Copy, Debug, PartialEq, Eq)]
@@ -409,12 +404,10 @@ impl Demo for RigidBodyDemo {
                 self.set_preset(preset);
             }
         }
-        ui.label("P: next preset · T: bunny / T-handle · R: restart");
         ui.add_space(4.0);
         for (k, integrator) in Integrator::ALL.iter().enumerate() {
-            let c = COLORS[k].map(|v| (v.powf(1.0 / 2.2) * 255.0) as u8);
             ui.horizontal(|ui| {
-                ui.colored_label(egui::Color32::from_rgb(c[0], c[1], c[2]), "■");
+                ui.colored_label(palette::egui_color(COLORS[k]), "■");
                 ui.checkbox(&mut self.shown[k], integrator.label());
                 if ui
                     .radio(self.omega_plot == k, "ω")
@@ -488,7 +481,7 @@ impl Demo for RigidBodyDemo {
                                 .collect();
                             plot.line(
                                 Line::new(integrator.label(), PlotPoints::from(points))
-                                    .color(color32(COLORS[k]))
+                                    .color(palette::egui_color(COLORS[k]))
                                     .width(1.5),
                             );
                         }
@@ -525,7 +518,7 @@ impl Demo for RigidBodyDemo {
                             .collect();
                         plot.line(
                             Line::new(*name, PlotPoints::from(points))
-                                .color(color32(crate::render::draw::AXIS_COLORS[k]))
+                                .color(palette::egui_color(palette::AXIS_COLORS[k]))
                                 .width(1.5),
                         );
                     }
@@ -766,9 +759,4 @@ impl Demo for RigidBodyDemo {
             self.rebuild();
         }
     }
-}
-
-fn color32(c: [f32; 4]) -> egui::Color32 {
-    let [r, g, b] = [c[0], c[1], c[2]].map(|v| (v.clamp(0.0, 1.0).powf(1.0 / 2.2) * 255.0) as u8);
-    egui::Color32::from_rgb(r, g, b)
 }

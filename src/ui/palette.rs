@@ -26,6 +26,15 @@ pub const QUAT_GREEN: [f32; 4] = [0.15, 0.65, 0.25, 1.0];
 pub const ORIGINAL_GREY: [f32; 4] = [0.55, 0.55, 0.53, 1.0];
 /// The noisy input (F-curves only).
 pub const NOISY_AMBER: [f32; 4] = [0.85, 0.55, 0.08, 1.0];
+/// The rigid-body demo's five integrators, in `Integrator::ALL` order: explicit Euler red,
+/// implicit gyroscopic orange, RK4 white, Lie splitting blue, Euler-angle rates violet.
+pub const INTEGRATOR_COLORS: [[f32; 4]; 5] = [
+    [0.90, 0.25, 0.20, 1.0],
+    [0.95, 0.60, 0.15, 1.0],
+    [0.92, 0.92, 0.90, 1.0],
+    [0.30, 0.55, 1.00, 1.0],
+    [0.70, 0.40, 0.90, 1.0],
+];
 /// The bunny's own colour.
 pub const BUNNY: [f32; 4] = [0.78, 0.72, 0.62, 1.0];
 
