@@ -1,7 +1,7 @@
 //! kaiten (回転, "rotation"): interactive demos of 3D rotations for character animation.
 //!
-//! The crate follows `ARCHITECTURE.md` of the design notes: arrows point down only,
-//! `app/headless → demos → ui, render, anim → mocap, physics → rotation`.
+//! Module layout and dependencies: docs/architecture.md. Arrows point down only,
+//! `app/headless → shell → demos → ui, render, anim → mocap, physics → rotation`.
 //! [`rotation`], [`mocap`] and [`anim`] never touch a GPU or a window, so their tests run anywhere.
 
 pub mod anim;

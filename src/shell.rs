@@ -5,9 +5,9 @@
 //! target, the one way the 3D view is shown); right the current demo's controls and readouts;
 //! bottom the timeline and the demo's F-curves; a status line under everything.
 //!
-//! Deviation from ARCHITECTURE.md: this file is not in its layout. The frame function needs the
-//! demos, the renderers and egui together, and both the window and headless call it, so it
-//! lives between them (`app/headless → shell → demos`) rather than inside either.
+//! Deviation from the original layout (docs/architecture.md): this file was not planned. The frame
+//! function needs the demos, the renderers and egui together, and both the window and headless call
+//! it, so it lives between them (`app/headless → shell → demos`) rather than inside either.
 
 use crate::demos::{self, Demo, REGISTRY, Shared};
 use crate::mesh;

@@ -58,7 +58,7 @@ fn straight_walks_align_by_foot_contacts() {
     // Straight walks at 1.4 and 2.1 m/s: each yields a regular gait cycle, so a space of them
     // aligns by contacts, left strike at phase 0, right strike at phase ½. (The 0.7 m/s walk
     // lifts its swing foot only 2.4% of the body height, under the 8% height tolerance a real
-    // capture's uneven floor needs, so it yields none; see NOTES-blend.md.)
+    // capture's uneven floor needs, so it yields none; see docs/blend-space.md.)
     let space = BlendSpace::new(walk_family(&[1.4, 2.1], &[0.0])).expect("space");
     for s in space.sequences() {
         let Alignment::FootContacts {

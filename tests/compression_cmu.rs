@@ -1,6 +1,6 @@
 //! PCA compression of the real CMU dance (05_06): expmap against Euler (and quaternion) frame
 //! vectors at equal k. Only what the data shows is asserted; the full tables are in
-//! NOTES-smoothing.md (made with `kaiten compress --sweep`).
+//! docs/smoothing.md (made with `kaiten compress --sweep`).
 
 mod mocap_common;
 

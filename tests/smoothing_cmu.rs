@@ -1,6 +1,6 @@
 //! Smoothing on the real CMU dance (05_06: cartwheel-like start, pirouettes): expmap (Lee & Shin)
 //! against Euler filtering at equal smoothing. Only what the data shows is asserted; the full
-//! tables are in NOTES-smoothing.md (made with `kaiten smooth`).
+//! tables are in docs/smoothing.md (made with `kaiten smooth`).
 
 mod mocap_common;
 

@@ -40,9 +40,9 @@
 //! every phase-aligned sequence; blending the same quantity keeps blended feet nearly planted.
 //! The root height is blended as a value.
 //!
-//! Deviation from ARCHITECTURE.md: the weight schemes live in `blend_weights.rs` and the
-//! per-sequence analysis (features, contacts, alignment) in `blend_sequence.rs`; this file
-//! ties them together.
+//! Deviation from the original layout (docs/architecture.md): the weight schemes live in
+//! `blend_weights.rs` and the per-sequence analysis (features, contacts, alignment) in
+//! `blend_sequence.rs`; this file ties them together.
 
 pub use crate::anim::blend_sequence::{Alignment, Features, RootState, Sequence};
 pub use crate::anim::blend_weights::{Layout, LayoutError, WeightGrid, WeightScheme};

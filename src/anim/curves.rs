@@ -3,8 +3,9 @@
 //! ([`crate::anim::compression`]) both work on these curves, so that "Euler", "expmap" and
 //! "quaternion" mean exactly the same thing in both demos.
 //!
-//! Deviation from ARCHITECTURE.md: this file (and [`crate::anim::measure`]) is not in the
-//! planned layout; it holds what the smoothing and compression modules share.
+//! Deviation from the original layout (docs/architecture.md): this file (and
+//! [`crate::anim::measure`]) was not planned; it holds what the smoothing and compression modules
+//! share.
 
 use crate::mocap::{Channel, Clip, Skeleton};
 use crate::rotation::quat::unwrap_hemispheres;

@@ -36,13 +36,13 @@
 //! definite; a step that is not finite (or a failed factorisation) ends the solve with the last
 //! finite pose; zero-length bones and coincident effectors only give zero or repeated columns.
 //!
-//! Deviations from ARCHITECTURE.md: the solver runs its own forward pass in `f64` (the same
-//! parents-first loop as [`crate::anim::fk::fk_vec_quat`], which is `f32` for the talk's speed
-//! table), because the 1 mm tolerance, the finite-difference checks of J and the angle
-//! extraction of the Euler form all want f64. The root's translation is never a parameter (the
-//! root joint may rotate). For ASF skeletons the Euler form ignores each bone's `axis` rotation C
-//! (the file's angles are those of C⁻¹·R·C): the lock points are the DOF order's, in the parent
-//! frame.
+//! Deviations from the original layout (docs/architecture.md): the solver runs its own forward pass
+//! in `f64` (the same parents-first loop as [`crate::anim::fk::fk_vec_quat`], which is `f32` for
+//! the talk's speed table), because the 1 mm tolerance, the finite-difference checks of J and the
+//! angle extraction of the Euler form all want f64. The root's translation is never a parameter
+//! (the root joint may rotate). For ASF skeletons the Euler form ignores each bone's `axis`
+//! rotation C (the file's angles are those of C⁻¹·R·C): the lock points are the DOF order's, in the
+//! parent frame.
 
 use crate::mocap::{Pose, PoseRef, Skeleton};
 use crate::rotation::{AxisAngle, EulerConvention, RotVec, quat::angle_between};
@@ -172,7 +172,7 @@ pub fn buss_lambda(skeleton: &Skeleton) -> f64 {
 /// with a tolerance of 0.1 mm it leaves a slow linear tail. Measured on the benchmark's 64
 /// whole-body, three-effector targets (built-in skeleton): the scaled Buss λ (2.6 units) hit the
 /// 100-iteration budget on the median target; λ = 0.52 needs a median of 7 (at most ~30) and
-/// still damps singular poses (NOTES-ik.md has the table).
+/// still damps singular poses (docs/ik.md, "Damping", has the table).
 pub fn default_lambda(skeleton: &Skeleton) -> f64 {
     buss_lambda(skeleton) / 5.0
 }

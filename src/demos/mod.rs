@@ -4,7 +4,7 @@
 //! `kaiten --demo ID`, `kaiten shot --demo ID` / `--all`, the snapshot tests (one PNG per id)
 //! and the smoke test. Ids are in the talk's order: quiz, playground, orientation,
 //! interpolation, composition, averaging, fk-speed, ik, blend-space, smoothing, compression,
-//! rigid-body, motion; later issues insert theirs at their place in that order.
+//! rigid-body, motion; a new demo goes in at its place in that order.
 
 pub mod averaging;
 pub mod blend_space;

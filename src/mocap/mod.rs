@@ -6,8 +6,9 @@
 //! values as read). Readers never panic on bad input: every failure is a [`MocapError`] naming
 //! the file, the line and what was expected.
 //!
-//! Deviation from ARCHITECTURE.md: the error type lives here, shared by both readers, rather than
-//! one per file, because the two formats fail in the same ways (file, line, expectation).
+//! Deviation from the original layout (docs/architecture.md): the error type lives here, shared by
+//! both readers, rather than one per file, because the two formats fail in the same ways (file,
+//! line, expectation).
 
 pub mod asf_amc;
 pub mod bvh;

@@ -4,11 +4,11 @@
 //! [`DrawData`] (meshes with transforms and colours, line segments) and never call wgpu. This
 //! module knows nothing of demos, mocap formats or egui.
 //!
-//! Deviation from ARCHITECTURE.md: the skeleton, the ground grid and the gimbal gizmo are not
-//! separate pipelines but [`DrawData`] builders (`draw.rs`) over the two real renderers, the lit
-//! mesh renderer (octahedron bones, sphere joints, torus rings) and the thick-line renderer (grid).
-//! Two shaders cover everything, and a bone drawn by the skeleton builder is lit exactly like a
-//! mesh, which keeps the look consistent.
+//! Deviation from the original layout (docs/architecture.md): the skeleton, the ground grid and the
+//! gimbal gizmo are not separate pipelines but [`DrawData`] builders (`draw.rs`) over the two real
+//! renderers, the lit mesh renderer (octahedron bones, sphere joints, torus rings) and the
+//! thick-line renderer (grid). Two shaders cover everything, and a bone drawn by the skeleton
+//! builder is lit exactly like a mesh, which keeps the look consistent.
 //!
 //! Colour: the 3D view renders into an `Rgba8UnormSrgb` texture, so the shaders work in linear
 //! light and the hardware encodes to sRGB on store; egui then samples it as a normal texture.
