@@ -6,7 +6,7 @@ use kaiten::render::DrawData;
 use kaiten::ui::Representation;
 use kaiten::ui::readouts::slug;
 
-/// The talk's order of demo ids (docs/architecture.md); the registry must be a subsequence.
+/// The talk's order of demo ids (docs/viewer.md, "Demos"); the registry must be a subsequence.
 const TALK_ORDER: [&str; 13] = [
     "quiz",
     "playground",
