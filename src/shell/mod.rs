@@ -9,9 +9,10 @@
 //! `keys` routes keys, `layout` lays out the panels, `view` is the 3D view and its mouse, and
 //! `open` opens files.
 //!
-//! Deviation from ARCHITECTURE.md: this file is not in its layout. The frame function needs the
-//! demos, the renderers and egui together, and both the window and headless call it, so it
-//! lives between them (`app/headless → shell → demos`) rather than inside either.
+//! Deviation from the original layout (docs/architecture.md): the shell was not planned. The
+//! frame function needs the demos, the renderers and egui together, and both the window and
+//! headless call it, so it lives between them (`app/headless → shell → demos`) rather than
+//! inside either.
 
 use crate::demos::{self, Demo, REGISTRY, Shared};
 use crate::mesh;
