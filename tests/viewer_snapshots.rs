@@ -171,7 +171,18 @@ fn every_demo_matches_its_snapshot() {
         let readouts_reference = snapshot_dir().join(format!("{name}.readouts.json"));
         if update {
             save_png(&reference, SIZE, &rgba).expect("writes the snapshot");
-            let json = serde_json::to_string_pretty(&readouts).expect("JSON");
+            // Timings differ run to run: the golden file keeps their id and kind only.
+            let golden: Vec<serde_json::Value> = readouts
+                .iter()
+                .cloned()
+                .map(|mut r| {
+                    if r["kind"] == "timing" {
+                        r["value"] = serde_json::Value::Null;
+                    }
+                    r
+                })
+                .collect();
+            let json = serde_json::to_string_pretty(&golden).expect("JSON");
             std::fs::write(&readouts_reference, json + "\n").expect("writes the readouts");
             continue;
         }

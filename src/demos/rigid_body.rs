@@ -407,7 +407,7 @@ impl Demo for RigidBodyDemo {
         ui.add_space(4.0);
         for (k, integrator) in Integrator::ALL.iter().enumerate() {
             ui.horizontal(|ui| {
-                ui.colored_label(palette::egui_color(COLORS[k]), "■");
+                crate::ui::widgets::swatch(ui, COLORS[k]);
                 ui.checkbox(&mut self.shown[k], integrator.label());
                 if ui
                     .radio(self.omega_plot == k, "ω")
