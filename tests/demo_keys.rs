@@ -2,7 +2,7 @@
 //! them is a shell key, and README's key tables are the same lists.
 
 use kaiten::demos::REGISTRY;
-use kaiten::shell::{KEYS, SHELL_KEYS};
+use kaiten::shell::{KEYS, is_shell_key};
 
 /// Every key a demo could be given: the letters and the punctuation keys.
 fn candidates() -> Vec<egui::Key> {
@@ -23,12 +23,21 @@ fn candidates() -> Vec<egui::Key> {
         Key::Tab,
         Key::Enter,
     ]);
-    keys.retain(|k| !SHELL_KEYS.contains(k));
+    keys.retain(|&k| !is_shell_key(k));
     keys
 }
 
 #[test]
 fn every_demo_takes_exactly_the_keys_it_declares() {
+    // Every key in the shell's table is one the shell takes.
+    for key in [
+        egui::Key::E,
+        egui::Key::Space,
+        egui::Key::Num9,
+        egui::Key::F11,
+    ] {
+        assert!(is_shell_key(key), "{key:?}");
+    }
     for entry in REGISTRY {
         let mut demo = (entry.build)();
         let declared: Vec<egui::Key> = demo
@@ -38,7 +47,7 @@ fn every_demo_takes_exactly_the_keys_it_declares() {
             .collect();
         for k in &declared {
             assert!(
-                !SHELL_KEYS.contains(k),
+                !is_shell_key(*k),
                 "{}: {k:?} is the shell's, the demo never sees it",
                 entry.id
             );

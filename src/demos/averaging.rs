@@ -324,10 +324,8 @@ impl Demo for Averaging {
     }
 
     fn keys(&self) -> &'static [DemoKey] {
-        &[DemoKey {
-            keys: &[egui::Key::P],
-            does: "next preset",
-        }]
+        const KEYS: &[DemoKey] = &[DemoKey::new(&[egui::Key::P], "next preset")];
+        KEYS
     }
 
     fn key(&mut self, key: egui::Key) -> bool {

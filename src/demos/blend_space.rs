@@ -719,16 +719,11 @@ impl Demo for BlendSpaceDemo {
     }
 
     fn keys(&self) -> &'static [DemoKey] {
-        &[
-            DemoKey {
-                keys: &[egui::Key::T],
-                does: "the turning pair",
-            },
-            DemoKey {
-                keys: &[egui::Key::P],
-                does: "move the blend point along a path",
-            },
-        ]
+        const KEYS: &[DemoKey] = &[
+            DemoKey::new(&[egui::Key::T], "the turning pair"),
+            DemoKey::new(&[egui::Key::P], "move the blend point along a path"),
+        ];
+        KEYS
     }
 
     fn key(&mut self, key: egui::Key) -> bool {

@@ -657,28 +657,17 @@ impl Demo for FkSpeed {
     }
 
     fn keys(&self) -> &'static [DemoKey] {
-        &[
-            DemoKey {
-                keys: &[egui::Key::R],
-                does: "run the benchmark",
-            },
-            DemoKey {
-                keys: &[egui::Key::C],
-                does: "crowd on / off",
-            },
-            DemoKey {
-                keys: &[egui::Key::L],
-                does: "crowd layout",
-            },
-            DemoKey {
-                keys: &[egui::Key::T],
-                does: "crowd threads",
-            },
-            DemoKey {
-                keys: &[egui::Key::OpenBracket, egui::Key::CloseBracket],
-                does: "fewer / more characters",
-            },
-        ]
+        const KEYS: &[DemoKey] = &[
+            DemoKey::new(&[egui::Key::R], "run the benchmark"),
+            DemoKey::new(&[egui::Key::C], "crowd on / off"),
+            DemoKey::new(&[egui::Key::L], "crowd layout"),
+            DemoKey::new(&[egui::Key::T], "crowd threads"),
+            DemoKey::new(
+                &[egui::Key::OpenBracket, egui::Key::CloseBracket],
+                "fewer / more characters",
+            ),
+        ];
+        KEYS
     }
 
     fn key(&mut self, key: egui::Key) -> bool {

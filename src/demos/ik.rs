@@ -562,36 +562,16 @@ impl Demo for IkDemo {
     }
 
     fn keys(&self) -> &'static [DemoKey] {
-        &[
-            DemoKey {
-                keys: &[egui::Key::J, egui::Key::L],
-                does: "nudge the handle along x",
-            },
-            DemoKey {
-                keys: &[egui::Key::K, egui::Key::I],
-                does: "nudge the handle along y",
-            },
-            DemoKey {
-                keys: &[egui::Key::U, egui::Key::O],
-                does: "nudge the handle along z",
-            },
-            DemoKey {
-                keys: &[egui::Key::N],
-                does: "next handle",
-            },
-            DemoKey {
-                keys: &[egui::Key::T],
-                does: "start in the gimbal trap",
-            },
-            DemoKey {
-                keys: &[egui::Key::R],
-                does: "back to the clip's frame, targets reset",
-            },
-            DemoKey {
-                keys: &[egui::Key::B],
-                does: "blue: incremental q·exp(δ)",
-            },
-        ]
+        const KEYS: &[DemoKey] = &[
+            DemoKey::new(&[egui::Key::J, egui::Key::L], "nudge the handle along x"),
+            DemoKey::new(&[egui::Key::K, egui::Key::I], "nudge the handle along y"),
+            DemoKey::new(&[egui::Key::U, egui::Key::O], "nudge the handle along z"),
+            DemoKey::new(&[egui::Key::N], "next handle"),
+            DemoKey::new(&[egui::Key::T], "start in the gimbal trap"),
+            DemoKey::new(&[egui::Key::R], "back to the clip's frame, targets reset"),
+            DemoKey::new(&[egui::Key::B], "blue: incremental q·exp(δ)"),
+        ];
+        KEYS
     }
 
     fn key(&mut self, key: egui::Key) -> bool {

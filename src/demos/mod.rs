@@ -79,7 +79,7 @@ pub fn nose_sphere(draw: &mut DrawData, radius: f32) {
 pub use crate::ui::widgets::{convention_picker, euler_deg_editor};
 
 /// A key (or a group of keys doing one thing) a demo takes. [`Demo::keys`] is the one list:
-/// the F1 overlay, the key line of the demo's panel and README's key tables come from it, and a
+/// the F1 overlay, the key list under the demo's readouts and README's key tables come from it, and a
 /// test checks that the demo's [`Demo::key`] takes exactly these.
 #[derive(Clone, Copy, Debug)]
 pub struct DemoKey {
@@ -90,6 +90,11 @@ pub struct DemoKey {
 }
 
 impl DemoKey {
+    /// `keys` do `does`.
+    pub const fn new(keys: &'static [egui::Key], does: &'static str) -> Self {
+        Self { keys, does }
+    }
+
     /// The keys as a person reads them: "J L", "[ ]", "P".
     pub fn names(&self) -> String {
         self.keys

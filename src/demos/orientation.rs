@@ -389,10 +389,8 @@ impl Demo for OrientationDemo {
     }
 
     fn keys(&self) -> &'static [DemoKey] {
-        &[DemoKey {
-            keys: &[egui::Key::P],
-            does: "next pair of angles",
-        }]
+        const KEYS: &[DemoKey] = &[DemoKey::new(&[egui::Key::P], "next pair of angles")];
+        KEYS
     }
 
     fn key(&mut self, key: egui::Key) -> bool {

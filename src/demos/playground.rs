@@ -548,20 +548,12 @@ impl Demo for Playground {
     }
 
     fn keys(&self) -> &'static [DemoKey] {
-        &[
-            DemoKey {
-                keys: &[egui::Key::G],
-                does: "middle angle to gimbal lock",
-            },
-            DemoKey {
-                keys: &[egui::Key::W],
-                does: "wiggle slider 1 then 3",
-            },
-            DemoKey {
-                keys: &[egui::Key::T],
-                does: "trade-off table",
-            },
-        ]
+        const KEYS: &[DemoKey] = &[
+            DemoKey::new(&[egui::Key::G], "middle angle to gimbal lock"),
+            DemoKey::new(&[egui::Key::W], "wiggle slider 1 then 3"),
+            DemoKey::new(&[egui::Key::T], "trade-off table"),
+        ];
+        KEYS
     }
 
     fn key(&mut self, key: egui::Key) -> bool {

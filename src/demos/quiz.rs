@@ -207,16 +207,11 @@ impl Demo for Quiz {
     }
 
     fn keys(&self) -> &'static [DemoKey] {
-        &[
-            DemoKey {
-                keys: &[egui::Key::V],
-                does: "reveal / hide the 3D view",
-            },
-            DemoKey {
-                keys: &[egui::Key::M],
-                does: "next motion",
-            },
-        ]
+        const KEYS: &[DemoKey] = &[
+            DemoKey::new(&[egui::Key::V], "reveal / hide the 3D view"),
+            DemoKey::new(&[egui::Key::M], "next motion"),
+        ];
+        KEYS
     }
 
     fn key(&mut self, key: egui::Key) -> bool {

@@ -667,20 +667,12 @@ impl Demo for RigidBodyDemo {
     }
 
     fn keys(&self) -> &'static [DemoKey] {
-        &[
-            DemoKey {
-                keys: &[egui::Key::P],
-                does: "next preset",
-            },
-            DemoKey {
-                keys: &[egui::Key::T],
-                does: "bunny or T-handle",
-            },
-            DemoKey {
-                keys: &[egui::Key::R],
-                does: "restart",
-            },
-        ]
+        const KEYS: &[DemoKey] = &[
+            DemoKey::new(&[egui::Key::P], "next preset"),
+            DemoKey::new(&[egui::Key::T], "bunny or T-handle"),
+            DemoKey::new(&[egui::Key::R], "restart"),
+        ];
+        KEYS
     }
 
     fn key(&mut self, key: egui::Key) -> bool {

@@ -23,8 +23,8 @@ pub const KEYS: &[(&str, &str)] = &[
     ),
 ];
 
-/// The keys the shell takes before a demo sees them ([`KEYS`] as `egui::Key`s): a demo must
-/// not declare these.
+/// The keys the shell takes before a demo sees them ([`KEYS`] as `egui::Key`s, with the digits
+/// of [`DIGITS`]): a demo must not declare these ([`is_shell_key`]).
 pub const SHELL_KEYS: &[Key] = &[
     Key::ArrowLeft,
     Key::ArrowRight,
@@ -38,6 +38,10 @@ pub const SHELL_KEYS: &[Key] = &[
     Key::F11,
     Key::Escape,
     Key::S,
+];
+
+/// The digit keys 1–9, which jump to the first nine demos.
+pub const DIGITS: [Key; 9] = [
     Key::Num1,
     Key::Num2,
     Key::Num3,
@@ -48,6 +52,11 @@ pub const SHELL_KEYS: &[Key] = &[
     Key::Num8,
     Key::Num9,
 ];
+
+/// True for a key the shell takes itself (it never reaches the demo).
+pub fn is_shell_key(key: Key) -> bool {
+    SHELL_KEYS.contains(&key) || DIGITS.contains(&key)
+}
 
 impl Viewer {
     /// The presenter keys, read from this frame's raw events (once per frame, before egui runs,
@@ -78,6 +87,10 @@ impl Viewer {
     }
 
     fn key(&mut self, key: Key) {
+        if !is_shell_key(key) {
+            self.demos[self.current].key(key);
+            return;
+        }
         let n = self.demos.len();
         match key {
             Key::ArrowLeft | Key::PageUp => self.current = (self.current + n - 1) % n,
@@ -95,12 +108,8 @@ impl Viewer {
             Key::F11 => self.keys_out.toggle_fullscreen = true,
             Key::S => self.keys_out.save_png = true,
             _ => {
-                if let Some(digit) = digit(key) {
-                    if digit >= 1 && digit <= n {
-                        self.current = digit - 1;
-                    }
-                } else {
-                    self.demos[self.current].key(key);
+                if let Some(digit) = digit(key).filter(|&d| d <= n) {
+                    self.current = digit - 1;
                 }
             }
         }
@@ -109,16 +118,5 @@ impl Viewer {
 
 /// 1–9 for the digit keys, `None` for other keys.
 fn digit(key: Key) -> Option<usize> {
-    const DIGITS: [Key; 9] = [
-        Key::Num1,
-        Key::Num2,
-        Key::Num3,
-        Key::Num4,
-        Key::Num5,
-        Key::Num6,
-        Key::Num7,
-        Key::Num8,
-        Key::Num9,
-    ];
     DIGITS.iter().position(|&k| k == key).map(|i| i + 1)
 }

@@ -21,7 +21,7 @@ mod layout;
 mod open;
 mod view;
 
-pub use keys::{KEYS, SHELL_KEYS};
+pub use keys::{DIGITS, KEYS, SHELL_KEYS, is_shell_key};
 pub use open::OpenError;
 
 use crate::render::{DrawData, Gpu, OrbitCamera, Renderers};
