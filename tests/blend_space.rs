@@ -294,13 +294,7 @@ fn one_hot_playback_reproduces_the_clip_in_the_world() {
         let pose = playback
             .advance(&space, &[0.0, 1.0], PoseBlend::Karcher, dt)
             .expect("valid");
-        let got = world_positions(
-            skeleton,
-            kaiten::mocap::PoseRef {
-                translations: &pose.translations,
-                rotations: &pose.rotations,
-            },
-        );
+        let got = world_positions(skeleton, pose.view());
         let want = world_positions(skeleton, clip.frame(f));
         let err = got
             .iter()

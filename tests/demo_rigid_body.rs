@@ -4,10 +4,6 @@ use kaiten::demos::Demo;
 use kaiten::demos::rigid_body::RigidBodyDemo;
 use kaiten::ui::readouts::slug;
 
-fn readout(demo: &RigidBodyDemo, id: &str) -> f64 {
-    demo.number(id).unwrap_or_else(|e| panic!("{e}"))
-}
-
 fn run(demo: &mut RigidBodyDemo, secs: f32) {
     for _ in 0..(secs * 60.0).round() as usize {
         demo.update(1.0 / 60.0);
@@ -18,22 +14,22 @@ fn run(demo: &mut RigidBodyDemo, secs: f32) {
 fn readouts_show_conservation_drift_and_the_flip_period() {
     let mut demo = RigidBodyDemo::new();
     run(&mut demo, 20.0);
-    assert!((readout(&demo, "time") - 20.0).abs() < 1e-9);
+    assert!((demo.number("time").unwrap() - 20.0).abs() < 1e-9);
     // Lie splitting conserves |L| to rounding; RK4 to high order; explicit Euler gains energy
     // and the implicit step loses it.
-    assert!(readout(&demo, "lie-splitting-momentum-drift").abs() < 1e-9);
-    assert!(readout(&demo, "rk4-momentum-drift").abs() < 1e-3);
-    assert!(readout(&demo, "explicit-euler-energy-drift") > 1.0);
-    assert!(readout(&demo, "implicit-gyroscopic-energy-drift") < -1.0);
-    let analytic = readout(&demo, "flip-period-analytic");
+    assert!(demo.number("lie-splitting-momentum-drift").unwrap().abs() < 1e-9);
+    assert!(demo.number("rk4-momentum-drift").unwrap().abs() < 1e-3);
+    assert!(demo.number("explicit-euler-energy-drift").unwrap() > 1.0);
+    assert!(demo.number("implicit-gyroscopic-energy-drift").unwrap() < -1.0);
+    let analytic = demo.number("flip-period-analytic").unwrap();
     eprintln!("analytic flip period {analytic} s");
-    let measured = readout(&demo, "flip-period-measured");
+    let measured = demo.number("flip-period-measured").unwrap();
     assert!(
         (measured / analytic - 1.0).abs() < 0.05,
         "measured flip period {measured} s vs analytic {analytic} s"
     );
     // The bunny's mass at 1000 kg/m³ is its volume in m³ times 1000.
-    assert!((readout(&demo, "mass") - 1000.0 * readout(&demo, "volume")).abs() < 1e-9);
+    assert!((demo.number("mass").unwrap() - 1000.0 * demo.number("volume").unwrap()).abs() < 1e-9);
 }
 
 #[test]
@@ -70,8 +66,8 @@ fn dragging_a_body_gives_every_body_the_same_impulse_and_is_replayed() {
     use kaiten::render::Ray;
     let mut demo = RigidBodyDemo::new();
     run(&mut demo, 1.0);
-    let energy_before = readout(&demo, "lie-splitting-energy-drift");
-    let momentum_before = readout(&demo, "angular-momentum");
+    let energy_before = demo.number("lie-splitting-energy-drift").unwrap();
+    let momentum_before = demo.number("angular-momentum").unwrap();
     // The middle body sits at (0, 1.4, 0); grab it from the front, off-centre, and drag sideways.
     let ray = |x: f32| Ray {
         origin: Vec3::new(x, 1.7, 10.0),
@@ -82,9 +78,9 @@ fn dragging_a_body_gives_every_body_the_same_impulse_and_is_replayed() {
     run(&mut demo, 0.5);
     // Drift is measured against the conserving body after an impulse, so it stays near zero,
     // while the impulse itself shows in the absolute numbers of every body alike.
-    assert!(readout(&demo, "lie-splitting-momentum-drift").abs() < 1e-9);
+    assert!(demo.number("lie-splitting-momentum-drift").unwrap().abs() < 1e-9);
     assert!(energy_before.abs() < 1e-3);
-    let momentum_after = readout(&demo, "angular-momentum");
+    let momentum_after = demo.number("angular-momentum").unwrap();
     assert!(
         (momentum_after / momentum_before - 1.0).abs() > 0.01,
         "the drag changed |L| only from {momentum_before} to {momentum_after}"
@@ -119,7 +115,10 @@ fn gimbal_lock_preset_breaks_only_the_euler_angle_rates() {
     // The default preset is the intermediate-axis flip; the next one is the gimbal-lock spin.
     assert!(demo.key(egui::Key::P));
     run(&mut demo, 10.0);
-    let error = |name: &str| readout(&demo, &format!("{}-orientation-error", slug(name)));
+    let error = |name: &str| {
+        demo.number(&format!("{}-orientation-error", slug(name)))
+            .unwrap()
+    };
     let [explicit, implicit, rk4, lie, naive] = [
         "explicit Euler",
         "implicit gyroscopic",
@@ -143,8 +142,8 @@ fn gimbal_lock_preset_breaks_only_the_euler_angle_rates() {
     );
     // Its energy and |L| drift are explicit Euler's, by construction.
     for what in ["energy-drift", "momentum-drift"] {
-        let a = readout(&demo, &format!("explicit-euler-{what}"));
-        let b = readout(&demo, &format!("euler-angle-rates-{what}"));
+        let a = demo.number(&format!("explicit-euler-{what}")).unwrap();
+        let b = demo.number(&format!("euler-angle-rates-{what}")).unwrap();
         assert!((a - b).abs() < 1e-9, "{what}: {a} vs {b}");
     }
 }
@@ -156,8 +155,8 @@ fn gimbal_lock_preset_breaks_only_the_euler_angle_rates() {
 fn euler_angle_error_jumps_where_the_pitch_passes_ninety_degrees() {
     let mut demo = RigidBodyDemo::new();
     assert!(demo.key(egui::Key::P));
-    let naive = |demo: &RigidBodyDemo| readout(demo, "euler-angle-rates-orientation-error");
-    let pitch = |demo: &RigidBodyDemo| readout(demo, "reference-pitch").abs();
+    let naive = |demo: &RigidBodyDemo| demo.number("euler-angle-rates-orientation-error").unwrap();
+    let pitch = |demo: &RigidBodyDemo| demo.number("reference-pitch").unwrap().abs();
     let (mut near, mut far, mut near_frames) = (0.0f64, 0.0f64, 0usize);
     let (mut before_first_pass, mut passed, mut max_pitch) = (0.0f64, false, 0.0f64);
     let (mut error, mut p) = (naive(&demo), pitch(&demo));
@@ -230,17 +229,17 @@ fn the_stanford_scan_is_closed_and_flips_with_its_analytic_period() {
     let mut demo = RigidBodyDemo::new();
     demo.open_mesh(&scan);
     run(&mut demo, 40.0);
-    assert_eq!(readout(&demo, "holes-closed"), 5.0);
-    let (mass, volume) = (readout(&demo, "mass"), readout(&demo, "volume"));
+    assert_eq!(demo.number("holes-closed").unwrap(), 5.0);
+    let (mass, volume) = (demo.number("mass").unwrap(), demo.number("volume").unwrap());
     assert!(mass.is_finite() && mass > 0.0 && volume > 0.0);
     assert!((mass - 1000.0 * volume).abs() < 1e-9);
-    let analytic = readout(&demo, "flip-period-analytic");
-    let measured = readout(&demo, "flip-period-measured");
+    let analytic = demo.number("flip-period-analytic").unwrap();
+    let measured = demo.number("flip-period-measured").unwrap();
     eprintln!("Stanford scan: {mass:.2} kg, flip period {measured:.4} s, analytic {analytic:.4} s");
     assert!(
         (measured / analytic - 1.0).abs() < 0.01,
         "measured flip period {measured} s vs analytic {analytic} s"
     );
     // The flip is real: the energy of the non-conserving bodies moves, as on the bundled bunny.
-    assert!(readout(&demo, "explicit-euler-energy-drift") > 1.0);
+    assert!(demo.number("explicit-euler-energy-drift").unwrap() > 1.0);
 }

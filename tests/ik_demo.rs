@@ -9,11 +9,6 @@ use kaiten::mocap::procedural;
 use kaiten::render::Ray;
 use std::process::Command;
 
-/// The readout `id` of `demo`.
-fn readout(demo: &IkDemo, id: &str) -> f64 {
-    demo.number(id).unwrap_or_else(|e| panic!("{e}"))
-}
-
 /// `kaiten ik --builtin dance ARGS --json`, parsed.
 fn cli(args: &[String]) -> serde_json::Value {
     let out = Command::new(env!("CARGO_BIN_EXE_kaiten"))
@@ -45,13 +40,16 @@ fn assert_agrees_with_cli(demo: &IkDemo, what: &str) {
             .iter()
             .map(|e| e["residual_mm"].as_f64().expect("residual_mm"))
             .fold(0.0, f64::max);
-        let demo_mm = readout(demo, &format!("{}-residual", name.to_lowercase()));
+        let demo_mm = demo
+            .number(&format!("{}-residual", name.to_lowercase()))
+            .unwrap();
         assert!(
             (demo_mm - cli_mm).abs() <= 1e-9 * cli_mm.max(1.0),
             "{what}, {name}: demo {demo_mm} mm, kaiten ik {cli_mm} mm ({args:?})"
         );
         assert_eq!(
-            readout(demo, &format!("{}-iterations", name.to_lowercase())),
+            demo.number(&format!("{}-iterations", name.to_lowercase()))
+                .unwrap(),
             doc["iterations"].as_f64().expect("iterations"),
             "{what}, {name}: iterations ({args:?})"
         );
@@ -77,14 +75,18 @@ fn trap_preset_shows_euler_stuck_while_expmap_converges() {
     let mut demo = IkDemo::new();
     assert!(demo.key(egui::Key::T), "T is the demo's trap key");
     demo.update(1.0 / 60.0);
-    let euler_mm = readout(&demo, "euler-residual");
-    let expmap_mm = readout(&demo, "expmap-residual");
-    let incremental_mm = readout(&demo, "incremental-residual");
+    let euler_mm = demo.number("euler-residual").unwrap();
+    let expmap_mm = demo.number("expmap-residual").unwrap();
+    let incremental_mm = demo.number("incremental-residual").unwrap();
     assert!(
         euler_mm > 100.0,
         "Euler should stall far away: {euler_mm} mm"
     );
-    assert_eq!(readout(&demo, "euler-iterations"), 0.0, "Euler cannot step");
+    assert_eq!(
+        demo.number("euler-iterations").unwrap(),
+        0.0,
+        "Euler cannot step"
+    );
     assert!(expmap_mm < 0.1, "expmap converges: {expmap_mm} mm");
     assert!(
         incremental_mm < 0.1,
@@ -93,7 +95,7 @@ fn trap_preset_shows_euler_stuck_while_expmap_converges() {
     assert!(euler_mm > 1000.0 * expmap_mm);
     // R goes back to the clip frame, where both solve the default targets.
     assert!(demo.key(egui::Key::R));
-    assert!(readout(&demo, "euler-residual") < 1.0);
+    assert!(demo.number("euler-residual").unwrap() < 1.0);
 }
 
 #[test]
@@ -156,7 +158,9 @@ fn a_grabbed_handle_follows_the_pointer_and_both_solvers_follow_it() {
             start + delta.as_dvec3()
         );
         for name in ["Euler", "expmap"] {
-            let mm = readout(&demo, &format!("{}-residual", name.to_lowercase()));
+            let mm = demo
+                .number(&format!("{}-residual", name.to_lowercase()))
+                .unwrap();
             assert!(mm < 0.5, "{name} follows: {mm} mm");
         }
     }
@@ -167,7 +171,7 @@ fn a_grabbed_handle_follows_the_pointer_and_both_solvers_follow_it() {
     let (_, after) = demo.targets()[0].clone();
     let mm = kaiten::anim::ik::millimetre(&skel_of_dance());
     assert!(((before.x - after.x) / mm - 20.0).abs() < 1e-9);
-    assert!(readout(&demo, "expmap-residual") < 0.5);
+    assert!(demo.number("expmap-residual").unwrap() < 0.5);
 }
 
 fn skel_of_dance() -> kaiten::mocap::Skeleton {

@@ -32,11 +32,6 @@ fn settle(demo: &mut dyn Demo) {
     }
 }
 
-/// The readout `id` on show.
-fn readout(demo: &dyn Demo, id: &str) -> f64 {
-    demo.number(id).unwrap_or_else(|e| panic!("{e}"))
-}
-
 /// The CLI's JSON document.
 fn cli_json(subcommand: &str, args: &[&str]) -> serde_json::Value {
     let out = kaiten(subcommand, args);
@@ -76,20 +71,28 @@ fn assert_smoothing_agrees(demo: &SmoothingDemo, doc: &serde_json::Value, spaces
     for space in spaces {
         let r = result(doc, space.name());
         let at = |what: &str| format!("{}-{what}", space.name());
-        assert_close(readout(demo, &at("rms")), &r["error"]["rms_cm"], &at("rms"));
-        assert_close(readout(demo, &at("max")), &r["error"]["max_cm"], &at("max"));
         assert_close(
-            readout(demo, &at("jitter")),
+            demo.number(&at("rms")).unwrap(),
+            &r["error"]["rms_cm"],
+            &at("rms"),
+        );
+        assert_close(
+            demo.number(&at("max")).unwrap(),
+            &r["error"]["max_cm"],
+            &at("max"),
+        );
+        assert_close(
+            demo.number(&at("jitter")).unwrap(),
             &r["jitter_deg_per_sec2"],
             &at("jitter"),
         );
         assert_close(
-            readout(demo, "noisy-rms"),
+            demo.number("noisy-rms").unwrap(),
             &r["noisy_error"]["rms_cm"],
             "noisy RMS",
         );
         assert_close(
-            readout(demo, "noisy-jitter"),
+            demo.number("noisy-jitter").unwrap(),
             &r["noisy_jitter_deg_per_sec2"],
             "noisy jitter",
         );
@@ -155,9 +158,9 @@ fn the_default_shows_the_raw_euler_flip_that_expmap_avoids() {
     assert_smoothing_agrees(&demo, &doc, &[Space::Euler, Space::Expmap]);
     // The body flips over in red (measured: 168 cm worst, 23 cm RMS); blue stays within
     // centimetres (16 cm worst, in the fast turn, 1.1 cm RMS).
-    assert!(readout(&demo, "euler-max") > 100.0);
-    assert!(readout(&demo, "expmap-max") < 25.0);
-    assert!(readout(&demo, "expmap-rms") < 0.1 * readout(&demo, "euler-rms"));
+    assert!(demo.number("euler-max").unwrap() > 100.0);
+    assert!(demo.number("expmap-max").unwrap() < 25.0);
+    assert!(demo.number("expmap-rms").unwrap() < 0.1 * demo.number("euler-rms").unwrap());
 }
 
 /// Checks the compression readouts and reports of `demo` against `doc`.
@@ -174,19 +177,23 @@ fn assert_compression_agrees(demo: &CompressionDemo, doc: &serde_json::Value, sp
     for space in spaces {
         let r = result(doc, space.name());
         let at = |what: &str| format!("{}-{what}", space.name());
-        assert_close(readout(demo, &at("ratio")), &r["ratio"], &at("ratio"));
         assert_close(
-            readout(demo, &at("vertex-max")),
+            demo.number(&at("ratio")).unwrap(),
+            &r["ratio"],
+            &at("ratio"),
+        );
+        assert_close(
+            demo.number(&at("vertex-max")).unwrap(),
             &r["vertex_error"]["max_cm"],
             &at("vertex-max"),
         );
         assert_close(
-            readout(demo, &at("vertex-p99")),
+            demo.number(&at("vertex-p99")).unwrap(),
             &r["vertex_error"]["p99_cm"],
             &at("vertex-p99"),
         );
         assert_close(
-            readout(demo, &at("joint-max")),
+            demo.number(&at("joint-max")).unwrap(),
             &r["joint_error"]["max_cm"],
             &at("joint-max"),
         );

@@ -51,7 +51,7 @@ use crate::anim::blend_sequence::{
     FootPoints, contacts_from_tracks, frame_blend, heading_frame, runs,
 };
 use crate::anim::fk::world_positions;
-use crate::mocap::{ChannelOrder, Clip, Pose, PoseRef, Wrap, procedural};
+use crate::mocap::{ChannelOrder, Clip, Pose, Wrap, procedural};
 use crate::rotation::average::{AverageError, karcher_mean, log_space_mean, weighted_nlerp};
 use crate::rotation::quat::angle_between;
 use glam::{DQuat, DVec2, DVec3, Vec3};
@@ -608,10 +608,7 @@ impl BlendSpace {
         let mut tracks = Vec::with_capacity(steps);
         for _ in 0..steps {
             let pose = playback.advance(self, weights, method, dt)?;
-            let view = PoseRef {
-                translations: &pose.translations,
-                rotations: &pose.rotations,
-            };
+            let view = pose.view();
             tracks.push(feet.lowest(&world_positions(skeleton, view)));
         }
         let contacts = contacts_from_tracks(&tracks, f64::from(skeleton.body_height()), dt);

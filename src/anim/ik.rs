@@ -1182,8 +1182,5 @@ pub fn rest_pose(skeleton: &Skeleton) -> Pose {
 
 /// A borrowed view of an owned pose.
 pub fn pose_ref(pose: &Pose) -> PoseRef<'_> {
-    PoseRef {
-        translations: &pose.translations,
-        rotations: &pose.rotations,
-    }
+    pose.view()
 }

@@ -370,11 +370,6 @@ impl Demo for Averaging {
 mod tests {
     use super::*;
 
-    /// The number of readout `id`.
-    fn readout(d: &Averaging, id: &str) -> f64 {
-        d.number(id).unwrap_or_else(|e| panic!("{e}"))
-    }
-
     #[test]
     fn close_keys_agree_and_spread_keys_drift() {
         let mut d = Averaging::new();
@@ -384,7 +379,7 @@ mod tests {
             "log-space-off-karcher",
             "markley-off-karcher",
         ] {
-            assert!(readout(&d, m) < 0.5, "{m}: {}", readout(&d, m));
+            assert!(d.number(m).unwrap() < 0.5, "{m}: {}", d.number(m).unwrap());
         }
         assert!(matches!(
             crate::ui::readouts::find(&d.readouts(), "karcher-converged").map(|r| &r.value),
@@ -392,10 +387,10 @@ mod tests {
         ));
         d.load(2);
         // Spread keys: every cheap method is off, by degrees (Markley and log space by > 10°).
-        assert!(readout(&d, "weighted-sum-off-karcher") > 1.0);
-        assert!(readout(&d, "log-space-off-karcher") > 10.0);
-        assert!(readout(&d, "markley-off-karcher") > 10.0);
-        assert!(readout(&d, "karcher-iterations") > 3.0);
+        assert!(d.number("weighted-sum-off-karcher").unwrap() > 1.0);
+        assert!(d.number("log-space-off-karcher").unwrap() > 10.0);
+        assert!(d.number("markley-off-karcher").unwrap() > 10.0);
+        assert!(d.number("karcher-iterations").unwrap() > 3.0);
     }
 
     #[test]
@@ -407,11 +402,11 @@ mod tests {
             "log-space-off-karcher",
             "markley-off-karcher",
         ] {
-            assert!(readout(&d, m) < 1e-6, "{m}");
+            assert!(d.number(m).unwrap() < 1e-6, "{m}");
         }
         // Two keys, equal weights, about the first: log space is exact on their arc.
         d.set_weights(&[1.0, 1.0, 0.0]);
-        assert!(readout(&d, "log-space-off-karcher") < 1e-6);
+        assert!(d.number("log-space-off-karcher").unwrap() < 1e-6);
         // All weights zero: no blend, no readouts, no panic.
         d.set_weights(&[0.0; 3]);
         assert!(d.readouts().is_empty());

@@ -24,7 +24,6 @@ use crate::anim::blend_space::{
     WeightScheme, turning_pair,
 };
 use crate::anim::fk;
-use crate::mocap::PoseRef;
 use crate::render::{DrawData, Ray};
 use crate::rotation::{Axis, EulerConvention};
 use crate::ui::palette::{self, EULER_RED, EXPMAP_WHITE};
@@ -238,12 +237,7 @@ impl BlendSpaceDemo {
         self.space = space;
         self.layout_generation += 1;
         let skeleton = &self.space.sequences()[0].motion.skeleton;
-        self.parents = skeleton
-            .joints
-            .iter()
-            .map(|j| j.parent)
-            .chain(skeleton.end_sites.iter().map(|e| Some(e.parent)))
-            .collect();
+        self.parents = skeleton.point_parents();
         self.body_height = skeleton.body_height();
         self.joint_radius = self.body_height * palette::JOINT_RADIUS_FACTOR;
         self.selected = skeleton
@@ -468,10 +462,7 @@ impl Demo for BlendSpaceDemo {
         let mut naive = self.playback;
         let skeleton = &self.space.sequences()[0].motion.skeleton;
         let world = |pose: crate::mocap::Pose| {
-            let view = PoseRef {
-                translations: &pose.translations,
-                rotations: &pose.rotations,
-            };
+            let view = pose.view();
             fk::world_positions(skeleton, view)
         };
         match self

@@ -145,12 +145,7 @@ impl IkDemo {
     /// Recomputes what depends on the skeleton, back at the clip's first frame.
     fn load_skeleton(&mut self) {
         let skel = &self.motion.skeleton;
-        self.parents = skel
-            .joints
-            .iter()
-            .map(|j| j.parent)
-            .chain(skel.end_sites.iter().map(|e| Some(e.parent)))
-            .collect();
+        self.parents = skel.point_parents();
         self.joint_radius = skel.body_height() * palette::JOINT_RADIUS_FACTOR;
         self.trap = ik::gimbal_trap(skel);
         self.chain_root = skel.find(CHAIN_ROOT).unwrap_or(0);

@@ -6,7 +6,7 @@
 
 use crate::anim::fk;
 use crate::anim::measure::CM_PER_CMU_UNIT;
-use crate::mocap::{Clip, Motion, PoseRef, Skeleton, Wrap, procedural};
+use crate::mocap::{Clip, Motion, Skeleton, Wrap, procedural};
 use crate::render::{DrawData, Ray};
 use crate::ui::Timeline;
 use crate::ui::palette;
@@ -123,12 +123,7 @@ impl Lineup {
         Self {
             timeline: Timeline::new(motion.clip.duration_secs()),
             selected: 0,
-            parents: skeleton
-                .joints
-                .iter()
-                .map(|j| j.parent)
-                .chain(skeleton.end_sites.iter().map(|e| Some(e.parent)))
-                .collect(),
+            parents: skeleton.point_parents(),
             joints: skeleton.joint_count(),
             joint_radius: height * palette::JOINT_RADIUS_FACTOR,
             spacing: height * 0.9,
@@ -170,10 +165,7 @@ impl Lineup {
                     ),
                 };
                 let pose = clip.sample(time_secs, Wrap::Loop);
-                let pose = PoseRef {
-                    translations: &pose.translations,
-                    rotations: &pose.rotations,
-                };
+                let pose = pose.view();
                 let offset = match self.layout {
                     Layout::SideBySide => {
                         Vec3::X * self.spacing * (i as f32 - (n as f32 - 1.0) / 2.0)

@@ -4,7 +4,7 @@
 
 use super::{Demo, Shared};
 use crate::anim::fk;
-use crate::mocap::{Motion, PoseRef, Wrap, procedural};
+use crate::mocap::{Motion, Wrap, procedural};
 use crate::render::{DrawData, Ray};
 use crate::rotation::{Axis, EulerConvention};
 use crate::ui::palette::{EXPMAP_WHITE, JOINT_RADIUS_FACTOR};
@@ -105,10 +105,7 @@ impl Demo for MotionViewer {
     fn update(&mut self, dt_secs: f32) {
         self.timeline.advance(dt_secs);
         let pose = self.motion.clip.sample(self.timeline.time_secs, Wrap::Loop);
-        let pose = PoseRef {
-            translations: &pose.translations,
-            rotations: &pose.rotations,
-        };
+        let pose = pose.view();
         self.positions = fk::world_positions(&self.motion.skeleton, pose);
     }
 

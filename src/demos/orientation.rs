@@ -414,21 +414,16 @@ impl Demo for OrientationDemo {
 mod tests {
     use super::*;
 
-    /// The number of readout `id`.
-    fn readout(d: &OrientationDemo, id: &str) -> f64 {
-        d.number(id).unwrap_or_else(|e| panic!("{e}"))
-    }
-
     #[test]
     fn presets_are_one_orientation_but_different_rotations() {
         let mut d = OrientationDemo::new();
         for (_, a, b) in PRESETS {
             d.set_angles(a, b);
-            assert!(readout(&d, "orientations-apart") < 1e-9);
-            assert!((readout(&d, "rotations-differ") - 360.0).abs() < 1e-9);
+            assert!(d.number("orientations-apart").unwrap() < 1e-9);
+            assert!((d.number("rotations-differ").unwrap() - 360.0).abs() < 1e-9);
         }
         d.set_angles(90.0, 180.0);
-        assert!((readout(&d, "orientations-apart") - 90.0).abs() < 1e-9);
+        assert!((d.number("orientations-apart").unwrap() - 90.0).abs() < 1e-9);
     }
 
     #[test]
@@ -437,12 +432,12 @@ mod tests {
         // 2.5 turns in 360 steps: 2.5° per step along the axis. Raw Euler angles jump by about
         // a full turn; unwrapped they are continuous, but their steps peak (about 25°) where
         // the middle angle passes near ±90° and the outer two spin fast.
-        assert!(readout(&d, "step-euler-raw") > 300.0);
-        assert!(readout(&d, "step-euler-unwrapped") < 30.0);
-        assert!(readout(&d, "step-rotvec-raw") > 180.0);
-        assert!(readout(&d, "step-rotvec-unwrapped") < 3.0);
+        assert!(d.number("step-euler-raw").unwrap() > 300.0);
+        assert!(d.number("step-euler-unwrapped").unwrap() < 30.0);
+        assert!(d.number("step-rotvec-raw").unwrap() > 180.0);
+        assert!(d.number("step-rotvec-unwrapped").unwrap() < 3.0);
         // A canonical quaternion flips sign as w crosses 0: a component jumps by about 2·|axis|.
-        assert!(readout(&d, "step-quat-canonical") > 1.0);
-        assert!(readout(&d, "step-quat-continuous") < 0.05);
+        assert!(d.number("step-quat-canonical").unwrap() > 1.0);
+        assert!(d.number("step-quat-continuous").unwrap() < 0.05);
     }
 }

@@ -24,6 +24,16 @@ pub struct Pose {
     pub rotations: Vec<Quat>,
 }
 
+impl Pose {
+    /// This pose as the borrowed view FK and the measures take.
+    pub fn view(&self) -> PoseRef<'_> {
+        PoseRef {
+            translations: &self.translations,
+            rotations: &self.rotations,
+        }
+    }
+}
+
 /// A borrowed view of one stored frame.
 #[derive(Clone, Copy, Debug)]
 pub struct PoseRef<'a> {
