@@ -11,13 +11,13 @@
 //! so window and CLI agree (tested). Fits (three spaces), reconstructions and the sweep each run
 //! on a [`Worker`] thread with a progress line.
 
-use super::lineup::WorkingClip;
-use super::{Demo, Shared, egui_color, lineup::Lineup};
+use super::lineup::{Lineup, WorkingClip, space_color};
+use super::{Demo, Shared, egui_color};
 use crate::anim::compression::{ACL_CMU, Compressed, CompressionReport, Pca, sweep_components};
 use crate::anim::curves::{Space, joint_rotations};
 use crate::mocap::Motion;
 use crate::render::{DrawData, Ray};
-use crate::ui::palette::{self, EULER_RED, EXPMAP_FILTERED_BLUE, ORIGINAL_GREY, QUAT_GREEN};
+use crate::ui::palette::{self, ORIGINAL_GREY};
 use crate::ui::widgets::swatch;
 use crate::ui::worker::Worker;
 use crate::ui::{Readout, Timeline, Track, TrackComparison};
@@ -123,15 +123,6 @@ fn space_detail(space: Space) -> &'static str {
         Space::Euler | Space::EulerUnwrapped => "angles in channel order, unwrapped",
         Space::Expmap => "rotation vectors, unwrapped",
         Space::Quat => "components, one hemisphere",
-    }
-}
-
-/// Colour of a compression space.
-fn space_color(space: Space) -> [f32; 4] {
-    match space {
-        Space::Euler | Space::EulerUnwrapped => EULER_RED,
-        Space::Expmap => EXPMAP_FILTERED_BLUE,
-        Space::Quat => QUAT_GREEN,
     }
 }
 
@@ -502,9 +493,7 @@ impl Demo for CompressionDemo {
 
     fn ui(&mut self, ui: &mut egui::Ui, _shared: &Shared) {
         ui.heading("PCA compression");
-        let generation = self.source.generation;
-        self.source.ui(ui);
-        if self.source.generation != generation {
+        if self.source.ui(ui) {
             self.on_new_clip();
         }
         ui.separator();

@@ -4,6 +4,7 @@
 //! in blue (quaternion components in green when asked), side by side or overlaid. Their heavy
 //! library calls run on a [`crate::ui::worker::Worker`].
 
+use crate::anim::curves::Space;
 use crate::anim::fk;
 use crate::anim::measure::CM_PER_CMU_UNIT;
 use crate::mocap::{Clip, Motion, Skeleton, Wrap, procedural};
@@ -47,7 +48,10 @@ impl WorkingClip {
 
     /// The clip's name and size, the length unit (editable: CMU, cm, m or any factor) and a
     /// way back to the built-in dance.
-    pub fn ui(&mut self, ui: &mut egui::Ui) {
+    /// Returns true when the clip changed (the built-in dance was picked), so the demo resets
+    /// what it computed from the old one.
+    pub fn ui(&mut self, ui: &mut egui::Ui) -> bool {
+        let generation = self.generation;
         let clip = &self.motion.clip;
         ui.label(format!(
             "{}: {} joints, {} frames, {:.0} Hz",
@@ -81,6 +85,16 @@ impl WorkingClip {
                 }
             }
         });
+        self.generation != generation
+    }
+}
+
+/// The line-up's colour of a result in `space`: red Euler, blue expmap, green quaternion.
+pub fn space_color(space: Space) -> [f32; 4] {
+    match space {
+        Space::Euler | Space::EulerUnwrapped => palette::EULER_RED,
+        Space::Expmap => palette::EXPMAP_FILTERED_BLUE,
+        Space::Quat => palette::QUAT_GREEN,
     }
 }
 

@@ -14,8 +14,8 @@
 //! filter averages across the jumps and the red body flips over, while the blue one follows the
 //! original.
 
-use super::lineup::WorkingClip;
-use super::{Demo, Shared, egui_color, lineup::Lineup};
+use super::lineup::{Lineup, WorkingClip, space_color};
+use super::{Demo, Shared, egui_color};
 use crate::anim::curves::{Space, joint_rotations};
 use crate::anim::smoothing::{Filter, Kernel, Smoothed, SmoothingSession};
 use crate::mocap::Motion;
@@ -119,15 +119,6 @@ fn space_label(space: Space) -> &'static str {
         Space::EulerUnwrapped => "Euler (unwrapped)",
         Space::Expmap => "expmap (Lee–Shin)",
         Space::Quat => "quaternion",
-    }
-}
-
-/// Colour of a smoothing space's skeleton.
-fn space_color(space: Space) -> [f32; 4] {
-    match space {
-        Space::Euler | Space::EulerUnwrapped => EULER_RED,
-        Space::Expmap => EXPMAP_FILTERED_BLUE,
-        Space::Quat => QUAT_GREEN,
     }
 }
 
@@ -332,9 +323,7 @@ impl Demo for SmoothingDemo {
 
     fn ui(&mut self, ui: &mut egui::Ui, _shared: &Shared) {
         ui.heading("Smoothing: Euler vs expmap");
-        let generation = self.source.generation;
-        self.source.ui(ui);
-        if self.source.generation != generation {
+        if self.source.ui(ui) {
             self.on_new_clip();
         }
         ui.separator();
