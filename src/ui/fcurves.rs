@@ -13,6 +13,7 @@
 //! hands its tracks to it directly.
 
 use super::palette::{self, CURVE_COLORS};
+use crate::rotation::quat::angle_between;
 use crate::rotation::rotvec::unwrap_rotvecs;
 use crate::rotation::{EulerConvention, RotVec, unwrap_sequence};
 use egui_plot::{Line, Plot, PlotPoint, PlotPoints, PlotUi, VLine};
@@ -71,7 +72,17 @@ pub struct Curves {
     pub rotvec_deg: Vec<DVec3>,
     /// Number of samples extracted at gimbal lock.
     pub gimbal_lock_samples: usize,
+    /// Times where the unwrapped rotation vector had to jump: the rotation passed near the
+    /// identity after whole turns with a new axis, where no continuous expmap curve exists
+    /// (docs/rotation.md). Empty for raw curves, which jump by design.
+    pub expmap_breaks_secs: Vec<f64>,
 }
+
+/// A rotation-vector step of more than this (radians) while the orientation moved less than
+/// [`BREAK_MAX_TURN`] is a forced break, not a fast motion.
+const BREAK_MIN_JUMP: f64 = std::f64::consts::FRAC_PI_2;
+/// See [`BREAK_MIN_JUMP`] (radians).
+const BREAK_MAX_TURN: f64 = 0.2;
 
 impl Curves {
     /// Curves of `rotations` sampled every `dt_secs`, in `convention`, unwrapped or raw.
@@ -99,6 +110,17 @@ impl Curves {
                 .map(|v| v.0 * (180.0 / std::f64::consts::PI))
                 .collect(),
             gimbal_lock_samples: extracted.iter().filter(|e| e.gimbal_lock).count(),
+            expmap_breaks_secs: if unwrap {
+                (1..rotvecs.len())
+                    .filter(|&n| {
+                        (rotvecs[n].0 - rotvecs[n - 1].0).length() > BREAK_MIN_JUMP
+                            && angle_between(rotations[n - 1], rotations[n]) < BREAK_MAX_TURN
+                    })
+                    .map(|n| n as f64 * dt_secs)
+                    .collect()
+            } else {
+                Vec::new()
+            },
         }
     }
 }
@@ -317,6 +339,22 @@ impl FCurvePanel {
                 format!("gimbal lock at {} samples", curves.gimbal_lock_samples),
             );
         }
+        if let (Some(&t), true) = (
+            curves.expmap_breaks_secs.first(),
+            representation.shows_expmap(),
+        ) {
+            ui.colored_label(
+                palette::WARNING_AMBER,
+                format!(
+                    "expmap: no continuous curve at {t:.2} s{} (near the identity after whole \
+                     turns, with a new axis)",
+                    match curves.expmap_breaks_secs.len() {
+                        1 => String::new(),
+                        n => format!(" and {} more", n - 1),
+                    }
+                ),
+            );
+        }
         let samples = |values: &[DVec3]| -> Vec<(f64, [f64; 3])> {
             curves
                 .times_secs
@@ -352,6 +390,29 @@ impl FCurvePanel {
 mod tests {
     use super::*;
     use crate::rotation::Axis;
+
+    #[test]
+    fn the_dance_hips_have_one_forced_expmap_break_and_a_plain_spin_none() {
+        let dance = crate::mocap::procedural::dance();
+        let hips = dance.skeleton.find("Hips").expect("CMU naming");
+        let qs: Vec<DQuat> = (0..dance.clip.frame_count())
+            .map(|f| dance.clip.frame(f).rotations[hips].as_dquat())
+            .collect();
+        let dt = f64::from(dance.clip.frame_time_secs());
+        let conv = dance.skeleton.joint_convention(hips);
+        let curves = Curves::new(&qs, dt, conv, true);
+        assert_eq!(curves.expmap_breaks_secs, vec![259.0 * dt]);
+        assert!(
+            Curves::new(&qs, dt, conv, false)
+                .expmap_breaks_secs
+                .is_empty()
+        );
+        let spin: Vec<DQuat> = (0..400)
+            .map(|i| DQuat::from_rotation_y(f64::from(i) * 0.05))
+            .collect();
+        let spin_curves = Curves::new(&spin, dt, conv, true);
+        assert!(spin_curves.expmap_breaks_secs.is_empty());
+    }
 
     #[test]
     fn euler_channels_name_and_colour_by_axis_and_position() {
