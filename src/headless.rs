@@ -143,12 +143,17 @@ impl Headless {
     }
 
     /// The demo `id` at `time_secs` (stepped at [`STEP_SECS`] from 0), as RGBA8 rows; keys
-    /// queued with [`Headless::press`] act in the first frame drawn. Three frames are drawn at
+    /// queued with [`Headless::press`] act first, in a frame drawn before the clock runs. Three frames are drawn at
     /// that time so egui's layout has settled (its first pass sizes panels and fonts), after
     /// any background work the keys started (a benchmark, [`Viewer::busy`]) has finished, for
     /// at most [`BUSY_TIMEOUT_SECS`].
     pub fn shot(&mut self, id: &str, time_secs: f32) -> Result<Vec<u8>, HeadlessError> {
         self.viewer.select(id).map_err(HeadlessError::Input)?;
+        // Keys act first (a preset key restarts a simulation), then the clock runs to the
+        // shot's time.
+        if !self.pending.is_empty() {
+            self.frame(0.0);
+        }
         let steps = (time_secs.max(0.0) / STEP_SECS).round() as usize;
         for _ in 0..steps {
             self.viewer.step(STEP_SECS);

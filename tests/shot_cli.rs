@@ -78,3 +78,34 @@ fn all_demos_give_one_document_each() {
     let expected: Vec<&str> = kaiten::demos::REGISTRY.iter().map(|e| e.id).collect();
     assert_eq!(ids, expected);
 }
+
+#[test]
+fn keys_act_before_the_clock_runs_to_the_shots_time() {
+    // P picks the rigid-body demo's next preset, which restarts its simulation: the shot must
+    // still be taken at --time, not at the restart.
+    let out = kaiten(&[
+        "shot",
+        "--demo",
+        "rigid-body",
+        "--keys",
+        "P",
+        "--time",
+        "2",
+        "--size",
+        "480x270",
+        "--readouts",
+    ]);
+    assert!(
+        out.status.success(),
+        "{}",
+        String::from_utf8_lossy(&out.stderr)
+    );
+    let doc: serde_json::Value = serde_json::from_slice(&out.stdout).expect("stdout is JSON");
+    let time = doc["readouts"]
+        .as_array()
+        .expect("readouts")
+        .iter()
+        .find(|r| r["id"] == "time")
+        .and_then(|r| r["value"].as_f64());
+    assert_eq!(time, Some(2.0));
+}
