@@ -1,5 +1,7 @@
 //! The rigid-body demo's readouts: the numbers a presenter reads must be the physics.
 
+mod mocap_common;
+
 use kaiten::demos::Demo;
 use kaiten::demos::rigid_body::RigidBodyDemo;
 use kaiten::ui::readouts::slug;
@@ -196,26 +198,9 @@ fn euler_angle_error_jumps_where_the_pitch_passes_ninety_degrees() {
     );
 }
 
-/// The real Stanford scan (`$KAITEN_DATA_DIR/bunny/stanford-bunny.obj`, default
-/// `../shared/data`), loaded as `--mesh` loads it; `None` with a note when it is absent outside
-/// CI, a panic under CI (as the other real-data tests do).
+/// The real Stanford scan, loaded as `--mesh` loads it (`None` when the data is absent).
 fn stanford_scan() -> Option<kaiten::mesh::MeshData> {
-    let root = std::env::var_os("KAITEN_DATA_DIR")
-        .map(std::path::PathBuf::from)
-        .unwrap_or_else(|| {
-            std::path::PathBuf::from(concat!(env!("CARGO_MANIFEST_DIR"), "/../shared/data"))
-        });
-    let path = root.join("bunny/stanford-bunny.obj");
-    if !path.is_file() {
-        assert_ne!(
-            std::env::var("CI").as_deref(),
-            Ok("true"),
-            "{} missing under CI",
-            path.display()
-        );
-        eprintln!("skipping: {} is absent", path.display());
-        return None;
-    }
+    let path = mocap_common::data_path("bunny/stanford-bunny.obj")?;
     Some(kaiten::mesh::load_obj(&path).expect("the Stanford scan loads"))
 }
 

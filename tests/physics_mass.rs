@@ -1,6 +1,8 @@
 //! Mass properties against analytic values (box, sphere-like mesh) and an independent
 //! Monte-Carlo estimate (the bunny).
 
+mod mocap_common;
+
 use glam::{DMat3, DQuat, DVec3};
 use kaiten::physics::mass::{MassError, MassProperties};
 use kaiten::physics::shapes::TriangleMesh;
@@ -335,26 +337,9 @@ fn t_handle_is_closed_and_has_three_distinct_moments() {
     assert!(i2 > 1.2 * i1 && i3 > 1.1 * i2, "moments {i1} {i2} {i3}");
 }
 
-/// The real Stanford scan (`$KAITEN_DATA_DIR/bunny/stanford-bunny.obj`, default
-/// `../shared/data` from the crate root), as kaiten loads it; `None` with a note when it is
-/// absent outside CI, a panic under CI (as the other real-data tests do).
+/// The real Stanford scan as kaiten loads it (`None` when the data is absent).
 fn stanford_scan() -> Option<TriangleMesh> {
-    let root = std::env::var_os("KAITEN_DATA_DIR")
-        .map(std::path::PathBuf::from)
-        .unwrap_or_else(|| {
-            std::path::PathBuf::from(concat!(env!("CARGO_MANIFEST_DIR"), "/../shared/data"))
-        });
-    let path = root.join("bunny/stanford-bunny.obj");
-    if !path.is_file() {
-        assert_ne!(
-            std::env::var("CI").as_deref(),
-            Ok("true"),
-            "{} missing under CI",
-            path.display()
-        );
-        eprintln!("skipping: {} is absent", path.display());
-        return None;
-    }
+    let path = mocap_common::data_path("bunny/stanford-bunny.obj")?;
     let mesh = kaiten::mesh::load_obj(&path).expect("the Stanford scan loads");
     Some(TriangleMesh {
         positions: mesh

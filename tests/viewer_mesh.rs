@@ -1,7 +1,8 @@
 //! OBJ loading: the bundled bunny, normals, normalisation and error messages.
 
+mod mocap_common;
+
 use kaiten::mesh::{MeshData, MeshError, parse_obj};
-use std::path::PathBuf;
 
 #[test]
 fn bundled_bunny_has_the_npm_package_counts_and_unit_normals() {
@@ -26,20 +27,9 @@ fn bundled_bunny_has_the_npm_package_counts_and_unit_normals() {
 /// must be the same up to our normalisation.
 #[test]
 fn bundled_bunny_matches_the_shared_data_copy() {
-    let root = std::env::var_os("KAITEN_DATA_DIR")
-        .map(PathBuf::from)
-        .unwrap_or_else(|| PathBuf::from(concat!(env!("CARGO_MANIFEST_DIR"), "/../shared/data")));
-    let path = root.join("bunny/stanford-bunny-lowres.obj");
-    if !path.is_file() {
-        assert_ne!(
-            std::env::var("CI").as_deref(),
-            Ok("true"),
-            "{} missing under CI",
-            path.display()
-        );
-        eprintln!("skipping: {} is absent", path.display());
+    let Some(path) = mocap_common::data_path("bunny/stanford-bunny-lowres.obj") else {
         return;
-    }
+    };
     let shared = kaiten::mesh::load_obj(&path).expect("shared bunny loads");
     let ours = MeshData::bunny();
     assert_eq!(shared.indices, ours.indices);

@@ -1,23 +1,30 @@
-//! Shared by the mocap and FK tests: where the real data is, and the table of its counts.
+//! Shared by the tests that read real data (mocap, FK, the Stanford scan): where it is, and the
+//! table of its counts.
 #![allow(dead_code)] // each test binary uses a different part
 
 use std::path::PathBuf;
 
-/// The mocap data directory (`$KAITEN_DATA_DIR/mocap`, default `../shared/data/mocap` from the
-/// crate root). `None` (with a note on stderr) when it is absent outside CI; a panic under CI.
-pub fn mocap_dir() -> Option<PathBuf> {
+/// `rel` under the real-data directory (`$KAITEN_DATA_DIR`, default `../shared/data` from the
+/// crate root), if it exists. `None` (with a note on stderr) when it is absent outside CI; a
+/// panic under CI, so the data tests cannot skip there.
+pub fn data_path(rel: &str) -> Option<PathBuf> {
     let root = std::env::var_os("KAITEN_DATA_DIR")
         .map(PathBuf::from)
         .unwrap_or_else(|| PathBuf::from(concat!(env!("CARGO_MANIFEST_DIR"), "/../shared/data")));
-    let dir = root.join("mocap");
-    if dir.is_dir() {
-        return Some(dir);
+    let path = root.join(rel);
+    if path.exists() {
+        return Some(path);
     }
     if std::env::var("CI").as_deref() == Ok("true") {
-        panic!("mocap data dir {} is missing under CI", dir.display());
+        panic!("real data {} is missing under CI", path.display());
     }
-    eprintln!("skipping: mocap data dir {} is absent", dir.display());
+    eprintln!("skipping: real data {} is absent", path.display());
     None
+}
+
+/// The mocap data directory (`mocap` under [`data_path`]'s root).
+pub fn mocap_dir() -> Option<PathBuf> {
+    data_path("mocap")
 }
 
 /// A small valid BVH (a root with 6 channels, one ZXY joint, one End Site, 2 frames), the base
