@@ -118,29 +118,27 @@ fn load_bvh(file: &str) -> Option<Motion> {
 }
 
 #[test]
-fn bvh_zyx_file_reads_back_its_channels() {
-    let Some(m) = load_bvh("cmu_05_06_dance.bvh") else {
-        return;
-    };
-    for j in 0..m.skeleton.joint_count() {
-        assert_eq!(m.skeleton.joint_convention(j).to_string(), "ZYX");
+fn bvh_files_in_one_order_read_back_their_channels() {
+    for (file, name, order, joints, frames) in [
+        ("cmu_05_06_dance.bvh", "dance", "ZYX", 31, 885),
+        (
+            "bandai_dataset-1_walk_normal_001.bvh",
+            "bandai",
+            "ZXY",
+            22,
+            195,
+        ),
+    ] {
+        let Some(m) = load_bvh(file) else {
+            return;
+        };
+        for j in 0..m.skeleton.joint_count() {
+            assert_eq!(m.skeleton.joint_convention(j).to_string(), order, "{file}");
+        }
+        let seen = check_reads_back(&m, name, |_, q| q);
+        assert_eq!(seen.checked, joints * frames, "{file}");
+        assert_eq!(seen.second_solution, 0, "{file}: {seen:?}");
     }
-    let seen = check_reads_back(&m, "dance", |_, q| q);
-    assert_eq!(seen.checked, 31 * 885);
-    assert_eq!(seen.second_solution, 0, "{seen:?}");
-}
-
-#[test]
-fn bvh_zxy_file_reads_back_its_channels() {
-    let Some(m) = load_bvh("bandai_dataset-1_walk_normal_001.bvh") else {
-        return;
-    };
-    for j in 0..m.skeleton.joint_count() {
-        assert_eq!(m.skeleton.joint_convention(j).to_string(), "ZXY");
-    }
-    let seen = check_reads_back(&m, "bandai", |_, q| q);
-    assert_eq!(seen.checked, 22 * 195);
-    assert_eq!(seen.second_solution, 0, "{seen:?}");
 }
 
 #[test]
