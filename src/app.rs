@@ -23,6 +23,8 @@ pub struct StartOptions {
     pub demo: Option<String>,
     /// Files to open (`--bvh`, `--amc` + `--asf`, `--mesh`).
     pub files: Vec<PathBuf>,
+    /// Multisampling of the 3D view (`--msaa`).
+    pub msaa: crate::render::Msaa,
 }
 
 /// Why the window could not run.
@@ -126,7 +128,7 @@ impl State {
             ..default
         };
         surface.configure(&gpu.device, &config);
-        let mut viewer = Viewer::new(&gpu, format);
+        let mut viewer = Viewer::new(&gpu, format, options.msaa);
         if let Some(id) = &options.demo {
             viewer.select(id).map_err(AppError::Setup)?;
         }

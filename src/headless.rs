@@ -2,7 +2,7 @@
 //! snapshot tests. Same [`Viewer::frame`] as the window, into an [`Offscreen`] target.
 
 use crate::render::offscreen::{OFFSCREEN_FORMAT, Offscreen};
-use crate::render::{Gpu, RenderError};
+use crate::render::{Gpu, Msaa, RenderError};
 use crate::shell::{FrameInput, FrameOutput, Viewer};
 use std::path::Path;
 
@@ -47,10 +47,16 @@ pub struct Headless {
 }
 
 impl Headless {
-    /// A headless viewer of `size` pixels on the first demo.
+    /// A headless viewer of `size` pixels on the first demo, multisampled as the window would
+    /// be by default ([`Msaa::Auto`]).
     pub fn new(size: [u32; 2]) -> Result<Self, HeadlessError> {
+        Self::with_msaa(size, Msaa::Auto)
+    }
+
+    /// [`Headless::new`] with the 3D view multisampled as `msaa` asks (`kaiten shot --msaa`).
+    pub fn with_msaa(size: [u32; 2], msaa: Msaa) -> Result<Self, HeadlessError> {
         let gpu = Gpu::headless()?;
-        let viewer = Viewer::new(&gpu, OFFSCREEN_FORMAT);
+        let viewer = Viewer::new(&gpu, OFFSCREEN_FORMAT, msaa);
         let target = Offscreen::new(&gpu, size, OFFSCREEN_FORMAT);
         Ok(Self {
             gpu,

@@ -315,3 +315,22 @@ fn a_wide_table_in_one_demo_does_not_widen_the_next_ones_panel() {
         "the next demo's 3D view keeps its width"
     );
 }
+
+#[test]
+fn msaa_is_off_by_default_on_a_software_renderer_and_four_when_asked() {
+    use kaiten::render::Msaa;
+    let mut auto = Headless::new([320, 180]).expect("a GPU adapter");
+    let cpu = auto.gpu().is_cpu();
+    assert_eq!(auto.viewer().msaa_samples(), if cpu { 1 } else { 4 });
+    let mut four = Headless::with_msaa([320, 180], Msaa::X4).expect("a GPU adapter");
+    assert_eq!(
+        four.viewer().msaa_samples(),
+        4,
+        "llvmpipe and GPUs can multisample"
+    );
+    let mut one = Headless::with_msaa([320, 180], Msaa::X1).expect("a GPU adapter");
+    assert_eq!(one.viewer().msaa_samples(), 1);
+    // Both draw a frame.
+    four.shot("quiz", 0.0).expect("renders");
+    one.shot("quiz", 0.0).expect("renders");
+}

@@ -27,6 +27,19 @@ pub struct ViewerArgs {
     /// Use this OBJ mesh instead of the bunny.
     #[arg(long, value_name = "PATH")]
     mesh: Option<PathBuf>,
+    /// Multisampling of the 3D view: 1 or 4 (default: 1 on a software renderer such as
+    /// llvmpipe, 4 on a GPU). The status line shows what is in use.
+    #[arg(long, value_name = "1|4", value_parser = parse_msaa)]
+    pub msaa: Option<kaiten::render::Msaa>,
+}
+
+/// Parses `--msaa 1` or `--msaa 4`.
+fn parse_msaa(s: &str) -> Result<kaiten::render::Msaa, String> {
+    match s.trim() {
+        "1" => Ok(kaiten::render::Msaa::X1),
+        "4" => Ok(kaiten::render::Msaa::X4),
+        _ => Err(format!("--msaa {s:?}: expected 1 or 4")),
+    }
 }
 
 impl ViewerArgs {
@@ -45,6 +58,7 @@ pub fn no_subcommand(demo: Option<String>, viewer: ViewerArgs) -> anyhow::Result
     kaiten::app::run(kaiten::app::StartOptions {
         demo,
         files: viewer.files(),
+        msaa: viewer.msaa.unwrap_or_default(),
     })?;
     Ok(ExitCode::SUCCESS)
 }

@@ -82,7 +82,7 @@ pub fn run(args: Args) -> anyhow::Result<ExitCode> {
             "kaiten shot needs --demo ID --out FILE.png, --demo ID --frames N --timing, --demo ID --readouts, or --all DIR"
         ),
     };
-    let mut headless = Headless::new(args.size)?;
+    let mut headless = Headless::with_msaa(args.size, args.viewer.msaa.unwrap_or_default())?;
     let files = args.viewer.files();
     if !files.is_empty() {
         headless.open(&files)?;

@@ -102,17 +102,41 @@ impl Gpu {
         format!("{} ({})", info.name, info.backend)
     }
 
-    /// 4 where the adapter can multisample and resolve both scene formats, else 1.
-    fn scene_sample_count(&self) -> u32 {
+    /// True for a software rasteriser (llvmpipe, lavapipe, WARP): every pixel is CPU time.
+    pub fn is_cpu(&self) -> bool {
+        self.adapter.get_info().device_type == wgpu::DeviceType::Cpu
+    }
+
+    /// The 3D view's sample count for `msaa`: [`Msaa::Auto`] is 1 on a CPU adapter (4× MSAA
+    /// multiplies a software rasteriser's fragment work) and 4 elsewhere; 4 falls back to 1
+    /// where the adapter cannot multisample and resolve both scene formats.
+    fn scene_sample_count(&self, msaa: Msaa) -> u32 {
+        let wanted = match msaa {
+            Msaa::Auto if self.is_cpu() => 1,
+            Msaa::Auto | Msaa::X4 => 4,
+            Msaa::X1 => 1,
+        };
         let color = self.adapter.get_texture_format_features(SCENE_FORMAT);
         let depth = self.adapter.get_texture_format_features(DEPTH_FORMAT);
-        let ok = color.flags.sample_count_supported(4)
+        let ok = color.flags.sample_count_supported(wanted)
             && color
                 .flags
                 .contains(wgpu::TextureFormatFeatureFlags::MULTISAMPLE_RESOLVE)
-            && depth.flags.sample_count_supported(4);
-        if ok { 4 } else { 1 }
+            && depth.flags.sample_count_supported(wanted);
+        if ok { wanted } else { 1 }
     }
+}
+
+/// Multisampling of the 3D view (`--msaa`).
+#[derive(Clone, Copy, Debug, Default, PartialEq, Eq)]
+pub enum Msaa {
+    /// 1 on a software rasteriser, 4 on a GPU.
+    #[default]
+    Auto,
+    /// No multisampling.
+    X1,
+    /// 4× multisampling (where the adapter supports it).
+    X4,
 }
 
 /// Keep in sync with `Camera` in shaders/mesh.wgsl and shaders/lines.wgsl.
@@ -181,11 +205,11 @@ pub struct Renderers {
 }
 
 impl Renderers {
-    /// Builds the pipelines and uploads the built-in shapes and `subject` (the bunny or a user's
-    /// mesh).
-    pub fn new(gpu: &Gpu, subject: &MeshData) -> Self {
+    /// Builds the pipelines (multisampled as `msaa` asks) and uploads the built-in shapes and
+    /// `subject` (the bunny or a user's mesh).
+    pub fn new(gpu: &Gpu, subject: &MeshData, msaa: Msaa) -> Self {
         let device = &gpu.device;
-        let samples = gpu.scene_sample_count();
+        let samples = gpu.scene_sample_count(msaa);
         let camera_buffer = device.create_buffer(&wgpu::BufferDescriptor {
             label: Some("camera"),
             size: std::mem::size_of::<CameraUniform>() as u64,
@@ -229,7 +253,7 @@ impl Renderers {
         }
     }
 
-    /// Multisample count of the 3D view (4, or 1 where the adapter cannot).
+    /// Multisample count of the 3D view (1 or 4).
     pub fn sample_count(&self) -> u32 {
         self.samples
     }

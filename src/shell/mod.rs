@@ -24,7 +24,7 @@ mod view;
 pub use keys::{DIGITS, KEYS, SHELL_KEYS, is_shell_key};
 pub use open::OpenError;
 
-use crate::render::{DrawData, Gpu, OrbitCamera, Renderers};
+use crate::render::{DrawData, Gpu, Msaa, OrbitCamera, Renderers};
 use glam::Vec3;
 use std::time::Instant;
 
@@ -108,8 +108,9 @@ pub struct Viewer {
 }
 
 impl Viewer {
-    /// A viewer drawing into targets of `target_format`, on the first demo.
-    pub fn new(gpu: &Gpu, target_format: wgpu::TextureFormat) -> Self {
+    /// A viewer drawing into targets of `target_format`, on the first demo, its 3D view
+    /// multisampled as `msaa` asks.
+    pub fn new(gpu: &Gpu, target_format: wgpu::TextureFormat, msaa: Msaa) -> Self {
         let ctx = egui::Context::default();
         ctx.set_visuals(egui::Visuals::dark());
         let egui_renderer = egui_wgpu::Renderer::new(
@@ -117,7 +118,7 @@ impl Viewer {
             target_format,
             egui_wgpu::RendererOptions::default(),
         );
-        let renderers = Renderers::new(gpu, &mesh::MeshData::bunny());
+        let renderers = Renderers::new(gpu, &mesh::MeshData::bunny(), msaa);
         let adapter = format!("{} · MSAA {}×", gpu.label(), renderers.sample_count());
         Self {
             ctx,
@@ -167,6 +168,11 @@ impl Viewer {
     /// Hides wall-clock figures ([`Shared::deterministic`]): the snapshot tests' mode.
     pub fn set_deterministic(&mut self, on: bool) {
         self.shared.deterministic = on;
+    }
+
+    /// The 3D view's multisample count (1 or 4; the status line shows it).
+    pub fn msaa_samples(&self) -> u32 {
+        self.renderers.sample_count()
     }
 
     /// Where the 3D view was laid out in the last frame (points).
