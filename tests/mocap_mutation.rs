@@ -56,8 +56,11 @@ fn mutate(rng: &mut StdRng, base: &[u8]) -> Vec<u8> {
     v
 }
 
+/// Lines of the text as the readers see it (after BOM, UTF-16 and CR decoding: a mutation can
+/// add a lone CR or a byte-order mark).
 fn line_count(bytes: &[u8]) -> usize {
-    bytes.iter().filter(|&&b| b == b'\n').count() + 1
+    let text = kaiten::mocap::decode_text(bytes).map_or(bytes.to_vec(), |t| t.into_owned());
+    text.iter().filter(|&&b| b == b'\n').count() + 1
 }
 
 fn check(result: Result<kaiten::mocap::Motion, MocapError>, bytes: &[u8]) -> bool {

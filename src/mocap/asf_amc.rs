@@ -14,8 +14,12 @@
 //! the file's units unchanged). AMC files carry no frame rate: CMU's is 120 Hz, assumed here.
 
 use super::clip::Clip;
+use super::limits::{MAX_DEPTH, MAX_FRAMES, MAX_VALUES};
 use super::skeleton::{Channel, ChannelOrder, EndSite, Joint, Skeleton};
-use super::{MocapError, Motion, parse_number, read_file, show_token};
+use super::{
+    MocapError, Motion, SkeletonLines, check_skeleton, decode, first_non_finite, parse_number,
+    read_file, show_token,
+};
 use crate::rotation::euler::Axis;
 use glam::{DQuat, Quat, Vec3};
 use std::collections::HashMap;
@@ -140,9 +144,11 @@ struct Bone {
     dof: Vec<Channel>,
 }
 
-/// Parses an ASF file's bytes; `path` labels errors.
+/// Parses an ASF file's bytes; `path` labels errors. Encodings and line endings as for BVH
+/// ([`super::decode_text`]); limits as in [`super::limits`].
 pub fn parse_asf(bytes: &[u8], path: &Path) -> Result<Asf, MocapError> {
-    let mut lines = Lines::new(bytes, path);
+    let text = decode(bytes, path)?;
+    let mut lines = Lines::new(&text, path);
     let mut degrees = true;
     let mut length_unit = 1.0;
     let mut root = Root {
@@ -157,6 +163,7 @@ pub fn parse_asf(bytes: &[u8], path: &Path) -> Result<Asf, MocapError> {
     let mut section = String::new();
     let mut current: Option<Bone> = None;
     let mut seen_hierarchy = false;
+    let mut root_line: Option<usize> = None;
     let mut any_line = false;
     while let Some((n, text)) = lines.next()? {
         any_line = true;
@@ -171,7 +178,8 @@ pub fn parse_asf(bytes: &[u8], path: &Path) -> Result<Asf, MocapError> {
             }
             section = kw.to_ascii_lowercase();
             match section.as_str() {
-                "version" | "name" | "units" | "documentation" | "root" | "bonedata" => {}
+                "version" | "name" | "units" | "documentation" | "bonedata" => {}
+                "root" => root_line = Some(n),
                 "hierarchy" => seen_hierarchy = true,
                 _ => return Err(lines.err(n, format!("expected an ASF section (:units, :root, :bonedata, :hierarchy …), found {}", show_token(first.as_bytes())))),
             }
@@ -307,7 +315,28 @@ pub fn parse_asf(bytes: &[u8], path: &Path) -> Result<Asf, MocapError> {
             "expected a `:hierarchy` section, found the end of the file",
         ));
     }
-    build(lines, bones, children, root, length_unit, degrees)
+    let Some(root_line) = root_line else {
+        return Err(lines.err(
+            lines.last,
+            "expected a `:root` section (the root's order, axis, position and orientation), found the end of the file",
+        ));
+    };
+    let asf = build(
+        &lines,
+        bones,
+        children,
+        root,
+        root_line,
+        length_unit,
+        degrees,
+    )?;
+    if asf.skeleton.channel_count() == 0 {
+        return Err(lines.err(
+            root_line,
+            "expected channels to animate (`order` in :root or `dof` in a bone), found none",
+        ));
+    }
+    Ok(asf)
 }
 
 fn dof_channel(tok: &str, root: bool) -> Option<Channel> {
@@ -338,10 +367,11 @@ struct Root {
 /// Joints (depth-first from the root, in hierarchy order), axes and End Sites from the parsed
 /// sections.
 fn build(
-    lines: Lines,
+    lines: &Lines,
     bones: Vec<Bone>,
     children: Vec<(usize, String, Vec<String>)>,
     root: Root,
+    root_line: usize,
     length_unit: f32,
     degrees: bool,
 ) -> Result<Asf, MocapError> {
@@ -364,21 +394,30 @@ fn build(
     };
     // kids[i]: children of node i (0 = root, i = bones[i - 1]), in hierarchy order.
     let mut kids: Vec<Vec<usize>> = vec![Vec::new(); bones.len() + 1];
-    let mut has_parent = vec![false; bones.len() + 1];
+    // parent_of[c]: the node given as c's parent, and the hierarchy line that did so.
+    let mut parent_of: Vec<Option<(usize, usize)>> = vec![None; bones.len() + 1];
     for (line, parent, list) in &children {
         let p = lookup(parent, *line)?;
         for c in list {
             let c = lookup(c, *line)?;
-            if c == 0 || has_parent[c] {
+            if c == 0 {
                 return Err(lines.err(
                     *line,
                     format!(
-                        "bone `{}` is given a second parent",
-                        bones[c.max(1) - 1].name
+                        "expected bones under `{parent}`, found `root`: the root has no parent"
                     ),
                 ));
             }
-            has_parent[c] = true;
+            if let Some((_, first)) = parent_of[c] {
+                return Err(lines.err(
+                    *line,
+                    format!(
+                        "bone `{}` is given a second parent (the first on line {first})",
+                        bones[c - 1].name
+                    ),
+                ));
+            }
+            parent_of[c] = Some((p, *line));
             kids[p].push(c);
         }
     }
@@ -399,11 +438,31 @@ fn build(
     }];
     let mut axis = vec![root_c.as_quat()];
     let mut end_sites = Vec::new();
+    let mut at = SkeletonLines {
+        joint_name: vec![root_line],
+        joint_offset: vec![root_line],
+        end_offset: Vec::new(),
+    };
+    let mut reached = vec![false; bones.len() + 1];
     // Depth-first in hierarchy order, so joints come parents-first as in the BVH conversions.
-    // Stack entries: (node, parent joint, parent node).
-    let mut stack: Vec<(usize, usize, usize)> = kids[0].iter().rev().map(|&c| (c, 0, 0)).collect();
-    while let Some((node, parent_joint, parent_node)) = stack.pop() {
+    // Stack entries: (node, parent joint, parent node, depth).
+    let mut stack: Vec<(usize, usize, usize, usize)> =
+        kids[0].iter().rev().map(|&c| (c, 0, 0, 2)).collect();
+    while let Some((node, parent_joint, parent_node, depth)) = stack.pop() {
         let bone = &bones[node - 1];
+        reached[node] = true;
+        if depth > MAX_DEPTH {
+            return Err(lines.err(
+                bone.line,
+                format!("expected bones nested at most {MAX_DEPTH} deep (the depth limit), found `{}` deeper", bone.name),
+            ));
+        }
+        at.joint_name.push(bone.line);
+        at.joint_offset.push(if parent_node == 0 {
+            root_line
+        } else {
+            bones[parent_node - 1].line
+        });
         let offset = match parent_node {
             0 => Vec3::ZERO,
             p => bones[p - 1].direction * bones[p - 1].length,
@@ -431,27 +490,63 @@ fn build(
         axis.push(c.as_quat());
         let me = joints.len() - 1;
         if kids[node].is_empty() {
+            at.end_offset.push(bone.line);
             end_sites.push(EndSite {
                 name: format!("{}_end", bone.name),
                 parent: me,
                 offset: bone.direction * bone.length,
             });
         }
-        stack.extend(kids[node].iter().rev().map(|&c| (c, me, node)));
+        stack.extend(kids[node].iter().rev().map(|&c| (c, me, node, depth + 1)));
     }
-    if let Some(orphan) = (1..=bones.len()).find(|&i| !has_parent[i]) {
+    if let Some(orphan) = (1..=bones.len()).find(|&i| parent_of[i].is_none()) {
         let b = &bones[orphan - 1];
         return Err(lines.err(
             b.line,
             format!("bone `{}` is not in the :hierarchy under root", b.name),
         ));
     }
+    if let Some(lost) = (1..=bones.len()).find(|&i| !reached[i]) {
+        // Every bone has a parent, so following parents from `lost` never reaches the root
+        // and must come back round: name the cycle.
+        let mut chain = vec![lost];
+        let mut node = lost;
+        while let Some((p, _)) = parent_of[node] {
+            if p == 0 || chain.contains(&p) {
+                chain.push(p);
+                break;
+            }
+            chain.push(p);
+            node = p;
+        }
+        let names: Vec<&str> = chain
+            .iter()
+            .map(|&n| {
+                if n == 0 {
+                    "root"
+                } else {
+                    bones[n - 1].name.as_str()
+                }
+            })
+            .collect();
+        let line = parent_of[lost].map_or(bones[lost - 1].line, |(_, l)| l);
+        return Err(lines.err(
+            line,
+            format!(
+                "expected every bone to hang from root, found `{}` in a cycle of parents detached from it ({})",
+                bones[lost - 1].name,
+                names.join(" ← ")
+            ),
+        ));
+    }
+    let skeleton = Skeleton {
+        joints,
+        end_sites,
+        channel_order: ChannelOrder::AsfAxis,
+    };
+    check_skeleton(&skeleton, &at, lines.path)?;
     Ok(Asf {
-        skeleton: Skeleton {
-            joints,
-            end_sites,
-            channel_order: ChannelOrder::AsfAxis,
-        },
+        skeleton,
         axis,
         length_unit,
         degrees,
@@ -483,7 +578,8 @@ fn check_frame_complete(
 /// Parses AMC bytes on a parsed ASF; `path` labels errors.
 pub fn parse_amc(asf: &Asf, bytes: &[u8], path: &Path) -> Result<Motion, MocapError> {
     let skel = &asf.skeleton;
-    let mut lines = Lines::new(bytes, path);
+    let text = decode(bytes, path)?;
+    let mut lines = Lines::new(&text, path);
     let mut degrees = asf.degrees;
     let index: HashMap<&str, usize> = skel
         .joints
@@ -493,6 +589,13 @@ pub fn parse_amc(asf: &Asf, bytes: &[u8], path: &Path) -> Result<Motion, MocapEr
         .collect();
     let starts = skel.channel_starts();
     let width = skel.channel_count();
+    if width == 0 {
+        return Err(lines.err(
+            1,
+            "expected an ASF skeleton with channels (`order` in :root or `dof` in a bone), found one with none",
+        ));
+    }
+    let mut frame_lines: Vec<usize> = Vec::new();
     let mut channels: Vec<f64> = Vec::new();
     let mut frame_number: Option<i64> = None;
     let mut seen = vec![false; skel.joint_count()];
@@ -526,12 +629,34 @@ pub fn parse_amc(asf: &Asf, bytes: &[u8], path: &Path) -> Result<Motion, MocapEr
             }
             if let Some(prev) = frame_number {
                 check_frame_complete(skel, &seen, prev, &lines, n)?;
-                if num != prev + 1 {
-                    return Err(
-                        lines.err(n, format!("expected frame {}, found frame {num}", prev + 1))
-                    );
+                match prev.checked_add(1) {
+                    Some(want) if want == num => {}
+                    Some(want) => {
+                        return Err(
+                            lines.err(n, format!("expected frame {want}, found frame {num}"))
+                        );
+                    }
+                    None => {
+                        return Err(lines.err(
+                            n,
+                            format!("expected no frame after frame {prev} (the largest frame number), found frame {num}"),
+                        ));
+                    }
                 }
             }
+            if frames as u64 >= MAX_FRAMES {
+                return Err(lines.err(
+                    n,
+                    format!("expected at most {MAX_FRAMES} frames (the frame limit), found more"),
+                ));
+            }
+            if (frames + 1).saturating_mul(width) > MAX_VALUES {
+                return Err(lines.err(
+                    n,
+                    format!("expected at most {MAX_VALUES} channel values in all (the value limit), found more at frame {num}"),
+                ));
+            }
+            frame_lines.push(n);
             seen.fill(false);
             frame_number = Some(num);
             channels.resize(channels.len() + width, 0.0);
@@ -618,6 +743,14 @@ pub fn parse_amc(asf: &Asf, bytes: &[u8], path: &Path) -> Result<Motion, MocapEr
     let channels = channels.iter().map(|&v| v as f32).collect();
     let clip = Clip::from_parts(skel, AMC_FRAME_TIME_SECS, translations, rotations, channels)
         .map_err(|e| lines.err(lines.last, e.to_string()))?;
+    if let Some((f, point)) = first_non_finite(skel, &clip) {
+        return Err(lines.err(
+            frame_lines.get(f).copied().unwrap_or(1),
+            format!(
+                "expected values whose forward kinematics stays finite in f32, found {point} at a non-finite position in the frame starting here"
+            ),
+        ));
+    }
     Ok(Motion {
         skeleton: skel.clone(),
         clip,

@@ -8,8 +8,15 @@
 //! It never allocates from a declared count (`Frames:`, `CHANNELS n`) before seeing the data.
 
 use super::clip::Clip;
+use super::limits::{
+    MAX_CHANNELS, MAX_DEPTH, MAX_FRAME_TIME_SECS, MAX_FRAMES, MAX_JOINTS, MAX_VALUES,
+    MIN_FRAME_TIME_SECS,
+};
 use super::skeleton::{Channel, ChannelOrder, EndSite, Joint, Skeleton};
-use super::{Lexer, MocapError, Motion, parse_number, read_file, show_token};
+use super::{
+    Lexer, MocapError, Motion, SkeletonLines, check_skeleton, decode, first_non_finite,
+    parse_number, read_file, show_token,
+};
 use crate::rotation::euler::{EulerConvention, unwrap_sequence};
 use glam::{DVec3, Vec3};
 use std::fmt::Write as _;
@@ -23,11 +30,16 @@ pub fn load(path: &Path) -> Result<Motion, MocapError> {
     parse(&read_file(path)?, path)
 }
 
-/// Parses BVH bytes; `path` only labels errors.
+/// Parses BVH bytes; `path` only labels errors. The bytes may be UTF-8 (with or without a
+/// byte-order mark) or UTF-16 with one, with LF, CRLF or CR line endings
+/// ([`super::decode_text`]); the file must stay within [`super::limits`].
 pub fn parse(bytes: &[u8], path: &Path) -> Result<Motion, MocapError> {
+    let text = decode(bytes, path)?;
     let mut p = Parser {
-        lex: Lexer::new(bytes),
+        lex: Lexer::new(&text),
         path,
+        lines: SkeletonLines::default(),
+        channels: 0,
     };
     let skeleton = p.hierarchy()?;
     let clip = p.motion(&skeleton)?;
@@ -37,6 +49,10 @@ pub fn parse(bytes: &[u8], path: &Path) -> Result<Motion, MocapError> {
 struct Parser<'a, 'p> {
     lex: Lexer<'a>,
     path: &'p Path,
+    /// Where each joint and End Site was read.
+    lines: SkeletonLines,
+    /// Channels declared so far.
+    channels: usize,
 }
 
 /// What the hierarchy parser is inside of.
@@ -78,19 +94,22 @@ impl<'a> Parser<'a, '_> {
             .ok_or_else(|| self.err(line, format!("expected {what}, found {}", show_token(tok))))
     }
 
-    fn offset(&mut self) -> Result<Vec3, MocapError> {
-        self.keyword("OFFSET")?;
+    /// `OFFSET x y z` and its line.
+    fn offset(&mut self) -> Result<(Vec3, usize), MocapError> {
+        let line = self.keyword("OFFSET")?;
         Ok(Vec3::new(
             self.number("the OFFSET x value")?,
             self.number("the OFFSET y value")?,
             self.number("the OFFSET z value")?,
         ))
+        .map(|v| (v, line))
     }
 
-    fn name(&mut self, after: &str) -> Result<String, MocapError> {
+    /// A joint name and its line.
+    fn name(&mut self, after: &str) -> Result<(String, usize), MocapError> {
         let (tok, line) = self.token(&format!("a name after `{after}`"))?;
         match std::str::from_utf8(tok) {
-            Ok(s) if s != "{" && s != "}" => Ok(s.to_string()),
+            Ok(s) if s != "{" && s != "}" => Ok((s.to_string(), line)),
             _ => Err(self.err(
                 line,
                 format!("expected a name after `{after}`, found {}", show_token(tok)),
@@ -113,6 +132,13 @@ impl<'a> Parser<'a, '_> {
                     ),
                 )
             })?;
+        self.channels += count;
+        if self.channels > MAX_CHANNELS {
+            return Err(self.err(
+                line,
+                format!("expected at most {MAX_CHANNELS} channels in all (the channel limit), found more at joint `{joint}`"),
+            ));
+        }
         let mut channels = Vec::with_capacity(count);
         for _ in 0..count {
             let (tok, line) = self.token("a channel name")?;
@@ -136,12 +162,29 @@ impl<'a> Parser<'a, '_> {
     /// `{`, `OFFSET x y z`, and for joints an optional `CHANNELS n …`.
     fn joint_head(
         &mut self,
-        name: String,
+        (name, name_line): (String, usize),
         parent: Option<usize>,
+        depth: usize,
         joints: &mut Vec<Joint>,
     ) -> Result<usize, MocapError> {
+        if joints.len() == MAX_JOINTS {
+            return Err(self.err(
+                name_line,
+                format!(
+                    "expected at most {MAX_JOINTS} joints (the joint limit), found more at `{name}`"
+                ),
+            ));
+        }
+        if depth > MAX_DEPTH {
+            return Err(self.err(
+                name_line,
+                format!("expected joints nested at most {MAX_DEPTH} deep (the depth limit), found `{name}` deeper"),
+            ));
+        }
         self.keyword("{")?;
-        let offset = self.offset()?;
+        let (offset, offset_line) = self.offset()?;
+        self.lines.joint_name.push(name_line);
+        self.lines.joint_offset.push(offset_line);
         let mut lookahead = self.lex.clone();
         let channels = match lookahead.next_token() {
             Some((tok, _)) if tok.eq_ignore_ascii_case(b"CHANNELS") => {
@@ -177,7 +220,7 @@ impl<'a> Parser<'a, '_> {
             match (stack.last(), word.as_slice()) {
                 (None, b"ROOT") => {
                     let name = self.name("ROOT")?;
-                    let j = self.joint_head(name, None, &mut joints)?;
+                    let j = self.joint_head(name, None, 1, &mut joints)?;
                     stack.push(Open::Joint(j));
                 }
                 (None, b"MOTION") => {
@@ -189,14 +232,15 @@ impl<'a> Parser<'a, '_> {
                 (Some(Open::Joint(parent)), b"JOINT") => {
                     let parent = *parent;
                     let name = self.name("JOINT")?;
-                    let j = self.joint_head(name, Some(parent), &mut joints)?;
+                    let j = self.joint_head(name, Some(parent), stack.len() + 1, &mut joints)?;
                     stack.push(Open::Joint(j));
                 }
                 (Some(Open::Joint(parent)), b"END") => {
                     let parent = *parent;
                     self.keyword("Site")?;
                     self.keyword("{")?;
-                    let offset = self.offset()?;
+                    let (offset, offset_line) = self.offset()?;
+                    self.lines.end_offset.push(offset_line);
                     end_sites.push(EndSite {
                         name: format!("{}_end", joints[parent].name),
                         parent,
@@ -245,6 +289,7 @@ impl<'a> Parser<'a, '_> {
         if skeleton.channel_count() == 0 {
             return Err(self.err(self.lex.line(), "expected joints with CHANNELS, found none"));
         }
+        check_skeleton(&skeleton, &self.lines, self.path)?;
         Ok(skeleton)
     }
 
@@ -257,30 +302,45 @@ impl<'a> Parser<'a, '_> {
             ));
         }
         let (tok, line) = self.token("the frame count")?;
+        let digits = !tok.is_empty() && tok.iter().all(u8::is_ascii_digit);
         let declared = std::str::from_utf8(tok)
             .ok()
             .and_then(|s| s.parse::<u64>().ok())
-            .filter(|&n| n > 0)
+            .filter(|&n| (1..=MAX_FRAMES).contains(&n))
             .ok_or_else(|| {
+                let limit = if digits {
+                    format!(" (the frame limit is {MAX_FRAMES})")
+                } else {
+                    String::new()
+                };
                 self.err(
                     line,
                     format!(
-                        "expected a frame count of at least 1 after `Frames:`, found {}",
+                        "expected a frame count from 1 to {MAX_FRAMES} after `Frames:`, found {}{limit}",
                         show_token(tok)
                     ),
                 )
             })?;
+        let width = skeleton.channel_count();
+        if declared.saturating_mul(width as u64) > MAX_VALUES as u64 {
+            return Err(self.err(
+                line,
+                format!(
+                    "expected at most {MAX_VALUES} channel values in all (the value limit), found {declared} frames of {width} channels declared"
+                ),
+            ));
+        }
         self.keyword("Frame")?;
         self.keyword("Time:")?;
         let (tok, line) = self.token("the frame time in seconds")?;
         let frame_time = parse_number(tok)
+            .filter(|t| (MIN_FRAME_TIME_SECS..=MAX_FRAME_TIME_SECS).contains(t))
             .map(|t| t as f32)
-            .filter(|&t| t > 0.0)
             .ok_or_else(|| {
                 self.err(
                     line,
                     format!(
-                        "expected a positive frame time in seconds after `Frame Time:`, found {}",
+                        "expected a frame time from {MIN_FRAME_TIME_SECS} to {MAX_FRAME_TIME_SECS} seconds after `Frame Time:`, found {}",
                         show_token(tok)
                     ),
                 )
@@ -295,8 +355,8 @@ impl<'a> Parser<'a, '_> {
                 ),
             ));
         }
-        let width = skeleton.channel_count();
         let mut values: Vec<f64> = Vec::new();
+        let mut frame_lines: Vec<usize> = Vec::new();
         let mut frames: u64 = 0;
         while frames < declared {
             if self.lex.at_end() {
@@ -330,7 +390,10 @@ impl<'a> Parser<'a, '_> {
             }
             match values.len() - before {
                 0 => continue,
-                n if n == width => frames += 1,
+                n if n == width => {
+                    frames += 1;
+                    frame_lines.push(line);
+                }
                 n => {
                     return Err(self.err(
                         line,
@@ -349,8 +412,18 @@ impl<'a> Parser<'a, '_> {
                 ),
             ));
         }
-        Clip::from_channels(skeleton, frame_time, &values)
-            .map_err(|e| self.err(self.lex.line(), e.to_string()))
+        let clip = Clip::from_channels(skeleton, frame_time, &values)
+            .map_err(|e| self.err(self.lex.line(), e.to_string()))?;
+        if let Some((f, point)) = first_non_finite(skeleton, &clip) {
+            return Err(self.err(
+                frame_lines.get(f).copied().unwrap_or(1),
+                format!(
+                    "expected values whose forward kinematics stays finite in f32, found {point} at a non-finite position in frame {}",
+                    f + 1
+                ),
+            ));
+        }
+        Ok(clip)
     }
 }
 

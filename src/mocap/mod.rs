@@ -144,12 +144,280 @@ impl MocapError {
     }
 }
 
-/// Reads a whole file, mapping I/O failure to [`MocapError::Io`].
+/// Limits the readers enforce, far above any real file (a CMU BVH has 31 joints, 96 channels
+/// and a few thousand frames in a few MB), so that hostile or broken input is refused with a
+/// message naming the limit instead of exhausting memory or the stack. docs/mocap.md lists them.
+pub mod limits {
+    /// Most bytes read from one BVH, ASF, AMC or OBJ file (256 MiB).
+    pub const MAX_FILE_BYTES: u64 = 256 << 20;
+    /// Most joints (BVH `ROOT`/`JOINT`, ASF bones plus the root) in one skeleton.
+    pub const MAX_JOINTS: usize = 10_000;
+    /// Deepest nesting of joints (a root is depth 1).
+    pub const MAX_DEPTH: usize = 1_000;
+    /// Most channels (columns of a frame) in one skeleton.
+    pub const MAX_CHANNELS: usize = 30_000;
+    /// Most frames in one clip (over 2 hours at 120 Hz).
+    pub const MAX_FRAMES: u64 = 1_000_000;
+    /// Most channel values (frames × channels) in one clip: 32 Mi values, 256 MiB as f64.
+    pub const MAX_VALUES: usize = 32 << 20;
+    /// Shortest BVH `Frame Time:` accepted, in seconds (1 MHz).
+    pub const MIN_FRAME_TIME_SECS: f64 = 1e-6;
+    /// Longest BVH `Frame Time:` accepted, in seconds (one hour).
+    pub const MAX_FRAME_TIME_SECS: f64 = 3600.0;
+}
+
+/// Reads a whole file, mapping I/O failure to [`MocapError::Io`]; see [`read_limited`].
 pub(crate) fn read_file(path: &Path) -> Result<Vec<u8>, MocapError> {
-    std::fs::read(path).map_err(|reason| MocapError::Io {
+    read_limited(path, limits::MAX_FILE_BYTES).map_err(|reason| MocapError::Io {
         path: path.to_path_buf(),
         reason,
     })
+}
+
+/// Reads at most `max_bytes` of a regular file: the one read function of the mocap and OBJ
+/// readers. Anything that is not a regular file (a FIFO, which would block forever; `/dev/zero`
+/// or `/dev/urandom`, which never end; a directory) is refused before reading, and a file longer
+/// than `max_bytes` is refused, both with an `io::Error` saying why; the read goes through
+/// [`std::io::Read::take`], so a file that grows while read cannot make it read more.
+pub fn read_limited(path: &Path, max_bytes: u64) -> std::io::Result<Vec<u8>> {
+    use std::io::Read as _;
+    // Stat before opening: opening a FIFO for reading blocks until a writer comes.
+    let meta = std::fs::metadata(path)?;
+    if !meta.is_file() {
+        let kind = if meta.is_dir() {
+            "a directory"
+        } else {
+            "not a regular file (a device, FIFO or socket)"
+        };
+        return Err(std::io::Error::new(
+            std::io::ErrorKind::InvalidInput,
+            format!("expected a regular file, found {kind}"),
+        ));
+    }
+    let too_big = || {
+        std::io::Error::new(
+            std::io::ErrorKind::InvalidData,
+            format!(
+                "expected a file of at most {max_bytes} bytes (the read limit), found a larger one"
+            ),
+        )
+    };
+    if meta.len() > max_bytes {
+        return Err(too_big());
+    }
+    let file = std::fs::File::open(path)?;
+    let mut bytes = Vec::with_capacity(meta.len() as usize);
+    file.take(max_bytes.saturating_add(1))
+        .read_to_end(&mut bytes)?;
+    if bytes.len() as u64 > max_bytes {
+        return Err(too_big());
+    }
+    Ok(bytes)
+}
+
+/// Text bytes as the readers parse them, decoded once: a UTF-8 byte-order mark is dropped,
+/// UTF-16 with a byte-order mark (LE or BE) becomes UTF-8, and CRLF and lone CR (old Mac tools)
+/// line endings become LF, so line numbers count lines as any editor shows them. Bytes that need
+/// none of this are borrowed. Fails only on UTF-16 that does not decode (an odd byte count or an
+/// unpaired surrogate), with the 1-based line of the fault.
+pub fn decode_text(bytes: &[u8]) -> Result<std::borrow::Cow<'_, [u8]>, (usize, String)> {
+    use std::borrow::Cow;
+    let utf16 = |be: bool| -> Result<Vec<u8>, (usize, String)> {
+        let body = &bytes[2..];
+        let units = body.chunks(2).map(|c| match c {
+            [a, b] if be => Ok(u16::from_be_bytes([*a, *b])),
+            [a, b] => Ok(u16::from_le_bytes([*a, *b])),
+            _ => Err(()),
+        });
+        let mut buf = Vec::with_capacity(body.len() / 2);
+        for u in units {
+            match u {
+                Ok(u) => buf.push(u),
+                Err(()) => {
+                    let line = 1 + buf.iter().filter(|&&u| u == 0x0A).count();
+                    return Err((
+                        line,
+                        "expected UTF-16 text (as its byte-order mark says), found an odd number of bytes".into(),
+                    ));
+                }
+            }
+        }
+        let mut out = String::with_capacity(body.len() / 2);
+        let mut line = 1;
+        for c in char::decode_utf16(buf) {
+            match c {
+                Ok(c) => {
+                    line += usize::from(c == '\n');
+                    out.push(c);
+                }
+                Err(e) => {
+                    return Err((
+                        line,
+                        format!(
+                            "expected UTF-16 text (as its byte-order mark says), found an unpaired surrogate {:#06x}",
+                            e.unpaired_surrogate()
+                        ),
+                    ));
+                }
+            }
+        }
+        Ok(out.into_bytes())
+    };
+    let text: Cow<[u8]> = match bytes {
+        [0xEF, 0xBB, 0xBF, rest @ ..] => Cow::Borrowed(rest),
+        [0xFF, 0xFE, ..] => Cow::Owned(utf16(false)?),
+        [0xFE, 0xFF, ..] => Cow::Owned(utf16(true)?),
+        _ => Cow::Borrowed(bytes),
+    };
+    if !text.contains(&b'\r') {
+        return Ok(text);
+    }
+    let mut out = Vec::with_capacity(text.len());
+    let mut it = text.iter().copied().peekable();
+    while let Some(b) = it.next() {
+        if b == b'\r' {
+            out.push(b'\n');
+            if it.peek() == Some(&b'\n') {
+                it.next();
+            }
+        } else {
+            out.push(b);
+        }
+    }
+    Ok(Cow::Owned(out))
+}
+
+/// [`decode_text`] for a mocap reader: a failure is a [`MocapError::Parse`] of `path`.
+pub(crate) fn decode<'a>(
+    bytes: &'a [u8],
+    path: &Path,
+) -> Result<std::borrow::Cow<'a, [u8]>, MocapError> {
+    decode_text(bytes).map_err(|(line, message)| MocapError::parse(path, line, message))
+}
+
+/// Checks what every reader guarantees of a skeleton it returns: joint and channel counts within
+/// [`limits`], unique joint names (FK output, CSV rows and `--target NAME` look joints up by name)
+/// and End Site names that are no joint's name, and a rest pose whose positions are finite
+/// (offsets near the f32 limit can add up to infinity).
+pub(crate) fn check_skeleton(
+    skel: &Skeleton,
+    lines: &SkeletonLines,
+    path: &Path,
+) -> Result<(), MocapError> {
+    let jl = |j: usize| lines.joint_name.get(j).copied().unwrap_or(1);
+    let ol = |j: usize| lines.joint_offset.get(j).copied().unwrap_or(1);
+    let el = |e: usize| lines.end_offset.get(e).copied().unwrap_or(1);
+    if skel.joints.len() > limits::MAX_JOINTS {
+        return Err(MocapError::parse(
+            path,
+            jl(limits::MAX_JOINTS),
+            format!(
+                "expected at most {} joints (the joint limit), found {}",
+                limits::MAX_JOINTS,
+                skel.joints.len()
+            ),
+        ));
+    }
+    let mut channels = 0;
+    for (j, joint) in skel.joints.iter().enumerate() {
+        channels += joint.channels.len();
+        if channels > limits::MAX_CHANNELS {
+            return Err(MocapError::parse(
+                path,
+                jl(j),
+                format!(
+                    "expected at most {} channels in all (the channel limit), found more at joint `{}`",
+                    limits::MAX_CHANNELS,
+                    joint.name
+                ),
+            ));
+        }
+    }
+    let mut first: std::collections::HashMap<&str, usize> = std::collections::HashMap::new();
+    for (j, joint) in skel.joints.iter().enumerate() {
+        if let Some(&k) = first.get(joint.name.as_str()) {
+            return Err(MocapError::parse(
+                path,
+                jl(j),
+                format!(
+                    "expected a joint name used once, found `{}` again (first on line {}); kaiten looks joints up by name",
+                    joint.name,
+                    jl(k)
+                ),
+            ));
+        }
+        first.insert(&joint.name, j);
+    }
+    for (e, end) in skel.end_sites.iter().enumerate() {
+        if let Some(&k) = first.get(end.name.as_str()) {
+            return Err(MocapError::parse(
+                path,
+                el(e),
+                format!(
+                    "expected End Site names unlike joint names, found End Site `{}` and a joint of that name (line {})",
+                    end.name,
+                    jl(k)
+                ),
+            ));
+        }
+    }
+    let rest = skel.rest_positions();
+    if let Some(i) = rest.iter().position(|p| !p.is_finite()) {
+        let (line, name) = if i < skel.joints.len() {
+            (ol(i), format!("joint `{}`", skel.joints[i].name))
+        } else {
+            let e = i - skel.joints.len();
+            (el(e), format!("End Site `{}`", skel.end_sites[e].name))
+        };
+        return Err(MocapError::parse(
+            path,
+            line,
+            format!(
+                "expected offsets whose sum stays finite in f32, found {name} at {} in the rest pose",
+                rest[i]
+            ),
+        ));
+    }
+    Ok(())
+}
+
+/// Where a reader found each joint and End Site, for [`check_skeleton`]'s messages.
+#[derive(Default)]
+pub(crate) struct SkeletonLines {
+    /// Per joint, the line of its name.
+    pub joint_name: Vec<usize>,
+    /// Per joint, the line its offset came from.
+    pub joint_offset: Vec<usize>,
+    /// Per End Site, the line its offset came from.
+    pub end_offset: Vec<usize>,
+}
+
+/// Forward kinematics of every frame in f32, as `kaiten fk` and the viewer compute it: the first
+/// frame whose world positions are not all finite (values near the f32 limit), with the name of
+/// the first such joint or End Site, or `None`.
+pub(crate) fn first_non_finite(skel: &Skeleton, clip: &Clip) -> Option<(usize, String)> {
+    let n = skel.joints.len();
+    let mut pos = vec![glam::Vec3::ZERO; n];
+    let mut rot = vec![glam::Quat::IDENTITY; n];
+    for f in 0..clip.frame_count() {
+        let pose = clip.frame(f);
+        for (j, joint) in skel.joints.iter().enumerate() {
+            let (t, r) = (pose.translations[j], pose.rotations[j]);
+            (pos[j], rot[j]) = match joint.parent {
+                Some(p) => (pos[p] + rot[p] * t, rot[p] * r),
+                None => (t, r),
+            };
+            if !pos[j].is_finite() || !rot[j].is_finite() {
+                return Some((f, format!("joint `{}`", joint.name)));
+            }
+        }
+        for e in &skel.end_sites {
+            if !(pos[e.parent] + rot[e.parent] * e.offset).is_finite() {
+                return Some((f, format!("End Site `{}`", e.name)));
+            }
+        }
+    }
+    None
 }
 
 /// Shows a token in an error message: printable ASCII as is (cut to 40 bytes), anything else as
