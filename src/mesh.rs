@@ -51,20 +51,83 @@ pub enum MeshError {
     },
 }
 
-/// Reads and parses an OBJ file; see [`parse_obj`].
+/// Reads and parses an OBJ file; see [`parse_obj`]. The read is the mocap readers' own
+/// ([`crate::mocap::read_limited`]): a regular file of at most
+/// [`crate::mocap::limits::MAX_FILE_BYTES`], UTF-8 (a byte-order mark is dropped) or UTF-16 with a
+/// byte-order mark, any line endings ([`crate::mocap::decode_text`]).
 pub fn load_obj(path: &Path) -> Result<MeshData, MeshError> {
     let name = path.display().to_string();
-    let text = std::fs::read_to_string(path).map_err(|e| MeshError::Read {
-        path: name.clone(),
-        message: e.to_string(),
+    let bytes =
+        crate::mocap::read_limited(path, crate::mocap::limits::MAX_FILE_BYTES).map_err(|e| {
+            MeshError::Read {
+                path: name.clone(),
+                message: e.to_string(),
+            }
+        })?;
+    parse_obj_bytes(&bytes, &name)
+}
+
+/// Parses the bytes of an OBJ file: UTF-8 (a byte-order mark is dropped) or UTF-16 with a
+/// byte-order mark, any line endings ([`crate::mocap::decode_text`]); then as [`parse_obj`].
+pub fn parse_obj_bytes(bytes: &[u8], name: &str) -> Result<MeshData, MeshError> {
+    let parse_err = |line: usize, message: String| MeshError::Parse {
+        path: name.to_string(),
+        line,
+        message,
+    };
+    let bytes = crate::mocap::decode_text(bytes).map_err(|(line, m)| parse_err(line, m))?;
+    let text = std::str::from_utf8(&bytes).map_err(|e| {
+        let line = 1 + bytes[..e.valid_up_to()]
+            .iter()
+            .filter(|&&b| b == b'\n')
+            .count();
+        parse_err(
+            line,
+            "expected UTF-8 or UTF-16 text, found bytes that are neither".into(),
+        )
     })?;
-    parse_obj(&text, &name)
+    parse_obj(text, name)
+}
+
+/// Largest vertex coordinate magnitude accepted: squares of three such values still add up to a
+/// finite f32, so centring, the bounding sphere and normals stay finite.
+pub const MAX_COORDINATE: f32 = 1e18;
+
+/// The first `v` or `vn` line of `text` holding a coordinate that is not finite or (for `v`)
+/// beyond [`MAX_COORDINATE`], with that token.
+fn bad_coordinate(text: &str) -> Option<(usize, String, &'static str)> {
+    for (i, line) in text.lines().enumerate() {
+        let mut words = line.split_whitespace();
+        let (limit, what) = match words.next() {
+            Some("v") => (MAX_COORDINATE, "vertex coordinates within ±1e18"),
+            Some("vn") => (f32::MAX, "finite normal components"),
+            _ => continue,
+        };
+        for w in words.take(3) {
+            if w.parse::<f32>()
+                .is_ok_and(|x| !x.is_finite() || x.abs() > limit)
+            {
+                return Some((i + 1, w.chars().take(40).collect(), what));
+            }
+        }
+    }
+    None
 }
 
 /// Parses OBJ text (all objects merged, polygons triangulated, materials ignored), computes
 /// normals where the file has none, and normalises the result to a unit bounding sphere.
 /// `name` is only used in error messages.
+///
+/// A leading byte-order mark is dropped and CRLF or CR line endings read as LF.
 pub fn parse_obj(text: &str, name: &str) -> Result<MeshData, MeshError> {
+    let text = text.strip_prefix('\u{feff}').unwrap_or(text);
+    let normalised;
+    let text = if text.contains('\r') {
+        normalised = text.replace("\r\n", "\n").replace('\r', "\n");
+        normalised.as_str()
+    } else {
+        text
+    };
     let options = tobj::LoadOptions {
         single_index: true,
         triangulate: true,
@@ -80,6 +143,13 @@ pub fn parse_obj(text: &str, name: &str) -> Result<MeshData, MeshError> {
             }
         })?;
 
+    if let Some((line, token, what)) = bad_coordinate(text) {
+        return Err(MeshError::Parse {
+            path: name.to_string(),
+            line,
+            message: format!("expected {what}, found `{token}`"),
+        });
+    }
     let mut mesh = MeshData::default();
     let mut all_have_normals = true;
     for model in &models {
@@ -110,7 +180,13 @@ fn locate_error(text: &str, err: tobj::LoadError) -> usize {
     let parses = |fields: &[&str], n: usize| {
         fields.len() >= n && fields.iter().take(4).all(|f| f.parse::<f32>().is_ok())
     };
-    let mut vertex_count = 0usize;
+    // Counts of `v`, `vt` and `vn` records so far: what a face's index parts may refer to.
+    let mut counts = [0usize; 3];
+    let out_of_range = |part: &str, count: usize| match part.parse::<i64>() {
+        Ok(k) if k > 0 => k as usize > count,
+        Ok(k) if k < 0 => k.unsigned_abs() as usize > count,
+        _ => true,
+    };
     for (i, line) in text.lines().enumerate() {
         let mut words = line.split_whitespace();
         let tag = words.next().unwrap_or("");
@@ -121,19 +197,29 @@ fn locate_error(text: &str, err: tobj::LoadError) -> usize {
             ("vt", E::TexcoordParseError) => !parses(&fields, 1),
             ("f", E::FaceParseError | E::InvalidPolygon | E::FaceVertexOutOfBounds) => {
                 fields.len() < 3
-                    || fields.iter().any(|f| {
-                        let first = f.split('/').next().unwrap_or("");
-                        match first.parse::<i64>() {
-                            Ok(k) if k > 0 => k as usize > vertex_count,
-                            Ok(k) if k < 0 => k.unsigned_abs() as usize > vertex_count,
-                            _ => true,
-                        }
-                    })
+                    || fields
+                        .iter()
+                        .any(|f| out_of_range(f.split('/').next().unwrap_or(""), counts[0]))
+            }
+            ("f", E::FaceTexCoordOutOfBounds | E::FaceNormalOutOfBounds) => {
+                let k = if err == E::FaceTexCoordOutOfBounds {
+                    1
+                } else {
+                    2
+                };
+                fields.iter().any(|f| {
+                    f.split('/')
+                        .nth(k)
+                        .is_some_and(|p| !p.is_empty() && out_of_range(p, counts[k]))
+                })
             }
             _ => false,
         };
-        if tag == "v" {
-            vertex_count += 1;
+        match tag {
+            "v" => counts[0] += 1,
+            "vt" => counts[1] += 1,
+            "vn" => counts[2] += 1,
+            _ => {}
         }
         if bad {
             return i + 1;
@@ -172,7 +258,7 @@ impl MeshData {
             ),
             |(lo, hi), &p| (lo.min(p.into()), hi.max(p.into())),
         );
-        let centre = (lo + hi) * 0.5;
+        let centre = lo * 0.5 + hi * 0.5;
         let radius = self
             .positions
             .iter()
