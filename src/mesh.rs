@@ -89,6 +89,57 @@ pub fn parse_obj_bytes(bytes: &[u8], name: &str) -> Result<MeshData, MeshError> 
     parse_obj(text, name)
 }
 
+/// The first face whose `v/vt/vn` indices cannot refer to a record of the file: 0, a positive
+/// index past the file's count of that record, or a negative (relative) one reaching before the
+/// first. Checked before tobj sees the file, whose relative-index arithmetic overflows on them.
+fn bad_face_index(text: &str) -> Option<(usize, String)> {
+    const KINDS: [&str; 3] = ["v", "vt", "vn"];
+    let mut total = [0usize; 3];
+    for line in text.lines() {
+        if let Some(k) = line
+            .split_whitespace()
+            .next()
+            .and_then(|t| KINDS.iter().position(|&kind| kind == t))
+        {
+            total[k] += 1;
+        }
+    }
+    let mut seen = [0usize; 3];
+    for (i, line) in text.lines().enumerate() {
+        let mut words = line.split_whitespace();
+        let tag = words.next().unwrap_or("");
+        if let Some(k) = KINDS.iter().position(|&kind| kind == tag) {
+            seen[k] += 1;
+            continue;
+        }
+        if tag != "f" {
+            continue;
+        }
+        for corner in words {
+            for (k, part) in corner.split('/').enumerate().take(3) {
+                let Ok(x) = part.parse::<i64>() else {
+                    continue; // empty (`v//vn`) or not a number: tobj's parse error
+                };
+                let ok = match x {
+                    0 => false,
+                    x if x > 0 => x.unsigned_abs() as usize <= total[k],
+                    x => x.unsigned_abs() as usize <= seen[k],
+                };
+                if !ok {
+                    return Some((
+                        i + 1,
+                        format!(
+                            "expected {} indices from 1 to {} (or -1 to -{} counting back), found `{x}` in `{corner}`",
+                            KINDS[k], total[k], seen[k]
+                        ),
+                    ));
+                }
+            }
+        }
+    }
+    None
+}
+
 /// Largest vertex coordinate magnitude accepted: squares of three such values still add up to a
 /// finite f32, so centring, the bounding sphere and normals stay finite.
 pub const MAX_COORDINATE: f32 = 1e18;
@@ -128,6 +179,20 @@ pub fn parse_obj(text: &str, name: &str) -> Result<MeshData, MeshError> {
     } else {
         text
     };
+    if let Some((line, message)) = bad_face_index(text) {
+        return Err(MeshError::Parse {
+            path: name.to_string(),
+            line,
+            message,
+        });
+    }
+    if let Some((line, token, what)) = bad_coordinate(text) {
+        return Err(MeshError::Parse {
+            path: name.to_string(),
+            line,
+            message: format!("expected {what}, found `{token}`"),
+        });
+    }
     let options = tobj::LoadOptions {
         single_index: true,
         triangulate: true,
@@ -143,13 +208,6 @@ pub fn parse_obj(text: &str, name: &str) -> Result<MeshData, MeshError> {
             }
         })?;
 
-    if let Some((line, token, what)) = bad_coordinate(text) {
-        return Err(MeshError::Parse {
-            path: name.to_string(),
-            line,
-            message: format!("expected {what}, found `{token}`"),
-        });
-    }
     let mut mesh = MeshData::default();
     let mut all_have_normals = true;
     for model in &models {
@@ -197,9 +255,14 @@ fn locate_error(text: &str, err: tobj::LoadError) -> usize {
             ("vt", E::TexcoordParseError) => !parses(&fields, 1),
             ("f", E::FaceParseError | E::InvalidPolygon | E::FaceVertexOutOfBounds) => {
                 fields.len() < 3
-                    || fields
-                        .iter()
-                        .any(|f| out_of_range(f.split('/').next().unwrap_or(""), counts[0]))
+                    || fields.iter().any(|f| {
+                        let parts: Vec<&str> = f.split('/').collect();
+                        parts.len() > 3
+                            || out_of_range(parts[0], counts[0])
+                            || parts[1..]
+                                .iter()
+                                .any(|p| !p.is_empty() && p.parse::<i64>().is_err())
+                    })
             }
             ("f", E::FaceTexCoordOutOfBounds | E::FaceNormalOutOfBounds) => {
                 let k = if err == E::FaceTexCoordOutOfBounds {

@@ -111,6 +111,27 @@ fn a_bad_texcoord_or_normal_index_is_reported_with_its_line() {
     let bad_vn = "v 0 0 0\nv 1 0 0\nv 0 1 0\nvn 0 0 1\nf 1//1 2//1 3//7\n";
     let err = parse_obj(bad_vn, "vn.obj").unwrap_err();
     assert!(err.to_string().starts_with("vn.obj:5: "), "{err}");
+    // Found by tests/mocap_fuzz.rs: a corner of four parts was blamed on line 0.
+    let four_parts = "v 0 0 0\nf 1/2/3/4 1 1\n";
+    let err = parse_obj(four_parts, "four.obj").unwrap_err();
+    assert!(err.to_string().starts_with("four.obj:2: "), "{err}");
+    // Found by tests/mocap_fuzz.rs: relative or zero indices past the records made tobj's index
+    // arithmetic overflow (a panic in a debug build).
+    for (text, line) in [
+        (
+            "v 0 0 0\nv 0 0 0\nv 0 0 0\nvn 0 0 1\nf -1//-3 -2//1 -3//1\n",
+            5,
+        ),
+        ("v 0 0 0\nv 0 0 0\nv 0 0 0\nvt 0 0\nf 1/0 2/1 3/1\n", 5),
+        ("v 0 0 0\nf -2 1 1\nv 0 0 0\n", 2),
+    ] {
+        let err = parse_obj(text, "rel.obj").unwrap_err();
+        assert!(
+            err.to_string()
+                .starts_with(&format!("rel.obj:{line}: expected v")),
+            "{err}"
+        );
+    }
 }
 
 #[test]
