@@ -399,12 +399,15 @@ impl AsfAmc {
     }
 }
 
+/// A face corner's `v/vt/vn` indices (vt and vn optional).
+type Corner = (i64, Option<i64>, Option<i64>);
+
 #[derive(Clone, Debug)]
 struct ObjFile {
     v: Vec<[String; 3]>,
     vt: usize,
     vn: Vec<[String; 3]>,
-    faces: Vec<Vec<(i64, Option<i64>, Option<i64>)>>,
+    faces: Vec<Vec<Corner>>,
     junk: Option<&'static str>,
     encoding: u8,
 }
