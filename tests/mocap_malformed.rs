@@ -842,10 +842,10 @@ fn within_10s<T: Send + 'static>(f: impl FnOnce() -> T + Send + 'static) -> T {
 fn non_regular_files_and_files_over_the_limit_are_refused() {
     use kaiten::mocap::{limits::MAX_FILE_BYTES, read_limited};
     let dir = scratch("nonregular");
-    let mut paths = vec![dir.clone()];
+    let mut paths = vec![(dir.clone(), "a directory")];
     for dev in ["/dev/zero", "/dev/urandom"] {
         if Path::new(dev).exists() {
-            paths.push(dev.into());
+            paths.push((dev.into(), "a character device"));
         }
     }
     let fifo = dir.join("pipe.bvh");
@@ -854,15 +854,15 @@ fn non_regular_files_and_files_over_the_limit_are_refused() {
         .status()
         .is_ok_and(|s| s.success())
     {
-        paths.push(fifo);
+        paths.push((fifo, "a FIFO (named pipe)"));
     }
-    for p in paths {
+    for (p, kind) in paths {
         let shown = p.display().to_string();
         let err = within_10s(move || bvh::load(&p).err().map(|e| e.to_string()));
         let err = err.unwrap_or_else(|| panic!("{shown} loaded"));
-        assert!(
-            err.starts_with(&format!("{shown}: expected a regular file, found ")),
-            "{err}"
+        assert_eq!(
+            err,
+            format!("{shown}: expected a regular file, found {kind}")
         );
     }
     // Over the limit: refused from the size alone, and by the capped read.
