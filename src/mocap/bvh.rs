@@ -2,10 +2,12 @@
 //!
 //! The reader follows what real files do rather than the letter of the 1990s spec: any rotation
 //! channel order per joint, position channels in any order on any joint (they replace the OFFSET
-//! components they name, as Blender and MotionBuilder read them), End Sites, CRLF / LF / mixed
-//! line endings, tabs, trailing spaces, scientific notation, `-0`, and tabs after `Frames:` and
-//! `Frame Time:`. Channel names are matched without regard to case. Joint names are one token.
-//! It never allocates from a declared count (`Frames:`, `CHANNELS n`) before seeing the data.
+//! components they name, as Blender and MotionBuilder read them), End Sites, LF / CRLF / CR /
+//! mixed line endings, a UTF-8 byte-order mark, UTF-16 with one, tabs, trailing spaces,
+//! scientific notation, `-0`, and tabs after `Frames:` and `Frame Time:`. Channel names are
+//! matched without regard to case. Joint names are one token and must be unique. It never
+//! allocates from a declared count (`Frames:`, `CHANNELS n`) before seeing the data, and refuses
+//! what goes past [`super::limits`].
 
 use super::clip::Clip;
 use super::limits::{
