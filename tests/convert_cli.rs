@@ -224,3 +224,90 @@ fn degrees_apply_to_every_angle_and_gimbal_lock_is_warned() {
     // Locked: the third angle is 0 and the first carries 10 + 20 (intrinsic XYZ at +90°: a + c).
     assert_close(&angles, &[30.0, 90.0, 0.0], 1e-9);
 }
+
+/// Large but finite input never prints NaN: a quaternion of 1e300s (or of 1e-320s) is scaled
+/// before it is normalised, an axis of 1e300s too; angles beyond 1e6 rad (a rotation vector of
+/// 1e308, whose length overflows) and matrix entries beyond ±2 are refused, with the line number.
+#[test]
+fn huge_and_tiny_numbers_never_print_nan() {
+    let ok = [
+        ("quat", "1e300 1e300 1e300 1e300", vec![0.5, 0.5, 0.5, 0.5]),
+        (
+            "quat",
+            "1e-320 0 0 1e-320",
+            vec![
+                std::f64::consts::FRAC_1_SQRT_2,
+                0.0,
+                0.0,
+                std::f64::consts::FRAC_1_SQRT_2,
+            ],
+        ),
+        (
+            "axis-angle",
+            "1e300 0 0 1",
+            vec![0.5f64.sin(), 0.0, 0.0, 0.5f64.cos()],
+        ),
+        (
+            "rotvec",
+            "1e6 0 0",
+            vec![(5e5f64).sin().abs(), 0.0, 0.0, (5e5f64).cos().abs()],
+        ),
+    ];
+    for (from, line, want) in ok {
+        let out = convert(&["--from", from, "--to", "quat"], line);
+        assert!(out.status.success(), "{from} {line}: {}", text(&out.stderr));
+        let got = numbers(text(&out.stdout).trim());
+        assert_close(
+            &got.iter().map(|x| x.abs()).collect::<Vec<_>>(),
+            &want,
+            1e-9,
+        );
+    }
+    let refused = [
+        (
+            "rotvec",
+            "1e308 0 0",
+            "angle 1e308 rad is out of range: at most 1e6 rad",
+        ),
+        (
+            "rotvec",
+            "1e308 1e308 1e308",
+            "angle 1.7320508075688772e308 rad is out of range",
+        ),
+        ("logquat", "0 -1e300 0", "angle 1e300 rad is out of range"),
+        (
+            "axis-angle",
+            "0 0 1 1e300",
+            "angle 1e300 rad is out of range",
+        ),
+        ("euler:ZXY", "1e308 0 0", "angle 1e308 rad is out of range"),
+        (
+            "matrix",
+            "1e300 0 0 0 1 0 0 0 1",
+            "not a rotation matrix: entry 1e300",
+        ),
+    ];
+    for (from, line, expect) in refused {
+        for to in ["quat", "all"] {
+            let out = convert(&["--from", from, "--to", to], line);
+            assert!(!out.status.success(), "{from} {line}");
+            let (stdout, stderr) = (text(&out.stdout), text(&out.stderr));
+            assert!(!stdout.contains("NaN"), "{from} {line}: {stdout}");
+            assert!(
+                stderr.contains(&format!("<stdin>:1: error: {expect}")),
+                "{from} {line}: {stderr}"
+            );
+        }
+    }
+    // Degrees: the limit is on the angle in radians, and the message says so.
+    let out = convert(
+        &["--from", "rotvec", "--to", "quat", "--degrees"],
+        "1e308 0 0",
+    );
+    assert!(!out.status.success());
+    assert!(
+        text(&out.stderr).contains("out of range"),
+        "{}",
+        text(&out.stderr)
+    );
+}

@@ -20,6 +20,9 @@ Formats (numbers separated by spaces and/or commas; blank lines and lines starti
   rotvec       vx vy vz           rotation vector, axis * angle (scipy's rotvec)
   logquat      lx ly lz           the talk's quaternion log, axis * angle / 2 (half angle)
 --degrees makes every angle degrees: Euler angles, the axis-angle angle, rotvec and logquat lengths.
+Limits: every angle (Euler angles, the axis-angle angle, rotvec and logquat lengths) at most 1e6 rad
+(5.7e7 degrees) in magnitude; matrix entries within +-2; quaternions and axes of any finite size are
+scaled before they are normalised (1e300s work).
 Output is full f64 precision. A bad line is reported on stderr with its line number, the other
 lines are still converted, and the exit status is 1.
 

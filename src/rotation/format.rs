@@ -33,6 +33,12 @@ pub enum Format {
 /// 7 significant digits, tight enough that a scaled or sheared matrix is rejected, not "fixed".
 pub const MATRIX_TOL: f64 = 1e-6;
 
+/// Largest angle accepted on decode, in radians (about 159,000 turns): an Euler angle, the
+/// axis-angle angle, the length of a rotation vector or of a quaternion log. f64 still keeps such
+/// an angle to about 1e-10 rad; far beyond it (1e308) no fraction of a turn survives and the
+/// length itself overflows, so the decode refuses rather than print NaN.
+pub const MAX_ANGLE_RAD: f64 = 1e6;
+
 /// Why a format name was rejected.
 #[derive(Debug, thiserror::Error, PartialEq, Eq)]
 pub enum ParseFormatError {
@@ -78,6 +84,38 @@ pub enum DecodeError {
     /// Axis-angle with a zero axis.
     #[error(transparent)]
     Axis(#[from] BadAxis),
+    /// An angle (or rotation vector / log length) beyond [`MAX_ANGLE_RAD`].
+    #[error("angle {0:e} rad is out of range: at most 1e6 rad (5.7e7 degrees) in magnitude")]
+    AngleTooLarge(f64),
+    /// A matrix entry beyond ±2: no rotation matrix has one (its entries are within ±1).
+    #[error("not a rotation matrix: entry {0:e} (a rotation matrix's entries are within ±1)")]
+    MatrixEntry(f64),
+}
+
+/// The largest |x| of `v`'s components.
+fn max_abs(v: &[f64]) -> f64 {
+    v.iter().fold(0.0f64, |a, x| a.max(x.abs()))
+}
+
+/// Whether a length computed plainly is trustworthy: finite and far from underflow. Only other
+/// lengths take the scaled path, so ordinary input keeps its exact rounding.
+fn normal_length(length: f64) -> bool {
+    length.is_finite() && length > 1e-150
+}
+
+/// |v| without overflow or underflow: scaled by its largest component first.
+fn safe_length(v: DVec3) -> f64 {
+    let m = max_abs(&v.to_array());
+    if m == 0.0 { 0.0 } else { (v / m).length() * m }
+}
+
+/// `angle` (radians) if its magnitude is at most [`MAX_ANGLE_RAD`].
+fn bounded(angle: f64) -> Result<f64, DecodeError> {
+    if angle.abs() <= MAX_ANGLE_RAD {
+        Ok(angle)
+    } else {
+        Err(DecodeError::AngleTooLarge(angle))
+    }
 }
 
 impl Format {
@@ -121,13 +159,22 @@ impl Format {
         match self {
             Format::Quat => {
                 let q = DQuat::from_xyzw(v[0], v[1], v[2], v[3]);
-                let length = q.length();
-                if length == 0.0 {
+                if normal_length(q.length()) {
+                    return Ok(q / q.length());
+                }
+                // Scaled by the largest component first, so 1e300s do not overflow the length
+                // (and 1e-320s do not underflow it).
+                let m = max_abs(v);
+                if m == 0.0 {
                     return Err(DecodeError::ZeroQuaternion);
                 }
-                Ok(q / length)
+                let q = q / m;
+                Ok(q / q.length())
             }
             Format::Matrix => {
+                if let Some(&x) = v.iter().find(|x| x.abs() > 2.0) {
+                    return Err(DecodeError::MatrixEntry(x));
+                }
                 let m =
                     DMat3::from_cols_array(&[v[0], v[3], v[6], v[1], v[4], v[7], v[2], v[5], v[8]]);
                 let error = (m.transpose() * m - DMat3::IDENTITY)
@@ -140,10 +187,34 @@ impl Format {
                 }
                 Ok(DQuat::from_mat3(&m).normalize())
             }
-            Format::Euler(c) => Ok(c.to_quat(v3.map(angle))),
-            Format::AxisAngle => Ok(AxisAngle::new(v3, angle(v[3]))?.to_quat()),
-            Format::RotVec => Ok(RotVec(v3.map(angle)).to_quat()),
-            Format::LogQuat => Ok(LogQuat(v3.map(angle)).to_quat()),
+            Format::Euler(c) => {
+                let a = v3.map(angle);
+                for x in a.to_array() {
+                    bounded(x)?;
+                }
+                Ok(c.to_quat(a))
+            }
+            Format::AxisAngle => {
+                // Only the axis direction counts: scaled first so that 1e300s normalise.
+                let m = max_abs(&v[..3]);
+                let axis = if normal_length(v3.length()) || m == 0.0 {
+                    v3
+                } else {
+                    v3 / m
+                };
+                Ok(AxisAngle::new(axis, bounded(angle(v[3]))?)
+                    .map_err(|_| BadAxis(v3))?
+                    .to_quat())
+            }
+            Format::RotVec | Format::LogQuat => {
+                let w = v3.map(angle);
+                bounded(safe_length(w))?;
+                Ok(if self == Format::RotVec {
+                    RotVec(w).to_quat()
+                } else {
+                    LogQuat(w).to_quat()
+                })
+            }
         }
     }
 
