@@ -7,6 +7,10 @@
 //!   tolerance 0.1 mm of a 1.7 m person, at most 100 iterations), cycling over 64 seeded
 //!   reachable targets (FK of a dance frame with every joint turned by up to 20°).
 //!
+//! * `many_targets/dls/expmap/N`: one DLS iteration with N position targets (the skeleton's points
+//!   cycled, each 2 units off): J has 3N rows and 93 columns, so the step's linear system is the
+//!   smaller of the two, 93 × 93, once 3N > 93 (docs/ik.md, "Many targets").
+//!
 //! Issue targets: an iteration ≤ 50 µs, a full solve ≤ 1 ms (release).
 
 use criterion::{BatchSize, Criterion, criterion_group, criterion_main};
@@ -89,6 +93,41 @@ fn ik(c: &mut Criterion) {
                 k = (k + 1) % cases.len();
                 black_box(solver.solve(pose_ref(&start), &cases[k]).expect("valid"))
             })
+        });
+    }
+    group.finish();
+    many_targets(c, skel, &start, &chain);
+}
+
+/// One DLS iteration (expmap, whole body) with many position targets.
+fn many_targets(c: &mut Criterion, skel: &Skeleton, start: &Pose, chain: &Chain) {
+    let world = world_transforms(skel, pose_ref(start));
+    let solver = Solver::new(
+        skel,
+        chain.clone(),
+        Settings::for_skeleton(skel, Param::ExpMap),
+    )
+    .expect("valid");
+    let mut group = c.benchmark_group("ik");
+    group.sample_size(10);
+    for count in [30, 200] {
+        let effectors: Vec<Effector> = (0..count)
+            .map(|i| {
+                let j = i % skel.joint_count();
+                Effector::at_joint(
+                    j,
+                    world[j].translation.as_dvec3() + DVec3::new(1.2, -1.2, 1.0),
+                )
+            })
+            .collect();
+        let state: State = solver.state(pose_ref(start), &effectors).expect("valid");
+        let mut ws = state.workspace();
+        group.bench_function(format!("many_targets/dls/expmap/{count}"), |b| {
+            b.iter_batched_ref(
+                || state.clone(),
+                |st| black_box(st.iterate(&mut ws)),
+                BatchSize::SmallInput,
+            )
         });
     }
     group.finish();

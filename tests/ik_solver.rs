@@ -8,8 +8,8 @@ mod mocap_common;
 use glam::{DQuat, DVec3};
 use ik_common::{effector_world, perturbed, rng};
 use kaiten::anim::ik::{
-    Chain, Effector, IkError, Method, OrientationGoal, Param, Settings, Solver, State, gimbal_trap,
-    left_jacobian, millimetre, pose_ref, rest_pose,
+    Chain, Effector, IkError, MAX_EFFECTORS, MAX_ITERATIONS, Method, OrientationGoal, Param,
+    Settings, Solver, State, gimbal_trap, left_jacobian, millimetre, pose_ref, rest_pose,
 };
 use kaiten::mocap::{Pose, Skeleton, procedural};
 use kaiten::rotation::RotVec;
@@ -420,4 +420,45 @@ fn euler_parameters_are_in_the_skeletons_joint_convention_on_asf_bones() {
         checked += 1;
     }
     assert_eq!(checked, 5);
+}
+
+/// The documented bounds: more than [`MAX_ITERATIONS`] or [`MAX_EFFECTORS`] is refused before
+/// any work; at the bound, many targets (more rows than parameters, the n × n form of DLS and
+/// SDLS) solve to a finite pose in bounded time.
+#[test]
+fn iteration_and_effector_bounds() {
+    let motion = procedural::dance();
+    let skel = &motion.skeleton;
+    let mut settings = Settings::for_skeleton(skel, Param::ExpMap);
+    settings.max_iterations = MAX_ITERATIONS + 1;
+    assert!(matches!(
+        Solver::new(skel, Chain::whole_body(skel, &[]), settings),
+        Err(IkError::BadSettings(_))
+    ));
+    let start = motion.clip.frame(100).to_pose();
+    let hand = skel.find("LeftHand").expect("LeftHand");
+    let too_many = vec![Effector::at_joint(hand, DVec3::new(10.0, 20.0, 3.0)); MAX_EFFECTORS + 1];
+    let solver = whole_body(skel, Param::ExpMap);
+    assert_eq!(
+        solver.solve(pose_ref(&start), &too_many).unwrap_err(),
+        IkError::TooManyEffectors(MAX_EFFECTORS + 1)
+    );
+    let world = kaiten::anim::fk::world_positions(skel, pose_ref(&start));
+    let many: Vec<Effector> = (0..MAX_EFFECTORS)
+        .map(|i| {
+            let j = i % skel.joint_count();
+            Effector::at_joint(j, world[j].as_dvec3() + DVec3::new(0.5, 0.0, 0.0))
+        })
+        .collect();
+    for method in [None, Some(Method::Sdls)] {
+        let mut settings = Settings::for_skeleton(skel, Param::ExpMap);
+        settings.max_iterations = 5;
+        if let Some(m) = method {
+            settings.method = m;
+        }
+        let solver = Solver::new(skel, Chain::whole_body(skel, &[]), settings).expect("valid");
+        let sol = solver.solve(pose_ref(&start), &many).expect("solves");
+        assert!(sol.residuals.iter().all(|r| r.is_finite()), "{method:?}");
+        assert!(sol.iterations <= 5, "{method:?}");
+    }
 }

@@ -155,6 +155,15 @@ pub struct Settings {
 /// enough that squared distances stay finite in f64.
 pub const MAX_COORDINATE: f64 = 1e12;
 
+/// Largest [`Settings::max_iterations`] accepted: a hundred times the default budget, so a solve
+/// with a tolerance of 0 (which never converges) still ends.
+pub const MAX_ITERATIONS: usize = 10_000;
+
+/// Most effectors one solve accepts (each is 3 or 6 rows of J). The step's linear system is the
+/// smaller of rows × rows and columns × columns (see [`dls_step`]), so an iteration's cost grows
+/// only linearly in the effectors past the parameter count; the bound keeps J itself small.
+pub const MAX_EFFECTORS: usize = 256;
+
 /// Buss's DLS damping (≈ 0.6 in the units of his test chains) scaled to a skeleton.
 ///
 /// λ has the units of J's entries, lengths. Buss's chains have links of about 1 unit; a human
@@ -287,6 +296,9 @@ pub enum IkError {
     /// Settings out of range (λ ≤ 0, non-positive clamp or tolerance, …).
     #[error("bad IK settings: {0}")]
     BadSettings(&'static str),
+    /// More effectors than [`MAX_EFFECTORS`].
+    #[error("{0} effectors: at most {MAX_EFFECTORS} per solve")]
+    TooManyEffectors(usize),
 }
 
 /// Which joints may rotate.
@@ -408,6 +420,11 @@ impl Solver {
         if !non_negative(settings.tolerance) || !non_negative(settings.orientation_tolerance_rad) {
             return Err(IkError::BadSettings("tolerances must be finite and ≥ 0"));
         }
+        if settings.max_iterations > MAX_ITERATIONS {
+            return Err(IkError::BadSettings(
+                "max_iterations must be at most MAX_ITERATIONS (10,000)",
+            ));
+        }
         let n = skeleton.joint_count();
         let mut chain = chain;
         chain.active.resize(n, false);
@@ -492,15 +509,38 @@ pub struct Workspace {
     err: DVector<f64>,
 }
 
-/// The DLS step Jᵀ(JJᵀ + λ²I)⁻¹e from Jᵀ; `None` if the Cholesky factorisation fails (it cannot
-/// for finite J and λ > 0, but a non-finite J must not become a panic).
+/// The DLS step from Jᵀ, in whichever of its two equal forms has the smaller system: with m rows
+/// (3 per effector, 3 per orientation goal) and n columns (parameters), Jᵀ(JJᵀ + λ²I)⁻¹e
+/// (m × m) when m ≤ n, else (JᵀJ + λ²I)⁻¹Jᵀe (n × n). They agree because
+/// Jᵀ(JJᵀ + λ²I) = (JᵀJ + λ²I)Jᵀ. So the cost of the factorisation is min(m, n)³, not m³: many
+/// targets on a skeleton no longer cost the cube of their number. `None` if the Cholesky
+/// factorisation fails (it cannot for finite J and λ > 0, but a non-finite J must not become a
+/// panic).
 fn dls_step(jac_t: &DMatrix<f64>, err: &DVector<f64>, lambda: f64) -> Option<DVector<f64>> {
-    let mut a = jac_t.tr_mul(jac_t);
-    for i in 0..a.nrows() {
-        a[(i, i)] += lambda * lambda;
+    let (n, m) = jac_t.shape();
+    dls_step_in(jac_t, err, lambda, m <= n)
+}
+
+/// [`dls_step`] in the rows form (`rows_side`: m × m) or the columns form (n × n).
+fn dls_step_in(
+    jac_t: &DMatrix<f64>,
+    err: &DVector<f64>,
+    lambda: f64,
+    rows_side: bool,
+) -> Option<DVector<f64>> {
+    let damp = |mut a: DMatrix<f64>| {
+        for i in 0..a.nrows() {
+            a[(i, i)] += lambda * lambda;
+        }
+        a
+    };
+    if rows_side {
+        let y = damp(jac_t.tr_mul(jac_t)).cholesky()?.solve(err);
+        Some(jac_t * y)
+    } else {
+        let jt_e = jac_t * err;
+        Some(damp(jac_t * jac_t.transpose()).cholesky()?.solve(&jt_e))
     }
-    let y = a.cholesky()?.solve(err);
-    Some(jac_t * y)
 }
 
 /// Scales `v` so that its largest absolute component is at most `limit` (Buss's ClampMaxAbs).
@@ -512,8 +552,8 @@ fn clamp_max_abs(v: &mut DVector<f64>, limit: f64) {
 }
 
 /// Singular directions with σ below this fraction of the largest are skipped by SDLS. The SVD
-/// comes from the symmetric eigenproblem of JJᵀ (rows × rows, at most a few dozen, where an SVD of
-/// J itself would work on all the columns); σ² is then known to about 1e-16·σ²_max, so σ is
+/// comes from the symmetric eigenproblem of JJᵀ (rows × rows) or of JᵀJ (columns × columns),
+/// whichever is smaller, where an SVD of J itself would work on both; σ² is then known to about 1e-16·σ²_max, so σ is
 /// trusted down to 1e-8·σ_max and 1e-6 leaves a margin.
 const SDLS_SIGMA_FLOOR: f64 = 1e-6;
 
@@ -528,9 +568,28 @@ fn sdls_step(
     blocks: &[usize],
     gamma_max: f64,
 ) -> Option<DVector<f64>> {
+    let (n, m) = jac_t.shape();
+    sdls_step_in(jac_t, err, blocks, gamma_max, m <= n)
+}
+
+/// [`sdls_step`] from the eigenproblem of JJᵀ (`rows_side`) or of JᵀJ. With JJᵀ its eigenvectors
+/// are the u, and v = Jᵀu/σ; with JᵀJ they are the v, and u = Jv/σ: the same singular triples,
+/// so the same step.
+fn sdls_step_in(
+    jac_t: &DMatrix<f64>,
+    err: &DVector<f64>,
+    blocks: &[usize],
+    gamma_max: f64,
+    rows_side: bool,
+) -> Option<DVector<f64>> {
     let n = jac_t.nrows();
     let mut total = DVector::zeros(n);
-    let eig = jac_t.tr_mul(jac_t).try_symmetric_eigen(1e-14, 200)?;
+    let gram = if rows_side {
+        jac_t.tr_mul(jac_t)
+    } else {
+        jac_t * jac_t.transpose()
+    };
+    let eig = gram.try_symmetric_eigen(1e-14, 200)?;
     let rho: Vec<f64> = (0..n)
         .map(|c| {
             blocks
@@ -546,8 +605,15 @@ fn sdls_step(
         if sigma.partial_cmp(&(SDLS_SIGMA_FLOOR * sigma_max)) != Some(std::cmp::Ordering::Greater) {
             continue;
         }
-        let ui = eig.eigenvectors.column(i);
-        let vi = jac_t * ui / sigma;
+        let (ui, vi) = if rows_side {
+            let ui = eig.eigenvectors.column(i).into_owned();
+            let vi = jac_t * &ui / sigma;
+            (ui, vi)
+        } else {
+            let vi = eig.eigenvectors.column(i).into_owned();
+            let ui = jac_t.tr_mul(&vi) / sigma;
+            (ui, vi)
+        };
         let alpha = ui.dot(err);
         let n_i: f64 = blocks.iter().map(|&r| ui.rows(r, 3).norm()).sum();
         let m_i: f64 = vi.iter().zip(&rho).map(|(v, r)| v.abs() * r).sum::<f64>() / sigma;
@@ -623,6 +689,9 @@ impl<'a> State<'a> {
         effectors: &'a [Effector],
     ) -> Result<State<'a>, IkError> {
         let joints = solver.parents.len();
+        if effectors.len() > MAX_EFFECTORS {
+            return Err(IkError::TooManyEffectors(effectors.len()));
+        }
         if start.translations.len() != joints || start.rotations.len() != joints {
             return Err(IkError::PoseShape {
                 got: start.translations.len().min(start.rotations.len()),
@@ -1183,4 +1252,51 @@ pub fn rest_pose(skeleton: &Skeleton) -> Pose {
 /// A borrowed view of an owned pose.
 pub fn pose_ref(pose: &Pose) -> PoseRef<'_> {
     pose.view()
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    /// A seeded Jᵀ (n columns of J × m rows) with entries in [−1, 1], and e.
+    fn problem(n: usize, m: usize, seed: u64) -> (DMatrix<f64>, DVector<f64>) {
+        let mut x = seed;
+        let mut next = move || {
+            x = x
+                .wrapping_mul(6364136223846793005)
+                .wrapping_add(1442695040888963407);
+            (x >> 11) as f64 / (1u64 << 53) as f64 * 2.0 - 1.0
+        };
+        let jac_t = DMatrix::from_fn(n, m, |_, _| next());
+        let err = DVector::from_fn(m, |_, _| next());
+        (jac_t, err)
+    }
+
+    /// Both DLS forms give the same step, whichever is smaller, for more rows than columns (many
+    /// targets) and fewer (the usual few effectors on a whole body).
+    #[test]
+    fn dls_forms_agree() {
+        for (n, m, seed) in [(12, 30, 1), (30, 12, 2), (9, 9, 3), (93, 600, 4)] {
+            let (jac_t, err) = problem(n, m, seed);
+            let rows = dls_step_in(&jac_t, &err, 0.3, true).expect("factorises");
+            let cols = dls_step_in(&jac_t, &err, 0.3, false).expect("factorises");
+            let scale = rows.amax().max(1e-300);
+            assert!((rows - cols).amax() <= 1e-10 * scale, "n {n}, m {m}");
+        }
+    }
+
+    /// Both SDLS forms give the same step.
+    #[test]
+    fn sdls_forms_agree() {
+        for (n, m, seed) in [(12, 30, 5), (30, 12, 6), (9, 9, 7)] {
+            let (jac_t, err) = problem(n, m, seed);
+            let blocks: Vec<usize> = (0..m / 3).map(|b| 3 * b).collect();
+            let rows = sdls_step_in(&jac_t, &err, &blocks, 0.4, true).expect("eigen");
+            let cols = sdls_step_in(&jac_t, &err, &blocks, 0.4, false).expect("eigen");
+            assert!(
+                (&rows - &cols).amax() <= 1e-9,
+                "n {n}, m {m}: {rows} vs {cols}"
+            );
+        }
+    }
 }
