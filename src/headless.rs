@@ -12,6 +12,10 @@ pub const BUSY_TIMEOUT_SECS: f32 = 120.0;
 /// Fixed simulation step of headless runs (60 Hz), so a shot at a given time is reproducible.
 pub const STEP_SECS: f32 = 1.0 / 60.0;
 
+/// Latest time a shot may be taken at (seconds): ten minutes, 36,000 steps of [`STEP_SECS`], so a
+/// shot always ends (`kaiten shot --time` refuses more, and NaN or infinities).
+pub const MAX_SHOT_SECS: f32 = 600.0;
+
 /// Why a headless run failed.
 #[derive(Debug, thiserror::Error)]
 pub enum HeadlessError {
@@ -146,10 +150,16 @@ impl Headless {
     /// queued with [`Headless::press`] act in the first frame drawn. Three frames are drawn at
     /// that time so egui's layout has settled (its first pass sizes panels and fonts), after
     /// any background work the keys started (a benchmark, [`Viewer::busy`]) has finished, for
-    /// at most [`BUSY_TIMEOUT_SECS`].
+    /// at most [`BUSY_TIMEOUT_SECS`]. `time_secs` must be in 0..=[`MAX_SHOT_SECS`] (NaN and
+    /// infinities are refused, never stepped).
     pub fn shot(&mut self, id: &str, time_secs: f32) -> Result<Vec<u8>, HeadlessError> {
+        if !(0.0..=MAX_SHOT_SECS).contains(&time_secs) {
+            return Err(HeadlessError::Input(format!(
+                "shot time {time_secs} s: expected a number of seconds from 0 to {MAX_SHOT_SECS}"
+            )));
+        }
         self.viewer.select(id).map_err(HeadlessError::Input)?;
-        let steps = (time_secs.max(0.0) / STEP_SECS).round() as usize;
+        let steps = (time_secs / STEP_SECS).round() as usize;
         for _ in 0..steps {
             self.viewer.step(STEP_SECS);
         }

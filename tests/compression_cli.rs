@@ -96,3 +96,23 @@ fn bad_input_fails_with_a_message() {
     ];
     assert_fails("compress", &cases);
 }
+
+/// Negative numbers reach kaiten's range checks and the message names the option.
+#[test]
+fn negative_numbers_get_the_options_range_message() {
+    let cases: [(&[&str], &str); 2] = [
+        (
+            &["--builtin", "dance", "--components", "-1"],
+            "'--components <K>': expected a number of components, a whole number >= 0",
+        ),
+        (
+            &["--builtin", "dance", "--components", "4", "--bits", "-1"],
+            "'--bits <B>': -1 is not in 1..=31",
+        ),
+    ];
+    assert_fails("compress", &cases);
+    for (args, _) in cases {
+        let err = text(&kaiten("compress", args).stderr);
+        assert!(!err.contains("unexpected argument"), "{args:?}: {err}");
+    }
+}

@@ -203,3 +203,29 @@ fn bench_fk_prints_the_table() {
             .is_some_and(|t| t > 0.0)
     );
 }
+
+#[test]
+fn negative_numbers_get_the_options_range_message() {
+    let cases: [(&[&str], &str); 3] = [
+        (
+            &["fk", "--builtin", "walk", "--frames", "-5:10"],
+            "--frames \"-5:10\": \"-5\" is not a frame number",
+        ),
+        (
+            &["bench", "fk", "--frames", "-1"],
+            "'--frames <FRAMES>': -1 is not in 1..=100000",
+        ),
+        (
+            &["bench", "fk", "--samples", "-3"],
+            "'--samples <SAMPLES>': -3 is not in 1..=100000",
+        ),
+    ];
+    for (args, expect) in cases {
+        let o = kaiten(args);
+        assert!(!o.status.success(), "{args:?} succeeded");
+        let err = stderr(&o);
+        assert!(err.contains(expect), "{args:?}: {err}");
+        assert!(!err.contains("unexpected argument"), "{args:?}: {err}");
+        assert!(!err.contains("panicked"), "{args:?}");
+    }
+}

@@ -228,3 +228,108 @@ fn bad_arguments_fail_with_a_clear_message() {
         assert!(err.contains(needle), "{args:?}: {err}");
     }
 }
+
+/// Runs `kaiten ik ARGS`, killed after `secs`: `None` if it was still running (a solve that does
+/// not end must fail the test, not hang it).
+fn ik_bounded(args: &[&str], secs: u64) -> Option<Output> {
+    let child = Command::new(env!("CARGO_BIN_EXE_kaiten"))
+        .arg("ik")
+        .args(args)
+        .stdout(std::process::Stdio::piped())
+        .stderr(std::process::Stdio::piped())
+        .spawn()
+        .expect("kaiten runs");
+    let pid = child.id();
+    // Waited for on a thread that also drains the pipes (a big output must not block it).
+    let (tx, rx) = std::sync::mpsc::channel();
+    std::thread::spawn(move || tx.send(child.wait_with_output()));
+    match rx.recv_timeout(std::time::Duration::from_secs(secs)) {
+        Ok(out) => Some(out.expect("output")),
+        Err(_) => {
+            let _ = Command::new("kill").args(["-9", &pid.to_string()]).status();
+            None
+        }
+    }
+}
+
+fn assert_refused(args: &[&str], expect: &str) {
+    let out = ik_bounded(args, 30).unwrap_or_else(|| panic!("{args:?} still running"));
+    assert!(!out.status.success(), "{args:?} succeeded");
+    let err = String::from_utf8_lossy(&out.stderr);
+    assert!(err.contains(expect), "{args:?}: {err}");
+    assert!(!err.contains("unexpected argument"), "{args:?}: {err}");
+    assert!(!err.contains("panicked"), "{args:?}: {err}");
+}
+
+/// What has no meaning is refused and what could run away is bounded, each with a message that
+/// names the option and the documented limit.
+#[test]
+fn limits_and_negative_numbers_are_named() {
+    let hand = ["--builtin", "dance", "--target", "LeftHand=12,20,3"];
+    let with = |extra: &[&'static str]| -> Vec<&'static str> {
+        hand.iter().chain(extra).copied().collect()
+    };
+    assert_refused(
+        &with(&["--max-iterations", "1000000000", "--tolerance", "0"]),
+        "'--max-iterations <MAX_ITERATIONS>': expected an iteration budget, a whole number from 0 to 10000",
+    );
+    assert_refused(
+        &with(&["--max-iterations", "-1"]),
+        "'--max-iterations <MAX_ITERATIONS>': expected an iteration budget",
+    );
+    assert_refused(
+        &with(&["--frame", "-1"]),
+        "'--frame <FRAME>': expected a frame index, a whole number >= 0",
+    );
+    assert_refused(
+        &with(&["--lambda", "-1"]),
+        "--lambda -1: must be a finite number > 0",
+    );
+    assert_refused(
+        &with(&["--tolerance", "-0.5"]),
+        "--tolerance -0.5: must be a finite number >= 0",
+    );
+    assert_refused(
+        &["--builtin", "dance", "--target", "LeftHand=1e300,0,0"],
+        "--target \"LeftHand=1e300,0,0\": coordinates must be finite and within ±1e12 units",
+    );
+    // 257 targets: refused before any solve (it used to take seconds, cubic in the count).
+    let many: Vec<String> = (0..257).map(|i| format!("LeftHand={i},20,3")).collect();
+    let mut args = vec!["--builtin", "dance"];
+    for t in &many {
+        args.extend(["--target", t.as_str()]);
+    }
+    assert_refused(
+        &args,
+        "--target given 257 times: at most 256 targets per solve",
+    );
+}
+
+/// The bounded worst cases end: 10,000 iterations at tolerance 0 (never converged) on one target.
+#[test]
+fn the_largest_iteration_budget_ends() {
+    let out = ik_bounded(
+        &[
+            "--builtin",
+            "dance",
+            "--target",
+            "LeftHand=40,20,3",
+            "--root",
+            "LeftArm",
+            "--max-iterations",
+            "10000",
+            "--tolerance",
+            "0",
+            "--json",
+        ],
+        60,
+    )
+    .expect("ends within a minute");
+    assert!(
+        out.status.success(),
+        "{}",
+        String::from_utf8_lossy(&out.stderr)
+    );
+    let doc: Value = serde_json::from_slice(&out.stdout).expect("JSON");
+    assert!(doc["iterations"].as_u64().expect("a count") <= 10_000);
+}

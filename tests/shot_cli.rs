@@ -78,3 +78,58 @@ fn all_demos_give_one_document_each() {
     let expected: Vec<&str> = kaiten::demos::REGISTRY.iter().map(|e| e.id).collect();
     assert_eq!(ids, expected);
 }
+
+/// Runs `kaiten ARGS`, killing it after `secs` (a run that never ends must fail the test, not
+/// hang it): the output, or `None` if it was still running.
+fn bounded(args: &[&str], secs: u64) -> Option<std::process::Output> {
+    let child = Command::new(env!("CARGO_BIN_EXE_kaiten"))
+        .args(args)
+        .stdout(std::process::Stdio::piped())
+        .stderr(std::process::Stdio::piped())
+        .spawn()
+        .expect("kaiten runs");
+    let pid = child.id();
+    // Waited for on a thread that also drains the pipes (a big output must not block it).
+    let (tx, rx) = std::sync::mpsc::channel();
+    std::thread::spawn(move || tx.send(child.wait_with_output()));
+    match rx.recv_timeout(std::time::Duration::from_secs(secs)) {
+        Ok(out) => Some(out.expect("output")),
+        Err(_) => {
+            let _ = Command::new("kill").args(["-9", &pid.to_string()]).status();
+            None
+        }
+    }
+}
+
+/// `--time` beyond the documented 0..=600 s, NaN and infinities are refused before any demo
+/// runs (inf and 1e30 used to step forever, NaN was read as 0, -5 was clap's "unexpected
+/// argument"); so is a negative `--frames`.
+#[test]
+fn shot_times_out_of_range_are_refused_at_once() {
+    for time in ["inf", "1e30", "nan", "-5", "600.5"] {
+        let args = ["shot", "--demo", "quiz", "--readouts", "--time", time];
+        let out = bounded(&args, 30).unwrap_or_else(|| panic!("--time {time} still running"));
+        assert!(!out.status.success(), "--time {time} succeeded");
+        let err = String::from_utf8_lossy(&out.stderr);
+        assert!(
+            err.contains(&format!(
+                "invalid value '{time}' for '--time <TIME>': expected seconds, a number from 0 to 600"
+            )),
+            "--time {time}: {err}"
+        );
+        assert!(!err.contains("panicked"), "{err}");
+    }
+    let out = bounded(
+        &["shot", "--demo", "quiz", "--timing", "--frames", "-1"],
+        30,
+    )
+    .expect("ends");
+    assert!(!out.status.success());
+    let err = String::from_utf8_lossy(&out.stderr);
+    assert!(
+        err.contains(
+            "'--frames <FRAMES>': expected a number of frames, a whole number from 0 to 36000"
+        ),
+        "{err}"
+    );
+}

@@ -93,3 +93,36 @@ fn bad_input_fails_with_a_message() {
     assert_fails("smooth", &cases);
     std::fs::remove_dir_all(&dir).ok();
 }
+
+/// Negative numbers reach kaiten's own range checks (not clap's "unexpected argument '-1'" with
+/// a tip that does not work), and the message names the option and what it expects.
+#[test]
+fn negative_numbers_get_the_options_range_message() {
+    let cases: [(&[&str], &str); 5] = [
+        (
+            &["--builtin", "dance", "--sigma", "-1"],
+            "--sigma -1: expected 0 to 1000 frames",
+        ),
+        (
+            &["--builtin", "dance", "--noise", "-2"],
+            "--noise -2: expected 0 to 180 degrees",
+        ),
+        (
+            &["--builtin", "dance", "--seed", "-1"],
+            "'--seed <SEED>': expected a seed, a whole number",
+        ),
+        (
+            &["--builtin", "dance", "--cm-per-unit", "-1"],
+            "--cm-per-unit",
+        ),
+        (
+            &["--builtin", "dance", "--frames", "-5:10"],
+            "--frames \"-5:10\"",
+        ),
+    ];
+    assert_fails("smooth", &cases);
+    for (args, _) in cases {
+        let err = text(&kaiten("smooth", args).stderr);
+        assert!(!err.contains("unexpected argument"), "{args:?}: {err}");
+    }
+}

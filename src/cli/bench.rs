@@ -27,10 +27,10 @@ pub struct FkArgs {
     #[command(flatten)]
     source: MotionArgs,
     /// Frames per FK pass (taken from the start of the clip, wrapping if it is shorter).
-    #[arg(long, default_value_t = DEFAULT_FRAMES as u32, value_parser = clap::value_parser!(u32).range(1..=100_000))]
+    #[arg(long, default_value_t = DEFAULT_FRAMES as u32, allow_negative_numbers = true, value_parser = clap::value_parser!(u32).range(1..=100_000))]
     frames: u32,
     /// Timed samples per layout.
-    #[arg(long, default_value_t = DEFAULT_SAMPLES as u32, value_parser = clap::value_parser!(u32).range(1..=100_000))]
+    #[arg(long, default_value_t = DEFAULT_SAMPLES as u32, allow_negative_numbers = true, value_parser = clap::value_parser!(u32).range(1..=100_000))]
     samples: u32,
     /// Print JSON instead of a table.
     #[arg(long)]

@@ -50,10 +50,12 @@ pub struct Args {
     #[arg(long, value_enum)]
     pub space: Vec<SpaceArg>,
     /// Principal components kept (0 keeps the mean pose only).
-    #[arg(long, value_name = "K", required_unless_present = "sweep")]
+    #[arg(long, value_name = "K", required_unless_present = "sweep", allow_negative_numbers = true,
+          value_parser = super::whole_number(0, usize::MAX, "a number of components"))]
     pub components: Option<usize>,
     /// Bits per coefficient (1 to 31; default: f32).
-    #[arg(long, value_name = "B", value_parser = clap::value_parser!(u32).range(1..=31))]
+    #[arg(long, value_name = "B", allow_negative_numbers = true,
+          value_parser = clap::value_parser!(u32).range(1..=31))]
     pub bits: Option<u32>,
     /// Print the rate-distortion curve over a range of K instead of one K.
     #[arg(long, conflicts_with = "components")]

@@ -22,7 +22,7 @@ pub struct Args {
     #[command(flatten)]
     pub source: MotionArgs,
     /// Frames A:B, 0-based, half-open (A: or :B leave that end open). Default: all.
-    #[arg(long, value_name = "A:B")]
+    #[arg(long, value_name = "A:B", allow_hyphen_values = true)]
     pub frames: Option<String>,
     /// Output format.
     #[arg(long, value_enum, default_value = "csv")]

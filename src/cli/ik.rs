@@ -8,7 +8,8 @@ use anyhow::{Context, bail};
 use glam::DVec3;
 use kaiten::anim::fk::world_positions;
 use kaiten::anim::ik::{
-    Chain, Effector, Method, Param, Settings, Solution, Solver, gimbal_trap, millimetre, pose_ref,
+    Chain, Effector, MAX_COORDINATE, MAX_EFFECTORS, MAX_ITERATIONS, Method, Param, Settings,
+    Solution, Solver, gimbal_trap, millimetre, pose_ref,
 };
 use kaiten::mocap::{Pose, Skeleton};
 use serde::Serialize;
@@ -22,6 +23,9 @@ Lengths are in the file's own units (CMU files and the built-in skeleton: about 
 1.7 m person, so 1 mm = body height / 1700 units; the output states it). The root's translation
 never moves; with no --root every joint may rotate except the --pin ones.
 
+Limits: at most 256 --target (MAX_EFFECTORS), --max-iterations 0 to 10000 (MAX_ITERATIONS), target
+coordinates within +-1e12 units (MAX_COORDINATE); --lambda > 0 and --tolerance >= 0, finite.
+
 Examples:
   kaiten ik --builtin dance --frame 300 --target LeftHand=12,20,3 --param expmap
   kaiten ik ../shared/data/mocap/cmu_01_01_jumps.bvh --frame 100 \\
@@ -32,10 +36,11 @@ pub struct Args {
     #[command(flatten)]
     pub source: MotionArgs,
     /// Start from this frame (0-based).
-    #[arg(long, default_value_t = 0)]
+    #[arg(long, default_value_t = 0, allow_negative_numbers = true,
+          value_parser = super::whole_number(0, usize::MAX, "a frame index"))]
     pub frame: usize,
-    /// A position goal JOINT=x,y,z (a joint or End Site name, world coordinates). Repeat for
-    /// several effectors.
+    /// A position goal JOINT=x,y,z (a joint or End Site name, world coordinates, each within
+    /// +-1e12). Repeat for several effectors, at most 256.
     #[arg(
         long = "target",
         value_name = "JOINT=x,y,z",
@@ -45,8 +50,9 @@ pub struct Args {
     /// Pose parameterisation: euler, expmap, incremental or axis-angle.
     #[arg(long, default_value = "expmap")]
     pub param: Param,
-    /// DLS damping λ in skeleton units (default 0.02 × body height; Buss's 0.6 scaled is 0.1 ×).
-    #[arg(long)]
+    /// DLS damping λ in skeleton units, finite and > 0 (default 0.02 × body height; Buss's 0.6
+    /// scaled is 0.1 ×).
+    #[arg(long, allow_negative_numbers = true)]
     pub lambda: Option<f64>,
     /// Selectively damped least squares (Buss & Kim) instead of DLS.
     #[arg(long, conflicts_with = "lambda")]
@@ -57,11 +63,13 @@ pub struct Args {
     /// A joint that must not rotate (repeatable).
     #[arg(long = "pin", value_name = "JOINT")]
     pub pins: Vec<String>,
-    /// Iteration budget.
-    #[arg(long, default_value_t = 100)]
+    /// Iteration budget, 0 to 10000.
+    #[arg(long, default_value_t = 100, allow_negative_numbers = true,
+          value_parser = super::whole_number(0, MAX_ITERATIONS, "an iteration budget"))]
     pub max_iterations: usize,
-    /// Convergence tolerance in skeleton units (default 0.1 mm of a 1.7 m person).
-    #[arg(long)]
+    /// Convergence tolerance in skeleton units, finite and >= 0 (default 0.1 mm of a 1.7 m
+    /// person).
+    #[arg(long, allow_negative_numbers = true)]
     pub tolerance: Option<f64>,
     /// One JSON document instead of text.
     #[arg(long)]
@@ -86,8 +94,8 @@ fn parse_target(skel: &Skeleton, spec: &str) -> anyhow::Result<(String, Effector
         bail!("--target {spec:?}: expected three numbers x,y,z");
     };
     let target = DVec3::new(x, y, z);
-    if !target.is_finite() {
-        bail!("--target {spec:?}: coordinates must be finite");
+    if !(target.is_finite() && target.abs().max_element() <= MAX_COORDINATE) {
+        bail!("--target {spec:?}: coordinates must be finite and within ±{MAX_COORDINATE:e} units");
     }
     let effector = Effector::named(skel, name, target).with_context(|| {
         format!(
@@ -173,6 +181,12 @@ pub fn run(args: Args) -> anyhow::Result<ExitCode> {
                     args.frame,
                     crate::cli::motion::describe(args.source.file.as_deref()),
                     frames - 1
+                );
+            }
+            if args.targets.len() > MAX_EFFECTORS {
+                bail!(
+                    "--target given {} times: at most {MAX_EFFECTORS} targets per solve",
+                    args.targets.len()
                 );
             }
             let named = args

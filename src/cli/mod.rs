@@ -40,6 +40,24 @@ impl ViewerArgs {
     }
 }
 
+/// A clap value parser for a whole number in `min..=max` (a count or an index): negative
+/// numbers, fractions and numbers too big get kaiten's message naming what was expected, e.g.
+/// `invalid value '-1' for '--frame <FRAME>': expected a frame index, a whole number >= 0`.
+/// Options using it set `allow_negative_numbers` so that `-1` reaches it.
+pub fn whole_number(
+    min: usize,
+    max: usize,
+    what: &'static str,
+) -> impl Fn(&str) -> Result<usize, String> + Clone + Send + Sync + 'static {
+    move |s: &str| match s.trim().parse::<i128>() {
+        Ok(n) if n >= min as i128 && n <= max as i128 => Ok(n as usize),
+        _ if max == usize::MAX => Err(format!("expected {what}, a whole number >= {min}")),
+        _ => Err(format!(
+            "expected {what}, a whole number from {min} to {max}"
+        )),
+    }
+}
+
 /// With no subcommand `kaiten` opens the window, on `demo` if given.
 pub fn no_subcommand(demo: Option<String>, viewer: ViewerArgs) -> anyhow::Result<ExitCode> {
     kaiten::app::run(kaiten::app::StartOptions {

@@ -4,7 +4,7 @@
 use super::ViewerArgs;
 use anyhow::{Context, bail};
 use kaiten::demos::REGISTRY;
-use kaiten::headless::{Headless, STEP_SECS, save_png};
+use kaiten::headless::{Headless, MAX_SHOT_SECS, STEP_SECS, save_png};
 use std::path::PathBuf;
 use std::process::ExitCode;
 
@@ -17,8 +17,8 @@ pub struct Args {
     /// Render every demo into DIR as ID.png.
     #[arg(long, value_name = "DIR")]
     all: Option<PathBuf>,
-    /// Time into the demo, in seconds (stepped at 60 Hz from 0).
-    #[arg(long, default_value_t = 1.0)]
+    /// Time into the demo, in seconds (stepped at 60 Hz from 0): 0 to 600 (MAX_SHOT_SECS).
+    #[arg(long, default_value_t = 1.0, allow_negative_numbers = true, value_parser = parse_time)]
     time: f32,
     /// Window size in pixels, WxH.
     #[arg(long, default_value = "1280x720", value_parser = parse_size)]
@@ -27,7 +27,9 @@ pub struct Args {
     #[arg(long)]
     out: Option<PathBuf>,
     /// Render N frames (60 Hz steps) before the shot; with --timing, print their frame times.
-    #[arg(long, default_value_t = 0)]
+    /// 0 to 36000 (ten minutes).
+    #[arg(long, default_value_t = 0, allow_negative_numbers = true,
+          value_parser = super::whole_number(0, MAX_FRAMES, "a number of frames"))]
     frames: usize,
     /// Print median and p95 CPU frame time of the --frames frames (GPU wait excluded).
     #[arg(long)]
@@ -43,6 +45,21 @@ pub struct Args {
     keys: Vec<egui::Key>,
     #[command(flatten)]
     viewer: ViewerArgs,
+}
+
+/// Most frames `--frames` renders: ten minutes at 60 Hz.
+const MAX_FRAMES: usize = 36_000;
+
+/// Parses `--time`: finite seconds in 0..=[`MAX_SHOT_SECS`] (NaN, infinities and 1e30 would
+/// never finish stepping, or be read as 0).
+fn parse_time(s: &str) -> Result<f32, String> {
+    let bad = || format!("expected seconds, a number from 0 to {MAX_SHOT_SECS}");
+    let t: f32 = s.trim().parse().map_err(|_| bad())?;
+    if (0.0..=MAX_SHOT_SECS).contains(&t) {
+        Ok(t)
+    } else {
+        Err(bad())
+    }
 }
 
 /// Parses `1280x720`.

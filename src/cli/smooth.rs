@@ -17,11 +17,11 @@ pub struct ClipArgs {
     #[command(flatten)]
     pub source: MotionArgs,
     /// Frames A:B, 0-based, half-open (A: or :B leave that end open). Default: all.
-    #[arg(long, value_name = "A:B")]
+    #[arg(long, value_name = "A:B", allow_hyphen_values = true)]
     pub frames: Option<String>,
     /// Centimetres per file length unit. Default: CMU ASF units, 2.54/0.45 = 5.644 cm (the CMU
     /// files and the built-in motions); give 1 for a file in cm, 100 for one in metres.
-    #[arg(long, value_name = "CM", default_value_t = CM_PER_CMU_UNIT)]
+    #[arg(long, value_name = "CM", default_value_t = CM_PER_CMU_UNIT, allow_negative_numbers = true)]
     pub cm_per_unit: f64,
 }
 
@@ -131,18 +131,35 @@ pub struct Args {
     /// Kernel shape.
     #[arg(long, value_enum, default_value = "gaussian")]
     pub kernel: KernelArg,
-    /// Kernel standard deviation in frames (0: no filtering).
-    #[arg(long, value_name = "FRAMES", default_value_t = 3.0)]
+    /// Kernel standard deviation in frames, 0 to 1000 (0: no filtering).
+    #[arg(
+        long,
+        value_name = "FRAMES",
+        default_value_t = 3.0,
+        allow_negative_numbers = true
+    )]
     pub sigma: f64,
-    /// Noise standard deviation in degrees, per rotation-vector axis.
-    #[arg(long, value_name = "DEG", default_value_t = 0.0)]
+    /// Noise standard deviation in degrees, per rotation-vector axis, 0 to 180.
+    #[arg(
+        long,
+        value_name = "DEG",
+        default_value_t = 0.0,
+        allow_negative_numbers = true
+    )]
     pub noise: f64,
     /// Noise seed.
-    #[arg(long, default_value_t = 0)]
+    #[arg(long, default_value_t = 0, allow_negative_numbers = true, value_parser = parse_seed)]
     pub seed: u64,
     /// Print JSON instead of a table.
     #[arg(long)]
     pub json: bool,
+}
+
+/// Parses `--seed`: a whole number from 0 to 2^64 − 1.
+fn parse_seed(s: &str) -> Result<u64, String> {
+    s.trim()
+        .parse()
+        .map_err(|_| format!("expected a seed, a whole number from 0 to {}", u64::MAX))
 }
 
 #[derive(Serialize)]
