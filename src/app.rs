@@ -21,8 +21,8 @@ use winit::window::{Fullscreen, Window, WindowId};
 pub struct StartOptions {
     /// Demo id to start on (default: the first, the quiz).
     pub demo: Option<String>,
-    /// Files to open (`--bvh`, `--amc` + `--asf`, `--mesh`).
-    pub files: Vec<PathBuf>,
+    /// Files to open (`--bvh`, `--amc` + `--asf`, `--mesh`), each as its flag says.
+    pub files: Vec<crate::shell::Intended>,
 }
 
 /// Why the window could not run.
@@ -132,7 +132,7 @@ impl State {
         }
         if !options.files.is_empty() {
             // A bad file is shown in the window (the viewer keeps its error); the app runs on.
-            let _ = viewer.open(&gpu, &options.files);
+            let _ = viewer.open_as(&gpu, &options.files);
         }
         let egui_state = egui_winit::State::new(
             viewer.egui_ctx().clone(),

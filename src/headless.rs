@@ -88,6 +88,13 @@ impl Headless {
             .map_err(HeadlessError::Open)
     }
 
+    /// Opens files as the window does for its command-line flags ([`Viewer::open_as`]).
+    pub fn open_as(&mut self, files: &[crate::shell::Intended]) -> Result<(), HeadlessError> {
+        self.viewer
+            .open_as(&self.gpu, files)
+            .map_err(HeadlessError::Open)
+    }
+
     /// Queues a key press (and release) for the next frame, as if typed in the window.
     pub fn press(&mut self, key: egui::Key) {
         for pressed in [true, false] {

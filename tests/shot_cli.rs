@@ -133,3 +133,53 @@ fn shot_times_out_of_range_are_refused_at_once() {
         "{err}"
     );
 }
+
+/// The flag decides what a file is meant to be: `--mesh` reads an OBJ even from a `.bvh` (and
+/// fails as one), `--bvh` a BVH even from a `.obj`; neither is quietly opened as the other.
+#[test]
+fn the_flag_decides_what_a_file_is() {
+    let dir = std::path::PathBuf::from(env!("CARGO_TARGET_TMPDIR"));
+    let bvh = dir.join("intent-walk.bvh");
+    std::fs::write(
+        &bvh,
+        "HIERARCHY\nROOT Hips\n{\n  OFFSET 0 0 0\n  CHANNELS 3 Zrotation Xrotation Yrotation\n  \
+         End Site\n  {\n    OFFSET 0 1 0\n  }\n}\nMOTION\nFrames: 1\nFrame Time: 0.033333\n0 0 0\n",
+    )
+    .expect("write");
+    let bvh = bvh.to_str().expect("UTF-8 path");
+    let bunny = concat!(env!("CARGO_MANIFEST_DIR"), "/assets/bunny.obj");
+    // The BVH itself opens as a motion, and the bunny as a mesh.
+    for args in [["--bvh", bvh], ["--mesh", bunny]] {
+        let mut all = vec![
+            "shot",
+            "--demo",
+            "motion",
+            "--readouts",
+            "--size",
+            "320x180",
+        ];
+        all.extend(args);
+        let out = bounded(&all, 120).expect("ends");
+        assert!(
+            out.status.success(),
+            "{args:?}: {}",
+            String::from_utf8_lossy(&out.stderr)
+        );
+    }
+    for args in [["--mesh", bvh], ["--bvh", bunny]] {
+        let mut all = vec![
+            "shot",
+            "--demo",
+            "motion",
+            "--readouts",
+            "--size",
+            "320x180",
+        ];
+        all.extend(args);
+        let out = bounded(&all, 120).expect("ends");
+        assert!(!out.status.success(), "{args:?} was opened");
+        let err = String::from_utf8_lossy(&out.stderr);
+        assert!(err.contains(args[1]), "{args:?}: {err}");
+        assert!(!err.contains("panicked"), "{err}");
+    }
+}

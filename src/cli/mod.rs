@@ -9,6 +9,7 @@ pub mod motion;
 pub mod shot;
 pub mod smooth;
 
+use kaiten::shell::Intended;
 use std::path::PathBuf;
 use std::process::ExitCode;
 
@@ -30,13 +31,18 @@ pub struct ViewerArgs {
 }
 
 impl ViewerArgs {
-    /// The files to open, in the order the viewer should see them.
-    pub fn files(&self) -> Vec<PathBuf> {
-        [&self.mesh, &self.bvh, &self.asf, &self.amc]
-            .into_iter()
-            .flatten()
-            .cloned()
-            .collect()
+    /// The files to open, in the order the viewer should see them, each with what its flag says
+    /// it is: `--mesh` is read as an OBJ and `--bvh` as a BVH whatever the extension.
+    pub fn files(&self) -> Vec<Intended> {
+        let mut files: Vec<Intended> = self.mesh.iter().cloned().map(Intended::Mesh).collect();
+        files.extend(self.bvh.iter().cloned().map(Intended::Bvh));
+        if let (Some(amc), Some(asf)) = (&self.amc, &self.asf) {
+            files.push(Intended::Amc {
+                amc: amc.clone(),
+                asf: asf.clone(),
+            });
+        }
+        files
     }
 }
 

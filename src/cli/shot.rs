@@ -102,7 +102,7 @@ pub fn run(args: Args) -> anyhow::Result<ExitCode> {
     let mut headless = Headless::new(args.size)?;
     let files = args.viewer.files();
     if !files.is_empty() {
-        headless.open(&files)?;
+        headless.open_as(&files)?;
     }
     let mut documents = Vec::new();
     for (id, out) in jobs {

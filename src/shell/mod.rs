@@ -22,7 +22,7 @@ mod open;
 mod view;
 
 pub use keys::{DIGITS, KEYS, SHELL_KEYS, is_shell_key};
-pub use open::OpenError;
+pub use open::{Intended, OpenError};
 
 use crate::render::{DrawData, Gpu, OrbitCamera, Renderers};
 use glam::Vec3;
