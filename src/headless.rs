@@ -12,6 +12,10 @@ pub const BUSY_TIMEOUT_SECS: f32 = 120.0;
 /// Fixed simulation step of headless runs (60 Hz), so a shot at a given time is reproducible.
 pub const STEP_SECS: f32 = 1.0 / 60.0;
 
+/// Latest time a shot may be taken at (seconds): ten minutes, 36,000 steps of [`STEP_SECS`], so a
+/// shot always ends (`kaiten shot --time` refuses more, and NaN or infinities).
+pub const MAX_SHOT_SECS: f32 = 600.0;
+
 /// Why a headless run failed.
 #[derive(Debug, thiserror::Error)]
 pub enum HeadlessError {
@@ -90,6 +94,13 @@ impl Headless {
             .map_err(HeadlessError::Open)
     }
 
+    /// Opens files as the window does for its command-line flags ([`Viewer::open_as`]).
+    pub fn open_as(&mut self, files: &[crate::shell::Intended]) -> Result<(), HeadlessError> {
+        self.viewer
+            .open_as(&self.gpu, files)
+            .map_err(HeadlessError::Open)
+    }
+
     /// Queues a key press (and release) for the next frame, as if typed in the window.
     pub fn press(&mut self, key: egui::Key) {
         for pressed in [true, false] {
@@ -152,15 +163,21 @@ impl Headless {
     /// queued with [`Headless::press`] act first, in a frame drawn before the clock runs. Three frames are drawn at
     /// that time so egui's layout has settled (its first pass sizes panels and fonts), after
     /// any background work the keys started (a benchmark, [`Viewer::busy`]) has finished, for
-    /// at most [`BUSY_TIMEOUT_SECS`].
+    /// at most [`BUSY_TIMEOUT_SECS`]. `time_secs` must be in 0..=[`MAX_SHOT_SECS`] (NaN and
+    /// infinities are refused, never stepped).
     pub fn shot(&mut self, id: &str, time_secs: f32) -> Result<Vec<u8>, HeadlessError> {
+        if !(0.0..=MAX_SHOT_SECS).contains(&time_secs) {
+            return Err(HeadlessError::Input(format!(
+                "shot time {time_secs} s: expected a number of seconds from 0 to {MAX_SHOT_SECS}"
+            )));
+        }
         self.viewer.select(id).map_err(HeadlessError::Input)?;
         // Keys act first (a preset key restarts a simulation), then the clock runs to the
         // shot's time.
         if !self.pending.is_empty() {
             self.frame(0.0);
         }
-        let steps = (time_secs.max(0.0) / STEP_SECS).round() as usize;
+        let steps = (time_secs / STEP_SECS).round() as usize;
         for _ in 0..steps {
             self.viewer.step(STEP_SECS);
         }

@@ -9,6 +9,7 @@ pub mod motion;
 pub mod shot;
 pub mod smooth;
 
+use kaiten::shell::Intended;
 use std::path::PathBuf;
 use std::process::ExitCode;
 
@@ -43,13 +44,36 @@ fn parse_msaa(s: &str) -> Result<kaiten::render::Msaa, String> {
 }
 
 impl ViewerArgs {
-    /// The files to open, in the order the viewer should see them.
-    pub fn files(&self) -> Vec<PathBuf> {
-        [&self.mesh, &self.bvh, &self.asf, &self.amc]
-            .into_iter()
-            .flatten()
-            .cloned()
-            .collect()
+    /// The files to open, in the order the viewer should see them, each with what its flag says
+    /// it is: `--mesh` is read as an OBJ and `--bvh` as a BVH whatever the extension.
+    pub fn files(&self) -> Vec<Intended> {
+        let mut files: Vec<Intended> = self.mesh.iter().cloned().map(Intended::Mesh).collect();
+        files.extend(self.bvh.iter().cloned().map(Intended::Bvh));
+        if let (Some(amc), Some(asf)) = (&self.amc, &self.asf) {
+            files.push(Intended::Amc {
+                amc: amc.clone(),
+                asf: asf.clone(),
+            });
+        }
+        files
+    }
+}
+
+/// A clap value parser for a whole number in `min..=max` (a count or an index): negative
+/// numbers, fractions and numbers too big get kaiten's message naming what was expected, e.g.
+/// `invalid value '-1' for '--frame <FRAME>': expected a frame index, a whole number >= 0`.
+/// Options using it set `allow_negative_numbers` so that `-1` reaches it.
+pub fn whole_number(
+    min: usize,
+    max: usize,
+    what: &'static str,
+) -> impl Fn(&str) -> Result<usize, String> + Clone + Send + Sync + 'static {
+    move |s: &str| match s.trim().parse::<i128>() {
+        Ok(n) if n >= min as i128 && n <= max as i128 => Ok(n as usize),
+        _ if max == usize::MAX => Err(format!("expected {what}, a whole number >= {min}")),
+        _ => Err(format!(
+            "expected {what}, a whole number from {min} to {max}"
+        )),
     }
 }
 
