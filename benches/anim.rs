@@ -3,6 +3,8 @@
 //!
 //! The clip is CMU 01_01 (2,752 frames, 31 joints) from `KAITEN_DATA_DIR`; without the data the
 //! built-in dance is tiled to the same 2,752 frames, so the sizes (and so the timings) match.
+//! The fits are also timed on the built-in dance as it is (480 frames, 31 joints), the clip every
+//! demo opens on.
 
 use criterion::{Criterion, criterion_group, criterion_main};
 use kaiten::anim::compression::Pca;
@@ -42,10 +44,8 @@ fn motion() -> Motion {
     }
 }
 
-fn pca(c: &mut Criterion) {
-    let m = motion();
-    let mut g = c.benchmark_group("pca_2752x31");
-    g.sample_size(20);
+/// The three fits of `m`.
+fn fits(g: &mut criterion::BenchmarkGroup<'_, criterion::measurement::WallTime>, m: &Motion) {
     for space in [Space::EulerUnwrapped, Space::Expmap, Space::Quat] {
         g.bench_function(format!("fit_{}", space.name()), |b| {
             b.iter(|| {
@@ -58,6 +58,23 @@ fn pca(c: &mut Criterion) {
             })
         });
     }
+}
+
+fn pca(c: &mut Criterion) {
+    let dance = procedural::dance();
+    let mut g = c.benchmark_group(format!(
+        "pca_dance_{}x{}",
+        dance.clip.frame_count(),
+        dance.skeleton.joint_count()
+    ));
+    g.sample_size(20);
+    fits(&mut g, &dance);
+    g.finish();
+
+    let m = motion();
+    let mut g = c.benchmark_group("pca_2752x31");
+    g.sample_size(20);
+    fits(&mut g, &m);
     let fitted = Pca::fit(&m.skeleton, &m.clip, Space::Expmap, CM_PER_CMU_UNIT).expect("fit");
     for (k, bits) in [(16, None), (16, Some(12)), (93, None)] {
         let name = format!(
