@@ -2,7 +2,7 @@
 //! PCA minimises never grows with k, sizes are counted as documented, translations are kept.
 
 use kaiten::anim::compression::{CompressionError, Pca, sweep_components};
-use kaiten::anim::curves::{Space, clip_frames};
+use kaiten::anim::curves::{Space, clip_frames, encode, joint_rotations};
 use kaiten::anim::measure::CM_PER_CMU_UNIT;
 use kaiten::anim::smoothing::add_rotation_noise;
 use kaiten::mocap::{Motion, procedural};
@@ -165,4 +165,65 @@ fn a_fit_can_run_on_a_worker_thread() {
         pca.compress(9, None).expect("valid").clip,
         here.compress(9, None).expect("valid").clip
     );
+}
+
+#[test]
+fn the_basis_spans_the_scatter_matrix_s_leading_eigenvectors() {
+    // The fit was the eigenvectors of the D × D scatter XᵀX; with fewer frames than numbers it
+    // is now Q times those of an F × F matrix (Xᵀ = QR). Same subspaces either way: σᵢ² are
+    // XᵀX's eigenvalues, and keeping k components leaves the residual of the best rank-k fit,
+    // √(Σ_{i>k} λᵢ / (F·D)) (signs of components may differ, so compare these, not vectors).
+    let m = dance();
+    // 160 frames: more frames than numbers per frame (F > D); 20 frames: fewer (F < D).
+    let short = Motion {
+        clip: clip_frames(&m.skeleton, &m.clip, 0..20),
+        skeleton: m.skeleton.clone(),
+    };
+    for (m, space) in [&m, &short]
+        .into_iter()
+        .flat_map(|m| SPACES.map(|space| (m, space)))
+    {
+        let pca = fit(m, space);
+        let dims = space.dims();
+        let frames = m.clip.frame_count();
+        let mut x = nalgebra::DMatrix::<f64>::zeros(frames, pca.dims());
+        for (j, &conv) in m.skeleton.joint_conventions().iter().enumerate() {
+            let coords = encode(space, conv, &joint_rotations(&m.clip, j));
+            for (f, row) in coords.chunks_exact(dims).enumerate() {
+                for (c, &v) in row.iter().enumerate() {
+                    x[(f, j * dims + c)] = v;
+                }
+            }
+        }
+        for mut col in x.column_iter_mut() {
+            let mean = col.mean();
+            col.add_scalar_mut(-mean);
+        }
+        let mut eigen: Vec<f64> = x
+            .tr_mul(&x)
+            .symmetric_eigenvalues()
+            .iter()
+            .copied()
+            .collect();
+        eigen.sort_by(|a, b| b.total_cmp(a));
+        let s = pca.singular_values();
+        assert_eq!(s.len(), frames.min(pca.dims()));
+        for (i, (&s, &l)) in s.iter().zip(&eigen).enumerate() {
+            assert!(
+                (s * s - l).abs() < 1e-9 * eigen[0],
+                "{space:?} σ{i}² {} vs λ {l}",
+                s * s
+            );
+        }
+        let scale = (frames * pca.dims()) as f64;
+        for k in [0, 1, 2, 5, 10, 19, 20, 40, pca.dims() - 1] {
+            let best = (eigen[k..].iter().map(|l| l.max(0.0)).sum::<f64>() / scale).sqrt();
+            let got = pca.report(k, None).expect("valid k").residual_rms;
+            // f32 storage of basis, mean and coefficients adds ~1e-7.
+            assert!(
+                (got - best).abs() < 1e-6,
+                "{space:?} k {k}: {got} vs {best}"
+            );
+        }
+    }
 }

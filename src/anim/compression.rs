@@ -16,13 +16,13 @@
 //!   is counted.
 //!
 //! # PCA
-//! The basis is the eigenvectors of the D × D scatter matrix XᵀX of the centred frames X,
-//! obtained with nalgebra's SVD (for a symmetric positive semi-definite matrix its singular
-//! vectors are its eigenvectors, sorted by singular value). This gives the right singular
-//! vectors of X at N·D² cost instead of a thin SVD of the N × D matrix itself; the singular
-//! values of X are the square roots of those of XᵀX (accurate to about 1e-8 of the largest,
-//! which does not matter for the basis: reconstruction uses the basis, which is orthonormal to
-//! ~1e-15 either way).
+//! The basis is the right singular vectors of the centred frames X (F frames × D numbers),
+//! r = min(F, D) of them, sorted by singular value, from the eigenvectors of the smaller Gram
+//! matrix (D × D when F ≥ D, else F × F after a QR of Xᵀ: see `principal_axes`). Memory
+//! grows with F·D, never D²: a file with thousands of joints (D in the thousands, a D × D
+//! matrix of gigabytes) fits in a few F·D matrices (issue 19; measured in docs/smoothing.md).
+//! Components past r would span directions the data does not reach: their coefficients are
+//! zero, so k > r reconstructs as k = r, while sizes count k as asked.
 //!
 //! [`Pca::fit`] does the heavy part once per clip and space; changing k or B ([`Pca::compress`])
 //! only reconstructs, runs FK and measures, so a slider can call it directly.
@@ -32,7 +32,7 @@ use crate::anim::measure::{ErrorStats, Posed, VIRTUAL_VERTEX_CM};
 use crate::mocap::{Channel, Clip, Skeleton};
 use crate::rotation::EulerConvention;
 use glam::DQuat;
-use nalgebra::{DMatrix, SVD};
+use nalgebra::DMatrix;
 
 /// A compression figure published for another method, shown beside ours for context.
 #[derive(Clone, Copy, Debug, PartialEq, serde::Serialize)]
@@ -67,7 +67,7 @@ pub const ACL_CMU: PublishedFigure = PublishedFigure {
 /// Why a clip cannot be compressed.
 #[derive(Debug, thiserror::Error, PartialEq, Eq)]
 pub enum CompressionError {
-    /// A rotation curve holds NaN or infinity (SVD needs finite data).
+    /// A rotation curve holds NaN or infinity (the fit needs finite data).
     #[error("joint {joint} has a non-finite rotation at frame {frame}")]
     NotFinite {
         /// The joint.
@@ -101,7 +101,7 @@ pub struct Pca {
     /// Frames × dims, the centred data.
     centred: DMatrix<f64>,
     mean: Vec<f64>,
-    /// Dims × dims, columns are the components by decreasing singular value.
+    /// Dims × min(frames, dims), columns are the components by decreasing singular value.
     basis: DMatrix<f64>,
     singular_values: Vec<f64>,
     posed: Posed,
@@ -177,14 +177,7 @@ impl Pca {
         for (mut col, &m) in data.column_iter_mut().zip(&mean) {
             col.add_scalar_mut(-m);
         }
-        let scatter = data.tr_mul(&data);
-        let svd = SVD::new(scatter, true, false);
-        let basis = svd.u.unwrap_or_else(|| unreachable!("SVD asked for U"));
-        let singular_values = svd
-            .singular_values
-            .iter()
-            .map(|s| s.max(0.0).sqrt())
-            .collect();
+        let (basis, singular_values) = principal_axes(&data);
         Ok(Pca {
             posed: Posed::new(skeleton, clip),
             skeleton: skeleton.clone(),
@@ -214,7 +207,8 @@ impl Pca {
         self.mean.len()
     }
 
-    /// Singular values of the centred frames, largest first (the spectrum plot).
+    /// Singular values of the centred frames, largest first (the spectrum plot): min(frames, D)
+    /// of them.
     pub fn singular_values(&self) -> &[f64] {
         &self.singular_values
     }
@@ -262,7 +256,11 @@ impl Pca {
             return Err(CompressionError::BadBits(b));
         }
         let frames = self.centred.nrows();
-        let basis = self.basis.columns(0, components).map(stored);
+        // Past the rank the coefficients are zero: those components change nothing.
+        let basis = self
+            .basis
+            .columns(0, components.min(self.basis.ncols()))
+            .map(stored);
         let mut coefficients = &self.centred * &basis;
         match bits {
             None => coefficients.apply(|c| *c = stored(*c)),
@@ -359,6 +357,45 @@ impl Pca {
             .map(|&k| self.report(k, bits))
             .collect()
     }
+}
+
+/// The principal axes of the centred frames `x` (F × D): its right singular vectors, r =
+/// min(F, D) of them as the columns of a D × r matrix, and its singular values, largest first.
+///
+/// From the eigenvectors of the smaller Gram matrix, so that memory stays O(F·D + r²): with
+/// F ≥ D, of XᵀX (D × D, no larger than X); with F < D, Xᵀ = QR first (Q: D × F orthonormal) and
+/// XᵀX = Q (R Rᵀ) Qᵀ, so the axes are Q times the eigenvectors of the F × F matrix R Rᵀ. Both
+/// are orthonormal to round-off whatever the spectrum. (Not nalgebra's SVD, which can return
+/// wrong singular values on rank-deficient input: dimforge/nalgebra#1172; centred frames with
+/// F ≤ D always have a zero singular value.) The singular values are square roots of the
+/// eigenvalues, accurate to about 1e-8 of the largest, which does not matter for the basis.
+fn principal_axes(x: &DMatrix<f64>) -> (DMatrix<f64>, Vec<f64>) {
+    let (frames, width) = x.shape();
+    if frames.min(width) == 0 {
+        return (DMatrix::zeros(width, 0), Vec::new());
+    }
+    let (q, gram) = if frames >= width {
+        (None, x.tr_mul(x))
+    } else {
+        let qr = x.transpose().qr();
+        let r = qr.r();
+        let gram = &r * r.transpose();
+        (Some(qr.q()), gram)
+    };
+    let n = gram.nrows();
+    let eigen = gram.symmetric_eigen();
+    let mut order: Vec<usize> = (0..n).collect();
+    order.sort_by(|&a, &b| eigen.eigenvalues[b].total_cmp(&eigen.eigenvalues[a]));
+    let w = DMatrix::from_fn(n, n, |i, c| eigen.eigenvectors[(i, order[c])]);
+    let values = order
+        .iter()
+        .map(|&i| eigen.eigenvalues[i].max(0.0).sqrt())
+        .collect();
+    let basis = match q {
+        Some(q) => q * w,
+        None => w,
+    };
+    (basis, values)
 }
 
 /// The k values of the demo's rate–distortion plot for frame vectors of length `dims`: dense
