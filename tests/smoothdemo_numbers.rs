@@ -274,3 +274,22 @@ fn a_dropped_cmu_file_is_what_both_demos_measure() {
     let doc = cli_json("compress", &[file, "--components", "16", "--json"]);
     assert_compression_agrees(&compression, &doc, &[Space::EulerUnwrapped, Space::Expmap]);
 }
+
+#[test]
+fn an_opened_motion_is_computed_only_once_its_demo_is_shown() {
+    // The shell offers every file to every demo and updates only the one on show: a demo that
+    // is not on show must not start a fit or a filter run for it (issue 19).
+    let motion = kaiten::mocap::procedural::dance();
+    let mut compression = CompressionDemo::new();
+    let mut smoothing = SmoothingDemo::new();
+    let demos: [&mut dyn Demo; 2] = [&mut compression, &mut smoothing];
+    for demo in demos {
+        assert!(demo.open_motion(&motion, "dance.bvh"));
+        assert!(!demo.busy(), "opening starts no worker");
+        assert!(demo.readouts().is_empty(), "nothing computed yet");
+        demo.update(0.0);
+        assert!(demo.busy(), "the first update starts the work");
+        settle(demo);
+        assert!(!demo.readouts().is_empty(), "and it is shown");
+    }
+}

@@ -478,17 +478,7 @@ impl CompressionDemo {
 impl Demo for CompressionDemo {
     fn update(&mut self, dt_secs: f32) {
         self.compute();
-        let skeleton = &self.source.motion.skeleton;
-        let original = &self.source.motion.clip;
-        let mut clips = vec![(Some(original), ORIGINAL_GREY)];
-        clips.extend(self.settings.spaces().iter().map(|&space| {
-            (
-                result_of(self.shown.as_ref(), space).map(|c| &c.clip),
-                space_color(space),
-            )
-        }));
-        self.lineup
-            .advance_and_pose(dt_secs, skeleton, &clips, original);
+        self.pose(dt_secs);
     }
 
     fn ui(&mut self, ui: &mut egui::Ui, _shared: &Shared) {
@@ -599,12 +589,29 @@ impl Demo for CompressionDemo {
 }
 
 impl CompressionDemo {
-    /// After the clip changed: new line-up and timeline, results dropped. (A new unit only
-    /// refits: the fits' key holds it.)
+    /// After the clip changed: new line-up and timeline, results dropped, the original posed
+    /// (and the others as ghosts of it). Nothing is fitted here: a motion is opened on every
+    /// demo, and the fits start at the next [`Demo::update`], which only the demo on show gets.
+    /// (A new unit only refits: the fits' key holds it.)
     fn on_new_clip(&mut self) {
         self.lineup.reset(&self.source.motion);
         self.shown = None;
-        self.update(0.0);
+        self.pose(0.0);
+    }
+
+    /// Advances playback and poses the line-up: the original and each reconstruction on show.
+    fn pose(&mut self, dt_secs: f32) {
+        let skeleton = &self.source.motion.skeleton;
+        let original = &self.source.motion.clip;
+        let mut clips = vec![(Some(original), ORIGINAL_GREY)];
+        clips.extend(self.settings.spaces().iter().map(|&space| {
+            (
+                result_of(self.shown.as_ref(), space).map(|c| &c.clip),
+                space_color(space),
+            )
+        }));
+        self.lineup
+            .advance_and_pose(dt_secs, skeleton, &clips, original);
     }
 
     /// F-curves of the chosen joint: original and each reconstruction.

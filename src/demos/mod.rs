@@ -182,6 +182,8 @@ pub trait Demo {
     /// A motion file was opened (command line or drag and drop); return true if this demo
     /// shows it. Every demo is offered the file; the shell stays on the current demo if it took
     /// it and otherwise switches to the last that did (the motion viewer closes the registry).
+    /// Every demo gets it but only the one on show is updated, so keep this cheap: record the
+    /// clip, and start heavy work (a fit, a filter run) at the next [`Demo::update`].
     fn open_motion(&mut self, _motion: &Motion, _name: &str) -> bool {
         false
     }

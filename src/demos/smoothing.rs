@@ -305,20 +305,7 @@ impl Demo for SmoothingDemo {
             self.shown_count += 1;
         }
         self.request();
-        let skeleton = &self.source.motion.skeleton;
-        let original = &self.source.motion.clip;
-        let mut clips = vec![(Some(original), ORIGINAL_GREY)];
-        clips.extend(self.settings.spaces().into_iter().map(|space| {
-            let clip = self.shown.as_ref().and_then(|o| {
-                o.runs
-                    .iter()
-                    .find(|r| r.readout.space == space)
-                    .map(|r| &r.clip)
-            });
-            (clip, space_color(space))
-        }));
-        self.lineup
-            .advance_and_pose(dt_secs, skeleton, &clips, original);
+        self.pose(dt_secs);
     }
 
     fn ui(&mut self, ui: &mut egui::Ui, _shared: &Shared) {
@@ -431,10 +418,30 @@ impl Demo for SmoothingDemo {
 }
 
 impl SmoothingDemo {
-    /// After the clip changed: new line-up and timeline, hips selected.
+    /// After the clip changed: new line-up and timeline, hips selected, the original posed (the
+    /// others as ghosts of it). Nothing is filtered here: a motion is opened on every demo, and
+    /// the run starts at the next [`Demo::update`], which only the demo on show gets.
     fn on_new_clip(&mut self) {
         self.lineup.reset(&self.source.motion);
         self.shown = None;
-        self.update(0.0);
+        self.pose(0.0);
+    }
+
+    /// Advances playback and poses the line-up: the original and each filtered clip on show.
+    fn pose(&mut self, dt_secs: f32) {
+        let skeleton = &self.source.motion.skeleton;
+        let original = &self.source.motion.clip;
+        let mut clips = vec![(Some(original), ORIGINAL_GREY)];
+        clips.extend(self.settings.spaces().into_iter().map(|space| {
+            let clip = self.shown.as_ref().and_then(|o| {
+                o.runs
+                    .iter()
+                    .find(|r| r.readout.space == space)
+                    .map(|r| &r.clip)
+            });
+            (clip, space_color(space))
+        }));
+        self.lineup
+            .advance_and_pose(dt_secs, skeleton, &clips, original);
     }
 }
