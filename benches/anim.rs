@@ -4,7 +4,8 @@
 //! The clip is CMU 01_01 (2,752 frames, 31 joints) from `KAITEN_DATA_DIR`; without the data the
 //! built-in dance is tiled to the same 2,752 frames, so the sizes (and so the timings) match.
 //! The fits are also timed on the built-in dance as it is (480 frames, 31 joints), the clip every
-//! demo opens on.
+//! demo opens on, and on a synthetic 60 frames × 2,000 joints (D = 6,000), a file with far more
+//! numbers per frame than frames (issue 19).
 
 use criterion::{Criterion, criterion_group, criterion_main};
 use kaiten::anim::compression::Pca;
@@ -60,6 +61,43 @@ fn fits(g: &mut criterion::BenchmarkGroup<'_, criterion::measurement::WallTime>,
     }
 }
 
+/// A root and `joints - 1` children of it, each turning on its own curve, `frames` frames: a
+/// file with far more numbers per frame than frames (issue 19), as in tests/compression_memory.rs.
+fn wide(joints: usize, frames: usize) -> Motion {
+    use std::fmt::Write;
+    let mut s = String::from(
+        "HIERARCHY\nROOT Hips\n{\n OFFSET 0 0 0\n CHANNELS 6 Xposition Yposition Zposition \
+         Zrotation Xrotation Yrotation\n",
+    );
+    for j in 1..joints {
+        let a = j as f64 * 0.37;
+        let (x, y) = (a.cos(), a.sin());
+        write!(
+            s,
+            " JOINT j{j}\n {{\n  OFFSET {x:.3} {y:.3} 0\n  CHANNELS 3 Zrotation "
+        )
+        .and_then(|()| {
+            write!(
+                s,
+                "Xrotation Yrotation\n  End Site\n  {{\n   OFFSET 0 1 0\n  }}\n }}\n"
+            )
+        })
+        .expect("a String takes any write");
+    }
+    write!(s, "}}\nMOTION\nFrames: {frames}\nFrame Time: 0.0333333\n").expect("String");
+    for f in 0..frames {
+        let t = f as f64 / frames as f64;
+        write!(s, "0 {:.3} 0", 30.0 + t).expect("String");
+        for n in 0..3 * joints {
+            let w = 1.0 + (n % 17) as f64;
+            let v = 40.0 * (std::f64::consts::TAU * w * t + n as f64 * 0.61).sin();
+            write!(s, " {v:.4}").expect("String");
+        }
+        s.push('\n');
+    }
+    bvh::parse(s.as_bytes(), std::path::Path::new("wide.bvh")).expect("synthetic BVH")
+}
+
 fn pca(c: &mut Criterion) {
     let dance = procedural::dance();
     let mut g = c.benchmark_group(format!(
@@ -69,6 +107,23 @@ fn pca(c: &mut Criterion) {
     ));
     g.sample_size(20);
     fits(&mut g, &dance);
+    g.finish();
+
+    // Fewer frames than numbers per frame: 60 frames × 2,000 joints (D = 6,000), only the new
+    // fit can do it (the D × D scatter of before would be 288 MB and its SVD minutes).
+    let w = wide(2000, 60);
+    let mut g = c.benchmark_group("pca_wide_60x2000");
+    g.sample_size(10);
+    g.bench_function("fit_expmap", |b| {
+        b.iter(|| {
+            Pca::fit(
+                black_box(&w.skeleton),
+                black_box(&w.clip),
+                Space::Expmap,
+                1.0,
+            )
+        })
+    });
     g.finish();
 
     let m = motion();
