@@ -227,3 +227,25 @@ fn the_basis_spans_the_scatter_matrix_s_leading_eigenvectors() {
         }
     }
 }
+
+#[test]
+fn one_and_two_frame_clips_fit() {
+    // A T-pose file has one frame: fewer frames than numbers, and nothing but the mean.
+    let m = dance();
+    for frames in [1, 2] {
+        let clip = clip_frames(&m.skeleton, &m.clip, 0..frames);
+        for space in SPACES {
+            let pca = Pca::fit(&m.skeleton, &clip, space, CM_PER_CMU_UNIT).expect("fits");
+            assert_eq!(pca.singular_values().len(), frames);
+            assert!(pca.singular_values().iter().all(|s| s.is_finite()));
+            // Rank F - 1: k = F - 1 is already exact (a 2-frame coefficient is its min or max).
+            for k in [frames - 1, frames, pca.dims()] {
+                let r = pca.report(k, Some(8)).expect("valid k");
+                assert!(
+                    r.vertex_error.max_cm < 2e-3,
+                    "{frames} {space:?} k {k}: {r:?}"
+                );
+            }
+        }
+    }
+}
