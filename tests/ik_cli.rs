@@ -10,6 +10,7 @@ use kaiten::mocap::{bvh, procedural};
 use serde_json::Value;
 use std::process::{Command, Output};
 
+mod anim_cli_common;
 mod mocap_common;
 
 fn ik(args: &[&str]) -> Output {
@@ -229,27 +230,10 @@ fn bad_arguments_fail_with_a_clear_message() {
     }
 }
 
-/// Runs `kaiten ik ARGS`, killed after `secs`: `None` if it was still running (a solve that does
-/// not end must fail the test, not hang it).
+/// Runs `kaiten ik ARGS`, killed after `secs`: `None` if it was still running.
 fn ik_bounded(args: &[&str], secs: u64) -> Option<Output> {
-    let child = Command::new(env!("CARGO_BIN_EXE_kaiten"))
-        .arg("ik")
-        .args(args)
-        .stdout(std::process::Stdio::piped())
-        .stderr(std::process::Stdio::piped())
-        .spawn()
-        .expect("kaiten runs");
-    let pid = child.id();
-    // Waited for on a thread that also drains the pipes (a big output must not block it).
-    let (tx, rx) = std::sync::mpsc::channel();
-    std::thread::spawn(move || tx.send(child.wait_with_output()));
-    match rx.recv_timeout(std::time::Duration::from_secs(secs)) {
-        Ok(out) => Some(out.expect("output")),
-        Err(_) => {
-            let _ = Command::new("kill").args(["-9", &pid.to_string()]).status();
-            None
-        }
-    }
+    let all: Vec<&str> = std::iter::once("ik").chain(args.iter().copied()).collect();
+    anim_cli_common::kaiten_bounded(&all, secs)
 }
 
 fn assert_refused(args: &[&str], expect: &str) {

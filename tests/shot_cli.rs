@@ -1,5 +1,7 @@
 //! `kaiten shot --readouts`: the machine-readable view of what a demo shows.
 
+mod anim_cli_common;
+
 use std::process::Command;
 
 fn kaiten(args: &[&str]) -> std::process::Output {
@@ -110,28 +112,6 @@ fn keys_act_before_the_clock_runs_to_the_shots_time() {
     assert_eq!(time, Some(2.0));
 }
 
-/// Runs `kaiten ARGS`, killing it after `secs` (a run that never ends must fail the test, not
-/// hang it): the output, or `None` if it was still running.
-fn bounded(args: &[&str], secs: u64) -> Option<std::process::Output> {
-    let child = Command::new(env!("CARGO_BIN_EXE_kaiten"))
-        .args(args)
-        .stdout(std::process::Stdio::piped())
-        .stderr(std::process::Stdio::piped())
-        .spawn()
-        .expect("kaiten runs");
-    let pid = child.id();
-    // Waited for on a thread that also drains the pipes (a big output must not block it).
-    let (tx, rx) = std::sync::mpsc::channel();
-    std::thread::spawn(move || tx.send(child.wait_with_output()));
-    match rx.recv_timeout(std::time::Duration::from_secs(secs)) {
-        Ok(out) => Some(out.expect("output")),
-        Err(_) => {
-            let _ = Command::new("kill").args(["-9", &pid.to_string()]).status();
-            None
-        }
-    }
-}
-
 /// `--time` beyond the documented 0..=600 s, NaN and infinities are refused before any demo
 /// runs (inf and 1e30 used to step forever, NaN was read as 0, -5 was clap's "unexpected
 /// argument"); so is a negative `--frames`.
@@ -139,7 +119,8 @@ fn bounded(args: &[&str], secs: u64) -> Option<std::process::Output> {
 fn shot_times_out_of_range_are_refused_at_once() {
     for time in ["inf", "1e30", "nan", "-5", "600.5"] {
         let args = ["shot", "--demo", "quiz", "--readouts", "--time", time];
-        let out = bounded(&args, 30).unwrap_or_else(|| panic!("--time {time} still running"));
+        let out = anim_cli_common::kaiten_bounded(&args, 30)
+            .unwrap_or_else(|| panic!("--time {time} still running"));
         assert!(!out.status.success(), "--time {time} succeeded");
         let err = String::from_utf8_lossy(&out.stderr);
         assert!(
@@ -150,7 +131,7 @@ fn shot_times_out_of_range_are_refused_at_once() {
         );
         assert!(!err.contains("panicked"), "{err}");
     }
-    let out = bounded(
+    let out = anim_cli_common::kaiten_bounded(
         &["shot", "--demo", "quiz", "--timing", "--frames", "-1"],
         30,
     )
@@ -190,7 +171,7 @@ fn the_flag_decides_what_a_file_is() {
             "320x180",
         ];
         all.extend(args);
-        let out = bounded(&all, 120).expect("ends");
+        let out = anim_cli_common::kaiten_bounded(&all, 120).expect("ends");
         assert!(
             out.status.success(),
             "{args:?}: {}",
@@ -207,7 +188,7 @@ fn the_flag_decides_what_a_file_is() {
             "320x180",
         ];
         all.extend(args);
-        let out = bounded(&all, 120).expect("ends");
+        let out = anim_cli_common::kaiten_bounded(&all, 120).expect("ends");
         assert!(!out.status.success(), "{args:?} was opened");
         let err = String::from_utf8_lossy(&out.stderr);
         assert!(err.contains(args[1]), "{args:?}: {err}");

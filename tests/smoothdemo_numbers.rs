@@ -4,7 +4,6 @@
 //! with the CLI's `--json`, run as a process. Also: the smoothing demo's default shows the
 //! raw-Euler flip, and a dropped CMU file is what both demos then work on.
 
-#[allow(dead_code)] // each test binary uses a different part
 mod anim_cli_common;
 mod mocap_common;
 

@@ -1,4 +1,5 @@
-//! Shared by the `kaiten smooth` and `kaiten compress` process tests.
+//! Shared by the process tests of the `kaiten` subcommands.
+#![allow(dead_code)] // each test binary uses a different part
 
 use std::process::{Command, Output};
 
@@ -9,6 +10,28 @@ pub fn kaiten(subcommand: &str, args: &[&str]) -> Output {
         .args(args)
         .output()
         .expect("kaiten runs")
+}
+
+/// Runs `kaiten ARGS`, killing it after `secs` (a run that never ends must fail the test, not
+/// hang it): the output, or `None` if it was still running.
+pub fn kaiten_bounded(args: &[&str], secs: u64) -> Option<Output> {
+    let child = Command::new(env!("CARGO_BIN_EXE_kaiten"))
+        .args(args)
+        .stdout(std::process::Stdio::piped())
+        .stderr(std::process::Stdio::piped())
+        .spawn()
+        .expect("kaiten runs");
+    let pid = child.id();
+    // Waited for on a thread that also drains the pipes (a big output must not block it).
+    let (tx, rx) = std::sync::mpsc::channel();
+    std::thread::spawn(move || tx.send(child.wait_with_output()));
+    match rx.recv_timeout(std::time::Duration::from_secs(secs)) {
+        Ok(out) => Some(out.expect("output")),
+        Err(_) => {
+            let _ = Command::new("kill").args(["-9", &pid.to_string()]).status();
+            None
+        }
+    }
 }
 
 /// Output bytes as text.
