@@ -227,7 +227,6 @@ impl Demo for Averaging {
 
     fn ui(&mut self, ui: &mut egui::Ui, _shared: &Shared) {
         ui.heading("Blending N orientations");
-        ui.label("P: next preset");
         ui.horizontal_wrapped(|ui| {
             for (i, (name, _)) in PRESETS.iter().enumerate() {
                 if ui.selectable_label(self.preset == i, *name).clicked() {

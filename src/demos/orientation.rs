@@ -251,7 +251,7 @@ impl Demo for OrientationDemo {
 
     fn ui(&mut self, ui: &mut egui::Ui, _shared: &Shared) {
         ui.heading("Orientation vs rotation");
-        ui.label("Orientation: a pose (one dot on the circle). Rotation: a motion (the spiral, one ring per turn). P: next preset.");
+        ui.label("Orientation: a pose (one dot on the circle). Rotation: a motion (the spiral, one ring per turn).");
         for (name, a, b) in PRESETS {
             if ui
                 .selectable_label(self.a_deg == a && self.b_deg == b, name)
