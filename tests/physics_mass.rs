@@ -341,18 +341,7 @@ fn t_handle_is_closed_and_has_three_distinct_moments() {
 fn stanford_scan() -> Option<TriangleMesh> {
     let path = mocap_common::data_path("bunny/stanford-bunny.obj")?;
     let mesh = kaiten::mesh::load_obj(&path).expect("the Stanford scan loads");
-    Some(TriangleMesh {
-        positions: mesh
-            .positions
-            .iter()
-            .map(|&p| glam::Vec3::from(p).as_dvec3())
-            .collect(),
-        triangles: mesh
-            .indices
-            .chunks_exact(3)
-            .map(|t| [t[0], t[1], t[2]])
-            .collect(),
-    })
+    Some(TriangleMesh::from_f32(&mesh.positions, &mesh.indices))
 }
 
 /// The scan has five holes in its base (Stanford's own description): 223 open edges, so no

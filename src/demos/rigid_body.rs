@@ -183,7 +183,10 @@ impl RigidBodyDemo {
     pub fn new() -> Self {
         let mut demo = Self {
             subject: Subject::Mesh,
-            subject_mesh: triangle_mesh(&MeshData::bunny()),
+            subject_mesh: {
+                let bunny = MeshData::bunny();
+                TriangleMesh::from_f32(&bunny.positions, &bunny.indices)
+            },
             mass: Err(String::new()),
             preset: Preset::IntermediateAxis,
             shown: [true; 5],
@@ -342,22 +345,6 @@ impl RigidBodyDemo {
         self.impulses.clear();
         self.timeline.time_secs = 0.0;
         self.restart();
-    }
-}
-
-/// The solid of a render mesh, in f64.
-fn triangle_mesh(mesh: &MeshData) -> TriangleMesh {
-    TriangleMesh {
-        positions: mesh
-            .positions
-            .iter()
-            .map(|&p| Vec3::from(p).as_dvec3())
-            .collect(),
-        triangles: mesh
-            .indices
-            .chunks_exact(3)
-            .map(|t| [t[0], t[1], t[2]])
-            .collect(),
     }
 }
 
@@ -746,7 +733,7 @@ impl Demo for RigidBodyDemo {
     }
 
     fn open_mesh(&mut self, mesh: &MeshData) {
-        self.subject_mesh = triangle_mesh(mesh);
+        self.subject_mesh = TriangleMesh::from_f32(&mesh.positions, &mesh.indices);
         if self.subject == Subject::Mesh {
             self.rebuild();
         }

@@ -23,6 +23,21 @@ pub struct TriangleMesh {
 }
 
 impl TriangleMesh {
+    /// The solid of a render mesh's f32 `positions` and flat triangle `indices` (three per
+    /// triangle, as `MeshData` holds them), in f64.
+    pub fn from_f32(positions: &[[f32; 3]], indices: &[u32]) -> Self {
+        Self {
+            positions: positions
+                .iter()
+                .map(|&[x, y, z]| DVec3::new(f64::from(x), f64::from(y), f64::from(z)))
+                .collect(),
+            triangles: indices
+                .chunks_exact(3)
+                .map(|t| [t[0], t[1], t[2]])
+                .collect(),
+        }
+    }
+
     /// An axis-aligned box centred at `center` with half-extents `half`.
     pub fn cuboid(center: DVec3, half: DVec3) -> Self {
         let positions = (0..8u32)
