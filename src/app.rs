@@ -25,6 +25,8 @@ pub struct StartOptions {
     pub files: Vec<crate::shell::Intended>,
     /// Multisampling of the 3D view (`--msaa`).
     pub msaa: crate::render::Msaa,
+    /// Language, stage mode and UI scale (`--lang`, `--stage`, `--scale`).
+    pub look: crate::shell::Look,
 }
 
 /// Why the window could not run.
@@ -129,6 +131,7 @@ impl State {
         };
         surface.configure(&gpu.device, &config);
         let mut viewer = Viewer::new(&gpu, format, options.msaa);
+        viewer.set_look(options.look);
         if let Some(id) = &options.demo {
             viewer.select(id).map_err(AppError::Setup)?;
         }

@@ -131,12 +131,30 @@ impl Headless {
 
     /// Renders one frame, advancing the demo by `dt_secs`.
     pub fn frame(&mut self, dt_secs: f32) -> FrameOutput {
+        let input = self.input(self.target.size(), dt_secs);
+        self.viewer.frame(&self.gpu, input, self.target.view())
+    }
+
+    /// Lays out one frame for a window of `size` pixels (any size: nothing is rendered) and
+    /// returns where its panels, plots, tables and headlines went; queued keys act in it.
+    /// [`Viewer::readout_visibility`] then tells which readouts were fully visible.
+    pub fn lay_out(&mut self, size: [u32; 2]) -> Vec<crate::ui::placed::Placed> {
+        let input = self.input(size, 0.0);
+        self.viewer.lay_out_only(&self.gpu, input);
+        self.viewer.placed().to_vec()
+    }
+
+    /// This frame's input for a window of `size` pixels: the queued events, the clock.
+    fn input(&mut self, size: [u32; 2], dt_secs: f32) -> FrameInput {
         self.time_secs += f64::from(dt_secs);
-        let [w, h] = self.target.size();
+        let [w, h] = size;
+        // In points, as egui-winit gives it: pixels over the UI scale now in use (egui rescales
+        // it itself in the frame where the scale changes).
+        let zoom = self.viewer.egui_ctx().zoom_factor();
         let raw = egui::RawInput {
             screen_rect: Some(egui::Rect::from_min_size(
                 egui::Pos2::ZERO,
-                egui::vec2(w as f32, h as f32),
+                egui::vec2(w as f32, h as f32) / zoom,
             )),
             time: Some(self.time_secs),
             predicted_dt: dt_secs,
@@ -145,12 +163,11 @@ impl Headless {
             events: std::mem::take(&mut self.pending),
             ..Default::default()
         };
-        let input = FrameInput {
+        FrameInput {
             raw,
             dt_secs,
-            size_px: [w, h],
-        };
-        self.viewer.frame(&self.gpu, input, self.target.view())
+            size_px: size,
+        }
     }
 
     /// Waits for the GPU to finish the frames submitted so far.

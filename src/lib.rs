@@ -14,4 +14,5 @@ pub mod physics;
 pub mod render;
 pub mod rotation;
 pub mod shell;
+pub mod text;
 pub mod ui;

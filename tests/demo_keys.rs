@@ -73,12 +73,12 @@ fn every_demo_takes_exactly_the_keys_it_declares() {
 fn expected_tables() -> [String; 2] {
     let mut shell = String::from("| key | does |\n|---|---|\n");
     for (key, what) in KEYS {
-        shell += &format!("| {key} | {what} |\n");
+        shell += &format!("| {} | {} |\n", key.en, what.en);
     }
     let mut out = String::from("| demo | keys | does |\n|---|---|---|\n");
     for entry in REGISTRY {
         for k in (entry.build)().keys() {
-            out += &format!("| `{}` | {} | {} |\n", entry.id, k.names(), k.does);
+            out += &format!("| `{}` | {} | {} |\n", entry.id, k.names(), k.does.en);
         }
     }
     [shell, out]

@@ -32,6 +32,27 @@ pub struct ViewerArgs {
     /// llvmpipe, 4 on a GPU). The status line shows what is in use.
     #[arg(long, value_name = "1|4", value_parser = parse_msaa)]
     pub msaa: Option<kaiten::render::Msaa>,
+    /// Language of everything on screen: ja or en (default: from LC_ALL, LC_MESSAGES or LANG;
+    /// F2 switches in the window).
+    #[arg(long, value_name = "ja|en", value_parser = kaiten::text::Lang::parse)]
+    pub lang: Option<kaiten::text::Lang>,
+    /// Stage mode: the UI scale follows the window, body text 20 px and headline figures 32 px
+    /// at 1920x1080 (F3 switches in the window).
+    #[arg(long)]
+    pub stage: bool,
+    /// UI scale outside stage mode, 0.5 to 4 (Ctrl+= and Ctrl+- change it in the window).
+    #[arg(long, value_name = "FACTOR", value_parser = parse_scale)]
+    pub scale: Option<f32>,
+}
+
+/// Parses `--scale`: a factor from 0.5 to 4.
+fn parse_scale(s: &str) -> Result<f32, String> {
+    match s.trim().parse::<f32>() {
+        Ok(f) if (0.5..=4.0).contains(&f) => Ok(f),
+        _ => Err(format!(
+            "--scale {s:?}: expected a factor from 0.5 to 4, e.g. 1.5"
+        )),
+    }
 }
 
 /// Parses `--msaa 1` or `--msaa 4`.
@@ -56,6 +77,16 @@ impl ViewerArgs {
             });
         }
         files
+    }
+
+    /// How the viewer looks: language, stage mode and UI scale from the flags, the language
+    /// from the locale when no flag gives it.
+    pub fn look(&self) -> kaiten::shell::Look {
+        kaiten::shell::Look {
+            lang: self.lang.unwrap_or_else(kaiten::text::Lang::from_env),
+            stage: self.stage,
+            ui_scale: self.scale.unwrap_or(1.0),
+        }
     }
 }
 
@@ -83,6 +114,7 @@ pub fn no_subcommand(demo: Option<String>, viewer: ViewerArgs) -> anyhow::Result
         demo,
         files: viewer.files(),
         msaa: viewer.msaa.unwrap_or_default(),
+        look: viewer.look(),
     })?;
     Ok(ExitCode::SUCCESS)
 }

@@ -100,6 +100,7 @@ pub fn run(args: Args) -> anyhow::Result<ExitCode> {
         ),
     };
     let mut headless = Headless::with_msaa(args.size, args.viewer.msaa.unwrap_or_default())?;
+    headless.viewer().set_look(args.viewer.look());
     let files = args.viewer.files();
     if !files.is_empty() {
         headless.open_as(&files)?;
@@ -139,13 +140,22 @@ pub fn run(args: Args) -> anyhow::Result<ExitCode> {
     Ok(ExitCode::SUCCESS)
 }
 
-/// The readouts of the demo on show: `{"demo", "time_secs", "readouts": [...]}`.
+/// The readouts of the demo on show: `{"demo", "time_secs", "readouts": [...]}`, each with
+/// `visible`: fully inside the window in the last frame, not scrolled away or covered.
 fn readouts_json(headless: &mut Headless, id: &str, time_secs: f32) -> serde_json::Value {
-    let readouts: Vec<_> = headless
-        .viewer()
+    let viewer = headless.viewer();
+    let readouts: Vec<_> = viewer
         .readouts()
         .iter()
-        .map(|r| r.to_json())
+        .map(|r| {
+            let mut json = r.to_json();
+            json["visible"] = viewer
+                .readout_visibility()
+                .iter()
+                .any(|s| s.id == r.id && s.visible)
+                .into();
+            json
+        })
         .collect();
     serde_json::json!({ "demo": id, "time_secs": time_secs, "readouts": readouts })
 }

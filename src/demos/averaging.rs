@@ -22,6 +22,13 @@ use crate::ui::palette::{self, EXPMAP_WHITE};
 use crate::ui::plane::Plane;
 use glam::{DQuat, DVec2, DVec3, Mat4, Vec3};
 
+crate::text::table! {
+    /// The `averaging` demo's strings (crate::text).
+    pub(crate) TEXT: Strings {
+        key_next_preset: "next preset", "次のプリセット";
+    }
+}
+
 /// Radius of the sphere the nose dots sit on.
 const NOSE_RADIUS: f32 = 1.35;
 /// Where the key ghosts stand around the middle bunny.
@@ -323,7 +330,7 @@ impl Demo for Averaging {
     }
 
     fn keys(&self) -> &'static [DemoKey] {
-        const KEYS: &[DemoKey] = &[DemoKey::new(&[egui::Key::P], "next preset")];
+        const KEYS: &[DemoKey] = &[DemoKey::new(&[egui::Key::P], TEXT.key_next_preset)];
         KEYS
     }
 

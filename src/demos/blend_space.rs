@@ -34,6 +34,14 @@ use egui::{Color32, Pos2, Stroke, vec2};
 use glam::{DQuat, DVec2, Vec2, Vec3};
 use std::f64::consts::TAU;
 
+crate::text::table! {
+    /// The `blend-space` demo's strings (crate::text).
+    pub(crate) TEXT: Strings {
+        key_turning: "the turning pair", "旋回するペア";
+        key_path: "move the blend point along a path", "ブレンド点を経路に沿って動かす";
+    }
+}
+
 /// The pose-blend methods the white character can use (the naive one is the red baseline).
 const METHODS: [PoseBlend; 3] = [PoseBlend::Nlerp, PoseBlend::LogSpace, PoseBlend::Karcher];
 /// Least time between two recomputations of the cycle readouts while the weights change.
@@ -711,8 +719,8 @@ impl Demo for BlendSpaceDemo {
 
     fn keys(&self) -> &'static [DemoKey] {
         const KEYS: &[DemoKey] = &[
-            DemoKey::new(&[egui::Key::T], "the turning pair"),
-            DemoKey::new(&[egui::Key::P], "move the blend point along a path"),
+            DemoKey::new(&[egui::Key::T], TEXT.key_turning),
+            DemoKey::new(&[egui::Key::P], TEXT.key_path),
         ];
         KEYS
     }

@@ -19,6 +19,12 @@ use crate::ui::palette::{self, EULER_RED, EXPMAP_WHITE};
 use egui_plot::{Line, Plot, PlotPoints, Points};
 use glam::{DQuat, DVec3, Vec3};
 
+crate::text::table! {
+    /// The `composition` demo's strings (crate::text).
+    pub(crate) TEXT: Strings {
+    }
+}
+
 /// Horizontal distance between the three bunnies.
 const SPACING: f32 = 2.4;
 /// Samples of the error plot.

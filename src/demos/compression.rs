@@ -24,6 +24,12 @@ use crate::ui::{Readout, Timeline, Track, TrackComparison};
 use egui_plot::{HoverPosition, Legend, Line, MarkerShape, Plot, PlotPoints, Points, Text};
 use std::sync::Arc;
 
+crate::text::table! {
+    /// The `compression` demo's strings (crate::text).
+    pub(crate) TEXT: Strings {
+    }
+}
+
 /// The compression spaces, in slot order after the original.
 pub const SPACES: [Space; 3] = [Space::EulerUnwrapped, Space::Expmap, Space::Quat];
 

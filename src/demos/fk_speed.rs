@@ -32,6 +32,17 @@ use std::collections::VecDeque;
 use std::sync::Arc;
 use std::time::Instant;
 
+crate::text::table! {
+    /// The `fk-speed` demo's strings (crate::text).
+    pub(crate) TEXT: Strings {
+        key_run: "run the benchmark", "ベンチマークを実行";
+        key_crowd: "crowd on / off", "群衆 オン / オフ";
+        key_layout: "crowd layout", "群衆のデータ配置";
+        key_threads: "crowd threads", "群衆のスレッド数";
+        key_count: "fewer / more characters", "キャラクターを減らす / 増やす";
+    }
+}
+
 /// Linear RGBA of each layout (Mat4, Vec3+Quat, SoA), in the 3D view and the charts.
 pub use crate::ui::palette::LAYOUT_COLORS;
 
@@ -658,13 +669,13 @@ impl Demo for FkSpeed {
 
     fn keys(&self) -> &'static [DemoKey] {
         const KEYS: &[DemoKey] = &[
-            DemoKey::new(&[egui::Key::R], "run the benchmark"),
-            DemoKey::new(&[egui::Key::C], "crowd on / off"),
-            DemoKey::new(&[egui::Key::L], "crowd layout"),
-            DemoKey::new(&[egui::Key::T], "crowd threads"),
+            DemoKey::new(&[egui::Key::R], TEXT.key_run),
+            DemoKey::new(&[egui::Key::C], TEXT.key_crowd),
+            DemoKey::new(&[egui::Key::L], TEXT.key_layout),
+            DemoKey::new(&[egui::Key::T], TEXT.key_threads),
             DemoKey::new(
                 &[egui::Key::OpenBracket, egui::Key::CloseBracket],
-                "fewer / more characters",
+                TEXT.key_count,
             ),
         ];
         KEYS

@@ -28,6 +28,19 @@ use egui_plot::{Line, Plot, PlotPoints, Points};
 use glam::{DVec3, Mat4, Quat, Vec3};
 use std::collections::VecDeque;
 
+crate::text::table! {
+    /// The `ik` demo's strings (crate::text).
+    pub(crate) TEXT: Strings {
+        key_x: "nudge the handle along x", "ハンドルを x 方向に動かす";
+        key_y: "nudge the handle along y", "ハンドルを y 方向に動かす";
+        key_z: "nudge the handle along z", "ハンドルを z 方向に動かす";
+        key_next_handle: "next handle", "次のハンドル";
+        key_trap: "start in the gimbal trap", "ジンバルロックの罠から開始";
+        key_reset: "back to the clip's frame, targets reset", "クリップのフレームに戻し、ターゲットをリセット";
+        key_blue: "blue: incremental q·exp(δ)", "青: 逐次更新 q·exp(δ)";
+    }
+}
+
 /// The solvers, in drawing order (a later skeleton covers an earlier one where they coincide,
 /// so white lies on top and red shows where Euler went elsewhere).
 const LANES: [(Param, &str, [f32; 4]); 3] = [
@@ -558,13 +571,13 @@ impl Demo for IkDemo {
 
     fn keys(&self) -> &'static [DemoKey] {
         const KEYS: &[DemoKey] = &[
-            DemoKey::new(&[egui::Key::J, egui::Key::L], "nudge the handle along x"),
-            DemoKey::new(&[egui::Key::K, egui::Key::I], "nudge the handle along y"),
-            DemoKey::new(&[egui::Key::U, egui::Key::O], "nudge the handle along z"),
-            DemoKey::new(&[egui::Key::N], "next handle"),
-            DemoKey::new(&[egui::Key::T], "start in the gimbal trap"),
-            DemoKey::new(&[egui::Key::R], "back to the clip's frame, targets reset"),
-            DemoKey::new(&[egui::Key::B], "blue: incremental q·exp(δ)"),
+            DemoKey::new(&[egui::Key::J, egui::Key::L], TEXT.key_x),
+            DemoKey::new(&[egui::Key::K, egui::Key::I], TEXT.key_y),
+            DemoKey::new(&[egui::Key::U, egui::Key::O], TEXT.key_z),
+            DemoKey::new(&[egui::Key::N], TEXT.key_next_handle),
+            DemoKey::new(&[egui::Key::T], TEXT.key_trap),
+            DemoKey::new(&[egui::Key::R], TEXT.key_reset),
+            DemoKey::new(&[egui::Key::B], TEXT.key_blue),
         ];
         KEYS
     }

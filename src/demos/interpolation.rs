@@ -23,6 +23,12 @@ use crate::ui::{Readout, Timeline};
 use egui_plot::{Line, Plot, PlotPoints, VLine};
 use glam::{DQuat, DVec3, Vec3};
 
+crate::text::table! {
+    /// The `interpolation` demo's strings (crate::text).
+    pub(crate) TEXT: Strings {
+    }
+}
+
 /// Length of one pass from key A to key B.
 const PASS_SECS: f32 = 3.0;
 /// Radius of the sphere the nose paths are drawn on (outside the unit bunny).

@@ -25,6 +25,7 @@ use crate::mesh::MeshData;
 use crate::mocap::Motion;
 use crate::render::{DrawData, MeshKind, Ray};
 use crate::rotation::EulerConvention;
+use crate::text::Tr;
 use crate::ui::{Readout, Representation, Timeline};
 use glam::{DQuat, DVec3, Mat4, Vec3};
 
@@ -86,12 +87,12 @@ pub struct DemoKey {
     /// The keys, e.g. `[J, L]` for a pair that nudges left and right.
     pub keys: &'static [egui::Key],
     /// What they do, in a few words.
-    pub does: &'static str,
+    pub does: Tr,
 }
 
 impl DemoKey {
     /// `keys` do `does`.
-    pub const fn new(keys: &'static [egui::Key], does: &'static str) -> Self {
+    pub const fn new(keys: &'static [egui::Key], does: Tr) -> Self {
         Self { keys, does }
     }
 
@@ -204,76 +205,95 @@ pub struct Entry {
     /// Short kebab-case id (`--demo`, snapshot file names).
     pub id: &'static str,
     /// Title for the sidebar.
-    pub title: &'static str,
+    pub title: Tr,
     /// Builds the demo.
     pub build: fn() -> Box<dyn Demo>,
+}
+
+crate::text::table! {
+    /// The demos' titles (the sidebar, F1, the window title).
+    pub TEXT: Strings {
+        quiz: "Quiz: guess the rotation", "クイズ: この回転は？";
+        playground: "Playground: every representation", "プレイグラウンド: すべての表現";
+        orientation: "Orientation vs rotation", "姿勢と回転";
+        interpolation: "Interpolation", "補間";
+        composition: "Composition by addition", "加算による合成";
+        averaging: "Blending N orientations", "N 個の姿勢のブレンド";
+        fk_speed: "FK speed: 16 vs 7 floats", "順運動学 (FK) の速度: float 16 個 対 7 個";
+        ik: "Jacobian IK: Euler vs expmap", "ヤコビアン IK: オイラー角 対 expmap";
+        blend_space: "Blend space: sequences on a plane", "ブレンドスペース: 平面上のシーケンス";
+        smoothing: "Smoothing: Euler vs expmap", "平滑化: オイラー角 対 expmap";
+        compression: "PCA compression", "主成分分析 (PCA) による圧縮";
+        rigid_body: "Rigid body: the flip", "剛体: 反転";
+        motion: "Motion viewer", "モーションビューア";
+    }
 }
 
 /// Every demo, in the talk's order.
 pub const REGISTRY: &[Entry] = &[
     Entry {
         id: "quiz",
-        title: "Quiz: guess the rotation",
+        title: TEXT.quiz,
         build: || Box::new(quiz::Quiz::new()),
     },
     Entry {
         id: "playground",
-        title: "Playground: every representation",
+        title: TEXT.playground,
         build: || Box::new(playground::Playground::new()),
     },
     Entry {
         id: "orientation",
-        title: "Orientation vs rotation",
+        title: TEXT.orientation,
         build: || Box::new(orientation::OrientationDemo::new()),
     },
     Entry {
         id: "interpolation",
-        title: "Interpolation",
+        title: TEXT.interpolation,
         build: || Box::new(interpolation::Interpolation::new()),
     },
     Entry {
         id: "composition",
-        title: "Composition by addition",
+        title: TEXT.composition,
         build: || Box::new(composition::Composition::new()),
     },
     Entry {
         id: "averaging",
-        title: "Blending N orientations",
+        title: TEXT.averaging,
         build: || Box::new(averaging::Averaging::new()),
     },
     Entry {
         id: "fk-speed",
-        title: "FK speed: 16 vs 7 floats",
+        title: TEXT.fk_speed,
         build: || Box::new(fk_speed::FkSpeed::new()),
     },
     Entry {
         id: "ik",
-        title: "Jacobian IK: Euler vs expmap",
+        title: TEXT.ik,
         build: || Box::new(ik::IkDemo::new()),
     },
     Entry {
         id: "blend-space",
-        title: "Blend space: sequences on a plane",
+        title: TEXT.blend_space,
         build: || Box::new(blend_space::BlendSpaceDemo::new()),
     },
     Entry {
         id: "smoothing",
-        title: "Smoothing: Euler vs expmap",
+        title: TEXT.smoothing,
         build: || Box::new(smoothing::SmoothingDemo::new()),
     },
     Entry {
         id: "compression",
-        title: "PCA compression",
+        title: TEXT.compression,
         build: || Box::new(compression::CompressionDemo::new()),
     },
     Entry {
         id: "rigid-body",
-        title: "Rigid body: the flip",
+        title: TEXT.rigid_body,
         build: || Box::new(rigid_body::RigidBodyDemo::new()),
     },
     Entry {
         id: "motion",
-        title: "Motion viewer",
+        title: TEXT.motion,
         build: || Box::new(motion::MotionViewer::new()),
     },
 ];

@@ -11,6 +11,12 @@ use crate::ui::palette::{EXPMAP_WHITE, JOINT_RADIUS_FACTOR};
 use crate::ui::{FCurvePanel, Readout, Timeline};
 use glam::{DQuat, Vec3};
 
+crate::text::table! {
+    /// The `motion` demo's strings (crate::text).
+    pub(crate) TEXT: Strings {
+    }
+}
+
 /// A built-in clip: its name and constructor.
 type BuiltIn = (&'static str, fn() -> Motion);
 

@@ -20,6 +20,13 @@ use crate::ui::{FCurvePanel, Readout, Timeline};
 use egui_plot::{Plot, PlotPoint};
 use glam::{DQuat, DVec3, Vec3};
 
+crate::text::table! {
+    /// The `orientation` demo's strings (crate::text).
+    pub(crate) TEXT: Strings {
+        key_next_pair: "next pair of angles", "次の角度の組";
+    }
+}
+
 /// Length of the spin.
 const PERIOD_SECS: f64 = 6.0;
 /// Samples per second of the curves.
@@ -389,7 +396,7 @@ impl Demo for OrientationDemo {
     }
 
     fn keys(&self) -> &'static [DemoKey] {
-        const KEYS: &[DemoKey] = &[DemoKey::new(&[egui::Key::P], "next pair of angles")];
+        const KEYS: &[DemoKey] = &[DemoKey::new(&[egui::Key::P], TEXT.key_next_pair)];
         KEYS
     }
 

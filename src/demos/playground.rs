@@ -20,6 +20,15 @@ use glam::{DMat3, DQuat, DVec3};
 use std::hint::black_box;
 use std::time::Instant;
 
+crate::text::table! {
+    /// The `playground` demo's strings (crate::text).
+    pub(crate) TEXT: Strings {
+        key_gimbal: "middle angle to gimbal lock", "中間の角度をジンバルロックへ";
+        key_wiggle: "wiggle slider 1 then 3", "スライダー 1、次に 3 を揺らす";
+        key_table: "trade-off table", "トレードオフ表";
+    }
+}
+
 /// The convention the playground opens in.
 const XYZ: EulerConvention = EulerConvention::intrinsic([Axis::X, Axis::Y, Axis::Z]);
 /// Below this angle (degrees) between the axes of sliders 1 and 3 the lock indicator lights:
@@ -549,9 +558,9 @@ impl Demo for Playground {
 
     fn keys(&self) -> &'static [DemoKey] {
         const KEYS: &[DemoKey] = &[
-            DemoKey::new(&[egui::Key::G], "middle angle to gimbal lock"),
-            DemoKey::new(&[egui::Key::W], "wiggle slider 1 then 3"),
-            DemoKey::new(&[egui::Key::T], "trade-off table"),
+            DemoKey::new(&[egui::Key::G], TEXT.key_gimbal),
+            DemoKey::new(&[egui::Key::W], TEXT.key_wiggle),
+            DemoKey::new(&[egui::Key::T], TEXT.key_table),
         ];
         KEYS
     }

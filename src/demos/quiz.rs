@@ -17,6 +17,14 @@ use crate::ui::{FCurvePanel, Readout, Timeline};
 use glam::{DQuat, DVec3};
 use std::f64::consts::TAU;
 
+crate::text::table! {
+    /// The `quiz` demo's strings (crate::text).
+    pub(crate) TEXT: Strings {
+        key_reveal: "reveal / hide the 3D view", "3D ビューを表示 / 隠す";
+        key_next_motion: "next motion", "次のモーション";
+    }
+}
+
 /// Length of every quiz motion.
 pub const PERIOD_SECS: f64 = 6.0;
 /// Samples per second of the F-curves.
@@ -208,8 +216,8 @@ impl Demo for Quiz {
 
     fn keys(&self) -> &'static [DemoKey] {
         const KEYS: &[DemoKey] = &[
-            DemoKey::new(&[egui::Key::V], "reveal / hide the 3D view"),
-            DemoKey::new(&[egui::Key::M], "next motion"),
+            DemoKey::new(&[egui::Key::V], TEXT.key_reveal),
+            DemoKey::new(&[egui::Key::M], TEXT.key_next_motion),
         ];
         KEYS
     }

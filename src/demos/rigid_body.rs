@@ -26,6 +26,15 @@ use crate::ui::{Readout, Timeline};
 use egui_plot::{Legend, Line, Plot, PlotPoints, VLine};
 use glam::{DMat3, DQuat, DVec3, Mat4, Quat, Vec3};
 
+crate::text::table! {
+    /// The `rigid-body` demo's strings (crate::text).
+    pub(crate) TEXT: Strings {
+        key_next_preset: "next preset", "次のプリセット";
+        key_body: "bunny or T-handle", "バニーまたは T 字ハンドル";
+        key_restart: "restart", "やり直し";
+    }
+}
+
 /// Fixed simulation step (the dt = 1/120 s).
 pub const DT_SECS: f64 = 1.0 / 120.0;
 /// RK4 steps of the reference solution per simulation step (it runs at dt/16).
@@ -655,9 +664,9 @@ impl Demo for RigidBodyDemo {
 
     fn keys(&self) -> &'static [DemoKey] {
         const KEYS: &[DemoKey] = &[
-            DemoKey::new(&[egui::Key::P], "next preset"),
-            DemoKey::new(&[egui::Key::T], "bunny or T-handle"),
-            DemoKey::new(&[egui::Key::R], "restart"),
+            DemoKey::new(&[egui::Key::P], TEXT.key_next_preset),
+            DemoKey::new(&[egui::Key::T], TEXT.key_body),
+            DemoKey::new(&[egui::Key::R], TEXT.key_restart),
         ];
         KEYS
     }

@@ -26,6 +26,12 @@ use crate::ui::worker::Worker;
 use crate::ui::{Readout, Timeline, Track, TrackComparison};
 use std::sync::Arc;
 
+crate::text::table! {
+    /// The `smoothing` demo's strings (crate::text).
+    pub(crate) TEXT: Strings {
+    }
+}
+
 /// What the presenter sets.
 #[derive(Clone, Copy, Debug, PartialEq)]
 pub struct SmoothingSettings {

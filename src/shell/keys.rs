@@ -2,25 +2,27 @@
 //! ([`crate::demos::Demo::key`]).
 
 use super::Viewer;
+use super::text::TEXT as T;
+use crate::text::Tr;
 use egui::Key;
 
 /// The shell's own keys, the same in every demo (each demo's own come from
-/// [`Demo::keys`]); the help overlay and README's key table show them.
-pub const KEYS: &[(&str, &str)] = &[
-    ("Left Right / PageUp PageDown", "previous / next demo"),
-    ("1 - 9", "jump to demo"),
-    ("Space", "play / pause"),
-    ("E", "curves: Euler, expmap, both"),
-    ("H", "hide panels (clean 3D view)"),
-    ("F", "frame the subject"),
-    ("F11", "fullscreen"),
-    ("Ctrl+= / Ctrl+-", "UI scale"),
-    ("S", "save a PNG of the window"),
-    ("F1 or ?", "this help"),
-    (
-        "mouse",
-        "left-drag orbit, wheel zoom, right/middle-drag pan, click picks a joint",
-    ),
+/// [`Demo::keys`]): (key names, what they do). The help overlay and README's key table show
+/// them.
+pub const KEYS: &[(Tr, Tr)] = &[
+    (T.name_prev_next, T.key_prev_next),
+    (T.name_jump, T.key_jump),
+    (Tr::new("Space", "Space"), T.key_play),
+    (Tr::new("E", "E"), T.key_curves),
+    (Tr::new("H", "H"), T.key_hide),
+    (Tr::new("F", "F"), T.key_frame),
+    (Tr::new("F2", "F2"), T.key_language),
+    (Tr::new("F3", "F3"), T.key_stage),
+    (Tr::new("F11", "F11"), T.key_fullscreen),
+    (T.name_scale, T.key_scale),
+    (Tr::new("S", "S"), T.key_save),
+    (T.name_help, T.key_help),
+    (T.name_mouse, T.key_mouse),
 ];
 
 /// The keys the shell takes before a demo sees them ([`KEYS`] as `egui::Key`s, with the digits
@@ -35,6 +37,8 @@ pub const SHELL_KEYS: &[Key] = &[
     Key::H,
     Key::F,
     Key::F1,
+    Key::F2,
+    Key::F3,
     Key::F11,
     Key::Escape,
     Key::S,
@@ -104,6 +108,8 @@ impl Viewer {
             Key::H => self.panels_hidden = !self.panels_hidden,
             Key::F => self.needs_framing[self.current] = true,
             Key::F1 => self.help = !self.help,
+            Key::F2 => self.lang = self.lang.next(),
+            Key::F3 => self.stage = !self.stage,
             Key::Escape => self.help = false,
             Key::F11 => self.keys_out.toggle_fullscreen = true,
             Key::S => self.keys_out.save_png = true,

@@ -19,12 +19,16 @@ use crate::mesh;
 mod keys;
 mod layout;
 mod open;
+mod text;
 mod view;
 
 pub use keys::{DIGITS, KEYS, SHELL_KEYS, is_shell_key};
 pub use open::{Intended, OpenError};
+pub use text::TEXT;
 
 use crate::render::{DrawData, Gpu, Msaa, OrbitCamera, Renderers};
+use crate::text::Lang;
+use crate::ui::placed::{self, Placed};
 use glam::Vec3;
 use std::time::Instant;
 
@@ -105,6 +109,47 @@ pub struct Viewer {
     stats: Stats,
     adapter: String,
     keys_out: FrameOutput,
+    /// The language everything is drawn in (key F2, `--lang`).
+    lang: Lang,
+    /// Stage mode: the UI scale follows the window (key F3, `--stage`, [`stage_zoom`]).
+    stage: bool,
+    /// Whether the last frame was in stage mode (to restore the UI scale when it ends).
+    was_stage: bool,
+    /// The UI scale outside stage mode (Ctrl+= / Ctrl+-, `--scale`).
+    ui_scale: f32,
+    /// The readouts shown in the last frame, where, and whether fully visible.
+    visibility: Vec<crate::ui::readouts::Shown>,
+    /// Where the last frame laid out its panels, plots, tables and headlines.
+    placed: Vec<Placed>,
+}
+
+/// How the viewer looks: what `--lang`, `--stage` and `--scale` set, and the settings file
+/// keeps.
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub struct Look {
+    /// The language of everything on screen.
+    pub lang: Lang,
+    /// Stage mode ([`stage_zoom`]).
+    pub stage: bool,
+    /// The UI scale outside stage mode.
+    pub ui_scale: f32,
+}
+
+impl Default for Look {
+    fn default() -> Self {
+        Self {
+            lang: Lang::En,
+            stage: false,
+            ui_scale: 1.0,
+        }
+    }
+}
+
+/// The UI scale of stage mode for a window of `w`×`h` points at scale 1: 1.6 at 1920×1080
+/// (body text 13 pt → 20.8 px, headlines 20 pt → 32 px), in proportion to the window's
+/// smaller side ratio, never below 1.
+pub fn stage_zoom(w: f32, h: f32) -> f32 {
+    (1.6 * (w / 1920.0).min(h / 1080.0)).max(1.0)
 }
 
 impl Viewer {
@@ -113,6 +158,7 @@ impl Viewer {
     pub fn new(gpu: &Gpu, target_format: wgpu::TextureFormat, msaa: Msaa) -> Self {
         let ctx = egui::Context::default();
         ctx.set_visuals(egui::Visuals::dark());
+        crate::ui::fonts::install(&ctx);
         let egui_renderer = egui_wgpu::Renderer::new(
             &gpu.device,
             target_format,
@@ -139,7 +185,65 @@ impl Viewer {
             stats: Stats::default(),
             adapter,
             keys_out: FrameOutput::default(),
+            lang: Lang::En,
+            stage: false,
+            was_stage: false,
+            ui_scale: 1.0,
+            visibility: Vec::new(),
+            placed: Vec::new(),
         }
+    }
+
+    /// Language, stage mode and UI scale as they are now (F2, F3 and Ctrl+= change them).
+    pub fn look(&self) -> Look {
+        Look {
+            lang: self.lang,
+            stage: self.stage,
+            ui_scale: self.ui_scale,
+        }
+    }
+
+    /// Draws from the next frame on in `look` (the UI scale clamped to 0.5..=4).
+    pub fn set_look(&mut self, look: Look) {
+        self.lang = look.lang;
+        self.stage = look.stage;
+        self.ui_scale = look.ui_scale.clamp(0.5, 4.0);
+        if !self.stage {
+            self.ctx.set_zoom_factor(self.ui_scale);
+        }
+    }
+
+    /// Per readout shown in the last frame, its id and whether it was fully visible (inside
+    /// the window, not scrolled away or covered).
+    pub fn readout_visibility(&self) -> &[crate::ui::readouts::Shown] {
+        &self.visibility
+    }
+
+    /// Where the last frame laid out its panels, plots, tables and headline readouts
+    /// ([`placed::problems`] finds overlaps in them).
+    pub fn placed(&self) -> &[Placed] {
+        &self.placed
+    }
+
+    /// Stage mode's UI scale for this frame, or the user's scale when it ends.
+    fn apply_scale(&mut self, raw: &egui::RawInput, size_px: [u32; 2]) {
+        let zoom = self.ctx.zoom_factor();
+        self.ctx.options_mut(|o| o.zoom_with_keyboard = !self.stage);
+        if self.stage {
+            if !self.was_stage {
+                self.ui_scale = zoom;
+            }
+            let native = raw.viewport().native_pixels_per_point.unwrap_or(1.0);
+            let z = stage_zoom(size_px[0] as f32 / native, size_px[1] as f32 / native);
+            if (z - zoom).abs() > 1e-4 {
+                self.ctx.set_zoom_factor(z);
+            }
+        } else if self.was_stage {
+            self.ctx.set_zoom_factor(self.ui_scale);
+        } else {
+            self.ui_scale = zoom;
+        }
+        self.was_stage = self.stage;
     }
 
     /// Switches to demo `id`; an unknown id is an error listing the known ones.
@@ -204,14 +308,10 @@ impl Viewer {
         target: &wgpu::TextureView,
     ) -> FrameOutput {
         let start = Instant::now();
-        self.keys_out = FrameOutput::default();
-        self.handle_keys(&input.raw.events);
-        // A stall (window dragged, machine busy) must not make the demos jump far ahead.
-        let dt = input.dt_secs.clamp(0.0, 0.25);
-        self.demos[self.current].update(dt);
-
+        let size_px = input.size_px;
+        let dt_secs = input.dt_secs;
+        let mut full = self.lay_out(input);
         let ctx = self.ctx.clone();
-        let mut full = ctx.run_ui(input.raw, |ui| self.ui(ui));
 
         let mut draw = DrawData::default();
         self.demos[self.current].scene(&mut draw, &self.shared);
@@ -262,7 +362,7 @@ impl Viewer {
             }
         }
         let screen = egui_wgpu::ScreenDescriptor {
-            size_in_pixels: input.size_px,
+            size_in_pixels: size_px,
             pixels_per_point: ppp,
         };
         let mut buffers = self.egui_renderer.update_buffers(
@@ -300,7 +400,7 @@ impl Viewer {
         let cpu_secs = start.elapsed().as_secs_f64();
         gpu.queue.submit(buffers);
 
-        self.stats.add(f64::from(input.dt_secs), cpu_secs);
+        self.stats.add(f64::from(dt_secs), cpu_secs);
         let close = full.viewport_output.values().any(|v| {
             v.commands
                 .iter()
@@ -312,6 +412,42 @@ impl Viewer {
             cpu_secs,
             ..std::mem::take(&mut self.keys_out)
         }
+    }
+
+    /// A frame's layout and nothing drawn: keys, the demo's update and egui's layout (what
+    /// [`Viewer::placed`] and [`Viewer::readout_visibility`] report), for the layout tests at
+    /// any window size. The textures egui made (new glyphs) are uploaded, so later frames have
+    /// them.
+    pub fn lay_out_only(&mut self, gpu: &Gpu, input: FrameInput) {
+        let mut full = self.lay_out(input);
+        for (id, deltas) in full.textures_delta.set.drain() {
+            for delta in deltas {
+                self.egui_renderer
+                    .update_texture(&gpu.device, &gpu.queue, id, &delta);
+            }
+        }
+        for id in full.textures_delta.free.drain() {
+            self.egui_renderer.free_texture(&id);
+        }
+    }
+
+    /// The first half of a frame: keys, the demo's update and egui's layout.
+    fn lay_out(&mut self, input: FrameInput) -> egui::FullOutput {
+        self.keys_out = FrameOutput::default();
+        self.handle_keys(&input.raw.events);
+        crate::text::set_lang(self.lang);
+        self.apply_scale(&input.raw, input.size_px);
+        // A stall (window dragged, machine busy) must not make the demos jump far ahead.
+        let dt = input.dt_secs.clamp(0.0, 0.25);
+        self.demos[self.current].update(dt);
+        let ctx = self.ctx.clone();
+        let full = ctx.run_ui(input.raw, |ui| {
+            // A pass egui discards and reruns must not leave its records behind.
+            placed::take(ui.ctx());
+            self.ui(ui);
+        });
+        self.placed = placed::take(&ctx);
+        full
     }
 
     /// The current demo's camera, framed on its content when asked (first show, F, new file).

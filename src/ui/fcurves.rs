@@ -13,6 +13,7 @@
 //! hands its tracks to it directly.
 
 use super::palette::{self, CURVE_COLORS};
+use super::widgets::TEXT;
 use crate::rotation::quat::angle_between;
 use crate::rotation::rotvec::unwrap_rotvecs;
 use crate::rotation::{EulerConvention, RotVec, unwrap_sequence};
@@ -44,9 +45,9 @@ impl Representation {
     /// Name for the UI.
     pub fn label(self) -> &'static str {
         match self {
-            Representation::Euler => "Euler",
-            Representation::Expmap => "expmap",
-            Representation::Both => "Euler + expmap",
+            Representation::Euler => TEXT.euler.get(),
+            Representation::Expmap => TEXT.expmap.get(),
+            Representation::Both => TEXT.euler_and_expmap.get(),
         }
     }
 
@@ -233,11 +234,30 @@ pub fn draw_series<'a>(
     }
 }
 
+/// The plot size of each of `cols` × `rows` cells filling what `ui` has left, each cell a
+/// one-line caption over its plot: net of egui's item spacing, so that the cells never spill
+/// into the next panel, at any UI scale (at least 16 points a side).
+pub fn plot_cell(ui: &egui::Ui, cols: usize, rows: usize) -> egui::Vec2 {
+    let spacing = ui.spacing().item_spacing;
+    let caption = ui.text_style_height(&egui::TextStyle::Body) + spacing.y;
+    let (cols, rows) = (cols.max(1) as f32, rows.max(1) as f32);
+    egui::vec2(
+        (ui.available_width() - spacing.x * (cols - 1.0)) / cols,
+        (ui.available_height() - spacing.y * (rows - 1.0)) / rows - caption,
+    )
+    .max(egui::Vec2::splat(16.0))
+}
+
+/// A plot's one-line caption: cut with an ellipsis where the cell is narrower than the text,
+/// which shows in full on hover.
+pub fn caption(ui: &mut egui::Ui, text: &str) {
+    ui.add(egui::Label::new(text).truncate());
+}
+
 /// The plots of `tracks` side by side, filling the space left (three curves each, coloured by
 /// axis, with a legend), and a playhead at `playhead_secs` if given.
 pub fn track_plots(ui: &mut egui::Ui, tracks: &[ParamTrack], playhead_secs: Option<f64>) {
-    let width = ui.available_width() / tracks.len().max(1) as f32;
-    let height = ui.available_height().max(80.0);
+    let cell = plot_cell(ui, tracks.len(), 1);
     ui.horizontal(|ui| {
         for track in tracks {
             let names = track.channels.names();
@@ -256,11 +276,13 @@ pub fn track_plots(ui: &mut egui::Ui, tracks: &[ParamTrack], playhead_secs: Opti
                     points: &points[k],
                 })
                 .collect();
-            ui.vertical(|ui| {
-                ui.set_width(width - 8.0);
-                ui.label(&track.title);
+            super::placed::scope(ui, format!("plot: {}", track.title), |ui| {
+                ui.set_width(cell.x);
+                caption(ui, &track.title);
                 Plot::new(track.title.as_str())
-                    .height(height - 24.0)
+                    .width(cell.x)
+                    .height(cell.y)
+                    .min_size(egui::Vec2::splat(16.0))
                     .legend(egui_plot::Legend::default())
                     .allow_scroll(false)
                     .show(ui, |plot| draw_series(plot, &series, 1.5, playhead_secs));
@@ -323,20 +345,24 @@ impl FCurvePanel {
         rotations: impl FnOnce() -> Vec<DQuat>,
         playhead_secs: f64,
     ) {
-        ui.horizontal(|ui| {
+        ui.horizontal_wrapped(|ui| {
             ui.strong(title);
             ui.separator();
             super::widgets::convention_picker(ui, "euler convention", &mut self.convention);
-            ui.checkbox(&mut self.unwrap, "unwrapped")
-                .on_hover_text("raw: each frame extracted on its own (orientation); unwrapped: continuous (rotation)");
-            ui.label(format!("showing {} (E)", representation.label()));
+            ui.checkbox(&mut self.unwrap, TEXT.unwrapped.get())
+                .on_hover_text(TEXT.unwrapped_hover.get());
+            ui.label(
+                TEXT.showing
+                    .fill(&[("representation", &representation.label())]),
+            );
         });
         let convention = self.convention;
         let curves = self.curves(key, dt_secs, rotations);
         if curves.gimbal_lock_samples > 0 && representation.shows_euler() {
             ui.colored_label(
                 palette::WARNING_AMBER,
-                format!("gimbal lock at {} samples", curves.gimbal_lock_samples),
+                TEXT.gimbal_lock_samples
+                    .fill(&[("n", &curves.gimbal_lock_samples)]),
             );
         }
         if let (Some(&t), true) = (
@@ -345,14 +371,16 @@ impl FCurvePanel {
         ) {
             ui.colored_label(
                 palette::WARNING_AMBER,
-                format!(
-                    "expmap: no continuous curve at {t:.2} s{} (near the identity after whole \
-                     turns, with a new axis)",
-                    match curves.expmap_breaks_secs.len() {
-                        1 => String::new(),
-                        n => format!(" and {} more", n - 1),
-                    }
-                ),
+                TEXT.expmap_break.fill(&[
+                    ("t", &format!("{t:.2}")),
+                    (
+                        "more",
+                        &match curves.expmap_breaks_secs.len() {
+                            1 => String::new(),
+                            n => TEXT.and_more.fill(&[("n", &(n - 1))]),
+                        },
+                    ),
+                ]),
             );
         }
         let samples = |values: &[DVec3]| -> Vec<(f64, [f64; 3])> {
@@ -366,14 +394,14 @@ impl FCurvePanel {
         let tracks: Vec<ParamTrack> = [
             representation.shows_euler().then(|| {
                 ParamTrack::new(
-                    "Euler angles (°)",
+                    TEXT.euler_angles_deg.get(),
                     Channels::Euler(convention),
                     samples(&curves.euler_deg),
                 )
             }),
             representation.shows_expmap().then(|| {
                 ParamTrack::new(
-                    "expmap: rotation vector (°)",
+                    TEXT.rotvec_deg.get(),
                     Channels::RotVec,
                     samples(&curves.rotvec_deg),
                 )

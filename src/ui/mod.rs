@@ -3,7 +3,9 @@
 //! 3D view is an egui image the shell places.
 
 pub mod fcurves;
+pub mod fonts;
 pub mod palette;
+pub mod placed;
 pub mod plane;
 pub mod readouts;
 pub mod timeline;

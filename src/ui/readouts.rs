@@ -5,7 +5,17 @@
 //! formatting rule for an audience lives here ([`Value::display`]): significant digits that mean
 //! something, integers for counts, yes/no for flags, never "-0".
 
+use crate::ui::placed;
 use serde_json::json;
+
+crate::text::table! {
+    /// The readout panel's own strings.
+    pub TEXT: Strings {
+        yes: "yes", "はい";
+        no: "no", "いいえ";
+        timing: "(timing)", "（計測値）";
+    }
+}
 
 /// What a readout holds.
 #[derive(Clone, Debug, PartialEq)]
@@ -80,7 +90,7 @@ impl Value {
                 with_unit(format_number(*value), unit)
             }
             Value::Count(n) => n.to_string(),
-            Value::Flag(b) => if *b { "yes" } else { "no" }.to_string(),
+            Value::Flag(b) => if *b { TEXT.yes } else { TEXT.no }.get().to_string(),
             Value::Text(t) => t.clone(),
         }
     }
@@ -128,6 +138,9 @@ pub struct Readout {
     pub label: String,
     /// The value.
     pub value: Value,
+    /// A headline readout (the figure the slide is about), in this colour (linear RGBA, from
+    /// the palette): shown first and large ([`show_headlines`]).
+    pub headline: Option<[f32; 4]>,
 }
 
 impl Readout {
@@ -171,10 +184,17 @@ impl Readout {
             id: id.into(),
             label: label.into(),
             value,
+            headline: None,
         }
     }
 
-    /// The JSON object of `kaiten shot --readouts`: id, label, value, unit, kind.
+    /// This readout as a headline in `color` (linear RGBA from the palette).
+    pub fn headline(mut self, color: [f32; 4]) -> Self {
+        self.headline = Some(color);
+        self
+    }
+
+    /// The JSON object of `kaiten shot --readouts`: id, label, value, unit, kind, headline.
     pub fn to_json(&self) -> serde_json::Value {
         let value = match &self.value {
             Value::Quantity { value, .. } | Value::Timing { value, .. } => json!(value),
@@ -188,6 +208,7 @@ impl Readout {
             "value": value,
             "unit": self.value.unit(),
             "kind": self.value.kind(),
+            "headline": self.headline.is_some(),
         })
     }
 }
@@ -222,23 +243,113 @@ pub fn number(readouts: &[Readout], id: &str) -> Result<f64, String> {
         .ok_or_else(|| format!("readout {id:?} is a {}, not a number", r.value.kind()))
 }
 
-/// Shows readouts as a two-column grid; with `deterministic`, timings read "(timing)" so that
-/// pictures of the same state are the same.
-pub fn show(ui: &mut egui::Ui, readouts: &[Readout], deterministic: bool) {
-    egui::Grid::new("readouts")
-        .num_columns(2)
-        .striped(true)
-        .show(ui, |ui| {
-            for r in readouts {
-                ui.label(&r.label);
-                let text = match r.value {
-                    Value::Timing { .. } if deterministic => "(timing)".to_string(),
-                    _ => r.value.display(),
-                };
-                ui.monospace(text);
-                ui.end_row();
+/// The value as shown: with `deterministic`, timings read "(timing)" so that pictures of the
+/// same state are the same.
+fn shown_value(r: &Readout, deterministic: bool) -> String {
+    match r.value {
+        Value::Timing { .. } if deterministic => TEXT.timing.get().to_string(),
+        _ => r.value.display(),
+    }
+}
+
+/// A readout as it was shown in a frame.
+#[derive(Clone, Debug, PartialEq)]
+pub struct Shown {
+    /// Its id.
+    pub id: String,
+    /// Where its label and value were laid out (points).
+    pub rect: egui::Rect,
+    /// Fully on screen: inside what its panel or scroll area showed (the shell clears it for
+    /// what a window covers).
+    pub visible: bool,
+}
+
+impl Shown {
+    fn new(ui: &egui::Ui, id: &str, rect: egui::Rect) -> Self {
+        Self {
+            id: id.to_string(),
+            rect,
+            visible: ui.clip_rect().expand(0.5).contains_rect(rect),
+        }
+    }
+}
+
+/// Width of `text` on one line in `style`.
+fn text_width(ui: &egui::Ui, text: &str, style: egui::TextStyle) -> f32 {
+    egui::WidgetText::from(text)
+        .into_galley(ui, Some(egui::TextWrapMode::Extend), f32::INFINITY, style)
+        .size()
+        .x
+}
+
+/// Shows the readouts that are not headlines: a striped two-column grid where the panel is wide
+/// enough for the longest label beside the longest value, otherwise one wrapped row per readout
+/// (the value after its label, on the next line if need be). Returns where each was shown.
+pub fn show(ui: &mut egui::Ui, readouts: &[Readout], deterministic: bool) -> Vec<Shown> {
+    let rows: Vec<(&Readout, String)> = readouts
+        .iter()
+        .filter(|r| r.headline.is_none())
+        .map(|r| (r, shown_value(r, deterministic)))
+        .collect();
+    let widest = |f: &dyn Fn(&(&Readout, String)) -> f32| rows.iter().map(f).fold(0.0, f32::max);
+    let label_width = widest(&|(r, _)| text_width(ui, &r.label, egui::TextStyle::Body));
+    let value_width = widest(&|(_, v)| text_width(ui, v, egui::TextStyle::Monospace));
+    let spacing = ui.spacing().item_spacing.x * 3.0;
+    let grid = label_width + value_width + spacing <= ui.available_width();
+    let mut visible = Vec::new();
+    placed::scope(ui, "table: readouts", |ui| {
+        if grid {
+            egui::Grid::new("readouts")
+                .num_columns(2)
+                .striped(true)
+                .show(ui, |ui| {
+                    for (r, value) in &rows {
+                        let label = ui.label(&r.label).rect;
+                        let value = ui.monospace(value).rect;
+                        visible.push(Shown::new(ui, &r.id, label.union(value)));
+                        ui.end_row();
+                    }
+                });
+        } else {
+            for (r, value) in &rows {
+                let rect = ui
+                    .horizontal_wrapped(|ui| {
+                        ui.label(&r.label);
+                        ui.monospace(value);
+                    })
+                    .response
+                    .rect;
+                visible.push(Shown::new(ui, &r.id, rect));
             }
-        });
+        }
+    });
+    visible
+}
+
+/// Shows the headline readouts, large and in their colours, each its label over its value;
+/// returns where each was shown.
+pub fn show_headlines(ui: &mut egui::Ui, readouts: &[Readout], deterministic: bool) -> Vec<Shown> {
+    let mut visible = Vec::new();
+    for r in readouts {
+        let Some(color) = r.headline else { continue };
+        let rect = ui
+            .vertical(|ui| {
+                ui.add(egui::Label::new(&r.label).wrap());
+                ui.add(
+                    egui::Label::new(
+                        egui::RichText::new(shown_value(r, deterministic))
+                            .text_style(crate::ui::fonts::headline())
+                            .color(crate::ui::palette::egui_color(color)),
+                    )
+                    .wrap(),
+                );
+            })
+            .response
+            .rect;
+        placed::record(ui, format!("headline: {}", r.id), rect);
+        visible.push(Shown::new(ui, &r.id, rect));
+    }
+    visible
 }
 
 #[cfg(test)]

@@ -46,8 +46,9 @@ impl Timeline {
 
     /// One row of controls.
     pub fn ui(&mut self, ui: &mut egui::Ui) {
-        ui.horizontal(|ui| {
-            let label = if self.playing { "Pause" } else { "Play" };
+        ui.horizontal_wrapped(|ui| {
+            let text = &super::widgets::TEXT;
+            let label = if self.playing { text.pause } else { text.play }.get();
             if ui.button(label).on_hover_text("Space").clicked() {
                 self.playing = !self.playing;
             }
@@ -58,14 +59,14 @@ impl Timeline {
                     .suffix(" s")
                     .fixed_decimals(2),
             );
-            ui.label("speed");
+            ui.label(text.speed.get());
             ui.add(
                 egui::DragValue::new(&mut self.speed)
                     .range(-4.0..=4.0)
                     .speed(0.01)
                     .suffix("×"),
             );
-            ui.checkbox(&mut self.looping, "loop");
+            ui.checkbox(&mut self.looping, text.looping.get());
         });
     }
 }

@@ -11,6 +11,7 @@
 
 use super::Representation;
 use super::fcurves::{Curves, Series, draw_series};
+use super::widgets::TEXT;
 use crate::rotation::EulerConvention;
 use egui_plot::{Plot, PlotPoint};
 use glam::{DQuat, DVec3};
@@ -86,10 +87,8 @@ impl TrackComparison {
         };
         ui.horizontal_wrapped(|ui| {
             ui.strong(title);
-            ui.checkbox(&mut self.unwrap, "unwrapped").on_hover_text(
-                "raw: each frame extracted on its own (orientation, jumps at ±180°); \
-                 unwrapped: made continuous (rotation)",
-            );
+            ui.checkbox(&mut self.unwrap, TEXT.unwrapped.get())
+                .on_hover_text(TEXT.unwrapped_hover.get());
             for p in prepared {
                 ui.colored_label(p.color, &p.label);
             }
@@ -100,31 +99,37 @@ impl TrackComparison {
             representation.shows_euler().then(|| {
                 (
                     true,
-                    [(a, 1), (b, 2), (c, 3)]
-                        .map(|(axis, k)| format!("Euler {convention} {} ({k}) °", axis.letter())),
+                    [(a, 1), (b, 2), (c, 3)].map(|(axis, k)| {
+                        TEXT.euler_channel.fill(&[
+                            ("conv", &convention),
+                            ("axis", &axis.letter()),
+                            ("k", &k),
+                        ])
+                    }),
                 )
             }),
             representation.shows_expmap().then(|| {
                 (
                     false,
-                    ["x", "y", "z"].map(|s| format!("rotation vector {s} °")),
+                    ["x", "y", "z"].map(|s| TEXT.rotvec_channel.fill(&[("axis", &s)])),
                 )
             }),
         ]
         .into_iter()
         .flatten()
         .collect();
-        let width = ui.available_width() / 3.0;
-        let height = ui.available_height() / rows.len().max(1) as f32;
+        let cell = super::fcurves::plot_cell(ui, 3, rows.len());
         let group = ui.make_persistent_id("track comparison");
         for (euler, names) in rows {
             ui.horizontal(|ui| {
                 for (k, name) in names.iter().enumerate() {
-                    ui.vertical(|ui| {
-                        ui.set_width(width - 8.0);
-                        ui.small(name);
+                    super::placed::scope(ui, format!("plot: {name}"), |ui| {
+                        ui.set_width(cell.x);
+                        super::fcurves::caption(ui, name);
                         Plot::new(group.with((euler, k)))
-                            .height((height - 22.0).max(40.0))
+                            .width(cell.x)
+                            .height(cell.y)
+                            .min_size(egui::Vec2::splat(16.0))
                             .link_axis(group, [true, false])
                             .link_cursor(group, [true, false])
                             .allow_scroll(false)

@@ -5,19 +5,51 @@ use super::palette;
 use crate::rotation::EulerConvention;
 use glam::DQuat;
 
+crate::text::table! {
+    /// The strings of the shared widgets (this file, the timeline, the F-curve panel, the
+    /// track plots, the worker's status line).
+    pub TEXT: Strings {
+        euler_conv: "Euler {conv}", "オイラー角 {conv}";
+        intrinsic: "intrinsic", "内因性";
+        extrinsic: "extrinsic", "外因性";
+        play: "Play", "再生";
+        pause: "Pause", "一時停止";
+        speed: "speed", "速度";
+        looping: "loop", "ループ";
+        euler: "Euler", "オイラー角";
+        expmap: "expmap", "expmap";
+        euler_and_expmap: "Euler + expmap", "オイラー角 + expmap";
+        unwrapped: "unwrapped", "アンラップ";
+        unwrapped_hover: "raw: each frame extracted on its own (orientation, jumps at ±180°); unwrapped: made continuous (rotation)",
+            "raw: フレームごとに個別に抽出 (姿勢、±180° で跳ぶ); アンラップ: 連続にしたもの (回転)";
+        showing: "showing {representation} (E)", "表示: {representation} (E)";
+        gimbal_lock_samples: "gimbal lock at {n} samples", "ジンバルロック: {n} サンプル";
+        expmap_break: "expmap: no continuous curve at {t} s{more} (near the identity after whole turns, with a new axis)",
+            "expmap: {t} 秒{more}で連続なカーブがありません (整数回の回転の後、恒等回転の近くで軸が変わるため)";
+        and_more: " and {n} more", " ほか {n} 箇所";
+        euler_angles_deg: "Euler angles (°)", "オイラー角 (°)";
+        rotvec_deg: "expmap: rotation vector (°)", "expmap: 回転ベクトル (°)";
+        euler_channel: "Euler {conv} {axis} ({k}) °", "オイラー角 {conv} {axis} ({k}) °";
+        rotvec_channel: "rotation vector {axis} °", "回転ベクトル {axis} °";
+        worker_no_thread: "{label}: cannot start a worker thread: {error}", "{label}: ワーカースレッドを開始できません: {error}";
+        worker_failed: "{label}: the computation failed", "{label}: 計算に失敗しました";
+    }
+}
+
 /// A combo box of the 24 Euler conventions (`id` keeps two on one screen apart); true if the
 /// choice changed.
 pub fn convention_picker(ui: &mut egui::Ui, id: &str, conv: &mut EulerConvention) -> bool {
     let before = *conv;
     egui::ComboBox::from_id_salt(id)
-        .selected_text(format!("Euler {conv}"))
+        .selected_text(TEXT.euler_conv.fill(&[("conv", conv)]))
         .show_ui(ui, |ui| {
             for c in EulerConvention::ALL {
                 let kind = if c.intrinsic {
-                    "intrinsic"
+                    TEXT.intrinsic
                 } else {
-                    "extrinsic"
-                };
+                    TEXT.extrinsic
+                }
+                .get();
                 ui.selectable_value(conv, c, format!("{c} ({kind})"));
             }
         });

@@ -87,7 +87,10 @@ impl<T: Send + 'static> Worker<T> {
             .spawn(move || drop(tx.send(job(&shared))));
         match spawned {
             Ok(_) => self.running = Some((rx, progress, label)),
-            Err(e) => self.error = Some(format!("{label}: cannot start a worker thread: {e}")),
+            Err(e) => {
+                let text = super::widgets::TEXT.worker_no_thread;
+                self.error = Some(text.fill(&[("label", &label), ("error", &e)]));
+            }
         }
     }
 
@@ -99,7 +102,8 @@ impl<T: Send + 'static> Worker<T> {
             Ok(value) => Some(value),
             Err(TryRecvError::Empty) => return None,
             Err(TryRecvError::Disconnected) => {
-                self.error = Some(format!("{label}: the computation failed"));
+                let text = super::widgets::TEXT.worker_failed;
+                self.error = Some(text.fill(&[("label", label)]));
                 None
             }
         };

@@ -1,0 +1,36 @@
+//! The shell's strings (crate::text): the demo list, status line, help overlay, banners.
+
+crate::text::table! {
+    /// The shell's strings.
+    pub TEXT: Strings {
+        app_title: "kaiten: mastering 3D rotations", "kaiten 回転: 3次元回転を極める";
+        curves: "curves: {representation} (E)", "カーブ: {representation} (E)";
+        fps_not_measured: "fps: not measured yet", "fps: 計測中";
+        help_hint: "F1: keys", "F1: キー一覧";
+        help_title: "Keys", "キー一覧";
+        view_hidden: "3D view hidden: V reveals it", "3D ビューは隠れています: V で表示";
+        could_not_open: "Could not open: {message}", "開けませんでした: {message}";
+        dismiss: "dismiss", "閉じる";
+        stage_on: "stage", "ステージ";
+        language: "language: {name} (F2)", "言語: {name} (F2)";
+        key_prev_next: "previous / next demo", "前 / 次のデモ";
+        key_jump: "jump to demo", "デモへ移動";
+        key_play: "play / pause", "再生 / 一時停止";
+        key_curves: "curves: Euler, expmap, both", "カーブ: オイラー角、expmap、両方";
+        key_hide: "hide panels (clean 3D view)", "パネルを隠す (3D ビューのみ)";
+        key_frame: "frame the subject", "被写体に合わせる";
+        key_fullscreen: "fullscreen", "全画面";
+        key_language: "language: 日本語 / English", "言語: 日本語 / English";
+        key_stage: "stage mode (large text for a hall)", "ステージモード (会場向けの大きな文字)";
+        key_scale: "UI scale", "UI の拡大縮小";
+        key_save: "save a PNG of the window", "ウィンドウを PNG で保存";
+        key_help: "this help", "このヘルプ";
+        name_prev_next: "Left Right / PageUp PageDown", "← → / PageUp PageDown";
+        name_jump: "1 - 9", "1 - 9";
+        name_scale: "Ctrl+= / Ctrl+-", "Ctrl+= / Ctrl+-";
+        name_help: "F1 or ?", "F1 または ?";
+        name_mouse: "mouse", "マウス";
+        key_mouse: "left-drag orbit, wheel zoom, right/middle-drag pan, click picks a joint",
+            "左ドラッグで回転、ホイールでズーム、右/中ドラッグで移動、クリックで関節を選択";
+    }
+}

@@ -1,0 +1,289 @@
+//! Every string a person sees, in Japanese and English: the one string table.
+//!
+//! A string is a [`Tr`], an English and a Japanese text side by side; [`Tr::get`] gives the one
+//! in the current language ([`lang`]). Strings live in tables declared with [`table!`], one per
+//! area (the shell, each demo, the shared widgets), next to the code that shows them: the macro
+//! will not compile an entry without both languages, and [`all`] lists every table, so that the
+//! tests can check every string (a glyph for every character in the bundled fonts, the same
+//! `{name}` placeholders in both languages).
+//!
+//! Why a typed table and not a localisation crate (fluent, rust-i18n): egui redraws every
+//! frame, so a lookup must be a field read, not a parse or a hash lookup by string key, and a
+//! missing translation must be a compile error, not a fallback at run time. Kebab-case ids of
+//! readouts and demos stay English and are never translated (tests and scripts read them).
+//!
+//! The language is per thread ([`set_lang`]): the viewer sets it at the start of every frame
+//! from its own state, so parallel tests in one process can each draw in their own language.
+
+use std::cell::Cell;
+use std::fmt::Display;
+
+/// A language kaiten speaks.
+#[derive(Clone, Copy, Debug, Default, PartialEq, Eq, serde::Serialize, serde::Deserialize)]
+#[serde(rename_all = "lowercase")]
+pub enum Lang {
+    /// English.
+    #[default]
+    En,
+    /// 日本語.
+    Ja,
+}
+
+impl Lang {
+    /// Both, in the order the language key cycles through them.
+    pub const ALL: [Lang; 2] = [Lang::En, Lang::Ja];
+
+    /// `en` or `ja` (`--lang`, the settings file).
+    pub fn code(self) -> &'static str {
+        match self {
+            Lang::En => "en",
+            Lang::Ja => "ja",
+        }
+    }
+
+    /// The language's name in itself ("English", "日本語").
+    pub fn name(self) -> &'static str {
+        match self {
+            Lang::En => "English",
+            Lang::Ja => "日本語",
+        }
+    }
+
+    /// `en` / `ja` (any case); anything else is an error naming both.
+    pub fn parse(s: &str) -> Result<Lang, String> {
+        match s.trim().to_ascii_lowercase().as_str() {
+            "en" => Ok(Lang::En),
+            "ja" => Ok(Lang::Ja),
+            _ => Err(format!("unknown language {s:?}: expected ja or en")),
+        }
+    }
+
+    /// The other language (the language key).
+    pub fn next(self) -> Lang {
+        match self {
+            Lang::En => Lang::Ja,
+            Lang::Ja => Lang::En,
+        }
+    }
+
+    /// The language of a POSIX locale, as the C library reads it: the first of `LC_ALL`,
+    /// `LC_MESSAGES`, `LANG` that is set and not empty decides; `ja…` is Japanese, anything
+    /// else (including `C` and nothing set) English.
+    pub fn from_locale(var: impl Fn(&str) -> Option<String>) -> Lang {
+        let locale = ["LC_ALL", "LC_MESSAGES", "LANG"]
+            .iter()
+            .find_map(|v| var(v).filter(|s| !s.is_empty()));
+        match locale {
+            Some(l) if l.to_ascii_lowercase().starts_with("ja") => Lang::Ja,
+            _ => Lang::En,
+        }
+    }
+
+    /// [`Lang::from_locale`] of this process's environment.
+    pub fn from_env() -> Lang {
+        Lang::from_locale(|v| std::env::var(v).ok())
+    }
+}
+
+thread_local! {
+    static LANG: Cell<Lang> = const { Cell::new(Lang::En) };
+}
+
+/// This thread's language (English until [`set_lang`]).
+pub fn lang() -> Lang {
+    LANG.with(Cell::get)
+}
+
+/// Sets this thread's language.
+pub fn set_lang(lang: Lang) {
+    LANG.with(|l| l.set(lang));
+}
+
+/// One string in both languages. Build it in a [`table!`]; show it with [`Tr::get`], or
+/// [`Tr::fill`] when it has `{name}` placeholders.
+#[derive(Clone, Copy, Debug, PartialEq, Eq)]
+pub struct Tr {
+    /// English.
+    pub en: &'static str,
+    /// Japanese.
+    pub ja: &'static str,
+}
+
+impl Tr {
+    /// The pair.
+    pub const fn new(en: &'static str, ja: &'static str) -> Self {
+        Self { en, ja }
+    }
+
+    /// The text in `lang`.
+    pub fn of(self, lang: Lang) -> &'static str {
+        match lang {
+            Lang::En => self.en,
+            Lang::Ja => self.ja,
+        }
+    }
+
+    /// The text in the current language ([`lang`]).
+    pub fn get(self) -> &'static str {
+        self.of(lang())
+    }
+
+    /// The text in the current language with each `{name}` replaced by its value in `args`
+    /// (a name not in `args` stays as it is; the tests check that both languages use the
+    /// same names).
+    pub fn fill(self, args: &[(&str, &dyn Display)]) -> String {
+        let mut out = self.get().to_string();
+        for (name, value) in args {
+            out = out.replace(&format!("{{{name}}}"), &value.to_string());
+        }
+        out
+    }
+
+    /// The `{name}` placeholders of `text`, sorted.
+    pub fn placeholders(text: &str) -> Vec<&str> {
+        let mut names: Vec<&str> = text
+            .split('{')
+            .skip(1)
+            .filter_map(|rest| rest.split_once('}').map(|(name, _)| name))
+            .filter(|name| {
+                !name.is_empty() && name.chars().all(|c| c.is_alphanumeric() || c == '_')
+            })
+            .collect();
+        names.sort_unstable();
+        names
+    }
+}
+
+/// Declares a string table: a struct with one [`Tr`] field per entry, a const holding it, and
+/// `entries()` listing them by name (what [`all`] collects for the tests).
+///
+/// ```ignore
+/// crate::text::table! {
+///     /// The quiz's strings.
+///     pub(crate) TEXT: Strings {
+///         heading: "What rotation is this?", "これはどんな回転？";
+///     }
+/// }
+/// ```
+#[macro_export]
+macro_rules! text_table {
+    (
+        $(#[$meta:meta])*
+        $vis:vis $name:ident : $ty:ident {
+            $( $(#[$fmeta:meta])* $field:ident : $en:expr , $ja:expr ; )*
+        }
+    ) => {
+        $(#[$meta])*
+        #[derive(Clone, Copy, Debug)]
+        $vis struct $ty {
+            $( $(#[$fmeta])* pub $field: $crate::text::Tr, )*
+        }
+
+        $(#[$meta])*
+        $vis const $name: $ty = $ty {
+            $( $field: $crate::text::Tr::new($en, $ja), )*
+        };
+
+        impl $ty {
+            /// Every entry, by field name.
+            #[allow(dead_code)]
+            pub fn entries(&self) -> Vec<(&'static str, $crate::text::Tr)> {
+                vec![$( (stringify!($field), self.$field), )*]
+            }
+        }
+    };
+}
+pub use text_table as table;
+
+/// Every table, by area: what the glyph and placeholder tests walk. A new table goes here.
+pub fn all() -> Vec<(&'static str, Vec<(&'static str, Tr)>)> {
+    vec![
+        ("shell", crate::shell::TEXT.entries()),
+        ("demos", crate::demos::TEXT.entries()),
+        ("readouts", crate::ui::readouts::TEXT.entries()),
+        ("quiz", crate::demos::quiz::TEXT.entries()),
+        ("playground", crate::demos::playground::TEXT.entries()),
+        ("orientation", crate::demos::orientation::TEXT.entries()),
+        ("interpolation", crate::demos::interpolation::TEXT.entries()),
+        ("composition", crate::demos::composition::TEXT.entries()),
+        ("averaging", crate::demos::averaging::TEXT.entries()),
+        ("fk-speed", crate::demos::fk_speed::TEXT.entries()),
+        ("ik", crate::demos::ik::TEXT.entries()),
+        ("blend-space", crate::demos::blend_space::TEXT.entries()),
+        ("smoothing", crate::demos::smoothing::TEXT.entries()),
+        ("compression", crate::demos::compression::TEXT.entries()),
+        ("rigid-body", crate::demos::rigid_body::TEXT.entries()),
+        ("motion", crate::demos::motion::TEXT.entries()),
+        ("widgets", crate::ui::widgets::TEXT.entries()),
+    ]
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    #[test]
+    fn the_locale_decides_in_posix_order() {
+        let env = |pairs: &'static [(&'static str, &'static str)]| {
+            move |v: &str| {
+                pairs
+                    .iter()
+                    .find(|(k, _)| *k == v)
+                    .map(|(_, s)| s.to_string())
+            }
+        };
+        assert_eq!(Lang::from_locale(env(&[("LANG", "ja_JP.UTF-8")])), Lang::Ja);
+        assert_eq!(
+            Lang::from_locale(env(&[("LC_ALL", "C"), ("LANG", "ja_JP.UTF-8")])),
+            Lang::En
+        );
+        assert_eq!(
+            Lang::from_locale(env(&[
+                ("LC_ALL", ""),
+                ("LC_MESSAGES", "ja_JP"),
+                ("LANG", "en_US")
+            ])),
+            Lang::Ja
+        );
+        assert_eq!(Lang::from_locale(env(&[])), Lang::En);
+    }
+
+    #[test]
+    fn parse_takes_ja_and_en_only() {
+        assert_eq!(Lang::parse("JA"), Ok(Lang::Ja));
+        assert_eq!(Lang::parse("en"), Ok(Lang::En));
+        assert!(Lang::parse("fr").unwrap_err().contains("ja or en"));
+    }
+
+    #[test]
+    fn fill_replaces_named_placeholders_in_the_current_language() {
+        let t = Tr::new("{n} frames at {t} s", "{t} 秒に {n} フレーム");
+        set_lang(Lang::Ja);
+        assert_eq!(t.fill(&[("n", &3), ("t", &"4.3")]), "4.3 秒に 3 フレーム");
+        set_lang(Lang::En);
+        assert_eq!(t.fill(&[("n", &3), ("t", &"4.3")]), "3 frames at 4.3 s");
+        assert_eq!(Tr::placeholders(t.ja), vec!["n", "t"]);
+    }
+
+    /// Every string of every table: not empty, and the same placeholders in both languages
+    /// (a Japanese sentence that drops `{t}` would show a figure in English only).
+    #[test]
+    fn every_entry_has_both_languages_with_the_same_placeholders() {
+        let mut count = 0;
+        for (area, entries) in all() {
+            for (name, tr) in entries {
+                assert!(!tr.en.trim().is_empty(), "{area}.{name}: empty English");
+                assert!(!tr.ja.trim().is_empty(), "{area}.{name}: empty Japanese");
+                assert_eq!(
+                    Tr::placeholders(tr.en),
+                    Tr::placeholders(tr.ja),
+                    "{area}.{name}: placeholders differ between {:?} and {:?}",
+                    tr.en,
+                    tr.ja
+                );
+                count += 1;
+            }
+        }
+        assert!(count > 20, "only {count} strings in the table");
+    }
+}

@@ -1,0 +1,166 @@
+//! Where the panels, plots, tables and headline readouts of a frame were laid out, so that a
+//! test can find overlaps and things cut off from egui's own layout at any window size, UI
+//! scale and language (tests/stage_layout.rs).
+//!
+//! The shell records its panels; [`scope`] records a plot or a table as the whole rectangle its
+//! widgets took (axes and labels included, not only the plot frame). Records live in egui's
+//! temporary memory and are taken by the shell after each frame ([`take`]).
+
+use egui::{Id, Rect, Ui};
+
+/// One laid-out thing.
+#[derive(Clone, Debug, PartialEq)]
+pub struct Placed {
+    /// What it is: "panel: controls", "plot: residuals", "headline: euler-error".
+    pub what: String,
+    /// Where it was laid out (points).
+    pub rect: Rect,
+    /// The part of the screen it may draw into (its panel or scroll area).
+    pub clip: Rect,
+    /// Inside a scroll area that scrolls horizontally, vertically: whatever lies outside
+    /// `clip` along a scrolled axis is reachable with its scroll bar.
+    pub scrolled: [bool; 2],
+}
+
+fn records_id() -> Id {
+    Id::unique("kaiten placed")
+}
+
+fn scrolled_id() -> Id {
+    Id::unique("kaiten placed scrolled")
+}
+
+/// Records `what` at `rect`, clipped as `ui` clips.
+pub fn record(ui: &Ui, what: impl Into<String>, rect: Rect) {
+    let scrolled = ui
+        .ctx()
+        .data(|d| d.get_temp::<[bool; 2]>(scrolled_id()))
+        .unwrap_or_default();
+    let placed = Placed {
+        what: what.into(),
+        rect,
+        clip: ui.clip_rect(),
+        scrolled,
+    };
+    ui.ctx().data_mut(|d| {
+        d.get_temp_mut_or_default::<Vec<Placed>>(records_id())
+            .push(placed)
+    });
+}
+
+/// Runs `add` in a vertical layout of its own and records everything it laid out as `what` (a
+/// plot with its caption and axes, a table).
+pub fn scope<R>(ui: &mut Ui, what: impl Into<String>, add: impl FnOnce(&mut Ui) -> R) -> R {
+    let inner = ui.vertical(add);
+    record(ui, what, inner.response.rect);
+    inner.inner
+}
+
+/// Runs `add` as the content of a scroll area scrolling along `axes` (horizontal,
+/// vertical): what it records may extend past its clip along those axes.
+pub fn scrolled<R>(ui: &mut Ui, axes: [bool; 2], add: impl FnOnce(&mut Ui) -> R) -> R {
+    let before: [bool; 2] = ui
+        .ctx()
+        .data(|d| d.get_temp(scrolled_id()))
+        .unwrap_or_default();
+    let now = [before[0] || axes[0], before[1] || axes[1]];
+    ui.ctx().data_mut(|d| d.insert_temp(scrolled_id(), now));
+    let out = add(ui);
+    ui.ctx().data_mut(|d| d.insert_temp(scrolled_id(), before));
+    out
+}
+
+/// Takes this pass's records (the shell calls it at the start of each pass and keeps what the
+/// last pass left).
+pub fn take(ctx: &egui::Context) -> Vec<Placed> {
+    ctx.data_mut(|d| std::mem::take(d.get_temp_mut_or_default::<Vec<Placed>>(records_id())))
+}
+
+/// Slack in points: egui rounds rectangles to pixels and separators overhang by a fraction.
+const SLACK: f32 = 1.5;
+
+/// What is wrong with a layout: pairs that overlap (neither inside the other), and things cut
+/// off by their clip rectangle where no scroll bar reaches them. Empty for a good layout.
+pub fn problems(placed: &[Placed]) -> Vec<String> {
+    let mut out = Vec::new();
+    let shrink = |r: Rect| r.shrink(SLACK);
+    for (i, a) in placed.iter().enumerate() {
+        let clip = a.clip.expand(SLACK);
+        let cut_x = !a.scrolled[0] && (a.rect.min.x < clip.min.x || a.rect.max.x > clip.max.x);
+        let cut_y = !a.scrolled[1] && (a.rect.min.y < clip.min.y || a.rect.max.y > clip.max.y);
+        if cut_x || cut_y {
+            out.push(format!(
+                "{} at {:?} is cut off by {:?} with no scroll bar",
+                a.what, a.rect, a.clip
+            ));
+        }
+        for b in &placed[i + 1..] {
+            // Only what is on screen can overlap: the visible parts.
+            let (va, vb) = (a.rect.intersect(a.clip), b.rect.intersect(b.clip));
+            let nested = va.expand(SLACK).contains_rect(vb) || vb.expand(SLACK).contains_rect(va);
+            if shrink(va).intersects(shrink(vb)) && !nested {
+                out.push(format!(
+                    "{} at {:?} overlaps {} at {:?}",
+                    a.what, va, b.what, vb
+                ));
+            }
+        }
+    }
+    out
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+    use egui::pos2;
+
+    fn at(what: &str, rect: Rect, clip: Rect, scrolled: [bool; 2]) -> Placed {
+        Placed {
+            what: what.into(),
+            rect,
+            clip,
+            scrolled,
+        }
+    }
+
+    #[test]
+    fn overlaps_and_cut_offs_are_found_and_nesting_is_not_one() {
+        let screen = Rect::from_min_max(pos2(0.0, 0.0), pos2(100.0, 100.0));
+        let a = Rect::from_min_max(pos2(0.0, 0.0), pos2(50.0, 50.0));
+        let b = Rect::from_min_max(pos2(40.0, 40.0), pos2(90.0, 90.0));
+        let inside_a = Rect::from_min_max(pos2(10.0, 10.0), pos2(20.0, 20.0));
+        assert_eq!(
+            problems(&[
+                at("a", a, screen, [false; 2]),
+                at("b", b, screen, [false; 2])
+            ])
+            .len(),
+            1
+        );
+        assert!(
+            problems(&[
+                at("a", a, screen, [false; 2]),
+                at("in", inside_a, screen, [false; 2])
+            ])
+            .is_empty()
+        );
+        let tall = Rect::from_min_max(pos2(0.0, 0.0), pos2(50.0, 200.0));
+        assert_eq!(problems(&[at("tall", tall, screen, [false; 2])]).len(), 1);
+        assert!(problems(&[at("tall", tall, screen, [false, true])]).is_empty());
+        // A vertical scroll bar does not reach what is cut off at the side.
+        let wide = Rect::from_min_max(pos2(0.0, 0.0), pos2(200.0, 50.0));
+        assert_eq!(
+            problems(&[at("wide", wide, screen, [false, true])]).len(),
+            1
+        );
+        // Touching edges are not an overlap.
+        let right = Rect::from_min_max(pos2(50.0, 0.0), pos2(100.0, 50.0));
+        assert!(
+            problems(&[
+                at("a", a, screen, [false; 2]),
+                at("r", right, screen, [false; 2])
+            ])
+            .is_empty()
+        );
+    }
+}
