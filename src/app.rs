@@ -25,8 +25,12 @@ pub struct StartOptions {
     pub files: Vec<crate::shell::Intended>,
     /// Multisampling of the 3D view (`--msaa`).
     pub msaa: crate::render::Msaa,
-    /// Language, stage mode and UI scale (`--lang`, `--stage`, `--scale`).
+    /// Language, stage mode and UI scale (`--lang`, `--stage`, `--scale`, else the settings).
     pub look: crate::shell::Look,
+    /// The recent files and last folder kept from the last run.
+    pub settings: crate::settings::Settings,
+    /// Where the settings are saved when the window closes (`None`: nowhere).
+    pub settings_path: Option<PathBuf>,
 }
 
 /// Why the window could not run.
@@ -63,6 +67,7 @@ pub fn run(options: StartOptions) -> Result<(), AppError> {
     event_loop
         .run_app(&mut app)
         .map_err(|e| AppError::Setup(e.to_string()))?;
+    app.save_settings();
     match app.error {
         Some(e) => Err(e),
         None => Ok(()),
@@ -132,6 +137,7 @@ impl State {
         surface.configure(&gpu.device, &config);
         let mut viewer = Viewer::new(&gpu, format, options.msaa);
         viewer.set_look(options.look);
+        viewer.set_settings(options.settings.clone());
         if let Some(id) = &options.demo {
             viewer.select(id).map_err(AppError::Setup)?;
         }
@@ -254,6 +260,18 @@ impl State {
         }
         self.save_next |= out.save_png;
         out.close
+    }
+}
+
+impl App {
+    /// Keeps the look, last folder and recent files for the next run; a failure is one line
+    /// on stderr, never an error of the run.
+    fn save_settings(&self) {
+        if let (Some(state), Some(path)) = (&self.state, &self.options.settings_path)
+            && let Err(e) = state.viewer.settings().save(path)
+        {
+            eprintln!("kaiten: {}: cannot save the settings: {e}", path.display());
+        }
     }
 }
 

@@ -103,13 +103,18 @@ impl Headless {
 
     /// Queues a key press (and release) for the next frame, as if typed in the window.
     pub fn press(&mut self, key: egui::Key) {
+        self.press_with(key, egui::Modifiers::NONE);
+    }
+
+    /// Queues a key press (and release) with `modifiers` held (Ctrl+O).
+    pub fn press_with(&mut self, key: egui::Key, modifiers: egui::Modifiers) {
         for pressed in [true, false] {
             self.pending.push(egui::Event::Key {
                 key,
                 physical_key: None,
                 pressed,
                 repeat: false,
-                modifiers: egui::Modifiers::NONE,
+                modifiers,
             });
         }
     }

@@ -13,6 +13,7 @@ pub mod mocap;
 pub mod physics;
 pub mod render;
 pub mod rotation;
+pub mod settings;
 pub mod shell;
 pub mod text;
 pub mod ui;

@@ -16,6 +16,10 @@ struct Cli {
     demo: Option<String>,
     #[command(flatten)]
     viewer: cli::ViewerArgs,
+    /// Forget the kept settings (language, stage mode, UI scale, last folder, recent files)
+    /// and start with the defaults.
+    #[arg(long)]
+    reset_settings: bool,
 }
 
 #[derive(Subcommand)]
@@ -48,7 +52,7 @@ fn main() -> ExitCode {
         Some(Command::Ik(args)) => cli::ik::run(args),
         Some(Command::Bench(cmd)) => cli::bench::run(cmd),
         Some(Command::Shot(args)) => cli::shot::run(args),
-        None => cli::no_subcommand(cli.demo, cli.viewer),
+        None => cli::no_subcommand(cli.demo, cli.viewer, cli.reset_settings),
     };
     match result {
         Ok(code) => code,

@@ -9,6 +9,7 @@ pub mod motion;
 pub mod shot;
 pub mod smooth;
 
+use kaiten::settings::Settings;
 use kaiten::shell::Intended;
 use std::path::PathBuf;
 use std::process::ExitCode;
@@ -79,13 +80,17 @@ impl ViewerArgs {
         files
     }
 
-    /// How the viewer looks: language, stage mode and UI scale from the flags, the language
-    /// from the locale when no flag gives it.
-    pub fn look(&self) -> kaiten::shell::Look {
+    /// How the viewer looks: language, stage mode and UI scale from the flags, else from
+    /// `kept` (the window's settings file; `kaiten shot` passes the defaults), the language
+    /// from the locale when neither gives it.
+    pub fn look(&self, kept: &Settings) -> kaiten::shell::Look {
         kaiten::shell::Look {
-            lang: self.lang.unwrap_or_else(kaiten::text::Lang::from_env),
-            stage: self.stage,
-            ui_scale: self.scale.unwrap_or(1.0),
+            lang: self
+                .lang
+                .or(kept.lang)
+                .unwrap_or_else(kaiten::text::Lang::from_env),
+            stage: self.stage || kept.stage,
+            ui_scale: self.scale.unwrap_or(kept.ui_scale),
         }
     }
 }
@@ -108,13 +113,39 @@ pub fn whole_number(
     }
 }
 
-/// With no subcommand `kaiten` opens the window, on `demo` if given.
-pub fn no_subcommand(demo: Option<String>, viewer: ViewerArgs) -> anyhow::Result<ExitCode> {
+/// With no subcommand `kaiten` opens the window, on `demo` if given, with the kept settings
+/// (or none, after removing them, with `reset_settings`).
+pub fn no_subcommand(
+    demo: Option<String>,
+    viewer: ViewerArgs,
+    reset_settings: bool,
+) -> anyhow::Result<ExitCode> {
+    let settings_path = Settings::path();
+    let settings = match &settings_path {
+        Some(path) if reset_settings => {
+            match std::fs::remove_file(path) {
+                Ok(()) => eprintln!("kaiten: removed {}", path.display()),
+                Err(e) if e.kind() == std::io::ErrorKind::NotFound => {}
+                Err(e) => eprintln!("kaiten: {}: cannot remove: {e}", path.display()),
+            }
+            Settings::default()
+        }
+        Some(path) => {
+            let (settings, warning) = Settings::load(path);
+            if let Some(warning) = warning {
+                eprintln!("kaiten: {warning}");
+            }
+            settings
+        }
+        None => Settings::default(),
+    };
     kaiten::app::run(kaiten::app::StartOptions {
         demo,
         files: viewer.files(),
         msaa: viewer.msaa.unwrap_or_default(),
-        look: viewer.look(),
+        look: viewer.look(&settings),
+        settings,
+        settings_path,
     })?;
     Ok(ExitCode::SUCCESS)
 }

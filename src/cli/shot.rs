@@ -100,7 +100,9 @@ pub fn run(args: Args) -> anyhow::Result<ExitCode> {
         ),
     };
     let mut headless = Headless::with_msaa(args.size, args.viewer.msaa.unwrap_or_default())?;
-    headless.viewer().set_look(args.viewer.look());
+    headless
+        .viewer()
+        .set_look(args.viewer.look(&kaiten::settings::Settings::default()));
     let files = args.viewer.files();
     if !files.is_empty() {
         headless.open_as(&files)?;

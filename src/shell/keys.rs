@@ -67,7 +67,15 @@ impl Viewer {
     /// so a multi-pass egui frame cannot apply them twice). Ignored while a text field (or a
     /// number being typed) has focus and when Ctrl/Cmd/Alt is held (egui's own zoom shortcuts).
     pub(super) fn handle_keys(&mut self, events: &[egui::Event]) {
-        if self.ctx.text_edit_focused() {
+        let ctrl_o = events.iter().any(|e| {
+            matches!(e, egui::Event::Key { key: Key::O, pressed: true, modifiers, .. }
+                if modifiers.command || modifiers.ctrl)
+        });
+        if ctrl_o {
+            self.open_dialog();
+        }
+        // The dialog's own keys (typing a path, Escape) are its alone.
+        if self.ctx.text_edit_focused() || self.dialog_visible() {
             return;
         }
         // Any other focused widget (reached with Tab) gives its focus up: otherwise egui would

@@ -121,6 +121,7 @@ impl Viewer {
         if self.help {
             self.help_window(ui.ctx());
         }
+        self.dialog_ui(ui.ctx());
     }
 
     /// The left panel: the title, the demos, the curve and language switches.
@@ -134,6 +135,8 @@ impl Viewer {
                 self.current = i;
             }
         }
+        ui.separator();
+        self.recent_ui(ui);
         ui.separator();
         ui.add(
             egui::Label::new(

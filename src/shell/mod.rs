@@ -121,6 +121,12 @@ pub struct Viewer {
     visibility: Vec<crate::ui::readouts::Shown>,
     /// Where the last frame laid out its panels, plots, tables and headlines.
     placed: Vec<Placed>,
+    /// The recent files and the last folder (the window keeps them in the settings file).
+    settings: crate::settings::Settings,
+    /// The file dialog, while one is on show.
+    dialog: Option<open::Dialog>,
+    /// Files the dialog or the recent list chose this frame.
+    chosen: Vec<std::path::PathBuf>,
 }
 
 /// How the viewer looks: what `--lang`, `--stage` and `--scale` set, and the settings file
@@ -191,6 +197,9 @@ impl Viewer {
             ui_scale: 1.0,
             visibility: Vec::new(),
             placed: Vec::new(),
+            settings: crate::settings::Settings::default(),
+            dialog: None,
+            chosen: Vec::new(),
         }
     }
 
@@ -312,6 +321,7 @@ impl Viewer {
         let dt_secs = input.dt_secs;
         let mut full = self.lay_out(input);
         let ctx = self.ctx.clone();
+        self.open_chosen(gpu);
 
         let mut draw = DrawData::default();
         self.demos[self.current].scene(&mut draw, &self.shared);

@@ -11,6 +11,16 @@ crate::text::table! {
         view_hidden: "3D view hidden: V reveals it", "3D ビューは隠れています: V で表示";
         could_not_open: "Could not open: {message}", "開けませんでした: {message}";
         dismiss: "dismiss", "閉じる";
+        open_button: "Open… (Ctrl+O)", "開く… (Ctrl+O)";
+        recent: "Recent files", "最近のファイル";
+        dialog_title: "Open a motion (.bvh, .amc) or a mesh (.obj)", "モーション (.bvh, .amc) またはメッシュ (.obj) を開く";
+        dialog_asf_title: "The skeleton (.asf) of {amc}", "{amc} のスケルトン (.asf)";
+        dialog_open: "Open", "開く";
+        dialog_cancel: "Cancel", "キャンセル";
+        dialog_file: "File:", "ファイル:";
+        dialog_hidden: "Show hidden", "隠しファイルを表示";
+        dialog_parent: "Parent folder", "親フォルダ";
+        dialog_refresh: "Refresh", "更新";
         stage_on: "stage", "ステージ";
         language: "language: {name} (F2)", "言語: {name} (F2)";
         key_prev_next: "previous / next demo", "前 / 次のデモ";

@@ -28,7 +28,7 @@ impl Viewer {
             ui.painter().text(
                 rect.center_bottom() - egui::vec2(0.0, 24.0),
                 egui::Align2::CENTER_CENTER,
-                "3D view hidden: V reveals it",
+                super::TEXT.view_hidden.get(),
                 egui::FontId::proportional(16.0),
                 egui::Color32::from_gray(140),
             );
@@ -98,9 +98,9 @@ impl Viewer {
                         ui.horizontal_wrapped(|ui| {
                             ui.colored_label(
                                 egui::Color32::WHITE,
-                                format!("Could not open: {message}"),
+                                super::TEXT.could_not_open.fill(&[("message", &message)]),
                             );
-                            dismissed = ui.button("dismiss").clicked();
+                            dismissed = ui.button(super::TEXT.dismiss.get()).clicked();
                         });
                     });
             });

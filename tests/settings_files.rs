@@ -1,0 +1,61 @@
+//! Files as a desktop app's users expect: Ctrl+O opens the file dialog (and Escape closes it),
+//! a recent file opens with one click, and what was opened becomes the first recent file.
+
+mod mocap_common;
+
+use kaiten::headless::Headless;
+use kaiten::settings::Settings;
+
+#[test]
+fn ctrl_o_opens_the_file_dialog_and_escape_closes_it() {
+    let mut headless = Headless::new([960, 540]).expect("a GPU adapter");
+    headless.frame(0.0);
+    assert!(!headless.viewer().dialog_visible());
+    headless.press_with(egui::Key::O, egui::Modifiers::COMMAND);
+    headless.frame(0.0);
+    headless.frame(0.0);
+    assert!(
+        headless.viewer().dialog_visible(),
+        "Ctrl+O shows the dialog"
+    );
+    // While it is open, the presenter keys do not switch demos behind it.
+    headless.press(egui::Key::ArrowRight);
+    headless.frame(0.0);
+    assert_eq!(headless.viewer().current_id(), "quiz");
+    headless.press(egui::Key::Escape);
+    headless.frame(0.0);
+    headless.frame(0.0);
+    assert!(!headless.viewer().dialog_visible(), "Escape closes it");
+}
+
+#[test]
+fn a_recent_file_opens_with_one_click_and_opening_puts_a_file_first() {
+    let (Some(bvh), Some(jumps)) = (
+        mocap_common::data_path("mocap/cmu_05_06_dance.bvh"),
+        mocap_common::data_path("mocap/cmu_01_01_jumps.bvh"),
+    ) else {
+        return;
+    };
+    let mut headless = Headless::new([1280, 720]).expect("a GPU adapter");
+    headless.viewer().set_settings(Settings {
+        recent: vec![bvh.clone()],
+        ..Settings::default()
+    });
+    headless.frame(0.0);
+    let placed = headless.lay_out([1280, 720]);
+    let button = placed
+        .iter()
+        .find(|p| p.what == "recent: cmu_05_06_dance.bvh")
+        .unwrap_or_else(|| panic!("no recent-file button in {placed:?}"));
+    headless.click(button.rect.center());
+    headless.frame(0.0);
+    headless.frame(0.0);
+    assert_eq!(headless.viewer().error(), None);
+    // The dance went to the demos that show motions; the view moved to one of them.
+    assert_ne!(headless.viewer().current_id(), "quiz");
+
+    headless.open(std::slice::from_ref(&jumps)).expect("opens");
+    let settings = headless.viewer().settings();
+    assert_eq!(settings.recent, vec![jumps.clone(), bvh]);
+    assert_eq!(settings.last_folder.as_deref(), jumps.parent());
+}
