@@ -102,7 +102,10 @@ impl State {
             event_loop
                 .create_window(
                     Window::default_attributes()
-                        .with_title("kaiten 回転")
+                        .with_title(crate::text::Tr::of(
+                            crate::shell::TEXT.app_title,
+                            options.look.lang,
+                        ))
                         .with_inner_size(winit::dpi::LogicalSize::new(1600.0, 900.0)),
                 )
                 .map_err(|e| setup(&e))?,

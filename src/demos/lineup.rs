@@ -14,13 +14,30 @@ use crate::ui::palette;
 use glam::Vec3;
 use std::sync::Arc;
 
+crate::text::table! {
+    /// The line-up's strings (the clip row and the layout switch of the smoothing and
+    /// compression demos).
+    pub(crate) TEXT: Strings {
+        builtin_name: "dance (built-in)", "ダンス (内蔵)";
+        clip_summary: "{name}: {joints} joints, {frames} frames, {hz} Hz", "{name}: 関節 {joints} 個、{frames} フレーム、{hz} Hz";
+        builtin_button: "built-in dance", "内蔵のダンス";
+        or_drop: "or drop a .bvh / .amc", "または .bvh / .amc をドロップ";
+        cm_per_unit: "cm per unit", "1 単位あたりの cm";
+        cm_per_unit_hover: "CMU files and the built-in clips: 2.54/0.45 = 5.644 cm (ASF units); a file in cm: 1; in metres: 100",
+            "CMU のファイルと内蔵クリップ: 2.54/0.45 = 5.644 cm (ASF 単位); cm のファイル: 1; メートル: 100";
+        side_by_side: "side by side", "横に並べる";
+        overlaid: "overlaid", "重ねる";
+        joint_hover: "joint of the F-curves: pick one, or click it in 3D", "F カーブの関節: ここで選ぶか 3D でクリック";
+    }
+}
+
 /// The clip a demo works on and the length unit its errors are reported in.
 #[derive(Clone, Debug)]
 pub struct WorkingClip {
     /// Skeleton and clip, shared with worker threads.
     pub motion: Arc<Motion>,
-    /// File name, or the built-in clip's name.
-    pub name: String,
+    /// The file's name; `None` for the built-in dance (named in the current language).
+    pub name: Option<String>,
     /// Centimetres per file length unit (see [`crate::anim::measure`]).
     pub cm_per_unit: f64,
     /// Bumped whenever the clip changes, so results of an old clip are recognised.
@@ -33,7 +50,7 @@ impl WorkingClip {
     pub fn builtin() -> Self {
         Self {
             motion: Arc::new(procedural::dance()),
-            name: "dance (built-in)".into(),
+            name: None,
             cm_per_unit: CM_PER_CMU_UNIT,
             generation: 0,
         }
@@ -42,7 +59,14 @@ impl WorkingClip {
     /// Switches to `motion`; the length unit stays what it was (CMU by default).
     pub fn replace(&mut self, motion: &Motion, name: &str) {
         self.motion = Arc::new(motion.clone());
-        self.name = name.to_string();
+        self.name = Some(name.to_string());
+        self.generation += 1;
+    }
+
+    /// Back to the built-in dance; the length unit stays what it was.
+    fn reset(&mut self) {
+        self.motion = Arc::new(procedural::dance());
+        self.name = None;
         self.generation += 1;
     }
 
@@ -53,32 +77,28 @@ impl WorkingClip {
     pub fn ui(&mut self, ui: &mut egui::Ui) -> bool {
         let generation = self.generation;
         let clip = &self.motion.clip;
-        ui.label(format!(
-            "{}: {} joints, {} frames, {:.0} Hz",
-            self.name,
-            self.motion.skeleton.joint_count(),
-            clip.frame_count(),
-            1.0 / clip.frame_time_secs()
-        ));
+        let name = self.name.as_deref().unwrap_or(TEXT.builtin_name.get());
+        ui.label(TEXT.clip_summary.fill(&[
+            ("name", &name),
+            ("joints", &self.motion.skeleton.joint_count()),
+            ("frames", &clip.frame_count()),
+            ("hz", &format!("{:.0}", 1.0 / clip.frame_time_secs())),
+        ]));
         ui.horizontal_wrapped(|ui| {
-            if ui.small_button("built-in dance").clicked() {
-                let builtin = WorkingClip::builtin();
-                self.replace(&builtin.motion, &builtin.name);
+            if ui.small_button(TEXT.builtin_button.get()).clicked() {
+                self.reset();
             }
-            ui.label("or drop a .bvh / .amc");
+            ui.label(TEXT.or_drop.get());
         });
-        ui.horizontal(|ui| {
-            ui.label("cm per unit");
+        ui.horizontal_wrapped(|ui| {
+            ui.label(TEXT.cm_per_unit.get());
             ui.add(
                 egui::DragValue::new(&mut self.cm_per_unit)
                     .range(1e-3..=1e4)
                     .speed(0.01)
                     .max_decimals(4),
             )
-            .on_hover_text(
-                "CMU files and the built-in clips: 2.54/0.45 = 5.644 cm (ASF units); \
-                 a file in cm: 1; in metres: 100",
-            );
+            .on_hover_text(TEXT.cm_per_unit_hover.get());
             for (label, cm) in [("CMU", CM_PER_CMU_UNIT), ("cm", 1.0), ("m", 100.0)] {
                 if ui.small_button(label).clicked() {
                     self.cm_per_unit = cm;
@@ -233,14 +253,18 @@ impl Lineup {
     /// The layout switch and the joint whose F-curves are shown, in one row.
     pub fn ui(&mut self, ui: &mut egui::Ui, skeleton: &Skeleton) {
         let selected = &mut self.selected;
-        ui.horizontal(|ui| {
-            ui.selectable_value(&mut self.layout, Layout::SideBySide, "side by side");
-            ui.selectable_value(&mut self.layout, Layout::Overlaid, "overlaid");
+        ui.horizontal_wrapped(|ui| {
+            ui.selectable_value(
+                &mut self.layout,
+                Layout::SideBySide,
+                TEXT.side_by_side.get(),
+            );
+            ui.selectable_value(&mut self.layout, Layout::Overlaid, TEXT.overlaid.get());
             ui.separator();
             joint_list(ui, skeleton, selected);
         })
         .response
-        .on_hover_text("joint of the F-curves: pick one, or click it in 3D");
+        .on_hover_text(TEXT.joint_hover.get());
     }
 }
 

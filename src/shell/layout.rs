@@ -126,7 +126,7 @@ impl Viewer {
 
     /// The left panel: the title, the demos, the curve and language switches.
     fn demo_list(&mut self, ui: &mut egui::Ui) {
-        ui.heading("kaiten 回転");
+        ui.heading(T.app_name.get());
         ui.separator();
         for (i, entry) in REGISTRY.iter().enumerate() {
             let label = format!("{}  {}", i + 1, entry.title.get());

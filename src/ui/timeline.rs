@@ -49,7 +49,11 @@ impl Timeline {
         ui.horizontal_wrapped(|ui| {
             let text = &super::widgets::TEXT;
             let label = if self.playing { text.pause } else { text.play }.get();
-            if ui.button(label).on_hover_text("Space").clicked() {
+            if ui
+                .button(label)
+                .on_hover_text(crate::shell::TEXT.space_key.get())
+                .clicked()
+            {
                 self.playing = !self.playing;
             }
             // The scrub bar takes the width the other controls leave.
