@@ -96,12 +96,23 @@ impl Value {
     }
 }
 
+/// `s` without the zeros that end its decimals, nor a point left bare ("2.500" → "2.5",
+/// "60.00" → "60"); whole numbers as they are.
+fn trim_zeros(s: &str) -> &str {
+    if s.contains('.') {
+        s.trim_end_matches('0').trim_end_matches('.')
+    } else {
+        s
+    }
+}
+
 /// Significant digits of a shown quantity.
 const SIGNIFICANT: i32 = 4;
 
 /// `value` with [`SIGNIFICANT`] significant digits for an audience: fixed notation from 1e-3 to
-/// below 1e6 (379.2, 41.03, 0.05123, 12345), scientific outside it (3.0e-11, 1.2e+07), "0" for
-/// zero and for anything that rounds to it, never "-0"; "NaN", "∞" and "-∞" as themselves.
+/// below 1e6 (379.2, 41.03, 0.05123, 12345), scientific outside it (3e-11, 1.2e7), no trailing
+/// zeros (60, not 60.00; 2.5, not 2.500), "0" for zero and for anything that rounds to it,
+/// never "-0"; "NaN", "∞" and "-∞" as themselves.
 pub fn format_number(value: f64) -> String {
     if value.is_nan() {
         return "NaN".into();
@@ -114,10 +125,12 @@ pub fn format_number(value: f64) -> String {
     }
     let magnitude = value.abs().log10().floor() as i32;
     if !(-3..6).contains(&magnitude) {
-        return format!("{:.*e}", (SIGNIFICANT - 1) as usize, value);
+        let s = format!("{:.*e}", (SIGNIFICANT - 1) as usize, value);
+        let (mantissa, exponent) = s.split_once('e').unwrap_or((&s, "0"));
+        return format!("{}e{exponent}", trim_zeros(mantissa));
     }
     let decimals = (SIGNIFICANT - 1 - magnitude).max(0) as usize;
-    let s = format!("{value:.decimals$}");
+    let s = trim_zeros(&format!("{value:.decimals$}")).to_string();
     // Rounding can leave "-0.000" for tiny negatives in range: show it as 0.
     if s.trim_start_matches('-')
         .chars()
@@ -362,14 +375,18 @@ mod tests {
         assert_eq!(format_number(41.0312), "41.03");
         assert_eq!(format_number(0.051234), "0.05123");
         assert_eq!(format_number(12345.6), "12346");
-        assert_eq!(format_number(3.0e-11), "3.000e-11");
+        assert_eq!(format_number(3.0e-11), "3e-11");
         assert_eq!(format_number(-0.0), "0");
-        assert_eq!(format_number(-0.00000001), "-1.000e-8");
-        assert_eq!(format_number(-0.00099999), "-1.000e-3");
+        assert_eq!(format_number(-0.00000001), "-1e-8");
+        assert_eq!(format_number(-0.00099999), "-1e-3");
         assert_eq!(format_number(-0.0012344), "-0.001234");
         assert_eq!(format_number(0.0), "0");
-        assert_eq!(format_number(-2.5), "-2.500");
+        assert_eq!(format_number(-2.5), "-2.5");
         assert_eq!(format_number(f64::INFINITY), "∞");
+        assert_eq!(format_number(60.0), "60");
+        assert_eq!(format_number(100.0), "100");
+        assert_eq!(format_number(1.2e7), "1.2e7");
+        assert_eq!(format_number(1500.0), "1500");
     }
 
     #[test]
@@ -384,7 +401,7 @@ mod tests {
             Readout::quantity("r", "residual", 379.0, "mm")
                 .value
                 .display(),
-            "379.0 mm"
+            "379 mm"
         );
     }
 
