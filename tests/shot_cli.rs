@@ -195,3 +195,54 @@ fn the_flag_decides_what_a_file_is() {
         assert!(!err.contains("panicked"), "{err}");
     }
 }
+
+#[test]
+fn readouts_say_which_are_headlines_and_whether_each_is_visible_in_japanese_on_stage() {
+    let out = kaiten(&[
+        "shot",
+        "--all",
+        std::path::PathBuf::from(env!("CARGO_TARGET_TMPDIR"))
+            .join("shot-stage-ja")
+            .to_str()
+            .expect("UTF-8 path"),
+        "--readouts",
+        "--lang",
+        "ja",
+        "--stage",
+        "--size",
+        "1920x1080",
+    ]);
+    assert!(
+        out.status.success(),
+        "{}",
+        String::from_utf8_lossy(&out.stderr)
+    );
+    let docs: Vec<serde_json::Value> = serde_json::from_slice(&out.stdout).expect("JSON");
+    let mut headlines = 0;
+    for doc in &docs {
+        let readouts = doc["readouts"].as_array().expect("readouts");
+        for r in readouts {
+            assert!(
+                r["headline"].is_boolean() && r["visible"].is_boolean(),
+                "{r}"
+            );
+            if r["headline"] == true {
+                headlines += 1;
+                assert_eq!(r["visible"], true, "{}: headline {r} hidden", doc["demo"]);
+            }
+        }
+        let count = readouts.iter().filter(|r| r["headline"] == true).count();
+        assert!(count <= 3, "{}: {count} headlines", doc["demo"]);
+    }
+    assert!(
+        headlines >= docs.len(),
+        "{headlines} headline readouts in {} demos",
+        docs.len()
+    );
+    // The labels are the Japanese ones.
+    let text = String::from_utf8_lossy(&out.stdout);
+    assert!(
+        text.contains("オイラー角"),
+        "no Japanese label in the readouts"
+    );
+}

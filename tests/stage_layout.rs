@@ -160,3 +160,47 @@ fn stage_mode_text_is_readable_from_the_back_of_a_hall_at_1920x1080() {
     }
     assert_eq!(ctx.pixels_per_point(), 1.0);
 }
+
+#[test]
+fn f2_switches_the_language_live_and_f3_the_stage_mode() {
+    let mut headless = Headless::new([1280, 720]).expect("a GPU adapter");
+    let english: Vec<String> = {
+        headless.frame(0.0);
+        headless
+            .viewer()
+            .readouts()
+            .iter()
+            .map(|r| r.label.clone())
+            .collect()
+    };
+    headless.press(egui::Key::F2);
+    headless.frame(0.0);
+    assert_eq!(headless.viewer().look().lang, Lang::Ja);
+    let japanese: Vec<String> = headless
+        .viewer()
+        .readouts()
+        .iter()
+        .map(|r| r.label.clone())
+        .collect();
+    assert_ne!(
+        english, japanese,
+        "the quiz's readout labels are translated"
+    );
+    assert!(
+        japanese
+            .iter()
+            .any(|l| l.chars().any(|c| ('\u{3040}'..='\u{9fff}').contains(&c))),
+        "{japanese:?}"
+    );
+    headless.press(egui::Key::F3);
+    headless.frame(0.0);
+    headless.frame(0.0);
+    assert!(headless.viewer().look().stage);
+    assert!(headless.viewer().egui_ctx().zoom_factor() > 1.0);
+    headless.press(egui::Key::F2);
+    headless.press(egui::Key::F3);
+    headless.frame(0.0);
+    headless.frame(0.0);
+    assert_eq!(headless.viewer().look().lang, Lang::En);
+    assert_eq!(headless.viewer().egui_ctx().zoom_factor(), 1.0);
+}
