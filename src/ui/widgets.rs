@@ -66,7 +66,7 @@ pub fn euler_deg_editor(
 ) -> bool {
     let mut deg = conv.extract(*q).angles * (180.0 / std::f64::consts::PI);
     let mut changed = false;
-    ui.horizontal(|ui| {
+    ui.horizontal_wrapped(|ui| {
         ui.label(label);
         for (i, axis) in conv.axes.iter().enumerate() {
             ui.label(axis.letter().to_string());
@@ -85,6 +85,46 @@ pub fn euler_deg_editor(
     }
     changed
 }
+
+/// `slider` labelled `label`, as wide as the panel allows: the label beside it where the slider
+/// keeps at least [`MIN_SLIDER`] points next to a value as wide as `widest_value`, above it
+/// where not (a narrow panel at a large UI scale), so that it never runs past the panel.
+pub fn fitted_slider(
+    ui: &mut egui::Ui,
+    label: &str,
+    widest_value: &str,
+    slider: egui::Slider<'_>,
+) -> egui::Response {
+    let width = |ui: &egui::Ui, text: &str| {
+        egui::WidgetText::from(text)
+            .into_galley(
+                ui,
+                Some(egui::TextWrapMode::Extend),
+                f32::INFINITY,
+                egui::TextStyle::Button,
+            )
+            .size()
+            .x
+    };
+    let spacing = ui.spacing().item_spacing.x;
+    let value = width(ui, widest_value) + 2.0 * ui.spacing().button_padding.x + spacing;
+    let beside = width(ui, label) + spacing;
+    let room = ui.available_width() - value;
+    let inline = room - beside >= MIN_SLIDER;
+    if !inline {
+        ui.label(label);
+    }
+    ui.scope(|ui| {
+        let room = if inline { room - beside } else { room };
+        ui.spacing_mut().slider_width = room.clamp(16.0, MAX_SLIDER);
+        ui.add(if inline { slider.text(label) } else { slider })
+    })
+    .inner
+}
+
+/// The least and most width of a [`fitted_slider`]'s rail (points).
+const MIN_SLIDER: f32 = 60.0;
+const MAX_SLIDER: f32 = 160.0;
 
 /// A colour swatch in the current row: which skeleton a control or label is about.
 pub fn swatch(ui: &mut egui::Ui, color: [f32; 4]) {
