@@ -12,8 +12,9 @@
 use super::{BUNNY, CENTRE, Demo, DemoKey, Shared};
 use crate::render::DrawData;
 use crate::rotation::{Axis, EulerConvention};
-use crate::ui::palette::{SELECTED, START_GHOST};
-use crate::ui::{FCurvePanel, Readout, Timeline};
+use crate::text::Tr;
+use crate::ui::palette::{AXIS_COLORS, SELECTED, START_GHOST};
+use crate::ui::{FCurvePanel, Readout, Timeline, placed};
 use glam::{DQuat, DVec3};
 use std::f64::consts::TAU;
 
@@ -22,6 +23,24 @@ crate::text::table! {
     pub(crate) TEXT: Strings {
         key_reveal: "reveal / hide the 3D view", "3D ビューを表示 / 隠す";
         key_next_motion: "next motion", "次のモーション";
+        heading: "What rotation is this?", "これはどんな回転？";
+        intro: "Only the Euler F-curves of a rotating bunny are shown. Guess the motion, then reveal the 3D view.",
+            "回転するバニーのオイラー角の F カーブだけを表示しています。動きを当ててから 3D ビューを表示してください。";
+        motion_1: "Motion 1", "モーション 1";
+        motion_2: "Motion 2", "モーション 2";
+        motion_3: "Motion 3", "モーション 3";
+        answer_1: "One turn about a single tilted axis. The Euler curves look tangled, but the rotation is as simple as it gets: the expmap curves (press E) are straight lines.",
+            "傾いた 1 本の軸まわりに 1 回転。オイラー角のカーブは絡み合って見えますが、回転としてはこれ以上なく単純です: expmap のカーブ (E キー) は直線です。";
+        answer_2: "Three in-phase sines in Euler XYZ (100°, 70°, 100°). Simple curves, yet the bunny tumbles about an axis that keeps moving: the three angles do not add up like vectors.",
+            "オイラー角 XYZ の同位相の 3 つの正弦波 (100°, 70°, 100°)。カーブは単純なのに、バニーは動き続ける軸のまわりで転がります: 3 つの角度はベクトルのようには足し合わされません。";
+        answer_3: "Two full turns about the vertical axis. Raw Euler curves fold and jump, because an orientation has one value per pose; unwrapped, the curve is the rotation: a straight line to 720°.",
+            "鉛直軸まわりに 2 回転。生のオイラー角のカーブは折り返して跳びます。姿勢は 1 つのポーズに 1 つの値だからです。アンラップすると、カーブは回転そのもの: 720° までの直線になります。";
+        reveal: "Reveal the 3D view (V)", "3D ビューを表示 (V)";
+        hide: "Hide the 3D view (V)", "3D ビューを隠す (V)";
+        curves_title: "bunny · {motion}", "バニー · {motion}";
+        time: "time", "時刻";
+        euler_angle: "Euler {conv} {axis} ({k})", "オイラー角 {conv} {axis} ({k})";
+        expmap_angle: "expmap angle (from the start pose)", "expmap の角度 (開始姿勢から)";
     }
 }
 
@@ -35,9 +54,9 @@ const XYZ: EulerConvention = EulerConvention::intrinsic([Axis::X, Axis::Y, Axis:
 /// One quiz motion.
 struct QuizMotion {
     /// What the sidebar calls it before the reveal.
-    label: &'static str,
+    label: Tr,
     /// The answer, shown once the 3D view is revealed.
-    answer: &'static str,
+    answer: Tr,
     /// Orientation at phase `u` in [0, 1).
     at: fn(f64) -> DQuat,
     /// A fixed rotation axis to draw after the reveal, if the motion has one.
@@ -51,16 +70,14 @@ fn tilted_axis() -> DVec3 {
 
 const MOTIONS: [QuizMotion; 3] = [
     QuizMotion {
-        label: "Motion 1",
-        answer: "One turn about a single tilted axis. The Euler curves look tangled, but the \
-                 rotation is as simple as it gets: the expmap curves (press E) are straight lines.",
+        label: TEXT.motion_1,
+        answer: TEXT.answer_1,
         at: |u| DQuat::from_axis_angle(tilted_axis(), u * TAU),
         axis: Some(DVec3::new(0.55, 0.75, 0.35)),
     },
     QuizMotion {
-        label: "Motion 2",
-        answer: "Three in-phase sines in Euler XYZ (100°, 70°, 100°). Simple curves, yet the bunny \
-                 tumbles about an axis that keeps moving: the three angles do not add up like vectors.",
+        label: TEXT.motion_2,
+        answer: TEXT.answer_2,
         at: |u| {
             let s = (u * TAU).sin();
             XYZ.to_quat(DVec3::new(
@@ -72,10 +89,8 @@ const MOTIONS: [QuizMotion; 3] = [
         axis: None,
     },
     QuizMotion {
-        label: "Motion 3",
-        answer: "Two full turns about the vertical axis. Raw Euler curves fold and jump, because \
-                 an orientation has one value per pose; unwrapped, the curve is the rotation: \
-                 a straight line to 720°.",
+        label: TEXT.motion_3,
+        answer: TEXT.answer_3,
         at: |u| DQuat::from_rotation_y(2.0 * u * TAU),
         axis: Some(DVec3::Y),
     },
@@ -130,41 +145,55 @@ impl Demo for Quiz {
     }
 
     fn ui(&mut self, ui: &mut egui::Ui, _shared: &Shared) {
-        ui.heading("What rotation is this?");
-        ui.label("Only the Euler F-curves of a rotating bunny are shown. Guess the motion, then reveal the 3D view.");
+        ui.heading(TEXT.heading.get());
+        ui.label(TEXT.intro.get());
         ui.add_space(6.0);
         for (i, m) in MOTIONS.iter().enumerate() {
-            if ui.selectable_label(self.motion == i, m.label).clicked() {
+            if ui
+                .selectable_label(self.motion == i, m.label.get())
+                .clicked()
+            {
                 self.select(i);
             }
         }
         ui.add_space(6.0);
         let label = if self.revealed {
-            "Hide the 3D view (V)"
+            TEXT.hide
         } else {
-            "Reveal the 3D view (V)"
+            TEXT.reveal
         };
-        if ui.button(label).clicked() {
+        if ui.add(egui::Button::new(label.get()).wrap()).clicked() {
             self.revealed = !self.revealed;
         }
         if self.revealed {
             ui.add_space(6.0);
-            ui.label(MOTIONS[self.motion].answer);
+            ui.label(MOTIONS[self.motion].answer.get());
         }
     }
 
     fn bottom_ui(&mut self, ui: &mut egui::Ui, shared: &Shared) {
         let samples = self.samples();
-        let title = format!("bunny · {}", MOTIONS[self.motion].label);
-        self.curves.ui(
-            ui,
-            &title,
-            shared.representation,
-            self.motion as u64,
-            1.0 / SAMPLES_PER_SEC,
-            || samples,
-            f64::from(self.timeline.time_secs),
-        );
+        let title = TEXT
+            .curves_title
+            .fill(&[("motion", &MOTIONS[self.motion].label.get())]);
+        // The plots fill what is left; where the settings rows leave too little for them
+        // (a small window at a large scale), the panel scrolls.
+        egui::ScrollArea::vertical()
+            .id_salt("quiz curves")
+            .auto_shrink([false, false])
+            .show(ui, |ui| {
+                placed::scrolled(ui, [false, true], |ui| {
+                    self.curves.ui(
+                        ui,
+                        &title,
+                        shared.representation,
+                        self.motion as u64,
+                        1.0 / SAMPLES_PER_SEC,
+                        || samples,
+                        f64::from(self.timeline.time_secs),
+                    );
+                });
+            });
     }
 
     fn scene(&self, draw: &mut DrawData, _shared: &Shared) {
@@ -179,27 +208,40 @@ impl Demo for Quiz {
         }
     }
 
+    /// Headlines: the three Euler angles, in the colours of their axes (the curves' colours),
+    /// the numbers the audience is asked to read the motion from; then the time and the
+    /// expmap angle.
     fn readouts(&self) -> Vec<Readout> {
         let conv = self.curves.convention;
         let angles = conv.extract(self.rotation).angles;
         let rotvec = crate::rotation::RotVec::from_quat(self.rotation);
-        let mut out = vec![Readout::quantity(
+        let mut out: Vec<Readout> = conv
+            .axes
+            .iter()
+            .enumerate()
+            .map(|(k, axis)| {
+                Readout::quantity(
+                    format!("euler-{}", k + 1),
+                    TEXT.euler_angle.fill(&[
+                        ("conv", &conv),
+                        ("axis", &axis.letter()),
+                        ("k", &(k + 1)),
+                    ]),
+                    angles[k].to_degrees(),
+                    "°",
+                )
+                .headline(AXIS_COLORS[*axis as usize])
+            })
+            .collect();
+        out.push(Readout::quantity(
             "time",
-            "time",
+            TEXT.time.get(),
             f64::from(self.timeline.time_secs),
             "s",
-        )];
-        for (k, axis) in conv.axes.iter().enumerate() {
-            out.push(Readout::quantity(
-                format!("euler-{}", k + 1),
-                format!("Euler {conv} {} ({})", axis.letter(), k + 1),
-                angles[k].to_degrees(),
-                "°",
-            ));
-        }
+        ));
         out.push(Readout::quantity(
             "expmap-angle",
-            "expmap angle",
+            TEXT.expmap_angle.get(),
             rotvec.angle().to_degrees(),
             "°",
         ));
