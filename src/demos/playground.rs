@@ -14,8 +14,11 @@ use super::{BUNNY, CENTRE, Demo, DemoKey, Shared};
 use crate::render::DrawData;
 use crate::rotation::tradeoffs::{Cost, Describes, TABLE};
 use crate::rotation::{Axis, AxisAngle, EulerConvention, LogQuat, RotVec};
+use crate::text::Tr;
 use crate::ui::Readout;
-use crate::ui::palette::{self, EXPMAP_WHITE, SELECTED};
+use crate::ui::palette::{self, AXIS_COLORS, EXPMAP_WHITE, SELECTED};
+use crate::ui::placed;
+use crate::ui::widgets::fitted_slider;
 use glam::{DMat3, DQuat, DVec3};
 use std::hint::black_box;
 use std::time::Instant;
@@ -26,8 +29,72 @@ crate::text::table! {
         key_gimbal: "middle angle to gimbal lock", "中間の角度をジンバルロックへ";
         key_wiggle: "wiggle slider 1 then 3", "スライダー 1、次に 3 を揺らす";
         key_table: "trade-off table", "トレードオフ表";
+        heading: "Every representation", "すべての表現";
+        intro: "Edit any of them; the others follow.", "どれを編集しても、ほかが追従します。";
+        deg: "deg", "度";
+        rad: "rad", "rad";
+        quaternion: "Quaternion (x, y, z, w)", "クォータニオン (x, y, z, w)";
+        quat_length: "|q| as typed: {n} (normalised for use)", "入力した |q|: {n} (使うときに正規化)";
+        axis_angle: "Axis-angle", "軸角";
+        angle: "angle", "角度";
+        rotation_vector: "Rotation vector (axis × angle)", "回転ベクトル (軸 × 角度)";
+        half_angle_log: "Half-angle log (the talk's expmap)", "半角の対数 (講演の expmap)";
+        matrix: "Matrix (rows)", "回転行列 (行ごと)";
+        matrix_note: "An edited matrix is re-orthonormalised (nearest rotation).",
+            "編集した行列は再び正規直交化されます (最も近い回転)。";
+        locked: "GIMBAL LOCK: sliders 1 and 3 turn the same axis", "ジンバルロック: スライダー 1 と 3 が同じ軸で回ります";
+        not_locked: "no gimbal lock", "ジンバルロックなし";
+        to_lock: "Middle angle to lock (G)", "中間の角度をロックへ (G)";
+        wiggle: "wiggle 1 then 3 (W)", "1、次に 3 を揺らす (W)";
+        wiggling: "wiggling slider {k} ({axis}) by ±{deg}°", "スライダー {k} ({axis}) を ±{deg}° 揺らしています";
+        show_table: "Trade-off table (T)", "トレードオフ表 (T)";
+        col_describes: "describes", "表すもの";
+        col_floats: "floats", "float 数";
+        col_compose: "compose", "合成";
+        col_rotate: "rotate v", "ベクトル回転";
+        orientation: "orientation", "姿勢";
+        rotation: "rotation", "回転";
+        cost_exact: "{m} mul + {a} add", "乗算 {m} + 加算 {a}";
+        cost_approx: "{a} add (approx.)", "加算 {a} (近似)";
+        cost_via: "via quaternion", "クォータニオン経由";
+        table_note: "ns: kaiten's own, measured live when this demo was built ({arch} {profile} build, median of {rounds} rounds × {inputs} f64 operations, {ms} ms in all); the same operations as benches/rotation.rs.",
+            "ns: kaiten 自身の値。このデモの生成時にその場で計測 ({arch} {profile} ビルド、{inputs} 回の f64 演算 × {rounds} ラウンドの中央値、計 {ms} ms)。benches/rotation.rs と同じ演算です。";
+        interpolation_line: "{name}: interpolation {how}", "{name}: 補間は{how}";
+        name_matrix: "matrix", "回転行列";
+        name_quaternion: "quaternion", "クォータニオン";
+        name_euler: "Euler angles", "オイラー角";
+        name_axis_angle: "axis-angle", "軸角";
+        name_expmap: "expmap", "expmap";
+        interp_matrix: "poor (needs re-orthonormalising)", "不向き (再正規直交化が必要)";
+        interp_quaternion: "exact (SLERP)", "厳密 (SLERP)";
+        interp_euler: "poor (order-dependent, gimbal lock)", "不向き (回転順序に依存、ジンバルロック)";
+        interp_axis_angle: "poor", "不向き";
+        interp_expmap: "approximate (3 additions)", "近似 (加算 3 回)";
+        middle_angle: "Euler {conv} middle angle", "オイラー角 {conv} の中間の角度";
+        outer_apart: "axes of sliders 1 and 3 apart", "スライダー 1 と 3 の軸のなす角";
+        rotation_angle: "rotation angle", "回転角";
     }
 }
+
+/// The names of the rows of [`TABLE`], in its order (its own `name`s, in both languages: a
+/// test checks the English against the table).
+const ROW_NAMES: [Tr; 5] = [
+    TEXT.name_matrix,
+    TEXT.name_quaternion,
+    TEXT.name_euler,
+    TEXT.name_axis_angle,
+    TEXT.name_expmap,
+];
+
+/// The rows' `interpolation` texts of [`TABLE`], in both languages (checked like
+/// [`ROW_NAMES`]).
+const ROW_INTERPOLATION: [Tr; 5] = [
+    TEXT.interp_matrix,
+    TEXT.interp_quaternion,
+    TEXT.interp_euler,
+    TEXT.interp_axis_angle,
+    TEXT.interp_expmap,
+];
 
 /// The convention the playground opens in.
 const XYZ: EulerConvention = EulerConvention::intrinsic([Axis::X, Axis::Y, Axis::Z]);
@@ -146,9 +213,11 @@ impl Measured {
 /// The talk's words for a cost.
 fn cost_text(cost: Cost) -> String {
     match cost {
-        Cost::Exact { multiplies, adds } => format!("{multiplies} mul + {adds} add"),
-        Cost::Approximate { adds } => format!("{adds} add (approx.)"),
-        Cost::ViaOtherForm => "via quaternion".into(),
+        Cost::Exact { multiplies, adds } => {
+            TEXT.cost_exact.fill(&[("m", &multiplies), ("a", &adds)])
+        }
+        Cost::Approximate { adds } => TEXT.cost_approx.fill(&[("a", &adds)]),
+        Cost::ViaOtherForm => TEXT.cost_via.get().into(),
     }
 }
 
@@ -306,7 +375,7 @@ impl Playground {
     /// Drag values for a 3-vector in the current angle unit; true when one changed.
     fn vec3_editor(ui: &mut egui::Ui, v: &mut DVec3, scale: f64, suffix: &str) -> bool {
         let mut changed = false;
-        ui.horizontal(|ui| {
+        ui.horizontal_wrapped(|ui| {
             for (k, name) in ["x", "y", "z"].iter().enumerate() {
                 let mut value = v[k] * scale;
                 ui.label(*name);
@@ -327,20 +396,22 @@ impl Playground {
 
     fn editors_ui(&mut self, ui: &mut egui::Ui) {
         let (scale, suffix) = self.unit();
-        ui.horizontal(|ui| {
+        ui.horizontal_wrapped(|ui| {
             if super::convention_picker(ui, "playground convention", &mut self.conv) {
                 self.euler = self.conv.extract(self.q).angles;
             }
-            ui.selectable_value(&mut self.degrees, true, "deg");
-            ui.selectable_value(&mut self.degrees, false, "rad");
+            ui.selectable_value(&mut self.degrees, true, TEXT.deg.get());
+            ui.selectable_value(&mut self.degrees, false, TEXT.rad.get());
         });
         let mut changed = false;
         for (k, axis) in self.conv.axes.iter().enumerate() {
             let mut value = self.euler[k] * scale;
             let range = std::f64::consts::PI * scale;
-            let r = ui.add(
+            let r = fitted_slider(
+                ui,
+                &format!("{} ({})", axis.letter(), k + 1),
+                &format!("-{range:.2}{suffix}"),
                 egui::Slider::new(&mut value, -range..=range)
-                    .text(format!("{} ({})", axis.letter(), k + 1))
                     .suffix(suffix)
                     .max_decimals(2),
             );
@@ -353,10 +424,10 @@ impl Playground {
             self.set(self.conv.to_quat(self.euler), Edited::Euler);
         }
 
-        ui.strong("Quaternion (x, y, z, w)");
+        ui.strong(TEXT.quaternion.get());
         let mut quat = self.quat.to_array();
         let mut changed = false;
-        ui.horizontal(|ui| {
+        ui.horizontal_wrapped(|ui| {
             for (k, name) in ["x", "y", "z", "w"].iter().enumerate() {
                 ui.label(*name);
                 changed |= ui
@@ -372,39 +443,40 @@ impl Playground {
             self.quat = DQuat::from_array(quat);
             self.set(self.quat.normalize(), Edited::Quat);
         }
-        ui.label(format!(
-            "|q| as typed: {:.4} (normalised for use)",
-            self.quat.length()
-        ));
+        ui.label(
+            TEXT.quat_length
+                .fill(&[("n", &format!("{:.4}", self.quat.length()))]),
+        );
 
-        ui.strong("Axis-angle");
+        ui.strong(TEXT.axis_angle.get());
         let mut axis_changed = Self::vec3_editor(ui, &mut self.axis, 1.0, "");
         let mut angle = self.angle * scale;
-        axis_changed |= ui
-            .add(
-                egui::Slider::new(&mut angle, 0.0..=std::f64::consts::TAU * scale)
-                    .text("angle")
-                    .suffix(suffix),
-            )
-            .changed();
+        let full_turn = std::f64::consts::TAU * scale;
+        axis_changed |= fitted_slider(
+            ui,
+            TEXT.angle.get(),
+            &format!("{full_turn:.3}{suffix}"),
+            egui::Slider::new(&mut angle, 0.0..=full_turn).suffix(suffix),
+        )
+        .changed();
         if axis_changed && let Ok(aa) = AxisAngle::new(self.axis, angle / scale) {
             self.angle = aa.angle;
             self.set(aa.to_quat(), Edited::AxisAngle);
         }
 
-        ui.strong("Rotation vector (axis × angle)");
+        ui.strong(TEXT.rotation_vector.get());
         if Self::vec3_editor(ui, &mut self.rotvec, scale, suffix) {
             self.set(RotVec(self.rotvec).to_quat(), Edited::RotVec);
         }
-        ui.strong("Half-angle log (the talk's expmap)");
+        ui.strong(TEXT.half_angle_log.get());
         if Self::vec3_editor(ui, &mut self.log, scale, suffix) {
             self.set(LogQuat(self.log).to_quat(), Edited::Log);
         }
 
-        ui.strong("Matrix (rows)");
+        ui.strong(TEXT.matrix.get());
         let mut changed = false;
         for row in 0..3 {
-            ui.horizontal(|ui| {
+            ui.horizontal_wrapped(|ui| {
                 for col in 0..3 {
                     let mut value = self.matrix.col(col)[row];
                     if ui
@@ -424,24 +496,67 @@ impl Playground {
         if changed {
             self.set(nearest_rotation(self.matrix), Edited::Matrix);
         }
-        ui.label("An edited matrix is re-orthonormalised (nearest rotation).");
+        ui.label(TEXT.matrix_note.get());
     }
 
     fn table_ui(&self, ui: &mut egui::Ui) {
+        // Seven columns are wider than the panel at most sizes: the table scrolls sideways.
+        egui::ScrollArea::horizontal()
+            .id_salt("trade-offs scroll")
+            .show(ui, |ui| {
+                placed::scrolled(ui, [true, false], |ui| {
+                    placed::scope(ui, "table: trade-offs", |ui| self.table_grid(ui));
+                });
+            });
+        ui.label(TEXT.table_note.fill(&[
+            ("arch", &std::env::consts::ARCH),
+            (
+                "profile",
+                &if cfg!(debug_assertions) {
+                    "debug"
+                } else {
+                    "release"
+                },
+            ),
+            ("rounds", &TIMING_ROUNDS),
+            ("inputs", &TIMING_INPUTS),
+            ("ms", &format!("{:.1}", self.measured.total_ms)),
+        ]));
+        for (name, how) in ROW_NAMES.iter().zip(ROW_INTERPOLATION) {
+            ui.label(
+                TEXT.interpolation_line
+                    .fill(&[("name", &name.get()), ("how", &how.get())]),
+            );
+        }
+    }
+
+    fn table_grid(&self, ui: &mut egui::Ui) {
         egui::Grid::new("trade-offs")
             .striped(true)
             .num_columns(7)
             .show(ui, |ui| {
-                for h in ["", "describes", "floats", "compose", "ns", "rotate v", "ns"] {
+                let headers = [
+                    "",
+                    TEXT.col_describes.get(),
+                    TEXT.col_floats.get(),
+                    TEXT.col_compose.get(),
+                    "ns",
+                    TEXT.col_rotate.get(),
+                    "ns",
+                ];
+                for h in headers {
                     ui.strong(h);
                 }
                 ui.end_row();
                 for (k, row) in TABLE.iter().enumerate() {
-                    ui.label(row.name);
-                    ui.label(match row.describes {
-                        Describes::Orientation => "orientation",
-                        Describes::Rotation => "rotation",
-                    });
+                    ui.label(ROW_NAMES[k].get());
+                    ui.label(
+                        match row.describes {
+                            Describes::Orientation => TEXT.orientation,
+                            Describes::Rotation => TEXT.rotation,
+                        }
+                        .get(),
+                    );
                     ui.label(row.floats.to_string());
                     ui.label(cost_text(row.compose));
                     ui.monospace(format!("{:.1}", self.measured.compose_ns[k]));
@@ -450,17 +565,6 @@ impl Playground {
                     ui.end_row();
                 }
             });
-        ui.label(format!(
-            "ns: kaiten's own, measured live when this demo was built ({} {} build, median of {} rounds × {} f64 operations, {:.1} ms in all); the same operations as benches/rotation.rs.",
-            std::env::consts::ARCH,
-            if cfg!(debug_assertions) { "debug" } else { "release" },
-            TIMING_ROUNDS,
-            TIMING_INPUTS,
-            self.measured.total_ms
-        ));
-        for row in TABLE {
-            ui.label(format!("{}: interpolation {}", row.name, row.interpolation));
-        }
     }
 }
 
@@ -482,36 +586,36 @@ impl Demo for Playground {
     }
 
     fn ui(&mut self, ui: &mut egui::Ui, _shared: &Shared) {
-        ui.heading("Every representation");
-        ui.label("Edit any of them; the others follow.");
+        ui.heading(TEXT.heading.get());
+        ui.label(TEXT.intro.get());
         self.editors_ui(ui);
         ui.separator();
         let locked = self.slider_axes_angle_deg() < LOCK_WARN_DEG;
         let (color, text) = if locked {
-            (
-                palette::LOCK_ORANGE,
-                "GIMBAL LOCK: sliders 1 and 3 turn the same axis",
-            )
+            (palette::LOCK_ORANGE, TEXT.locked)
         } else {
-            (palette::QUIET_TEXT, "no gimbal lock")
+            (palette::QUIET_TEXT, TEXT.not_locked)
         };
-        ui.colored_label(color, egui::RichText::new(text).strong());
-        ui.horizontal(|ui| {
-            if ui.button("Middle angle to lock (G)").clicked() {
+        ui.colored_label(color, egui::RichText::new(text.get()).strong());
+        ui.horizontal_wrapped(|ui| {
+            if ui
+                .add(egui::Button::new(TEXT.to_lock.get()).wrap())
+                .clicked()
+            {
                 self.key(egui::Key::G);
             }
-            ui.checkbox(&mut self.wiggle, "wiggle 1 then 3 (W)");
+            ui.checkbox(&mut self.wiggle, TEXT.wiggle.get());
         });
         if self.wiggle {
             let (k, _) = self.wiggle_offset();
-            ui.label(format!(
-                "wiggling slider {} ({}) by ±{WIGGLE_DEG}°",
-                k + 1,
-                self.conv.axes[k].letter()
-            ));
+            ui.label(TEXT.wiggling.fill(&[
+                ("k", &(k + 1)),
+                ("axis", &self.conv.axes[k].letter()),
+                ("deg", &WIGGLE_DEG),
+            ]));
         }
         ui.separator();
-        ui.checkbox(&mut self.show_table, "Trade-off table (T)");
+        ui.checkbox(&mut self.show_table, TEXT.show_table.get());
         if self.show_table {
             self.table_ui(ui);
         }
@@ -536,23 +640,32 @@ impl Demo for Playground {
         }
     }
 
+    /// Headlines: the middle Euler angle (in its ring's axis colour) and how far apart the
+    /// axes of sliders 1 and 3 are (in the locked rings' colour): 90° and 0° is gimbal lock.
     fn readouts(&self) -> Vec<Readout> {
         let (scale, _) = self.unit();
         let unit = if self.degrees { "°" } else { "rad" };
         vec![
             Readout::quantity(
                 "euler-middle-angle",
-                format!("Euler {} middle angle", self.conv),
+                TEXT.middle_angle.fill(&[("conv", &self.conv)]),
                 self.euler.y * scale,
                 unit,
-            ),
+            )
+            .headline(AXIS_COLORS[self.conv.axes[1] as usize]),
             Readout::quantity(
                 "outer-axes-apart",
-                "axes of sliders 1 and 3 apart",
+                TEXT.outer_apart.get(),
                 self.slider_axes_angle_deg(),
                 "°",
+            )
+            .headline(SELECTED),
+            Readout::quantity(
+                "rotation-angle",
+                TEXT.rotation_angle.get(),
+                self.angle * scale,
+                unit,
             ),
-            Readout::quantity("rotation-angle", "rotation angle", self.angle * scale, unit),
         ]
     }
 
@@ -632,6 +745,14 @@ mod tests {
         assert!(p.number("outer-axes-apart").unwrap() > 40.0);
         p.key(egui::Key::G);
         assert!(p.number("outer-axes-apart").unwrap() < 1e-3);
+    }
+
+    #[test]
+    fn the_translated_rows_are_the_tables_own_words() {
+        for (k, row) in TABLE.iter().enumerate() {
+            assert_eq!(ROW_NAMES[k].en, row.name);
+            assert_eq!(ROW_INTERPOLATION[k].en, row.interpolation);
+        }
     }
 
     #[test]
