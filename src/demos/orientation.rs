@@ -14,8 +14,11 @@ use super::{BUNNY, CENTRE, Demo, DemoKey, Shared, egui_color};
 use crate::render::DrawData;
 use crate::rotation::quat::{angle_between, canonical, unwrap_hemispheres};
 use crate::rotation::{Axis, EulerConvention};
+use crate::text::Tr;
 use crate::ui::fcurves::{Curves, Series, draw_series};
 use crate::ui::palette::{self, CURVE_COLORS, PAIR_CYAN, PAIR_ORANGE, SELECTED};
+use crate::ui::placed;
+use crate::ui::widgets::fitted_slider;
 use crate::ui::{FCurvePanel, Readout, Timeline};
 use egui_plot::{Plot, PlotPoint};
 use glam::{DQuat, DVec3, Vec3};
@@ -24,6 +27,27 @@ crate::text::table! {
     /// The `orientation` demo's strings (crate::text).
     pub(crate) TEXT: Strings {
         key_next_pair: "next pair of angles", "次の角度の組";
+        heading: "Orientation vs rotation", "姿勢と回転";
+        intro: "Orientation: a pose (one dot on the circle). Rotation: a motion (the spiral, one ring per turn).",
+            "姿勢: ポーズ (円上の 1 つの点)。回転: 動き (らせん、1 回転ごとに 1 周)。";
+        preset_one_orientation: "+180° vs −180°: one orientation", "+180° と −180°: 同じ姿勢";
+        preset_two_rotations: "180° vs 540°: different rotations", "180° と 540°: 異なる回転";
+        middle_bunny: "Middle bunny: 2.5 turns about a tilted axis. Its curves below: raw (each sample on its own, an orientation) jump; unwrapped / continuous they are the rotation.",
+            "中央のバニー: 傾いた軸まわりに 2.5 回転。下はそのカーブです: 生の値 (サンプルごとに個別、つまり姿勢) は跳び、アンラップ / 連続にすると回転になります。";
+        spinning_bunny: "spinning bunny", "回転するバニー";
+        quaternion: "quaternion", "クォータニオン";
+        continuity: "hemisphere continuity", "半球の連続性";
+        continuity_hover: "off: each sample canonical (w ≥ 0), as read from a matrix; on: q or −q, whichever is nearer the last",
+            "オフ: 各サンプルを標準形 (w ≥ 0) に (行列から読んだ値と同じ); オン: q と −q のうち直前に近いほう";
+        orientations_apart: "A, B as orientations: apart", "姿勢としての A と B の差";
+        rotations_differ: "A, B as rotations: differ by", "回転としての A と B の差";
+        spin_so_far: "spin so far (rotation)", "ここまでの回転量";
+        step_euler_raw: "largest step: Euler raw", "最大の変化: オイラー角 (生)";
+        step_euler_unwrapped: "largest step: Euler unwrapped", "最大の変化: オイラー角 (アンラップ)";
+        step_rotvec_raw: "largest step: rotvec raw", "最大の変化: 回転ベクトル (生)";
+        step_rotvec_unwrapped: "largest step: rotvec unwrapped", "最大の変化: 回転ベクトル (アンラップ)";
+        step_quat_canonical: "largest step: quat canonical", "最大の変化: クォータニオン (標準形)";
+        step_quat_continuous: "largest step: quat continuous", "最大の変化: クォータニオン (連続)";
     }
 }
 
@@ -41,6 +65,12 @@ const B_POS: Vec3 = Vec3::new(2.6, 1.2, 0.0);
 /// Colours of A and B (linear), in 3D and 2D.
 const A_COLOR: [f32; 4] = PAIR_ORANGE;
 const B_COLOR: [f32; 4] = PAIR_CYAN;
+/// Angles between orientations below this (degrees) are float rounding: shown as 0.
+const RESOLUTION_DEG: f64 = 1e-9;
+/// Plot height, in lines of body text, from which the quaternion plot has a legend.
+const LEGEND_ROWS: f32 = 7.0;
+/// Below this width (points) the quaternion plot goes under the F-curves, not beside them.
+const SIDE_BY_SIDE_MIN: f32 = 420.0;
 /// The Euler convention the curves open in.
 const XYZ: EulerConvention = EulerConvention::intrinsic([Axis::X, Axis::Y, Axis::Z]);
 
@@ -55,9 +85,9 @@ fn spin(u: f64) -> DQuat {
 }
 
 /// The two comparisons the talk makes (degrees).
-pub const PRESETS: [(&str, f64, f64); 2] = [
-    ("+180° vs −180°: one orientation", 180.0, -180.0),
-    ("180° vs 540°: different rotations", 180.0, 540.0),
+pub const PRESETS: [(Tr, f64, f64); 2] = [
+    (TEXT.preset_one_orientation, 180.0, -180.0),
+    (TEXT.preset_two_rotations, 180.0, 540.0),
 ];
 
 /// Largest step between consecutive samples over all components.
@@ -179,7 +209,7 @@ impl OrientationDemo {
             c + egui::vec2(r * 1.05, -8.0),
             egui::Align2::RIGHT_BOTTOM,
             "0°",
-            egui::FontId::proportional(12.0),
+            egui::TextStyle::Small.resolve(ui.style()),
             palette::FIGURE_STROKE,
         );
         for (deg, color, name) in [(self.a_deg, A_COLOR, "A"), (self.b_deg, B_COLOR, "B")] {
@@ -209,17 +239,64 @@ impl OrientationDemo {
                 dot + egui::vec2(10.0, if name == "A" { -10.0 } else { 10.0 }),
                 egui::Align2::LEFT_CENTER,
                 format!("{name} = {deg:.0}°"),
-                egui::FontId::proportional(14.0),
+                egui::TextStyle::Body.resolve(ui.style()),
                 color,
             );
         }
     }
 
+    /// The spin's F-curves (two thirds of the width) beside its quaternion components, or
+    /// above them where the panel is narrow (it scrolls then).
+    fn plots_ui(&mut self, ui: &mut egui::Ui, shared: &Shared) {
+        let (width, height) = (ui.available_width(), ui.available_height());
+        let spacing = ui.spacing().item_spacing.x;
+        let side_by_side = width >= SIDE_BY_SIDE_MIN;
+        let curves_width = if side_by_side { width * 0.66 } else { width };
+        if side_by_side {
+            ui.horizontal(|ui| {
+                let used = self.curves_ui(ui, shared, [curves_width, height]);
+                let rest = (width - used - spacing).max(16.0);
+                placed::scope(ui, "plot: quaternion", |ui| {
+                    ui.set_width(rest);
+                    ui.set_height(height);
+                    self.quaternion_plot(ui);
+                });
+            });
+        } else {
+            self.curves_ui(ui, shared, [curves_width, height]);
+            placed::scope(ui, "plot: quaternion", |ui| {
+                ui.set_width(width);
+                ui.set_height(height);
+                self.quaternion_plot(ui);
+            });
+        }
+    }
+
+    /// The spin's F-curve panel in `size`; returns the width it took.
+    fn curves_ui(&mut self, ui: &mut egui::Ui, shared: &Shared, size: [f32; 2]) -> f32 {
+        ui.vertical(|ui| {
+            ui.set_width(size[0]);
+            ui.set_height(size[1]);
+            self.curves.ui(
+                ui,
+                TEXT.spinning_bunny.get(),
+                shared.representation,
+                0,
+                1.0 / SAMPLES_PER_SEC,
+                samples,
+                f64::from(self.timeline.time_secs),
+            );
+        })
+        .response
+        .rect
+        .width()
+    }
+
     fn quaternion_plot(&mut self, ui: &mut egui::Ui) {
-        ui.horizontal(|ui| {
-            ui.strong("quaternion");
-            ui.checkbox(&mut self.continuous, "hemisphere continuity")
-                .on_hover_text("off: each sample canonical (w ≥ 0), as read from a matrix; on: q or −q, whichever is nearer the last");
+        ui.horizontal_wrapped(|ui| {
+            ui.strong(TEXT.quaternion.get());
+            ui.checkbox(&mut self.continuous, TEXT.continuity.get())
+                .on_hover_text(TEXT.continuity_hover.get());
         });
         let qs = plotted_quats(self.continuous);
         let dt = 1.0 / SAMPLES_PER_SEC;
@@ -238,10 +315,21 @@ impl OrientationDemo {
             })
             .collect();
         let playhead = f64::from(self.timeline.time_secs);
-        Plot::new("orientation quaternion")
-            .height((ui.available_height() - 4.0).max(60.0))
-            .legend(egui_plot::Legend::default())
-            .include_y(-1.0)
+        // The header row above is this plot's caption (it may wrap to two lines).
+        let size = ui.available_size().max(egui::Vec2::splat(16.0));
+        // x, y, z, w are coloured as the axes of the F-curves beside it; the legend only
+        // where the plot has room for its four rows.
+        let legend = size.y >= LEGEND_ROWS * ui.text_style_height(&egui::TextStyle::Body);
+        let plot = Plot::new("orientation quaternion")
+            .width(size.x)
+            .height(size.y)
+            .min_size(egui::Vec2::splat(16.0));
+        let plot = if legend {
+            plot.legend(egui_plot::Legend::default())
+        } else {
+            plot
+        };
+        plot.include_y(-1.0)
             .include_y(1.0)
             .allow_scroll(false)
             .show(ui, |plot| draw_series(plot, &series, 1.5, Some(playhead)));
@@ -257,54 +345,37 @@ impl Demo for OrientationDemo {
     }
 
     fn ui(&mut self, ui: &mut egui::Ui, _shared: &Shared) {
-        ui.heading("Orientation vs rotation");
-        ui.label("Orientation: a pose (one dot on the circle). Rotation: a motion (the spiral, one ring per turn).");
+        ui.heading(TEXT.heading.get());
+        ui.label(TEXT.intro.get());
         for (name, a, b) in PRESETS {
             if ui
-                .selectable_label(self.a_deg == a && self.b_deg == b, name)
+                .selectable_label(self.a_deg == a && self.b_deg == b, name.get())
                 .clicked()
             {
                 self.set_angles(a, b);
             }
         }
-        ui.add(
-            egui::Slider::new(&mut self.a_deg, -720.0..=720.0)
-                .text("A")
-                .suffix("°"),
-        );
-        ui.add(
-            egui::Slider::new(&mut self.b_deg, -720.0..=720.0)
-                .text("B")
-                .suffix("°"),
-        );
-        self.circle_ui(ui);
-        ui.label(
-            "Middle bunny: 2.5 turns about a tilted axis. Its curves below: raw (each sample \
-             on its own, an orientation) jump; unwrapped / continuous they are the rotation.",
-        );
+        for (name, deg) in [("A", &mut self.a_deg), ("B", &mut self.b_deg)] {
+            fitted_slider(
+                ui,
+                name,
+                "-720.0°",
+                egui::Slider::new(deg, -720.0..=720.0).suffix("°"),
+            );
+        }
+        placed::scope(ui, "figure: circle", |ui| self.circle_ui(ui));
+        ui.label(TEXT.middle_bunny.get());
     }
 
     fn bottom_ui(&mut self, ui: &mut egui::Ui, shared: &Shared) {
-        let (width, height) = (ui.available_width(), ui.available_height());
-        ui.horizontal(|ui| {
-            ui.vertical(|ui| {
-                ui.set_width(width * 0.66);
-                ui.set_height(height);
-                self.curves.ui(
-                    ui,
-                    "spinning bunny",
-                    shared.representation,
-                    0,
-                    1.0 / SAMPLES_PER_SEC,
-                    samples,
-                    f64::from(self.timeline.time_secs),
-                );
+        // The plots fill what is left; where the settings rows leave too little for them
+        // (a small window at a large scale), the panel scrolls.
+        egui::ScrollArea::vertical()
+            .id_salt("orientation curves")
+            .auto_shrink([false, false])
+            .show(ui, |ui| {
+                placed::scrolled(ui, [false, true], |ui| self.plots_ui(ui, shared));
             });
-            ui.vertical(|ui| {
-                ui.set_height(height);
-                self.quaternion_plot(ui);
-            });
-        });
     }
 
     fn scene(&self, draw: &mut DrawData, _shared: &Shared) {
@@ -332,63 +403,70 @@ impl Demo for OrientationDemo {
         }
     }
 
+    /// Headlines: A and B as orientations (0° apart for both presets) and as rotations
+    /// (360° apart), in the pair's two colours.
     fn readouts(&self) -> Vec<Readout> {
         let qa = DQuat::from_rotation_y(self.a_deg.to_radians());
         let qb = DQuat::from_rotation_y(self.b_deg.to_radians());
         let u = f64::from(self.timeline.time_secs) / PERIOD_SECS;
         let s = &self.steps;
+        // +180° and −180° give quaternions equal up to rounding: 1e-14° apart is 0.
+        let apart = angle_between(qa, qb).to_degrees();
+        let apart = if apart < RESOLUTION_DEG { 0.0 } else { apart };
         vec![
             Readout::quantity(
                 "orientations-apart",
-                "A, B as orientations: apart",
-                angle_between(qa, qb).to_degrees(),
+                TEXT.orientations_apart.get(),
+                apart,
                 "°",
-            ),
+            )
+            .headline(A_COLOR),
             Readout::quantity(
                 "rotations-differ",
-                "A, B as rotations: differ by",
+                TEXT.rotations_differ.get(),
                 (self.a_deg - self.b_deg).abs(),
                 "°",
-            ),
+            )
+            .headline(B_COLOR),
             Readout::quantity(
                 "spin-so-far",
-                "spin so far (rotation)",
+                TEXT.spin_so_far.get(),
                 u * SPIN_TURNS * 360.0,
                 "°",
             ),
             Readout::quantity(
                 "step-euler-raw",
-                "largest step: Euler raw",
+                TEXT.step_euler_raw.get(),
                 s.euler_raw_deg,
                 "°",
             ),
             Readout::quantity(
                 "step-euler-unwrapped",
-                "largest step: Euler unwrapped",
+                TEXT.step_euler_unwrapped.get(),
                 s.euler_unwrapped_deg,
                 "°",
             ),
             Readout::quantity(
                 "step-rotvec-raw",
-                "largest step: rotvec raw",
+                TEXT.step_rotvec_raw.get(),
                 s.rotvec_raw_deg,
                 "°",
             ),
             Readout::quantity(
                 "step-rotvec-unwrapped",
-                "largest step: rotvec unwrapped",
+                TEXT.step_rotvec_unwrapped.get(),
                 s.rotvec_unwrapped_deg,
                 "°",
             ),
             Readout::quantity(
                 "step-quat-canonical",
-                "largest step: quat canonical",
+                TEXT.step_quat_canonical.get(),
                 s.quat_canonical,
                 "",
             ),
             Readout::quantity(
                 "step-quat-continuous",
-                "largest step: quat continuous",
+                TEXT.step_quat_continuous.get(),
                 s.quat_continuous,
                 "",
             ),
