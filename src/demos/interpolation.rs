@@ -17,8 +17,12 @@ use crate::render::{DrawData, Ray};
 use crate::rotation::interpolate::{lerp_euler, lerp_expmap};
 use crate::rotation::quat::{angle_between, nlerp, slerp};
 use crate::rotation::{Axis, EulerConvention, unwrap_sequence};
+use crate::text::Tr;
+use crate::ui::fcurves::{caption, plot_cell};
 use crate::ui::palette::{self, EULER_RED, EXPMAP_WHITE, SELECTED};
+use crate::ui::placed;
 use crate::ui::readouts::slug;
+use crate::ui::widgets::fitted_slider;
 use crate::ui::{Readout, Timeline};
 use egui_plot::{Line, Plot, PlotPoints, VLine};
 use glam::{DQuat, DVec3, Vec3};
@@ -26,6 +30,21 @@ use glam::{DQuat, DVec3, Vec3};
 crate::text::table! {
     /// The `interpolation` demo's strings (crate::text).
     pub(crate) TEXT: Strings {
+        slerp: "slerp", "slerp";
+        nlerp: "nlerp", "nlerp";
+        linear_euler: "linear Euler", "オイラー角の線形補間";
+        linear_expmap: "linear expmap", "expmap の線形補間";
+        heading: "Interpolating two orientations", "2 つの姿勢の補間";
+        intro: "Drag the key handles (the noses of the two ghosts) or edit the keys' Euler angles.",
+            "キーのハンドル (2 体のゴーストの鼻先) をドラッグするか、キーのオイラー角を編集してください。";
+        key_a: "key A", "キー A";
+        key_b: "key B", "キー B";
+        ghosted: "{method} (ghost bunny; E switches)", "{method} (ゴーストのバニー、E で切り替え)";
+        keys_apart: "Keys {deg}° apart; slerp turns at that constant speed.",
+            "キーの間は {deg}°。slerp はこの一定の速さで回ります。";
+        speed_plot: "angular speed along t (° per unit t)", "t に沿った角速度 (t の単位あたりの °)";
+        off_path: "{method}: off the slerp path", "{method}: slerp の経路からのずれ";
+        off_timing: "{method}: off slerp at same t", "{method}: 同じ t での slerp からのずれ";
     }
 }
 
@@ -39,6 +58,12 @@ const PATH_SAMPLES: usize = 96;
 const DEVIATION_SAMPLES: usize = 64;
 /// Radius of a key handle.
 const HANDLE_RADIUS: f32 = 0.09;
+/// Plot height, in lines of body text, from which the speed plot has a legend (its four
+/// rows and margins).
+const LEGEND_ROWS: f32 = 7.0;
+/// Deviations below this (degrees) are float rounding and the arc search's tolerance (about
+/// 1e-10°), not a deviation: shown as 0.
+const RESOLUTION_DEG: f64 = 1e-9;
 /// The convention the Euler path opens in.
 const XYZ: EulerConvention = EulerConvention::intrinsic([Axis::X, Axis::Y, Axis::Z]);
 
@@ -59,13 +84,19 @@ impl Method {
     /// All four.
     pub const ALL: [Method; 4] = [Method::Slerp, Method::Nlerp, Method::Euler, Method::Expmap];
 
-    /// Name for labels.
-    pub fn name(self) -> &'static str {
+    /// The English name the readout ids are made from ([`slug`]: `linear-euler-off-path`);
+    /// never translated.
+    pub fn id_name(self) -> &'static str {
+        self.label().en
+    }
+
+    /// Name for labels, in both languages.
+    pub fn label(self) -> Tr {
         match self {
-            Method::Slerp => "slerp",
-            Method::Nlerp => "nlerp",
-            Method::Euler => "linear Euler",
-            Method::Expmap => "linear expmap",
+            Method::Slerp => TEXT.slerp,
+            Method::Nlerp => TEXT.nlerp,
+            Method::Euler => TEXT.linear_euler,
+            Method::Expmap => TEXT.linear_expmap,
         }
     }
 
@@ -144,8 +175,9 @@ impl Interpolation {
     /// Recomputes the deviation readouts if the keys or the convention changed.
     fn refresh(&mut self) {
         if self.deviations.0 != self.keys || self.deviations.1 != self.convention {
-            let path = Method::ALL.map(|m| self.path_deviation_deg(m));
-            let timing = Method::ALL.map(|m| self.timing_deviation_deg(m));
+            let clean = |deg: f64| if deg < RESOLUTION_DEG { 0.0 } else { deg };
+            let path = Method::ALL.map(|m| clean(self.path_deviation_deg(m)));
+            let timing = Method::ALL.map(|m| clean(self.timing_deviation_deg(m)));
             self.deviations = (self.keys, self.convention, path, timing);
         }
     }
@@ -244,57 +276,67 @@ impl Demo for Interpolation {
     }
 
     fn ui(&mut self, ui: &mut egui::Ui, shared: &Shared) {
-        ui.heading("Interpolating two orientations");
-        ui.label(
-            "Drag the key handles (the noses of the two ghosts) or edit the keys' Euler angles.",
-        );
+        ui.heading(TEXT.heading.get());
+        ui.label(TEXT.intro.get());
         super::convention_picker(ui, "interpolation convention", &mut self.convention);
-        for (k, name) in ["key A", "key B"].into_iter().enumerate() {
-            super::euler_deg_editor(ui, name, self.convention, &mut self.keys[k]);
+        for (k, name) in [TEXT.key_a, TEXT.key_b].into_iter().enumerate() {
+            super::euler_deg_editor(ui, name.get(), self.convention, &mut self.keys[k]);
         }
         let mut t = self.t();
-        if ui
-            .add(egui::Slider::new(&mut t, 0.0..=1.0).text("t"))
-            .changed()
-        {
+        if fitted_slider(ui, "t", "0.000", egui::Slider::new(&mut t, 0.0..=1.0)).changed() {
             self.timeline.time_secs = t as f32 * self.timeline.duration_secs;
             self.timeline.playing = false;
         }
         ui.separator();
         for m in Method::ALL {
             let text = if Self::ghosted(m, shared) {
-                format!("{} (ghost bunny; E switches)", m.name())
+                TEXT.ghosted.fill(&[("method", &m.label().get())])
             } else {
-                m.name().to_string()
+                m.label().get().to_string()
             };
             ui.colored_label(egui_color(m.color()), text);
         }
-        ui.label(format!(
-            "Keys {:.1}° apart; slerp turns at that constant speed.",
-            angle_between(self.keys[0], self.keys[1]).to_degrees()
-        ));
+        ui.label(TEXT.keys_apart.fill(&[(
+            "deg",
+            &format!(
+                "{:.1}",
+                angle_between(self.keys[0], self.keys[1]).to_degrees()
+            ),
+        )]));
     }
 
     fn bottom_ui(&mut self, ui: &mut egui::Ui, _shared: &Shared) {
-        ui.strong("angular speed along t (° per unit t)");
         let t = self.t();
-        Plot::new("interpolation speed")
-            .height((ui.available_height() - 4.0).max(60.0))
-            .legend(egui_plot::Legend::default())
-            .include_y(0.0)
-            .include_x(0.0)
-            .include_x(1.0)
-            .allow_scroll(false)
-            .show(ui, |plot| {
-                for m in Method::ALL {
-                    plot.line(
-                        Line::new(m.name(), PlotPoints::from(self.speeds_deg(m)))
-                            .color(egui_color(m.color()))
-                            .width(if m == Method::Slerp { 3.0 } else { 1.5 }),
-                    );
-                }
-                plot.vline(VLine::new("", t).color(palette::PLAYHEAD));
-            });
+        let cell = plot_cell(ui, 1, 1);
+        // The legend's four rows need room; in a short plot the method list beside the 3D view,
+        // in the same colours, is the legend.
+        let legend = cell.y >= LEGEND_ROWS * ui.text_style_height(&egui::TextStyle::Body);
+        placed::scope(ui, "plot: angular speed", |ui| {
+            caption(ui, TEXT.speed_plot.get());
+            let plot = Plot::new("interpolation speed")
+                .width(cell.x)
+                .height(cell.y)
+                .min_size(egui::Vec2::splat(16.0));
+            let plot = if legend {
+                plot.legend(egui_plot::Legend::default())
+            } else {
+                plot
+            };
+            plot.include_y(0.0)
+                .include_x(0.0)
+                .include_x(1.0)
+                .allow_scroll(false)
+                .show(ui, |plot| {
+                    for m in Method::ALL {
+                        plot.line(
+                            Line::new(m.label().get(), PlotPoints::from(self.speeds_deg(m)))
+                                .color(egui_color(m.color()))
+                                .width(if m == Method::Slerp { 3.0 } else { 1.5 }),
+                        );
+                    }
+                    plot.vline(VLine::new("", t).color(palette::PLAYHEAD));
+                });
+        });
     }
 
     fn scene(&self, draw: &mut DrawData, shared: &Shared) {
@@ -333,21 +375,33 @@ impl Demo for Interpolation {
         }
     }
 
+    /// Headlines: how far linear Euler and linear expmap leave the slerp arc (red and white,
+    /// as the paths are drawn); then t and the other deviations.
     fn readouts(&self) -> Vec<Readout> {
         let (_, _, path, timing) = self.deviations;
-        let mut out = vec![Readout::quantity("t", "t", self.t(), "")];
-        for (m, deg) in Method::ALL.iter().zip(path) {
-            out.push(Readout::quantity(
-                format!("{}-off-path", slug(m.name())),
-                format!("{}: off the slerp path", m.name()),
+        let off_path = |m: Method, deg: f64| {
+            Readout::quantity(
+                format!("{}-off-path", slug(m.id_name())),
+                TEXT.off_path.fill(&[("method", &m.label().get())]),
                 deg,
                 "°",
-            ));
+            )
+        };
+        let headlines = [Method::Euler, Method::Expmap];
+        let mut out: Vec<Readout> = headlines
+            .iter()
+            .map(|&m| off_path(m, path[m as usize]).headline(m.color()))
+            .collect();
+        out.push(Readout::quantity("t", "t", self.t(), ""));
+        for (&m, deg) in Method::ALL.iter().zip(path) {
+            if !headlines.contains(&m) {
+                out.push(off_path(m, deg));
+            }
         }
         for (m, deg) in Method::ALL.iter().zip(timing) {
             out.push(Readout::quantity(
-                format!("{}-off-timing", slug(m.name())),
-                format!("{}: off slerp at same t", m.name()),
+                format!("{}-off-timing", slug(m.id_name())),
+                TEXT.off_timing.fill(&[("method", &m.label().get())]),
                 deg,
                 "°",
             ));
@@ -404,7 +458,7 @@ mod tests {
         d.set_keys(DQuat::from_rotation_z(-0.4), DQuat::from_rotation_z(1.9));
         d.set_convention("XYZ".parse().expect("valid"));
         for m in Method::ALL {
-            let id = format!("{}-off-path", slug(m.name()));
+            let id = format!("{}-off-path", slug(m.id_name()));
             assert!(d.number(&id).unwrap() < 1e-5, "{id}");
         }
         // Slerp's speed is the keys' angle, constant.
