@@ -61,9 +61,6 @@ const HANDLE_RADIUS: f32 = 0.09;
 /// Plot height, in lines of body text, from which the speed plot has a legend (its four
 /// rows and margins).
 const LEGEND_ROWS: f32 = 7.0;
-/// Deviations below this (degrees) are float rounding and the arc search's tolerance (about
-/// 1e-10°), not a deviation: shown as 0.
-const RESOLUTION_DEG: f64 = 1e-9;
 /// The convention the Euler path opens in.
 const XYZ: EulerConvention = EulerConvention::intrinsic([Axis::X, Axis::Y, Axis::Z]);
 
@@ -175,9 +172,8 @@ impl Interpolation {
     /// Recomputes the deviation readouts if the keys or the convention changed.
     fn refresh(&mut self) {
         if self.deviations.0 != self.keys || self.deviations.1 != self.convention {
-            let clean = |deg: f64| if deg < RESOLUTION_DEG { 0.0 } else { deg };
-            let path = Method::ALL.map(|m| clean(self.path_deviation_deg(m)));
-            let timing = Method::ALL.map(|m| clean(self.timing_deviation_deg(m)));
+            let path = Method::ALL.map(|m| self.path_deviation_deg(m));
+            let timing = Method::ALL.map(|m| self.timing_deviation_deg(m));
             self.deviations = (self.keys, self.convention, path, timing);
         }
     }

@@ -65,8 +65,6 @@ const B_POS: Vec3 = Vec3::new(2.6, 1.2, 0.0);
 /// Colours of A and B (linear), in 3D and 2D.
 const A_COLOR: [f32; 4] = PAIR_ORANGE;
 const B_COLOR: [f32; 4] = PAIR_CYAN;
-/// Angles between orientations below this (degrees) are float rounding: shown as 0.
-const RESOLUTION_DEG: f64 = 1e-9;
 /// Plot height, in lines of body text, from which the quaternion plot has a legend.
 const LEGEND_ROWS: f32 = 7.0;
 /// Below this width (points) the quaternion plot goes under the F-curves, not beside them.
@@ -410,14 +408,11 @@ impl Demo for OrientationDemo {
         let qb = DQuat::from_rotation_y(self.b_deg.to_radians());
         let u = f64::from(self.timeline.time_secs) / PERIOD_SECS;
         let s = &self.steps;
-        // +180° and −180° give quaternions equal up to rounding: 1e-14° apart is 0.
-        let apart = angle_between(qa, qb).to_degrees();
-        let apart = if apart < RESOLUTION_DEG { 0.0 } else { apart };
         vec![
             Readout::quantity(
                 "orientations-apart",
                 TEXT.orientations_apart.get(),
-                apart,
+                angle_between(qa, qb).to_degrees(),
                 "°",
             )
             .headline(A_COLOR),
