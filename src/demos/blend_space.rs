@@ -20,16 +20,17 @@
 
 use super::{Demo, DemoKey, Shared};
 use crate::anim::blend_space::{
-    BlendSpace, Features, FootSliding, MethodDeviation, PlaneAxes, Playback, PoseBlend,
-    WeightScheme, turning_pair,
+    BlendSpace, Features, FootSliding, MethodDeviation, Playback, PoseBlend, WeightScheme,
+    turning_pair,
 };
 use crate::anim::fk;
 use crate::render::{DrawData, Ray};
 use crate::rotation::{Axis, EulerConvention};
-use crate::ui::palette::{self, EULER_RED, EXPMAP_WHITE};
+use crate::text::Tr;
+use crate::ui::palette::{self, EULER_RED, EXPMAP_WHITE, NLERP_CYAN};
 use crate::ui::plane::{AxisTicks, Grab, Heatmap, Plane, PlaneEvent, padded_bounds};
 use crate::ui::readouts::slug;
-use crate::ui::{FCurvePanel, Readout, Timeline};
+use crate::ui::{FCurvePanel, Readout, Timeline, placed};
 use egui::{Color32, Pos2, Stroke, vec2};
 use glam::{DQuat, DVec2, Vec2, Vec3};
 use std::f64::consts::TAU;
@@ -39,6 +40,50 @@ crate::text::table! {
     pub(crate) TEXT: Strings {
         key_turning: "the turning pair", "旋回するペア";
         key_path: "move the blend point along a path", "ブレンド点を経路に沿って動かす";
+        heading: "Blend space", "ブレンドスペース";
+        x_axis: "mean root speed (m/s)", "ルートの平均速度 (m/s)";
+        y_axis: "mean turn rate (°/s, + = left)", "平均旋回速度 (°/s、+ = 左)";
+        walk: "walk {features}", "歩行 {features}";
+        dance: "dance", "ダンス";
+        jump: "jump", "ジャンプ";
+        hint: "Drag the blend point (or a sequence); click a sequence for its heatmap.",
+            "ブレンド点 (またはシーケンス) をドラッグ。シーケンスをクリックするとその重みのヒートマップを表示。";
+        preset_builtin: "walks + dance + jump", "歩行 + ダンス + ジャンプ";
+        preset_turning: "turning pair (T)", "旋回するペア (T)";
+        reset: "reset", "リセット";
+        reset_hover: "points home, blend point to its start", "点を元の位置に、ブレンド点を開始位置に戻す";
+        weights: "weights", "重み";
+        heatmap: "heatmap", "ヒートマップ";
+        pose_blend: "pose blend", "姿勢のブレンド";
+        fcurves_of: "F-curves of", "F カーブの関節";
+        scheme_barycentric: "barycentric (Delaunay)", "重心座標 (Delaunay)";
+        scheme_gradient_band: "gradient band", "グラディエントバンド";
+        scheme_radial_basis: "radial basis", "放射基底関数";
+        method_nlerp: "quaternion sum (nlerp)", "クォータニオンの和 (nlerp)";
+        method_log_space: "quaternion + expmap (talk)", "クォータニオン + expmap (講演)";
+        method_karcher: "Karcher mean", "Karcher 平均";
+        method_naive: "naive Euler channels", "オイラー角チャンネルの単純ブレンド";
+        short_nlerp: "nlerp", "nlerp";
+        short_log_space: "quat+expmap", "クォータニオン+expmap";
+        short_karcher: "Karcher", "Karcher";
+        short_naive: "naive Euler", "オイラー角 (単純)";
+        animate: "move the blend point along a path (P)", "ブレンド点を経路に沿って動かす (P)";
+        naive_shown: "red: naive blend of raw Euler channels (E hides it)", "赤: オイラー角チャンネルをそのままブレンド (E で隠す)";
+        naive_hidden: "red naive Euler blend hidden: E shows it", "赤 (オイラー角の単純ブレンド) は非表示: E で表示";
+        white_and_red: "white: {method}; {naive}", "白: {method}。{naive}";
+        overlaid: "red overlaid (else beside)", "赤を重ねる (オフなら横に並べる)";
+        by_contacts: "foot contacts", "足の接地";
+        by_time: "normalised time", "正規化時間";
+        alignment: "Shared phase aligned by {alignment}; root motion blended as velocities. Δ = largest per-joint angle from the Karcher mean.",
+            "共通の位相は{alignment}で揃え、ルートの動きは速度としてブレンド。Δ = Karcher 平均からの関節ごとの角度の最大値。";
+        curves_root: "{joint} · blended rotation over one cycle, relative to the heading", "{joint} · 1 周期のブレンド結果の回転 (進行方向に対して)";
+        curves_local: "{joint} · blended local rotation over one cycle", "{joint} · 1 周期のブレンド結果のローカル回転";
+        delta_now: "Δ {method} now", "Δ {method} 現在";
+        delta_cycle_max: "Δ {method} cycle max", "Δ {method} 周期内の最大";
+        sliding_mean: "foot sliding/contact, mean", "接地あたりの足の滑り (平均)";
+        sliding_max: "foot sliding/contact, max", "接地あたりの足の滑り (最大)";
+        weight: "weight {sequence}", "重み {sequence}";
+        phase: "phase", "位相";
     }
 }
 
@@ -73,9 +118,10 @@ impl Preset {
     /// Button label.
     fn label(self) -> &'static str {
         match self {
-            Preset::BuiltIn => "walks + dance + jump",
-            Preset::TurningPair => "turning pair (T)",
+            Preset::BuiltIn => TEXT.preset_builtin,
+            Preset::TurningPair => TEXT.preset_turning,
         }
+        .get()
     }
 
     /// The blend space of this preset. Both are built from constant, built-in data.
@@ -337,11 +383,12 @@ impl BlendSpaceDemo {
         };
     }
 
-    /// Short label of a sequence on the canvas: "1.4 +60" for a walk, else its name.
+    /// Short label of a sequence on the canvas: "1.4 +60°" for a walk, else its name (in the
+    /// current language for the built-in ones).
     fn short_label(name: &str) -> String {
         match name.strip_prefix("walk ") {
             Some(rest) => rest.replace(" m/s", "").replace("°/s", "°"),
-            None => name.to_string(),
+            None => sequence_label(name),
         }
     }
 
@@ -355,13 +402,13 @@ impl BlendSpaceDemo {
         let canvas = Plane::new(lo, hi)
             .margins(30.0, 16.0, 6.0, 28.0)
             .x_axis(AxisTicks {
-                label: PlaneAxes::X_LABEL,
+                label: TEXT.x_axis.get(),
                 lo: f_lo.mean_speed_mps,
                 hi: f_hi.mean_speed_mps,
                 format: |v| format!("{v:.1}"),
             })
             .y_axis(AxisTicks {
-                label: PlaneAxes::Y_LABEL,
+                label: TEXT.y_axis.get(),
                 lo: f_lo.turn_rate_deg_per_sec,
                 hi: f_hi.turn_rate_deg_per_sec,
                 format: |v| format!("{v:+.0}"),
@@ -511,9 +558,9 @@ impl Demo for BlendSpaceDemo {
     }
 
     fn ui(&mut self, ui: &mut egui::Ui, shared: &Shared) {
-        ui.heading("Blend space");
-        self.plane_ui(ui);
-        ui.label("Drag the blend point (or a sequence); click a sequence for its heatmap.");
+        ui.heading(TEXT.heading.get());
+        placed::scope(ui, "plot: blend plane", |ui| self.plane_ui(ui));
+        ui.label(TEXT.hint.get());
         ui.horizontal_wrapped(|ui| {
             for preset in [Preset::BuiltIn, Preset::TurningPair] {
                 if ui
@@ -524,41 +571,48 @@ impl Demo for BlendSpaceDemo {
                 }
             }
             if ui
-                .small_button("reset")
-                .on_hover_text("points home, blend point to its start")
+                .small_button(TEXT.reset.get())
+                .on_hover_text(TEXT.reset_hover.get())
                 .clicked()
             {
                 self.load(self.preset);
             }
         });
         let before = (self.scheme, self.method, self.selected);
-        egui::ComboBox::from_label("weights")
-            .selected_text(self.scheme.name())
-            .show_ui(ui, |ui| {
+        labelled_combo(
+            ui,
+            TEXT.weights.get(),
+            "blend weights",
+            scheme_label(self.scheme),
+            |ui| {
                 for s in WeightScheme::ALL {
-                    ui.selectable_value(&mut self.scheme, s, s.name());
+                    ui.selectable_value(&mut self.scheme, s, scheme_label(s));
                 }
-            });
+            },
+        );
         let names: Vec<String> = self
             .space
             .sequences()
             .iter()
-            .map(|s| s.name.clone())
+            .map(|s| sequence_label(&s.name))
             .collect();
-        egui::ComboBox::from_label("heatmap")
-            .selected_text(names.get(self.heat_sequence).cloned().unwrap_or_default())
-            .show_ui(ui, |ui| {
-                for (i, name) in names.iter().enumerate() {
-                    ui.selectable_value(&mut self.heat_sequence, i, name);
-                }
-            });
-        egui::ComboBox::from_label("pose blend")
-            .selected_text(method_label(self.method))
-            .show_ui(ui, |ui| {
+        let heat = names.get(self.heat_sequence).cloned().unwrap_or_default();
+        labelled_combo(ui, TEXT.heatmap.get(), "blend heatmap", heat, |ui| {
+            for (i, name) in names.iter().enumerate() {
+                ui.selectable_value(&mut self.heat_sequence, i, name);
+            }
+        });
+        labelled_combo(
+            ui,
+            TEXT.pose_blend.get(),
+            "blend method",
+            method_label(self.method),
+            |ui| {
                 for m in METHODS {
                     ui.selectable_value(&mut self.method, m, method_label(m));
                 }
-            });
+            },
+        );
         let joints: Vec<String> = self.space.sequences()[0]
             .motion
             .skeleton
@@ -566,35 +620,33 @@ impl Demo for BlendSpaceDemo {
             .iter()
             .map(|j| j.name.clone())
             .collect();
-        egui::ComboBox::from_label("F-curves of")
-            .selected_text(joints.get(self.selected).cloned().unwrap_or_default())
-            .height(300.0)
-            .show_ui(ui, |ui| {
-                for (i, name) in joints.iter().enumerate() {
-                    ui.selectable_value(&mut self.selected, i, name);
-                }
-            });
+        let joint = joints.get(self.selected).cloned().unwrap_or_default();
+        labelled_combo(ui, TEXT.fcurves_of.get(), "blend joint", joint, |ui| {
+            for (i, name) in joints.iter().enumerate() {
+                ui.selectable_value(&mut self.selected, i, name);
+            }
+        });
         if before != (self.scheme, self.method, self.selected) {
             self.update(0.0);
             self.refresh_analysis();
         }
-        ui.checkbox(&mut self.animate, "move the blend point along a path (P)");
+        ui.checkbox(&mut self.animate, TEXT.animate.get());
         let naive = if shared.representation.shows_euler() {
-            "red: naive blend of raw Euler channels (E hides it)"
+            TEXT.naive_shown
         } else {
-            "red naive Euler blend hidden: E shows it"
+            TEXT.naive_hidden
         };
-        ui.label(format!("white: {}; {naive}", method_label(self.method)));
-        ui.checkbox(&mut self.naive_overlaid, "red overlaid (else beside)");
+        ui.label(TEXT.white_and_red.fill(&[
+            ("method", &method_label(self.method)),
+            ("naive", &naive.get()),
+        ]));
+        ui.checkbox(&mut self.naive_overlaid, TEXT.overlaid.get());
         let alignment = if self.space.aligned_by_contacts() {
-            "foot contacts"
+            TEXT.by_contacts
         } else {
-            "normalised time"
+            TEXT.by_time
         };
-        ui.label(format!(
-            "Shared phase aligned by {alignment}; root motion blended as velocities. \
-             Δ = largest per-joint angle from the Karcher mean."
-        ));
+        ui.label(TEXT.alignment.fill(&[("alignment", &alignment.get())]));
         if let Some(e) = &self.error {
             ui.colored_label(palette::ERROR_RED, e);
         }
@@ -608,10 +660,11 @@ impl Demo for BlendSpaceDemo {
             .get(self.selected)
             .map_or("", |j| j.name.as_str());
         let title = if self.selected == 0 {
-            format!("{name} · blended rotation over one cycle, relative to the heading")
+            TEXT.curves_root
         } else {
-            format!("{name} · blended local rotation over one cycle")
-        };
+            TEXT.curves_local
+        }
+        .fill(&[("joint", &name)]);
         let curve = self.analysis.curve.clone();
         let dt = self.analysis.cycle_secs / CYCLE_SAMPLES as f64;
         let playhead = self.playback.phase * self.analysis.cycle_secs;
@@ -661,33 +714,48 @@ impl Demo for BlendSpaceDemo {
     }
 
     fn readouts(&self) -> Vec<Readout> {
-        let mut out = Vec::new();
-        for d in &self.deviations {
-            out.push(Readout::quantity(
-                format!("delta-{}-now", slug(method_short(d.method))),
-                format!("Δ {} now", method_short(d.method)),
+        let delta = |d: &MethodDeviation, id: &str, label: Tr| {
+            Readout::quantity(
+                format!("delta-{}{id}", slug(method_id(d.method))),
+                label.fill(&[("method", &method_short(d.method))]),
                 d.max_deg,
                 "°",
-            ));
+            )
+        };
+        // The slide's figures first: how far each cheap blend strays from the Karcher mean
+        // over the cycle (steady while the character plays), worst first.
+        let mut out = Vec::new();
+        for method in [PoseBlend::NaiveEuler, PoseBlend::Nlerp, PoseBlend::LogSpace] {
+            if let Some(d) = self.analysis.cycle_max.iter().find(|d| d.method == method) {
+                let colour = match method {
+                    PoseBlend::NaiveEuler => EULER_RED,
+                    PoseBlend::Nlerp => NLERP_CYAN,
+                    _ => EXPMAP_WHITE,
+                };
+                out.push(delta(d, "-cycle-max", TEXT.delta_cycle_max).headline(colour));
+            }
+        }
+        for d in &self.deviations {
+            out.push(delta(d, "-now", TEXT.delta_now));
         }
         for d in &self.analysis.cycle_max {
-            out.push(Readout::quantity(
-                format!("delta-{}-cycle-max", slug(method_short(d.method))),
-                format!("Δ {} cycle max", method_short(d.method)),
-                d.max_deg,
-                "°",
-            ));
+            if !matches!(
+                d.method,
+                PoseBlend::NaiveEuler | PoseBlend::Nlerp | PoseBlend::LogSpace
+            ) {
+                out.push(delta(d, "-cycle-max", TEXT.delta_cycle_max));
+            }
         }
         if let Some(s) = self.analysis.sliding {
             out.push(Readout::quantity(
                 "foot-sliding-mean",
-                "foot sliding/contact, mean",
+                TEXT.sliding_mean.get(),
                 s.mean_cm_per_contact,
                 "cm",
             ));
             out.push(Readout::quantity(
                 "foot-sliding-max",
-                "foot sliding/contact, max",
+                TEXT.sliding_max.get(),
                 s.max_cm_per_contact,
                 "cm",
             ));
@@ -704,12 +772,17 @@ impl Demo for BlendSpaceDemo {
             let name = &self.space.sequences()[i].name;
             out.push(Readout::quantity(
                 format!("weight-{}", slug(name)),
-                format!("weight {}", Self::short_label(name)),
+                TEXT.weight.fill(&[("sequence", &Self::short_label(name))]),
                 w,
                 "",
             ));
         }
-        out.push(Readout::quantity("phase", "phase", self.playback.phase, ""));
+        out.push(Readout::quantity(
+            "phase",
+            TEXT.phase.get(),
+            self.playback.phase,
+            "",
+        ));
         out
     }
 
@@ -750,20 +823,108 @@ impl Demo for BlendSpaceDemo {
     }
 }
 
+/// A label and a combo box (`id`, showing `selected`, its menu `menu`) beside it, on the next
+/// line where the panel is too narrow for both; the selected text is cut with an ellipsis rather
+/// than widening the panel.
+fn labelled_combo(
+    ui: &mut egui::Ui,
+    label: &str,
+    id: &str,
+    selected: impl Into<egui::WidgetText>,
+    menu: impl FnOnce(&mut egui::Ui),
+) {
+    // At most the panel's width, so that it wraps under the label rather than past the edge.
+    let width = ui.available_width().min(ui.spacing().combo_width * 2.0);
+    ui.horizontal_wrapped(|ui| {
+        ui.label(label);
+        egui::ComboBox::from_id_salt(id)
+            .selected_text(selected)
+            .width(width)
+            .truncate()
+            .height(300.0)
+            .show_ui(ui, menu);
+    });
+}
+
+/// Menu label of a weight scheme.
+fn scheme_label(s: WeightScheme) -> &'static str {
+    match s {
+        WeightScheme::Barycentric => TEXT.scheme_barycentric,
+        WeightScheme::GradientBand => TEXT.scheme_gradient_band,
+        WeightScheme::RadialBasis => TEXT.scheme_radial_basis,
+    }
+    .get()
+}
+
+/// A sequence's name on screen: the built-in walks, dance and jump in the current language,
+/// any other as it is.
+fn sequence_label(name: &str) -> String {
+    match name {
+        "dance" => TEXT.dance.get().to_string(),
+        "jump" => TEXT.jump.get().to_string(),
+        _ => match name.strip_prefix("walk ") {
+            Some(features) => TEXT.walk.fill(&[("features", &features)]),
+            None => name.to_string(),
+        },
+    }
+}
+
 /// Menu label of a pose-blend method.
 fn method_label(m: PoseBlend) -> &'static str {
     match m {
-        PoseBlend::LogSpace => "quaternion + expmap (talk)",
-        other => other.name(),
+        PoseBlend::Nlerp => TEXT.method_nlerp,
+        PoseBlend::LogSpace => TEXT.method_log_space,
+        PoseBlend::Karcher => TEXT.method_karcher,
+        PoseBlend::NaiveEuler => TEXT.method_naive,
     }
+    .get()
 }
 
 /// Readout label of a method.
 fn method_short(m: PoseBlend) -> &'static str {
     match m {
+        PoseBlend::Nlerp => TEXT.short_nlerp,
+        PoseBlend::LogSpace => TEXT.short_log_space,
+        PoseBlend::Karcher => TEXT.short_karcher,
+        PoseBlend::NaiveEuler => TEXT.short_naive,
+    }
+    .get()
+}
+
+/// The readout id part of a method (never translated).
+fn method_id(m: PoseBlend) -> &'static str {
+    match m {
         PoseBlend::Nlerp => "nlerp",
         PoseBlend::LogSpace => "quat+expmap",
         PoseBlend::Karcher => "Karcher",
         PoseBlend::NaiveEuler => "naive Euler",
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+    use crate::anim::blend_space::PlaneAxes;
+
+    /// The canvas's axis titles come from the table; the library names its axes too (for its
+    /// own users): the English must agree.
+    #[test]
+    fn the_axis_titles_in_the_table_are_the_library_ones() {
+        assert_eq!(TEXT.x_axis.en, PlaneAxes::X_LABEL);
+        assert_eq!(TEXT.y_axis.en, PlaneAxes::Y_LABEL);
+    }
+
+    #[test]
+    fn built_in_sequences_are_named_in_the_current_language() {
+        crate::text::set_lang(crate::text::Lang::Ja);
+        assert_eq!(sequence_label("walk 1.4 m/s +60°/s"), "歩行 1.4 m/s +60°/s");
+        assert_eq!(BlendSpaceDemo::short_label("dance"), "ダンス");
+        assert_eq!(
+            BlendSpaceDemo::short_label("walk 1.4 m/s +60°/s"),
+            "1.4 +60°"
+        );
+        assert_eq!(sequence_label("my clip"), "my clip");
+        crate::text::set_lang(crate::text::Lang::En);
+        assert_eq!(sequence_label("walk 1.4 m/s +60°/s"), "walk 1.4 m/s +60°/s");
     }
 }

@@ -18,12 +18,12 @@ use crate::anim::ik::{
 use crate::mocap::{Motion, Pose, Skeleton, procedural};
 use crate::render::draw::MeshKind;
 use crate::render::{DrawData, Ray};
-use crate::ui::fcurves::{Channels, ParamTrack, track_plots};
+use crate::text::Tr;
+use crate::ui::fcurves::{Channels, ParamTrack, caption, track_plots};
 use crate::ui::palette::{
     self, EULER_RED, EXPMAP_WHITE, HANDLE_GREEN, INCREMENTAL_BLUE, SELECTED, egui_color,
 };
-use crate::ui::readouts::slug;
-use crate::ui::{Readout, Timeline};
+use crate::ui::{Readout, Timeline, placed};
 use egui_plot::{Line, Plot, PlotPoints, Points};
 use glam::{DVec3, Mat4, Quat, Vec3};
 use std::collections::VecDeque;
@@ -38,15 +38,48 @@ crate::text::table! {
         key_trap: "start in the gimbal trap", "ジンバルロックの罠から開始";
         key_reset: "back to the clip's frame, targets reset", "クリップのフレームに戻し、ターゲットをリセット";
         key_blue: "blue: incremental q·exp(δ)", "青: 逐次更新 q·exp(δ)";
+        heading: "Jacobian IK", "ヤコビアン IK";
+        formula: "small pose change = J⁻¹ × small effector move", "姿勢の微小変化 = J⁻¹ × エフェクタの微小移動";
+        builtin_dance: "dance (built-in)", "ダンス (組み込み)";
+        source_hover: "E: Euler (red) / expmap (white) / both", "E: オイラー角 (赤) / expmap (白) / 両方";
+        start: "start:", "開始姿勢:";
+        start_clip: "clip frame {frame}", "クリップのフレーム {frame}";
+        start_rest: "rest pose", "レストポーズ";
+        start_trap: "gimbal trap (T)", "ジンバルロックの罠 (T)";
+        trap_explanation: "Shoulder Euler middle angle at 90°: its first and third axes coincide, so no Euler angle can swing the arm toward this target; expmap has no such axis.",
+            "肩のオイラー角の中央の角が 90°: 1 番目と 3 番目の軸が重なるため、どのオイラー角を動かしても腕をこのターゲットへ振れません。expmap にはそのような軸はありません。";
+        show_blue: "blue: incremental q·exp(δ) (B)", "青: 逐次更新 q·exp(δ) (B)";
+        no_trap: "the gimbal trap needs joints named LeftArm and LeftHand", "ジンバルロックの罠には LeftArm と LeftHand という名前の関節が必要です";
+        solve_failed: "a solve failed: {error}", "求解に失敗しました: {error}";
+        units: "residuals in mm of a 1.7 m person (1 unit = {mm} mm)", "残差は身長 1.7 m の人に換算した mm (1 単位 = {mm} mm)";
+        residual_plot: "last solve: log₁₀ residual (mm) per iteration", "直近の求解: 反復ごとの log₁₀ 残差 (mm)";
+        fcurve_joint: "F-curve joint", "F カーブの関節";
+        curves_title: "{joint} · solved parameters, last {n} solves (Euler angles jump; expmap stays smooth)",
+            "{joint} · 解いたパラメータ、直近 {n} 回の求解 (オイラー角は跳ぶ、expmap は滑らか)";
+        euler_track: "red: Euler {conv} angles (°)", "赤: オイラー角 {conv} (°)";
+        expmap_track: "white: expmap rotation vector (°)", "白: expmap 回転ベクトル (°)";
+        lane_incremental: "incremental", "逐次更新";
+        lane_euler: "Euler", "オイラー角";
+        lane_expmap: "expmap", "expmap";
+        start_frame: "start frame", "開始フレーム";
+        residual: "{solver} residual", "残差 ({solver})";
+        iterations: "{solver} iterations", "反復回数 ({solver})";
+        solve_time: "{solver} solve", "求解時間 ({solver})";
     }
 }
 
 /// The solvers, in drawing order (a later skeleton covers an earlier one where they coincide,
-/// so white lies on top and red shows where Euler went elsewhere).
-const LANES: [(Param, &str, [f32; 4]); 3] = [
-    (Param::Incremental, "incremental", INCREMENTAL_BLUE),
-    (Param::Euler, "Euler", EULER_RED),
-    (Param::ExpMap, "expmap", EXPMAP_WHITE),
+/// so white lies on top and red shows where Euler went elsewhere): parameterisation, readout id
+/// prefix (never translated), name on screen, colour.
+const LANES: [(Param, &str, Tr, [f32; 4]); 3] = [
+    (
+        Param::Incremental,
+        "incremental",
+        TEXT.lane_incremental,
+        INCREMENTAL_BLUE,
+    ),
+    (Param::Euler, "euler", TEXT.lane_euler, EULER_RED),
+    (Param::ExpMap, "expmap", TEXT.lane_expmap, EXPMAP_WHITE),
 ];
 
 /// How many recent solves the F-curves keep (4 s at 60 Hz).
@@ -72,7 +105,9 @@ enum Start {
 /// One solver and what it produced this frame.
 struct Lane {
     param: Param,
-    name: &'static str,
+    /// Readout id prefix.
+    id: &'static str,
+    name: Tr,
     color: [f32; 4],
     solver: Solver,
     solution: Option<Solution>,
@@ -92,10 +127,29 @@ struct Drag {
     offset: Vec3,
 }
 
+/// What went wrong, shown in the panel (in the language of the frame that shows it).
+#[derive(Clone, Debug, PartialEq)]
+enum IkError {
+    /// The gimbal trap was asked for on a skeleton without its joints.
+    NoTrap,
+    /// A solver refused (the solver's own message).
+    Solve(String),
+}
+
+impl IkError {
+    fn text(&self) -> String {
+        match self {
+            IkError::NoTrap => TEXT.no_trap.get().to_string(),
+            IkError::Solve(e) => TEXT.solve_failed.fill(&[("error", e)]),
+        }
+    }
+}
+
 /// The IK demo.
 pub struct IkDemo {
     motion: Motion,
-    name: String,
+    /// The opened file's name; `None` for the built-in dance.
+    name: Option<String>,
     parents: Vec<Option<usize>>,
     joint_radius: f32,
     timeline: Timeline,
@@ -111,7 +165,7 @@ pub struct IkDemo {
     show_blue: bool,
     selected_joint: usize,
     clock_secs: f64,
-    error: Option<String>,
+    error: Option<IkError>,
 }
 
 impl Default for IkDemo {
@@ -123,13 +177,13 @@ impl Default for IkDemo {
 impl IkDemo {
     /// The built-in dance, paused at frame 300 (5 s), targets a little away from the hands.
     pub fn new() -> Self {
-        let mut demo = Self::with_motion(procedural::dance(), "dance (built-in)".into());
+        let mut demo = Self::with_motion(procedural::dance(), None);
         demo.set_frame(300);
         demo.reset_targets();
         demo
     }
 
-    fn with_motion(motion: Motion, name: String) -> Self {
+    fn with_motion(motion: Motion, name: Option<String>) -> Self {
         let mut timeline = Timeline::new(motion.clip.duration_secs());
         timeline.playing = false;
         let mut demo = Self {
@@ -185,7 +239,7 @@ impl IkDemo {
     /// Switches the start and rebuilds the solvers for its chain; targets are reset.
     fn set_start(&mut self, start: Start) {
         let start = if start == Start::Trap && self.trap.is_none() {
-            self.error = Some("the gimbal trap needs joints named LeftArm and LeftHand".into());
+            self.error = Some(IkError::NoTrap);
             self.start
         } else {
             start
@@ -200,11 +254,12 @@ impl IkDemo {
         self.active_joints = chain.active_joints();
         self.lanes = LANES
             .iter()
-            .filter_map(|&(param, name, color)| {
+            .filter_map(|&(param, id, name, color)| {
                 let solver =
                     Solver::new(skel, chain.clone(), Settings::for_skeleton(skel, param)).ok()?;
                 Some(Lane {
                     param,
+                    id,
                     name,
                     color,
                     solver,
@@ -333,7 +388,7 @@ impl IkDemo {
             let solution = match lane.solver.solve(pose_ref(&start), &self.effectors) {
                 Ok(s) => s,
                 Err(e) => {
-                    self.error = Some(e.to_string());
+                    self.error = Some(IkError::Solve(e.to_string()));
                     continue;
                 }
             };
@@ -383,34 +438,42 @@ impl IkDemo {
     /// geometrically, so a straight line is the healthy case and a flat one a stall).
     fn residual_plot(&self, ui: &mut egui::Ui, shared: &Shared) {
         let mm = millimetre(&self.motion.skeleton);
-        ui.label("last solve: log₁₀ residual (mm) per iteration");
-        Plot::new("ik residuals")
-            .height(150.0)
-            .legend(egui_plot::Legend::default())
-            .allow_scroll(false)
-            .allow_drag(false)
-            .show(ui, |plot| {
-                for lane in self.lanes.iter().filter(|l| self.visible(l.param, shared)) {
-                    let Some(sol) = &lane.solution else { continue };
-                    let points: Vec<[f64; 2]> = sol
-                        .history
-                        .iter()
-                        .enumerate()
-                        .map(|(i, r)| [i as f64, (r / mm).max(1e-6).log10()])
-                        .collect();
-                    // Markers too: a stalled solve (0 iterations) is a single point.
-                    plot.points(
-                        Points::new(lane.name, PlotPoints::from(points.clone()))
-                            .color(egui_color(lane.color))
-                            .radius(3.0),
-                    );
-                    plot.line(
-                        Line::new(lane.name, PlotPoints::from(points))
-                            .color(egui_color(lane.color))
-                            .width(2.0),
-                    );
-                }
-            });
+        // In the scrolled controls: as high as a share of the panel's width, so that it grows
+        // with the panel and stays short enough to leave the rest in view.
+        let width = ui.available_width();
+        let height = (width * 0.55).clamp(60.0, 320.0);
+        placed::scope(ui, "plot: ik residuals", |ui| {
+            caption(ui, TEXT.residual_plot.get());
+            Plot::new("ik residuals")
+                .width(width)
+                .height(height)
+                .legend(egui_plot::Legend::default())
+                .allow_scroll(false)
+                .allow_drag(false)
+                .show(ui, |plot| {
+                    for lane in self.lanes.iter().filter(|l| self.visible(l.param, shared)) {
+                        let Some(sol) = &lane.solution else { continue };
+                        let points: Vec<[f64; 2]> = sol
+                            .history
+                            .iter()
+                            .enumerate()
+                            .map(|(i, r)| [i as f64, (r / mm).max(1e-6).log10()])
+                            .collect();
+                        // Markers too: a stalled solve (0 iterations) is a single point.
+                        let name = lane.name.get();
+                        plot.points(
+                            Points::new(name, PlotPoints::from(points.clone()))
+                                .color(egui_color(lane.color))
+                                .radius(3.0),
+                        );
+                        plot.line(
+                            Line::new(name, PlotPoints::from(points))
+                                .color(egui_color(lane.color))
+                                .width(2.0),
+                        );
+                    }
+                });
+        });
     }
 }
 
@@ -424,54 +487,59 @@ impl Demo for IkDemo {
     }
 
     fn ui(&mut self, ui: &mut egui::Ui, shared: &Shared) {
-        ui.heading("Jacobian IK");
-        ui.label("small pose change = J^-1 × small effector move");
-        ui.label(format!("{} · {}", self.name, shared.representation.label()))
-            .on_hover_text("E: Euler (red) / expmap (white) / both");
+        ui.heading(TEXT.heading.get());
+        ui.label(TEXT.formula.get());
+        let source = self.name.as_deref().unwrap_or(TEXT.builtin_dance.get());
+        ui.label(format!("{source} · {}", shared.representation.label()))
+            .on_hover_text(TEXT.source_hover.get());
         ui.horizontal_wrapped(|ui| {
-            ui.label("start:");
+            ui.label(TEXT.start.get());
             let frame = self.frame_index();
             for (start, label) in [
-                (Start::ClipFrame, format!("clip frame {frame}")),
-                (Start::Rest, "rest pose".into()),
-                (Start::Trap, "gimbal trap (T)".into()),
+                (Start::ClipFrame, TEXT.start_clip.fill(&[("frame", &frame)])),
+                (Start::Rest, TEXT.start_rest.get().to_string()),
+                (Start::Trap, TEXT.start_trap.get().to_string()),
             ] {
                 if ui.selectable_label(self.start == start, label).clicked() {
                     self.set_start(start);
                 }
             }
         });
-        if self.start == Start::Trap
-            && let Some(trap) = &self.trap
-        {
-            ui.colored_label(palette::WARNING_AMBER, trap.explanation);
+        if self.start == Start::Trap && self.trap.is_some() {
+            ui.colored_label(palette::WARNING_AMBER, TEXT.trap_explanation.get());
         }
-        ui.checkbox(&mut self.show_blue, "blue: incremental q·exp(δ) (B)");
+        ui.checkbox(&mut self.show_blue, TEXT.show_blue.get());
         if let Some(e) = &self.error {
-            ui.colored_label(palette::ERROR_RED, e);
+            ui.colored_label(palette::ERROR_RED, e.text());
         }
         let skel = &self.motion.skeleton;
-        ui.label(format!(
-            "residuals in mm of a 1.7 m person (1 unit = {:.1} mm)",
-            1.0 / millimetre(skel)
-        ));
+        ui.label(
+            TEXT.units
+                .fill(&[("mm", &format!("{:.1}", 1.0 / millimetre(skel)))]),
+        );
         self.residual_plot(ui, shared);
-        egui::ComboBox::from_label("F-curve joint")
-            .selected_text(&skel.joints[self.selected_joint].name)
-            .show_ui(ui, |ui| {
-                for &j in &self.active_joints {
-                    ui.selectable_value(&mut self.selected_joint, j, &skel.joints[j].name);
-                }
-            });
+        ui.horizontal_wrapped(|ui| {
+            ui.label(TEXT.fcurve_joint.get());
+            egui::ComboBox::from_id_salt("ik fcurve joint")
+                .selected_text(&skel.joints[self.selected_joint].name)
+                .truncate()
+                .show_ui(ui, |ui| {
+                    for &j in &self.active_joints {
+                        ui.selectable_value(&mut self.selected_joint, j, &skel.joints[j].name);
+                    }
+                });
+        });
     }
 
     fn bottom_ui(&mut self, ui: &mut egui::Ui, shared: &Shared) {
         let skel = &self.motion.skeleton;
         let joint = self.selected_joint;
-        ui.label(format!(
-            "{} · solved parameters, last {} solves (Euler angles jump; expmap stays smooth)",
-            skel.joints[joint].name, CURVE_SAMPLES
-        ));
+        caption(
+            ui,
+            &TEXT
+                .curves_title
+                .fill(&[("joint", &skel.joints[joint].name), ("n", &CURVE_SAMPLES)]),
+        );
         let conv = skel.joint_convention(joint);
         let tracks: Vec<ParamTrack> = self
             .lanes
@@ -481,16 +549,12 @@ impl Demo for IkDemo {
                 let samples = l.curve.iter().copied().collect();
                 match l.param {
                     Param::Euler => ParamTrack::new(
-                        format!("red: Euler {conv} angles (°)"),
+                        TEXT.euler_track.fill(&[("conv", &conv)]),
                         Channels::Euler(conv),
                         samples,
                     ),
-                    _ => ParamTrack::new(
-                        "white: expmap rotation vector (°)",
-                        Channels::RotVec,
-                        samples,
-                    )
-                    .unwrapped(),
+                    _ => ParamTrack::new(TEXT.expmap_track.get(), Channels::RotVec, samples)
+                        .unwrapped(),
                 }
             })
             .collect();
@@ -533,31 +597,53 @@ impl Demo for IkDemo {
 
     fn readouts(&self) -> Vec<Readout> {
         let mm = millimetre(&self.motion.skeleton);
+        let lane = |param: Param| {
+            self.lanes
+                .iter()
+                .find(|l| l.param == param)
+                .and_then(|l| Some((l, l.solution.as_ref()?)))
+        };
+        let residual = |(l, sol): (&Lane, &Solution)| {
+            Readout::quantity(
+                format!("{}-residual", l.id),
+                TEXT.residual.fill(&[("solver", &l.name.get())]),
+                sol.max_residual() / mm,
+                "mm",
+            )
+        };
+        let iterations = |(l, sol): (&Lane, &Solution)| {
+            Readout::count(
+                format!("{}-iterations", l.id),
+                TEXT.iterations.fill(&[("solver", &l.name.get())]),
+                sol.iterations,
+            )
+        };
+        // The slide's figures first: where each solver got to (the trap: Euler stuck far off,
+        // expmap there) and how fast expmap converged.
         let mut out = Vec::new();
+        let (expmap, euler) = (lane(Param::ExpMap), lane(Param::Euler));
+        out.extend(expmap.map(|l| residual(l).headline(EXPMAP_WHITE)));
+        out.extend(euler.map(|l| residual(l).headline(EULER_RED)));
+        out.extend(expmap.map(|l| iterations(l).headline(EXPMAP_WHITE)));
         if self.start == Start::ClipFrame {
             out.push(Readout::count(
                 "start-frame",
-                "start frame",
+                TEXT.start_frame.get(),
                 self.frame_index(),
             ));
         }
         // White first, as the talk presents them.
-        for lane in self.lanes.iter().rev() {
-            let Some(sol) = &lane.solution else { continue };
-            out.push(Readout::quantity(
-                format!("{}-residual", slug(lane.name)),
-                format!("{} residual", lane.name),
-                sol.max_residual() / mm,
-                "mm",
-            ));
-            out.push(Readout::count(
-                format!("{}-iterations", slug(lane.name)),
-                format!("{} iterations", lane.name),
-                sol.iterations,
-            ));
+        for l in self.lanes.iter().rev() {
+            let Some(sol) = &l.solution else { continue };
+            if l.param != Param::ExpMap && l.param != Param::Euler {
+                out.push(residual((l, sol)));
+            }
+            if l.param != Param::ExpMap {
+                out.push(iterations((l, sol)));
+            }
             out.push(Readout::timing(
-                format!("{}-solve", slug(lane.name)),
-                format!("{} solve", lane.name),
+                format!("{}-solve", l.id),
+                TEXT.solve_time.fill(&[("solver", &l.name.get())]),
                 sol.elapsed_secs * 1e6,
                 "µs",
             ));
@@ -641,7 +727,20 @@ impl Demo for IkDemo {
     }
 
     fn open_motion(&mut self, motion: &Motion, name: &str) -> bool {
-        *self = Self::with_motion(motion.clone(), name.to_string());
+        *self = Self::with_motion(motion.clone(), Some(name.to_string()));
         true
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    /// The panel shows the trap's explanation from the table (both languages); `kaiten ik
+    /// --trap` prints the library's: they must say the same in English.
+    #[test]
+    fn the_trap_explanation_in_the_table_is_the_library_one() {
+        let trap = ik::gimbal_trap(&procedural::dance().skeleton).expect("CMU names");
+        assert_eq!(TEXT.trap_explanation.en, trap.explanation);
     }
 }
