@@ -75,7 +75,7 @@ crate::text::table! {
         by_contacts: "foot contacts", "足の接地";
         by_time: "normalised time", "正規化時間";
         alignment: "Shared phase aligned by {alignment}; root motion blended as velocities. Δ = largest per-joint angle from the Karcher mean.",
-            "共通の位相は{alignment}で揃え、ルートの動きは速度としてブレンド。Δ = Karcher 平均からの関節ごとの角度の最大値。";
+            "共通の位相は{alignment}でそろえ、ルートの動きは速度としてブレンド。Δ = Karcher 平均からの関節ごとの角度の最大値。";
         curves_root: "{joint} · blended rotation over one cycle, relative to the heading", "{joint} · 1 周期のブレンド結果の回転 (進行方向に対して)";
         curves_local: "{joint} · blended local rotation over one cycle", "{joint} · 1 周期のブレンド結果のローカル回転";
         delta_now: "Δ {method} now", "Δ {method} 現在";
@@ -668,15 +668,24 @@ impl Demo for BlendSpaceDemo {
         let curve = self.analysis.curve.clone();
         let dt = self.analysis.cycle_secs / CYCLE_SAMPLES as f64;
         let playhead = self.playback.phase * self.analysis.cycle_secs;
-        self.curves.ui(
-            ui,
-            &title,
-            shared.representation,
-            self.analysis.generation,
-            dt,
-            || curve,
-            playhead,
-        );
+        // The settings row wraps onto several lines in a narrow, short panel (a large UI
+        // scale on a small window): then the plots, at their least height, scroll.
+        egui::ScrollArea::vertical()
+            .id_salt("blend-space curves")
+            .auto_shrink(false)
+            .show(ui, |ui| {
+                placed::scrolled(ui, [false, true], |ui| {
+                    self.curves.ui(
+                        ui,
+                        &title,
+                        shared.representation,
+                        self.analysis.generation,
+                        dt,
+                        || curve,
+                        playhead,
+                    );
+                });
+            });
     }
 
     fn scene(&self, draw: &mut DrawData, shared: &Shared) {

@@ -39,7 +39,7 @@ crate::text::table! {
         key_reset: "back to the clip's frame, targets reset", "クリップのフレームに戻し、ターゲットをリセット";
         key_blue: "blue: incremental q·exp(δ)", "青: 逐次更新 q·exp(δ)";
         heading: "Jacobian IK", "ヤコビアン IK";
-        formula: "small pose change = J⁻¹ × small effector move", "姿勢の微小変化 = J⁻¹ × エフェクタの微小移動";
+        formula: "small pose change = J^-1 × small effector move", "姿勢の微小変化 = J^-1 × エフェクタの微小移動";
         builtin_dance: "dance (built-in)", "ダンス (組み込み)";
         source_hover: "E: Euler (red) / expmap (white) / both", "E: オイラー角 (赤) / expmap (白) / 両方";
         start: "start:", "開始姿勢:";
@@ -518,10 +518,14 @@ impl Demo for IkDemo {
                 .fill(&[("mm", &format!("{:.1}", 1.0 / millimetre(skel)))]),
         );
         self.residual_plot(ui, shared);
+        // The label and the menu on one line where they fit, the menu under it where not; the
+        // menu never wider than the panel.
+        let width = ui.available_width().min(ui.spacing().combo_width * 2.0);
         ui.horizontal_wrapped(|ui| {
             ui.label(TEXT.fcurve_joint.get());
             egui::ComboBox::from_id_salt("ik fcurve joint")
                 .selected_text(&skel.joints[self.selected_joint].name)
+                .width(width)
                 .truncate()
                 .show_ui(ui, |ui| {
                     for &j in &self.active_joints {

@@ -86,7 +86,7 @@ impl Viewer {
                                 egui::Grid::new("demo keys").num_columns(2).show(ui, |ui| {
                                     for k in keys {
                                         ui.strong(k.names());
-                                        ui.label(k.does.get());
+                                        ui.add(egui::Label::new(k.does.get()).wrap());
                                         ui.end_row();
                                     }
                                 });
