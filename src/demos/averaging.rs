@@ -14,18 +14,47 @@
 
 use super::{BUNNY, CENTRE, Demo, DemoKey, NOSE_IN_MODEL, Shared, egui_color};
 use crate::render::{DrawData, MeshKind};
-use crate::rotation::average::{karcher_mean, log_space_mean, markley_mean, weighted_nlerp};
+use crate::rotation::average::{
+    AverageError, karcher_mean, log_space_mean, markley_mean, weighted_nlerp,
+};
 use crate::rotation::quat::angle_between;
 use crate::rotation::{Axis, EulerConvention};
-use crate::ui::Readout;
+use crate::text::Tr;
 use crate::ui::palette::{self, EXPMAP_WHITE};
 use crate::ui::plane::Plane;
+use crate::ui::widgets::fitted_slider;
+use crate::ui::{Readout, placed};
 use glam::{DQuat, DVec2, DVec3, Mat4, Vec3};
 
 crate::text::table! {
     /// The `averaging` demo's strings (crate::text).
     pub(crate) TEXT: Strings {
-        key_next_preset: "next preset", "次のプリセット";
+        // Short: the key list does not wrap, and must fit the narrowest controls panel.
+        key_next_preset: "next preset", "次の例";
+        heading: "Blending N orientations", "N 個の姿勢のブレンド";
+        preset_moderate: "moderate (3 keys)", "中程度 (キー 3 個)";
+        preset_close: "close (3 keys)", "近い (キー 3 個)";
+        preset_spread: "widely spread (5 keys)", "大きく散らばる (キー 5 個)";
+        keys_count: "{n} keys", "キー {n} 個";
+        fewer_keys: "one key fewer", "キーを 1 個減らす";
+        more_keys: "one key more", "キーを 1 個増やす";
+        key_name: "key {k}", "キー {k}";
+        weight: "w", "重み";
+        triangle: "weights of keys 1, 2, 3: click or drag in the triangle", "キー 1, 2, 3 の重み: 三角形内をクリックまたはドラッグ";
+        reference: "log-space reference", "対数空間の基準";
+        legend_karcher: "Karcher mean (solid, white dot)", "Karcher 平均 (実体のバニー、白い点)";
+        legend_weighted_sum: "normalised weighted sum", "重み付き和 + 正規化";
+        legend_log_space: "log space about the reference", "基準キーまわりの対数空間 (クォータニオン + expmap)";
+        legend_markley: "Markley", "Markley (固有ベクトル法)";
+        weighted_sum_off: "weighted sum: off Karcher", "重み付き和: Karcher 平均とのずれ";
+        log_space_off: "log space (ref key {k}): off Karcher", "対数空間 (基準キー {k}): Karcher 平均とのずれ";
+        markley_off: "Markley: off Karcher", "Markley: Karcher 平均とのずれ";
+        karcher_iterations: "Karcher iterations", "Karcher 平均の反復回数";
+        karcher_converged: "Karcher converged", "Karcher 平均が収束";
+        error_empty: "cannot average an empty set of orientations", "姿勢が 1 つもないため平均できません";
+        error_lengths: "{quats} orientations but {weights} weights", "姿勢が {quats} 個なのに重みが {weights} 個です";
+        error_weights: "weights must be finite, non-negative and not all zero", "重みは有限で負でなく、すべてが 0 であってはいけません";
+        error_quaternion: "orientation {k} is zero or not finite", "姿勢 {k} がゼロまたは有限でありません";
     }
 }
 
@@ -46,12 +75,12 @@ const MAX_KEYS: usize = 5;
 const GHOST_MIN_ANGLE_DEG: f64 = 1.0;
 
 /// A preset: name and keys as XYZ Euler angles in degrees with weights.
-type Preset = (&'static str, &'static [([f64; 3], f64)]);
+type Preset = (Tr, &'static [([f64; 3], f64)]);
 
 /// The presets; the first is what the demo opens with.
 pub const PRESETS: [Preset; 3] = [
     (
-        "moderate (3 keys)",
+        TEXT.preset_moderate,
         &[
             ([0.0, 0.0, 0.0], 1.0),
             ([60.0, 20.0, 0.0], 1.0),
@@ -59,7 +88,7 @@ pub const PRESETS: [Preset; 3] = [
         ],
     ),
     (
-        "close (3 keys)",
+        TEXT.preset_close,
         &[
             ([0.0, 0.0, 0.0], 1.0),
             ([15.0, 5.0, 0.0], 1.0),
@@ -67,7 +96,7 @@ pub const PRESETS: [Preset; 3] = [
         ],
     ),
     (
-        "widely spread (5 keys)",
+        TEXT.preset_spread,
         &[
             ([0.0, 0.0, 0.0], 1.0),
             ([150.0, 10.0, 0.0], 1.0),
@@ -97,7 +126,7 @@ pub struct Averaging {
     reference: usize,
     preset: usize,
     /// The blends, or why there are none (all weights zero).
-    blends: Result<Blends, String>,
+    blends: Result<Blends, AverageError>,
 }
 
 impl Default for Averaging {
@@ -114,7 +143,7 @@ impl Averaging {
             weights: Vec::new(),
             reference: 0,
             preset: 0,
-            blends: Err(String::new()),
+            blends: Err(AverageError::Empty),
         };
         d.load(0);
         d
@@ -150,7 +179,7 @@ impl Averaging {
         let (q, w) = (&self.keys, &self.weights);
         let blends = (|| {
             let k = karcher_mean(q, w)?;
-            Ok::<_, crate::rotation::average::AverageError>(Blends {
+            Ok::<_, AverageError>(Blends {
                 nlerp: weighted_nlerp(q, w)?,
                 log_space: log_space_mean(q[self.reference], q, w)?,
                 markley: markley_mean(q, w)?,
@@ -159,7 +188,7 @@ impl Averaging {
                 converged: k.converged,
             })
         })();
-        self.blends = blends.map_err(|e| e.to_string());
+        self.blends = blends;
     }
 
     fn nose(q: DQuat) -> Vec3 {
@@ -193,7 +222,7 @@ impl Averaging {
                 canvas.to_screen(c) + egui::vec2(0.0, if k == 2 { -8.0 } else { 8.0 }),
                 egui::Align2::CENTER_CENTER,
                 format!("{}", k + 1),
-                egui::FontId::proportional(13.0),
+                egui::TextStyle::Body.resolve(ui.style()),
                 palette::FIGURE_LABEL,
             );
         }
@@ -221,6 +250,23 @@ impl Averaging {
     }
 }
 
+/// "key 2" for index 1.
+fn key_name(k: usize) -> String {
+    TEXT.key_name.fill(&[("k", &(k + 1))])
+}
+
+/// Why there is no blend, in the current language.
+fn error_text(e: &AverageError) -> String {
+    match e {
+        AverageError::Empty => TEXT.error_empty.get().to_string(),
+        AverageError::LengthMismatch { quats, weights } => TEXT
+            .error_lengths
+            .fill(&[("quats", quats), ("weights", weights)]),
+        AverageError::BadWeights => TEXT.error_weights.get().to_string(),
+        AverageError::BadQuaternion(i) => TEXT.error_quaternion.fill(&[("k", &(i + 1))]),
+    }
+}
+
 /// Barycentric coordinates of `p` in triangle `[a, b, c]`.
 fn barycentric([a, b, c]: [DVec2; 3], p: DVec2) -> [f64; 3] {
     let area = (b - a).perp_dot(c - a);
@@ -233,24 +279,34 @@ impl Demo for Averaging {
     fn update(&mut self, _dt_secs: f32) {}
 
     fn ui(&mut self, ui: &mut egui::Ui, _shared: &Shared) {
-        ui.heading("Blending N orientations");
+        ui.heading(TEXT.heading.get());
         ui.horizontal_wrapped(|ui| {
             for (i, (name, _)) in PRESETS.iter().enumerate() {
-                if ui.selectable_label(self.preset == i, *name).clicked() {
+                if ui.selectable_label(self.preset == i, name.get()).clicked() {
                     self.load(i);
                 }
             }
         });
         let mut changed = false;
-        ui.horizontal(|ui| {
-            ui.label(format!("{} keys", self.keys.len()));
-            if ui.small_button("−").clicked() && self.keys.len() > MIN_KEYS {
+        ui.horizontal_wrapped(|ui| {
+            ui.label(TEXT.keys_count.fill(&[("n", &self.keys.len())]));
+            if ui
+                .small_button("−")
+                .on_hover_text(TEXT.fewer_keys.get())
+                .clicked()
+                && self.keys.len() > MIN_KEYS
+            {
                 self.keys.pop();
                 self.weights.pop();
                 self.reference = self.reference.min(self.keys.len() - 1);
                 changed = true;
             }
-            if ui.small_button("+").clicked() && self.keys.len() < MAX_KEYS {
+            if ui
+                .small_button("+")
+                .on_hover_text(TEXT.more_keys.get())
+                .clicked()
+                && self.keys.len() < MAX_KEYS
+            {
                 // A new key a little away from the last one, at full weight.
                 let last = self.keys.last().copied().unwrap_or(DQuat::IDENTITY);
                 self.keys
@@ -260,23 +316,29 @@ impl Demo for Averaging {
             }
         });
         for k in 0..self.keys.len() {
-            ui.horizontal(|ui| {
-                ui.label(format!("key {}", k + 1));
-                changed |= ui
-                    .add(egui::Slider::new(&mut self.weights[k], 0.0..=1.0).text("w"))
-                    .changed();
+            ui.horizontal_wrapped(|ui| {
+                ui.label(key_name(k));
+                let slider = egui::Slider::new(&mut self.weights[k], 0.0..=1.0);
+                changed |= fitted_slider(ui, slider, TEXT.weight.get(), "0.000").changed();
             });
             changed |= super::euler_deg_editor(ui, "", XYZ, &mut self.keys[k]);
         }
         if self.keys.len() == 3 {
-            self.triangle_ui(ui);
+            placed::scope(ui, "plot: weights triangle", |ui| {
+                ui.label(TEXT.triangle.get());
+                self.triangle_ui(ui);
+            });
         }
-        egui::ComboBox::from_label("log-space reference")
-            .selected_text(format!("key {}", self.reference + 1))
+        // The label over the box, not beside it: the two do not fit side by side in a narrow
+        // panel.
+        ui.label(TEXT.reference.get());
+        egui::ComboBox::from_id_salt("log-space reference")
+            .width(ui.spacing().combo_width.min(ui.available_width()))
+            .selected_text(key_name(self.reference))
             .show_ui(ui, |ui| {
                 for k in 0..self.keys.len() {
                     changed |= ui
-                        .selectable_value(&mut self.reference, k, format!("key {}", k + 1))
+                        .selectable_value(&mut self.reference, k, key_name(k))
                         .changed();
                 }
             });
@@ -285,15 +347,15 @@ impl Demo for Averaging {
         }
         ui.separator();
         for (name, color) in [
-            ("Karcher mean (solid, white dot)", EXPMAP_WHITE),
-            ("normalised weighted sum", NLERP_COLOR),
-            ("log space about the reference", LOG_COLOR),
-            ("Markley", MARKLEY_COLOR),
+            (TEXT.legend_karcher, EXPMAP_WHITE),
+            (TEXT.legend_weighted_sum, NLERP_COLOR),
+            (TEXT.legend_log_space, LOG_COLOR),
+            (TEXT.legend_markley, MARKLEY_COLOR),
         ] {
-            ui.colored_label(egui_color(color), name);
+            ui.colored_label(egui_color(color), name.get());
         }
-        if let Err(message) = &self.blends {
-            ui.colored_label(palette::ERROR_RED, message);
+        if let Err(e) = &self.blends {
+            ui.colored_label(palette::ERROR_RED, error_text(e));
         }
     }
 
@@ -347,27 +409,39 @@ impl Demo for Averaging {
             return Vec::new();
         };
         let err = |q: DQuat| angle_between(q, b.karcher).to_degrees();
+        // Headlines: the talk's two blends, the rough one and the log-space one, each in the
+        // colour of its ghost and dot.
         vec![
             Readout::quantity(
                 "weighted-sum-off-karcher",
-                "weighted sum: off Karcher",
+                TEXT.weighted_sum_off.get(),
                 err(b.nlerp),
                 "°",
-            ),
+            )
+            .headline(NLERP_COLOR),
             Readout::quantity(
                 "log-space-off-karcher",
-                format!("log space (ref key {}): off Karcher", self.reference + 1),
+                TEXT.log_space_off.fill(&[("k", &(self.reference + 1))]),
                 err(b.log_space),
                 "°",
-            ),
+            )
+            .headline(LOG_COLOR),
             Readout::quantity(
                 "markley-off-karcher",
-                "Markley: off Karcher",
+                TEXT.markley_off.get(),
                 err(b.markley),
                 "°",
             ),
-            Readout::count("karcher-iterations", "Karcher iterations", b.iterations),
-            Readout::flag("karcher-converged", "Karcher converged", b.converged),
+            Readout::count(
+                "karcher-iterations",
+                TEXT.karcher_iterations.get(),
+                b.iterations,
+            ),
+            Readout::flag(
+                "karcher-converged",
+                TEXT.karcher_converged.get(),
+                b.converged,
+            ),
         ]
     }
 }

@@ -14,14 +14,31 @@ use crate::render::DrawData;
 use crate::rotation::AxisAngle;
 use crate::rotation::interpolate::{expmap_add, expmap_add_error};
 use crate::rotation::quat::angle_between;
-use crate::ui::Readout;
 use crate::ui::palette::{self, EULER_RED, EXPMAP_WHITE};
+use crate::ui::widgets::fitted_slider;
+use crate::ui::{Readout, placed};
 use egui_plot::{Line, Plot, PlotPoints, Points};
 use glam::{DQuat, DVec3, Vec3};
 
 crate::text::table! {
     /// The `composition` demo's strings (crate::text).
     pub(crate) TEXT: Strings {
+        heading: "Composition by addition", "加算による回転の合成";
+        intro: "Left q0·q1, right q1·q0 (order matters); middle exp(log q0 + log q1), the same either way, ghosted over both.",
+            "左が q0·q1、右が q1·q0 (掛ける順序で結果が変わる)。中央は exp(log q0 + log q1) で、どちらの順序でも同じ。左右にも半透明で重ねて表示。";
+        axis: "axis", "軸";
+        angle: "angle", "角度";
+        plot_title: "error (°) vs angle, both scaled together", "誤差 (°) と回転角 (2 つの角度を同じ比で拡大)";
+        x_axis: "larger angle (°)", "大きい方の回転角 (°)";
+        y_axis: "error (°)", "誤差 (°)";
+        legend_sum: "sum vs q0·q1 (= vs q1·q0)", "和 vs q0·q1 (= vs q1·q0)";
+        legend_order: "q0·q1 vs q1·q0", "q0·q1 vs q1·q0";
+        legend_now: "now", "現在";
+        axes_angle: "angle between the axes", "2 つの回転軸のなす角";
+        product_order_gap: "q0·q1 vs q1·q0 (order)", "q0·q1 と q1·q0 の差 (順序)";
+        sum_order_gap: "sum(q0,q1) vs sum(q1,q0) (order)", "和(q0,q1) と 和(q1,q0) の差 (順序)";
+        sum_error_q0q1: "sum error vs q0·q1", "和の誤差 (q0·q1 に対して)";
+        sum_error_q1q0: "sum error vs q1·q0", "和の誤差 (q1·q0 に対して)";
     }
 }
 
@@ -113,7 +130,7 @@ impl Composition {
     }
 
     fn rotation_editor(ui: &mut egui::Ui, r: &mut Rotation, name: &str, color: [f32; 4]) {
-        ui.horizontal(|ui| {
+        ui.horizontal_wrapped(|ui| {
             ui.label(egui::RichText::new(name).strong().color(egui_color(color)));
             for (axis, label) in [(DVec3::X, "X"), (DVec3::Y, "Y"), (DVec3::Z, "Z")] {
                 if ui
@@ -124,8 +141,8 @@ impl Composition {
                 }
             }
         });
-        ui.horizontal(|ui| {
-            ui.label("axis");
+        ui.horizontal_wrapped(|ui| {
+            ui.label(TEXT.axis.get());
             for k in 0..3 {
                 ui.add(
                     egui::DragValue::new(&mut r.axis[k])
@@ -134,18 +151,23 @@ impl Composition {
                 );
             }
         });
-        ui.add(
-            egui::Slider::new(&mut r.angle_deg, -180.0..=180.0)
-                .text("angle")
-                .suffix("°"),
+        fitted_slider(
+            ui,
+            egui::Slider::new(&mut r.angle_deg, -180.0..=180.0).suffix("°"),
+            TEXT.angle.get(),
+            "-180.0°",
         );
     }
 
     fn plot_ui(&self, ui: &mut egui::Ui) {
         let largest = self.largest_angle_deg();
-        let names = ["sum vs q0·q1 (= vs q1·q0)", "q0·q1 vs q1·q0"];
+        let names = [TEXT.legend_sum.get(), TEXT.legend_order.get()];
+        let width = ui.available_width();
         Plot::new("composition error")
-            .height(200.0)
+            .width(width)
+            .height((width * 0.7).clamp(80.0, 360.0))
+            .x_axis_label(TEXT.x_axis.get())
+            .y_axis_label(TEXT.y_axis.get())
             .legend(egui_plot::Legend::default().position(egui_plot::Corner::LeftTop))
             .include_y(0.0)
             // At least 1°: coaxial rotations commute, and their errors (~1e-14° of rounding)
@@ -175,7 +197,7 @@ impl Composition {
                 let now = self.errors_deg(1.0);
                 let marks: Vec<[f64; 2]> = now.iter().map(|&e| [largest, e]).collect();
                 plot.points(
-                    Points::new("now", PlotPoints::from(marks))
+                    Points::new(TEXT.legend_now.get(), PlotPoints::from(marks))
                         .radius(4.0)
                         .color(egui::Color32::WHITE),
                 );
@@ -187,14 +209,16 @@ impl Demo for Composition {
     fn update(&mut self, _dt_secs: f32) {}
 
     fn ui(&mut self, ui: &mut egui::Ui, _shared: &Shared) {
-        ui.heading("Composition by addition");
-        ui.label("Left q0·q1, right q1·q0 (order matters); middle exp(log q0 + log q1), the same either way, ghosted over both.");
+        ui.heading(TEXT.heading.get());
+        ui.label(TEXT.intro.get());
         let [r0, r1] = &mut self.rotations;
         Self::rotation_editor(ui, r0, "q0", ROTATION_COLORS[0]);
         Self::rotation_editor(ui, r1, "q1", ROTATION_COLORS[1]);
         ui.separator();
-        ui.strong("error (°) vs angle, both scaled together");
-        self.plot_ui(ui);
+        placed::scope(ui, "plot: composition error", |ui| {
+            ui.strong(TEXT.plot_title.get());
+            self.plot_ui(ui);
+        });
     }
 
     fn scene(&self, draw: &mut DrawData, _shared: &Shared) {
@@ -230,34 +254,39 @@ impl Demo for Composition {
             .axis
             .angle_between(self.rotations[1].axis)
             .to_degrees();
+        // Headlines: the order gap of the exact products against none for the sum, and what
+        // the order-free sum costs.
         vec![
             Readout::quantity(
+                "product-order-gap",
+                TEXT.product_order_gap.get(),
+                angle_between(q0 * q1, q1 * q0).to_degrees(),
+                "°",
+            )
+            .headline(PLOT_COLORS[1]),
+            Readout::quantity(
+                "sum-order-gap",
+                TEXT.sum_order_gap.get(),
+                angle_between(expmap_add(q0, q1), expmap_add(q1, q0)).to_degrees(),
+                "°",
+            )
+            .headline(PLOT_COLORS[0]),
+            Readout::quantity(
+                "sum-error-vs-q0q1",
+                TEXT.sum_error_q0q1.get(),
+                expmap_add_error(q0, q1).to_degrees(),
+                "°",
+            )
+            .headline(PLOT_COLORS[0]),
+            Readout::quantity(
                 "axes-angle",
-                "angle between the axes",
+                TEXT.axes_angle.get(),
                 if axes_deg.is_finite() { axes_deg } else { 0.0 },
                 "°",
             ),
             Readout::quantity(
-                "product-order-gap",
-                "q0·q1 vs q1·q0 (order)",
-                angle_between(q0 * q1, q1 * q0).to_degrees(),
-                "°",
-            ),
-            Readout::quantity(
-                "sum-order-gap",
-                "sum(q0,q1) vs sum(q1,q0) (order)",
-                angle_between(expmap_add(q0, q1), expmap_add(q1, q0)).to_degrees(),
-                "°",
-            ),
-            Readout::quantity(
-                "sum-error-vs-q0q1",
-                "sum error vs q0·q1",
-                expmap_add_error(q0, q1).to_degrees(),
-                "°",
-            ),
-            Readout::quantity(
                 "sum-error-vs-q1q0",
-                "sum error vs q1·q0",
+                TEXT.sum_error_q1q0.get(),
                 expmap_add_error(q1, q0).to_degrees(),
                 "°",
             ),

@@ -23,7 +23,10 @@ use crate::anim::fk::{Layout, Workload};
 use crate::anim::fk_bench::{DEFAULT_FRAMES, DEFAULT_SAMPLES, FkBenchReport, bench_layouts};
 use crate::mocap::{Motion, procedural};
 use crate::render::{DrawData, LineBatch};
+use crate::ui::fcurves::{caption, plot_cell};
+use crate::ui::placed;
 use crate::ui::readouts::slug;
+use crate::ui::widgets::fitted_slider;
 use crate::ui::worker::Worker;
 use crate::ui::{Readout, Timeline};
 use egui_plot::{Bar, BarChart, Line, Plot, PlotPoints};
@@ -35,11 +38,70 @@ use std::time::Instant;
 crate::text::table! {
     /// The `fk-speed` demo's strings (crate::text).
     pub(crate) TEXT: Strings {
-        key_run: "run the benchmark", "ベンチマークを実行";
-        key_crowd: "crowd on / off", "群衆 オン / オフ";
-        key_layout: "crowd layout", "群衆のデータ配置";
-        key_threads: "crowd threads", "群衆のスレッド数";
-        key_count: "fewer / more characters", "キャラクターを減らす / 増やす";
+        // Short: the key list does not wrap, and must fit the narrowest controls panel
+        // (134 points, less a 40-point key column: six kanji).
+        key_run: "benchmark", "計測を実行";
+        key_crowd: "crowd on / off", "群衆モード";
+        key_layout: "crowd layout", "データ配置";
+        key_threads: "crowd threads", "スレッド";
+        key_count: "crowd size", "群衆の人数";
+        heading: "FK speed: 4×4 matrix vs vector + quaternion", "順運動学 (FK) の速度: 4×4 行列 対 ベクトル + クォータニオン";
+        clip_info: "{name}: {joints} joints, {frames} frames", "{name}: 関節 {joints} 個、{frames} フレーム";
+        built_in_name: "dance (built-in)", "ダンス (内蔵)";
+        built_in_button: "built-in dance", "内蔵のダンス";
+        open_hint: "Open another clip: drop a .bvh (or .amc with its .asf) on the window.",
+            "別のクリップを開くには、.bvh (または .asf と組の .amc) をウィンドウにドロップします。";
+        run: "Run benchmark", "ベンチマークを実行";
+        running: "benchmark running", "ベンチマーク実行中";
+        no_threads: "cannot start {n} threads: {error}", "{n} スレッドを開始できません: {error}";
+        overlay: "The pose from each layout, overlaid as alternating dashes:", "各データ配置で求めた姿勢を、交互の破線で重ねて表示:";
+        layout_size: "{layout}: {floats} floats, {bytes} bytes per joint", "{layout}: 関節あたり float {floats} 個、{bytes} バイト";
+        crowd: "Crowd (C)", "群衆 (C)";
+        crowd_hover: "N characters, each at its own phase, posed every frame", "N 体のキャラクターを、それぞれ別の位相で毎フレーム姿勢計算";
+        characters: "characters ([ ])", "キャラクター数 ([ ])";
+        layout_pick: "layout (L):", "データ配置 (L):";
+        threads_check: "threads (T)", "スレッド (T)";
+        rayon: "rayon", "rayon";
+        runs_on: "FK runs on {threads}", "FK の実行: {threads}";
+        one_thread: "1 thread", "1 スレッド";
+        n_threads: "{n} threads", "{n} スレッド";
+        chart_title: "FK time per layout (median, q1–q3)", "データ配置ごとの FK 時間 (中央値、q1–q3)";
+        no_figures: "No figures yet: press Run (R).", "まだ計測値がありません: 実行 (R) を押してください。";
+        us_per_frames: "µs per {frames} frames", "{frames} フレームあたりの µs";
+        median: "median", "中央値";
+        quartiles: "quartiles", "四分位";
+        table_intro: "Run times one FK pass over the first {frames} frames of the clip in each layout, {samples} samples each, on a background thread: the same code as `kaiten bench fk FILE`.",
+            "実行すると、クリップの最初の {frames} フレームに対する FK 1 回分を各データ配置で {samples} サンプルずつ、バックグラウンドのスレッドで計測します (`kaiten bench fk FILE` と同じコード)。";
+        debug_numbers: "Debug build: these numbers mean nothing. Run kaiten built with --release.",
+            "デバッグビルド: この数値に意味はありません。--release でビルドした kaiten で実行してください。";
+        report_info: "{clip}: {joints} joints × {frames} frames; median of {samples} samples × {runs} passes",
+            "{clip}: 関節 {joints} 個 × {frames} フレーム、{samples} サンプル × {runs} 回の中央値";
+        report_machine: "CPU: {cpu} · build: {profile}", "CPU: {cpu} · ビルド: {profile}";
+        col_layout: "layout", "データ配置";
+        col_floats: "floats/joint", "float/関節";
+        col_bytes: "bytes/pose", "バイト/姿勢";
+        col_us: "µs/{frames} fr (q1–q3)", "µs/{frames} フレーム (q1–q3)";
+        col_ns: "ns/joint-frame", "ns/(関節·フレーム)";
+        col_vs: "vs Mat4", "Mat4 比";
+        crowd_off: "Crowd mode (C) poses N characters every frame and plots the FK time here.",
+            "群衆モード (C) では N 体のキャラクターの姿勢を毎フレーム計算し、FK の時間をここにプロットします。";
+        crowd_info: "{n} × {joints} joints, {layout} · {threads} · FK {fk} ms, gather {gather} ms, draw prep {prep} ms (medians of the last {frames})",
+            "{n} 体 × 関節 {joints} 個、{layout} · {threads} · FK {fk} ms、収集 {gather} ms、描画準備 {prep} ms (直近 {frames} フレームの中央値)";
+        debug_times: "Debug build: these times mean nothing.", "デバッグビルド: この時間に意味はありません。";
+        crowd_title: "crowd: time per frame", "群衆: 1 フレームあたりの時間";
+        ms_per_frame: "ms per frame", "1 フレームあたりの ms";
+        series_fk: "FK", "FK";
+        series_gather: "gather", "収集";
+        series_draw_prep: "draw prep", "描画準備";
+        time: "time", "時刻";
+        max_gap: "layouts' max gap", "データ配置間の最大のずれ";
+        ppm_of_height: "ppm of height", "ppm (身長比)";
+        layout_us: "{layout} µs/{frames} fr", "{layout} µs/{frames} フレーム";
+        crowd_fk: "crowd FK", "群衆 FK";
+        crowd_gather: "crowd gather", "群衆 収集";
+        crowd_draw_prep: "crowd draw prep", "群衆 描画準備";
+        crowd_fk_per_joint: "crowd FK per joint", "群衆 FK (関節あたり)";
+        threads: "threads", "スレッド数";
     }
 }
 
@@ -51,9 +113,6 @@ pub const OVERLAY_DASHES: usize = 6;
 
 /// Line width (pixels) of the overlaid skeleton.
 const OVERLAY_WIDTH_PX: f32 = 7.0;
-
-/// Name of the clip shown when no file is open.
-const BUILT_IN_NAME: &str = "dance (built-in)";
 
 /// Largest crowd the slider offers.
 pub const MAX_CHARACTERS: usize = 20_000;
@@ -71,6 +130,10 @@ pub struct CrowdFrameTiming {
     pub draw_prep_secs: f64,
 }
 
+/// The layouts whose benchmark figures are headlines: the talk's two, Mat4 and Vec3+Quat
+/// (the first two of [`Layout::ALL`]); SoA is kaiten's own addition.
+const HEADLINE_LAYOUTS: usize = 2;
+
 /// Crowd frames kept for the live plot.
 const HISTORY: usize = 300;
 
@@ -80,7 +143,8 @@ const READOUT_FRAMES: usize = 60;
 /// The FK-speed demo.
 pub struct FkSpeed {
     motion: Motion,
-    name: String,
+    /// The clip's file name; `None` for the built-in dance.
+    name: Option<String>,
     /// Parent of each joint, then of each End Site (the overlay's points).
     parents: Vec<Option<usize>>,
     timeline: Timeline,
@@ -88,12 +152,12 @@ pub struct FkSpeed {
     overlay: [Vec<Vec3>; 3],
     /// Largest distance between the layouts' points in the current pose.
     layout_gap: f32,
-    /// The last benchmark and the clip it ran on.
-    report: Option<(FkBenchReport, String)>,
+    /// The last benchmark and the clip it ran on (`None`: the built-in dance).
+    report: Option<(FkBenchReport, Option<String>)>,
     /// The benchmark, run in the background.
     bench: Worker<FkBenchReport>,
-    /// Why the last benchmark or thread pool could not start.
-    problem: Option<String>,
+    /// Why the thread pool could not start: the threads asked for and the error.
+    problem: Option<(usize, String)>,
     crowd_on: bool,
     /// Built on first use and whenever the clip changes.
     crowd: Option<Crowd>,
@@ -122,7 +186,7 @@ impl FkSpeed {
     pub fn new() -> Self {
         let mut demo = Self {
             motion: procedural::dance(),
-            name: BUILT_IN_NAME.into(),
+            name: None,
             parents: Vec::new(),
             timeline: Timeline::new(1.0),
             overlay: [Vec::new(), Vec::new(), Vec::new()],
@@ -146,7 +210,7 @@ impl FkSpeed {
     }
 
     /// Switches to another clip.
-    fn show(&mut self, motion: Motion, name: String) {
+    fn show(&mut self, motion: Motion, name: Option<String>) {
         self.motion = motion;
         self.name = name;
         self.refresh();
@@ -170,7 +234,7 @@ impl FkSpeed {
             return;
         }
         let work = Workload::new(&self.motion.skeleton, &self.motion.clip, 0, DEFAULT_FRAMES);
-        self.bench.request("benchmark running", move |_| {
+        self.bench.request(TEXT.running.get(), move |_| {
             bench_layouts(&work, DEFAULT_SAMPLES)
         });
     }
@@ -206,7 +270,7 @@ impl FkSpeed {
             .build()
         {
             Ok(pool) => self.pool = Some(pool),
-            Err(e) => self.problem = Some(format!("cannot start {n} threads: {e}")),
+            Err(e) => self.problem = Some((n, e.to_string())),
         }
     }
 
@@ -291,9 +355,17 @@ impl FkSpeed {
         self.pool.as_ref().map_or(1, |p| p.current_num_threads())
     }
 
+    /// "1 thread", "4 threads".
+    fn threads_text(&self) -> String {
+        match self.threads() {
+            1 => TEXT.one_thread.get().to_string(),
+            n => TEXT.n_threads.fill(&[("n", &n)]),
+        }
+    }
+
     fn benchmark_chart(&self, ui: &mut egui::Ui) {
         let Some((report, _)) = &self.report else {
-            ui.label("No figures yet: press Run (R).");
+            ui.label(TEXT.no_figures.get());
             return;
         };
         let bars: Vec<Bar> = report
@@ -308,115 +380,132 @@ impl FkSpeed {
             })
             .collect();
         let names: Vec<&'static str> = report.layouts.iter().map(|l| l.layout).collect();
-        Plot::new("fk-speed bars")
-            .height(ui.available_height().max(120.0))
-            .allow_scroll(false)
-            .allow_drag(false)
-            .allow_zoom(false)
-            .include_y(0.0)
-            .y_axis_label(format!("µs per {} frames", report.frames))
-            .x_axis_formatter(move |mark, _| {
-                let i = mark.value.round();
-                if (mark.value - i).abs() < 1e-6 && i >= 0.0 {
-                    names
-                        .get(i as usize)
-                        .map_or(String::new(), |n| n.to_string())
-                } else {
-                    String::new()
-                }
-            })
-            .show(ui, |plot| {
-                plot.bar_chart(BarChart::new("median", bars));
-                // Error bars: the interquartile range of the samples, with caps.
-                for (i, l) in report.layouts.iter().enumerate() {
-                    let x = i as f64;
-                    for points in [
-                        vec![[x, l.q1_us], [x, l.q3_us]],
-                        vec![[x - 0.08, l.q1_us], [x + 0.08, l.q1_us]],
-                        vec![[x - 0.08, l.q3_us], [x + 0.08, l.q3_us]],
-                    ] {
-                        plot.line(
-                            Line::new("quartiles", PlotPoints::from(points))
-                                .color(egui::Color32::WHITE)
-                                .width(1.5),
-                        );
+        placed::scope(ui, "plot: fk-speed bars", |ui| {
+            let cell = plot_cell(ui, 1, 1);
+            caption(ui, TEXT.chart_title.get());
+            Plot::new("fk-speed bars")
+                .width(cell.x)
+                .height(cell.y)
+                .allow_scroll(false)
+                .allow_drag(false)
+                .allow_zoom(false)
+                .include_y(0.0)
+                .y_axis_label(TEXT.us_per_frames.fill(&[("frames", &report.frames)]))
+                .x_axis_formatter(move |mark, _| {
+                    let i = mark.value.round();
+                    if (mark.value - i).abs() < 1e-6 && i >= 0.0 {
+                        names
+                            .get(i as usize)
+                            .map_or(String::new(), |n| n.to_string())
+                    } else {
+                        String::new()
                     }
-                }
-            });
+                })
+                .show(ui, |plot| {
+                    plot.bar_chart(BarChart::new(TEXT.median.get(), bars));
+                    // Error bars: the interquartile range of the samples, with caps.
+                    for (i, l) in report.layouts.iter().enumerate() {
+                        let x = i as f64;
+                        for points in [
+                            vec![[x, l.q1_us], [x, l.q3_us]],
+                            vec![[x - 0.08, l.q1_us], [x + 0.08, l.q1_us]],
+                            vec![[x - 0.08, l.q3_us], [x + 0.08, l.q3_us]],
+                        ] {
+                            plot.line(
+                                Line::new(TEXT.quartiles.get(), PlotPoints::from(points))
+                                    .color(egui::Color32::WHITE)
+                                    .width(1.5),
+                            );
+                        }
+                    }
+                });
+        });
     }
 
     fn benchmark_table(&self, ui: &mut egui::Ui) {
         let Some((report, clip)) = &self.report else {
-            ui.label(format!(
-                "Run times one FK pass over the first {DEFAULT_FRAMES} frames of the clip in \
-                 each layout, {DEFAULT_SAMPLES} samples each, on a background thread: the same \
-                 code as `kaiten bench fk FILE`."
-            ));
+            ui.label(
+                TEXT.table_intro
+                    .fill(&[("frames", &DEFAULT_FRAMES), ("samples", &DEFAULT_SAMPLES)]),
+            );
             return;
         };
         if report.profile == "debug" {
-            ui.colored_label(
-                crate::ui::palette::ERROR_RED,
-                "Debug build: these numbers mean nothing. Run kaiten built with --release.",
-            );
+            ui.colored_label(crate::ui::palette::ERROR_RED, TEXT.debug_numbers.get());
         }
-        ui.label(format!(
-            "{clip}: {} joints × {} frames; median of {} samples × {} passes",
-            report.joints, report.frames, report.samples, report.runs_per_sample
-        ));
-        ui.label(format!("CPU: {} · build: {}", report.cpu, report.profile));
-        egui::Grid::new("fk-speed table")
-            .striped(true)
-            .num_columns(6)
+        ui.label(TEXT.report_info.fill(&[
+            ("clip", &clip_name(clip.as_deref())),
+            ("joints", &report.joints),
+            ("frames", &report.frames),
+            ("samples", &report.samples),
+            ("runs", &report.runs_per_sample),
+        ]));
+        ui.label(
+            TEXT.report_machine
+                .fill(&[("cpu", &report.cpu), ("profile", &report.profile)]),
+        );
+        // Wider than its column at a large UI scale: it scrolls sideways on its own.
+        egui::ScrollArea::horizontal()
+            .id_salt("fk-speed table sideways")
             .show(ui, |ui| {
-                for h in [
-                    "layout",
-                    "floats/joint",
-                    "bytes/pose",
-                    "µs/20 fr (q1–q3)",
-                    "ns/joint-frame",
-                    "vs Mat4",
-                ] {
-                    ui.strong(h);
-                }
-                ui.end_row();
-                for (i, l) in report.layouts.iter().enumerate() {
-                    ui.colored_label(egui_color(LAYOUT_COLORS[i]), l.layout);
-                    ui.monospace(format!("{:>5}", l.floats_per_joint));
-                    ui.monospace(format!("{:>6}", l.bytes_per_pose));
-                    ui.monospace(format!(
-                        "{:.2} ({:.2}–{:.2})",
-                        l.median_us, l.q1_us, l.q3_us
-                    ));
-                    ui.monospace(format!("{:.2}", l.ns_per_joint_frame));
-                    ui.monospace(format!("{:.2}×", l.speedup_vs_mat4));
-                    ui.end_row();
-                }
+                placed::scrolled(ui, [true, false], |ui| {
+                    placed::scope(ui, "table: fk-speed layouts", |ui| {
+                        egui::Grid::new("fk-speed table")
+                            .striped(true)
+                            .num_columns(6)
+                            .show(ui, |ui| {
+                                for h in [
+                                    TEXT.col_layout.get().to_string(),
+                                    TEXT.col_floats.get().to_string(),
+                                    TEXT.col_bytes.get().to_string(),
+                                    TEXT.col_us.fill(&[("frames", &report.frames)]),
+                                    TEXT.col_ns.get().to_string(),
+                                    TEXT.col_vs.get().to_string(),
+                                ] {
+                                    ui.strong(h);
+                                }
+                                ui.end_row();
+                                for (i, l) in report.layouts.iter().enumerate() {
+                                    ui.colored_label(egui_color(LAYOUT_COLORS[i]), l.layout);
+                                    ui.monospace(format!("{:>5}", l.floats_per_joint));
+                                    ui.monospace(format!("{:>6}", l.bytes_per_pose));
+                                    ui.monospace(format!(
+                                        "{:.2} ({:.2}–{:.2})",
+                                        l.median_us, l.q1_us, l.q3_us
+                                    ));
+                                    ui.monospace(format!("{:.2}", l.ns_per_joint_frame));
+                                    ui.monospace(format!("{:.2}×", l.speedup_vs_mat4));
+                                    ui.end_row();
+                                }
+                            });
+                    });
+                });
             });
     }
 
     fn crowd_plot(&self, ui: &mut egui::Ui) {
         if !self.crowd_on {
-            ui.label("Crowd mode (C) poses N characters every frame and plots the FK time here.");
+            ui.label(TEXT.crowd_off.get());
             return;
         }
-        ui.label(format!(
-            "{} × {} joints, {} · {} thread{} · FK {:.2} ms, gather {:.2} ms, draw prep {:.2} ms \
-             (medians of the last {READOUT_FRAMES})",
-            self.characters,
-            self.motion.skeleton.joint_count(),
-            self.layout.name(),
-            self.threads(),
-            if self.threads() == 1 { "" } else { "s" },
-            self.recent_ms(|t| t.pose.fk_secs),
-            self.recent_ms(|t| t.pose.gather_secs),
-            self.recent_ms(|t| t.draw_prep_secs),
-        ));
+        ui.label(TEXT.crowd_info.fill(&[
+            ("n", &self.characters),
+            ("joints", &self.motion.skeleton.joint_count()),
+            ("layout", &self.layout.name()),
+            ("threads", &self.threads_text()),
+            ("fk", &format!("{:.2}", self.recent_ms(|t| t.pose.fk_secs))),
+            (
+                "gather",
+                &format!("{:.2}", self.recent_ms(|t| t.pose.gather_secs)),
+            ),
+            (
+                "prep",
+                &format!("{:.2}", self.recent_ms(|t| t.draw_prep_secs)),
+            ),
+            ("frames", &READOUT_FRAMES),
+        ]));
         if cfg!(debug_assertions) {
-            ui.colored_label(
-                crate::ui::palette::ERROR_RED,
-                "Debug build: these times mean nothing.",
-            );
+            ui.colored_label(crate::ui::palette::ERROR_RED, TEXT.debug_times.get());
         }
         let series = |pick: fn(&CrowdFrameTiming) -> f64| -> PlotPoints<'static> {
             self.history
@@ -425,32 +514,42 @@ impl FkSpeed {
                 .map(|(i, t)| [i as f64, pick(t) * 1e3])
                 .collect()
         };
-        Plot::new("fk-speed crowd")
-            .height(ui.available_height().max(100.0))
-            .allow_scroll(false)
-            .include_y(0.0)
-            .include_x(0.0)
-            .include_x(HISTORY as f64)
-            .y_axis_label("ms per frame")
-            .legend(egui_plot::Legend::default())
-            .show(ui, |plot| {
-                plot.line(
-                    Line::new("FK", series(|t| t.pose.fk_secs))
-                        .color(egui_color(LAYOUT_COLORS[layout_index(self.layout)]))
-                        .width(1.5),
-                );
-                plot.line(
-                    Line::new("gather", series(|t| t.pose.gather_secs))
-                        .color(crate::ui::palette::SECONDARY_SERIES)
-                        .width(1.0),
-                );
-                plot.line(
-                    Line::new("draw prep", series(|t| t.draw_prep_secs))
-                        .color(crate::ui::palette::TERTIARY_SERIES)
-                        .width(1.0),
-                );
-            });
+        placed::scope(ui, "plot: fk-speed crowd", |ui| {
+            let cell = plot_cell(ui, 1, 1);
+            caption(ui, TEXT.crowd_title.get());
+            Plot::new("fk-speed crowd")
+                .width(cell.x)
+                .height(cell.y)
+                .allow_scroll(false)
+                .include_y(0.0)
+                .include_x(0.0)
+                .include_x(HISTORY as f64)
+                .y_axis_label(TEXT.ms_per_frame.get())
+                .legend(egui_plot::Legend::default())
+                .show(ui, |plot| {
+                    plot.line(
+                        Line::new(TEXT.series_fk.get(), series(|t| t.pose.fk_secs))
+                            .color(egui_color(LAYOUT_COLORS[layout_index(self.layout)]))
+                            .width(1.5),
+                    );
+                    plot.line(
+                        Line::new(TEXT.series_gather.get(), series(|t| t.pose.gather_secs))
+                            .color(crate::ui::palette::SECONDARY_SERIES)
+                            .width(1.0),
+                    );
+                    plot.line(
+                        Line::new(TEXT.series_draw_prep.get(), series(|t| t.draw_prep_secs))
+                            .color(crate::ui::palette::TERTIARY_SERIES)
+                            .width(1.0),
+                    );
+                });
+        });
     }
+}
+
+/// The clip's name as shown: the file's, or the built-in dance's in the current language.
+fn clip_name(name: Option<&str>) -> String {
+    name.map_or_else(|| TEXT.built_in_name.get().to_string(), str::to_string)
 }
 
 /// Distance between neighbouring characters of the crowd.
@@ -493,95 +592,104 @@ impl Demo for FkSpeed {
     }
 
     fn ui(&mut self, ui: &mut egui::Ui, _shared: &Shared) {
-        ui.heading("FK speed: 4×4 matrix vs vector + quaternion");
-        ui.label(format!(
-            "{}: {} joints, {} frames",
-            self.name,
-            self.motion.skeleton.joint_count(),
-            self.motion.clip.frame_count()
-        ));
-        if ui.small_button("built-in dance").clicked() {
-            self.show(procedural::dance(), BUILT_IN_NAME.into());
+        ui.heading(TEXT.heading.get());
+        ui.label(TEXT.clip_info.fill(&[
+            ("name", &clip_name(self.name.as_deref())),
+            ("joints", &self.motion.skeleton.joint_count()),
+            ("frames", &self.motion.clip.frame_count()),
+        ]));
+        if ui.small_button(TEXT.built_in_button.get()).clicked() {
+            self.show(procedural::dance(), None);
         }
-        ui.label("Open another clip: drop a .bvh (or .amc with its .asf) on the window.");
+        ui.label(TEXT.open_hint.get());
         ui.separator();
-        ui.horizontal(|ui| {
+        ui.horizontal_wrapped(|ui| {
             let run = ui
-                .add_enabled(!self.bench.busy(), egui::Button::new("Run benchmark"))
+                .add_enabled(!self.bench.busy(), egui::Button::new(TEXT.run.get()))
                 .on_hover_text("R");
             if run.clicked() {
                 self.start_benchmark();
             }
             self.bench.status_ui(ui);
         });
-        if let Some(problem) = &self.problem {
-            ui.colored_label(crate::ui::palette::ERROR_RED, problem);
+        if let Some((n, error)) = &self.problem {
+            ui.colored_label(
+                crate::ui::palette::ERROR_RED,
+                TEXT.no_threads.fill(&[("n", n), ("error", error)]),
+            );
         }
-        ui.label("The pose from each layout, overlaid as alternating dashes:");
+        ui.label(TEXT.overlay.get());
         for (i, layout) in Layout::ALL.iter().enumerate() {
             ui.colored_label(
                 egui_color(LAYOUT_COLORS[i]),
-                format!(
-                    "{}: {} floats, {} bytes per joint",
-                    layout.name(),
-                    layout.floats_per_joint(),
-                    layout.bytes_per_joint()
-                ),
+                TEXT.layout_size.fill(&[
+                    ("layout", &layout.name()),
+                    ("floats", &layout.floats_per_joint()),
+                    ("bytes", &layout.bytes_per_joint()),
+                ]),
             );
         }
         ui.separator();
         let mut crowd_on = self.crowd_on;
         if ui
-            .checkbox(&mut crowd_on, "Crowd (C)")
-            .on_hover_text("N characters, each at its own phase, posed every frame")
+            .checkbox(&mut crowd_on, TEXT.crowd.get())
+            .on_hover_text(TEXT.crowd_hover.get())
             .changed()
         {
             self.set_crowd(crowd_on, self.characters, self.layout);
         }
         ui.add_enabled_ui(self.crowd_on, |ui| {
             let mut n = self.characters;
-            if ui
-                .add(
-                    egui::Slider::new(&mut n, 1..=MAX_CHARACTERS)
-                        .logarithmic(true)
-                        .text("characters ([ ])"),
-                )
-                .changed()
-            {
+            let slider = egui::Slider::new(&mut n, 1..=MAX_CHARACTERS).logarithmic(true);
+            if fitted_slider(ui, slider, TEXT.characters.get(), "20000").changed() {
                 self.set_crowd(true, n, self.layout);
             }
-            ui.horizontal(|ui| {
-                ui.label("layout (L):");
+            ui.horizontal_wrapped(|ui| {
+                ui.label(TEXT.layout_pick.get());
                 for layout in Layout::ALL {
                     ui.radio_value(&mut self.layout, layout, layout.name());
                 }
             });
             let mut threaded = self.pool.is_some();
             let max_threads = std::thread::available_parallelism().map_or(1, |n| n.get());
-            ui.horizontal(|ui| {
-                let toggled = ui.checkbox(&mut threaded, "threads (T)").changed();
-                let mut n = self.thread_count;
-                let resized = ui
-                    .add_enabled(
-                        threaded,
-                        egui::Slider::new(&mut n, 1..=max_threads.max(2)).text("rayon"),
-                    )
-                    .changed();
-                if toggled || resized {
-                    self.set_threads(threaded.then_some(n));
-                }
-            });
-            ui.label(format!("FK runs on {} thread(s)", self.threads()));
+            let toggled = ui
+                .checkbox(&mut threaded, TEXT.threads_check.get())
+                .changed();
+            let mut n = self.thread_count;
+            let slider = egui::Slider::new(&mut n, 1..=max_threads.max(2));
+            let resized = ui
+                .add_enabled_ui(threaded, |ui| {
+                    fitted_slider(ui, slider, TEXT.rayon.get(), "000")
+                })
+                .inner
+                .changed();
+            if toggled || resized {
+                self.set_threads(threaded.then_some(n));
+            }
+            ui.label(TEXT.runs_on.fill(&[("threads", &self.threads_text())]));
         });
     }
 
     fn bottom_ui(&mut self, ui: &mut egui::Ui, _shared: &Shared) {
         ui.columns(3, |cols| {
-            self.benchmark_chart(&mut cols[0]);
-            egui::ScrollArea::vertical()
-                .id_salt("fk-speed table scroll")
-                .show(&mut cols[1], |ui| self.benchmark_table(ui));
-            self.crowd_plot(&mut cols[2]);
+            // Each column scrolls on its own where its text and plot do not fit.
+            // Left-aligned: a column's justified layout would space the letters of its text out.
+            let scrolled = |ui: &mut egui::Ui, salt: &str, add: &dyn Fn(&mut egui::Ui)| {
+                egui::ScrollArea::vertical().id_salt(salt).show(ui, |ui| {
+                    placed::scrolled(ui, [false, true], |ui| {
+                        ui.with_layout(egui::Layout::top_down(egui::Align::Min), add)
+                    })
+                });
+            };
+            scrolled(&mut cols[0], "fk-speed chart scroll", &|ui| {
+                self.benchmark_chart(ui)
+            });
+            scrolled(&mut cols[1], "fk-speed table scroll", &|ui| {
+                self.benchmark_table(ui)
+            });
+            scrolled(&mut cols[2], "fk-speed crowd scroll", &|ui| {
+                self.crowd_plot(ui)
+            });
         });
     }
 
@@ -617,50 +725,72 @@ impl Demo for FkSpeed {
 
     fn readouts(&self) -> Vec<Readout> {
         let height = f64::from(self.motion.skeleton.body_height().max(1e-6));
-        let mut out = vec![
-            Readout::quantity("time", "time", f64::from(self.timeline.time_secs), "s"),
+        // Headlines first: the talk's figures, µs per 20 frames of Mat4 and of Vec3+Quat, and
+        // the live crowd FK time; each in its layout's colour.
+        let mut headlines = Vec::new();
+        let mut rest = vec![
+            Readout::quantity(
+                "time",
+                TEXT.time.get(),
+                f64::from(self.timeline.time_secs),
+                "s",
+            ),
             Readout::quantity(
                 "layouts-max-gap",
-                "layouts' max gap",
+                TEXT.max_gap.get(),
                 f64::from(self.layout_gap) / height * 1e6,
-                "ppm of height",
+                TEXT.ppm_of_height.get(),
             ),
         ];
         if let Some(report) = self.report() {
-            for l in &report.layouts {
-                out.push(Readout::timing(
+            for (i, l) in report.layouts.iter().enumerate() {
+                let r = Readout::timing(
                     format!("{}-us", slug(l.layout)),
-                    format!("{} µs/{} fr", l.layout, report.frames),
+                    TEXT.layout_us
+                        .fill(&[("layout", &l.layout), ("frames", &report.frames)]),
                     l.median_us,
                     "µs",
-                ));
+                );
+                if i < HEADLINE_LAYOUTS {
+                    headlines.push(r.headline(LAYOUT_COLORS[i]));
+                } else {
+                    rest.push(r);
+                }
             }
         }
         if self.crowd_on {
             let joint_frames = (self.characters * self.motion.skeleton.joint_count()) as f64;
             let fk_ms = self.recent_ms(|t| t.pose.fk_secs);
-            out.push(Readout::timing("crowd-fk", "crowd FK", fk_ms, "ms"));
-            out.push(Readout::timing(
+            headlines.push(
+                Readout::timing("crowd-fk", TEXT.crowd_fk.get(), fk_ms, "ms")
+                    .headline(LAYOUT_COLORS[layout_index(self.layout)]),
+            );
+            rest.push(Readout::timing(
                 "crowd-gather",
-                "crowd gather",
+                TEXT.crowd_gather.get(),
                 self.recent_ms(|t| t.pose.gather_secs),
                 "ms",
             ));
-            out.push(Readout::timing(
+            rest.push(Readout::timing(
                 "crowd-draw-prep",
-                "crowd draw prep",
+                TEXT.crowd_draw_prep.get(),
                 self.recent_ms(|t| t.draw_prep_secs),
                 "ms",
             ));
-            out.push(Readout::timing(
+            rest.push(Readout::timing(
                 "crowd-fk-per-joint",
-                "crowd FK per joint",
+                TEXT.crowd_fk_per_joint.get(),
                 fk_ms * 1e6 / joint_frames,
                 "ns",
             ));
-            out.push(Readout::count("threads", "threads", self.threads()));
+            rest.push(Readout::count(
+                "threads",
+                TEXT.threads.get(),
+                self.threads(),
+            ));
         }
-        out
+        headlines.extend(rest);
+        headlines
     }
 
     fn timeline(&mut self) -> Option<&mut Timeline> {
@@ -708,7 +838,7 @@ impl Demo for FkSpeed {
     }
 
     fn open_motion(&mut self, motion: &Motion, name: &str) -> bool {
-        self.show(motion.clone(), name.to_string());
+        self.show(motion.clone(), Some(name.to_string()));
         true
     }
 

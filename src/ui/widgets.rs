@@ -66,7 +66,8 @@ pub fn euler_deg_editor(
 ) -> bool {
     let mut deg = conv.extract(*q).angles * (180.0 / std::f64::consts::PI);
     let mut changed = false;
-    ui.horizontal(|ui| {
+    // Wrapped: three value boxes do not fit beside each other in a narrow panel.
+    ui.horizontal_wrapped(|ui| {
         ui.label(label);
         for (i, axis) in conv.axes.iter().enumerate() {
             ui.label(axis.letter().to_string());
@@ -84,6 +85,69 @@ pub fn euler_deg_editor(
         *q = conv.to_quat(deg * (std::f64::consts::PI / 180.0));
     }
     changed
+}
+
+/// The shortest slider track [`fitted_slider`] puts beside what comes before it or beside its
+/// text (points); where that does not fit, the slider starts a new row or its text goes above.
+const MIN_TRACK: f32 = 60.0;
+
+/// Adds `slider` with its text `text` and its track shortened so that the track, its value box
+/// (as wide as `widest_value` needs) and the text fit in the width `ui` has left: a slider does
+/// not wrap, and at egui's fixed track width it runs out of a narrow panel. Where even a
+/// [`MIN_TRACK`] track does not fit beside the text, the text goes on a line of its own above
+/// the slider; in a wrapping row, a slider that does not fit after what came before it starts
+/// the next row. `slider` comes without [`egui::Slider::text`]: this adds it.
+pub fn fitted_slider(
+    ui: &mut egui::Ui,
+    slider: egui::Slider<'_>,
+    text: &str,
+    widest_value: &str,
+) -> egui::Response {
+    let width = |ui: &egui::Ui, s: &str, style: egui::TextStyle| {
+        egui::WidgetText::from(s)
+            .into_galley(ui, Some(egui::TextWrapMode::Extend), f32::INFINITY, style)
+            .size()
+            .x
+    };
+    let spacing = ui.spacing().item_spacing.x;
+    let value = (width(ui, widest_value, egui::TextStyle::Button)
+        + 2.0 * ui.spacing().button_padding.x)
+        .max(ui.spacing().interact_size.x);
+    let text_width = if text.is_empty() {
+        0.0
+    } else {
+        width(ui, text, egui::TextStyle::Body) + spacing
+    };
+    // What the track may take of the rest of the current row (a wrapping row's available
+    // width is the whole row's, not what is left of it).
+    let room = |ui: &egui::Ui| ui.available_size_before_wrap().x - value - spacing - 2.0;
+    let layout = *ui.layout();
+    let wrapping = layout.main_wrap && layout.main_dir.is_horizontal();
+    if wrapping && room(ui) - text_width < MIN_TRACK {
+        ui.end_row();
+    }
+    let inline = text.is_empty() || room(ui) - text_width >= MIN_TRACK;
+    if !inline {
+        ui.label(text);
+        if wrapping {
+            ui.end_row();
+        }
+    }
+    // At most twice egui's own width: a longer track gains nothing and shows more decimals
+    // than `widest_value` has.
+    let track = (room(ui) - if inline { text_width } else { 0.0 })
+        .min(2.0 * ui.spacing().slider_width)
+        .max(24.0);
+    let slider = if inline && !text.is_empty() {
+        slider.text(text)
+    } else {
+        slider
+    };
+    ui.scope(|ui| {
+        ui.spacing_mut().slider_width = track;
+        ui.add(slider)
+    })
+    .inner
 }
 
 /// A colour swatch in the current row: which skeleton a control or label is about.
