@@ -279,7 +279,7 @@ impl Demo for Interpolation {
             super::euler_deg_editor(ui, name.get(), self.convention, &mut self.keys[k]);
         }
         let mut t = self.t();
-        if fitted_slider(ui, "t", "0.000", egui::Slider::new(&mut t, 0.0..=1.0)).changed() {
+        if fitted_slider(ui, egui::Slider::new(&mut t, 0.0..=1.0), "t", "0.000").changed() {
             self.timeline.time_secs = t as f32 * self.timeline.duration_secs;
             self.timeline.playing = false;
         }

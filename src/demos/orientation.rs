@@ -356,9 +356,9 @@ impl Demo for OrientationDemo {
         for (name, deg) in [("A", &mut self.a_deg), ("B", &mut self.b_deg)] {
             fitted_slider(
                 ui,
+                egui::Slider::new(deg, -720.0..=720.0).suffix("°"),
                 name,
                 "-720.0°",
-                egui::Slider::new(deg, -720.0..=720.0).suffix("°"),
             );
         }
         placed::scope(ui, "figure: circle", |ui| self.circle_ui(ui));

@@ -409,11 +409,11 @@ impl Playground {
             let range = std::f64::consts::PI * scale;
             let r = fitted_slider(
                 ui,
-                &format!("{} ({})", axis.letter(), k + 1),
-                &format!("-{range:.2}{suffix}"),
                 egui::Slider::new(&mut value, -range..=range)
                     .suffix(suffix)
                     .max_decimals(2),
+                &format!("{} ({})", axis.letter(), k + 1),
+                &format!("-{range:.2}{suffix}"),
             );
             if r.changed() {
                 self.euler[k] = value / scale;
@@ -454,9 +454,9 @@ impl Playground {
         let full_turn = std::f64::consts::TAU * scale;
         axis_changed |= fitted_slider(
             ui,
+            egui::Slider::new(&mut angle, 0.0..=full_turn).suffix(suffix),
             TEXT.angle.get(),
             &format!("{full_turn:.3}{suffix}"),
-            egui::Slider::new(&mut angle, 0.0..=full_turn).suffix(suffix),
         )
         .changed();
         if axis_changed && let Ok(aa) = AxisAngle::new(self.axis, angle / scale) {

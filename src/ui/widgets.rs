@@ -66,6 +66,7 @@ pub fn euler_deg_editor(
 ) -> bool {
     let mut deg = conv.extract(*q).angles * (180.0 / std::f64::consts::PI);
     let mut changed = false;
+    // Wrapped: three value boxes do not fit beside each other in a narrow panel.
     ui.horizontal_wrapped(|ui| {
         ui.label(label);
         for (i, axis) in conv.axes.iter().enumerate() {
@@ -86,45 +87,68 @@ pub fn euler_deg_editor(
     changed
 }
 
-/// `slider` labelled `label`, as wide as the panel allows: the label beside it where the slider
-/// keeps at least [`MIN_SLIDER`] points next to a value as wide as `widest_value`, above it
-/// where not (a narrow panel at a large UI scale), so that it never runs past the panel.
+/// The shortest slider track [`fitted_slider`] puts beside what comes before it or beside its
+/// text (points); where that does not fit, the slider starts a new row or its text goes above.
+const MIN_TRACK: f32 = 60.0;
+
+/// Adds `slider` with its text `text` and its track shortened so that the track, its value box
+/// (as wide as `widest_value` needs) and the text fit in the width `ui` has left: a slider does
+/// not wrap, and at egui's fixed track width it runs out of a narrow panel. Where even a
+/// [`MIN_TRACK`] track does not fit beside the text, the text goes on a line of its own above
+/// the slider; in a wrapping row, a slider that does not fit after what came before it starts
+/// the next row. `slider` comes without [`egui::Slider::text`]: this adds it.
 pub fn fitted_slider(
     ui: &mut egui::Ui,
-    label: &str,
-    widest_value: &str,
     slider: egui::Slider<'_>,
+    text: &str,
+    widest_value: &str,
 ) -> egui::Response {
-    let width = |ui: &egui::Ui, text: &str| {
-        egui::WidgetText::from(text)
-            .into_galley(
-                ui,
-                Some(egui::TextWrapMode::Extend),
-                f32::INFINITY,
-                egui::TextStyle::Button,
-            )
+    let width = |ui: &egui::Ui, s: &str, style: egui::TextStyle| {
+        egui::WidgetText::from(s)
+            .into_galley(ui, Some(egui::TextWrapMode::Extend), f32::INFINITY, style)
             .size()
             .x
     };
     let spacing = ui.spacing().item_spacing.x;
-    let value = width(ui, widest_value) + 2.0 * ui.spacing().button_padding.x + spacing;
-    let beside = width(ui, label) + spacing;
-    let room = ui.available_width() - value;
-    let inline = room - beside >= MIN_SLIDER;
-    if !inline {
-        ui.label(label);
+    let value = (width(ui, widest_value, egui::TextStyle::Button)
+        + 2.0 * ui.spacing().button_padding.x)
+        .max(ui.spacing().interact_size.x);
+    let text_width = if text.is_empty() {
+        0.0
+    } else {
+        width(ui, text, egui::TextStyle::Body) + spacing
+    };
+    // What the track may take of the rest of the current row (a wrapping row's available
+    // width is the whole row's, not what is left of it).
+    let room = |ui: &egui::Ui| ui.available_size_before_wrap().x - value - spacing - 2.0;
+    let layout = *ui.layout();
+    let wrapping = layout.main_wrap && layout.main_dir.is_horizontal();
+    if wrapping && room(ui) - text_width < MIN_TRACK {
+        ui.end_row();
     }
+    let inline = text.is_empty() || room(ui) - text_width >= MIN_TRACK;
+    if !inline {
+        ui.label(text);
+        if wrapping {
+            ui.end_row();
+        }
+    }
+    // At most twice egui's own width: a longer track gains nothing and shows more decimals
+    // than `widest_value` has.
+    let track = (room(ui) - if inline { text_width } else { 0.0 })
+        .min(2.0 * ui.spacing().slider_width)
+        .max(24.0);
+    let slider = if inline && !text.is_empty() {
+        slider.text(text)
+    } else {
+        slider
+    };
     ui.scope(|ui| {
-        let room = if inline { room - beside } else { room };
-        ui.spacing_mut().slider_width = room.clamp(16.0, MAX_SLIDER);
-        ui.add(if inline { slider.text(label) } else { slider })
+        ui.spacing_mut().slider_width = track;
+        ui.add(slider)
     })
     .inner
 }
-
-/// The least and most width of a [`fitted_slider`]'s rail (points).
-const MIN_SLIDER: f32 = 60.0;
-const MAX_SLIDER: f32 = 160.0;
 
 /// A colour swatch in the current row: which skeleton a control or label is about.
 pub fn swatch(ui: &mut egui::Ui, color: [f32; 4]) {
