@@ -11,13 +11,14 @@
 //! so window and CLI agree (tested). Fits (three spaces), reconstructions and the sweep each run
 //! on a [`Worker`] thread with a progress line.
 
-use super::lineup::{Lineup, WorkingClip, space_color};
+use super::lineup::{self, Lineup, WorkingClip, slider_row, space_color};
 use super::{Demo, Shared, egui_color};
 use crate::anim::compression::{ACL_CMU, Compressed, CompressionReport, Pca, sweep_components};
 use crate::anim::curves::{Space, joint_rotations};
 use crate::mocap::Motion;
 use crate::render::{DrawData, Ray};
 use crate::ui::palette::{self, ORIGINAL_GREY};
+use crate::ui::placed;
 use crate::ui::widgets::swatch;
 use crate::ui::worker::Worker;
 use crate::ui::{Readout, Timeline, Track, TrackComparison};
@@ -27,6 +28,42 @@ use std::sync::Arc;
 crate::text::table! {
     /// The `compression` demo's strings (crate::text).
     pub(crate) TEXT: Strings {
+        heading: "PCA compression", "主成分分析 (PCA) による圧縮";
+        k_components: "k components", "主成分の数 k";
+        k_hover: "principal components kept; 0 keeps the mean pose only",
+            "残す主成分の数。0 なら平均姿勢のみ";
+        quantise: "quantise coefficients", "係数を量子化";
+        bits: "bits", "ビット数";
+        space_euler: "Euler", "オイラー角";
+        space_expmap: "expmap", "expmap";
+        space_quat: "quaternion", "クォータニオン";
+        detail_euler: "angles in channel order, unwrapped", "チャンネル順の角度、アンラップ";
+        detail_expmap: "rotation vectors, unwrapped", "回転ベクトル、アンラップ";
+        detail_quat: "components, one hemisphere", "成分、片側の半球";
+        legend: "{space}: {detail} (D = {d}){ratio}", "{space}: {detail} (D = {d}){ratio}";
+        legend_ratio: ", {ratio}:1", "、{ratio}:1";
+        plot_p99: "plot the p99 error, not the max", "最大ではなく p99 の誤差をプロット";
+        fitting: "fitting PCA", "PCA を計算中";
+        reconstructing: "reconstructing", "再構成中";
+        sweeping: "rate–distortion sweep", "圧縮率と誤差の曲線を計算中";
+        pca_failed: "{space} PCA: {error}", "{space} の PCA: {error}";
+        ratio_note: "Ratio: raw rotations {raw} B (f32) / basis + mean + coefficients. Root translation kept apart, not counted ({translation} B).",
+            "圧縮率: 生の回転 {raw} B (f32) / 基底 + 平均 + 係数。ルートの移動は別に保持し、数えない ({translation} B)。";
+        errors_note: "Errors in cm ({cm} cm per file unit): virtual vertices {vv} cm along each joint's axes (ACL's metric), and joint positions.",
+            "誤差は cm (ファイル単位あたり {cm} cm): 各関節の軸に沿って {vv} cm 離れた仮想頂点 (ACL の指標) と、関節の位置。";
+        rd_title: "rate–distortion", "圧縮率と誤差";
+        x_axis: "virtual-vertex error, {which} (cm, log)", "仮想頂点の誤差、{which} (cm、対数)";
+        which_max: "max", "最大";
+        which_p99: "p99", "p99";
+        y_axis: "ratio (log)", "圧縮率 (対数)";
+        acl_name: "ACL 2.0 (another method)", "ACL 2.0 (別の手法)";
+        acl_note: "   ACL on all of CMU, {ratio}:1:\n   another method, another scale",
+            "   CMU 全体での ACL、{ratio}:1:\n   別の手法、別の規模";
+        track: "{space} k = {k}", "{space} k = {k}";
+        ratio: "{name}: ratio", "{name}: 圧縮率";
+        vertex_max: "{name}: vertex max", "{name}: 頂点の最大誤差";
+        vertex_p99: "{name}: vertex p99", "{name}: 頂点の p99 誤差";
+        joint_max: "{name}: joint max", "{name}: 関節の最大誤差";
     }
 }
 
@@ -114,22 +151,24 @@ impl Default for CompressionDemo {
     }
 }
 
-/// Name of a compression space in the legend and readouts.
+/// Name of a compression space in the legend and readouts, in the current language.
 fn space_label(space: Space) -> &'static str {
     match space {
-        Space::Euler | Space::EulerUnwrapped => "Euler",
-        Space::Expmap => "expmap",
-        Space::Quat => "quaternion",
+        Space::Euler | Space::EulerUnwrapped => TEXT.space_euler,
+        Space::Expmap => TEXT.space_expmap,
+        Space::Quat => TEXT.space_quat,
     }
+    .get()
 }
 
 /// What the space's frame vector holds.
 fn space_detail(space: Space) -> &'static str {
     match space {
-        Space::Euler | Space::EulerUnwrapped => "angles in channel order, unwrapped",
-        Space::Expmap => "rotation vectors, unwrapped",
-        Space::Quat => "components, one hemisphere",
+        Space::Euler | Space::EulerUnwrapped => TEXT.detail_euler,
+        Space::Expmap => TEXT.detail_expmap,
+        Space::Quat => TEXT.detail_quat,
     }
+    .get()
 }
 
 /// The reconstruction of `space` in `shown`, if it holds one.
@@ -237,20 +276,25 @@ impl CompressionDemo {
         if self.fit_requested != Some(key) {
             self.fit_requested = Some(key);
             let motion = self.source.motion.clone();
-            self.fit_worker.request("fitting PCA", move |progress| {
-                progress.set_total(SPACES.len());
-                let pcas = SPACES
-                    .iter()
-                    .map(|&space| {
-                        let pca = Pca::fit(&motion.skeleton, &motion.clip, space, key.cm_per_unit)
-                            .map(Arc::new)
-                            .map_err(|e| format!("{} PCA: {e}", space.name()));
-                        progress.step();
-                        pca
-                    })
-                    .collect();
-                Fits { key, pcas }
-            });
+            self.fit_worker
+                .request(TEXT.fitting.get(), move |progress| {
+                    progress.set_total(SPACES.len());
+                    let pcas = SPACES
+                        .iter()
+                        .map(|&space| {
+                            let pca =
+                                Pca::fit(&motion.skeleton, &motion.clip, space, key.cm_per_unit)
+                                    .map(Arc::new)
+                                    .map_err(|e| {
+                                        TEXT.pca_failed
+                                            .fill(&[("space", &space_label(space)), ("error", &e)])
+                                    });
+                            progress.step();
+                            pca
+                        })
+                        .collect();
+                    Fits { key, pcas }
+                });
         }
         let Some(pcas) = self.pcas().cloned() else {
             return;
@@ -260,7 +304,7 @@ impl CompressionDemo {
             self.recon_requested = Some((key, settings));
             let pcas = pcas.clone();
             self.recon_worker
-                .request("reconstructing", move |progress| {
+                .request(TEXT.reconstructing.get(), move |progress| {
                     let chosen: Vec<&Arc<Pca>> = pcas
                         .iter()
                         .filter(|p| settings.spaces().contains(&p.space()))
@@ -285,7 +329,7 @@ impl CompressionDemo {
             self.sweep_requested = Some((key, settings.bits));
             let bits = settings.bits;
             self.sweep_worker
-                .request("rate–distortion sweep", move |progress| {
+                .request(TEXT.sweeping.get(), move |progress| {
                     let ks: Vec<Vec<usize>> =
                         pcas.iter().map(|p| sweep_components(p.dims())).collect();
                     progress.set_total(ks.iter().map(Vec::len).sum());
@@ -319,40 +363,44 @@ impl CompressionDemo {
             .unwrap_or(3 * self.source.motion.skeleton.joint_count());
         let s = &mut self.settings;
         s.components = s.components.min(max_k);
-        ui.add(
-            egui::Slider::new(&mut s.components, 0..=max_k)
-                .text("k components")
-                .clamping(egui::SliderClamping::Always),
-        )
-        .on_hover_text("principal components kept; 0 keeps the mean pose only");
-        ui.horizontal(|ui| {
-            let mut quantise = s.bits.is_some();
-            ui.checkbox(&mut quantise, "quantise coefficients");
-            let mut bits = s.bits.unwrap_or(12);
-            ui.add_enabled(quantise, egui::Slider::new(&mut bits, 1..=24).text("bits"));
-            s.bits = quantise.then_some(bits);
+        slider_row(ui, TEXT.k_components.get(), 48.0, |ui| {
+            ui.add(
+                egui::Slider::new(&mut s.components, 0..=max_k)
+                    .clamping(egui::SliderClamping::Always),
+            )
+            .on_hover_text(TEXT.k_hover.get())
         });
+        let mut quantise = s.bits.is_some();
+        ui.checkbox(&mut quantise, TEXT.quantise.get());
+        let mut bits = s.bits.unwrap_or(12);
+        slider_row(ui, TEXT.bits.get(), 48.0, |ui| {
+            ui.add_enabled(quantise, egui::Slider::new(&mut bits, 1..=24))
+        });
+        s.bits = quantise.then_some(bits);
     }
 
     /// The legend: what each skeleton is, with its ratio; the quaternion one can be switched on.
     fn legend_ui(&mut self, ui: &mut egui::Ui) {
-        ui.horizontal(|ui| {
+        ui.horizontal_wrapped(|ui| {
             swatch(ui, ORIGINAL_GREY);
-            ui.label("original");
+            ui.label(lineup::TEXT.original.get());
         });
         let joints = self.source.motion.skeleton.joint_count();
         for space in SPACES {
             let ratio = self
                 .shown_result(space)
                 .filter(|_| self.settings.spaces().contains(&space))
-                .map_or(String::new(), |c| format!(", {:.2}:1", c.report.ratio));
-            let text = format!(
-                "{}: {} (D = {}){ratio}",
-                space_label(space),
-                space_detail(space),
-                space.dims() * joints
-            );
-            ui.horizontal(|ui| {
+                .map_or(String::new(), |c| {
+                    TEXT.legend_ratio
+                        .fill(&[("ratio", &format!("{:.2}", c.report.ratio))])
+                });
+            let text = TEXT.legend.fill(&[
+                ("space", &space_label(space)),
+                ("detail", &space_detail(space)),
+                ("d", &(space.dims() * joints)),
+                ("ratio", &ratio),
+            ]);
+            ui.horizontal_wrapped(|ui| {
                 swatch(ui, space_color(space));
                 if space == Space::Quat {
                     ui.checkbox(&mut self.settings.quat, text);
@@ -393,91 +441,97 @@ impl CompressionDemo {
                 format!("{v}")
             }
         };
-        let which = if p99 { "p99" } else { "max" };
-        Plot::new("rate-distortion")
-            .height(ui.available_height().max(60.0))
-            .legend(Legend::default().position(egui_plot::Corner::RightBottom))
-            .allow_scroll(false)
-            .x_grid_spacer(decades)
-            .y_grid_spacer(decades)
-            .custom_x_axes(vec![
-                egui_plot::AxisHints::new_x()
-                    .label(format!("virtual-vertex error, {which} (cm, log)"))
-                    .formatter(decade)
-                    .label_spacing(28.0..=40.0),
-            ])
-            .y_axis_label("ratio (log)")
-            .y_axis_formatter(decade)
-            .label_formatter(|hover| match hover {
-                HoverPosition::NearDataPoint {
-                    plot_name,
-                    position,
-                    ..
-                } => Some(format!(
-                    "{plot_name}\n{:.4} cm, {:.2}:1",
-                    10f64.powf(position.x),
-                    10f64.powf(position.y)
-                )),
-                HoverPosition::Elsewhere { .. } => None,
-            })
-            .show(ui, |plot| {
-                for &space in &SPACES {
-                    let Some(curve) = self.sweep(space) else {
-                        continue;
-                    };
-                    let color = egui_color(space_color(space));
-                    let points: Vec<[f64; 2]> =
-                        curve.iter().map(|r| [error(r), r.ratio.log10()]).collect();
-                    plot.line(
-                        Line::new(space_label(space), PlotPoints::from(points.clone()))
-                            .color(color)
-                            .width(1.5),
-                    );
-                    plot.points(
-                        Points::new(space_label(space), PlotPoints::from(points))
-                            .color(color)
-                            .radius(2.5),
-                    );
-                    if let Some(r) = self.report(space) {
-                        plot.points(
-                            Points::new(
-                                space_label(space),
-                                PlotPoints::from([error(&r), r.ratio.log10()]),
-                            )
-                            .shape(MarkerShape::Circle)
-                            .filled(false)
-                            .color(color)
-                            .radius(7.0),
+        let which = if p99 { TEXT.which_p99 } else { TEXT.which_max }.get();
+        let title = TEXT.rd_title.get();
+        let cell = crate::ui::fcurves::plot_cell(ui, 1, 1);
+        placed::scope(ui, "plot: rate-distortion", |ui| {
+            ui.set_width(cell.x);
+            crate::ui::fcurves::caption(ui, title);
+            Plot::new("rate-distortion")
+                .width(cell.x)
+                .height(cell.y)
+                .min_size(egui::Vec2::splat(16.0))
+                .legend(Legend::default().position(egui_plot::Corner::RightBottom))
+                .allow_scroll(false)
+                .x_grid_spacer(decades)
+                .y_grid_spacer(decades)
+                .custom_x_axes(vec![
+                    egui_plot::AxisHints::new_x()
+                        .label(TEXT.x_axis.fill(&[("which", &which)]))
+                        .formatter(decade)
+                        .label_spacing(28.0..=40.0),
+                ])
+                .y_axis_label(TEXT.y_axis.get())
+                .y_axis_formatter(decade)
+                .label_formatter(|hover| match hover {
+                    HoverPosition::NearDataPoint {
+                        plot_name,
+                        position,
+                        ..
+                    } => Some(format!(
+                        "{plot_name}\n{:.4} cm, {:.2}:1",
+                        10f64.powf(position.x),
+                        10f64.powf(position.y)
+                    )),
+                    HoverPosition::Elsewhere { .. } => None,
+                })
+                .show(ui, |plot| {
+                    for &space in &SPACES {
+                        let Some(curve) = self.sweep(space) else {
+                            continue;
+                        };
+                        let color = egui_color(space_color(space));
+                        let points: Vec<[f64; 2]> =
+                            curve.iter().map(|r| [error(r), r.ratio.log10()]).collect();
+                        plot.line(
+                            Line::new(space_label(space), PlotPoints::from(points.clone()))
+                                .color(color)
+                                .width(1.5),
                         );
+                        plot.points(
+                            Points::new(space_label(space), PlotPoints::from(points))
+                                .color(color)
+                                .radius(2.5),
+                        );
+                        if let Some(r) = self.report(space) {
+                            plot.points(
+                                Points::new(
+                                    space_label(space),
+                                    PlotPoints::from([error(&r), r.ratio.log10()]),
+                                )
+                                .shape(MarkerShape::Circle)
+                                .filled(false)
+                                .color(color)
+                                .radius(7.0),
+                            );
+                        }
                     }
-                }
-                let acl_error = if p99 {
-                    ACL_CMU.p99_error_cm
-                } else {
-                    ACL_CMU.max_error_cm
-                };
-                let acl = [acl_error.log10(), ACL_CMU.ratio.log10()];
-                let acl_color = palette::REFERENCE_GOLD;
-                let acl_name = "ACL 2.0 (another method)";
-                plot.points(
-                    Points::new(acl_name, PlotPoints::from(acl))
-                        .shape(MarkerShape::Diamond)
+                    let acl_error = if p99 {
+                        ACL_CMU.p99_error_cm
+                    } else {
+                        ACL_CMU.max_error_cm
+                    };
+                    let acl = [acl_error.log10(), ACL_CMU.ratio.log10()];
+                    let acl_color = palette::REFERENCE_GOLD;
+                    let acl_name = TEXT.acl_name.get();
+                    plot.points(
+                        Points::new(acl_name, PlotPoints::from(acl))
+                            .shape(MarkerShape::Diamond)
+                            .color(acl_color)
+                            .radius(6.0),
+                    );
+                    plot.text(
+                        Text::new(
+                            acl_name,
+                            egui_plot::PlotPoint::new(acl[0], acl[1]),
+                            TEXT.acl_note
+                                .fill(&[("ratio", &format!("{:.2}", ACL_CMU.ratio))]),
+                        )
                         .color(acl_color)
-                        .radius(6.0),
-                );
-                plot.text(
-                    Text::new(
-                        acl_name,
-                        egui_plot::PlotPoint::new(acl[0], acl[1]),
-                        format!(
-                            "   ACL on all of CMU, {:.2}:1:\n   another method, another scale",
-                            ACL_CMU.ratio
-                        ),
-                    )
-                    .color(acl_color)
-                    .anchor(egui::Align2::LEFT_CENTER),
-                );
-            });
+                        .anchor(egui::Align2::LEFT_CENTER),
+                    );
+                });
+        });
     }
 }
 
@@ -488,7 +542,7 @@ impl Demo for CompressionDemo {
     }
 
     fn ui(&mut self, ui: &mut egui::Ui, _shared: &Shared) {
-        ui.heading("PCA compression");
+        ui.heading(TEXT.heading.get());
         if self.source.ui(ui) {
             self.on_new_clip();
         }
@@ -497,7 +551,7 @@ impl Demo for CompressionDemo {
         ui.separator();
         self.legend_ui(ui);
         self.lineup.ui(ui, &self.source.motion.skeleton);
-        ui.checkbox(&mut self.plot_p99, "plot the p99 error, not the max");
+        ui.checkbox(&mut self.plot_p99, TEXT.plot_p99.get());
         self.fit_worker.status_ui(ui);
         self.recon_worker.status_ui(ui);
         self.sweep_worker.status_ui(ui);
@@ -506,29 +560,30 @@ impl Demo for CompressionDemo {
         }
         let raw = self.shown_result(Space::Expmap).map(|c| c.report);
         if let Some(r) = raw {
-            ui.small(format!(
-                "Ratio: raw rotations {} B (f32) / basis + mean + coefficients. Root translation \
-                 kept apart, not counted ({} B).",
-                r.raw_bytes, r.translation_bytes
-            ));
+            ui.small(
+                TEXT.ratio_note
+                    .fill(&[("raw", &r.raw_bytes), ("translation", &r.translation_bytes)]),
+            );
         }
-        ui.small(format!(
-            "Errors in cm ({:.4} cm per file unit): virtual vertices {} cm along each joint's \
-             axes (ACL's metric), and joint positions.",
-            self.source.cm_per_unit,
-            crate::anim::measure::VIRTUAL_VERTEX_CM
-        ));
+        ui.small(TEXT.errors_note.fill(&[
+            ("cm", &format!("{:.4}", self.source.cm_per_unit)),
+            ("vv", &crate::anim::measure::VIRTUAL_VERTEX_CM),
+        ]));
     }
 
     fn bottom_ui(&mut self, ui: &mut egui::Ui, shared: &Shared) {
-        let width = ui.available_width();
+        // Two columns, the rate–distortion plot and the F-curves, each filling its height and
+        // scrolling where a small window leaves less than its least size.
+        let spacing = ui.spacing().item_spacing.x;
+        let width = (ui.available_width() - spacing) / 2.0;
         let height = ui.available_height();
-        ui.horizontal(|ui| {
-            ui.allocate_ui(egui::vec2(width * 0.5, height), |ui| {
-                ui.vertical(|ui| self.plot_ui(ui));
+        let column = egui::Layout::top_down(egui::Align::Min);
+        ui.horizontal_top(|ui| {
+            ui.allocate_ui_with_layout(egui::vec2(width, height), column, |ui| {
+                lineup::bottom_scroll(ui, "compression plot", |ui| self.plot_ui(ui));
             });
-            ui.allocate_ui(egui::vec2(width * 0.5 - 12.0, height), |ui| {
-                ui.vertical(|ui| self.curves_ui(ui, shared));
+            ui.allocate_ui_with_layout(egui::vec2(width, height), column, |ui| {
+                lineup::bottom_scroll(ui, "compression curves", |ui| self.curves_ui(ui, shared));
             });
         });
     }
@@ -548,29 +603,38 @@ impl Demo for CompressionDemo {
             let id = space.name();
             out.push(Readout::quantity(
                 format!("{id}-ratio"),
-                format!("{name}: ratio"),
+                TEXT.ratio.fill(&[("name", &name)]),
                 r.ratio,
                 ": 1",
             ));
-            out.push(Readout::quantity(
+            let vertex_max = Readout::quantity(
                 format!("{id}-vertex-max"),
-                format!("{name}: vertex max"),
+                TEXT.vertex_max.fill(&[("name", &name)]),
                 r.vertex_error.max_cm,
                 "cm",
-            ));
+            );
+            // The slide's figures: how far Euler and expmap reconstructions are off at the
+            // same ratio (the quaternion one is the optional third).
+            out.push(if space == Space::Quat {
+                vertex_max
+            } else {
+                vertex_max.headline(space_color(space))
+            });
             out.push(Readout::quantity(
                 format!("{id}-vertex-p99"),
-                format!("{name}: vertex p99"),
+                TEXT.vertex_p99.fill(&[("name", &name)]),
                 r.vertex_error.p99_cm,
                 "cm",
             ));
             out.push(Readout::quantity(
                 format!("{id}-joint-max"),
-                format!("{name}: joint max"),
+                TEXT.joint_max.fill(&[("name", &name)]),
                 r.joint_error.max_cm,
                 "cm",
             ));
         }
+        // Headlines first (a stable sort keeps the rest in their order).
+        out.sort_by_key(|r| r.headline.is_none());
         out
     }
 
@@ -624,24 +688,25 @@ impl CompressionDemo {
     fn curves_ui(&mut self, ui: &mut egui::Ui, shared: &Shared) {
         let skeleton = &self.source.motion.skeleton;
         let j = self.lineup.joint(skeleton);
-        let title = format!("{} · local rotation", skeleton.joints[j].name);
+        let title = lineup::TEXT
+            .local_rotation
+            .fill(&[("joint", &skeleton.joints[j].name)]);
         let convention = skeleton.joint_convention(j);
         let key = (self.shown_count << 1 | u64::from(self.settings.quat)) << 16 | j as u64;
         let (source, shown, spaces) = (&self.source, &self.shown, self.settings.spaces());
         let tracks = || {
             let mut tracks = vec![Track {
-                label: "original".into(),
+                label: lineup::TEXT.original.get().into(),
                 color: egui_color(ORIGINAL_GREY),
                 rotations: joint_rotations(&source.motion.clip, j),
             }];
             let results = shown.iter().flat_map(|s| s.results.iter().flatten());
             for c in results.filter(|c| spaces.contains(&c.report.space)) {
                 tracks.push(Track {
-                    label: format!(
-                        "{} k = {}",
-                        space_label(c.report.space),
-                        c.report.components
-                    ),
+                    label: TEXT.track.fill(&[
+                        ("space", &space_label(c.report.space)),
+                        ("k", &c.report.components),
+                    ]),
                     color: egui_color(space_color(c.report.space)),
                     rotations: joint_rotations(&c.clip, j),
                 });

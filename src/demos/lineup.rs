@@ -10,17 +10,41 @@ use crate::anim::measure::CM_PER_CMU_UNIT;
 use crate::mocap::{Clip, Motion, Skeleton, Wrap, procedural};
 use crate::render::{DrawData, Ray};
 use crate::ui::Timeline;
-use crate::ui::palette;
+use crate::ui::{palette, placed};
 use glam::Vec3;
 use std::sync::Arc;
+
+crate::text::table! {
+    /// What the smoothing and compression demos share: the working clip's panel, the line-up's
+    /// switches, the F-curves' title.
+    pub(crate) TEXT: Strings {
+        builtin_dance_name: "dance (built-in)", "ダンス (内蔵)";
+        clip_info: "{name}: {joints} joints, {frames} frames, {hz} Hz",
+            "{name}: 関節 {joints} 個、{frames} フレーム、{hz} Hz";
+        builtin_dance: "built-in dance", "内蔵のダンス";
+        or_drop: "or drop a .bvh / .amc", "または .bvh / .amc をドロップ";
+        cm_per_unit: "cm per unit", "単位あたりの cm";
+        cm_per_unit_hover: "CMU files and the built-in clips: 2.54/0.45 = 5.644 cm (ASF units); a file in cm: 1; in metres: 100",
+            "CMU のファイルと内蔵クリップ: 2.54/0.45 = 5.644 cm (ASF の単位)。cm のファイル: 1、メートルのファイル: 100";
+        unit_cmu: "CMU", "CMU";
+        unit_cm: "cm", "cm";
+        unit_m: "m", "m";
+        side_by_side: "side by side", "横に並べる";
+        overlaid: "overlaid", "重ねる";
+        joint_hover: "joint of the F-curves: pick one, or click it in 3D",
+            "F カーブを表示する関節: ここで選ぶか、3D でクリック";
+        local_rotation: "{joint} · local rotation", "{joint} · ローカル回転";
+        original: "original", "元の動き";
+    }
+}
 
 /// The clip a demo works on and the length unit its errors are reported in.
 #[derive(Clone, Debug)]
 pub struct WorkingClip {
     /// Skeleton and clip, shared with worker threads.
     pub motion: Arc<Motion>,
-    /// File name, or the built-in clip's name.
-    pub name: String,
+    /// File name; `None` for the built-in dance (its name is shown in the current language).
+    pub name: Option<String>,
     /// Centimetres per file length unit (see [`crate::anim::measure`]).
     pub cm_per_unit: f64,
     /// Bumped whenever the clip changes, so results of an old clip are recognised.
@@ -33,7 +57,7 @@ impl WorkingClip {
     pub fn builtin() -> Self {
         Self {
             motion: Arc::new(procedural::dance()),
-            name: "dance (built-in)".into(),
+            name: None,
             cm_per_unit: CM_PER_CMU_UNIT,
             generation: 0,
         }
@@ -42,8 +66,15 @@ impl WorkingClip {
     /// Switches to `motion`; the length unit stays what it was (CMU by default).
     pub fn replace(&mut self, motion: &Motion, name: &str) {
         self.motion = Arc::new(motion.clone());
-        self.name = name.to_string();
+        self.name = Some(name.to_string());
         self.generation += 1;
+    }
+
+    /// The clip's name as shown.
+    pub fn display_name(&self) -> &str {
+        self.name
+            .as_deref()
+            .unwrap_or_else(|| TEXT.builtin_dance_name.get())
     }
 
     /// The clip's name and size, the length unit (editable: CMU, cm, m or any factor) and a
@@ -53,34 +84,36 @@ impl WorkingClip {
     pub fn ui(&mut self, ui: &mut egui::Ui) -> bool {
         let generation = self.generation;
         let clip = &self.motion.clip;
-        ui.label(format!(
-            "{}: {} joints, {} frames, {:.0} Hz",
-            self.name,
-            self.motion.skeleton.joint_count(),
-            clip.frame_count(),
-            1.0 / clip.frame_time_secs()
-        ));
+        ui.label(TEXT.clip_info.fill(&[
+            ("name", &self.display_name()),
+            ("joints", &self.motion.skeleton.joint_count()),
+            ("frames", &clip.frame_count()),
+            ("hz", &format!("{:.0}", 1.0 / clip.frame_time_secs())),
+        ]));
         ui.horizontal_wrapped(|ui| {
-            if ui.small_button("built-in dance").clicked() {
+            if ui.small_button(TEXT.builtin_dance.get()).clicked() {
                 let builtin = WorkingClip::builtin();
-                self.replace(&builtin.motion, &builtin.name);
+                self.motion = builtin.motion;
+                self.name = None;
+                self.generation += 1;
             }
-            ui.label("or drop a .bvh / .amc");
+            ui.label(TEXT.or_drop.get());
         });
-        ui.horizontal(|ui| {
-            ui.label("cm per unit");
+        ui.horizontal_wrapped(|ui| {
+            ui.label(TEXT.cm_per_unit.get());
             ui.add(
                 egui::DragValue::new(&mut self.cm_per_unit)
                     .range(1e-3..=1e4)
                     .speed(0.01)
                     .max_decimals(4),
             )
-            .on_hover_text(
-                "CMU files and the built-in clips: 2.54/0.45 = 5.644 cm (ASF units); \
-                 a file in cm: 1; in metres: 100",
-            );
-            for (label, cm) in [("CMU", CM_PER_CMU_UNIT), ("cm", 1.0), ("m", 100.0)] {
-                if ui.small_button(label).clicked() {
+            .on_hover_text(TEXT.cm_per_unit_hover.get());
+            for (label, cm) in [
+                (TEXT.unit_cmu, CM_PER_CMU_UNIT),
+                (TEXT.unit_cm, 1.0),
+                (TEXT.unit_m, 100.0),
+            ] {
+                if ui.small_button(label.get()).clicked() {
                     self.cm_per_unit = cm;
                 }
             }
@@ -233,14 +266,18 @@ impl Lineup {
     /// The layout switch and the joint whose F-curves are shown, in one row.
     pub fn ui(&mut self, ui: &mut egui::Ui, skeleton: &Skeleton) {
         let selected = &mut self.selected;
-        ui.horizontal(|ui| {
-            ui.selectable_value(&mut self.layout, Layout::SideBySide, "side by side");
-            ui.selectable_value(&mut self.layout, Layout::Overlaid, "overlaid");
+        ui.horizontal_wrapped(|ui| {
+            ui.selectable_value(
+                &mut self.layout,
+                Layout::SideBySide,
+                TEXT.side_by_side.get(),
+            );
+            ui.selectable_value(&mut self.layout, Layout::Overlaid, TEXT.overlaid.get());
             ui.separator();
             joint_list(ui, skeleton, selected);
         })
         .response
-        .on_hover_text("joint of the F-curves: pick one, or click it in 3D");
+        .on_hover_text(TEXT.joint_hover.get());
     }
 }
 
@@ -259,4 +296,44 @@ fn joint_list(ui: &mut egui::Ui, skeleton: &Skeleton, selected: &mut usize) {
                 ui.selectable_value(selected, i, &joint.name);
             }
         });
+}
+
+/// A slider row that fits the width it is given at any UI scale and language: `label` first,
+/// then the slider beside it, or on the next line where the row is too narrow; its track as
+/// wide as the row leaves beside a value box of about `value_width` points.
+pub fn slider_row(
+    ui: &mut egui::Ui,
+    label: &str,
+    value_width: f32,
+    slider: impl FnOnce(&mut egui::Ui) -> egui::Response,
+) -> egui::Response {
+    ui.horizontal_wrapped(|ui| {
+        ui.label(label);
+        let spacing = ui.spacing().item_spacing.x;
+        let track = |available: f32| available - value_width - 2.0 * spacing;
+        // What is left of this row (a wrapping layout's available width is a whole row's).
+        let mut width = track(ui.available_size_before_wrap().x);
+        if width < 80.0 {
+            ui.end_row();
+            width = track(ui.available_size_before_wrap().x);
+        }
+        ui.spacing_mut().slider_width = width.clamp(40.0, 240.0);
+        slider(ui)
+    })
+    .inner
+}
+
+/// A bottom panel's content, top to bottom, in a vertical scroll area of its own: it fills
+/// the height it is given, and where a small window or a large UI scale leaves less than its
+/// plots' least size, the rest is reached with the scroll bar instead of spilling into the
+/// next panel.
+pub fn bottom_scroll<R>(ui: &mut egui::Ui, id: &str, add: impl FnOnce(&mut egui::Ui) -> R) -> R {
+    egui::ScrollArea::vertical()
+        .id_salt(id)
+        .auto_shrink([false, false])
+        .show(ui, |ui| {
+            ui.vertical(|ui| placed::scrolled(ui, [false, true], add))
+                .inner
+        })
+        .inner
 }

@@ -14,23 +14,54 @@ use glam::{DQuat, Vec3};
 crate::text::table! {
     /// The `motion` demo's strings (crate::text).
     pub(crate) TEXT: Strings {
+        heading: "Motion", "モーション";
+        dance: "dance (built-in)", "ダンス (内蔵)";
+        walk: "walk 1.4 m/s (built-in)", "歩行 1.4 m/s (内蔵)";
+        jump: "jump (built-in)", "ジャンプ (内蔵)";
+        info: "{joints} joints, {frames} frames at {hz} Hz", "関節 {joints} 個、{frames} フレーム、{hz} Hz";
+        open_hint: "Open a .bvh, .amc (with its .asf) or .obj: drop it on the window.",
+            ".bvh、.amc (.asf と一緒に)、.obj を開くには、ウィンドウにドロップする。";
+        joint_pick: "Joint (or click one in 3D):", "関節 (3D でクリックしても選べる):";
+        local_rotation: "{joint} · local rotation", "{joint} · ローカル回転";
+        time: "time", "時刻";
+        root_x: "root x", "ルート x";
+        root_y: "root y", "ルート y";
+        root_z: "root z", "ルート z";
     }
 }
 
 /// A built-in clip: its name and constructor.
-type BuiltIn = (&'static str, fn() -> Motion);
+type BuiltIn = (crate::text::Tr, fn() -> Motion);
 
 /// The built-in clips.
 const BUILT_IN: [BuiltIn; 3] = [
-    ("dance (built-in)", procedural::dance),
-    ("walk 1.4 m/s (built-in)", || procedural::walk(1.4, 0.0)),
-    ("jump (built-in)", procedural::jump),
+    (TEXT.dance, procedural::dance),
+    (TEXT.walk, || procedural::walk(1.4, 0.0)),
+    (TEXT.jump, procedural::jump),
 ];
+
+/// The name of the clip on show: a built-in one's (shown in the current language) or a file's.
+#[derive(Clone, Debug, PartialEq)]
+enum ClipName {
+    /// The built-in clip of this name.
+    BuiltIn(crate::text::Tr),
+    /// A file (or whatever name it was opened with).
+    File(String),
+}
+
+impl ClipName {
+    fn get(&self) -> &str {
+        match self {
+            ClipName::BuiltIn(tr) => tr.get(),
+            ClipName::File(name) => name,
+        }
+    }
+}
 
 /// The motion viewer.
 pub struct MotionViewer {
     motion: Motion,
-    name: String,
+    name: ClipName,
     /// Bumped whenever `motion` changes, so the F-curve cache notices.
     generation: u64,
     parents: Vec<Option<usize>>,
@@ -51,7 +82,7 @@ impl MotionViewer {
     /// Shows the built-in dance; files come in through [`Demo::open_motion`].
     pub fn new() -> Self {
         let (name, build) = BUILT_IN[0];
-        let (motion, name) = (build(), name.to_string());
+        let (motion, name) = (build(), ClipName::BuiltIn(name));
         // Replaced by the file's own order in `refresh`; CMU files and the built-in skeleton
         // are intrinsic ZYX ("Zrotation Yrotation Xrotation").
         let zyx = EulerConvention::intrinsic([Axis::Z, Axis::Y, Axis::X]);
@@ -71,7 +102,7 @@ impl MotionViewer {
     }
 
     /// Switches to another motion.
-    fn show(&mut self, motion: Motion, name: String) {
+    fn show(&mut self, motion: Motion, name: ClipName) {
         self.motion = motion;
         self.name = name;
         self.refresh();
@@ -116,24 +147,26 @@ impl Demo for MotionViewer {
     }
 
     fn ui(&mut self, ui: &mut egui::Ui, _shared: &Shared) {
-        ui.heading("Motion");
-        ui.label(&self.name);
-        ui.label(format!(
-            "{} joints, {} frames at {:.0} Hz",
-            self.motion.skeleton.joint_count(),
-            self.motion.clip.frame_count(),
-            1.0 / self.motion.clip.frame_time_secs()
-        ));
+        ui.heading(TEXT.heading.get());
+        ui.label(self.name.get());
+        ui.label(TEXT.info.fill(&[
+            ("joints", &self.motion.skeleton.joint_count()),
+            ("frames", &self.motion.clip.frame_count()),
+            (
+                "hz",
+                &format!("{:.0}", 1.0 / self.motion.clip.frame_time_secs()),
+            ),
+        ]));
         ui.horizontal_wrapped(|ui| {
             for (name, build) in BUILT_IN {
-                if ui.small_button(name).clicked() {
-                    self.show(build(), name.to_string());
+                if ui.small_button(name.get()).clicked() {
+                    self.show(build(), ClipName::BuiltIn(name));
                 }
             }
         });
-        ui.label("Open a .bvh, .amc (with its .asf) or .obj: drop it on the window.");
+        ui.label(TEXT.open_hint.get());
         ui.separator();
-        ui.label("Joint (or click one in 3D):");
+        ui.label(TEXT.joint_pick.get());
         let mut clicked = None;
         egui::ScrollArea::vertical()
             .max_height(ui.available_height() * 0.6)
@@ -153,21 +186,24 @@ impl Demo for MotionViewer {
     }
 
     fn bottom_ui(&mut self, ui: &mut egui::Ui, shared: &Shared) {
-        let title = format!(
-            "{} · local rotation",
-            self.motion.skeleton.joints[self.selected].name
-        );
+        let title = TEXT
+            .local_rotation
+            .fill(&[("joint", &self.motion.skeleton.joints[self.selected].name)]);
         let rotations = self.selected_rotations();
         let key = self.generation << 16 | self.selected as u64;
-        self.curves.ui(
-            ui,
-            &title,
-            shared.representation,
-            key,
-            f64::from(self.motion.clip.frame_time_secs()),
-            || rotations,
-            f64::from(self.timeline.time_secs),
-        );
+        let dt_secs = f64::from(self.motion.clip.frame_time_secs());
+        let (curves, playhead_secs) = (&mut self.curves, f64::from(self.timeline.time_secs));
+        super::lineup::bottom_scroll(ui, "motion curves", |ui| {
+            curves.ui(
+                ui,
+                &title,
+                shared.representation,
+                key,
+                dt_secs,
+                || rotations,
+                playhead_secs,
+            );
+        });
     }
 
     fn scene(&self, draw: &mut DrawData, _shared: &Shared) {
@@ -184,10 +220,17 @@ impl Demo for MotionViewer {
     fn readouts(&self) -> Vec<Readout> {
         let root = self.positions.first().copied().unwrap_or(Vec3::ZERO);
         vec![
-            Readout::quantity("time", "time", f64::from(self.timeline.time_secs), "s"),
-            Readout::quantity("root-x", "root x", f64::from(root.x), ""),
-            Readout::quantity("root-y", "root y", f64::from(root.y), ""),
-            Readout::quantity("root-z", "root z", f64::from(root.z), ""),
+            // The one figure of a plain viewer: where playback is.
+            Readout::quantity(
+                "time",
+                TEXT.time.get(),
+                f64::from(self.timeline.time_secs),
+                "s",
+            )
+            .headline(EXPMAP_WHITE),
+            Readout::quantity("root-x", TEXT.root_x.get(), f64::from(root.x), ""),
+            Readout::quantity("root-y", TEXT.root_y.get(), f64::from(root.y), ""),
+            Readout::quantity("root-z", TEXT.root_z.get(), f64::from(root.z), ""),
         ]
     }
 
@@ -206,7 +249,7 @@ impl Demo for MotionViewer {
     }
 
     fn open_motion(&mut self, motion: &Motion, name: &str) -> bool {
-        self.show(motion.clone(), name.to_string());
+        self.show(motion.clone(), ClipName::File(name.to_string()));
         true
     }
 }
@@ -267,7 +310,7 @@ mod tests {
             let m = motion(order);
             let skeleton = m.skeleton.clone();
             let mut viewer = MotionViewer::new();
-            viewer.show(m, "test".into());
+            viewer.show(m, ClipName::File("test".into()));
             for j in 0..skeleton.joint_count() {
                 viewer.select(j);
                 assert_eq!(

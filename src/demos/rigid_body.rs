@@ -20,19 +20,74 @@ use crate::physics::rigid_body::{
 };
 use crate::physics::shapes::{T_HANDLE_BOXES, TriangleMesh};
 use crate::render::{DrawData, MeshKind, Ray};
-use crate::ui::palette;
 use crate::ui::readouts::slug;
 use crate::ui::{Readout, Timeline};
+use crate::ui::{palette, placed};
 use egui_plot::{Legend, Line, Plot, PlotPoints, VLine};
 use glam::{DMat3, DQuat, DVec3, Mat4, Quat, Vec3};
 
 crate::text::table! {
     /// The `rigid-body` demo's strings (crate::text).
     pub(crate) TEXT: Strings {
-        key_next_preset: "next preset", "次のプリセット";
-        key_body: "bunny or T-handle", "バニーまたは T 字ハンドル";
+        key_next_preset: "next preset", "次の初期状態";
+        key_body: "switch body", "剛体を切替";
         key_restart: "restart", "やり直し";
+        heading: "Rigid body: quaternion pose, expmap ω", "剛体: 姿勢はクォータニオン、ω は expmap";
+        intro: "I·dω/dt + ω × (I·ω) = τ in the principal frame; the pose q turns by exp(ω·dt) each step. Five integrators, same start, left to right, each measured against a reference (RK4 at dt/16); the swatches give their colours in the plots. Drag a body to give all of them the same torque impulse.",
+            "主軸座標系で I·dω/dt + ω × (I·ω) = τ。姿勢 q は毎ステップ exp(ω·dt) だけ回る。5 つの積分法を同じ初期状態から左から順に並べ、それぞれを参照解 (dt/16 の RK4) と比べる。色見本はプロットでの色。剛体をドラッグすると、全員に同じトルクの撃力を与える。";
+        subject_mesh: "bunny / opened OBJ", "バニー / 開いた OBJ";
+        subject_t_handle: "T-handle", "T 字ハンドル";
+        preset_major: "spin: major axis (stable)", "回転: 最大慣性軸 (安定)";
+        preset_minor: "spin: minor axis (stable)", "回転: 最小慣性軸 (安定)";
+        preset_intermediate: "spin: intermediate axis (flip)", "回転: 中間軸 (反転)";
+        preset_gimbal: "spin: pitch ±90° (gimbal lock)", "回転: ピッチ ±90° (ジンバルロック)";
+        explicit_euler: "explicit Euler", "陽的オイラー法";
+        implicit_gyroscopic: "implicit gyroscopic", "陰的ジャイロ法";
+        rk4: "RK4", "RK4";
+        lie_splitting: "Lie splitting", "リー分解法";
+        euler_angle_rates: "Euler-angle rates", "オイラー角の変化率";
+        omega_hover: "plot this body's ω", "この剛体の ω をプロット";
+        holes_one: "closed {n} hole of the mesh (a fan around each boundary loop's centroid) before the mass properties",
+            "質量特性の前に、メッシュの穴 {n} 個を閉じた (境界ループの重心を中心とする扇形で)";
+        holes_many: "closed {n} holes of the mesh (a fan around each boundary loop's centroid) before the mass properties",
+            "質量特性の前に、メッシュの穴 {n} 個を閉じた (境界ループごとに重心を中心とする扇形で)";
+        density: "density {density} kg/m³ (water), mesh scaled to a 1 m bounding radius",
+            "密度 {density} kg/m³ (水)、メッシュは外接半径 1 m に拡大縮小";
+        moments: "principal moments {a} · {b} · {c} kg·m²", "主慣性モーメント {a} · {b} · {c} kg·m²";
+        no_mass: "no mass properties: {error}", "質量特性を計算できません: {error}";
+        plot_energy: "kinetic energy drift (%)", "運動エネルギーのずれ (%)";
+        plot_momentum: "|L| drift (%)", "|L| のずれ (%)";
+        plot_orientation: "orientation error (°)", "姿勢の誤差 (°)";
+        plot_omega: "ω in body frame (rad/s), {integrator}", "物体座標系の ω (rad/s)、{integrator}";
+        omega_minor: "ω₁ (minor)", "ω₁ (最小)";
+        omega_intermediate: "ω₂ (intermediate)", "ω₂ (中間)";
+        omega_major: "ω₃ (major)", "ω₃ (最大)";
+        time: "time", "時刻";
+        holes_closed: "holes closed", "閉じた穴";
+        mass: "mass", "質量";
+        volume: "volume", "体積";
+        angular_momentum: "|L|", "|L|";
+        kinetic_energy: "kinetic energy", "運動エネルギー";
+        flip_analytic: "flip period (analytic)", "反転の周期 (解析解)";
+        flip_measured: "flip period (measured, ω plot body)", "反転の周期 (実測、ω をプロットした剛体)";
+        orientation_error: "{name} orientation error", "{name}: 姿勢の誤差";
+        reference_pitch: "reference pitch (ZYX)", "参照解のピッチ (ZYX)";
+        energy_drift: "{name} energy drift", "{name}: エネルギーのずれ";
+        momentum_drift: "{name} |L| drift", "{name}: |L| のずれ";
     }
+}
+
+/// An integrator's name in the current language (its English [`Integrator::label`] makes the
+/// readout ids, which are never translated).
+fn integrator_name(integrator: Integrator) -> &'static str {
+    match integrator {
+        Integrator::ExplicitEuler => TEXT.explicit_euler,
+        Integrator::ImplicitGyroscopic => TEXT.implicit_gyroscopic,
+        Integrator::Rk4 => TEXT.rk4,
+        Integrator::LieSplitting => TEXT.lie_splitting,
+        Integrator::EulerAngleRates => TEXT.euler_angle_rates,
+    }
+    .get()
 }
 
 /// Fixed simulation step (the issue's dt = 1/120 s).
@@ -91,11 +146,12 @@ impl Preset {
 
     fn label(self) -> &'static str {
         match self {
-            Preset::MajorAxis => "spin: major axis (stable)",
-            Preset::MinorAxis => "spin: minor axis (stable)",
-            Preset::IntermediateAxis => "spin: intermediate axis (flip)",
-            Preset::GimbalLock => "spin: pitch ±90° (gimbal lock)",
+            Preset::MajorAxis => TEXT.preset_major,
+            Preset::MinorAxis => TEXT.preset_minor,
+            Preset::IntermediateAxis => TEXT.preset_intermediate,
+            Preset::GimbalLock => TEXT.preset_gimbal,
         }
+        .get()
     }
 
     /// Start orientation (world from body). The principal frame as modelled, except for the
@@ -375,18 +431,13 @@ impl Demo for RigidBodyDemo {
     }
 
     fn ui(&mut self, ui: &mut egui::Ui, _shared: &Shared) {
-        ui.heading("Rigid body: quaternion pose, expmap ω");
-        ui.label(
-            "I·dω/dt + ω × (I·ω) = τ in the principal frame; the pose q turns by exp(ω·dt) \
-             each step. Five integrators, same start, left to right, each measured against a \
-             reference (RK4 at dt/16); the swatches give their colours in the plots. Drag a body \
-             to give all of them the same torque impulse.",
-        );
+        ui.heading(TEXT.heading.get());
+        ui.label(TEXT.intro.get());
         ui.add_space(4.0);
-        ui.horizontal(|ui| {
+        ui.horizontal_wrapped(|ui| {
             let mut subject = self.subject;
-            ui.selectable_value(&mut subject, Subject::Mesh, "bunny / opened OBJ");
-            ui.selectable_value(&mut subject, Subject::THandle, "T-handle");
+            ui.selectable_value(&mut subject, Subject::Mesh, TEXT.subject_mesh.get());
+            ui.selectable_value(&mut subject, Subject::THandle, TEXT.subject_t_handle.get());
             if subject != self.subject {
                 self.subject = subject;
                 self.rebuild();
@@ -402,12 +453,12 @@ impl Demo for RigidBodyDemo {
         }
         ui.add_space(4.0);
         for (k, integrator) in Integrator::ALL.iter().enumerate() {
-            ui.horizontal(|ui| {
+            ui.horizontal_wrapped(|ui| {
                 crate::ui::widgets::swatch(ui, COLORS[k]);
-                ui.checkbox(&mut self.shown[k], integrator.label());
+                ui.checkbox(&mut self.shown[k], integrator_name(*integrator));
                 if ui
                     .radio(self.omega_plot == k, "ω")
-                    .on_hover_text("plot this body's ω")
+                    .on_hover_text(TEXT.omega_hover.get())
                     .clicked()
                 {
                     self.omega_plot = k;
@@ -417,111 +468,32 @@ impl Demo for RigidBodyDemo {
         }
         if self.holes_closed > 0 && self.subject == Subject::Mesh {
             ui.add_space(4.0);
-            ui.label(format!(
-                "closed {} hole{} of the mesh (a fan around each boundary loop's centroid) \
-                 before the mass properties",
-                self.holes_closed,
-                if self.holes_closed == 1 { "" } else { "s" }
-            ));
+            let text = if self.holes_closed == 1 {
+                TEXT.holes_one
+            } else {
+                TEXT.holes_many
+            };
+            ui.label(text.fill(&[("n", &self.holes_closed)]));
         }
         match &self.mass {
             Ok(m) => {
                 ui.add_space(4.0);
-                ui.label(format!(
-                    "density {DENSITY_KG_PER_M3} kg/m³ (water), mesh scaled to a 1 m bounding radius"
-                ));
-                ui.label(format!(
-                    "principal moments {:.2} · {:.2} · {:.2} kg·m²",
-                    m.principal_moments.x, m.principal_moments.y, m.principal_moments.z
-                ));
+                ui.label(TEXT.density.fill(&[("density", &DENSITY_KG_PER_M3)]));
+                let moment = |v: f64| format!("{v:.2}");
+                ui.label(TEXT.moments.fill(&[
+                    ("a", &moment(m.principal_moments.x)),
+                    ("b", &moment(m.principal_moments.y)),
+                    ("c", &moment(m.principal_moments.z)),
+                ]));
             }
             Err(e) => {
-                ui.colored_label(egui::Color32::from_rgb(255, 120, 90), e);
+                ui.colored_label(palette::ERROR_RED, TEXT.no_mass.fill(&[("error", e)]));
             }
         }
     }
 
     fn bottom_ui(&mut self, ui: &mut egui::Ui, _shared: &Shared) {
-        let width = ui.available_width() / 4.0 - 8.0;
-        // Each plot takes the height its title leaves (a narrow window wraps the titles), so the
-        // panel never grows over the timeline above it.
-        let total_height = ui.available_height();
-        let spacing = ui.spacing().item_spacing.y;
-        let plot_height =
-            |title: egui::Response| (total_height - title.rect.height() - spacing - 4.0).max(40.0);
-        let now = self.sim_time_secs();
-        let plots: [(&str, SampleValue); 3] = [
-            ("kinetic energy drift (%)", |s, k| s.energy_drift_pct[k]),
-            ("|L| drift (%)", |s, k| s.momentum_drift_pct[k]),
-            ("orientation error (°)", |s, k| s.orientation_error_deg[k]),
-        ];
-        ui.horizontal(|ui| {
-            for (title, value) in plots {
-                ui.vertical(|ui| {
-                    ui.set_width(width);
-                    let title_label = ui.label(title);
-                    // No legend: four plots share the width, a legend would hide the curves,
-                    // and the panel's swatches beside the integrators' names are the key.
-                    let plot = Plot::new(title)
-                        .height(plot_height(title_label))
-                        .allow_scroll(false);
-                    plot.show(ui, |plot| {
-                        for (k, integrator) in Integrator::ALL.iter().enumerate() {
-                            if !self.shown[k] {
-                                continue;
-                            }
-                            let points: Vec<[f64; 2]> = self
-                                .samples
-                                .iter()
-                                .map(|s| [s.time_secs, value(s, k)])
-                                .collect();
-                            plot.line(
-                                Line::new(integrator.label(), PlotPoints::from(points))
-                                    .color(palette::egui_color(COLORS[k]))
-                                    .width(1.5),
-                            );
-                        }
-                        plot.vline(VLine::new("", now).color(egui::Color32::from_gray(200)));
-                    });
-                });
-            }
-            ui.vertical(|ui| {
-                ui.set_width(width);
-                let title = format!(
-                    "ω in body frame (rad/s), {}",
-                    Integrator::ALL[self.omega_plot].label()
-                );
-                let title_label = ui.label(&title);
-                let plot = Plot::new("omega in body")
-                    .height(plot_height(title_label))
-                    .allow_scroll(false);
-                // The legend only where it fits beside the curves (a narrow window drew it
-                // over the next plot); the colours are the principal axes' in the 3D view.
-                let plot = if width >= 160.0 {
-                    plot.legend(Legend::default())
-                } else {
-                    plot
-                };
-                plot.show(ui, |plot| {
-                    for (k, name) in ["ω₁ (minor)", "ω₂ (intermediate)", "ω₃ (major)"]
-                        .iter()
-                        .enumerate()
-                    {
-                        let points: Vec<[f64; 2]> = self
-                            .samples
-                            .iter()
-                            .map(|s| [s.time_secs, s.omega[k]])
-                            .collect();
-                        plot.line(
-                            Line::new(*name, PlotPoints::from(points))
-                                .color(palette::egui_color(palette::AXIS_COLORS[k]))
-                                .width(1.5),
-                        );
-                    }
-                    plot.vline(VLine::new("", now).color(egui::Color32::from_gray(200)));
-                });
-            });
-        });
+        super::lineup::bottom_scroll(ui, "rigid-body plots", |ui| self.plots_ui(ui));
     }
 
     fn scene(&self, draw: &mut DrawData, _shared: &Shared) {
@@ -568,29 +540,39 @@ impl Demo for RigidBodyDemo {
     }
 
     fn readouts(&self) -> Vec<Readout> {
-        let mut out = vec![Readout::quantity("time", "time", self.sim_time_secs(), "s")];
+        let mut out = vec![Readout::quantity(
+            "time",
+            TEXT.time.get(),
+            self.sim_time_secs(),
+            "s",
+        )];
         if self.holes_closed > 0 {
             out.push(Readout::count(
                 "holes-closed",
-                "holes closed",
+                TEXT.holes_closed.get(),
                 self.holes_closed,
             ));
         }
         if let Ok(m) = &self.mass {
-            out.push(Readout::quantity("mass", "mass", m.mass, "kg"));
-            out.push(Readout::quantity("volume", "volume", m.volume, "m³"));
+            out.push(Readout::quantity("mass", TEXT.mass.get(), m.mass, "kg"));
+            out.push(Readout::quantity(
+                "volume",
+                TEXT.volume.get(),
+                m.volume,
+                "m³",
+            ));
         }
         // The exact motion's values, from the body that conserves them.
         let exact = self.bodies[3];
         out.push(Readout::quantity(
             "angular-momentum",
-            "|L|",
+            TEXT.angular_momentum.get(),
             exact.angular_momentum_in_world().length(),
             "kg·m²/s",
         ));
         out.push(Readout::quantity(
             "kinetic-energy",
-            "kinetic energy",
+            TEXT.kinetic_energy.get(),
             exact.kinetic_energy(),
             "J",
         ));
@@ -603,7 +585,7 @@ impl Demo for RigidBodyDemo {
             {
                 out.push(Readout::quantity(
                     "flip-period-analytic",
-                    "flip period (analytic)",
+                    TEXT.flip_analytic.get(),
                     t,
                     "s",
                 ));
@@ -611,7 +593,7 @@ impl Demo for RigidBodyDemo {
             if let Some(t) = self.measured_flip_period() {
                 out.push(Readout::quantity(
                     "flip-period-measured",
-                    "flip period (measured, ω plot body)",
+                    TEXT.flip_measured.get(),
                     t,
                     "s",
                 ));
@@ -624,16 +606,23 @@ impl Demo for RigidBodyDemo {
                 self.bodies[k].world_from_body,
                 self.reference.world_from_body,
             );
-            out.push(Readout::quantity(
+            let readout = Readout::quantity(
                 format!("{}-orientation-error", slug(integrator.label())),
-                format!("{} orientation error", integrator.label()),
+                TEXT.orientation_error
+                    .fill(&[("name", &integrator_name(*integrator))]),
                 error.to_degrees(),
                 "°",
-            ));
+            );
+            // The slide's figures: the naive Euler-angle rates against the quaternion pose
+            // with an expmap ω (RK4), both measured against the reference.
+            out.push(match integrator {
+                Integrator::EulerAngleRates | Integrator::Rk4 => readout.headline(COLORS[k]),
+                _ => readout,
+            });
         }
         out.push(Readout::quantity(
             "reference-pitch",
-            "reference pitch (ZYX)",
+            TEXT.reference_pitch.get(),
             zyx_angles(self.reference.world_from_body).y.to_degrees(),
             "°",
         ));
@@ -644,17 +633,26 @@ impl Demo for RigidBodyDemo {
             });
             out.push(Readout::quantity(
                 format!("{}-energy-drift", slug(integrator.label())),
-                format!("{} energy drift", integrator.label()),
+                TEXT.energy_drift
+                    .fill(&[("name", &integrator_name(*integrator))]),
                 e,
                 "%",
             ));
             out.push(Readout::quantity(
                 format!("{}-momentum-drift", slug(integrator.label())),
-                format!("{} |L| drift", integrator.label()),
+                TEXT.momentum_drift
+                    .fill(&[("name", &integrator_name(*integrator))]),
                 l,
                 "%",
             ));
         }
+        // Headlines first, Euler-angle rates before RK4 (a stable sort keeps the rest in
+        // their order).
+        out.sort_by_key(|r| match r.headline {
+            Some(_) if r.id.starts_with("euler-angle-rates") => 0,
+            Some(_) => 1,
+            None => 2,
+        });
         out
     }
 
@@ -746,5 +744,99 @@ impl Demo for RigidBodyDemo {
         if self.subject == Subject::Mesh {
             self.rebuild();
         }
+    }
+}
+
+impl RigidBodyDemo {
+    /// The four plots side by side: energy, |L| and orientation drift of every integrator on
+    /// show, and the body-frame ω of the chosen one; each a one-line caption over its plot,
+    /// sized to what the panel leaves.
+    fn plots_ui(&mut self, ui: &mut egui::Ui) {
+        let cell = crate::ui::fcurves::plot_cell(ui, 4, 1);
+        let now = self.sim_time_secs();
+        let plots: [(&str, &str, SampleValue); 3] = [
+            ("energy drift", TEXT.plot_energy.get(), |s, k| {
+                s.energy_drift_pct[k]
+            }),
+            ("momentum drift", TEXT.plot_momentum.get(), |s, k| {
+                s.momentum_drift_pct[k]
+            }),
+            ("orientation error", TEXT.plot_orientation.get(), |s, k| {
+                s.orientation_error_deg[k]
+            }),
+        ];
+        let playhead = palette::PLAYHEAD;
+        ui.horizontal_top(|ui| {
+            for (id, title, value) in plots {
+                placed::scope(ui, format!("plot: {id}"), |ui| {
+                    ui.set_width(cell.x);
+                    crate::ui::fcurves::caption(ui, title);
+                    // No legend: four plots share the width, a legend would hide the curves,
+                    // and the panel's swatches beside the integrators' names are the key.
+                    Plot::new(id)
+                        .width(cell.x)
+                        .height(cell.y)
+                        .min_size(egui::Vec2::splat(16.0))
+                        .allow_scroll(false)
+                        .show(ui, |plot| {
+                            for (k, integrator) in Integrator::ALL.iter().enumerate() {
+                                if !self.shown[k] {
+                                    continue;
+                                }
+                                let points: Vec<[f64; 2]> = self
+                                    .samples
+                                    .iter()
+                                    .map(|s| [s.time_secs, value(s, k)])
+                                    .collect();
+                                plot.line(
+                                    Line::new(
+                                        integrator_name(*integrator),
+                                        PlotPoints::from(points),
+                                    )
+                                    .color(palette::egui_color(COLORS[k]))
+                                    .width(1.5),
+                                );
+                            }
+                            plot.vline(VLine::new("", now).color(playhead));
+                        });
+                });
+            }
+            placed::scope(ui, "plot: omega in body", |ui| {
+                ui.set_width(cell.x);
+                let title = TEXT.plot_omega.fill(&[(
+                    "integrator",
+                    &integrator_name(Integrator::ALL[self.omega_plot]),
+                )]);
+                crate::ui::fcurves::caption(ui, &title);
+                let plot = Plot::new("omega in body")
+                    .width(cell.x)
+                    .height(cell.y)
+                    .min_size(egui::Vec2::splat(16.0))
+                    .allow_scroll(false);
+                // The legend only where it fits beside the curves (a narrow window drew it
+                // over the next plot); the colours are the principal axes' in the 3D view.
+                let plot = if cell.x >= 160.0 && cell.y >= 90.0 {
+                    plot.legend(Legend::default())
+                } else {
+                    plot
+                };
+                let names = [TEXT.omega_minor, TEXT.omega_intermediate, TEXT.omega_major];
+                plot.show(ui, |plot| {
+                    for (k, name) in names.iter().enumerate() {
+                        let points: Vec<[f64; 2]> = self
+                            .samples
+                            .iter()
+                            .map(|s| [s.time_secs, s.omega[k]])
+                            .collect();
+                        plot.line(
+                            Line::new(name.get(), PlotPoints::from(points))
+                                .color(palette::egui_color(palette::AXIS_COLORS[k]))
+                                .width(1.5),
+                        );
+                    }
+                    plot.vline(VLine::new("", now).color(playhead));
+                });
+            });
+        });
     }
 }

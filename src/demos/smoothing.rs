@@ -14,7 +14,7 @@
 //! filter averages across the jumps and the red body flips over, while the blue one follows the
 //! original.
 
-use super::lineup::{Lineup, WorkingClip, space_color};
+use super::lineup::{self, Lineup, WorkingClip, slider_row, space_color};
 use super::{Demo, Shared, egui_color};
 use crate::anim::curves::{Space, joint_rotations};
 use crate::anim::smoothing::{Filter, Kernel, Smoothed, SmoothingSession};
@@ -29,6 +29,43 @@ use std::sync::Arc;
 crate::text::table! {
     /// The `smoothing` demo's strings (crate::text).
     pub(crate) TEXT: Strings {
+        heading: "Smoothing: Euler vs expmap", "平滑化: オイラー角 対 expmap";
+        noise: "noise", "ノイズ";
+        noise_hover: "σ of Gaussian noise on every joint rotation, per rotation-vector axis; 0 filters the clip's own jitter",
+            "全関節の回転に加えるガウスノイズの σ (回転ベクトルの軸ごと)。0 ならクリップ自身のジッターを平滑化する";
+        seed: "seed", "シード";
+        filter: "filter", "フィルタ";
+        gaussian: "Gaussian", "ガウス";
+        box_kernel: "box", "ボックス";
+        width_frames: "width σ (frames)", "幅 σ (フレーム)";
+        width_hover: "the kernel's standard deviation; the box has the same deviation",
+            "カーネルの標準偏差 (ボックスも同じ標準偏差)";
+        taps: "= {ms} ms, {n} taps", "= {ms} ms、{n} タップ";
+        original_clean: "original (clean)", "元の動き (ノイズなし)";
+        raw_euler: "raw Euler", "生のオイラー角";
+        raw_euler_hover: "each channel as extracted frame by frame: jumps at ±180° are filtered like motion",
+            "フレームごとに抽出したままの各チャンネル: ±180° での跳びも動きとして平滑化される";
+        unwrapped_euler: "unwrapped Euler", "アンラップしたオイラー角";
+        unwrapped_euler_hover: "Blender's Euler filter first, then each channel",
+            "先に Blender のオイラーフィルタをかけてから各チャンネル";
+        expmap_lee_shin: "expmap: Lee & Shin 2002", "expmap: Lee & Shin 2002";
+        expmap_hover: "filters the logs of frame-to-frame displacements and integrates back: stays on the rotation group, independent of coordinates",
+            "フレーム間の変位の対数 (log) を平滑化して積分し直す: 回転群の上にとどまり、座標系に依存しない";
+        quat_components: "quaternion components", "クォータニオンの成分";
+        notes: "Errors: joint and End Site positions against the clean clip, cm ({cm} cm per file unit). Jitter: RMS angular acceleration.",
+            "誤差: ノイズなしのクリップに対する関節と End Site の位置 (cm、ファイル単位あたり {cm} cm)。ジッター: 角加速度の RMS。";
+        noisy_track: "noisy ({deg}°)", "ノイズあり ({deg}°)";
+        space_euler_raw: "Euler (raw)", "オイラー角 (生)";
+        space_euler_unwrapped: "Euler (unwrapped)", "オイラー角 (アンラップ)";
+        space_expmap: "expmap (Lee–Shin)", "expmap (Lee–Shin)";
+        space_quat: "quaternion", "クォータニオン";
+        noisy: "noisy", "ノイズあり";
+        rms_error: "{name}: RMS error", "{name}: RMS 誤差";
+        max_error: "{name}: max error", "{name}: 最大誤差";
+        jitter: "{name}: jitter", "{name}: ジッター";
+        clean_jitter: "clean jitter", "ノイズなしのジッター";
+        noisy_jitter: "noisy jitter", "ノイズありのジッター";
+        filtering: "filtering", "平滑化中";
     }
 }
 
@@ -118,14 +155,15 @@ impl Default for SmoothingDemo {
     }
 }
 
-/// Name of a smoothing space in the legend and readouts.
+/// Name of a smoothing space in the legend and readouts, in the current language.
 fn space_label(space: Space) -> &'static str {
     match space {
-        Space::Euler => "Euler (raw)",
-        Space::EulerUnwrapped => "Euler (unwrapped)",
-        Space::Expmap => "expmap (Lee–Shin)",
-        Space::Quat => "quaternion",
+        Space::Euler => TEXT.space_euler_raw,
+        Space::EulerUnwrapped => TEXT.space_euler_unwrapped,
+        Space::Expmap => TEXT.space_expmap,
+        Space::Quat => TEXT.space_quat,
     }
+    .get()
 }
 
 impl SmoothingDemo {
@@ -188,7 +226,7 @@ impl SmoothingDemo {
             .map(|o| o.session.clone());
         let motion = self.source.motion.clone();
         let spaces = key.settings.spaces();
-        self.worker.request("filtering", move |progress| {
+        self.worker.request(TEXT.filtering.get(), move |progress| {
             progress.set_total(spaces.len() + usize::from(reuse.is_none()));
             let session = reuse.unwrap_or_else(|| {
                 let s = SmoothingSession::new(
@@ -218,7 +256,7 @@ impl SmoothingDemo {
     fn tracks(source: &WorkingClip, shown: Option<&Outcome>, j: usize) -> Vec<Track> {
         let Some(shown) = shown else {
             return vec![Track {
-                label: "original".into(),
+                label: lineup::TEXT.original.get().into(),
                 color: egui_color(ORIGINAL_GREY),
                 rotations: joint_rotations(&source.motion.clip, j),
             }];
@@ -226,12 +264,14 @@ impl SmoothingDemo {
         // The noisy curve first, under the others: it is the busiest.
         let mut tracks = vec![
             Track {
-                label: format!("noisy ({}°)", shown.key.settings.noise_deg),
+                label: TEXT
+                    .noisy_track
+                    .fill(&[("deg", &shown.key.settings.noise_deg)]),
                 color: egui_color(NOISY_AMBER),
                 rotations: joint_rotations(shown.session.noisy(), j),
             },
             Track {
-                label: "original".into(),
+                label: lineup::TEXT.original.get().into(),
                 color: egui_color(ORIGINAL_GREY),
                 rotations: joint_rotations(shown.session.clean(), j),
             },
@@ -246,56 +286,55 @@ impl SmoothingDemo {
 
     fn controls_ui(&mut self, ui: &mut egui::Ui) {
         let s = &mut self.settings;
-        ui.horizontal(|ui| {
-            ui.strong("noise");
+        slider_row(ui, TEXT.noise.get(), 48.0, |ui| {
             ui.add(
                 egui::Slider::new(&mut s.noise_deg, 0.0..=10.0)
                     .suffix("°")
                     .step_by(0.1),
             )
-            .on_hover_text(
-                "σ of Gaussian noise on every joint rotation, per rotation-vector axis; \
-                 0 filters the clip's own jitter",
-            );
-            ui.label("seed");
-            ui.add(egui::DragValue::new(&mut s.seed).range(0..=9999));
+            .on_hover_text(TEXT.noise_hover.get())
         });
-        ui.horizontal(|ui| {
-            ui.strong("filter");
-            ui.selectable_value(&mut s.filter.kernel, Kernel::Gaussian, "Gaussian");
-            ui.selectable_value(&mut s.filter.kernel, Kernel::Box, "box");
+        ui.horizontal_wrapped(|ui| {
+            ui.label(TEXT.seed.get());
+            ui.add(egui::DragValue::new(&mut s.seed).range(0..=9999));
+            ui.separator();
+            ui.label(TEXT.filter.get());
+            ui.selectable_value(&mut s.filter.kernel, Kernel::Gaussian, TEXT.gaussian.get());
+            ui.selectable_value(&mut s.filter.kernel, Kernel::Box, TEXT.box_kernel.get());
         });
         let ms = s.filter.sigma_frames * f64::from(self.source.motion.clip.frame_time_secs()) * 1e3;
-        ui.horizontal(|ui| {
-            ui.label("width σ");
-            ui.add(
-                egui::Slider::new(&mut s.filter.sigma_frames, 0.0..=20.0)
-                    .suffix(" frames")
-                    .step_by(0.25),
-            )
-            .on_hover_text("the kernel's standard deviation; the box has the same deviation");
+        slider_row(ui, TEXT.width_frames.get(), 48.0, |ui| {
+            ui.add(egui::Slider::new(&mut s.filter.sigma_frames, 0.0..=20.0).step_by(0.25))
+                .on_hover_text(TEXT.width_hover.get())
         });
-        ui.label(format!("= {ms:.1} ms, {} taps", s.filter.weights().len()));
+        ui.label(TEXT.taps.fill(&[
+            ("ms", &format!("{ms:.1}")),
+            ("n", &s.filter.weights().len()),
+        ]));
         ui.separator();
-        ui.horizontal(|ui| {
+        ui.horizontal_wrapped(|ui| {
             swatch(ui, ORIGINAL_GREY);
-            ui.label("original (clean)");
+            ui.label(TEXT.original_clean.get());
         });
-        ui.horizontal(|ui| {
+        ui.horizontal_wrapped(|ui| {
             swatch(ui, EULER_RED);
-            ui.selectable_value(&mut s.euler_space, Space::Euler, "raw Euler")
-                .on_hover_text("each channel as extracted frame by frame: jumps at ±180° are filtered like motion");
-            ui.selectable_value(&mut s.euler_space, Space::EulerUnwrapped, "unwrapped Euler")
-                .on_hover_text("Blender's Euler filter first, then each channel");
+            ui.selectable_value(&mut s.euler_space, Space::Euler, TEXT.raw_euler.get())
+                .on_hover_text(TEXT.raw_euler_hover.get());
+            ui.selectable_value(
+                &mut s.euler_space,
+                Space::EulerUnwrapped,
+                TEXT.unwrapped_euler.get(),
+            )
+            .on_hover_text(TEXT.unwrapped_euler_hover.get());
         });
-        ui.horizontal(|ui| {
+        ui.horizontal_wrapped(|ui| {
             swatch(ui, EXPMAP_FILTERED_BLUE);
-            ui.label("expmap: Lee & Shin 2002")
-                .on_hover_text("filters the logs of frame-to-frame displacements and integrates back: stays on the rotation group, independent of coordinates");
+            ui.label(TEXT.expmap_lee_shin.get())
+                .on_hover_text(TEXT.expmap_hover.get());
         });
-        ui.horizontal(|ui| {
+        ui.horizontal_wrapped(|ui| {
             swatch(ui, QUAT_GREEN);
-            ui.checkbox(&mut s.quat, "quaternion components");
+            ui.checkbox(&mut s.quat, TEXT.quat_components.get());
         });
     }
 }
@@ -315,7 +354,7 @@ impl Demo for SmoothingDemo {
     }
 
     fn ui(&mut self, ui: &mut egui::Ui, _shared: &Shared) {
-        ui.heading("Smoothing: Euler vs expmap");
+        ui.heading(TEXT.heading.get());
         if self.source.ui(ui) {
             self.on_new_clip();
         }
@@ -323,30 +362,34 @@ impl Demo for SmoothingDemo {
         self.controls_ui(ui);
         self.lineup.ui(ui, &self.source.motion.skeleton);
         self.worker.status_ui(ui);
-        ui.small(format!(
-            "Errors: joint and End Site positions against the clean clip, cm \
-             ({:.4} cm per file unit). Jitter: RMS angular acceleration.",
-            self.source.cm_per_unit
-        ));
+        ui.small(
+            TEXT.notes
+                .fill(&[("cm", &format!("{:.4}", self.source.cm_per_unit))]),
+        );
     }
 
     fn bottom_ui(&mut self, ui: &mut egui::Ui, shared: &Shared) {
         let skeleton = &self.source.motion.skeleton;
         let j = self.lineup.joint(skeleton);
-        let title = format!("{} · local rotation", skeleton.joints[j].name);
+        let title = lineup::TEXT
+            .local_rotation
+            .fill(&[("joint", &skeleton.joints[j].name)]);
         let convention = skeleton.joint_convention(j);
         let key = self.shown_count << 16 | j as u64;
         let (source, shown) = (&self.source, self.shown.as_ref());
-        self.curves.ui(
-            ui,
-            &title,
-            shared.representation,
-            convention,
-            key,
-            f64::from(source.motion.clip.frame_time_secs()),
-            || Self::tracks(source, shown, j),
-            f64::from(self.lineup.timeline.time_secs),
-        );
+        let (curves, playhead_secs) = (&mut self.curves, self.lineup.timeline.time_secs);
+        lineup::bottom_scroll(ui, "smoothing curves", |ui| {
+            curves.ui(
+                ui,
+                &title,
+                shared.representation,
+                convention,
+                key,
+                f64::from(source.motion.clip.frame_time_secs()),
+                || Self::tracks(source, shown, j),
+                f64::from(playhead_secs),
+            );
+        });
     }
 
     fn scene(&self, draw: &mut DrawData, _shared: &Shared) {
@@ -361,45 +404,65 @@ impl Demo for SmoothingDemo {
             return Vec::new();
         };
         let noisy = first.readout.noisy_error;
+        let noisy_name = TEXT.noisy.get();
         let mut out = vec![
-            Readout::quantity("noisy-rms", "noisy: RMS error", noisy.rms_cm, "cm"),
-            Readout::quantity("noisy-max", "noisy: max error", noisy.max_cm, "cm"),
+            Readout::quantity(
+                "noisy-rms",
+                TEXT.rms_error.fill(&[("name", &noisy_name)]),
+                noisy.rms_cm,
+                "cm",
+            ),
+            Readout::quantity(
+                "noisy-max",
+                TEXT.max_error.fill(&[("name", &noisy_name)]),
+                noisy.max_cm,
+                "cm",
+            ),
         ];
-        for run in &shown.runs {
+        for (k, run) in shown.runs.iter().enumerate() {
             let r = &run.readout;
             let name = space_label(r.space);
             let id = r.space.name();
-            out.push(Readout::quantity(
+            let rms = Readout::quantity(
                 format!("{id}-rms"),
-                format!("{name}: RMS error"),
+                TEXT.rms_error.fill(&[("name", &name)]),
                 r.error.rms_cm,
                 "cm",
-            ));
+            );
+            // The slide's figures: how far the Euler-filtered and the expmap-filtered bodies
+            // are from the original (the first two runs; a quaternion run is the optional third).
+            out.push(if k < 2 {
+                rms.headline(space_color(r.space))
+            } else {
+                rms
+            });
             out.push(Readout::quantity(
                 format!("{id}-max"),
-                format!("{name}: max error"),
+                TEXT.max_error.fill(&[("name", &name)]),
                 r.error.max_cm,
                 "cm",
             ));
             out.push(Readout::quantity(
                 format!("{id}-jitter"),
-                format!("{name}: jitter"),
+                TEXT.jitter.fill(&[("name", &name)]),
                 r.jitter_deg_per_sec2,
                 "°/s²",
             ));
         }
         out.push(Readout::quantity(
             "clean-jitter",
-            "clean jitter",
+            TEXT.clean_jitter.get(),
             first.readout.clean_jitter_deg_per_sec2,
             "°/s²",
         ));
         out.push(Readout::quantity(
             "noisy-jitter",
-            "noisy jitter",
+            TEXT.noisy_jitter.get(),
             first.readout.noisy_jitter_deg_per_sec2,
             "°/s²",
         ));
+        // Headlines first (a stable sort keeps the rest in their order).
+        out.sort_by_key(|r| r.headline.is_none());
         out
     }
 

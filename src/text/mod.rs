@@ -214,6 +214,7 @@ pub fn all() -> Vec<(&'static str, Vec<(&'static str, Tr)>)> {
         ("compression", crate::demos::compression::TEXT.entries()),
         ("rigid-body", crate::demos::rigid_body::TEXT.entries()),
         ("motion", crate::demos::motion::TEXT.entries()),
+        ("lineup", crate::demos::lineup::TEXT.entries()),
         ("widgets", crate::ui::widgets::TEXT.entries()),
     ]
 }
