@@ -53,6 +53,7 @@ crate::text::table! {
             "誤差は cm (ファイル単位あたり {cm} cm): 各関節の軸に沿って {vv} cm 離れた仮想頂点 (ACL の指標) と、関節の位置。";
         rd_title: "rate–distortion", "圧縮率と誤差";
         x_axis: "virtual-vertex error, {which} (cm, log)", "仮想頂点の誤差、{which} (cm、対数)";
+        x_axis_short: "error, {which} (cm, log)", "誤差、{which} (cm、対数)";
         which_max: "max", "最大";
         which_p99: "p99", "p99";
         y_axis: "ratio (log)", "圧縮率 (対数)";
@@ -447,17 +448,24 @@ impl CompressionDemo {
         placed::scope(ui, "plot: rate-distortion", |ui| {
             ui.set_width(cell.x);
             crate::ui::fcurves::caption(ui, title);
-            Plot::new("rate-distortion")
+            let plot = Plot::new("rate-distortion")
                 .width(cell.x)
                 .height(cell.y)
                 .min_size(egui::Vec2::splat(16.0))
-                .legend(Legend::default().position(egui_plot::Corner::RightBottom))
                 .allow_scroll(false)
                 .x_grid_spacer(decades)
                 .y_grid_spacer(decades)
                 .custom_x_axes(vec![
                     egui_plot::AxisHints::new_x()
-                        .label(TEXT.x_axis.fill(&[("which", &which)]))
+                        // A narrow plot gets the short label: the long one ran past its sides.
+                        .label(
+                            if cell.x >= 300.0 {
+                                TEXT.x_axis
+                            } else {
+                                TEXT.x_axis_short
+                            }
+                            .fill(&[("which", &which)]),
+                        )
                         .formatter(decade)
                         .label_spacing(28.0..=40.0),
                 ])
@@ -474,63 +482,70 @@ impl CompressionDemo {
                         10f64.powf(position.y)
                     )),
                     HoverPosition::Elsewhere { .. } => None,
-                })
-                .show(ui, |plot| {
-                    for &space in &SPACES {
-                        let Some(curve) = self.sweep(space) else {
-                            continue;
-                        };
-                        let color = egui_color(space_color(space));
-                        let points: Vec<[f64; 2]> =
-                            curve.iter().map(|r| [error(r), r.ratio.log10()]).collect();
-                        plot.line(
-                            Line::new(space_label(space), PlotPoints::from(points.clone()))
-                                .color(color)
-                                .width(1.5),
-                        );
-                        plot.points(
-                            Points::new(space_label(space), PlotPoints::from(points))
-                                .color(color)
-                                .radius(2.5),
-                        );
-                        if let Some(r) = self.report(space) {
-                            plot.points(
-                                Points::new(
-                                    space_label(space),
-                                    PlotPoints::from([error(&r), r.ratio.log10()]),
-                                )
-                                .shape(MarkerShape::Circle)
-                                .filled(false)
-                                .color(color)
-                                .radius(7.0),
-                            );
-                        }
-                    }
-                    let acl_error = if p99 {
-                        ACL_CMU.p99_error_cm
-                    } else {
-                        ACL_CMU.max_error_cm
-                    };
-                    let acl = [acl_error.log10(), ACL_CMU.ratio.log10()];
-                    let acl_color = palette::REFERENCE_GOLD;
-                    let acl_name = TEXT.acl_name.get();
-                    plot.points(
-                        Points::new(acl_name, PlotPoints::from(acl))
-                            .shape(MarkerShape::Diamond)
-                            .color(acl_color)
-                            .radius(6.0),
-                    );
-                    plot.text(
-                        Text::new(
-                            acl_name,
-                            egui_plot::PlotPoint::new(acl[0], acl[1]),
-                            TEXT.acl_note
-                                .fill(&[("ratio", &format!("{:.2}", ACL_CMU.ratio))]),
-                        )
-                        .color(acl_color)
-                        .anchor(egui::Align2::LEFT_CENTER),
-                    );
                 });
+            // The legend only where it leaves the curves room (a small plot was all legend);
+            // the panel's swatches name the colours too, and ACL's point is labelled.
+            let plot = if cell.y >= 260.0 && cell.x >= 300.0 {
+                plot.legend(Legend::default().position(egui_plot::Corner::RightBottom))
+            } else {
+                plot
+            };
+            plot.show(ui, |plot| {
+                for &space in &SPACES {
+                    let Some(curve) = self.sweep(space) else {
+                        continue;
+                    };
+                    let color = egui_color(space_color(space));
+                    let points: Vec<[f64; 2]> =
+                        curve.iter().map(|r| [error(r), r.ratio.log10()]).collect();
+                    plot.line(
+                        Line::new(space_label(space), PlotPoints::from(points.clone()))
+                            .color(color)
+                            .width(1.5),
+                    );
+                    plot.points(
+                        Points::new(space_label(space), PlotPoints::from(points))
+                            .color(color)
+                            .radius(2.5),
+                    );
+                    if let Some(r) = self.report(space) {
+                        plot.points(
+                            Points::new(
+                                space_label(space),
+                                PlotPoints::from([error(&r), r.ratio.log10()]),
+                            )
+                            .shape(MarkerShape::Circle)
+                            .filled(false)
+                            .color(color)
+                            .radius(7.0),
+                        );
+                    }
+                }
+                let acl_error = if p99 {
+                    ACL_CMU.p99_error_cm
+                } else {
+                    ACL_CMU.max_error_cm
+                };
+                let acl = [acl_error.log10(), ACL_CMU.ratio.log10()];
+                let acl_color = palette::REFERENCE_GOLD;
+                let acl_name = TEXT.acl_name.get();
+                plot.points(
+                    Points::new(acl_name, PlotPoints::from(acl))
+                        .shape(MarkerShape::Diamond)
+                        .color(acl_color)
+                        .radius(6.0),
+                );
+                plot.text(
+                    Text::new(
+                        acl_name,
+                        egui_plot::PlotPoint::new(acl[0], acl[1]),
+                        TEXT.acl_note
+                            .fill(&[("ratio", &format!("{:.2}", ACL_CMU.ratio))]),
+                    )
+                    .color(acl_color)
+                    .anchor(egui::Align2::LEFT_CENTER),
+                );
+            });
         });
     }
 }
