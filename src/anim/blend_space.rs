@@ -209,6 +209,9 @@ pub struct BlendSpace {
     feet: Option<FootPoints>,
 }
 
+/// Phases of one cycle the blend-space demo samples for its F-curves and cycle readouts.
+pub const CYCLE_SAMPLES: usize = 48;
+
 /// Speeds (m/s) of the built-in walk family.
 pub const BUILTIN_WALK_SPEEDS_MPS: [f32; 3] = [0.7, 1.4, 2.1];
 
@@ -587,6 +590,25 @@ impl BlendSpace {
             });
         }
         Ok(out)
+    }
+
+    /// Per cheap method, the largest [`BlendSpace::deviations`] over `samples` phases of one
+    /// cycle at `weights` (phases k/samples, k < samples): the blend-space demo's "cycle max"
+    /// readouts and the sequence-blending claim of `kaiten claims`. Phases that cannot be
+    /// blended are skipped.
+    pub fn cycle_max_deviations(&self, weights: &[f64], samples: usize) -> Vec<MethodDeviation> {
+        let mut cycle_max: Vec<MethodDeviation> = Vec::new();
+        for k in 0..samples {
+            let phase = k as f64 / samples as f64;
+            for d in self.deviations(weights, phase).unwrap_or_default() {
+                match cycle_max.iter_mut().find(|m| m.method == d.method) {
+                    Some(m) if m.max_deg >= d.max_deg => {}
+                    Some(m) => *m = d,
+                    None => cycle_max.push(d),
+                }
+            }
+        }
+        cycle_max
     }
 
     /// Foot sliding of the blend at fixed `weights` by `method` over one phase cycle played in

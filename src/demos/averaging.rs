@@ -14,13 +14,15 @@
 
 use super::{BUNNY, CENTRE, Demo, DemoKey, NOSE_IN_MODEL, Shared, egui_color};
 use crate::render::{DrawData, MeshKind};
-use crate::rotation::average::{karcher_mean, log_space_mean, markley_mean, weighted_nlerp};
+use crate::rotation::average::{
+    PRESETS, karcher_mean, log_space_mean, markley_mean, weighted_nlerp,
+};
 use crate::rotation::quat::angle_between;
 use crate::rotation::{Axis, EulerConvention};
 use crate::ui::Readout;
 use crate::ui::palette::{self, EXPMAP_WHITE};
 use crate::ui::plane::Plane;
-use glam::{DQuat, DVec2, DVec3, Mat4, Vec3};
+use glam::{DQuat, DVec2, Mat4, Vec3};
 
 /// Radius of the sphere the nose dots sit on.
 const NOSE_RADIUS: f32 = 1.35;
@@ -37,39 +39,6 @@ const MIN_KEYS: usize = 3;
 const MAX_KEYS: usize = 5;
 /// A method's ghost bunny is drawn only when it is this far (degrees) from the Karcher mean.
 const GHOST_MIN_ANGLE_DEG: f64 = 1.0;
-
-/// A preset: name and keys as XYZ Euler angles in degrees with weights.
-type Preset = (&'static str, &'static [([f64; 3], f64)]);
-
-/// The presets; the first is what the demo opens with.
-pub const PRESETS: [Preset; 3] = [
-    (
-        "moderate (3 keys)",
-        &[
-            ([0.0, 0.0, 0.0], 1.0),
-            ([60.0, 20.0, 0.0], 1.0),
-            ([10.0, 70.0, 40.0], 1.0),
-        ],
-    ),
-    (
-        "close (3 keys)",
-        &[
-            ([0.0, 0.0, 0.0], 1.0),
-            ([15.0, 5.0, 0.0], 1.0),
-            ([5.0, 15.0, 10.0], 1.0),
-        ],
-    ),
-    (
-        "widely spread (5 keys)",
-        &[
-            ([0.0, 0.0, 0.0], 1.0),
-            ([150.0, 10.0, 0.0], 1.0),
-            ([20.0, 80.0, 100.0], 0.6),
-            ([-90.0, -40.0, 160.0], 0.8),
-            ([40.0, -70.0, -120.0], 0.5),
-        ],
-    ),
-];
 
 /// The four blends of the current keys.
 #[derive(Clone, Copy, Debug, PartialEq)]
@@ -115,13 +84,8 @@ impl Averaging {
 
     /// Loads preset `index` (reference back to key 1).
     pub fn load(&mut self, index: usize) {
-        let (_, keys) = PRESETS[index % PRESETS.len()];
         self.preset = index % PRESETS.len();
-        self.keys = keys
-            .iter()
-            .map(|(deg, _)| XYZ.to_quat(DVec3::from_array(*deg) * (std::f64::consts::PI / 180.0)))
-            .collect();
-        self.weights = keys.iter().map(|(_, w)| *w).collect();
+        (self.keys, self.weights) = PRESETS[self.preset].keys_and_weights();
         self.reference = 0;
         self.refresh();
     }
@@ -228,8 +192,8 @@ impl Demo for Averaging {
     fn ui(&mut self, ui: &mut egui::Ui, _shared: &Shared) {
         ui.heading("Blending N orientations");
         ui.horizontal_wrapped(|ui| {
-            for (i, (name, _)) in PRESETS.iter().enumerate() {
-                if ui.selectable_label(self.preset == i, *name).clicked() {
+            for (i, preset) in PRESETS.iter().enumerate() {
+                if ui.selectable_label(self.preset == i, preset.name).clicked() {
                     self.load(i);
                 }
             }

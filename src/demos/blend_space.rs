@@ -20,8 +20,8 @@
 
 use super::{Demo, DemoKey, Shared};
 use crate::anim::blend_space::{
-    BlendSpace, Features, FootSliding, MethodDeviation, PlaneAxes, Playback, PoseBlend,
-    WeightScheme, turning_pair,
+    BlendSpace, CYCLE_SAMPLES, Features, FootSliding, MethodDeviation, PlaneAxes, Playback,
+    PoseBlend, WeightScheme, turning_pair,
 };
 use crate::anim::fk;
 use crate::render::{DrawData, Ray};
@@ -38,8 +38,6 @@ use std::f64::consts::TAU;
 const METHODS: [PoseBlend; 3] = [PoseBlend::Nlerp, PoseBlend::LogSpace, PoseBlend::Karcher];
 /// Least time between two recomputations of the cycle readouts while the weights change.
 pub const ANALYSIS_INTERVAL_SECS: f64 = 0.25;
-/// Phases sampled for the F-curves and the cycle's largest deviation.
-const CYCLE_SAMPLES: usize = 48;
 /// Steps of the foot-sliding measurement over one cycle.
 const SLIDING_STEPS: usize = 120;
 /// Cells per side of the heatmap.
@@ -294,26 +292,19 @@ impl BlendSpaceDemo {
     fn refresh_analysis(&mut self) {
         let w = &self.weights;
         let cycle_secs = self.space.cycle_secs(w).unwrap_or(1.0);
-        let mut cycle_max: Vec<MethodDeviation> = Vec::new();
-        let mut curve = Vec::with_capacity(CYCLE_SAMPLES + 1);
-        for k in 0..=CYCLE_SAMPLES {
-            let phase = k as f64 / CYCLE_SAMPLES as f64;
-            if let Ok(blend) = self.space.sample(w, phase, self.method)
-                && let Some(q) = blend.pose.rotations.get(self.selected)
-            {
-                curve.push(q.as_dquat());
-            }
-            if k == CYCLE_SAMPLES {
-                break; // phase 1 is phase 0 again; sampled only to close the curve
-            }
-            for d in self.space.deviations(w, phase).unwrap_or_default() {
-                match cycle_max.iter_mut().find(|m| m.method == d.method) {
-                    Some(m) if m.max_deg >= d.max_deg => {}
-                    Some(m) => *m = d,
-                    None => cycle_max.push(d),
-                }
-            }
-        }
+        let cycle_max = self.space.cycle_max_deviations(w, CYCLE_SAMPLES);
+        // Phase 1 is phase 0 again, sampled only to close the curve.
+        let curve = (0..=CYCLE_SAMPLES)
+            .filter_map(|k| {
+                let phase = k as f64 / CYCLE_SAMPLES as f64;
+                let blend = self.space.sample(w, phase, self.method).ok()?;
+                blend
+                    .pose
+                    .rotations
+                    .get(self.selected)
+                    .map(|q| q.as_dquat())
+            })
+            .collect();
         let sliding = self
             .space
             .foot_sliding(w, self.method, SLIDING_STEPS)

@@ -14,9 +14,11 @@
 
 use super::{BUNNY, CENTRE, Demo, NOSE_IN_MODEL, Shared, egui_color};
 use crate::render::{DrawData, Ray};
-use crate::rotation::interpolate::{lerp_euler, lerp_expmap};
+use crate::rotation::interpolate::{
+    angular_speeds, euler_keys, lerp_euler, lerp_expmap, max_distance_to_arc,
+};
 use crate::rotation::quat::{angle_between, nlerp, slerp};
-use crate::rotation::{Axis, EulerConvention, unwrap_sequence};
+use crate::rotation::{Axis, EulerConvention};
 use crate::ui::palette::{self, EULER_RED, EXPMAP_WHITE, SELECTED};
 use crate::ui::readouts::slug;
 use crate::ui::{Readout, Timeline};
@@ -92,31 +94,6 @@ impl Default for Interpolation {
     }
 }
 
-/// The angle of `q` from the nearest point of the slerp arc from `a` to `b`: a coarse scan of
-/// the arc, then a golden-section search around the best sample (to about 1e-10 in s).
-fn distance_to_arc(q: DQuat, a: DQuat, b: DQuat) -> f64 {
-    const COARSE: usize = 64;
-    let d = |s: f64| angle_between(q, slerp(a, b, s));
-    let best = (0..=COARSE)
-        .min_by(|&i, &j| d(i as f64 / COARSE as f64).total_cmp(&d(j as f64 / COARSE as f64)))
-        .unwrap_or(0);
-    let (mut lo, mut hi) = (
-        (best as f64 - 1.0).max(0.0) / COARSE as f64,
-        (best as f64 + 1.0).min(COARSE as f64) / COARSE as f64,
-    );
-    let ratio = (5f64.sqrt() - 1.0) / 2.0;
-    for _ in 0..48 {
-        let m1 = hi - ratio * (hi - lo);
-        let m2 = lo + ratio * (hi - lo);
-        if d(m1) < d(m2) {
-            hi = m2;
-        } else {
-            lo = m1;
-        }
-    }
-    d((lo + hi) / 2.0)
-}
-
 impl Interpolation {
     /// Keys XYZ (−30°, 40°, 10°) and (140°, 0°, −140°), playing: 129° apart, and the nose's
     /// paths face the default camera.
@@ -161,14 +138,6 @@ impl Interpolation {
         f64::from(self.timeline.time_secs / self.timeline.duration_secs)
     }
 
-    /// The keys' Euler triples in the current convention, made continuous (what a curve editor
-    /// holding these two keys would interpolate).
-    fn euler_keys(&self) -> [DVec3; 2] {
-        let mut e = self.keys.map(|q| self.convention.extract(q).angles);
-        unwrap_sequence(self.convention, &mut e);
-        e
-    }
-
     /// Method `m` at `t`.
     pub fn at(&self, m: Method, t: f64) -> DQuat {
         let [a, b] = self.keys;
@@ -176,7 +145,7 @@ impl Interpolation {
             Method::Slerp => slerp(a, b, t),
             Method::Nlerp => nlerp(a, b, t),
             Method::Euler => {
-                let [ea, eb] = self.euler_keys();
+                let [ea, eb] = euler_keys(self.convention, a, b);
                 lerp_euler(self.convention, ea, eb, t)
             }
             Method::Expmap => lerp_expmap(a, b, t),
@@ -191,10 +160,7 @@ impl Interpolation {
     /// Largest angle between method `m` and the nearest point of the slerp arc (degrees).
     fn path_deviation_deg(&self, m: Method) -> f64 {
         let [a, b] = self.keys;
-        (0..=DEVIATION_SAMPLES)
-            .map(|i| distance_to_arc(self.at(m, i as f64 / DEVIATION_SAMPLES as f64), a, b))
-            .fold(0.0, f64::max)
-            .to_degrees()
+        max_distance_to_arc(|t| self.at(m, t), a, b, DEVIATION_SAMPLES).to_degrees()
     }
 
     /// Largest angle between method `m` and slerp at the same t (degrees).
@@ -211,13 +177,9 @@ impl Interpolation {
     /// Angular speed of method `m` along t (degrees per unit t), at the midpoints of
     /// [`PATH_SAMPLES`] steps.
     pub fn speeds_deg(&self, m: Method) -> Vec<[f64; 2]> {
-        let dt = 1.0 / PATH_SAMPLES as f64;
-        (0..PATH_SAMPLES)
-            .map(|i| {
-                let t = i as f64 * dt;
-                let step = angle_between(self.at(m, t), self.at(m, t + dt));
-                [t + dt / 2.0, step.to_degrees() / dt]
-            })
+        angular_speeds(|t| self.at(m, t), PATH_SAMPLES)
+            .into_iter()
+            .map(|[t, speed]| [t, speed.to_degrees()])
             .collect()
     }
 

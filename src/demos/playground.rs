@@ -12,6 +12,7 @@
 
 use super::{BUNNY, CENTRE, Demo, DemoKey, Shared};
 use crate::render::DrawData;
+use crate::rotation::euler::LOCK_WARN_DEG;
 use crate::rotation::tradeoffs::{Cost, Describes, TABLE};
 use crate::rotation::{Axis, AxisAngle, EulerConvention, LogQuat, RotVec};
 use crate::ui::Readout;
@@ -22,9 +23,6 @@ use std::time::Instant;
 
 /// The convention the playground opens in.
 const XYZ: EulerConvention = EulerConvention::intrinsic([Axis::X, Axis::Y, Axis::Z]);
-/// Below this angle (degrees) between the axes of sliders 1 and 3 the lock indicator lights:
-/// the gizmo's own highlight threshold (|cos| > 0.995).
-pub const LOCK_WARN_DEG: f64 = 5.73;
 /// Amplitude of the wiggle (degrees) and the time each slider wiggles (seconds).
 const WIGGLE_DEG: f64 = 20.0;
 const WIGGLE_SECS: f64 = 1.5;
@@ -268,22 +266,15 @@ impl Playground {
         angles
     }
 
-    /// The world-space axis about which a small change of Euler angle `k` turns the bunny, at
-    /// the current angles (numerically, through the convention's own composition).
+    /// The world-space axis about which slider `k` turns the bunny at the current angles.
     fn slider_axis(&self, k: usize) -> DVec3 {
-        const H: f64 = 1e-6;
-        let mut moved = self.euler;
-        moved[k] += H;
-        let dq = self.conv.to_quat(moved) * self.conv.to_quat(self.euler).inverse();
-        RotVec::from_quat(dq).0 / H
+        self.conv.turning_axis(self.euler, k)
     }
 
     /// Angle in degrees between the lines of the axes of sliders 1 and 3: 0 means gimbal lock
     /// (both sliders turn the bunny the same way).
     pub fn slider_axes_angle_deg(&self) -> f64 {
-        let (a, b) = (self.slider_axis(0), self.slider_axis(2));
-        let cos = (a.dot(b).abs() / (a.length() * b.length())).min(1.0);
-        cos.acos().to_degrees()
+        self.conv.outer_axes_angle_deg(self.euler)
     }
 
     fn unit(&self) -> (f64, &'static str) {

@@ -16,7 +16,8 @@ use super::{Demo, DemoKey, Shared};
 use crate::mesh::MeshData;
 use crate::physics::mass::MassProperties;
 use crate::physics::rigid_body::{
-    Integrator, RigidBody, orientation_error, torque_free_period, zyx_angles,
+    DENSITY_KG_PER_M3, DT_SECS, Integrator, RigidBody, SpinPreset, orientation_error,
+    step_side_by_side, torque_free_period, zyx_angles,
 };
 use crate::physics::shapes::{T_HANDLE_BOXES, TriangleMesh};
 use crate::render::{DrawData, MeshKind, Ray};
@@ -26,12 +27,6 @@ use crate::ui::{Readout, Timeline};
 use egui_plot::{Legend, Line, Plot, PlotPoints, VLine};
 use glam::{DMat3, DQuat, DVec3, Mat4, Quat, Vec3};
 
-/// Fixed simulation step (the dt = 1/120 s).
-pub const DT_SECS: f64 = 1.0 / 120.0;
-/// RK4 steps of the reference solution per simulation step (it runs at dt/16).
-pub const REFERENCE_SUBSTEPS: u32 = 16;
-/// Density of the solid: water, with the mesh scaled to a bounding radius of 1 m.
-pub const DENSITY_KG_PER_M3: f64 = 1000.0;
 /// Length of the timeline (the run restarts when it loops).
 const DURATION_SECS: f32 = 40.0;
 /// Samples recorded for the plots per simulated second.
@@ -53,66 +48,6 @@ enum Subject {
     Mesh,
     /// The T-handle of the classic flip footage.
     THandle,
-}
-
-/// Start states, each about one principal axis.
-#[derive(Clone, Copy, Debug, PartialEq, Eq)]
-pub enum Preset {
-    /// Spin about the axis of largest moment: stable.
-    MajorAxis,
-    /// Spin about the axis of smallest moment: stable too (for a rigid body).
-    MinorAxis,
-    /// Spin about the intermediate axis with a small wobble: the Dzhanibekov flip.
-    IntermediateAxis,
-    /// A major-axis spin with a 2% wobble about the intermediate axis, turned so that the
-    /// angular momentum is vertical (world +y) and the minor axis starts along world x: the
-    /// minor axis then sweeps the horizontal plane (to within a third of a degree of nutation)
-    /// and points along world ∓z twice per turn, where the ZYX pitch is ±90° and the
-    /// Euler-angle rate map divides by cos(pitch) = 0.
-    GimbalLock,
-}
-
-impl Preset {
-    const ALL: [Preset; 4] = [
-        Preset::MajorAxis,
-        Preset::MinorAxis,
-        Preset::IntermediateAxis,
-        Preset::GimbalLock,
-    ];
-
-    fn label(self) -> &'static str {
-        match self {
-            Preset::MajorAxis => "spin: major axis (stable)",
-            Preset::MinorAxis => "spin: minor axis (stable)",
-            Preset::IntermediateAxis => "spin: intermediate axis (flip)",
-            Preset::GimbalLock => "spin: pitch ±90° (gimbal lock)",
-        }
-    }
-
-    /// Start orientation (world from body). The principal frame as modelled, except for the
-    /// gimbal-lock preset: a turn about body x (the minor axis, left along world x) that takes
-    /// the body-frame angular momentum (0, I₂ω₂, I₃ω₃) to world +y, so that the minor axis
-    /// stays (nearly) perpendicular to L, in the horizontal plane, through world ∓z.
-    fn start_orientation(self, principal_axes: DMat3, principal_moments: DVec3) -> DQuat {
-        match self {
-            Preset::GimbalLock => {
-                let l = principal_moments * self.omega_in_body();
-                DQuat::from_rotation_x(l.y.atan2(l.z) - std::f64::consts::FRAC_PI_2)
-            }
-            _ => DQuat::from_mat3(&principal_axes),
-        }
-    }
-
-    /// Body-frame angular velocity (rad/s): 4 rad/s about the preset's axis plus a 2% wobble.
-    fn omega_in_body(self) -> DVec3 {
-        let wobble = 0.08;
-        match self {
-            Preset::MinorAxis => DVec3::new(4.0, wobble, wobble),
-            Preset::IntermediateAxis => DVec3::new(wobble, 4.0, wobble),
-            Preset::MajorAxis => DVec3::new(wobble, wobble, 4.0),
-            Preset::GimbalLock => DVec3::new(0.0, wobble, 4.0),
-        }
-    }
 }
 
 /// One recorded instant for the plots.
@@ -152,7 +87,7 @@ pub struct RigidBodyDemo {
     subject: Subject,
     subject_mesh: TriangleMesh,
     mass: Result<MassProperties, String>,
-    preset: Preset,
+    preset: SpinPreset,
     shown: [bool; 5],
     omega_plot: usize,
     bodies: [RigidBody; 5],
@@ -188,7 +123,7 @@ impl RigidBodyDemo {
                 TriangleMesh::from_f32(&bunny.positions, &bunny.indices)
             },
             mass: Err(String::new()),
-            preset: Preset::IntermediateAxis,
+            preset: SpinPreset::IntermediateAxis,
             shown: [true; 5],
             omega_plot: 2,
             bodies: [RigidBody::new(DVec3::ONE, DQuat::IDENTITY, DVec3::ZERO); 5],
@@ -260,13 +195,7 @@ impl RigidBodyDemo {
                 body.apply_angular_impulse(impulse.angular_impulse_in_world);
             }
         }
-        for (body, integrator) in self.bodies.iter_mut().zip(Integrator::ALL) {
-            body.step(integrator, DT_SECS, DVec3::ZERO);
-        }
-        let h = DT_SECS / f64::from(REFERENCE_SUBSTEPS);
-        for _ in 0..REFERENCE_SUBSTEPS {
-            self.reference.step(Integrator::Rk4, h, DVec3::ZERO);
-        }
+        step_side_by_side(&mut self.bodies, &mut self.reference);
         self.step += 1;
         let every = (1.0 / (SAMPLES_PER_SEC * DT_SECS)).round() as u64;
         if self.step.is_multiple_of(every) {
@@ -340,7 +269,7 @@ impl RigidBodyDemo {
         (crossings.len() >= 2).then(|| 2.0 * (last - first) / (crossings.len() - 1) as f64)
     }
 
-    fn set_preset(&mut self, preset: Preset) {
+    fn set_preset(&mut self, preset: SpinPreset) {
         self.preset = preset;
         self.impulses.clear();
         self.timeline.time_secs = 0.0;
@@ -383,7 +312,7 @@ impl Demo for RigidBodyDemo {
                 self.rebuild();
             }
         });
-        for preset in Preset::ALL {
+        for preset in SpinPreset::ALL {
             if ui
                 .selectable_label(self.preset == preset, preset.label())
                 .clicked()
@@ -588,7 +517,7 @@ impl Demo for RigidBodyDemo {
         // The flip period and the orientation errors first, where the panel shows them without
         // scrolling; the drifts after.
         let start = self.bodies[self.omega_plot];
-        if self.preset == Preset::IntermediateAxis {
+        if self.preset == SpinPreset::IntermediateAxis {
             if let Some(t) =
                 torque_free_period(start.principal_moments, self.preset.omega_in_body())
             {
@@ -665,11 +594,11 @@ impl Demo for RigidBodyDemo {
     fn key(&mut self, key: egui::Key) -> bool {
         match key {
             egui::Key::P => {
-                let next = Preset::ALL
+                let next = SpinPreset::ALL
                     .iter()
                     .position(|&p| p == self.preset)
-                    .map_or(0, |i| (i + 1) % Preset::ALL.len());
-                self.set_preset(Preset::ALL[next]);
+                    .map_or(0, |i| (i + 1) % SpinPreset::ALL.len());
+                self.set_preset(SpinPreset::ALL[next]);
             }
             egui::Key::T => {
                 self.subject = match self.subject {

@@ -14,7 +14,7 @@
 //! | [`Integrator::EulerAngleRates`] | no | breaks near gimbal lock |
 
 use crate::rotation::{Axis, EulerConvention};
-use glam::{DQuat, DVec3};
+use glam::{DMat3, DQuat, DVec3};
 
 /// The Euler convention of the naive integrator: yaw–pitch–roll, intrinsic ZYX.
 const NAIVE_CONVENTION: EulerConvention = EulerConvention::intrinsic([Axis::Z, Axis::Y, Axis::X]);
@@ -60,6 +60,89 @@ impl Integrator {
             Integrator::Rk4 => "RK4",
             Integrator::LieSplitting => "Lie splitting",
             Integrator::EulerAngleRates => "Euler-angle rates",
+        }
+    }
+}
+
+/// Fixed simulation step (the dt = 1/120 s).
+pub const DT_SECS: f64 = 1.0 / 120.0;
+/// RK4 steps of the reference solution per simulation step (it runs at dt/16).
+pub const REFERENCE_SUBSTEPS: u32 = 16;
+/// Density of the solid: water, with the mesh scaled to a bounding radius of 1 m.
+pub const DENSITY_KG_PER_M3: f64 = 1000.0;
+
+/// One [`DT_SECS`] step of each body of `bodies` with its integrator ([`Integrator::ALL`]
+/// order), torque-free, and of `reference` with RK4 at dt / [`REFERENCE_SUBSTEPS`]: the
+/// rigid-body demo's step, and the rigid-body claim's.
+pub fn step_side_by_side(bodies: &mut [RigidBody; 5], reference: &mut RigidBody) {
+    for (body, integrator) in bodies.iter_mut().zip(Integrator::ALL) {
+        body.step(integrator, DT_SECS, DVec3::ZERO);
+    }
+    let h = DT_SECS / f64::from(REFERENCE_SUBSTEPS);
+    for _ in 0..REFERENCE_SUBSTEPS {
+        reference.step(Integrator::Rk4, h, DVec3::ZERO);
+    }
+}
+
+/// Start states of the rigid-body demo (and the rigid-body claim of `kaiten claims`), each
+/// about one principal axis.
+#[derive(Clone, Copy, Debug, PartialEq, Eq)]
+pub enum SpinPreset {
+    /// Spin about the axis of largest moment: stable.
+    MajorAxis,
+    /// Spin about the axis of smallest moment: stable too (for a rigid body).
+    MinorAxis,
+    /// Spin about the intermediate axis with a small wobble: the Dzhanibekov flip.
+    IntermediateAxis,
+    /// A major-axis spin with a 2% wobble about the intermediate axis, turned so that the
+    /// angular momentum is vertical (world +y) and the minor axis starts along world x: the
+    /// minor axis then sweeps the horizontal plane (to within a third of a degree of nutation)
+    /// and points along world ∓z twice per turn, where the ZYX pitch is ±90° and the
+    /// Euler-angle rate map divides by cos(pitch) = 0.
+    GimbalLock,
+}
+
+impl SpinPreset {
+    /// Every preset, in the order the demo's P key steps through them.
+    pub const ALL: [SpinPreset; 4] = [
+        SpinPreset::MajorAxis,
+        SpinPreset::MinorAxis,
+        SpinPreset::IntermediateAxis,
+        SpinPreset::GimbalLock,
+    ];
+
+    /// The demo's button text.
+    pub fn label(self) -> &'static str {
+        match self {
+            SpinPreset::MajorAxis => "spin: major axis (stable)",
+            SpinPreset::MinorAxis => "spin: minor axis (stable)",
+            SpinPreset::IntermediateAxis => "spin: intermediate axis (flip)",
+            SpinPreset::GimbalLock => "spin: pitch ±90° (gimbal lock)",
+        }
+    }
+
+    /// Start orientation (world from body). The principal frame as modelled, except for the
+    /// gimbal-lock preset: a turn about body x (the minor axis, left along world x) that takes
+    /// the body-frame angular momentum (0, I₂ω₂, I₃ω₃) to world +y, so that the minor axis
+    /// stays (nearly) perpendicular to L, in the horizontal plane, through world ∓z.
+    pub fn start_orientation(self, principal_axes: DMat3, principal_moments: DVec3) -> DQuat {
+        match self {
+            SpinPreset::GimbalLock => {
+                let l = principal_moments * self.omega_in_body();
+                DQuat::from_rotation_x(l.y.atan2(l.z) - std::f64::consts::FRAC_PI_2)
+            }
+            _ => DQuat::from_mat3(&principal_axes),
+        }
+    }
+
+    /// Body-frame angular velocity (rad/s): 4 rad/s about the preset's axis plus a 2% wobble.
+    pub fn omega_in_body(self) -> DVec3 {
+        let wobble = 0.08;
+        match self {
+            SpinPreset::MinorAxis => DVec3::new(4.0, wobble, wobble),
+            SpinPreset::IntermediateAxis => DVec3::new(wobble, 4.0, wobble),
+            SpinPreset::MajorAxis => DVec3::new(wobble, wobble, 4.0),
+            SpinPreset::GimbalLock => DVec3::new(0.0, wobble, 4.0),
         }
     }
 }

@@ -7,6 +7,7 @@
 //! - [`markley_mean`]: the chordal L2 mean (scipy's `Rotation.mean`), eigenvector of Σ wᵢqᵢqᵢᵀ;
 //! - [`karcher_mean`]: the geodesic L2 (Karcher) mean, by Buss–Fillmore iteration.
 
+use crate::rotation::euler::{Axis, EulerConvention};
 use crate::rotation::quat::{LogQuat, canonical};
 use glam::{DQuat, DVec3};
 use nalgebra::{Matrix4, SymmetricEigen, Vector4};
@@ -179,6 +180,63 @@ pub fn karcher_mean(qs: &[DQuat], weights: &[f64]) -> Result<KarcherMean, Averag
         converged: false,
     })
 }
+
+/// A named set of key orientations with weights: the averaging demo's presets, which
+/// `kaiten claims` also measures.
+#[derive(Clone, Copy, Debug)]
+pub struct KeySet {
+    /// What the demo's button says.
+    pub name: &'static str,
+    /// Each key as intrinsic XYZ Euler angles in degrees, with its weight.
+    pub keys_xyz_deg: &'static [([f64; 3], f64)],
+}
+
+impl KeySet {
+    /// The keys as quaternions, and their weights.
+    pub fn keys_and_weights(&self) -> (Vec<DQuat>, Vec<f64>) {
+        let xyz = EulerConvention::intrinsic([Axis::X, Axis::Y, Axis::Z]);
+        self.keys_xyz_deg
+            .iter()
+            .map(|(deg, w)| {
+                (
+                    xyz.to_quat(DVec3::from_array(*deg).map(f64::to_radians)),
+                    *w,
+                )
+            })
+            .unzip()
+    }
+}
+
+/// The averaging demo's presets; the first is what it opens with, the last is spread widely
+/// enough that the cheap methods visibly drift.
+pub const PRESETS: [KeySet; 3] = [
+    KeySet {
+        name: "moderate (3 keys)",
+        keys_xyz_deg: &[
+            ([0.0, 0.0, 0.0], 1.0),
+            ([60.0, 20.0, 0.0], 1.0),
+            ([10.0, 70.0, 40.0], 1.0),
+        ],
+    },
+    KeySet {
+        name: "close (3 keys)",
+        keys_xyz_deg: &[
+            ([0.0, 0.0, 0.0], 1.0),
+            ([15.0, 5.0, 0.0], 1.0),
+            ([5.0, 15.0, 10.0], 1.0),
+        ],
+    },
+    KeySet {
+        name: "widely spread (5 keys)",
+        keys_xyz_deg: &[
+            ([0.0, 0.0, 0.0], 1.0),
+            ([150.0, 10.0, 0.0], 1.0),
+            ([20.0, 80.0, 100.0], 0.6),
+            ([-90.0, -40.0, 160.0], 0.8),
+            ([40.0, -70.0, -120.0], 0.5),
+        ],
+    },
+];
 
 #[cfg(test)]
 mod tests {

@@ -65,6 +65,12 @@ pub struct EulerConvention {
 )]
 pub struct ParseConventionError(pub String);
 
+/// Below this angle (degrees) between the turning axes of the first and third angle
+/// ([`EulerConvention::outer_axes_angle_deg`]) a pose counts as near gimbal lock: the
+/// playground's lock indicator (the gizmo's highlight threshold, |cos| > 0.995) and the
+/// gimbal-lock claim of `kaiten claims`.
+pub const LOCK_WARN_DEG: f64 = 5.73;
+
 /// Angles extracted from a rotation, with the gimbal-lock flag.
 #[derive(Clone, Copy, Debug, PartialEq)]
 pub struct EulerAngles {
@@ -138,6 +144,25 @@ impl EulerConvention {
         } else {
             q(2) * q(1) * q(0)
         }
+    }
+
+    /// The world-space axis about which a small change of angle `k` turns the rotation at
+    /// `angles` (numerically, through the convention's own composition, as a rotation vector
+    /// per radian): the playground's slider axes, and the gimbal-lock claim's.
+    pub fn turning_axis(self, angles: DVec3, k: usize) -> DVec3 {
+        const H: f64 = 1e-6;
+        let mut moved = angles;
+        moved[k] += H;
+        let dq = self.to_quat(moved) * self.to_quat(angles).inverse();
+        crate::rotation::RotVec::from_quat(dq).0 / H
+    }
+
+    /// Angle in degrees between the lines of the turning axes of the first and third angle at
+    /// `angles`: 0 at gimbal lock, where both turn the same way and a degree of freedom is lost.
+    pub fn outer_axes_angle_deg(self, angles: DVec3) -> f64 {
+        let (a, b) = (self.turning_axis(angles, 0), self.turning_axis(angles, 2));
+        let cos = (a.dot(b).abs() / (a.length() * b.length())).min(1.0);
+        cos.acos().to_degrees()
     }
 
     /// The angles of rotation `q` in this convention, as scipy's `as_euler` returns them.

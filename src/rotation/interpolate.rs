@@ -3,8 +3,8 @@
 //! the alternatives the talk compares them with. Every function returns a unit quaternion so
 //! that results can be compared directly (e.g. by [`crate::rotation::quat::angle_between`]).
 
-use crate::rotation::euler::EulerConvention;
-use crate::rotation::quat::{LogQuat, angle_between, canonical};
+use crate::rotation::euler::{EulerConvention, unwrap_sequence};
+use crate::rotation::quat::{LogQuat, angle_between, canonical, slerp};
 use crate::rotation::rotvec::RotVec;
 use glam::{DQuat, DVec3};
 
@@ -14,6 +14,14 @@ use glam::{DQuat, DVec3};
 /// speed is not constant.
 pub fn lerp_euler(conv: EulerConvention, a: DVec3, b: DVec3, t: f64) -> DQuat {
     conv.to_quat(a.lerp(b, t))
+}
+
+/// The Euler triples of keys `a` and `b` in `conv`, made continuous with [`unwrap_sequence`]:
+/// what a curve editor holding these two keys interpolates with [`lerp_euler`].
+pub fn euler_keys(conv: EulerConvention, a: DQuat, b: DQuat) -> [DVec3; 2] {
+    let mut e = [a, b].map(|q| conv.extract(q).angles);
+    unwrap_sequence(conv, &mut e);
+    e
 }
 
 /// Linear interpolation of rotation vectors (the talk's "linear expmap"): exp of
@@ -51,10 +59,55 @@ pub fn expmap_add_error(q0: DQuat, q1: DQuat) -> f64 {
     angle_between(expmap_add(q0, q1), q0 * q1)
 }
 
+/// The angle of `q` from the nearest point of the slerp arc from `a` to `b`: a coarse scan of
+/// the arc, then a golden-section search around the best sample (to about 1e-10 in s).
+pub fn distance_to_arc(q: DQuat, a: DQuat, b: DQuat) -> f64 {
+    const COARSE: usize = 64;
+    let d = |s: f64| angle_between(q, slerp(a, b, s));
+    let best = (0..=COARSE)
+        .min_by(|&i, &j| d(i as f64 / COARSE as f64).total_cmp(&d(j as f64 / COARSE as f64)))
+        .unwrap_or(0);
+    let (mut lo, mut hi) = (
+        (best as f64 - 1.0).max(0.0) / COARSE as f64,
+        (best as f64 + 1.0).min(COARSE as f64) / COARSE as f64,
+    );
+    let ratio = (5f64.sqrt() - 1.0) / 2.0;
+    for _ in 0..48 {
+        let m1 = hi - ratio * (hi - lo);
+        let m2 = lo + ratio * (hi - lo);
+        if d(m1) < d(m2) {
+            hi = m2;
+        } else {
+            lo = m1;
+        }
+    }
+    d((lo + hi) / 2.0)
+}
+
+/// Largest angle (radians) between `path(t)` and the nearest point of the slerp arc from `a` to
+/// `b`, over `samples + 1` values of t in [0, 1]: 0 for any path that stays on the great arc,
+/// however it is timed.
+pub fn max_distance_to_arc(path: impl Fn(f64) -> DQuat, a: DQuat, b: DQuat, samples: usize) -> f64 {
+    (0..=samples)
+        .map(|i| distance_to_arc(path(i as f64 / samples as f64), a, b))
+        .fold(0.0, f64::max)
+}
+
+/// Angular speed of `path` along t (radians per unit t), at the midpoints of `steps` equal
+/// steps of [0, 1]: (t, speed) pairs. Constant (the keys' angle) for slerp.
+pub fn angular_speeds(path: impl Fn(f64) -> DQuat, steps: usize) -> Vec<[f64; 2]> {
+    let dt = 1.0 / steps as f64;
+    (0..steps)
+        .map(|i| {
+            let t = i as f64 * dt;
+            [t + dt / 2.0, angle_between(path(t), path(t + dt)) / dt]
+        })
+        .collect()
+}
+
 #[cfg(test)]
 mod tests {
     use super::*;
-    use crate::rotation::quat::slerp;
 
     #[test]
     fn expmap_addition_is_exact_on_one_axis_and_not_across_axes() {
