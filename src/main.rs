@@ -31,6 +31,8 @@ enum Command {
     /// Inverse kinematics: solve one frame toward joint targets (Jacobian DLS/SDLS, Euler or
     /// expmap parameterisations), print residuals, iterations, time and joint positions.
     Ik(cli::ik::Args),
+    /// Every claim of the talk measured on a clip, with a verdict and its thresholds.
+    Claims(cli::claims::Args),
     /// Render the window offscreen to PNG (no display needed), or time its frames.
     Shot(cli::shot::Args),
     /// Benchmarks (the talk's FK table).
@@ -48,6 +50,7 @@ fn main() -> ExitCode {
         Some(Command::Ik(args)) => cli::ik::run(args),
         Some(Command::Bench(cmd)) => cli::bench::run(cmd),
         Some(Command::Shot(args)) => cli::shot::run(args),
+        Some(Command::Claims(args)) => cli::claims::run(args),
         None => cli::no_subcommand(cli.demo, cli.viewer),
     };
     match result {

@@ -398,6 +398,10 @@ fn principal_axes(x: &DMatrix<f64>) -> (DMatrix<f64>, Vec<f64>) {
     (basis, values)
 }
 
+/// The compression demo's default number of principal components, which the PCA claim of
+/// `kaiten claims` also reports.
+pub const DEMO_COMPONENTS: usize = 6;
+
 /// The k values of the demo's rate–distortion plot for frame vectors of length `dims`: dense
 /// at small k, where the curve bends, then sparser, ending at full rank.
 pub fn sweep_components(dims: usize) -> Vec<usize> {

@@ -200,6 +200,17 @@ pub fn add_rotation_noise(skeleton: &Skeleton, clip: &Clip, sigma_deg: f64, seed
     clip_with_rotations(skeleton, clip, &per_joint)
 }
 
+/// The smoothing demo's default noise (degrees), seed and filter, which the smoothing claim of
+/// `kaiten claims` also uses.
+pub const DEMO_NOISE_DEG: f64 = 1.0;
+/// See [`DEMO_NOISE_DEG`].
+pub const DEMO_SEED: u64 = 1;
+/// See [`DEMO_NOISE_DEG`].
+pub const DEMO_FILTER: Filter = Filter {
+    kernel: Kernel::Gaussian,
+    sigma_frames: 4.0,
+};
+
 /// What the smoothing demo shows beside the skeletons (and `kaiten smooth` prints).
 #[derive(Clone, Copy, Debug, PartialEq, serde::Serialize)]
 pub struct SmoothingReadout {

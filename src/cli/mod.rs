@@ -1,6 +1,7 @@
 //! Subcommands of the `kaiten` binary; each file owns one subcommand's arguments and `run`.
 
 pub mod bench;
+pub mod claims;
 pub mod compress;
 pub mod convert;
 pub mod fk;

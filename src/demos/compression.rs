@@ -13,7 +13,9 @@
 
 use super::lineup::{Lineup, WorkingClip, space_color};
 use super::{Demo, Shared, egui_color};
-use crate::anim::compression::{ACL_CMU, Compressed, CompressionReport, Pca, sweep_components};
+use crate::anim::compression::{
+    ACL_CMU, Compressed, CompressionReport, DEMO_COMPONENTS, Pca, sweep_components,
+};
 use crate::anim::curves::{Space, joint_rotations};
 use crate::mocap::Motion;
 use crate::render::{DrawData, Ray};
@@ -41,7 +43,7 @@ pub struct CompressionSettings {
 impl Default for CompressionSettings {
     fn default() -> Self {
         Self {
-            components: 6,
+            components: DEMO_COMPONENTS,
             bits: None,
             quat: false,
         }

@@ -17,7 +17,9 @@
 use super::lineup::{Lineup, WorkingClip, space_color};
 use super::{Demo, Shared, egui_color};
 use crate::anim::curves::{Space, joint_rotations};
-use crate::anim::smoothing::{Filter, Kernel, Smoothed, SmoothingSession};
+use crate::anim::smoothing::{
+    DEMO_FILTER, DEMO_NOISE_DEG, DEMO_SEED, Filter, Kernel, Smoothed, SmoothingSession,
+};
 use crate::mocap::Motion;
 use crate::render::{DrawData, Ray};
 use crate::ui::palette::{EULER_RED, EXPMAP_FILTERED_BLUE, NOISY_AMBER, ORIGINAL_GREY, QUAT_GREEN};
@@ -44,12 +46,9 @@ pub struct SmoothingSettings {
 impl Default for SmoothingSettings {
     fn default() -> Self {
         Self {
-            noise_deg: 1.0,
-            seed: 1,
-            filter: Filter {
-                kernel: Kernel::Gaussian,
-                sigma_frames: 4.0,
-            },
+            noise_deg: DEMO_NOISE_DEG,
+            seed: DEMO_SEED,
+            filter: DEMO_FILTER,
             euler_space: Space::Euler,
             quat: false,
         }

@@ -1,0 +1,595 @@
+//! The claims of the talk's second part (character animation): FK layouts, Jacobian IK,
+//! blending sequences, smoothing, PCA compression, rigid-body dynamics.
+
+use super::text::{self, Text};
+use super::{
+    ClaimRow, Figure, FigureKind, Options, Series, Sweep, Threshold, Verdict, first_crossing, shown,
+};
+use crate::anim::blend_space::{BlendSpace, CYCLE_SAMPLES, PoseBlend, turning_pair};
+use crate::anim::compression::{DEMO_COMPONENTS, Pca, sweep_components};
+use crate::anim::curves::Space;
+use crate::anim::fk::{Layout, Workload};
+use crate::anim::fk_bench::{DEFAULT_FRAMES, DEFAULT_SAMPLES, bench_layouts};
+use crate::anim::ik::{Param, Settings, Solver, gimbal_trap, millimetre, pose_ref};
+use crate::anim::smoothing::{DEMO_FILTER, DEMO_NOISE_DEG, DEMO_SEED, SmoothingSession};
+use crate::mocap::{Motion, procedural};
+use crate::physics::mass::MassProperties;
+use crate::physics::rigid_body::{
+    DENSITY_KG_PER_M3, DT_SECS, Integrator, RigidBody, SpinPreset, orientation_error,
+    step_side_by_side,
+};
+use crate::physics::shapes::TriangleMesh;
+
+/// Vector3 + quaternion is "smaller" when its bytes per pose are below this share of the
+/// matrix's.
+const SMALLER_MAX_RATIO: f64 = 1.0;
+/// "Faster" when the matrix pass takes more than this many times the vector3 + quaternion pass.
+const FASTER_MIN_SPEEDUP: f64 = 1.0;
+/// An IK solve has reached its target within this residual (mm of a 1.7 m person): the
+/// success criterion of kaiten's IK figures.
+const REACHED_MAX_MM: f64 = 1.0;
+/// A blend of sequences breaks when a joint is more than this far from the Karcher mean, and is
+/// sound below the second figure (degrees).
+const BREAKS_MIN_DEG: f64 = 10.0;
+const SOUND_MAX_DEG: f64 = 1.0;
+/// Raw-Euler smoothing has wrap artefacts when its RMS error is at least this many times the
+/// expmap filter's (RMS, not max: a clip's own jumps, such as the T-pose frame the CMU
+/// converter put first, dominate every filter's max error).
+const ARTEFACT_MIN_RATIO: f64 = 5.0;
+/// PCA errors are compared only where one of them is above this (cm): below it both are exact
+/// (the compression demo's plot floor).
+const PCA_FLOOR_CM: f64 = 1e-3;
+/// The rigid-body run: this long, and the thresholds on how far world L turns (degrees).
+const RIGID_SECS: f64 = 10.0;
+const KEPT_MAX_DEG: f64 = 0.01;
+const DRIFTS_MIN_DEG: f64 = 1.0;
+
+/// The rows of the second part, in the talk's order.
+pub fn rows(motion: &Motion, options: &Options) -> Vec<ClaimRow> {
+    vec![
+        fk_bytes(motion),
+        fk_speed(motion, options),
+        ik_trap(motion),
+        sequence_blend(),
+        smoothing(motion, options),
+        pca(motion, options),
+        rigid_body(),
+    ]
+}
+
+fn figure(id: &'static str, name: &'static Text, value: f64, unit: &'static str) -> Figure {
+    Figure {
+        id,
+        name,
+        value,
+        unit,
+        kind: FigureKind::Quantity,
+        count: false,
+    }
+}
+
+/// A count (shown and written as a whole number).
+fn count(id: &'static str, name: &'static Text, n: usize) -> Figure {
+    Figure {
+        count: true,
+        ..figure(id, name, n as f64, "")
+    }
+}
+
+fn kind(kind: FigureKind, figure: Figure) -> Figure {
+    Figure { kind, ..figure }
+}
+
+fn threshold(name: &'static Text, value: f64, unit: &'static str) -> Threshold {
+    Threshold { name, value, unit }
+}
+
+fn pick(ok: bool) -> Verdict {
+    if ok {
+        Verdict::Holds
+    } else {
+        Verdict::DoesNotHold
+    }
+}
+
+/// A row that could not be measured on this data: the claim, the input and the reason.
+fn unmeasured(id: &'static str, claim: &'static Text, input: String, error: String) -> ClaimRow {
+    ClaimRow {
+        id,
+        claim,
+        input,
+        figures: Vec::new(),
+        thresholds: Vec::new(),
+        verdict: Verdict::Conditional,
+        why: text::NOT_MEASURED.fill(&[("error", error)]),
+        sweep: None,
+    }
+}
+
+fn fk_bytes(motion: &Motion) -> ClaimRow {
+    let joints = motion.skeleton.joint_count();
+    let bytes = |l: Layout| (l.bytes_per_joint() * joints) as f64;
+    let (mat4, vq, soa) = (
+        bytes(Layout::Mat4),
+        bytes(Layout::VecQuat),
+        bytes(Layout::Soa),
+    );
+    let holds = vq < SMALLER_MAX_RATIO * mat4;
+    let values = [("vq", shown(vq)), ("mat4", shown(mat4))];
+    ClaimRow {
+        id: "fk-pose-bytes",
+        claim: &text::FK_BYTES_CLAIM,
+        input: text::FK_INPUT.fill(&[("joints", joints.to_string())]),
+        figures: vec![
+            figure("mat4-bytes", &text::MAT4_BYTES, mat4, "B"),
+            figure("vec-quat-bytes", &text::VEC_QUAT_BYTES, vq, "B"),
+            figure("soa-bytes", &text::SOA_BYTES, soa, "B"),
+        ],
+        thresholds: vec![threshold(&text::SMALLER_BELOW, SMALLER_MAX_RATIO, "")],
+        verdict: pick(holds),
+        why: if holds {
+            text::FK_BYTES_WHY_HOLDS.fill(&values)
+        } else {
+            text::FK_BYTES_WHY_NOT.fill(&values)
+        },
+        sweep: None,
+    }
+}
+
+fn fk_speed(motion: &Motion, options: &Options) -> ClaimRow {
+    let profile = if cfg!(debug_assertions) {
+        "debug"
+    } else {
+        "release"
+    };
+    let input = text::FK_SPEED_INPUT.fill(&[
+        ("frames", DEFAULT_FRAMES.to_string()),
+        ("samples", DEFAULT_SAMPLES.to_string()),
+        ("profile", profile.to_string()),
+    ]);
+    let row = ClaimRow {
+        id: "fk-speed",
+        claim: &text::FK_SPEED_CLAIM,
+        input,
+        figures: Vec::new(),
+        thresholds: vec![threshold(&text::FASTER_ABOVE, FASTER_MIN_SPEEDUP, "")],
+        verdict: Verdict::Conditional,
+        why: text::FK_SPEED_WHY_UNTIMED.fill(&[]),
+        sweep: None,
+    };
+    if !options.timings {
+        return row;
+    }
+    let work = Workload::new(&motion.skeleton, &motion.clip, 0, DEFAULT_FRAMES);
+    let report = bench_layouts(&work, DEFAULT_SAMPLES);
+    let [mat4, vq, soa] = [0, 1, 2].map(|i| &report.layouts[i]);
+    let timing = |id, name, value| kind(FigureKind::Timing, figure(id, name, value, "µs"));
+    let speedup = vq.speedup_vs_mat4;
+    let values = [
+        ("speedup", shown(speedup)),
+        ("soa", shown(soa.speedup_vs_mat4)),
+    ];
+    let (verdict, why) = if report.profile == "debug" {
+        (Verdict::Conditional, text::FK_SPEED_WHY_DEBUG.fill(&[]))
+    } else if speedup > FASTER_MIN_SPEEDUP {
+        (Verdict::Holds, text::FK_SPEED_WHY_HOLDS.fill(&values))
+    } else {
+        (Verdict::DoesNotHold, text::FK_SPEED_WHY_NOT.fill(&values))
+    };
+    ClaimRow {
+        figures: vec![
+            timing("mat4-us", &text::MAT4_US, mat4.median_us),
+            timing("vec-quat-us", &text::VEC_QUAT_US, vq.median_us),
+            timing("soa-us", &text::SOA_US, soa.median_us),
+            kind(
+                FigureKind::Timing,
+                figure("vec-quat-speedup", &text::VEC_QUAT_SPEEDUP, speedup, "×"),
+            ),
+        ],
+        verdict,
+        why,
+        ..row
+    }
+}
+
+fn ik_trap(motion: &Motion) -> ClaimRow {
+    let builtin;
+    let (skeleton, skeleton_name) = match gimbal_trap(&motion.skeleton) {
+        Some(_) => (&motion.skeleton, text::IK_SKELETON_CLIP.en),
+        None => {
+            builtin = procedural::cmu_skeleton();
+            (&builtin, text::BUILTIN_SKELETON.en)
+        }
+    };
+    let input = text::IK_INPUT.fill(&[("skeleton", skeleton_name.to_string())]);
+    let Some(trap) = gimbal_trap(skeleton) else {
+        return unmeasured(
+            "ik-gimbal-trap",
+            &text::IK_CLAIM,
+            input,
+            "no gimbal trap".into(),
+        );
+    };
+    let mm = millimetre(skeleton);
+    let solve = |param| {
+        Solver::new(
+            skeleton,
+            trap.chain.clone(),
+            Settings::for_skeleton(skeleton, param),
+        )
+        .and_then(|s| s.solve(pose_ref(&trap.start), &[trap.effector]))
+        .map(|sol| (sol.max_residual() / mm, sol.iterations))
+    };
+    let (euler, expmap) = match (solve(Param::Euler), solve(Param::ExpMap)) {
+        (Ok(e), Ok(x)) => (e, x),
+        (Err(e), _) | (_, Err(e)) => {
+            return unmeasured("ik-gimbal-trap", &text::IK_CLAIM, input, e.to_string());
+        }
+    };
+    let holds = euler.0 > REACHED_MAX_MM && expmap.0 <= REACHED_MAX_MM;
+    let values = [
+        ("euler", shown(euler.0)),
+        ("expmap", shown(expmap.0)),
+        ("iterations", expmap.1.to_string()),
+    ];
+    ClaimRow {
+        id: "ik-gimbal-trap",
+        claim: &text::IK_CLAIM,
+        input,
+        figures: vec![
+            figure("euler-residual", &text::IK_EULER_RESIDUAL, euler.0, "mm"),
+            count("euler-iterations", &text::IK_EULER_ITERATIONS, euler.1),
+            figure("expmap-residual", &text::IK_EXPMAP_RESIDUAL, expmap.0, "mm"),
+            count("expmap-iterations", &text::IK_EXPMAP_ITERATIONS, expmap.1),
+        ],
+        thresholds: vec![threshold(&text::CONVERGED_BELOW, REACHED_MAX_MM, "mm")],
+        verdict: pick(holds),
+        why: if holds {
+            text::IK_WHY_HOLDS.fill(&values)
+        } else {
+            text::IK_WHY_NOT.fill(&values)
+        },
+        sweep: None,
+    }
+}
+
+/// The weights of the turning pair the sequence claim blends at.
+pub const SEQUENCE_WEIGHTS: [f64; 2] = [0.5, 0.5];
+
+fn sequence_blend() -> ClaimRow {
+    let input = text::SEQUENCE_INPUT.fill(&[("samples", CYCLE_SAMPLES.to_string())]);
+    let space = turning_pair()
+        .map_err(|e| e.to_string())
+        .and_then(|pair| BlendSpace::new(pair).map_err(|e| e.to_string()));
+    let space = match space {
+        Ok(s) => s,
+        Err(e) => return unmeasured("blend-raw-euler", &text::SEQUENCE_CLAIM, input, e),
+    };
+    let deviations = space.cycle_max_deviations(&SEQUENCE_WEIGHTS, CYCLE_SAMPLES);
+    let of = |m: PoseBlend| {
+        deviations
+            .iter()
+            .find(|d| d.method == m)
+            .map_or(f64::NAN, |d| d.max_deg)
+    };
+    let (naive, log, nlerp) = (
+        of(PoseBlend::NaiveEuler),
+        of(PoseBlend::LogSpace),
+        of(PoseBlend::Nlerp),
+    );
+    let holds = naive > BREAKS_MIN_DEG && log < SOUND_MAX_DEG;
+    let values = [("naive", shown(naive)), ("log", shown(log))];
+    ClaimRow {
+        id: "blend-raw-euler",
+        claim: &text::SEQUENCE_CLAIM,
+        input,
+        figures: vec![
+            figure("naive-euler-max", &text::NAIVE_EULER_MAX, naive, "°"),
+            figure("quat-expmap-max", &text::LOG_SPACE_MAX, log, "°"),
+            figure("nlerp-max", &text::NLERP_MAX, nlerp, "°"),
+        ],
+        thresholds: vec![
+            threshold(&text::BREAKS_ABOVE, BREAKS_MIN_DEG, "°"),
+            threshold(&text::SOUND_BELOW, SOUND_MAX_DEG, "°"),
+        ],
+        verdict: pick(holds),
+        why: if holds {
+            text::SEQUENCE_WHY_HOLDS.fill(&values)
+        } else {
+            text::SEQUENCE_WHY_NOT.fill(&values)
+        },
+        sweep: None,
+    }
+}
+
+fn smoothing(motion: &Motion, options: &Options) -> ClaimRow {
+    let session = SmoothingSession::new(
+        &motion.skeleton,
+        &motion.clip,
+        DEMO_NOISE_DEG,
+        DEMO_SEED,
+        options.cm_per_unit,
+    );
+    let run = |space| session.run(space, DEMO_FILTER).readout.error;
+    let (raw, unwrapped, expmap) = (
+        run(Space::Euler),
+        run(Space::EulerUnwrapped),
+        run(Space::Expmap),
+    );
+    let ratio = raw.rms_cm / expmap.rms_cm;
+    let holds = ratio >= ARTEFACT_MIN_RATIO;
+    let values = [
+        ("raw", shown(raw.rms_cm)),
+        ("expmap", shown(expmap.rms_cm)),
+        ("ratio", shown(ratio)),
+    ];
+    let order = |f| kind(FigureKind::ChannelOrder, f);
+    ClaimRow {
+        id: "smoothing-wraps",
+        claim: &text::SMOOTHING_CLAIM,
+        input: text::SMOOTHING_INPUT.fill(&[
+            ("noise", shown(DEMO_NOISE_DEG)),
+            ("seed", DEMO_SEED.to_string()),
+            ("sigma", shown(DEMO_FILTER.sigma_frames)),
+        ]),
+        figures: vec![
+            order(figure("euler-max", &text::RAW_EULER_MAX, raw.max_cm, "cm")),
+            order(figure("euler-rms", &text::RAW_EULER_RMS, raw.rms_cm, "cm")),
+            order(figure(
+                "euler-unwrapped-max",
+                &text::UNWRAPPED_EULER_MAX,
+                unwrapped.max_cm,
+                "cm",
+            )),
+            figure("expmap-max", &text::EXPMAP_FILTER_MAX, expmap.max_cm, "cm"),
+            figure("expmap-rms", &text::EXPMAP_FILTER_RMS, expmap.rms_cm, "cm"),
+        ],
+        thresholds: vec![threshold(
+            &text::ARTEFACT_RATIO_ABOVE,
+            ARTEFACT_MIN_RATIO,
+            "",
+        )],
+        verdict: if holds {
+            Verdict::Holds
+        } else {
+            Verdict::Conditional
+        },
+        why: if holds {
+            text::SMOOTHING_WHY_HOLDS.fill(&values)
+        } else {
+            text::SMOOTHING_WHY_CONDITIONAL.fill(&values)
+        },
+        sweep: None,
+    }
+}
+
+fn pca(motion: &Motion, options: &Options) -> ClaimRow {
+    let fit = |space| Pca::fit(&motion.skeleton, &motion.clip, space, options.cm_per_unit);
+    let (euler, expmap, quat) = match (
+        fit(Space::EulerUnwrapped),
+        fit(Space::Expmap),
+        fit(Space::Quat),
+    ) {
+        (Ok(e), Ok(x), Ok(q)) => (e, x, q),
+        (Err(e), _, _) | (_, Err(e), _) | (_, _, Err(e)) => {
+            let input =
+                text::PCA_INPUT.fill(&[("dims", "?".into()), ("k", DEMO_COMPONENTS.to_string())]);
+            return unmeasured(
+                "pca-expmap-vs-euler",
+                &text::PCA_CLAIM,
+                input,
+                e.to_string(),
+            );
+        }
+    };
+    let dims = euler.dims();
+    let ks = sweep_components(dims);
+    let curve = |pca: &Pca, ks: &[usize]| -> Vec<[f64; 2]> {
+        pca.sweep(ks, None)
+            .unwrap_or_default()
+            .iter()
+            .map(|r| [r.components as f64, r.joint_error.rms_cm])
+            .collect()
+    };
+    let (euler_curve, expmap_curve) = (curve(&euler, &ks), curve(&expmap, &ks));
+    let quat_curve = curve(&quat, &sweep_components(quat.dims()));
+    let compared: Vec<(f64, f64, f64)> = euler_curve
+        .iter()
+        .zip(&expmap_curve)
+        .filter(|(e, x)| e[1].max(x[1]) > PCA_FLOOR_CM)
+        .map(|(e, x)| (e[0], e[1], x[1]))
+        .collect();
+    let euler_ks: Vec<String> = compared
+        .iter()
+        .filter(|(_, e, x)| e < x)
+        .map(|(k, _, _)| (*k as usize).to_string())
+        .collect();
+    let expmap_wins = compared.iter().filter(|(_, e, x)| x < e).count();
+    let verdict = match (euler_ks.is_empty(), expmap_wins > 0) {
+        (true, true) => Verdict::Holds,
+        (false, true) => Verdict::Conditional,
+        (_, false) => Verdict::DoesNotHold,
+    };
+    let k = DEMO_COMPONENTS.min(dims);
+    let at = |pca: &Pca| pca.report(k, None).ok();
+    let (e_k, x_k) = (at(&euler), at(&expmap));
+    let pick_stat =
+        |r: &Option<crate::anim::compression::CompressionReport>,
+         f: fn(&crate::anim::compression::CompressionReport) -> f64| {
+            r.as_ref().map_or(f64::NAN, f)
+        };
+    let order = |f| kind(FigureKind::ChannelOrder, f);
+    let values = [
+        (
+            "wins",
+            if verdict == Verdict::DoesNotHold {
+                euler_ks.len()
+            } else {
+                expmap_wins
+            }
+            .to_string(),
+        ),
+        ("euler_ks", euler_ks.join(", ")),
+    ];
+    let crossover = first_crossing(&expmap_curve, &euler_curve, 0.0);
+    ClaimRow {
+        id: "pca-expmap-vs-euler",
+        claim: &text::PCA_CLAIM,
+        input: text::PCA_INPUT.fill(&[("dims", dims.to_string()), ("k", k.to_string())]),
+        figures: vec![
+            order(figure(
+                "euler-vertex-p99",
+                &text::PCA_EULER_P99,
+                pick_stat(&e_k, |r| r.vertex_error.p99_cm),
+                "cm",
+            )),
+            figure(
+                "expmap-vertex-p99",
+                &text::PCA_EXPMAP_P99,
+                pick_stat(&x_k, |r| r.vertex_error.p99_cm),
+                "cm",
+            ),
+            order(figure(
+                "euler-joint-rms",
+                &text::PCA_EULER_RMS,
+                pick_stat(&e_k, |r| r.joint_error.rms_cm),
+                "cm",
+            )),
+            figure(
+                "expmap-joint-rms",
+                &text::PCA_EXPMAP_RMS,
+                pick_stat(&x_k, |r| r.joint_error.rms_cm),
+                "cm",
+            ),
+            order(count("expmap-wins", &text::PCA_EXPMAP_WINS, expmap_wins)),
+            order(count("euler-wins", &text::PCA_EULER_WINS, euler_ks.len())),
+        ],
+        thresholds: vec![threshold(&text::COMPARED_ABOVE, PCA_FLOOR_CM, "cm")],
+        verdict,
+        why: match verdict {
+            Verdict::Holds => text::PCA_WHY_HOLDS.fill(&values),
+            Verdict::Conditional => text::PCA_WHY_CONDITIONAL.fill(&values),
+            Verdict::DoesNotHold => text::PCA_WHY_NOT.fill(&values),
+        },
+        sweep: Some(Sweep {
+            x: &text::PCA_SWEEP_X,
+            x_unit: "",
+            y_unit: "cm",
+            series: vec![
+                Series {
+                    name: &text::PCA_SWEEP_EULER,
+                    points: euler_curve,
+                },
+                Series {
+                    name: &text::PCA_SWEEP_EXPMAP,
+                    points: expmap_curve,
+                },
+                Series {
+                    name: &text::PCA_SWEEP_QUAT,
+                    points: quat_curve,
+                },
+            ],
+            crossover,
+        }),
+    }
+}
+
+/// Index in [`Integrator::ALL`] of `integrator`.
+fn slot(integrator: Integrator) -> usize {
+    Integrator::ALL
+        .iter()
+        .position(|&i| i == integrator)
+        .unwrap_or(0)
+}
+
+fn rigid_body() -> ClaimRow {
+    let input = text::RIGID_INPUT.fill(&[("secs", shown(RIGID_SECS))]);
+    let mut mesh = TriangleMesh::t_handle();
+    mesh.close_holes();
+    let mass = match MassProperties::from_mesh(&mesh.positions, &mesh.triangles, DENSITY_KG_PER_M3)
+    {
+        Ok(m) => m,
+        Err(e) => {
+            return unmeasured(
+                "rigid-body-momentum",
+                &text::RIGID_CLAIM,
+                input,
+                e.to_string(),
+            );
+        }
+    };
+    let preset = SpinPreset::GimbalLock;
+    let start = preset.start_orientation(mass.principal_axes, mass.principal_moments);
+    let body = RigidBody::new(mass.principal_moments, start, preset.omega_in_body());
+    let (mut bodies, mut reference) = ([body; 5], body);
+    let l0 = body.angular_momentum_in_world();
+    let mut turned = [0.0f64; 5];
+    for _ in 0..(RIGID_SECS / DT_SECS).round() as usize {
+        step_side_by_side(&mut bodies, &mut reference);
+        for (t, b) in turned.iter_mut().zip(&bodies) {
+            *t = t.max(b.angular_momentum_in_world().angle_between(l0).to_degrees());
+        }
+    }
+    let error = |i: Integrator| {
+        orientation_error(bodies[slot(i)].world_from_body, reference.world_from_body).to_degrees()
+    };
+    let lie = turned[slot(Integrator::LieSplitting)];
+    let explicit = turned[slot(Integrator::ExplicitEuler)];
+    let rates = turned[slot(Integrator::EulerAngleRates)];
+    let verdict = match (
+        lie <= KEPT_MAX_DEG && rates > DRIFTS_MIN_DEG,
+        explicit <= KEPT_MAX_DEG,
+    ) {
+        (true, true) => Verdict::Holds,
+        (true, false) => Verdict::Conditional,
+        (false, _) => Verdict::DoesNotHold,
+    };
+    let values = [
+        ("lie", shown(lie)),
+        ("explicit", shown(explicit)),
+        ("rates", shown(rates)),
+    ];
+    ClaimRow {
+        id: "rigid-body-momentum",
+        claim: &text::RIGID_CLAIM,
+        input,
+        figures: vec![
+            figure("lie-splitting-l-turn", &text::LIE_L_DRIFT, lie, "°"),
+            figure(
+                "explicit-euler-l-turn",
+                &text::EXPLICIT_L_DRIFT,
+                explicit,
+                "°",
+            ),
+            figure(
+                "euler-angle-rates-l-turn",
+                &text::EULER_RATES_L_DRIFT,
+                rates,
+                "°",
+            ),
+            figure(
+                "lie-splitting-orientation-error",
+                &text::LIE_ORIENTATION_ERROR,
+                error(Integrator::LieSplitting),
+                "°",
+            ),
+            figure(
+                "euler-angle-rates-orientation-error",
+                &text::EULER_RATES_ORIENTATION_ERROR,
+                error(Integrator::EulerAngleRates),
+                "°",
+            ),
+        ],
+        thresholds: vec![
+            threshold(&text::KEPT_BELOW, KEPT_MAX_DEG, "°"),
+            threshold(&text::DRIFTS_ABOVE, DRIFTS_MIN_DEG, "°"),
+        ],
+        verdict,
+        why: match verdict {
+            Verdict::Holds => text::RIGID_WHY_HOLDS.fill(&values),
+            Verdict::Conditional => text::RIGID_WHY_CONDITIONAL.fill(&values),
+            Verdict::DoesNotHold => text::RIGID_WHY_NOT.fill(&values),
+        },
+        sweep: None,
+    }
+}

@@ -1,0 +1,270 @@
+//! Claims, checked: every claim of the talk measured on a clip, with a verdict.
+//!
+//! [`check`] returns one [`ClaimRow`] per claim (the talk's statement, the figures measured, the
+//! thresholds the verdict is read against, the verdict and one line saying why or when), in the
+//! talk's order. `kaiten claims` prints them, the `claims` screen shows them live.
+//!
+//! Every figure comes from the library function the matching demo calls (composition error,
+//! slerp and the other interpolations, the averages of [`crate::rotation::average`], the FK
+//! layouts, the IK solver, the blend space, the smoothing session, PCA, the rigid-body
+//! integrators); nothing is computed a second way here. Rows about the talk's fixed examples
+//! measure the demos' own inputs (the composition pair, the interpolation keys, the averaging
+//! presets, the turning pair, the gimbal trap, the spin presets); rows about animation data
+//! measure the clip. Deterministic except the figures of kind [`FigureKind::Timing`].
+//!
+//! Some figures depend on the Euler channel order the clip is stored in (raw or unwrapped
+//! Euler curves are coordinates in that order): they are marked [`FigureKind::ChannelOrder`],
+//! and only the others are promised to survive rewriting the clip in another order.
+//!
+//! Deviation from the original layout (docs/architecture.md): not planned. It sits between the
+//! demos and the algorithms (`demos → claims → anim, physics, rotation`) because a claim spans
+//! several of them and the `claims` screen and the CLI must show the same rows. Its words are
+//! in [`text`], with their Japanese, so that the string table can take them over.
+
+mod animation;
+mod representations;
+pub mod text;
+
+pub use animation::SEQUENCE_WEIGHTS;
+
+use crate::mocap::Motion;
+use serde::Serialize;
+use serde_json::json;
+use text::Text;
+
+/// A verdict on a claim, on the data at hand.
+#[derive(Clone, Copy, Debug, PartialEq, Eq, Serialize)]
+#[serde(rename_all = "kebab-case")]
+pub enum Verdict {
+    /// The figures are on the claim's side of every threshold.
+    Holds,
+    /// It holds only under a condition the `why` line states (a spread, a k, a clip).
+    Conditional,
+    /// The figures are on the other side.
+    DoesNotHold,
+}
+
+impl Verdict {
+    /// `holds`, `conditional` or `does-not-hold`, as in JSON.
+    pub fn id(self) -> &'static str {
+        match self {
+            Verdict::Holds => "holds",
+            Verdict::Conditional => "conditional",
+            Verdict::DoesNotHold => "does-not-hold",
+        }
+    }
+
+    /// The verdict in words.
+    pub fn text(self) -> &'static Text {
+        match self {
+            Verdict::Holds => &text::HOLDS,
+            Verdict::Conditional => &text::CONDITIONAL,
+            Verdict::DoesNotHold => &text::DOES_NOT_HOLD,
+        }
+    }
+}
+
+/// What kind of number a figure is.
+#[derive(Clone, Copy, Debug, PartialEq, Eq)]
+pub enum FigureKind {
+    /// Deterministic and independent of how the clip's channels are stored.
+    Quantity,
+    /// Deterministic, but a coordinate of the clip's own Euler channel order (raw or unwrapped
+    /// Euler curves): rewriting the clip in another order changes it.
+    ChannelOrder,
+    /// A wall-clock measurement: differs run to run and machine to machine.
+    Timing,
+}
+
+impl FigureKind {
+    /// `quantity`, `channel-order` or `timing`, as in JSON.
+    pub fn id(self) -> &'static str {
+        match self {
+            FigureKind::Quantity => "quantity",
+            FigureKind::ChannelOrder => "channel-order",
+            FigureKind::Timing => "timing",
+        }
+    }
+}
+
+/// One measured figure of a row.
+#[derive(Clone, Debug, PartialEq)]
+pub struct Figure {
+    /// Stable kebab-case id within the row (the screen's readout is `ROW-FIGURE`).
+    pub id: &'static str,
+    /// What it is.
+    pub name: &'static Text,
+    /// The value.
+    pub value: f64,
+    /// Its unit ("" for a plain number).
+    pub unit: &'static str,
+    /// Deterministic or a timing, and whether it depends on the channel order.
+    pub kind: FigureKind,
+    /// A whole number (a count of joints, iterations, values of k).
+    pub count: bool,
+}
+
+impl Figure {
+    /// The value as a person reads it, with its unit (the readouts' display rule).
+    pub fn display(&self) -> String {
+        if self.count {
+            crate::ui::Value::Count(self.value as u64).display()
+        } else {
+            crate::ui::Value::Quantity {
+                value: self.value,
+                unit: self.unit,
+            }
+            .display()
+        }
+    }
+}
+
+/// A threshold a verdict is read against, stated in the output.
+#[derive(Clone, Debug, PartialEq)]
+pub struct Threshold {
+    /// What crosses it, and which way.
+    pub name: &'static Text,
+    /// The value.
+    pub value: f64,
+    /// Its unit.
+    pub unit: &'static str,
+}
+
+/// One curve of a sweep.
+#[derive(Clone, Debug, PartialEq)]
+pub struct Series {
+    /// What it measures.
+    pub name: &'static Text,
+    /// (x, y) points.
+    pub points: Vec<[f64; 2]>,
+}
+
+/// A claim's figure measured over a range of its condition.
+#[derive(Clone, Debug, PartialEq)]
+pub struct Sweep {
+    /// What varies.
+    pub x: &'static Text,
+    /// Its unit.
+    pub x_unit: &'static str,
+    /// The unit of every series' y.
+    pub y_unit: &'static str,
+    /// The curves.
+    pub series: Vec<Series>,
+    /// Where the claim's figure crosses the other (the x of the first crossing), if it does.
+    pub crossover: Option<f64>,
+}
+
+/// One claim of the talk, measured.
+#[derive(Clone, Debug, PartialEq)]
+pub struct ClaimRow {
+    /// Stable kebab-case id.
+    pub id: &'static str,
+    /// The claim as the talk states it.
+    pub claim: &'static Text,
+    /// What was measured (this clip, or a demo's fixed example).
+    pub input: String,
+    /// The figures, with units.
+    pub figures: Vec<Figure>,
+    /// The thresholds the verdict reads them against.
+    pub thresholds: Vec<Threshold>,
+    /// The verdict.
+    pub verdict: Verdict,
+    /// One line: why, or when.
+    pub why: String,
+    /// The claim's condition swept, where it has one.
+    pub sweep: Option<Sweep>,
+}
+
+impl ClaimRow {
+    /// The value of figure `id`; the error lists the figures there are (what a test prints).
+    pub fn figure(&self, id: &str) -> Result<f64, String> {
+        self.figures
+            .iter()
+            .find(|f| f.id == id)
+            .map(|f| f.value)
+            .ok_or_else(|| {
+                let ids: Vec<&str> = self.figures.iter().map(|f| f.id).collect();
+                format!("claim {:?} has no figure {id:?}; it has {ids:?}", self.id)
+            })
+    }
+
+    /// The value of threshold number `index` (in the order of [`ClaimRow::thresholds`]).
+    pub fn threshold(&self, index: usize) -> f64 {
+        self.thresholds[index].value
+    }
+
+    /// The JSON object of `kaiten claims --json`.
+    pub fn to_json(&self) -> serde_json::Value {
+        let figures: Vec<_> = self
+            .figures
+            .iter()
+            .map(|f| {
+                let value = if f.count {
+                    json!(f.value as u64)
+                } else {
+                    json!(f.value)
+                };
+                json!({"id": f.id, "name": f.name.en, "value": value, "unit": f.unit, "kind": f.kind.id()})
+            })
+            .collect();
+        let thresholds: Vec<_> = self
+            .thresholds
+            .iter()
+            .map(|t| json!({"name": t.name.en, "value": t.value, "unit": t.unit}))
+            .collect();
+        let sweep = self.sweep.as_ref().map(|s| {
+            json!({
+                "x": s.x.en,
+                "x_unit": s.x_unit,
+                "y_unit": s.y_unit,
+                "crossover": s.crossover,
+                "series": s.series.iter().map(|c| json!({"name": c.name.en, "points": c.points})).collect::<Vec<_>>(),
+            })
+        });
+        json!({
+            "id": self.id,
+            "claim": self.claim.en,
+            "input": self.input,
+            "figures": figures,
+            "thresholds": thresholds,
+            "verdict": self.verdict.id(),
+            "why": self.why,
+            "sweep": sweep,
+        })
+    }
+}
+
+/// What the checks need besides the clip.
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub struct Options {
+    /// Centimetres per file length unit, for the figures in cm (see [`crate::anim::measure`]).
+    pub cm_per_unit: f64,
+    /// Run the FK timing (wall clock); off, the speed row says it was not timed.
+    pub timings: bool,
+}
+
+/// Every claim of the talk measured on `motion`, in the talk's order.
+pub fn check(motion: &Motion, options: &Options) -> Vec<ClaimRow> {
+    let mut rows = representations::rows(motion);
+    rows.extend(animation::rows(motion, options));
+    rows
+}
+
+/// The first x at which `a` rises more than `margin` above `b` (linear between samples): where
+/// the claim's figure `a` stops being the better one. Both series sample the same x values.
+fn first_crossing(a: &[[f64; 2]], b: &[[f64; 2]], margin: f64) -> Option<f64> {
+    let gap: Vec<(f64, f64)> = a
+        .iter()
+        .zip(b)
+        .map(|(p, q)| (p[0], p[1] - q[1] - margin))
+        .collect();
+    gap.windows(2).find_map(|w| {
+        let ((x0, d0), (x1, d1)) = (w[0], w[1]);
+        (d0 <= 0.0 && d1 > 0.0).then(|| x0 + (x1 - x0) * (-d0) / (d1 - d0))
+    })
+}
+
+/// `value` with the display rule of the readouts (four significant digits, never "-0").
+fn shown(value: f64) -> String {
+    crate::ui::readouts::format_number(value)
+}

@@ -1,0 +1,656 @@
+//! The claims of the talk's first part (representations): composition, the expmap-addition
+//! error, interpolation, blending N orientations, gimbal lock.
+
+use super::text::{self, Text};
+use super::{
+    ClaimRow, Figure, FigureKind, Series, Sweep, Threshold, Verdict, first_crossing, shown,
+};
+use crate::anim::curves::joint_rotations;
+use crate::anim::ik::left_jacobian;
+use crate::mocap::{Channel, Motion};
+use crate::rotation::average::{
+    AverageError, PRESETS, karcher_mean, log_space_mean, markley_mean, weighted_nlerp,
+};
+use crate::rotation::euler::LOCK_WARN_DEG;
+use crate::rotation::interpolate::{
+    angular_speeds, euler_keys, expmap_add, expmap_add_error, lerp_euler, lerp_expmap,
+    max_distance_to_arc,
+};
+use crate::rotation::quat::{LogQuat, angle_between, nlerp, slerp};
+use crate::rotation::{Axis, AxisAngle, EulerConvention, RotVec};
+use glam::{DMat3, DQuat, DVec3};
+use std::f64::consts::FRAC_PI_2;
+
+/// The composition demo's pair: this many degrees about X, then about Y.
+const COMPOSITION_ANGLE_DEG: f64 = 75.0;
+/// Order matters when the two orders differ by more than this (degrees).
+const ORDER_GAP_MIN_DEG: f64 = 1e-6;
+/// Order-free when the two orders differ by at most this (degrees): round-off.
+const ORDER_FREE_MAX_DEG: f64 = 1e-9;
+/// Points of the expmap-addition sweep over 0°–180° (the composition demo's plot).
+const ADD_SWEEP_SAMPLES: usize = 90;
+/// The error "vanishes" at 0° when it is at most this (degrees).
+const VANISH_MAX_DEG: f64 = 1e-9;
+/// The interpolation demo's keys, intrinsic XYZ degrees, and its convention.
+const INTERPOLATION_KEYS_XYZ_DEG: [[f64; 3]; 2] = [[-30.0, 40.0, 10.0], [140.0, 0.0, -140.0]];
+const XYZ: EulerConvention = EulerConvention::intrinsic([Axis::X, Axis::Y, Axis::Z]);
+/// Steps of the speed measurement (the interpolation demo's speed plot).
+const SPEED_STEPS: usize = 96;
+/// Samples of t where the distance from the arc is measured on the demo's keys (the
+/// interpolation demo's readouts) and between two keys of the clip.
+const ARC_SAMPLES: usize = 64;
+const CLIP_ARC_SAMPLES: usize = 4;
+/// Keys this far apart on the clip (seconds): an animator's key every quarter second.
+const CLIP_KEY_SECS: f64 = 0.25;
+/// Constant speed: (max − min) / mean of the speeds at most this (percent).
+const CONSTANT_SPEED_MAX_PCT: f64 = 1e-6;
+/// A path leaves the arc when it is farther than this from it (degrees).
+const OFF_ARC_MIN_DEG: f64 = 0.01;
+/// Two blend errors within this (degrees) are a tie.
+const BLEND_TIE_DEG: f64 = 1e-9;
+/// Steps of the spread sweep of the widely spread preset.
+const SPREAD_SWEEP_STEPS: usize = 40;
+/// Frames of the clip blended per joint, as fractions of its length.
+const CLIP_BLEND_FRACTIONS: [f64; 4] = [0.0, 0.25, 0.5, 0.75];
+/// At gimbal lock the first and third turning axes are at most this far apart (degrees): the
+/// finite-difference axes agree to about 1e-5°.
+const LOCKED_MAX_DEG: f64 = 1e-3;
+/// Expmap keeps full rank when the smallest singular value of its rate map is at least this.
+const FULL_RANK_MIN_SIGMA: f64 = 0.1;
+
+/// The rows of the first part, in the talk's order.
+pub fn rows(motion: &Motion) -> Vec<ClaimRow> {
+    vec![
+        composition(),
+        expmap_addition(),
+        slerp_speed(),
+        euler_arc(motion),
+        blend(motion, RoughBlend::Matrix),
+        blend(motion, RoughBlend::Quaternion),
+        blend(motion, RoughBlend::ExpmapAboutIdentity),
+        gimbal_lock(motion),
+    ]
+}
+
+/// A figure of a row.
+fn figure(id: &'static str, name: &'static Text, value: f64, unit: &'static str) -> Figure {
+    Figure {
+        id,
+        name,
+        value,
+        unit,
+        kind: FigureKind::Quantity,
+        count: false,
+    }
+}
+
+/// A count (shown and written as a whole number).
+fn count(id: &'static str, name: &'static Text, n: usize) -> Figure {
+    Figure {
+        count: true,
+        ..figure(id, name, n as f64, "")
+    }
+}
+
+/// A figure that depends on the clip's Euler channel order.
+fn order_figure(id: &'static str, name: &'static Text, value: f64, unit: &'static str) -> Figure {
+    Figure {
+        kind: FigureKind::ChannelOrder,
+        ..figure(id, name, value, unit)
+    }
+}
+
+fn threshold(name: &'static Text, value: f64, unit: &'static str) -> Threshold {
+    Threshold { name, value, unit }
+}
+
+/// `angle_deg` about `axis`, built as the composition demo builds its rotations.
+fn about(axis: DVec3, angle_deg: f64) -> DQuat {
+    AxisAngle::from_deg(axis, angle_deg)
+        .map(AxisAngle::to_quat)
+        .unwrap_or(DQuat::IDENTITY)
+}
+
+fn composition() -> ClaimRow {
+    let q0 = about(DVec3::X, COMPOSITION_ANGLE_DEG);
+    let q1 = about(DVec3::Y, COMPOSITION_ANGLE_DEG);
+    let (m0, m1) = (DMat3::from_quat(q0), DMat3::from_quat(q1));
+    let matrix_gap =
+        angle_between(DQuat::from_mat3(&(m0 * m1)), DQuat::from_mat3(&(m1 * m0))).to_degrees();
+    let quat_gap = angle_between(q0 * q1, q1 * q0).to_degrees();
+    let sum_gap = angle_between(expmap_add(q0, q1), expmap_add(q1, q0)).to_degrees();
+    let holds = matrix_gap > ORDER_GAP_MIN_DEG
+        && quat_gap > ORDER_GAP_MIN_DEG
+        && sum_gap <= ORDER_FREE_MAX_DEG;
+    let values = [("gap", shown(quat_gap)), ("sum_gap", shown(sum_gap))];
+    ClaimRow {
+        id: "composition-order",
+        claim: &text::COMPOSITION_CLAIM,
+        input: text::COMPOSITION_INPUT.fill(&[]),
+        figures: vec![
+            figure("matrix-order-gap", &text::MATRIX_ORDER_GAP, matrix_gap, "°"),
+            figure("quat-order-gap", &text::QUAT_ORDER_GAP, quat_gap, "°"),
+            figure("sum-order-gap", &text::SUM_ORDER_GAP, sum_gap, "°"),
+        ],
+        thresholds: vec![
+            threshold(&text::ORDER_MATTERS_ABOVE, ORDER_GAP_MIN_DEG, "°"),
+            threshold(&text::ORDER_FREE_BELOW, ORDER_FREE_MAX_DEG, "°"),
+        ],
+        verdict: if holds {
+            Verdict::Holds
+        } else {
+            Verdict::DoesNotHold
+        },
+        why: if holds {
+            text::COMPOSITION_WHY_HOLDS.fill(&values)
+        } else {
+            text::COMPOSITION_WHY_NOT.fill(&values)
+        },
+        sweep: None,
+    }
+}
+
+/// The expmap-addition error (degrees) with both rotations of the composition pair at
+/// `angle_deg`.
+fn addition_error_deg(angle_deg: f64) -> f64 {
+    expmap_add_error(about(DVec3::X, angle_deg), about(DVec3::Y, angle_deg)).to_degrees()
+}
+
+fn expmap_addition() -> ClaimRow {
+    let points: Vec<[f64; 2]> = (0..=ADD_SWEEP_SAMPLES)
+        .map(|i| {
+            let x = 180.0 * i as f64 / ADD_SWEEP_SAMPLES as f64;
+            [x, addition_error_deg(x)]
+        })
+        .collect();
+    // The last angle up to which every step increases the error.
+    let grows_up_to = points
+        .windows(2)
+        .find(|w| w[1][1] <= w[0][1])
+        .map_or(180.0, |w| w[0][0]);
+    let (at0, at1, at2) = (
+        addition_error_deg(0.0),
+        addition_error_deg(1.0),
+        addition_error_deg(2.0),
+    );
+    let at75 = addition_error_deg(COMPOSITION_ANGLE_DEG);
+    let exponent = (at2 / at1).log2();
+    let vanishes = at0 <= VANISH_MAX_DEG;
+    let verdict = match (vanishes, grows_up_to >= 180.0) {
+        (true, true) => Verdict::Holds,
+        (true, false) => Verdict::Conditional,
+        (false, _) => Verdict::DoesNotHold,
+    };
+    let values = [
+        ("exponent", shown(exponent)),
+        ("at75", shown(at75)),
+        ("up_to", shown(grows_up_to)),
+        ("at0", shown(at0)),
+    ];
+    ClaimRow {
+        id: "expmap-addition-error",
+        claim: &text::EXPMAP_ADD_CLAIM,
+        input: text::EXPMAP_ADD_INPUT.fill(&[]),
+        figures: vec![
+            figure("error-at-0", &text::ADD_ERROR_AT_0, at0, "°"),
+            figure("error-at-1", &text::ADD_ERROR_AT_1, at1, "°"),
+            figure("error-at-75", &text::ADD_ERROR_AT_75, at75, "°"),
+            figure("growth-exponent", &text::ADD_ERROR_EXPONENT, exponent, ""),
+            figure("grows-up-to", &text::ADD_GROWS_UP_TO, grows_up_to, "°"),
+        ],
+        thresholds: vec![
+            threshold(&text::VANISHES_BELOW, VANISH_MAX_DEG, "°"),
+            threshold(&text::ADD_GROWS_UP_TO, 180.0, "°"),
+        ],
+        verdict,
+        why: match verdict {
+            Verdict::Holds => text::EXPMAP_ADD_WHY_HOLDS.fill(&values),
+            Verdict::Conditional => text::EXPMAP_ADD_WHY_CONDITIONAL.fill(&values),
+            Verdict::DoesNotHold => text::EXPMAP_ADD_WHY_NOT.fill(&values),
+        },
+        sweep: Some(Sweep {
+            x: &text::ADD_SWEEP_X,
+            x_unit: "°",
+            y_unit: "°",
+            series: vec![Series {
+                name: &text::ADD_SWEEP_ERROR,
+                points,
+            }],
+            crossover: None,
+        }),
+    }
+}
+
+/// The interpolation demo's two keys.
+fn interpolation_keys() -> [DQuat; 2] {
+    INTERPOLATION_KEYS_XYZ_DEG.map(|deg| XYZ.to_quat(DVec3::from_array(deg).map(f64::to_radians)))
+}
+
+/// (max − min) / mean of a path's angular speeds, in percent.
+fn speed_spread_pct(path: impl Fn(f64) -> DQuat) -> f64 {
+    let speeds: Vec<f64> = angular_speeds(path, SPEED_STEPS)
+        .iter()
+        .map(|p| p[1])
+        .collect();
+    let max = speeds.iter().copied().fold(f64::MIN, f64::max);
+    let min = speeds.iter().copied().fold(f64::MAX, f64::min);
+    let mean = speeds.iter().sum::<f64>() / speeds.len() as f64;
+    100.0 * (max - min) / mean
+}
+
+fn slerp_speed() -> ClaimRow {
+    let [a, b] = interpolation_keys();
+    let [ea, eb] = euler_keys(XYZ, a, b);
+    let slerp_pct = speed_spread_pct(|t| slerp(a, b, t));
+    let others = [
+        speed_spread_pct(|t| nlerp(a, b, t)),
+        speed_spread_pct(|t| lerp_euler(XYZ, ea, eb, t)),
+        speed_spread_pct(|t| lerp_expmap(a, b, t)),
+    ];
+    let least = others.iter().copied().fold(f64::MAX, f64::min);
+    let holds = slerp_pct <= CONSTANT_SPEED_MAX_PCT && least > CONSTANT_SPEED_MAX_PCT;
+    let values = [("slerp", shown(slerp_pct)), ("least", shown(least))];
+    ClaimRow {
+        id: "slerp-constant-speed",
+        claim: &text::SLERP_CLAIM,
+        input: text::INTERPOLATION_INPUT.fill(&[]),
+        figures: vec![
+            figure(
+                "slerp-speed-spread",
+                &text::SPEED_SPREAD_SLERP,
+                slerp_pct,
+                "%",
+            ),
+            figure(
+                "nlerp-speed-spread",
+                &text::SPEED_SPREAD_NLERP,
+                others[0],
+                "%",
+            ),
+            figure(
+                "linear-euler-speed-spread",
+                &text::SPEED_SPREAD_EULER,
+                others[1],
+                "%",
+            ),
+            figure(
+                "linear-expmap-speed-spread",
+                &text::SPEED_SPREAD_EXPMAP,
+                others[2],
+                "%",
+            ),
+        ],
+        thresholds: vec![threshold(
+            &text::CONSTANT_SPEED_BELOW,
+            CONSTANT_SPEED_MAX_PCT,
+            "%",
+        )],
+        verdict: if holds {
+            Verdict::Holds
+        } else {
+            Verdict::DoesNotHold
+        },
+        why: if holds {
+            text::SLERP_WHY_HOLDS.fill(&values)
+        } else {
+            text::SLERP_WHY_NOT.fill(&values)
+        },
+        sweep: None,
+    }
+}
+
+/// Frames between two keys of the clip ([`CLIP_KEY_SECS`]), at least 1.
+fn clip_key_step(motion: &Motion) -> usize {
+    let dt = f64::from(motion.clip.frame_time_secs());
+    ((CLIP_KEY_SECS / dt).round() as usize).max(1)
+}
+
+/// The largest distance from the slerp arc (degrees) of linear Euler interpolation between
+/// keys [`clip_key_step`] frames apart, over every joint of the clip in its own convention.
+fn clip_euler_off_arc_deg(motion: &Motion) -> f64 {
+    let step = clip_key_step(motion);
+    let n = motion.clip.frame_count();
+    let mut worst: f64 = 0.0;
+    for j in 0..motion.skeleton.joint_count() {
+        let conv = motion.skeleton.joint_convention(j);
+        let rotations = joint_rotations(&motion.clip, j);
+        for f in (0..n.saturating_sub(step)).step_by(step) {
+            let (a, b) = (rotations[f], rotations[f + step]);
+            let [ea, eb] = euler_keys(conv, a, b);
+            let off = max_distance_to_arc(|t| lerp_euler(conv, ea, eb, t), a, b, CLIP_ARC_SAMPLES);
+            worst = worst.max(off);
+        }
+    }
+    worst.to_degrees()
+}
+
+fn euler_arc(motion: &Motion) -> ClaimRow {
+    let [a, b] = interpolation_keys();
+    let [ea, eb] = euler_keys(XYZ, a, b);
+    let off =
+        |path: &dyn Fn(f64) -> DQuat| max_distance_to_arc(path, a, b, ARC_SAMPLES).to_degrees();
+    let euler = off(&|t| lerp_euler(XYZ, ea, eb, t));
+    let expmap = off(&|t| lerp_expmap(a, b, t));
+    let nlerp_off = off(&|t| nlerp(a, b, t));
+    let clip = clip_euler_off_arc_deg(motion);
+    let verdict = match (euler > OFF_ARC_MIN_DEG, clip > OFF_ARC_MIN_DEG) {
+        (true, true) => Verdict::Holds,
+        (true, false) => Verdict::Conditional,
+        (false, _) => Verdict::DoesNotHold,
+    };
+    let values = [("demo", shown(euler)), ("clip", shown(clip))];
+    let key_secs = clip_key_step(motion) as f64 * f64::from(motion.clip.frame_time_secs());
+    ClaimRow {
+        id: "euler-leaves-arc",
+        claim: &text::EULER_ARC_CLAIM,
+        input: text::EULER_ARC_INPUT.fill(&[("key_secs", shown(key_secs))]),
+        figures: vec![
+            figure("linear-euler-off-path", &text::EULER_OFF_ARC, euler, "°"),
+            figure("linear-expmap-off-path", &text::EXPMAP_OFF_ARC, expmap, "°"),
+            figure("nlerp-off-path", &text::NLERP_OFF_ARC, nlerp_off, "°"),
+            order_figure(
+                "clip-linear-euler-off-path",
+                &text::CLIP_EULER_OFF_ARC,
+                clip,
+                "°",
+            ),
+        ],
+        thresholds: vec![threshold(&text::LEAVES_ARC_ABOVE, OFF_ARC_MIN_DEG, "°")],
+        verdict,
+        why: match verdict {
+            Verdict::Holds => text::EULER_ARC_WHY_HOLDS.fill(&values),
+            Verdict::Conditional => text::EULER_ARC_WHY_CONDITIONAL.fill(&values),
+            Verdict::DoesNotHold => text::EULER_ARC_WHY_NOT.fill(&values),
+        },
+        sweep: None,
+    }
+}
+
+/// The rough blends the talk names beside its own.
+#[derive(Clone, Copy, Debug, PartialEq, Eq)]
+enum RoughBlend {
+    /// Σ wᵢRᵢ projected to the nearest rotation: the chordal L2 mean, which Markley's
+    /// eigenvector gives ([`markley_mean`]; a test checks it against the SVD projection).
+    Matrix,
+    /// Σ wᵢqᵢ over aligned hemispheres, normalised ([`weighted_nlerp`]).
+    Quaternion,
+    /// exp(Σ wᵢ log qᵢ), i.e. the log-space form about the identity.
+    ExpmapAboutIdentity,
+}
+
+impl RoughBlend {
+    fn blend(self, qs: &[DQuat], w: &[f64]) -> Result<DQuat, AverageError> {
+        match self {
+            RoughBlend::Matrix => markley_mean(qs, w),
+            RoughBlend::Quaternion => weighted_nlerp(qs, w),
+            RoughBlend::ExpmapAboutIdentity => log_space_mean(DQuat::IDENTITY, qs, w),
+        }
+    }
+}
+
+/// Errors (degrees) from the Karcher mean of the talk's blend about the first key and of the
+/// rough blend.
+fn blend_errors(rough: RoughBlend, qs: &[DQuat], w: &[f64]) -> Result<(f64, f64), AverageError> {
+    let karcher = karcher_mean(qs, w)?.mean;
+    let talk = log_space_mean(qs[0], qs, w)?;
+    let other = rough.blend(qs, w)?;
+    Ok((
+        angle_between(talk, karcher).to_degrees(),
+        angle_between(other, karcher).to_degrees(),
+    ))
+}
+
+/// The frames of the clip each joint blends ([`CLIP_BLEND_FRACTIONS`] of its length).
+fn clip_blend_frames(motion: &Motion) -> Vec<usize> {
+    let n = motion.clip.frame_count();
+    let mut frames: Vec<usize> = CLIP_BLEND_FRACTIONS
+        .iter()
+        .map(|f| ((f * n as f64) as usize).min(n - 1))
+        .collect();
+    frames.dedup();
+    frames
+}
+
+/// Per joint of the clip whose keys differ, the two errors of [`blend_errors`].
+fn clip_blend_errors(motion: &Motion, rough: RoughBlend) -> Vec<(f64, f64)> {
+    let frames = clip_blend_frames(motion);
+    let w = vec![1.0; frames.len()];
+    (0..motion.skeleton.joint_count())
+        .filter_map(|j| {
+            let all = joint_rotations(&motion.clip, j);
+            let qs: Vec<DQuat> = frames.iter().map(|&f| all[f]).collect();
+            let moves = qs.iter().any(|q| angle_between(*q, qs[0]) > 1e-9);
+            moves.then(|| blend_errors(rough, &qs, &w).ok()).flatten()
+        })
+        .collect()
+}
+
+fn blend(motion: &Motion, rough: RoughBlend) -> ClaimRow {
+    let (id, claim) = match rough {
+        RoughBlend::Matrix => ("blend-vs-matrix-sum", &text::BLEND_MATRIX_CLAIM),
+        RoughBlend::Quaternion => ("blend-vs-quaternion-sum", &text::BLEND_QUAT_CLAIM),
+        RoughBlend::ExpmapAboutIdentity => ("blend-vs-expmap-sum", &text::BLEND_EXPMAP_CLAIM),
+    };
+    let preset = |i: usize| {
+        let (qs, w) = PRESETS[i].keys_and_weights();
+        blend_errors(rough, &qs, &w).unwrap_or((f64::NAN, f64::NAN))
+    };
+    let (moderate, close, spread) = (preset(0), preset(1), preset(2));
+    let joints = clip_blend_errors(motion, rough);
+    let talk_wins = joints
+        .iter()
+        .filter(|(t, r)| *t < r - BLEND_TIE_DEG)
+        .count();
+    let rough_wins = joints
+        .iter()
+        .filter(|(t, r)| *r < t - BLEND_TIE_DEG)
+        .count();
+    let worst = |pick: fn(&(f64, f64)) -> f64| joints.iter().map(pick).fold(0.0, f64::max);
+    let (talk_max, rough_max) = (worst(|e| e.0), worst(|e| e.1));
+
+    // The widely spread preset, each key's rotation from key 1 (the identity) scaled by s.
+    let (qs, w) = PRESETS[2].keys_and_weights();
+    let (mut talk_curve, mut rough_curve) = (Vec::new(), Vec::new());
+    for i in 1..=SPREAD_SWEEP_STEPS {
+        let s = i as f64 / SPREAD_SWEEP_STEPS as f64;
+        let scaled: Vec<DQuat> = qs
+            .iter()
+            .map(|q| LogQuat(LogQuat::from_orientation(*q).0 * s).to_quat())
+            .collect();
+        let spread_deg = scaled
+            .iter()
+            .map(|q| angle_between(scaled[0], *q).to_degrees())
+            .fold(0.0, f64::max);
+        if let Ok((t, r)) = blend_errors(rough, &scaled, &w) {
+            talk_curve.push([spread_deg, t]);
+            rough_curve.push([spread_deg, r]);
+        }
+    }
+    let crossover = first_crossing(&talk_curve, &rough_curve, BLEND_TIE_DEG);
+
+    let presets = [
+        (spread, &text::BLEND_WHERE_SPREAD),
+        (moderate, &text::BLEND_WHERE_MODERATE),
+        (close, &text::BLEND_WHERE_CLOSE),
+    ];
+    let presets_talk_better = presets
+        .iter()
+        .filter(|(e, _)| e.0 < e.1 - BLEND_TIE_DEG)
+        .count();
+    let mut rough_better: Vec<String> = presets
+        .iter()
+        .filter(|(e, _)| e.1 < e.0 - BLEND_TIE_DEG)
+        .map(|(_, name)| name.en.to_string())
+        .collect();
+    if rough_wins > 0 {
+        rough_better.push(text::BLEND_WHERE_JOINTS.fill(&[("n", rough_wins.to_string())]));
+    }
+    let verdict = if presets_talk_better == 0 && talk_wins == 0 {
+        Verdict::DoesNotHold
+    } else if rough_better.is_empty() {
+        Verdict::Holds
+    } else {
+        Verdict::Conditional
+    };
+    let presets_tie = presets
+        .iter()
+        .all(|(e, _)| (e.0 - e.1).abs() <= BLEND_TIE_DEG);
+    let crossover_text = crossover.map_or(String::new(), |a| {
+        text::BLEND_CROSSOVER.fill(&[("angle", shown(a))])
+    });
+    let values = [
+        ("talk_wins", talk_wins.to_string()),
+        ("presets", presets_talk_better.to_string()),
+        ("where", rough_better.join(", ")),
+        ("crossover", crossover_text),
+        (
+            "note",
+            if presets_tie {
+                text::BLEND_WHERE_EQUAL.en.to_string()
+            } else {
+                String::new()
+            },
+        ),
+    ];
+    let frames: Vec<String> = clip_blend_frames(motion)
+        .iter()
+        .map(usize::to_string)
+        .collect();
+    ClaimRow {
+        id,
+        claim,
+        input: text::BLEND_INPUT.fill(&[("frames", frames.join(", "))]),
+        figures: vec![
+            figure("talk-spread", &text::TALK_SPREAD, spread.0, "°"),
+            figure("rough-spread", &text::ROUGH_SPREAD, spread.1, "°"),
+            figure("talk-moderate", &text::TALK_MODERATE, moderate.0, "°"),
+            figure("rough-moderate", &text::ROUGH_MODERATE, moderate.1, "°"),
+            figure("talk-clip-max", &text::TALK_CLIP_MAX, talk_max, "°"),
+            figure("rough-clip-max", &text::ROUGH_CLIP_MAX, rough_max, "°"),
+            count("talk-closer-joints", &text::TALK_WINS_JOINTS, talk_wins),
+            count("rough-closer-joints", &text::ROUGH_WINS_JOINTS, rough_wins),
+        ],
+        thresholds: vec![threshold(&text::TIE_BELOW, BLEND_TIE_DEG, "°")],
+        verdict,
+        why: match verdict {
+            Verdict::Holds => text::BLEND_WHY_HOLDS.fill(&values),
+            Verdict::Conditional => text::BLEND_WHY_CONDITIONAL.fill(&values),
+            Verdict::DoesNotHold => text::BLEND_WHY_NOT.fill(&values),
+        },
+        sweep: Some(Sweep {
+            x: &text::BLEND_SWEEP_X,
+            x_unit: "°",
+            y_unit: "°",
+            series: vec![
+                Series {
+                    name: &text::BLEND_SWEEP_TALK,
+                    points: talk_curve,
+                },
+                Series {
+                    name: &text::BLEND_SWEEP_ROUGH,
+                    points: rough_curve,
+                },
+            ],
+            crossover,
+        }),
+    }
+}
+
+/// Angles (radians) at the lock of `conv`: the middle angle where the outer axes line up, the
+/// outer ones arbitrary.
+fn lock_angles(conv: EulerConvention) -> DVec3 {
+    let middle = if conv.is_proper() { 0.0 } else { FRAC_PI_2 };
+    DVec3::new(0.4, middle, -0.7)
+}
+
+/// The smallest singular value of expmap's rate map (the left Jacobian) at `q`.
+fn expmap_sigma_min(q: DQuat) -> f64 {
+    let m = left_jacobian(RotVec::from_quat(q).0);
+    let cols = [m.x_axis, m.y_axis, m.z_axis];
+    let n = nalgebra::Matrix3::from_fn(|r, c| cols[c][r]);
+    n.singular_values().min()
+}
+
+/// Over every joint-frame of the clip with three rotation channels, in its own convention:
+/// the smallest angle between the first and third turning axes (degrees), and the percentage
+/// below [`LOCK_WARN_DEG`].
+fn clip_lock_approach(motion: &Motion) -> (f64, f64) {
+    let skel = &motion.skeleton;
+    let (mut closest, mut near, mut total) = (90.0f64, 0usize, 0usize);
+    for (j, joint) in skel.joints.iter().enumerate() {
+        let rotations = joint
+            .channels
+            .iter()
+            .filter(|c| matches!(c, Channel::Rotation(_)))
+            .count();
+        if rotations != 3 {
+            continue;
+        }
+        let conv = skel.joint_convention(j);
+        for q in joint_rotations(&motion.clip, j) {
+            let apart = conv.outer_axes_angle_deg(conv.extract(q).angles);
+            closest = closest.min(apart);
+            near += usize::from(apart < LOCK_WARN_DEG);
+            total += 1;
+        }
+    }
+    (closest, 100.0 * near as f64 / total.max(1) as f64)
+}
+
+fn gimbal_lock(motion: &Motion) -> ClaimRow {
+    let (mut axes_apart, mut sigma): (f64, f64) = (0.0, f64::MAX);
+    for conv in EulerConvention::ALL {
+        let angles = lock_angles(conv);
+        axes_apart = axes_apart.max(conv.outer_axes_angle_deg(angles));
+        sigma = sigma.min(expmap_sigma_min(conv.to_quat(angles)));
+    }
+    let (closest, near_pct) = clip_lock_approach(motion);
+    let holds = axes_apart <= LOCKED_MAX_DEG && sigma >= FULL_RANK_MIN_SIGMA;
+    let values = [
+        ("sigma", shown(sigma)),
+        ("closest", shown(closest)),
+        ("axes", shown(axes_apart)),
+    ];
+    ClaimRow {
+        id: "gimbal-lock",
+        claim: &text::GIMBAL_CLAIM,
+        input: text::GIMBAL_INPUT.fill(&[]),
+        figures: vec![
+            figure(
+                "euler-axes-apart-at-lock",
+                &text::GIMBAL_OUTER_AXES,
+                axes_apart,
+                "°",
+            ),
+            figure(
+                "expmap-smallest-singular-value",
+                &text::GIMBAL_EXPMAP_SIGMA,
+                sigma,
+                "",
+            ),
+            order_figure(
+                "clip-closest-to-lock",
+                &text::GIMBAL_CLIP_CLOSEST,
+                closest,
+                "°",
+            ),
+            order_figure("clip-near-lock", &text::GIMBAL_CLIP_NEAR, near_pct, "%"),
+        ],
+        thresholds: vec![
+            threshold(&text::LOCKED_BELOW, LOCKED_MAX_DEG, "°"),
+            threshold(&text::FULL_RANK_ABOVE, FULL_RANK_MIN_SIGMA, ""),
+            threshold(&text::NEAR_LOCK_BELOW, LOCK_WARN_DEG, "°"),
+        ],
+        verdict: if holds {
+            Verdict::Holds
+        } else {
+            Verdict::DoesNotHold
+        },
+        why: if holds {
+            text::GIMBAL_WHY_HOLDS.fill(&values)
+        } else {
+            text::GIMBAL_WHY_NOT.fill(&values)
+        },
+        sweep: None,
+    }
+}
