@@ -5,7 +5,7 @@ use super::text::{self, Text};
 use super::{
     ClaimRow, Figure, FigureKind, Options, Series, Sweep, Threshold, Verdict, first_crossing, shown,
 };
-use crate::anim::blend_space::{BlendSpace, CYCLE_SAMPLES, PoseBlend, turning_pair};
+use crate::anim::blend_space::{BlendSpace, CYCLE_SAMPLES, PoseBlend, WeightScheme, turning_pair};
 use crate::anim::compression::{DEMO_COMPONENTS, Pca, sweep_components};
 use crate::anim::curves::Space;
 use crate::anim::fk::{Layout, Workload};
@@ -227,6 +227,7 @@ fn ik_trap(motion: &Motion) -> ClaimRow {
         }
     };
     let holds = euler.0 > REACHED_MAX_MM && expmap.0 <= REACHED_MAX_MM;
+    let order = |f| kind(FigureKind::ChannelOrder, f);
     let values = [
         ("euler", shown(euler.0)),
         ("expmap", shown(expmap.0)),
@@ -236,11 +237,30 @@ fn ik_trap(motion: &Motion) -> ClaimRow {
         id: "ik-gimbal-trap",
         claim: &text::IK_CLAIM,
         input,
+        // All of them: the trap itself is built in the skeleton's own Euler order.
         figures: vec![
-            figure("euler-residual", &text::IK_EULER_RESIDUAL, euler.0, "mm"),
-            count("euler-iterations", &text::IK_EULER_ITERATIONS, euler.1),
-            figure("expmap-residual", &text::IK_EXPMAP_RESIDUAL, expmap.0, "mm"),
-            count("expmap-iterations", &text::IK_EXPMAP_ITERATIONS, expmap.1),
+            order(figure(
+                "euler-residual",
+                &text::IK_EULER_RESIDUAL,
+                euler.0,
+                "mm",
+            )),
+            order(count(
+                "euler-iterations",
+                &text::IK_EULER_ITERATIONS,
+                euler.1,
+            )),
+            order(figure(
+                "expmap-residual",
+                &text::IK_EXPMAP_RESIDUAL,
+                expmap.0,
+                "mm",
+            )),
+            order(count(
+                "expmap-iterations",
+                &text::IK_EXPMAP_ITERATIONS,
+                expmap.1,
+            )),
         ],
         thresholds: vec![threshold(&text::CONVERGED_BELOW, REACHED_MAX_MM, "mm")],
         verdict: pick(holds),
@@ -253,9 +273,6 @@ fn ik_trap(motion: &Motion) -> ClaimRow {
     }
 }
 
-/// The weights of the turning pair the sequence claim blends at.
-pub const SEQUENCE_WEIGHTS: [f64; 2] = [0.5, 0.5];
-
 fn sequence_blend() -> ClaimRow {
     let input = text::SEQUENCE_INPUT.fill(&[("samples", CYCLE_SAMPLES.to_string())]);
     let space = turning_pair()
@@ -265,7 +282,10 @@ fn sequence_blend() -> ClaimRow {
         Ok(s) => s,
         Err(e) => return unmeasured("blend-raw-euler", &text::SEQUENCE_CLAIM, input, e),
     };
-    let deviations = space.cycle_max_deviations(&SEQUENCE_WEIGHTS, CYCLE_SAMPLES);
+    // Halfway between the two, as the blend-space demo weighs a point there: equal weights.
+    let points = space.layout().points();
+    let weights = space.weights(WeightScheme::Barycentric, points[0].lerp(points[1], 0.5));
+    let deviations = space.cycle_max_deviations(&weights, CYCLE_SAMPLES);
     let of = |m: PoseBlend| {
         deviations
             .iter()

@@ -25,8 +25,6 @@ mod animation;
 mod representations;
 pub mod text;
 
-pub use animation::SEQUENCE_WEIGHTS;
-
 use crate::mocap::Motion;
 use serde::Serialize;
 use serde_json::json;

@@ -654,3 +654,74 @@ fn gimbal_lock(motion: &Motion) -> ClaimRow {
         sweep: None,
     }
 }
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    /// The matrix row's rough blend is the weighted matrix sum projected to the nearest
+    /// rotation (polar decomposition by SVD, computed here independently).
+    #[test]
+    fn the_matrix_blend_is_the_projected_matrix_sum() {
+        for preset in &PRESETS {
+            let (qs, w) = preset.keys_and_weights();
+            let total: f64 = w.iter().sum();
+            let sum = qs
+                .iter()
+                .zip(&w)
+                .fold(nalgebra::Matrix3::zeros(), |acc, (q, w)| {
+                    let m = DMat3::from_quat(*q);
+                    let cols = [m.x_axis, m.y_axis, m.z_axis];
+                    acc + nalgebra::Matrix3::from_fn(|r, c| cols[c][r]) * (*w / total)
+                });
+            let svd = sum.svd(true, true);
+            let (u, v_t) = (svd.u.expect("u"), svd.v_t.expect("v"));
+            let mut r = u * v_t;
+            if r.determinant() < 0.0 {
+                let mut u = u;
+                u.column_mut(2).neg_mut();
+                r = u * v_t;
+            }
+            let projected = DQuat::from_mat3(&DMat3::from_cols_array(&[
+                r[(0, 0)],
+                r[(1, 0)],
+                r[(2, 0)],
+                r[(0, 1)],
+                r[(1, 1)],
+                r[(2, 1)],
+                r[(0, 2)],
+                r[(1, 2)],
+                r[(2, 2)],
+            ]));
+            let blend = RoughBlend::Matrix.blend(&qs, &w).expect("blend");
+            assert!(angle_between(blend, projected) < 1e-9, "{}", preset.name);
+        }
+    }
+
+    /// The expmap-addition error near 0 is the BCH term: |a × b| / 2 for rotation vectors a, b.
+    #[test]
+    fn the_addition_error_near_zero_is_the_bch_term() {
+        let a = 1f64.to_radians();
+        let bch = (a * a / 2.0).to_degrees();
+        let got = addition_error_deg(1.0);
+        assert!((got - bch).abs() < 1e-3 * bch, "{got} vs {bch}");
+    }
+
+    #[test]
+    fn a_crossing_is_found_between_samples_and_only_above_the_margin() {
+        let a = [[0.0, 0.0], [1.0, 1.0], [2.0, 3.0]];
+        let b = [[0.0, 1.0], [1.0, 1.0], [2.0, 1.0]];
+        assert_eq!(first_crossing(&a, &b, 0.0), Some(1.0));
+        assert_eq!(first_crossing(&a, &b, 1.0), Some(1.5));
+        assert_eq!(first_crossing(&a, &b, 5.0), None);
+    }
+
+    #[test]
+    fn text_fills_its_placeholders() {
+        assert_eq!(
+            text::SCREEN_CLIP.fill(&[("name", "dance".into())]),
+            "clip: dance"
+        );
+        assert!(text::SCREEN_CLIP.ja.contains("{name}"));
+    }
+}
