@@ -1,9 +1,10 @@
 //! The claims of the talk's second part (character animation): FK layouts, Jacobian IK,
 //! blending sequences, smoothing, PCA compression, rigid-body dynamics.
 
-use super::text::{self, Text};
+use super::text::TEXT;
 use super::{
-    ClaimRow, Figure, FigureKind, Options, Series, Sweep, Threshold, Verdict, first_crossing, shown,
+    ClaimRow, Figure, FigureKind, Options, Series, Sweep, Threshold, Verdict, fill, first_crossing,
+    shown,
 };
 use crate::anim::blend_space::{BlendSpace, CYCLE_SAMPLES, PoseBlend, WeightScheme, turning_pair};
 use crate::anim::compression::{DEMO_COMPONENTS, Pca, sweep_components};
@@ -19,6 +20,7 @@ use crate::physics::rigid_body::{
     step_side_by_side,
 };
 use crate::physics::shapes::TriangleMesh;
+use crate::text::Tr;
 
 /// Vector3 + quaternion is "smaller" when its bytes per pose are below this share of the
 /// matrix's.
@@ -57,7 +59,7 @@ pub fn rows(motion: &Motion, options: &Options) -> Vec<ClaimRow> {
     ]
 }
 
-fn figure(id: &'static str, name: &'static Text, value: f64, unit: &'static str) -> Figure {
+fn figure(id: &'static str, name: Tr, value: f64, unit: &'static str) -> Figure {
     Figure {
         id,
         name,
@@ -69,7 +71,7 @@ fn figure(id: &'static str, name: &'static Text, value: f64, unit: &'static str)
 }
 
 /// A count (shown and written as a whole number).
-fn count(id: &'static str, name: &'static Text, n: usize) -> Figure {
+fn count(id: &'static str, name: Tr, n: usize) -> Figure {
     Figure {
         count: true,
         ..figure(id, name, n as f64, "")
@@ -80,7 +82,7 @@ fn kind(kind: FigureKind, figure: Figure) -> Figure {
     Figure { kind, ..figure }
 }
 
-fn threshold(name: &'static Text, value: f64, unit: &'static str) -> Threshold {
+fn threshold(name: Tr, value: f64, unit: &'static str) -> Threshold {
     Threshold { name, value, unit }
 }
 
@@ -93,7 +95,7 @@ fn pick(ok: bool) -> Verdict {
 }
 
 /// A row that could not be measured on this data: the claim, the input and the reason.
-fn unmeasured(id: &'static str, claim: &'static Text, input: String, error: String) -> ClaimRow {
+fn unmeasured(id: &'static str, claim: Tr, input: String, error: String) -> ClaimRow {
     ClaimRow {
         id,
         claim,
@@ -101,7 +103,7 @@ fn unmeasured(id: &'static str, claim: &'static Text, input: String, error: Stri
         figures: Vec::new(),
         thresholds: Vec::new(),
         verdict: Verdict::Conditional,
-        why: text::NOT_MEASURED.fill(&[("error", error)]),
+        why: fill(TEXT.not_measured, &[("error", error)]),
         sweep: None,
     }
 }
@@ -118,19 +120,19 @@ fn fk_bytes(motion: &Motion) -> ClaimRow {
     let values = [("vq", shown(vq)), ("mat4", shown(mat4))];
     ClaimRow {
         id: "fk-pose-bytes",
-        claim: &text::FK_BYTES_CLAIM,
-        input: text::FK_INPUT.fill(&[("joints", joints.to_string())]),
+        claim: TEXT.fk_bytes_claim,
+        input: fill(TEXT.fk_input, &[("joints", joints.to_string())]),
         figures: vec![
-            figure("mat4-bytes", &text::MAT4_BYTES, mat4, "B"),
-            figure("vec-quat-bytes", &text::VEC_QUAT_BYTES, vq, "B"),
-            figure("soa-bytes", &text::SOA_BYTES, soa, "B"),
+            figure("mat4-bytes", TEXT.mat4_bytes, mat4, "B"),
+            figure("vec-quat-bytes", TEXT.vec_quat_bytes, vq, "B"),
+            figure("soa-bytes", TEXT.soa_bytes, soa, "B"),
         ],
-        thresholds: vec![threshold(&text::SMALLER_BELOW, SMALLER_MAX_RATIO, "")],
+        thresholds: vec![threshold(TEXT.smaller_below, SMALLER_MAX_RATIO, "")],
         verdict: pick(holds),
         why: if holds {
-            text::FK_BYTES_WHY_HOLDS.fill(&values)
+            fill(TEXT.fk_bytes_why_holds, &values)
         } else {
-            text::FK_BYTES_WHY_NOT.fill(&values)
+            fill(TEXT.fk_bytes_why_not, &values)
         },
         sweep: None,
     }
@@ -142,19 +144,22 @@ fn fk_speed(motion: &Motion, options: &Options) -> ClaimRow {
     } else {
         "release"
     };
-    let input = text::FK_SPEED_INPUT.fill(&[
-        ("frames", DEFAULT_FRAMES.to_string()),
-        ("samples", DEFAULT_SAMPLES.to_string()),
-        ("profile", profile.to_string()),
-    ]);
+    let input = fill(
+        TEXT.fk_speed_input,
+        &[
+            ("frames", DEFAULT_FRAMES.to_string()),
+            ("samples", DEFAULT_SAMPLES.to_string()),
+            ("profile", profile.to_string()),
+        ],
+    );
     let row = ClaimRow {
         id: "fk-speed",
-        claim: &text::FK_SPEED_CLAIM,
+        claim: TEXT.fk_speed_claim,
         input,
         figures: Vec::new(),
-        thresholds: vec![threshold(&text::FASTER_ABOVE, FASTER_MIN_SPEEDUP, "")],
+        thresholds: vec![threshold(TEXT.faster_above, FASTER_MIN_SPEEDUP, "")],
         verdict: Verdict::Conditional,
-        why: text::FK_SPEED_WHY_UNTIMED.fill(&[]),
+        why: TEXT.fk_speed_why_untimed.get().to_string(),
         sweep: None,
     };
     if !options.timings {
@@ -170,20 +175,23 @@ fn fk_speed(motion: &Motion, options: &Options) -> ClaimRow {
         ("soa", shown(soa.speedup_vs_mat4)),
     ];
     let (verdict, why) = if report.profile == "debug" {
-        (Verdict::Conditional, text::FK_SPEED_WHY_DEBUG.fill(&[]))
+        (
+            Verdict::Conditional,
+            TEXT.fk_speed_why_debug.get().to_string(),
+        )
     } else if speedup > FASTER_MIN_SPEEDUP {
-        (Verdict::Holds, text::FK_SPEED_WHY_HOLDS.fill(&values))
+        (Verdict::Holds, fill(TEXT.fk_speed_why_holds, &values))
     } else {
-        (Verdict::DoesNotHold, text::FK_SPEED_WHY_NOT.fill(&values))
+        (Verdict::DoesNotHold, fill(TEXT.fk_speed_why_not, &values))
     };
     ClaimRow {
         figures: vec![
-            timing("mat4-us", &text::MAT4_US, mat4.median_us),
-            timing("vec-quat-us", &text::VEC_QUAT_US, vq.median_us),
-            timing("soa-us", &text::SOA_US, soa.median_us),
+            timing("mat4-us", TEXT.mat4_us, mat4.median_us),
+            timing("vec-quat-us", TEXT.vec_quat_us, vq.median_us),
+            timing("soa-us", TEXT.soa_us, soa.median_us),
             kind(
                 FigureKind::Timing,
-                figure("vec-quat-speedup", &text::VEC_QUAT_SPEEDUP, speedup, "×"),
+                figure("vec-quat-speedup", TEXT.vec_quat_speedup, speedup, "×"),
             ),
         ],
         verdict,
@@ -195,17 +203,17 @@ fn fk_speed(motion: &Motion, options: &Options) -> ClaimRow {
 fn ik_trap(motion: &Motion) -> ClaimRow {
     let builtin;
     let (skeleton, skeleton_name) = match gimbal_trap(&motion.skeleton) {
-        Some(_) => (&motion.skeleton, text::IK_SKELETON_CLIP.en),
+        Some(_) => (&motion.skeleton, TEXT.ik_skeleton_clip.get()),
         None => {
             builtin = procedural::cmu_skeleton();
-            (&builtin, text::BUILTIN_SKELETON.en)
+            (&builtin, TEXT.builtin_skeleton.get())
         }
     };
-    let input = text::IK_INPUT.fill(&[("skeleton", skeleton_name.to_string())]);
+    let input = fill(TEXT.ik_input, &[("skeleton", skeleton_name.to_string())]);
     let Some(trap) = gimbal_trap(skeleton) else {
         return unmeasured(
             "ik-gimbal-trap",
-            &text::IK_CLAIM,
+            TEXT.ik_claim,
             input,
             "no gimbal trap".into(),
         );
@@ -223,7 +231,7 @@ fn ik_trap(motion: &Motion) -> ClaimRow {
     let (euler, expmap) = match (solve(Param::Euler), solve(Param::ExpMap)) {
         (Ok(e), Ok(x)) => (e, x),
         (Err(e), _) | (_, Err(e)) => {
-            return unmeasured("ik-gimbal-trap", &text::IK_CLAIM, input, e.to_string());
+            return unmeasured("ik-gimbal-trap", TEXT.ik_claim, input, e.to_string());
         }
     };
     let holds = euler.0 > REACHED_MAX_MM && expmap.0 <= REACHED_MAX_MM;
@@ -235,52 +243,51 @@ fn ik_trap(motion: &Motion) -> ClaimRow {
     ];
     ClaimRow {
         id: "ik-gimbal-trap",
-        claim: &text::IK_CLAIM,
+        claim: TEXT.ik_claim,
         input,
         // All of them: the trap itself is built in the skeleton's own Euler order.
         figures: vec![
             order(figure(
                 "euler-residual",
-                &text::IK_EULER_RESIDUAL,
+                TEXT.ik_euler_residual,
                 euler.0,
                 "mm",
             )),
-            order(count(
-                "euler-iterations",
-                &text::IK_EULER_ITERATIONS,
-                euler.1,
-            )),
+            order(count("euler-iterations", TEXT.ik_euler_iterations, euler.1)),
             order(figure(
                 "expmap-residual",
-                &text::IK_EXPMAP_RESIDUAL,
+                TEXT.ik_expmap_residual,
                 expmap.0,
                 "mm",
             )),
             order(count(
                 "expmap-iterations",
-                &text::IK_EXPMAP_ITERATIONS,
+                TEXT.ik_expmap_iterations,
                 expmap.1,
             )),
         ],
-        thresholds: vec![threshold(&text::CONVERGED_BELOW, REACHED_MAX_MM, "mm")],
+        thresholds: vec![threshold(TEXT.converged_below, REACHED_MAX_MM, "mm")],
         verdict: pick(holds),
         why: if holds {
-            text::IK_WHY_HOLDS.fill(&values)
+            fill(TEXT.ik_why_holds, &values)
         } else {
-            text::IK_WHY_NOT.fill(&values)
+            fill(TEXT.ik_why_not, &values)
         },
         sweep: None,
     }
 }
 
 fn sequence_blend() -> ClaimRow {
-    let input = text::SEQUENCE_INPUT.fill(&[("samples", CYCLE_SAMPLES.to_string())]);
+    let input = fill(
+        TEXT.sequence_input,
+        &[("samples", CYCLE_SAMPLES.to_string())],
+    );
     let space = turning_pair()
         .map_err(|e| e.to_string())
         .and_then(|pair| BlendSpace::new(pair).map_err(|e| e.to_string()));
     let space = match space {
         Ok(s) => s,
-        Err(e) => return unmeasured("blend-raw-euler", &text::SEQUENCE_CLAIM, input, e),
+        Err(e) => return unmeasured("blend-raw-euler", TEXT.sequence_claim, input, e),
     };
     // Halfway between the two, as the blend-space demo weighs a point there: equal weights.
     let points = space.layout().points();
@@ -301,22 +308,22 @@ fn sequence_blend() -> ClaimRow {
     let values = [("naive", shown(naive)), ("log", shown(log))];
     ClaimRow {
         id: "blend-raw-euler",
-        claim: &text::SEQUENCE_CLAIM,
+        claim: TEXT.sequence_claim,
         input,
         figures: vec![
-            figure("naive-euler-max", &text::NAIVE_EULER_MAX, naive, "°"),
-            figure("quat-expmap-max", &text::LOG_SPACE_MAX, log, "°"),
-            figure("nlerp-max", &text::NLERP_MAX, nlerp, "°"),
+            figure("naive-euler-max", TEXT.naive_euler_max, naive, "°"),
+            figure("quat-expmap-max", TEXT.log_space_max, log, "°"),
+            figure("nlerp-max", TEXT.nlerp_max, nlerp, "°"),
         ],
         thresholds: vec![
-            threshold(&text::BREAKS_ABOVE, BREAKS_MIN_DEG, "°"),
-            threshold(&text::SOUND_BELOW, SOUND_MAX_DEG, "°"),
+            threshold(TEXT.breaks_above, BREAKS_MIN_DEG, "°"),
+            threshold(TEXT.sound_below, SOUND_MAX_DEG, "°"),
         ],
         verdict: pick(holds),
         why: if holds {
-            text::SEQUENCE_WHY_HOLDS.fill(&values)
+            fill(TEXT.sequence_why_holds, &values)
         } else {
-            text::SEQUENCE_WHY_NOT.fill(&values)
+            fill(TEXT.sequence_why_not, &values)
         },
         sweep: None,
     }
@@ -346,38 +353,37 @@ fn smoothing(motion: &Motion, options: &Options) -> ClaimRow {
     let order = |f| kind(FigureKind::ChannelOrder, f);
     ClaimRow {
         id: "smoothing-wraps",
-        claim: &text::SMOOTHING_CLAIM,
-        input: text::SMOOTHING_INPUT.fill(&[
-            ("noise", shown(DEMO_NOISE_DEG)),
-            ("seed", DEMO_SEED.to_string()),
-            ("sigma", shown(DEMO_FILTER.sigma_frames)),
-        ]),
+        claim: TEXT.smoothing_claim,
+        input: fill(
+            TEXT.smoothing_input,
+            &[
+                ("noise", shown(DEMO_NOISE_DEG)),
+                ("seed", DEMO_SEED.to_string()),
+                ("sigma", shown(DEMO_FILTER.sigma_frames)),
+            ],
+        ),
         figures: vec![
-            order(figure("euler-max", &text::RAW_EULER_MAX, raw.max_cm, "cm")),
-            order(figure("euler-rms", &text::RAW_EULER_RMS, raw.rms_cm, "cm")),
+            order(figure("euler-max", TEXT.raw_euler_max, raw.max_cm, "cm")),
+            order(figure("euler-rms", TEXT.raw_euler_rms, raw.rms_cm, "cm")),
             order(figure(
                 "euler-unwrapped-max",
-                &text::UNWRAPPED_EULER_MAX,
+                TEXT.unwrapped_euler_max,
                 unwrapped.max_cm,
                 "cm",
             )),
-            figure("expmap-max", &text::EXPMAP_FILTER_MAX, expmap.max_cm, "cm"),
-            figure("expmap-rms", &text::EXPMAP_FILTER_RMS, expmap.rms_cm, "cm"),
+            figure("expmap-max", TEXT.expmap_filter_max, expmap.max_cm, "cm"),
+            figure("expmap-rms", TEXT.expmap_filter_rms, expmap.rms_cm, "cm"),
         ],
-        thresholds: vec![threshold(
-            &text::ARTEFACT_RATIO_ABOVE,
-            ARTEFACT_MIN_RATIO,
-            "",
-        )],
+        thresholds: vec![threshold(TEXT.artefact_ratio_above, ARTEFACT_MIN_RATIO, "")],
         verdict: if holds {
             Verdict::Holds
         } else {
             Verdict::Conditional
         },
         why: if holds {
-            text::SMOOTHING_WHY_HOLDS.fill(&values)
+            fill(TEXT.smoothing_why_holds, &values)
         } else {
-            text::SMOOTHING_WHY_CONDITIONAL.fill(&values)
+            fill(TEXT.smoothing_why_conditional, &values)
         },
         sweep: None,
     }
@@ -392,14 +398,11 @@ fn pca(motion: &Motion, options: &Options) -> ClaimRow {
     ) {
         (Ok(e), Ok(x), Ok(q)) => (e, x, q),
         (Err(e), _, _) | (_, Err(e), _) | (_, _, Err(e)) => {
-            let input =
-                text::PCA_INPUT.fill(&[("dims", "?".into()), ("k", DEMO_COMPONENTS.to_string())]);
-            return unmeasured(
-                "pca-expmap-vs-euler",
-                &text::PCA_CLAIM,
-                input,
-                e.to_string(),
+            let input = fill(
+                TEXT.pca_input,
+                &[("dims", "?".into()), ("k", DEMO_COMPONENTS.to_string())],
             );
+            return unmeasured("pca-expmap-vs-euler", TEXT.pca_claim, input, e.to_string());
         }
     };
     let dims = euler.dims();
@@ -454,58 +457,61 @@ fn pca(motion: &Motion, options: &Options) -> ClaimRow {
     let crossover = first_crossing(&expmap_curve, &euler_curve, 0.0);
     ClaimRow {
         id: "pca-expmap-vs-euler",
-        claim: &text::PCA_CLAIM,
-        input: text::PCA_INPUT.fill(&[("dims", dims.to_string()), ("k", k.to_string())]),
+        claim: TEXT.pca_claim,
+        input: fill(
+            TEXT.pca_input,
+            &[("dims", dims.to_string()), ("k", k.to_string())],
+        ),
         figures: vec![
             order(figure(
                 "euler-vertex-p99",
-                &text::PCA_EULER_P99,
+                TEXT.pca_euler_p99,
                 pick_stat(&e_k, |r| r.vertex_error.p99_cm),
                 "cm",
             )),
             figure(
                 "expmap-vertex-p99",
-                &text::PCA_EXPMAP_P99,
+                TEXT.pca_expmap_p99,
                 pick_stat(&x_k, |r| r.vertex_error.p99_cm),
                 "cm",
             ),
             order(figure(
                 "euler-joint-rms",
-                &text::PCA_EULER_RMS,
+                TEXT.pca_euler_rms,
                 pick_stat(&e_k, |r| r.joint_error.rms_cm),
                 "cm",
             )),
             figure(
                 "expmap-joint-rms",
-                &text::PCA_EXPMAP_RMS,
+                TEXT.pca_expmap_rms,
                 pick_stat(&x_k, |r| r.joint_error.rms_cm),
                 "cm",
             ),
-            order(count("expmap-wins", &text::PCA_EXPMAP_WINS, expmap_wins)),
-            order(count("euler-wins", &text::PCA_EULER_WINS, euler_ks.len())),
+            order(count("expmap-wins", TEXT.pca_expmap_wins, expmap_wins)),
+            order(count("euler-wins", TEXT.pca_euler_wins, euler_ks.len())),
         ],
-        thresholds: vec![threshold(&text::COMPARED_ABOVE, PCA_FLOOR_CM, "cm")],
+        thresholds: vec![threshold(TEXT.compared_above, PCA_FLOOR_CM, "cm")],
         verdict,
         why: match verdict {
-            Verdict::Holds => text::PCA_WHY_HOLDS.fill(&values),
-            Verdict::Conditional => text::PCA_WHY_CONDITIONAL.fill(&values),
-            Verdict::DoesNotHold => text::PCA_WHY_NOT.fill(&values),
+            Verdict::Holds => fill(TEXT.pca_why_holds, &values),
+            Verdict::Conditional => fill(TEXT.pca_why_conditional, &values),
+            Verdict::DoesNotHold => fill(TEXT.pca_why_not, &values),
         },
         sweep: Some(Sweep {
-            x: &text::PCA_SWEEP_X,
+            x: TEXT.pca_sweep_x,
             x_unit: "",
             y_unit: "cm",
             series: vec![
                 Series {
-                    name: &text::PCA_SWEEP_EULER,
+                    name: TEXT.pca_sweep_euler,
                     points: euler_curve,
                 },
                 Series {
-                    name: &text::PCA_SWEEP_EXPMAP,
+                    name: TEXT.pca_sweep_expmap,
                     points: expmap_curve,
                 },
                 Series {
-                    name: &text::PCA_SWEEP_QUAT,
+                    name: TEXT.pca_sweep_quat,
                     points: quat_curve,
                 },
             ],
@@ -523,7 +529,7 @@ fn slot(integrator: Integrator) -> usize {
 }
 
 fn rigid_body() -> ClaimRow {
-    let input = text::RIGID_INPUT.fill(&[("secs", shown(RIGID_SECS))]);
+    let input = fill(TEXT.rigid_input, &[("secs", shown(RIGID_SECS))]);
     let mut mesh = TriangleMesh::t_handle();
     mesh.close_holes();
     let mass = match MassProperties::from_mesh(&mesh.positions, &mesh.triangles, DENSITY_KG_PER_M3)
@@ -532,7 +538,7 @@ fn rigid_body() -> ClaimRow {
         Err(e) => {
             return unmeasured(
                 "rigid-body-momentum",
-                &text::RIGID_CLAIM,
+                TEXT.rigid_claim,
                 input,
                 e.to_string(),
             );
@@ -571,44 +577,44 @@ fn rigid_body() -> ClaimRow {
     ];
     ClaimRow {
         id: "rigid-body-momentum",
-        claim: &text::RIGID_CLAIM,
+        claim: TEXT.rigid_claim,
         input,
         figures: vec![
-            figure("lie-splitting-l-turn", &text::LIE_L_DRIFT, lie, "°"),
+            figure("lie-splitting-l-turn", TEXT.lie_l_drift, lie, "°"),
             figure(
                 "explicit-euler-l-turn",
-                &text::EXPLICIT_L_DRIFT,
+                TEXT.explicit_l_drift,
                 explicit,
                 "°",
             ),
             figure(
                 "euler-angle-rates-l-turn",
-                &text::EULER_RATES_L_DRIFT,
+                TEXT.euler_rates_l_drift,
                 rates,
                 "°",
             ),
             figure(
                 "lie-splitting-orientation-error",
-                &text::LIE_ORIENTATION_ERROR,
+                TEXT.lie_orientation_error,
                 error(Integrator::LieSplitting),
                 "°",
             ),
             figure(
                 "euler-angle-rates-orientation-error",
-                &text::EULER_RATES_ORIENTATION_ERROR,
+                TEXT.euler_rates_orientation_error,
                 error(Integrator::EulerAngleRates),
                 "°",
             ),
         ],
         thresholds: vec![
-            threshold(&text::KEPT_BELOW, KEPT_MAX_DEG, "°"),
-            threshold(&text::DRIFTS_ABOVE, DRIFTS_MIN_DEG, "°"),
+            threshold(TEXT.kept_below, KEPT_MAX_DEG, "°"),
+            threshold(TEXT.drifts_above, DRIFTS_MIN_DEG, "°"),
         ],
         verdict,
         why: match verdict {
-            Verdict::Holds => text::RIGID_WHY_HOLDS.fill(&values),
-            Verdict::Conditional => text::RIGID_WHY_CONDITIONAL.fill(&values),
-            Verdict::DoesNotHold => text::RIGID_WHY_NOT.fill(&values),
+            Verdict::Holds => fill(TEXT.rigid_why_holds, &values),
+            Verdict::Conditional => fill(TEXT.rigid_why_conditional, &values),
+            Verdict::DoesNotHold => fill(TEXT.rigid_why_not, &values),
         },
         sweep: None,
     }

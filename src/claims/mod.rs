@@ -26,9 +26,11 @@ mod representations;
 pub mod text;
 
 use crate::mocap::Motion;
+use crate::text::Tr;
 use serde::Serialize;
 use serde_json::json;
-use text::Text;
+use std::fmt::Display;
+use text::TEXT;
 
 /// A verdict on a claim, on the data at hand.
 #[derive(Clone, Copy, Debug, PartialEq, Eq, Serialize)]
@@ -53,11 +55,11 @@ impl Verdict {
     }
 
     /// The verdict in words.
-    pub fn text(self) -> &'static Text {
+    pub fn text(self) -> Tr {
         match self {
-            Verdict::Holds => &text::HOLDS,
-            Verdict::Conditional => &text::CONDITIONAL,
-            Verdict::DoesNotHold => &text::DOES_NOT_HOLD,
+            Verdict::Holds => TEXT.holds,
+            Verdict::Conditional => TEXT.conditional,
+            Verdict::DoesNotHold => TEXT.does_not_hold,
         }
     }
 }
@@ -91,7 +93,7 @@ pub struct Figure {
     /// Stable kebab-case id within the row (the screen's readout is `ROW-FIGURE`).
     pub id: &'static str,
     /// What it is.
-    pub name: &'static Text,
+    pub name: Tr,
     /// The value.
     pub value: f64,
     /// Its unit ("" for a plain number).
@@ -121,7 +123,7 @@ impl Figure {
 #[derive(Clone, Debug, PartialEq)]
 pub struct Threshold {
     /// What crosses it, and which way.
-    pub name: &'static Text,
+    pub name: Tr,
     /// The value.
     pub value: f64,
     /// Its unit.
@@ -132,7 +134,7 @@ pub struct Threshold {
 #[derive(Clone, Debug, PartialEq)]
 pub struct Series {
     /// What it measures.
-    pub name: &'static Text,
+    pub name: Tr,
     /// (x, y) points.
     pub points: Vec<[f64; 2]>,
 }
@@ -141,7 +143,7 @@ pub struct Series {
 #[derive(Clone, Debug, PartialEq)]
 pub struct Sweep {
     /// What varies.
-    pub x: &'static Text,
+    pub x: Tr,
     /// Its unit.
     pub x_unit: &'static str,
     /// The unit of every series' y.
@@ -158,7 +160,7 @@ pub struct ClaimRow {
     /// Stable kebab-case id.
     pub id: &'static str,
     /// The claim as the talk states it.
-    pub claim: &'static Text,
+    pub claim: Tr,
     /// What was measured (this clip, or a demo's fixed example).
     pub input: String,
     /// The figures, with units.
@@ -202,26 +204,26 @@ impl ClaimRow {
                 } else {
                     json!(f.value)
                 };
-                json!({"id": f.id, "name": f.name.en, "value": value, "unit": f.unit, "kind": f.kind.id()})
+                json!({"id": f.id, "name": f.name.get(), "value": value, "unit": f.unit, "kind": f.kind.id()})
             })
             .collect();
         let thresholds: Vec<_> = self
             .thresholds
             .iter()
-            .map(|t| json!({"name": t.name.en, "value": t.value, "unit": t.unit}))
+            .map(|t| json!({"name": t.name.get(), "value": t.value, "unit": t.unit}))
             .collect();
         let sweep = self.sweep.as_ref().map(|s| {
             json!({
-                "x": s.x.en,
+                "x": s.x.get(),
                 "x_unit": s.x_unit,
                 "y_unit": s.y_unit,
                 "crossover": s.crossover,
-                "series": s.series.iter().map(|c| json!({"name": c.name.en, "points": c.points})).collect::<Vec<_>>(),
+                "series": s.series.iter().map(|c| json!({"name": c.name.get(), "points": c.points})).collect::<Vec<_>>(),
             })
         });
         json!({
             "id": self.id,
-            "claim": self.claim.en,
+            "claim": self.claim.get(),
             "input": self.input,
             "figures": figures,
             "thresholds": thresholds,
@@ -260,6 +262,15 @@ fn first_crossing(a: &[[f64; 2]], b: &[[f64; 2]], margin: f64) -> Option<f64> {
         let ((x0, d0), (x1, d1)) = (w[0], w[1]);
         (d0 <= 0.0 && d1 > 0.0).then(|| x0 + (x1 - x0) * (-d0) / (d1 - d0))
     })
+}
+
+/// `text` in the current language with each `{name}` of `values` filled in.
+fn fill(text: Tr, values: &[(&str, String)]) -> String {
+    let args: Vec<(&str, &dyn Display)> = values
+        .iter()
+        .map(|(k, v)| (*k, v as &dyn Display))
+        .collect();
+    text.fill(&args)
 }
 
 /// `value` with the display rule of the readouts (four significant digits, never "-0").

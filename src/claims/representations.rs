@@ -1,9 +1,9 @@
 //! The claims of the talk's first part (representations): composition, the expmap-addition
 //! error, interpolation, blending N orientations, gimbal lock.
 
-use super::text::{self, Text};
+use super::text::TEXT;
 use super::{
-    ClaimRow, Figure, FigureKind, Series, Sweep, Threshold, Verdict, first_crossing, shown,
+    ClaimRow, Figure, FigureKind, Series, Sweep, Threshold, Verdict, fill, first_crossing, shown,
 };
 use crate::anim::curves::joint_rotations;
 use crate::anim::ik::left_jacobian;
@@ -18,6 +18,7 @@ use crate::rotation::interpolate::{
 };
 use crate::rotation::quat::{LogQuat, angle_between, nlerp, slerp};
 use crate::rotation::{Axis, AxisAngle, EulerConvention, RotVec};
+use crate::text::Tr;
 use glam::{DMat3, DQuat, DVec3};
 use std::f64::consts::FRAC_PI_2;
 
@@ -73,7 +74,7 @@ pub fn rows(motion: &Motion) -> Vec<ClaimRow> {
 }
 
 /// A figure of a row.
-fn figure(id: &'static str, name: &'static Text, value: f64, unit: &'static str) -> Figure {
+fn figure(id: &'static str, name: Tr, value: f64, unit: &'static str) -> Figure {
     Figure {
         id,
         name,
@@ -85,7 +86,7 @@ fn figure(id: &'static str, name: &'static Text, value: f64, unit: &'static str)
 }
 
 /// A count (shown and written as a whole number).
-fn count(id: &'static str, name: &'static Text, n: usize) -> Figure {
+fn count(id: &'static str, name: Tr, n: usize) -> Figure {
     Figure {
         count: true,
         ..figure(id, name, n as f64, "")
@@ -93,14 +94,14 @@ fn count(id: &'static str, name: &'static Text, n: usize) -> Figure {
 }
 
 /// A figure that depends on the clip's Euler channel order.
-fn order_figure(id: &'static str, name: &'static Text, value: f64, unit: &'static str) -> Figure {
+fn order_figure(id: &'static str, name: Tr, value: f64, unit: &'static str) -> Figure {
     Figure {
         kind: FigureKind::ChannelOrder,
         ..figure(id, name, value, unit)
     }
 }
 
-fn threshold(name: &'static Text, value: f64, unit: &'static str) -> Threshold {
+fn threshold(name: Tr, value: f64, unit: &'static str) -> Threshold {
     Threshold { name, value, unit }
 }
 
@@ -125,16 +126,16 @@ fn composition() -> ClaimRow {
     let values = [("gap", shown(quat_gap)), ("sum_gap", shown(sum_gap))];
     ClaimRow {
         id: "composition-order",
-        claim: &text::COMPOSITION_CLAIM,
-        input: text::COMPOSITION_INPUT.fill(&[]),
+        claim: TEXT.composition_claim,
+        input: TEXT.composition_input.get().to_string(),
         figures: vec![
-            figure("matrix-order-gap", &text::MATRIX_ORDER_GAP, matrix_gap, "°"),
-            figure("quat-order-gap", &text::QUAT_ORDER_GAP, quat_gap, "°"),
-            figure("sum-order-gap", &text::SUM_ORDER_GAP, sum_gap, "°"),
+            figure("matrix-order-gap", TEXT.matrix_order_gap, matrix_gap, "°"),
+            figure("quat-order-gap", TEXT.quat_order_gap, quat_gap, "°"),
+            figure("sum-order-gap", TEXT.sum_order_gap, sum_gap, "°"),
         ],
         thresholds: vec![
-            threshold(&text::ORDER_MATTERS_ABOVE, ORDER_GAP_MIN_DEG, "°"),
-            threshold(&text::ORDER_FREE_BELOW, ORDER_FREE_MAX_DEG, "°"),
+            threshold(TEXT.order_matters_above, ORDER_GAP_MIN_DEG, "°"),
+            threshold(TEXT.order_free_below, ORDER_FREE_MAX_DEG, "°"),
         ],
         verdict: if holds {
             Verdict::Holds
@@ -142,9 +143,9 @@ fn composition() -> ClaimRow {
             Verdict::DoesNotHold
         },
         why: if holds {
-            text::COMPOSITION_WHY_HOLDS.fill(&values)
+            fill(TEXT.composition_why_holds, &values)
         } else {
-            text::COMPOSITION_WHY_NOT.fill(&values)
+            fill(TEXT.composition_why_not, &values)
         },
         sweep: None,
     }
@@ -189,31 +190,31 @@ fn expmap_addition() -> ClaimRow {
     ];
     ClaimRow {
         id: "expmap-addition-error",
-        claim: &text::EXPMAP_ADD_CLAIM,
-        input: text::EXPMAP_ADD_INPUT.fill(&[]),
+        claim: TEXT.expmap_add_claim,
+        input: TEXT.expmap_add_input.get().to_string(),
         figures: vec![
-            figure("error-at-0", &text::ADD_ERROR_AT_0, at0, "°"),
-            figure("error-at-1", &text::ADD_ERROR_AT_1, at1, "°"),
-            figure("error-at-75", &text::ADD_ERROR_AT_75, at75, "°"),
-            figure("growth-exponent", &text::ADD_ERROR_EXPONENT, exponent, ""),
-            figure("grows-up-to", &text::ADD_GROWS_UP_TO, grows_up_to, "°"),
+            figure("error-at-0", TEXT.add_error_at_0, at0, "°"),
+            figure("error-at-1", TEXT.add_error_at_1, at1, "°"),
+            figure("error-at-75", TEXT.add_error_at_75, at75, "°"),
+            figure("growth-exponent", TEXT.add_error_exponent, exponent, ""),
+            figure("grows-up-to", TEXT.add_grows_up_to, grows_up_to, "°"),
         ],
         thresholds: vec![
-            threshold(&text::VANISHES_BELOW, VANISH_MAX_DEG, "°"),
-            threshold(&text::ADD_GROWS_UP_TO, 180.0, "°"),
+            threshold(TEXT.vanishes_below, VANISH_MAX_DEG, "°"),
+            threshold(TEXT.add_grows_up_to, 180.0, "°"),
         ],
         verdict,
         why: match verdict {
-            Verdict::Holds => text::EXPMAP_ADD_WHY_HOLDS.fill(&values),
-            Verdict::Conditional => text::EXPMAP_ADD_WHY_CONDITIONAL.fill(&values),
-            Verdict::DoesNotHold => text::EXPMAP_ADD_WHY_NOT.fill(&values),
+            Verdict::Holds => fill(TEXT.expmap_add_why_holds, &values),
+            Verdict::Conditional => fill(TEXT.expmap_add_why_conditional, &values),
+            Verdict::DoesNotHold => fill(TEXT.expmap_add_why_not, &values),
         },
         sweep: Some(Sweep {
-            x: &text::ADD_SWEEP_X,
+            x: TEXT.add_sweep_x,
             x_unit: "°",
             y_unit: "°",
             series: vec![Series {
-                name: &text::ADD_SWEEP_ERROR,
+                name: TEXT.add_sweep_error,
                 points,
             }],
             crossover: None,
@@ -252,36 +253,36 @@ fn slerp_speed() -> ClaimRow {
     let values = [("slerp", shown(slerp_pct)), ("least", shown(least))];
     ClaimRow {
         id: "slerp-constant-speed",
-        claim: &text::SLERP_CLAIM,
-        input: text::INTERPOLATION_INPUT.fill(&[]),
+        claim: TEXT.slerp_claim,
+        input: TEXT.interpolation_input.get().to_string(),
         figures: vec![
             figure(
                 "slerp-speed-spread",
-                &text::SPEED_SPREAD_SLERP,
+                TEXT.speed_spread_slerp,
                 slerp_pct,
                 "%",
             ),
             figure(
                 "nlerp-speed-spread",
-                &text::SPEED_SPREAD_NLERP,
+                TEXT.speed_spread_nlerp,
                 others[0],
                 "%",
             ),
             figure(
                 "linear-euler-speed-spread",
-                &text::SPEED_SPREAD_EULER,
+                TEXT.speed_spread_euler,
                 others[1],
                 "%",
             ),
             figure(
                 "linear-expmap-speed-spread",
-                &text::SPEED_SPREAD_EXPMAP,
+                TEXT.speed_spread_expmap,
                 others[2],
                 "%",
             ),
         ],
         thresholds: vec![threshold(
-            &text::CONSTANT_SPEED_BELOW,
+            TEXT.constant_speed_below,
             CONSTANT_SPEED_MAX_PCT,
             "%",
         )],
@@ -291,9 +292,9 @@ fn slerp_speed() -> ClaimRow {
             Verdict::DoesNotHold
         },
         why: if holds {
-            text::SLERP_WHY_HOLDS.fill(&values)
+            fill(TEXT.slerp_why_holds, &values)
         } else {
-            text::SLERP_WHY_NOT.fill(&values)
+            fill(TEXT.slerp_why_not, &values)
         },
         sweep: None,
     }
@@ -342,25 +343,25 @@ fn euler_arc(motion: &Motion) -> ClaimRow {
     let key_secs = clip_key_step(motion) as f64 * f64::from(motion.clip.frame_time_secs());
     ClaimRow {
         id: "euler-leaves-arc",
-        claim: &text::EULER_ARC_CLAIM,
-        input: text::EULER_ARC_INPUT.fill(&[("key_secs", shown(key_secs))]),
+        claim: TEXT.euler_arc_claim,
+        input: fill(TEXT.euler_arc_input, &[("key_secs", shown(key_secs))]),
         figures: vec![
-            figure("linear-euler-off-path", &text::EULER_OFF_ARC, euler, "°"),
-            figure("linear-expmap-off-path", &text::EXPMAP_OFF_ARC, expmap, "°"),
-            figure("nlerp-off-path", &text::NLERP_OFF_ARC, nlerp_off, "°"),
+            figure("linear-euler-off-path", TEXT.euler_off_arc, euler, "°"),
+            figure("linear-expmap-off-path", TEXT.expmap_off_arc, expmap, "°"),
+            figure("nlerp-off-path", TEXT.nlerp_off_arc, nlerp_off, "°"),
             order_figure(
                 "clip-linear-euler-off-path",
-                &text::CLIP_EULER_OFF_ARC,
+                TEXT.clip_euler_off_arc,
                 clip,
                 "°",
             ),
         ],
-        thresholds: vec![threshold(&text::LEAVES_ARC_ABOVE, OFF_ARC_MIN_DEG, "°")],
+        thresholds: vec![threshold(TEXT.leaves_arc_above, OFF_ARC_MIN_DEG, "°")],
         verdict,
         why: match verdict {
-            Verdict::Holds => text::EULER_ARC_WHY_HOLDS.fill(&values),
-            Verdict::Conditional => text::EULER_ARC_WHY_CONDITIONAL.fill(&values),
-            Verdict::DoesNotHold => text::EULER_ARC_WHY_NOT.fill(&values),
+            Verdict::Holds => fill(TEXT.euler_arc_why_holds, &values),
+            Verdict::Conditional => fill(TEXT.euler_arc_why_conditional, &values),
+            Verdict::DoesNotHold => fill(TEXT.euler_arc_why_not, &values),
         },
         sweep: None,
     }
@@ -427,9 +428,9 @@ fn clip_blend_errors(motion: &Motion, rough: RoughBlend) -> Vec<(f64, f64)> {
 
 fn blend(motion: &Motion, rough: RoughBlend) -> ClaimRow {
     let (id, claim) = match rough {
-        RoughBlend::Matrix => ("blend-vs-matrix-sum", &text::BLEND_MATRIX_CLAIM),
-        RoughBlend::Quaternion => ("blend-vs-quaternion-sum", &text::BLEND_QUAT_CLAIM),
-        RoughBlend::ExpmapAboutIdentity => ("blend-vs-expmap-sum", &text::BLEND_EXPMAP_CLAIM),
+        RoughBlend::Matrix => ("blend-vs-matrix-sum", TEXT.blend_matrix_claim),
+        RoughBlend::Quaternion => ("blend-vs-quaternion-sum", TEXT.blend_quat_claim),
+        RoughBlend::ExpmapAboutIdentity => ("blend-vs-expmap-sum", TEXT.blend_expmap_claim),
     };
     let preset = |i: usize| {
         let (qs, w) = PRESETS[i].keys_and_weights();
@@ -469,9 +470,9 @@ fn blend(motion: &Motion, rough: RoughBlend) -> ClaimRow {
     let crossover = first_crossing(&talk_curve, &rough_curve, BLEND_TIE_DEG);
 
     let presets = [
-        (spread, &text::BLEND_WHERE_SPREAD),
-        (moderate, &text::BLEND_WHERE_MODERATE),
-        (close, &text::BLEND_WHERE_CLOSE),
+        (spread, TEXT.blend_where_spread),
+        (moderate, TEXT.blend_where_moderate),
+        (close, TEXT.blend_where_close),
     ];
     let presets_talk_better = presets
         .iter()
@@ -483,7 +484,10 @@ fn blend(motion: &Motion, rough: RoughBlend) -> ClaimRow {
         .map(|(_, name)| name.en.to_string())
         .collect();
     if rough_wins > 0 {
-        rough_better.push(text::BLEND_WHERE_JOINTS.fill(&[("n", rough_wins.to_string())]));
+        rough_better.push(fill(
+            TEXT.blend_where_joints,
+            &[("n", rough_wins.to_string())],
+        ));
     }
     let verdict = if presets_talk_better == 0 && talk_wins == 0 {
         Verdict::DoesNotHold
@@ -496,7 +500,7 @@ fn blend(motion: &Motion, rough: RoughBlend) -> ClaimRow {
         .iter()
         .all(|(e, _)| (e.0 - e.1).abs() <= BLEND_TIE_DEG);
     let crossover_text = crossover.map_or(String::new(), |a| {
-        text::BLEND_CROSSOVER.fill(&[("angle", shown(a))])
+        fill(TEXT.blend_crossover, &[("angle", shown(a))])
     });
     let values = [
         ("talk_wins", talk_wins.to_string()),
@@ -506,7 +510,7 @@ fn blend(motion: &Motion, rough: RoughBlend) -> ClaimRow {
         (
             "note",
             if presets_tie {
-                text::BLEND_WHERE_EQUAL.en.to_string()
+                TEXT.blend_where_equal.get().to_string()
             } else {
                 String::new()
             },
@@ -519,35 +523,35 @@ fn blend(motion: &Motion, rough: RoughBlend) -> ClaimRow {
     ClaimRow {
         id,
         claim,
-        input: text::BLEND_INPUT.fill(&[("frames", frames.join(", "))]),
+        input: fill(TEXT.blend_input, &[("frames", frames.join(", "))]),
         figures: vec![
-            figure("talk-spread", &text::TALK_SPREAD, spread.0, "°"),
-            figure("rough-spread", &text::ROUGH_SPREAD, spread.1, "°"),
-            figure("talk-moderate", &text::TALK_MODERATE, moderate.0, "°"),
-            figure("rough-moderate", &text::ROUGH_MODERATE, moderate.1, "°"),
-            figure("talk-clip-max", &text::TALK_CLIP_MAX, talk_max, "°"),
-            figure("rough-clip-max", &text::ROUGH_CLIP_MAX, rough_max, "°"),
-            count("talk-closer-joints", &text::TALK_WINS_JOINTS, talk_wins),
-            count("rough-closer-joints", &text::ROUGH_WINS_JOINTS, rough_wins),
+            figure("talk-spread", TEXT.talk_spread, spread.0, "°"),
+            figure("rough-spread", TEXT.rough_spread, spread.1, "°"),
+            figure("talk-moderate", TEXT.talk_moderate, moderate.0, "°"),
+            figure("rough-moderate", TEXT.rough_moderate, moderate.1, "°"),
+            figure("talk-clip-max", TEXT.talk_clip_max, talk_max, "°"),
+            figure("rough-clip-max", TEXT.rough_clip_max, rough_max, "°"),
+            count("talk-closer-joints", TEXT.talk_wins_joints, talk_wins),
+            count("rough-closer-joints", TEXT.rough_wins_joints, rough_wins),
         ],
-        thresholds: vec![threshold(&text::TIE_BELOW, BLEND_TIE_DEG, "°")],
+        thresholds: vec![threshold(TEXT.tie_below, BLEND_TIE_DEG, "°")],
         verdict,
         why: match verdict {
-            Verdict::Holds => text::BLEND_WHY_HOLDS.fill(&values),
-            Verdict::Conditional => text::BLEND_WHY_CONDITIONAL.fill(&values),
-            Verdict::DoesNotHold => text::BLEND_WHY_NOT.fill(&values),
+            Verdict::Holds => fill(TEXT.blend_why_holds, &values),
+            Verdict::Conditional => fill(TEXT.blend_why_conditional, &values),
+            Verdict::DoesNotHold => fill(TEXT.blend_why_not, &values),
         },
         sweep: Some(Sweep {
-            x: &text::BLEND_SWEEP_X,
+            x: TEXT.blend_sweep_x,
             x_unit: "°",
             y_unit: "°",
             series: vec![
                 Series {
-                    name: &text::BLEND_SWEEP_TALK,
+                    name: TEXT.blend_sweep_talk,
                     points: talk_curve,
                 },
                 Series {
-                    name: &text::BLEND_SWEEP_ROUGH,
+                    name: TEXT.blend_sweep_rough,
                     points: rough_curve,
                 },
             ],
@@ -613,33 +617,33 @@ fn gimbal_lock(motion: &Motion) -> ClaimRow {
     ];
     ClaimRow {
         id: "gimbal-lock",
-        claim: &text::GIMBAL_CLAIM,
-        input: text::GIMBAL_INPUT.fill(&[]),
+        claim: TEXT.gimbal_claim,
+        input: TEXT.gimbal_input.get().to_string(),
         figures: vec![
             figure(
                 "euler-axes-apart-at-lock",
-                &text::GIMBAL_OUTER_AXES,
+                TEXT.gimbal_outer_axes,
                 axes_apart,
                 "°",
             ),
             figure(
                 "expmap-smallest-singular-value",
-                &text::GIMBAL_EXPMAP_SIGMA,
+                TEXT.gimbal_expmap_sigma,
                 sigma,
                 "",
             ),
             order_figure(
                 "clip-closest-to-lock",
-                &text::GIMBAL_CLIP_CLOSEST,
+                TEXT.gimbal_clip_closest,
                 closest,
                 "°",
             ),
-            order_figure("clip-near-lock", &text::GIMBAL_CLIP_NEAR, near_pct, "%"),
+            order_figure("clip-near-lock", TEXT.gimbal_clip_near, near_pct, "%"),
         ],
         thresholds: vec![
-            threshold(&text::LOCKED_BELOW, LOCKED_MAX_DEG, "°"),
-            threshold(&text::FULL_RANK_ABOVE, FULL_RANK_MIN_SIGMA, ""),
-            threshold(&text::NEAR_LOCK_BELOW, LOCK_WARN_DEG, "°"),
+            threshold(TEXT.locked_below, LOCKED_MAX_DEG, "°"),
+            threshold(TEXT.full_rank_above, FULL_RANK_MIN_SIGMA, ""),
+            threshold(TEXT.near_lock_below, LOCK_WARN_DEG, "°"),
         ],
         verdict: if holds {
             Verdict::Holds
@@ -647,9 +651,9 @@ fn gimbal_lock(motion: &Motion) -> ClaimRow {
             Verdict::DoesNotHold
         },
         why: if holds {
-            text::GIMBAL_WHY_HOLDS.fill(&values)
+            fill(TEXT.gimbal_why_holds, &values)
         } else {
-            text::GIMBAL_WHY_NOT.fill(&values)
+            fill(TEXT.gimbal_why_not, &values)
         },
         sweep: None,
     }
@@ -719,9 +723,9 @@ mod tests {
     #[test]
     fn text_fills_its_placeholders() {
         assert_eq!(
-            text::SCREEN_CLIP.fill(&[("name", "dance".into())]),
+            fill(TEXT.screen_clip, &[("name", "dance".into())]),
             "clip: dance"
         );
-        assert!(text::SCREEN_CLIP.ja.contains("{name}"));
+        assert!(TEXT.screen_clip.ja.contains("{name}"));
     }
 }

@@ -59,7 +59,7 @@ fn print_row(row: &ClaimRow) {
     let shown = |value: f64, unit: &'static str| Value::Quantity { value, unit }.display();
     println!();
     println!("{}  [{}]", row.id, row.verdict.id());
-    println!("  {}", row.claim.en);
+    println!("  {}", row.claim.get());
     println!("  on: {}", row.input);
     for f in &row.figures {
         let note = match f.kind {
@@ -67,12 +67,12 @@ fn print_row(row: &ClaimRow) {
             FigureKind::ChannelOrder => "  (channel order)",
             FigureKind::Timing => "  (timing)",
         };
-        println!("    {:<72} {:>12}{note}", f.name.en, f.display());
+        println!("    {:<72} {:>12}{note}", f.name.get(), f.display());
     }
     let thresholds: Vec<String> = row
         .thresholds
         .iter()
-        .map(|t| format!("{} {}", t.name.en, shown(t.value, t.unit)))
+        .map(|t| format!("{} {}", t.name.get(), shown(t.value, t.unit)))
         .collect();
     if !thresholds.is_empty() {
         println!("  thresholds: {}", thresholds.join("; "));
@@ -80,7 +80,7 @@ fn print_row(row: &ClaimRow) {
     if let Some(s) = &row.sweep
         && let Some(x) = s.crossover
     {
-        println!("  crossover: {} {}", s.x.en, shown(x, s.x_unit));
+        println!("  crossover: {} {}", s.x.get(), shown(x, s.x_unit));
     }
-    println!("  {}: {}", row.verdict.text().en, row.why);
+    println!("  {}: {}", row.verdict.text().get(), row.why);
 }
