@@ -368,7 +368,10 @@ fn same(rows: &[ClaimRow], claim: &str, figure: &str, demo: &dyn Demo, readout: 
 
 #[test]
 fn figures_equal_the_demo_readouts() {
-    use kaiten::demos::*;
+    use kaiten::demos::{
+        averaging, blend_space, composition, compression, ik, interpolation, playground,
+        rigid_body, smoothing,
+    };
     let rows = claims::check(&procedural::dance(), &OPTIONS);
 
     let c = composition::Composition::new();
@@ -625,4 +628,31 @@ fn bad_input_gets_the_clear_errors_of_the_other_commands() {
         );
     }
     let _ = std::fs::remove_dir_all(&dir);
+}
+
+#[test]
+fn the_screen_shows_the_cli_rows_as_readouts() {
+    use kaiten::demos::claims::ClaimsDemo;
+    let mut screen = ClaimsDemo::new();
+    settle(&mut screen);
+    let rows = claims::check(&procedural::dance(), &OPTIONS);
+    for r in &rows {
+        let verdict = kaiten::ui::readouts::find(&screen.readouts(), &format!("{}-verdict", r.id))
+            .map(|x| x.value.display());
+        assert_eq!(verdict.as_deref(), Some(r.verdict.id()), "{}", r.id);
+        for f in &r.figures {
+            let id = format!("{}-{}", r.id, f.id);
+            assert_eq!(screen.number(&id), Ok(f.value), "{id}");
+        }
+    }
+    // A clip opened anywhere is measured here, but the file still goes to the motion viewer.
+    let Some(dir) = mocap_common::mocap_dir() else {
+        return;
+    };
+    let walk = mocap::load(&dir.join("cmu_131_01_walk_3dsmax.bvh"), None).expect("walk");
+    assert!(!screen.open_motion(&walk, "cmu_131_01_walk_3dsmax.bvh"));
+    settle(&mut screen);
+    let want = claims::check(&walk, &OPTIONS);
+    let got = screen.rows().expect("rows of the opened clip");
+    assert_eq!(got, want.as_slice());
 }

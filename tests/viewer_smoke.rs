@@ -7,7 +7,7 @@ use kaiten::ui::Representation;
 use kaiten::ui::readouts::slug;
 
 /// The talk's order of demo ids (docs/viewer.md, "Demos"); the registry must be a subsequence.
-const TALK_ORDER: [&str; 13] = [
+const TALK_ORDER: [&str; 14] = [
     "quiz",
     "playground",
     "orientation",
@@ -21,6 +21,7 @@ const TALK_ORDER: [&str; 13] = [
     "compression",
     "rigid-body",
     "motion",
+    "claims",
 ];
 
 #[test]

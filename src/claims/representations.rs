@@ -723,9 +723,8 @@ mod tests {
     #[test]
     fn text_fills_its_placeholders() {
         assert_eq!(
-            fill(TEXT.screen_clip, &[("name", "dance".into())]),
-            "clip: dance"
+            fill(TEXT.not_measured, &[("error", "no file".into())]),
+            "Not measured here: no file."
         );
-        assert!(TEXT.screen_clip.ja.contains("{name}"));
     }
 }

@@ -14,22 +14,12 @@ crate::text::table! {
             "講演の主張を検証する";
         screen_intro: "Every claim of the talk measured on the clip on show (drop a .bvh or .amc to change it), with the thresholds each verdict is read against.",
             "講演の各主張を表示中のクリップで測定し、判定に使ったしきい値とともに示します（.bvh / .amc をドロップで切り替え）。";
-        screen_clip: "clip: {name}",
-            "クリップ: {name}";
         screen_running: "measuring",
             "測定中";
-        column_claim: "claim",
-            "主張";
-        column_figures: "measured",
-            "測定値";
         column_verdict: "verdict",
             "判定";
-        column_why: "why / when",
-            "理由・条件";
         thresholds: "thresholds",
             "しきい値";
-        timing_hidden: "(timing)",
-            "（計測値）";
         builtin_skeleton: "the built-in skeleton (this one has no LeftArm and LeftHand)",
             "内蔵スケルトン（このスケルトンには LeftArm と LeftHand がない）";
         composition_claim: "Composing rotation matrices or quaternions depends on the order; composing by expmap addition does not.",

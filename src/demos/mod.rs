@@ -4,10 +4,12 @@
 //! `kaiten --demo ID`, `kaiten shot --demo ID` / `--all`, the snapshot tests (one PNG per id)
 //! and the smoke test. Ids are in the talk's order: quiz, playground, orientation,
 //! interpolation, composition, averaging, fk-speed, ik, blend-space, smoothing, compression,
-//! rigid-body, motion; a new demo goes in at its place in that order.
+//! rigid-body, motion, then the claims screen (the talk's claims checked on the clip); a new
+//! demo goes in at its place in that order.
 
 pub mod averaging;
 pub mod blend_space;
+pub mod claims;
 pub mod composition;
 pub mod compression;
 pub mod fk_speed;
@@ -226,6 +228,7 @@ crate::text::table! {
         compression: "PCA compression", "主成分分析 (PCA) による圧縮";
         rigid_body: "Rigid body: the flip", "剛体: 反転";
         motion: "Motion viewer", "モーションビューア";
+        claims: "Claims, checked", "講演の主張を検証する";
     }
 }
 
@@ -295,6 +298,11 @@ pub const REGISTRY: &[Entry] = &[
         id: "motion",
         title: TEXT.motion,
         build: || Box::new(motion::MotionViewer::new()),
+    },
+    Entry {
+        id: "claims",
+        title: TEXT.claims,
+        build: || Box::new(claims::ClaimsDemo::new()),
     },
 ];
 

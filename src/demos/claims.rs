@@ -1,0 +1,203 @@
+//! `claims`: the talk's claims checked on the clip on show, the table `kaiten claims` prints
+//! ([`crate::claims::check`]), live. Each row: the verdict, the claim, what was measured, the
+//! thresholds and why; its figures are the readouts below (ids `CLAIM-FIGURE`, and
+//! `CLAIM-verdict`). The 3D view shows the clip's first frame.
+//!
+//! A motion opened anywhere becomes the clip measured here, but [`Demo::open_motion`] answers
+//! false, so that the shell still takes the file to the motion viewer, the last demo that shows
+//! motions, as before this screen existed. The rows are computed on a [`Worker`] (about a second
+//! for a CMU file in a debug build), in the language on show, and again when it changes. The
+//! FK timing is left out: the screen is deterministic, and the speed row says it was not timed.
+
+use super::lineup::WorkingClip;
+use super::{Demo, Shared, egui_color};
+use crate::anim::fk;
+use crate::claims::text::TEXT;
+use crate::claims::{self, ClaimRow, FigureKind, Options, Verdict};
+use crate::mocap::Motion;
+use crate::render::DrawData;
+use crate::text::{Lang, lang, set_lang};
+use crate::ui::palette::{self, EXPMAP_WHITE, JOINT_RADIUS_FACTOR};
+use crate::ui::worker::Worker;
+use crate::ui::{Readout, Value};
+use glam::Vec3;
+
+/// Rows computed for one clip (its generation) in one language.
+struct Checked {
+    generation: u64,
+    lang: Lang,
+    rows: Vec<ClaimRow>,
+}
+
+/// The claims screen.
+pub struct ClaimsDemo {
+    source: WorkingClip,
+    checked: Option<Checked>,
+    requested: Option<(u64, Lang)>,
+    worker: Worker<Checked>,
+    /// The clip's first frame, drawn in the 3D view.
+    positions: Vec<Vec3>,
+    parents: Vec<Option<usize>>,
+}
+
+impl Default for ClaimsDemo {
+    fn default() -> Self {
+        Self::new()
+    }
+}
+
+/// A verdict's colour in the table.
+fn verdict_color(v: Verdict) -> egui::Color32 {
+    match v {
+        Verdict::Holds => egui_color(palette::LOG_GREEN),
+        Verdict::Conditional => palette::WARNING_AMBER,
+        Verdict::DoesNotHold => palette::ERROR_RED,
+    }
+}
+
+impl ClaimsDemo {
+    /// The screen on the built-in dance; nothing is computed until it is first updated.
+    pub fn new() -> Self {
+        let mut demo = Self {
+            source: WorkingClip::builtin(),
+            checked: None,
+            requested: None,
+            worker: Worker::default(),
+            positions: Vec::new(),
+            parents: Vec::new(),
+        };
+        demo.pose_first_frame();
+        demo
+    }
+
+    fn pose_first_frame(&mut self) {
+        let m = &self.source.motion;
+        self.positions = fk::world_positions(&m.skeleton, m.clip.frame(0));
+        self.parents = m.skeleton.point_parents();
+    }
+
+    /// The rows on show, if computed for the current clip and language.
+    pub fn rows(&self) -> Option<&[ClaimRow]> {
+        self.checked
+            .as_ref()
+            .filter(|c| c.generation == self.source.generation && c.lang == lang())
+            .map(|c| c.rows.as_slice())
+    }
+
+    fn row_ui(ui: &mut egui::Ui, row: &ClaimRow) {
+        ui.horizontal_wrapped(|ui| {
+            ui.colored_label(
+                verdict_color(row.verdict),
+                egui::RichText::new(row.verdict.text().get()).strong(),
+            );
+            ui.monospace(row.id);
+        });
+        ui.label(row.claim.get());
+        ui.small(&row.input);
+        let thresholds: Vec<String> = row
+            .thresholds
+            .iter()
+            .map(|t| {
+                let value = Value::Quantity {
+                    value: t.value,
+                    unit: t.unit,
+                };
+                format!("{} {}", t.name.get(), value.display())
+            })
+            .collect();
+        if !thresholds.is_empty() {
+            ui.small(format!(
+                "{}: {}",
+                TEXT.thresholds.get(),
+                thresholds.join("; ")
+            ));
+        }
+        ui.label(egui::RichText::new(&row.why).italics());
+    }
+}
+
+impl Demo for ClaimsDemo {
+    fn update(&mut self, _dt_secs: f32) {
+        if let Some(done) = self.worker.poll() {
+            self.checked = Some(done);
+        }
+        let want = (self.source.generation, lang());
+        if self.rows().is_none() && self.requested != Some(want) {
+            self.requested = Some(want);
+            let motion = self.source.motion.clone();
+            let options = Options {
+                cm_per_unit: self.source.cm_per_unit,
+                timings: false,
+            };
+            let (generation, language) = want;
+            self.worker.request(TEXT.screen_running.get(), move |_| {
+                set_lang(language);
+                Checked {
+                    generation,
+                    lang: language,
+                    rows: claims::check(&motion, &options),
+                }
+            });
+        }
+    }
+
+    fn ui(&mut self, ui: &mut egui::Ui, _shared: &Shared) {
+        ui.heading(TEXT.screen_title.get());
+        ui.label(TEXT.screen_intro.get());
+        if self.source.ui(ui) {
+            self.pose_first_frame();
+        }
+        self.worker.status_ui(ui);
+        let Some(rows) = self.rows() else { return };
+        for row in rows {
+            ui.separator();
+            Self::row_ui(ui, row);
+        }
+    }
+
+    fn scene(&self, draw: &mut DrawData, _shared: &Shared) {
+        let height = self.source.motion.skeleton.body_height();
+        draw.grid_spacing = Some(height / 4.0);
+        draw.skeleton(
+            &self.positions,
+            &self.parents,
+            EXPMAP_WHITE,
+            height * JOINT_RADIUS_FACTOR,
+            None,
+        );
+    }
+
+    fn readouts(&self) -> Vec<Readout> {
+        let Some(rows) = self.rows() else {
+            return Vec::new();
+        };
+        let mut out = Vec::new();
+        for row in rows {
+            out.push(Readout::text(
+                format!("{}-verdict", row.id),
+                format!("{}: {}", row.id, TEXT.column_verdict.get()),
+                row.verdict.id(),
+            ));
+            for f in &row.figures {
+                let id = format!("{}-{}", row.id, f.id);
+                let label = format!("{}: {}", row.id, f.name.get());
+                out.push(match f.kind {
+                    FigureKind::Timing => Readout::timing(id, label, f.value, f.unit),
+                    _ if f.count => Readout::count(id, label, f.value as usize),
+                    _ => Readout::quantity(id, label, f.value, f.unit),
+                });
+            }
+        }
+        out
+    }
+
+    fn busy(&self) -> bool {
+        self.worker.busy()
+    }
+
+    fn open_motion(&mut self, motion: &Motion, name: &str) -> bool {
+        self.source.replace(motion, name);
+        self.pose_first_frame();
+        false
+    }
+}
