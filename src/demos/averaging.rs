@@ -15,7 +15,7 @@
 use super::{BUNNY, CENTRE, Demo, DemoKey, NOSE_IN_MODEL, Shared, egui_color};
 use crate::render::{DrawData, MeshKind};
 use crate::rotation::average::{
-    AverageError, karcher_mean, log_space_mean, markley_mean, weighted_nlerp,
+    AverageError, PRESETS, karcher_mean, log_space_mean, markley_mean, weighted_nlerp,
 };
 use crate::rotation::quat::angle_between;
 use crate::rotation::{Axis, EulerConvention};
@@ -24,7 +24,7 @@ use crate::ui::palette::{self, EXPMAP_WHITE};
 use crate::ui::plane::Plane;
 use crate::ui::widgets::fitted_slider;
 use crate::ui::{Readout, placed};
-use glam::{DQuat, DVec2, DVec3, Mat4, Vec3};
+use glam::{DQuat, DVec2, Mat4, Vec3};
 
 crate::text::table! {
     /// The `averaging` demo's strings (crate::text).
@@ -74,39 +74,8 @@ const MAX_KEYS: usize = 5;
 /// A method's ghost bunny is drawn only when it is this far (degrees) from the Karcher mean.
 const GHOST_MIN_ANGLE_DEG: f64 = 1.0;
 
-/// A preset: name and keys as XYZ Euler angles in degrees with weights.
-type Preset = (Tr, &'static [([f64; 3], f64)]);
-
-/// The presets; the first is what the demo opens with.
-pub const PRESETS: [Preset; 3] = [
-    (
-        TEXT.preset_moderate,
-        &[
-            ([0.0, 0.0, 0.0], 1.0),
-            ([60.0, 20.0, 0.0], 1.0),
-            ([10.0, 70.0, 40.0], 1.0),
-        ],
-    ),
-    (
-        TEXT.preset_close,
-        &[
-            ([0.0, 0.0, 0.0], 1.0),
-            ([15.0, 5.0, 0.0], 1.0),
-            ([5.0, 15.0, 10.0], 1.0),
-        ],
-    ),
-    (
-        TEXT.preset_spread,
-        &[
-            ([0.0, 0.0, 0.0], 1.0),
-            ([150.0, 10.0, 0.0], 1.0),
-            ([20.0, 80.0, 100.0], 0.6),
-            ([-90.0, -40.0, 160.0], 0.8),
-            ([40.0, -70.0, -120.0], 0.5),
-        ],
-    ),
-];
-
+/// The presets' names on screen, in the order of [`PRESETS`] (whose English names they are).
+const PRESET_NAMES: [Tr; 3] = [TEXT.preset_moderate, TEXT.preset_close, TEXT.preset_spread];
 /// The four blends of the current keys.
 #[derive(Clone, Copy, Debug, PartialEq)]
 struct Blends {
@@ -151,13 +120,8 @@ impl Averaging {
 
     /// Loads preset `index` (reference back to key 1).
     pub fn load(&mut self, index: usize) {
-        let (_, keys) = PRESETS[index % PRESETS.len()];
         self.preset = index % PRESETS.len();
-        self.keys = keys
-            .iter()
-            .map(|(deg, _)| XYZ.to_quat(DVec3::from_array(*deg) * (std::f64::consts::PI / 180.0)))
-            .collect();
-        self.weights = keys.iter().map(|(_, w)| *w).collect();
+        (self.keys, self.weights) = PRESETS[self.preset].keys_and_weights();
         self.reference = 0;
         self.refresh();
     }
@@ -281,7 +245,7 @@ impl Demo for Averaging {
     fn ui(&mut self, ui: &mut egui::Ui, _shared: &Shared) {
         ui.heading(TEXT.heading.get());
         ui.horizontal_wrapped(|ui| {
-            for (i, (name, _)) in PRESETS.iter().enumerate() {
+            for (i, name) in PRESET_NAMES.iter().enumerate() {
                 if ui.selectable_label(self.preset == i, name.get()).clicked() {
                     self.load(i);
                 }
@@ -448,6 +412,16 @@ impl Demo for Averaging {
 
 #[cfg(test)]
 mod tests {
+    #[test]
+    fn preset_names_are_the_presets_in_order() {
+        for (name, preset) in super::PRESET_NAMES
+            .iter()
+            .zip(crate::rotation::average::PRESETS)
+        {
+            assert_eq!(name.en, preset.name);
+        }
+    }
+
     use super::*;
 
     #[test]

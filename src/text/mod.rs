@@ -216,6 +216,7 @@ pub fn all() -> Vec<(&'static str, Vec<(&'static str, Tr)>)> {
         ("motion", crate::demos::motion::TEXT.entries()),
         ("lineup", crate::demos::lineup::TEXT.entries()),
         ("widgets", crate::ui::widgets::TEXT.entries()),
+        ("claims", crate::claims::text::TEXT.entries()),
     ]
 }
 

@@ -1,0 +1,621 @@
+//! The claims of the talk's second part (character animation): FK layouts, Jacobian IK,
+//! blending sequences, smoothing, PCA compression, rigid-body dynamics.
+
+use super::text::TEXT;
+use super::{
+    ClaimRow, Figure, FigureKind, Options, Series, Sweep, Threshold, Verdict, fill, first_crossing,
+    shown,
+};
+use crate::anim::blend_space::{BlendSpace, CYCLE_SAMPLES, PoseBlend, WeightScheme, turning_pair};
+use crate::anim::compression::{DEMO_COMPONENTS, Pca, sweep_components};
+use crate::anim::curves::Space;
+use crate::anim::fk::{Layout, Workload};
+use crate::anim::fk_bench::{DEFAULT_FRAMES, DEFAULT_SAMPLES, bench_layouts};
+use crate::anim::ik::{Param, Settings, Solver, gimbal_trap, millimetre, pose_ref};
+use crate::anim::smoothing::{DEMO_FILTER, DEMO_NOISE_DEG, DEMO_SEED, SmoothingSession};
+use crate::mocap::{Motion, procedural};
+use crate::physics::mass::MassProperties;
+use crate::physics::rigid_body::{
+    DENSITY_KG_PER_M3, DT_SECS, Integrator, RigidBody, SpinPreset, orientation_error,
+    step_side_by_side,
+};
+use crate::physics::shapes::TriangleMesh;
+use crate::text::Tr;
+
+/// Vector3 + quaternion is "smaller" when its bytes per pose are below this share of the
+/// matrix's.
+const SMALLER_MAX_RATIO: f64 = 1.0;
+/// "Faster" when the matrix pass takes more than this many times the vector3 + quaternion pass.
+const FASTER_MIN_SPEEDUP: f64 = 1.0;
+/// An IK solve has reached its target within this residual (mm of a 1.7 m person): the
+/// success criterion of kaiten's IK figures.
+const REACHED_MAX_MM: f64 = 1.0;
+/// A blend of sequences breaks when a joint is more than this far from the Karcher mean, and is
+/// sound below the second figure (degrees).
+const BREAKS_MIN_DEG: f64 = 10.0;
+const SOUND_MAX_DEG: f64 = 1.0;
+/// Raw-Euler smoothing has wrap artefacts when its RMS error is at least this many times the
+/// expmap filter's (RMS, not max: a clip's own jumps, such as the T-pose frame the CMU
+/// converter put first, dominate every filter's max error).
+const ARTEFACT_MIN_RATIO: f64 = 5.0;
+/// PCA errors are compared only where one of them is above this (cm): below it both are exact
+/// (the compression demo's plot floor).
+const PCA_FLOOR_CM: f64 = 1e-3;
+/// The rigid-body run: this long, and the thresholds on how far world L turns (degrees).
+const RIGID_SECS: f64 = 10.0;
+const KEPT_MAX_DEG: f64 = 0.01;
+const DRIFTS_MIN_DEG: f64 = 1.0;
+
+/// The rows of the second part, in the talk's order.
+pub fn rows(motion: &Motion, options: &Options) -> Vec<ClaimRow> {
+    vec![
+        fk_bytes(motion),
+        fk_speed(motion, options),
+        ik_trap(motion),
+        sequence_blend(),
+        smoothing(motion, options),
+        pca(motion, options),
+        rigid_body(),
+    ]
+}
+
+fn figure(id: &'static str, name: Tr, value: f64, unit: &'static str) -> Figure {
+    Figure {
+        id,
+        name,
+        value,
+        unit,
+        kind: FigureKind::Quantity,
+        count: false,
+    }
+}
+
+/// A count (shown and written as a whole number).
+fn count(id: &'static str, name: Tr, n: usize) -> Figure {
+    Figure {
+        count: true,
+        ..figure(id, name, n as f64, "")
+    }
+}
+
+fn kind(kind: FigureKind, figure: Figure) -> Figure {
+    Figure { kind, ..figure }
+}
+
+fn threshold(name: Tr, value: f64, unit: &'static str) -> Threshold {
+    Threshold { name, value, unit }
+}
+
+fn pick(ok: bool) -> Verdict {
+    if ok {
+        Verdict::Holds
+    } else {
+        Verdict::DoesNotHold
+    }
+}
+
+/// A row that could not be measured on this data: the claim, the input and the reason.
+fn unmeasured(id: &'static str, claim: Tr, input: String, error: String) -> ClaimRow {
+    ClaimRow {
+        id,
+        claim,
+        input,
+        figures: Vec::new(),
+        thresholds: Vec::new(),
+        verdict: Verdict::Conditional,
+        why: fill(TEXT.not_measured, &[("error", error)]),
+        sweep: None,
+    }
+}
+
+fn fk_bytes(motion: &Motion) -> ClaimRow {
+    let joints = motion.skeleton.joint_count();
+    let bytes = |l: Layout| (l.bytes_per_joint() * joints) as f64;
+    let (mat4, vq, soa) = (
+        bytes(Layout::Mat4),
+        bytes(Layout::VecQuat),
+        bytes(Layout::Soa),
+    );
+    let holds = vq < SMALLER_MAX_RATIO * mat4;
+    let values = [("vq", shown(vq)), ("mat4", shown(mat4))];
+    ClaimRow {
+        id: "fk-pose-bytes",
+        claim: TEXT.fk_bytes_claim,
+        input: fill(TEXT.fk_input, &[("joints", joints.to_string())]),
+        figures: vec![
+            figure("mat4-bytes", TEXT.mat4_bytes, mat4, "B"),
+            figure("vec-quat-bytes", TEXT.vec_quat_bytes, vq, "B"),
+            figure("soa-bytes", TEXT.soa_bytes, soa, "B"),
+        ],
+        thresholds: vec![threshold(TEXT.smaller_below, SMALLER_MAX_RATIO, "")],
+        verdict: pick(holds),
+        why: if holds {
+            fill(TEXT.fk_bytes_why_holds, &values)
+        } else {
+            fill(TEXT.fk_bytes_why_not, &values)
+        },
+        sweep: None,
+    }
+}
+
+fn fk_speed(motion: &Motion, options: &Options) -> ClaimRow {
+    let profile = if cfg!(debug_assertions) {
+        "debug"
+    } else {
+        "release"
+    };
+    let input = fill(
+        TEXT.fk_speed_input,
+        &[
+            ("frames", DEFAULT_FRAMES.to_string()),
+            ("samples", DEFAULT_SAMPLES.to_string()),
+            ("profile", profile.to_string()),
+        ],
+    );
+    let row = ClaimRow {
+        id: "fk-speed",
+        claim: TEXT.fk_speed_claim,
+        input,
+        figures: Vec::new(),
+        thresholds: vec![threshold(TEXT.faster_above, FASTER_MIN_SPEEDUP, "")],
+        verdict: Verdict::Conditional,
+        why: TEXT.fk_speed_why_untimed.get().to_string(),
+        sweep: None,
+    };
+    if !options.timings {
+        return row;
+    }
+    let work = Workload::new(&motion.skeleton, &motion.clip, 0, DEFAULT_FRAMES);
+    let report = bench_layouts(&work, DEFAULT_SAMPLES);
+    let [mat4, vq, soa] = [0, 1, 2].map(|i| &report.layouts[i]);
+    let timing = |id, name, value| kind(FigureKind::Timing, figure(id, name, value, "µs"));
+    let speedup = vq.speedup_vs_mat4;
+    let values = [
+        ("speedup", shown(speedup)),
+        ("soa", shown(soa.speedup_vs_mat4)),
+    ];
+    let (verdict, why) = if report.profile == "debug" {
+        (
+            Verdict::Conditional,
+            TEXT.fk_speed_why_debug.get().to_string(),
+        )
+    } else if speedup > FASTER_MIN_SPEEDUP {
+        (Verdict::Holds, fill(TEXT.fk_speed_why_holds, &values))
+    } else {
+        (Verdict::DoesNotHold, fill(TEXT.fk_speed_why_not, &values))
+    };
+    ClaimRow {
+        figures: vec![
+            timing("mat4-us", TEXT.mat4_us, mat4.median_us),
+            timing("vec-quat-us", TEXT.vec_quat_us, vq.median_us),
+            timing("soa-us", TEXT.soa_us, soa.median_us),
+            kind(
+                FigureKind::Timing,
+                figure("vec-quat-speedup", TEXT.vec_quat_speedup, speedup, "×"),
+            ),
+        ],
+        verdict,
+        why,
+        ..row
+    }
+}
+
+fn ik_trap(motion: &Motion) -> ClaimRow {
+    let builtin;
+    let (skeleton, skeleton_name) = match gimbal_trap(&motion.skeleton) {
+        Some(_) => (&motion.skeleton, TEXT.ik_skeleton_clip.get()),
+        None => {
+            builtin = procedural::cmu_skeleton();
+            (&builtin, TEXT.builtin_skeleton.get())
+        }
+    };
+    let input = fill(TEXT.ik_input, &[("skeleton", skeleton_name.to_string())]);
+    let Some(trap) = gimbal_trap(skeleton) else {
+        return unmeasured(
+            "ik-gimbal-trap",
+            TEXT.ik_claim,
+            input,
+            "no gimbal trap".into(),
+        );
+    };
+    let mm = millimetre(skeleton);
+    let solve = |param| {
+        Solver::new(
+            skeleton,
+            trap.chain.clone(),
+            Settings::for_skeleton(skeleton, param),
+        )
+        .and_then(|s| s.solve(pose_ref(&trap.start), &[trap.effector]))
+        .map(|sol| (sol.max_residual() / mm, sol.iterations))
+    };
+    let (euler, expmap) = match (solve(Param::Euler), solve(Param::ExpMap)) {
+        (Ok(e), Ok(x)) => (e, x),
+        (Err(e), _) | (_, Err(e)) => {
+            return unmeasured("ik-gimbal-trap", TEXT.ik_claim, input, e.to_string());
+        }
+    };
+    let holds = euler.0 > REACHED_MAX_MM && expmap.0 <= REACHED_MAX_MM;
+    let order = |f| kind(FigureKind::ChannelOrder, f);
+    let values = [
+        ("euler", shown(euler.0)),
+        ("expmap", shown(expmap.0)),
+        ("iterations", expmap.1.to_string()),
+    ];
+    ClaimRow {
+        id: "ik-gimbal-trap",
+        claim: TEXT.ik_claim,
+        input,
+        // All of them: the trap itself is built in the skeleton's own Euler order.
+        figures: vec![
+            order(figure(
+                "euler-residual",
+                TEXT.ik_euler_residual,
+                euler.0,
+                "mm",
+            )),
+            order(count("euler-iterations", TEXT.ik_euler_iterations, euler.1)),
+            order(figure(
+                "expmap-residual",
+                TEXT.ik_expmap_residual,
+                expmap.0,
+                "mm",
+            )),
+            order(count(
+                "expmap-iterations",
+                TEXT.ik_expmap_iterations,
+                expmap.1,
+            )),
+        ],
+        thresholds: vec![threshold(TEXT.converged_below, REACHED_MAX_MM, "mm")],
+        verdict: pick(holds),
+        why: if holds {
+            fill(TEXT.ik_why_holds, &values)
+        } else {
+            fill(TEXT.ik_why_not, &values)
+        },
+        sweep: None,
+    }
+}
+
+fn sequence_blend() -> ClaimRow {
+    let input = fill(
+        TEXT.sequence_input,
+        &[("samples", CYCLE_SAMPLES.to_string())],
+    );
+    let space = turning_pair()
+        .map_err(|e| e.to_string())
+        .and_then(|pair| BlendSpace::new(pair).map_err(|e| e.to_string()));
+    let space = match space {
+        Ok(s) => s,
+        Err(e) => return unmeasured("blend-raw-euler", TEXT.sequence_claim, input, e),
+    };
+    // Halfway between the two, as the blend-space demo weighs a point there: equal weights.
+    let points = space.layout().points();
+    let weights = space.weights(WeightScheme::Barycentric, points[0].lerp(points[1], 0.5));
+    let deviations = space.cycle_max_deviations(&weights, CYCLE_SAMPLES);
+    let of = |m: PoseBlend| {
+        deviations
+            .iter()
+            .find(|d| d.method == m)
+            .map_or(f64::NAN, |d| d.max_deg)
+    };
+    let (naive, log, nlerp) = (
+        of(PoseBlend::NaiveEuler),
+        of(PoseBlend::LogSpace),
+        of(PoseBlend::Nlerp),
+    );
+    let holds = naive > BREAKS_MIN_DEG && log < SOUND_MAX_DEG;
+    let values = [("naive", shown(naive)), ("log", shown(log))];
+    ClaimRow {
+        id: "blend-raw-euler",
+        claim: TEXT.sequence_claim,
+        input,
+        figures: vec![
+            figure("naive-euler-max", TEXT.naive_euler_max, naive, "°"),
+            figure("quat-expmap-max", TEXT.log_space_max, log, "°"),
+            figure("nlerp-max", TEXT.nlerp_max, nlerp, "°"),
+        ],
+        thresholds: vec![
+            threshold(TEXT.breaks_above, BREAKS_MIN_DEG, "°"),
+            threshold(TEXT.sound_below, SOUND_MAX_DEG, "°"),
+        ],
+        verdict: pick(holds),
+        why: if holds {
+            fill(TEXT.sequence_why_holds, &values)
+        } else {
+            fill(TEXT.sequence_why_not, &values)
+        },
+        sweep: None,
+    }
+}
+
+fn smoothing(motion: &Motion, options: &Options) -> ClaimRow {
+    let session = SmoothingSession::new(
+        &motion.skeleton,
+        &motion.clip,
+        DEMO_NOISE_DEG,
+        DEMO_SEED,
+        options.cm_per_unit,
+    );
+    let run = |space| session.run(space, DEMO_FILTER).readout.error;
+    let (raw, unwrapped, expmap) = (
+        run(Space::Euler),
+        run(Space::EulerUnwrapped),
+        run(Space::Expmap),
+    );
+    let ratio = raw.rms_cm / expmap.rms_cm;
+    let holds = ratio >= ARTEFACT_MIN_RATIO;
+    let values = [
+        ("raw", shown(raw.rms_cm)),
+        ("expmap", shown(expmap.rms_cm)),
+        ("ratio", shown(ratio)),
+    ];
+    let order = |f| kind(FigureKind::ChannelOrder, f);
+    ClaimRow {
+        id: "smoothing-wraps",
+        claim: TEXT.smoothing_claim,
+        input: fill(
+            TEXT.smoothing_input,
+            &[
+                ("noise", shown(DEMO_NOISE_DEG)),
+                ("seed", DEMO_SEED.to_string()),
+                ("sigma", shown(DEMO_FILTER.sigma_frames)),
+            ],
+        ),
+        figures: vec![
+            order(figure("euler-max", TEXT.raw_euler_max, raw.max_cm, "cm")),
+            order(figure("euler-rms", TEXT.raw_euler_rms, raw.rms_cm, "cm")),
+            order(figure(
+                "euler-unwrapped-max",
+                TEXT.unwrapped_euler_max,
+                unwrapped.max_cm,
+                "cm",
+            )),
+            figure("expmap-max", TEXT.expmap_filter_max, expmap.max_cm, "cm"),
+            figure("expmap-rms", TEXT.expmap_filter_rms, expmap.rms_cm, "cm"),
+        ],
+        thresholds: vec![threshold(TEXT.artefact_ratio_above, ARTEFACT_MIN_RATIO, "")],
+        verdict: if holds {
+            Verdict::Holds
+        } else {
+            Verdict::Conditional
+        },
+        why: if holds {
+            fill(TEXT.smoothing_why_holds, &values)
+        } else {
+            fill(TEXT.smoothing_why_conditional, &values)
+        },
+        sweep: None,
+    }
+}
+
+fn pca(motion: &Motion, options: &Options) -> ClaimRow {
+    let fit = |space| Pca::fit(&motion.skeleton, &motion.clip, space, options.cm_per_unit);
+    let (euler, expmap, quat) = match (
+        fit(Space::EulerUnwrapped),
+        fit(Space::Expmap),
+        fit(Space::Quat),
+    ) {
+        (Ok(e), Ok(x), Ok(q)) => (e, x, q),
+        (Err(e), _, _) | (_, Err(e), _) | (_, _, Err(e)) => {
+            let input = fill(
+                TEXT.pca_input,
+                &[("dims", "?".into()), ("k", DEMO_COMPONENTS.to_string())],
+            );
+            return unmeasured("pca-expmap-vs-euler", TEXT.pca_claim, input, e.to_string());
+        }
+    };
+    let dims = euler.dims();
+    let ks = sweep_components(dims);
+    let curve = |pca: &Pca, ks: &[usize]| -> Vec<[f64; 2]> {
+        pca.sweep(ks, None)
+            .unwrap_or_default()
+            .iter()
+            .map(|r| [r.components as f64, r.joint_error.rms_cm])
+            .collect()
+    };
+    let (euler_curve, expmap_curve) = (curve(&euler, &ks), curve(&expmap, &ks));
+    let quat_curve = curve(&quat, &sweep_components(quat.dims()));
+    let compared: Vec<(f64, f64, f64)> = euler_curve
+        .iter()
+        .zip(&expmap_curve)
+        .filter(|(e, x)| e[1].max(x[1]) > PCA_FLOOR_CM)
+        .map(|(e, x)| (e[0], e[1], x[1]))
+        .collect();
+    let euler_ks: Vec<String> = compared
+        .iter()
+        .filter(|(_, e, x)| e < x)
+        .map(|(k, _, _)| (*k as usize).to_string())
+        .collect();
+    let expmap_wins = compared.iter().filter(|(_, e, x)| x < e).count();
+    let verdict = match (euler_ks.is_empty(), expmap_wins > 0) {
+        (true, true) => Verdict::Holds,
+        (false, true) => Verdict::Conditional,
+        (_, false) => Verdict::DoesNotHold,
+    };
+    let k = DEMO_COMPONENTS.min(dims);
+    let at = |pca: &Pca| pca.report(k, None).ok();
+    let (e_k, x_k) = (at(&euler), at(&expmap));
+    let pick_stat =
+        |r: &Option<crate::anim::compression::CompressionReport>,
+         f: fn(&crate::anim::compression::CompressionReport) -> f64| {
+            r.as_ref().map_or(f64::NAN, f)
+        };
+    let order = |f| kind(FigureKind::ChannelOrder, f);
+    let values = [
+        (
+            "wins",
+            if verdict == Verdict::DoesNotHold {
+                euler_ks.len()
+            } else {
+                expmap_wins
+            }
+            .to_string(),
+        ),
+        ("euler_ks", euler_ks.join(", ")),
+    ];
+    let crossover = first_crossing(&expmap_curve, &euler_curve, 0.0);
+    ClaimRow {
+        id: "pca-expmap-vs-euler",
+        claim: TEXT.pca_claim,
+        input: fill(
+            TEXT.pca_input,
+            &[("dims", dims.to_string()), ("k", k.to_string())],
+        ),
+        figures: vec![
+            order(figure(
+                "euler-vertex-p99",
+                TEXT.pca_euler_p99,
+                pick_stat(&e_k, |r| r.vertex_error.p99_cm),
+                "cm",
+            )),
+            figure(
+                "expmap-vertex-p99",
+                TEXT.pca_expmap_p99,
+                pick_stat(&x_k, |r| r.vertex_error.p99_cm),
+                "cm",
+            ),
+            order(figure(
+                "euler-joint-rms",
+                TEXT.pca_euler_rms,
+                pick_stat(&e_k, |r| r.joint_error.rms_cm),
+                "cm",
+            )),
+            figure(
+                "expmap-joint-rms",
+                TEXT.pca_expmap_rms,
+                pick_stat(&x_k, |r| r.joint_error.rms_cm),
+                "cm",
+            ),
+            order(count("expmap-wins", TEXT.pca_expmap_wins, expmap_wins)),
+            order(count("euler-wins", TEXT.pca_euler_wins, euler_ks.len())),
+        ],
+        thresholds: vec![threshold(TEXT.compared_above, PCA_FLOOR_CM, "cm")],
+        verdict,
+        why: match verdict {
+            Verdict::Holds => fill(TEXT.pca_why_holds, &values),
+            Verdict::Conditional => fill(TEXT.pca_why_conditional, &values),
+            Verdict::DoesNotHold => fill(TEXT.pca_why_not, &values),
+        },
+        sweep: Some(Sweep {
+            x: TEXT.pca_sweep_x,
+            x_unit: "",
+            y_unit: "cm",
+            series: vec![
+                Series {
+                    name: TEXT.pca_sweep_euler,
+                    points: euler_curve,
+                },
+                Series {
+                    name: TEXT.pca_sweep_expmap,
+                    points: expmap_curve,
+                },
+                Series {
+                    name: TEXT.pca_sweep_quat,
+                    points: quat_curve,
+                },
+            ],
+            crossover,
+        }),
+    }
+}
+
+/// Index in [`Integrator::ALL`] of `integrator`.
+fn slot(integrator: Integrator) -> usize {
+    Integrator::ALL
+        .iter()
+        .position(|&i| i == integrator)
+        .unwrap_or(0)
+}
+
+fn rigid_body() -> ClaimRow {
+    let input = fill(TEXT.rigid_input, &[("secs", shown(RIGID_SECS))]);
+    let mut mesh = TriangleMesh::t_handle();
+    mesh.close_holes();
+    let mass = match MassProperties::from_mesh(&mesh.positions, &mesh.triangles, DENSITY_KG_PER_M3)
+    {
+        Ok(m) => m,
+        Err(e) => {
+            return unmeasured(
+                "rigid-body-momentum",
+                TEXT.rigid_claim,
+                input,
+                e.to_string(),
+            );
+        }
+    };
+    let preset = SpinPreset::GimbalLock;
+    let start = preset.start_orientation(mass.principal_axes, mass.principal_moments);
+    let body = RigidBody::new(mass.principal_moments, start, preset.omega_in_body());
+    let (mut bodies, mut reference) = ([body; 5], body);
+    let l0 = body.angular_momentum_in_world();
+    let mut turned = [0.0f64; 5];
+    for _ in 0..(RIGID_SECS / DT_SECS).round() as usize {
+        step_side_by_side(&mut bodies, &mut reference);
+        for (t, b) in turned.iter_mut().zip(&bodies) {
+            *t = t.max(b.angular_momentum_in_world().angle_between(l0).to_degrees());
+        }
+    }
+    let error = |i: Integrator| {
+        orientation_error(bodies[slot(i)].world_from_body, reference.world_from_body).to_degrees()
+    };
+    let lie = turned[slot(Integrator::LieSplitting)];
+    let explicit = turned[slot(Integrator::ExplicitEuler)];
+    let rates = turned[slot(Integrator::EulerAngleRates)];
+    let verdict = match (
+        lie <= KEPT_MAX_DEG && rates > DRIFTS_MIN_DEG,
+        explicit <= KEPT_MAX_DEG,
+    ) {
+        (true, true) => Verdict::Holds,
+        (true, false) => Verdict::Conditional,
+        (false, _) => Verdict::DoesNotHold,
+    };
+    let values = [
+        ("lie", shown(lie)),
+        ("explicit", shown(explicit)),
+        ("rates", shown(rates)),
+    ];
+    ClaimRow {
+        id: "rigid-body-momentum",
+        claim: TEXT.rigid_claim,
+        input,
+        figures: vec![
+            figure("lie-splitting-l-turn", TEXT.lie_l_drift, lie, "°"),
+            figure(
+                "explicit-euler-l-turn",
+                TEXT.explicit_l_drift,
+                explicit,
+                "°",
+            ),
+            figure(
+                "euler-angle-rates-l-turn",
+                TEXT.euler_rates_l_drift,
+                rates,
+                "°",
+            ),
+            figure(
+                "lie-splitting-orientation-error",
+                TEXT.lie_orientation_error,
+                error(Integrator::LieSplitting),
+                "°",
+            ),
+            figure(
+                "euler-angle-rates-orientation-error",
+                TEXT.euler_rates_orientation_error,
+                error(Integrator::EulerAngleRates),
+                "°",
+            ),
+        ],
+        thresholds: vec![
+            threshold(TEXT.kept_below, KEPT_MAX_DEG, "°"),
+            threshold(TEXT.drifts_above, DRIFTS_MIN_DEG, "°"),
+        ],
+        verdict,
+        why: match verdict {
+            Verdict::Holds => fill(TEXT.rigid_why_holds, &values),
+            Verdict::Conditional => fill(TEXT.rigid_why_conditional, &values),
+            Verdict::DoesNotHold => fill(TEXT.rigid_why_not, &values),
+        },
+        sweep: None,
+    }
+}
