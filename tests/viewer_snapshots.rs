@@ -199,9 +199,16 @@ fn every_demo_matches_its_snapshot() {
 #[test]
 fn a_changed_readout_fails_the_pixel_comparison() {
     // The IK demo's solve timings, hidden in the deterministic mode, shown otherwise: the same
-    // state with three readouts written differently must not pass as the same picture.
+    // state with three readouts written differently must not pass as the same picture. The
+    // timings sit below the headline readouts and the residual plot: at UI scale 0.75 they are
+    // on screen at this size (at 1 they are scrolled below the panel's edge).
     let shot = |deterministic| {
         let mut headless = Headless::new(SIZE).expect("a GPU adapter");
+        headless.viewer().set_look(kaiten::shell::Look {
+            lang: kaiten::text::Lang::En,
+            stage: false,
+            ui_scale: 0.75,
+        });
         headless.set_deterministic(deterministic);
         headless.shot("ik", 1.0).expect("shot renders")
     };

@@ -64,7 +64,7 @@ crate::text::table! {
         method_karcher: "Karcher mean", "Karcher 平均";
         method_naive: "naive Euler channels", "オイラー角チャンネルの単純ブレンド";
         short_nlerp: "nlerp", "nlerp";
-        short_log_space: "quat+expmap", "クォータニオン+expmap";
+        short_log_space: "quat+expmap", "四元数+expmap";
         short_karcher: "Karcher", "Karcher";
         short_naive: "naive Euler", "オイラー角 (単純)";
         animate: "move the blend point along a path (P)", "ブレンド点を経路に沿って動かす (P)";
@@ -842,10 +842,13 @@ fn labelled_combo(
     selected: impl Into<egui::WidgetText>,
     menu: impl FnOnce(&mut egui::Ui),
 ) {
-    // At most the panel's width, so that it wraps under the label rather than past the edge.
-    let width = ui.available_width().min(ui.spacing().combo_width * 2.0);
+    // Beside the label where the rest of the row holds it, else under it; never wider than the
+    // panel, and at most twice egui's usual width.
+    let full = ui.available_width();
     ui.horizontal_wrapped(|ui| {
         ui.label(label);
+        let (rest, least) = (ui.available_width(), ui.spacing().combo_width);
+        let width = if rest >= least { rest } else { full }.min(least * 2.0);
         egui::ComboBox::from_id_salt(id)
             .selected_text(selected)
             .width(width)

@@ -518,11 +518,13 @@ impl Demo for IkDemo {
                 .fill(&[("mm", &format!("{:.1}", 1.0 / millimetre(skel)))]),
         );
         self.residual_plot(ui, shared);
-        // The label and the menu on one line where they fit, the menu under it where not; the
-        // menu never wider than the panel.
-        let width = ui.available_width().min(ui.spacing().combo_width * 2.0);
+        // Beside the label where the rest of the row holds it, else under it; never wider than the
+        // panel, and at most twice egui's usual width.
+        let full = ui.available_width();
         ui.horizontal_wrapped(|ui| {
             ui.label(TEXT.fcurve_joint.get());
+            let (rest, least) = (ui.available_width(), ui.spacing().combo_width);
+            let width = if rest >= least { rest } else { full }.min(least * 2.0);
             egui::ComboBox::from_id_salt("ik fcurve joint")
                 .selected_text(&skel.joints[self.selected_joint].name)
                 .width(width)
