@@ -59,9 +59,15 @@ fn literals(line: &str) -> Vec<&str> {
     out
 }
 
+/// Units, the same in both languages (SI and what the readouts use).
+const UNITS: &[&str] = &["ms", "µs", "ns", "kg", "cm", "mm", "Hz", "px", "MB", "kg·m²", "GFLOP/s"];
+
 /// A literal a person would read as words: two letters in a row outside `{placeholders}`
-/// (so "{t:.2} s", "°", "×", "x" and readout ids as first arguments are fine).
+/// (so "{t:.2} s", "°", "×", "x", units and readout ids as first arguments are fine).
 fn is_words(literal: &str) -> bool {
+    if UNITS.contains(&literal.trim()) {
+        return false;
+    }
     let mut depth = 0;
     let mut run = 0;
     for c in literal.chars() {
