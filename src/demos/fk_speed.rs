@@ -29,7 +29,7 @@ use crate::ui::readouts::slug;
 use crate::ui::widgets::fitted_slider;
 use crate::ui::worker::Worker;
 use crate::ui::{Readout, Timeline};
-use egui_plot::{Bar, BarChart, Line, Plot, PlotPoints};
+use egui_plot::{Bar, BarChart, GridMark, Line, Plot, PlotPoints};
 use glam::Vec3;
 use std::collections::VecDeque;
 use std::sync::Arc;
@@ -65,9 +65,8 @@ crate::text::table! {
         runs_on: "FK runs on {threads}", "FK の実行: {threads}";
         one_thread: "1 thread", "1 スレッド";
         n_threads: "{n} threads", "{n} スレッド";
-        chart_title: "FK time per layout (median, q1–q3)", "データ配置ごとの FK 時間 (中央値、q1–q3)";
+        chart_title: "µs per {frames} frames (median, q1–q3)", "{frames} フレームあたりの µs (中央値、q1–q3)";
         no_figures: "No figures yet: press Run (R).", "まだ計測値がありません: 実行 (R) を押してください。";
-        us_per_frames: "µs per {frames} frames", "{frames} フレームあたりの µs";
         median: "median", "中央値";
         quartiles: "quartiles", "四分位";
         table_intro: "Run times one FK pass over the first {frames} frames of the clip in each layout, {samples} samples each, on a background thread: the same code as `kaiten bench fk FILE`.",
@@ -88,8 +87,7 @@ crate::text::table! {
         crowd_info: "{n} × {joints} joints, {layout} · {threads} · FK {fk} ms, gather {gather} ms, draw prep {prep} ms (medians of the last {frames})",
             "{n} 体 × 関節 {joints} 個、{layout} · {threads} · FK {fk} ms、収集 {gather} ms、描画準備 {prep} ms (直近 {frames} フレームの中央値)";
         debug_times: "Debug build: these times mean nothing.", "デバッグビルド: この時間に意味はありません。";
-        crowd_title: "crowd: time per frame", "群衆: 1 フレームあたりの時間";
-        ms_per_frame: "ms per frame", "1 フレームあたりの ms";
+        crowd_title: "crowd: ms per frame", "群衆: 1 フレームあたりの ms";
         series_fk: "FK", "FK";
         series_gather: "gather", "収集";
         series_draw_prep: "draw prep", "描画準備";
@@ -382,7 +380,7 @@ impl FkSpeed {
         let names: Vec<&'static str> = report.layouts.iter().map(|l| l.layout).collect();
         placed::scope(ui, "plot: fk-speed bars", |ui| {
             let cell = plot_cell(ui, 1, 1);
-            caption(ui, TEXT.chart_title.get());
+            caption(ui, &TEXT.chart_title.fill(&[("frames", &report.frames)]));
             Plot::new("fk-speed bars")
                 .width(cell.x)
                 .height(cell.y)
@@ -390,7 +388,21 @@ impl FkSpeed {
                 .allow_drag(false)
                 .allow_zoom(false)
                 .include_y(0.0)
-                .y_axis_label(TEXT.us_per_frames.fill(&[("frames", &report.frames)]))
+                // The unit only: a longer axis title runs past a short plot (the caption says
+                // the rest).
+                .y_axis_label("µs")
+                .include_x(-0.5)
+                .include_x(report.layouts.len() as f64 - 0.5)
+                // One mark per bar, so that every layout is named under its bar.
+                .x_grid_spacer(|input| {
+                    let (lo, hi) = input.bounds;
+                    (lo.ceil() as i64..=hi.floor() as i64)
+                        .map(|i| GridMark {
+                            value: i as f64,
+                            step_size: 1.0,
+                        })
+                        .collect()
+                })
                 .x_axis_formatter(move |mark, _| {
                     let i = mark.value.round();
                     if (mark.value - i).abs() < 1e-6 && i >= 0.0 {
@@ -524,7 +536,7 @@ impl FkSpeed {
                 .include_y(0.0)
                 .include_x(0.0)
                 .include_x(HISTORY as f64)
-                .y_axis_label(TEXT.ms_per_frame.get())
+                .y_axis_label("ms")
                 .legend(egui_plot::Legend::default())
                 .show(ui, |plot| {
                     plot.line(
