@@ -22,7 +22,7 @@ use crate::rotation::{Axis, EulerConvention};
 use crate::text::Tr;
 use crate::ui::palette::{self, EXPMAP_WHITE};
 use crate::ui::plane::Plane;
-use crate::ui::widgets::{euler_deg_editor_wrapped, fitted_slider};
+use crate::ui::widgets::fitted_slider;
 use crate::ui::{Readout, placed};
 use glam::{DQuat, DVec2, DVec3, Mat4, Vec3};
 
@@ -321,7 +321,7 @@ impl Demo for Averaging {
                 let slider = egui::Slider::new(&mut self.weights[k], 0.0..=1.0);
                 changed |= fitted_slider(ui, slider, TEXT.weight.get(), "0.000").changed();
             });
-            changed |= euler_deg_editor_wrapped(ui, "", XYZ, &mut self.keys[k]);
+            changed |= super::euler_deg_editor(ui, "", XYZ, &mut self.keys[k]);
         }
         if self.keys.len() == 3 {
             placed::scope(ui, "plot: weights triangle", |ui| {

@@ -64,30 +64,10 @@ pub fn euler_deg_editor(
     conv: EulerConvention,
     q: &mut DQuat,
 ) -> bool {
-    euler_deg_row(ui, label, conv, q, false)
-}
-
-/// [`euler_deg_editor`] in a row that wraps where the three value boxes do not fit beside each
-/// other (a narrow panel).
-pub fn euler_deg_editor_wrapped(
-    ui: &mut egui::Ui,
-    label: &str,
-    conv: EulerConvention,
-    q: &mut DQuat,
-) -> bool {
-    euler_deg_row(ui, label, conv, q, true)
-}
-
-fn euler_deg_row(
-    ui: &mut egui::Ui,
-    label: &str,
-    conv: EulerConvention,
-    q: &mut DQuat,
-    wrap: bool,
-) -> bool {
     let mut deg = conv.extract(*q).angles * (180.0 / std::f64::consts::PI);
     let mut changed = false;
-    let row = |ui: &mut egui::Ui| {
+    // Wrapped: three value boxes do not fit beside each other in a narrow panel.
+    ui.horizontal_wrapped(|ui| {
         ui.label(label);
         for (i, axis) in conv.axes.iter().enumerate() {
             ui.label(axis.letter().to_string());
@@ -100,12 +80,7 @@ fn euler_deg_row(
                 )
                 .changed();
         }
-    };
-    if wrap {
-        ui.horizontal_wrapped(row);
-    } else {
-        ui.horizontal(row);
-    }
+    });
     if changed {
         *q = conv.to_quat(deg * (std::f64::consts::PI / 180.0));
     }
