@@ -60,7 +60,9 @@ fn literals(line: &str) -> Vec<&str> {
 }
 
 /// Units, the same in both languages (SI and what the readouts use).
-const UNITS: &[&str] = &["ms", "µs", "ns", "kg", "cm", "mm", "Hz", "px", "MB", "kg·m²", "GFLOP/s"];
+const UNITS: &[&str] = &[
+    "ms", "µs", "ns", "kg", "cm", "mm", "Hz", "px", "MB", "kg·m²", "GFLOP/s",
+];
 
 /// A literal a person would read as words: two letters in a row outside `{placeholders}`
 /// (so "{t:.2} s", "°", "×", "x", units and readout ids as first arguments are fine).

@@ -248,10 +248,16 @@ fn presenter_keys_switch_demos_and_a_bad_file_keeps_the_demo() {
     headless.frame(0.0);
     assert_eq!(headless.viewer().current_id(), "quiz");
 
-    // Clicking the second sidebar entry (at about (60, 68) points) selects it; the presenter
-    // keys must still work after clicking in the panels.
+    // Clicking the second sidebar entry selects it; the presenter keys must still work after
+    // clicking in the panels.
     headless.frame(0.0);
-    headless.click(egui::pos2(60.0, 68.0));
+    let placed = headless.lay_out([640, 360]);
+    let entry = format!("demo: {}", REGISTRY[1].id);
+    let second = placed
+        .iter()
+        .find(|p| p.what == entry)
+        .unwrap_or_else(|| panic!("no {entry} in {placed:?}"));
+    headless.click(second.rect.center());
     headless.frame(0.0);
     assert_eq!(
         headless.viewer().current_id(),

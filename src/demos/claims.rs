@@ -85,13 +85,12 @@ impl ClaimsDemo {
     }
 
     fn row_ui(ui: &mut egui::Ui, row: &ClaimRow) {
-        ui.horizontal_wrapped(|ui| {
-            ui.colored_label(
-                verdict_color(row.verdict),
-                egui::RichText::new(row.verdict.text().get()).strong(),
-            );
-            ui.monospace(row.id);
-        });
+        ui.colored_label(
+            verdict_color(row.verdict),
+            egui::RichText::new(row.verdict.text().get()).strong(),
+        );
+        // A kebab-case id has no space to wrap at: broken anywhere where the panel is narrow.
+        ui.add(egui::Label::new(egui::RichText::new(row.id).monospace()).wrap());
         ui.label(row.claim.get());
         ui.small(&row.input);
         let thresholds: Vec<String> = row
@@ -171,7 +170,19 @@ impl Demo for ClaimsDemo {
         let Some(rows) = self.rows() else {
             return Vec::new();
         };
-        let mut out = Vec::new();
+        // The headlines: how many claims hold here, hold under a condition, do not hold.
+        let mut out: Vec<Readout> = [
+            (Verdict::Holds, palette::LOG_GREEN),
+            (Verdict::Conditional, palette::NOISY_AMBER),
+            (Verdict::DoesNotHold, palette::EULER_RED),
+        ]
+        .into_iter()
+        .map(|(verdict, color)| {
+            let n = rows.iter().filter(|r| r.verdict == verdict).count();
+            Readout::count(format!("claims-{}", verdict.id()), verdict.text().get(), n)
+                .headline(color)
+        })
+        .collect();
         for row in rows {
             out.push(Readout::text(
                 format!("{}-verdict", row.id),

@@ -131,7 +131,9 @@ impl Viewer {
         for (i, entry) in REGISTRY.iter().enumerate() {
             let label = format!("{}  {}", i + 1, entry.title.get());
             let item = egui::Button::selectable(self.current == i, label).wrap();
-            if ui.add(item).clicked() {
+            let response = ui.add(item);
+            placed::record(ui, format!("demo: {}", entry.id), response.rect);
+            if response.clicked() {
                 self.current = i;
             }
         }

@@ -296,8 +296,8 @@ fn text_width(ui: &egui::Ui, text: &str, style: egui::TextStyle) -> f32 {
 }
 
 /// Shows the readouts that are not headlines: a striped two-column grid where the panel is wide
-/// enough for the longest label beside the longest value, otherwise one wrapped row per readout
-/// (the value after its label, on the next line if need be). Returns where each was shown.
+/// enough for the longest label beside the longest value, otherwise each label over its value,
+/// both wrapped to the panel. Returns where each was shown.
 pub fn show(ui: &mut egui::Ui, readouts: &[Readout], deterministic: bool) -> Vec<Shown> {
     let rows: Vec<(&Readout, String)> = readouts
         .iter()
@@ -326,9 +326,9 @@ pub fn show(ui: &mut egui::Ui, readouts: &[Readout], deterministic: bool) -> Vec
         } else {
             for (r, value) in &rows {
                 let rect = ui
-                    .horizontal_wrapped(|ui| {
-                        ui.label(&r.label);
-                        ui.monospace(value);
+                    .vertical(|ui| {
+                        ui.add(egui::Label::new(&r.label).wrap());
+                        ui.add(egui::Label::new(egui::RichText::new(value).monospace()).wrap());
                     })
                     .response
                     .rect;
