@@ -157,7 +157,7 @@ impl Tr {
 /// Declares a string table: a struct with one [`Tr`] field per entry, a const holding it, and
 /// `entries()` listing them by name (what [`all`] collects for the tests).
 ///
-/// ```ignore
+/// ```text
 /// crate::text::table! {
 ///     /// The quiz's strings.
 ///     pub(crate) TEXT: Strings {
