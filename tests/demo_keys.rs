@@ -95,3 +95,12 @@ fn readme_key_tables_are_the_declared_keys() {
         );
     }
 }
+
+#[test]
+fn f4_opens_the_claims_screen_from_any_demo() {
+    let mut headless = kaiten::headless::Headless::new([640, 360]).expect("a GPU adapter");
+    headless.viewer().select("ik").expect("ik");
+    headless.press(egui::Key::F4);
+    headless.frame(0.0);
+    assert_eq!(headless.viewer().current_id(), "claims");
+}

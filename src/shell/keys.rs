@@ -18,6 +18,7 @@ pub const KEYS: &[(Tr, Tr)] = &[
     (Tr::new("F", "F"), T.key_frame),
     (Tr::new("F2", "F2"), T.key_language),
     (Tr::new("F3", "F3"), T.key_stage),
+    (Tr::new("F4", "F4"), T.key_claims),
     (Tr::new("F11", "F11"), T.key_fullscreen),
     (T.name_scale, T.key_scale),
     (Tr::new("S", "S"), T.key_save),
@@ -39,6 +40,7 @@ pub const SHELL_KEYS: &[Key] = &[
     Key::F1,
     Key::F2,
     Key::F3,
+    Key::F4,
     Key::F11,
     Key::Escape,
     Key::S,
@@ -118,6 +120,11 @@ impl Viewer {
             Key::F1 => self.help = !self.help,
             Key::F2 => self.lang = self.lang.next(),
             Key::F3 => self.stage = !self.stage,
+            Key::F4 => {
+                if let Some(claims) = crate::demos::index_of("claims") {
+                    self.current = claims;
+                }
+            }
             Key::Escape => self.help = false,
             Key::F11 => self.keys_out.toggle_fullscreen = true,
             Key::S => self.keys_out.save_png = true,
