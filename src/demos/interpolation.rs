@@ -344,6 +344,8 @@ impl Demo for Interpolation {
                 deg,
                 "°",
             )
+            // slerp on its own arc: 1e-10° is rounding, shown as 0.
+            .resolution(1e-6)
         };
         let headlines = [Method::Euler, Method::Expmap];
         let mut out: Vec<Readout> = headlines
@@ -357,12 +359,15 @@ impl Demo for Interpolation {
             }
         }
         for (m, deg) in Method::ALL.iter().zip(timing) {
-            out.push(Readout::quantity(
-                format!("{}-off-timing", slug(m.id_name())),
-                TEXT.off_timing.fill(&[("method", &m.label().get())]),
-                deg,
-                "°",
-            ));
+            out.push(
+                Readout::quantity(
+                    format!("{}-off-timing", slug(m.id_name())),
+                    TEXT.off_timing.fill(&[("method", &m.label().get())]),
+                    deg,
+                    "°",
+                )
+                .resolution(1e-6),
+            );
         }
         out
     }

@@ -415,6 +415,8 @@ impl Demo for OrientationDemo {
                 angle_between(qa, qb).to_degrees(),
                 "°",
             )
+            // ±180° about one axis are one orientation: 1.4e-14° is rounding, shown as 0.
+            .resolution(1e-9)
             .headline(A_COLOR),
             Readout::quantity(
                 "rotations-differ",

@@ -154,6 +154,9 @@ pub struct Readout {
     /// A headline readout (the figure the slide is about), in this colour (linear RGBA, from
     /// the palette): shown first and large ([`show_headlines`]).
     pub headline: Option<[f32; 4]>,
+    /// Below this magnitude the value is shown as 0 (rounding noise of a quantity that is 0
+    /// in exact arithmetic, 1.4e-14°); the value itself, in JSON and tests, is kept.
+    pub resolution: f64,
 }
 
 impl Readout {
@@ -198,7 +201,14 @@ impl Readout {
             label: label.into(),
             value,
             headline: None,
+            resolution: 0.0,
         }
+    }
+
+    /// Shows magnitudes below `resolution` as 0 (the value is kept as computed).
+    pub fn resolution(mut self, resolution: f64) -> Self {
+        self.resolution = resolution;
+        self
     }
 
     /// This readout as a headline in `color` (linear RGBA from the palette).
@@ -261,6 +271,9 @@ pub fn number(readouts: &[Readout], id: &str) -> Result<f64, String> {
 fn shown_value(r: &Readout, deterministic: bool) -> String {
     match r.value {
         Value::Timing { .. } if deterministic => TEXT.timing.get().to_string(),
+        Value::Quantity { value, unit } if value.abs() < r.resolution => {
+            Value::Quantity { value: 0.0, unit }.display()
+        }
         _ => r.value.display(),
     }
 }
@@ -403,6 +416,15 @@ mod tests {
                 .display(),
             "379 mm"
         );
+    }
+
+    #[test]
+    fn rounding_noise_below_the_resolution_shows_as_zero_and_keeps_its_value() {
+        let r = Readout::quantity("apart", "apart", 1.403e-14, "°").resolution(1e-9);
+        assert_eq!(shown_value(&r, false), "0°");
+        assert_eq!(r.value.number(), Some(1.403e-14));
+        let r = Readout::quantity("apart", "apart", 2e-9, "°").resolution(1e-9);
+        assert_eq!(shown_value(&r, false), "2e-9°");
     }
 
     #[test]
