@@ -3,8 +3,8 @@
 
 use super::text::TEXT;
 use super::{
-    ClaimRow, Figure, FigureKind, Options, Series, Sweep, Threshold, Verdict, fill, first_crossing,
-    shown,
+    ClaimRow, Figure, FigureKind, Options, Series, Sweep, Verdict, count, figure, fill,
+    first_crossing, shown, threshold,
 };
 use crate::anim::blend_space::{BlendSpace, CYCLE_SAMPLES, PoseBlend, WeightScheme, turning_pair};
 use crate::anim::compression::{DEMO_COMPONENTS, Pca, sweep_components};
@@ -59,31 +59,8 @@ pub fn rows(motion: &Motion, options: &Options) -> Vec<ClaimRow> {
     ]
 }
 
-fn figure(id: &'static str, name: Tr, value: f64, unit: &'static str) -> Figure {
-    Figure {
-        id,
-        name,
-        value,
-        unit,
-        kind: FigureKind::Quantity,
-        count: false,
-    }
-}
-
-/// A count (shown and written as a whole number).
-fn count(id: &'static str, name: Tr, n: usize) -> Figure {
-    Figure {
-        count: true,
-        ..figure(id, name, n as f64, "")
-    }
-}
-
 fn kind(kind: FigureKind, figure: Figure) -> Figure {
     Figure { kind, ..figure }
-}
-
-fn threshold(name: Tr, value: f64, unit: &'static str) -> Threshold {
-    Threshold { name, value, unit }
 }
 
 fn pick(ok: bool) -> Verdict {

@@ -130,6 +130,31 @@ pub struct Threshold {
     pub unit: &'static str,
 }
 
+/// A deterministic figure of a row (the two parts' rows build theirs with these).
+fn figure(id: &'static str, name: Tr, value: f64, unit: &'static str) -> Figure {
+    Figure {
+        id,
+        name,
+        value,
+        unit,
+        kind: FigureKind::Quantity,
+        count: false,
+    }
+}
+
+/// A count (shown and written as a whole number).
+fn count(id: &'static str, name: Tr, n: usize) -> Figure {
+    Figure {
+        count: true,
+        ..figure(id, name, n as f64, "")
+    }
+}
+
+/// A threshold stated in a row.
+fn threshold(name: Tr, value: f64, unit: &'static str) -> Threshold {
+    Threshold { name, value, unit }
+}
+
 /// One curve of a sweep.
 #[derive(Clone, Debug, PartialEq)]
 pub struct Series {

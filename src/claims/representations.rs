@@ -3,7 +3,8 @@
 
 use super::text::TEXT;
 use super::{
-    ClaimRow, Figure, FigureKind, Series, Sweep, Threshold, Verdict, fill, first_crossing, shown,
+    ClaimRow, Figure, FigureKind, Series, Sweep, Verdict, count, figure, fill, first_crossing,
+    shown, threshold,
 };
 use crate::anim::curves::joint_rotations;
 use crate::anim::ik::left_jacobian;
@@ -73,36 +74,12 @@ pub fn rows(motion: &Motion) -> Vec<ClaimRow> {
     ]
 }
 
-/// A figure of a row.
-fn figure(id: &'static str, name: Tr, value: f64, unit: &'static str) -> Figure {
-    Figure {
-        id,
-        name,
-        value,
-        unit,
-        kind: FigureKind::Quantity,
-        count: false,
-    }
-}
-
-/// A count (shown and written as a whole number).
-fn count(id: &'static str, name: Tr, n: usize) -> Figure {
-    Figure {
-        count: true,
-        ..figure(id, name, n as f64, "")
-    }
-}
-
 /// A figure that depends on the clip's Euler channel order.
 fn order_figure(id: &'static str, name: Tr, value: f64, unit: &'static str) -> Figure {
     Figure {
         kind: FigureKind::ChannelOrder,
         ..figure(id, name, value, unit)
     }
-}
-
-fn threshold(name: Tr, value: f64, unit: &'static str) -> Threshold {
-    Threshold { name, value, unit }
 }
 
 /// `angle_deg` about `axis`, built as the composition demo builds its rotations.
