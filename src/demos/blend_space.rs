@@ -661,22 +661,17 @@ impl Demo for BlendSpaceDemo {
         let playhead = self.playback.phase * self.analysis.cycle_secs;
         // The settings row wraps onto several lines in a narrow, short panel (a large UI
         // scale on a small window): then the plots, at their least height, scroll.
-        egui::ScrollArea::vertical()
-            .id_salt("blend-space curves")
-            .auto_shrink(false)
-            .show(ui, |ui| {
-                placed::scrolled(ui, [false, true], |ui| {
-                    self.curves.ui(
-                        ui,
-                        &title,
-                        shared.representation,
-                        self.analysis.generation,
-                        dt,
-                        || curve,
-                        playhead,
-                    );
-                });
-            });
+        placed::vertical_scroll(ui, "blend-space curves", |ui| {
+            self.curves.ui(
+                ui,
+                &title,
+                shared.representation,
+                self.analysis.generation,
+                dt,
+                || curve,
+                playhead,
+            );
+        });
     }
 
     fn scene(&self, draw: &mut DrawData, shared: &Shared) {

@@ -597,10 +597,12 @@ impl Demo for CompressionDemo {
         let column = egui::Layout::top_down(egui::Align::Min);
         ui.horizontal_top(|ui| {
             ui.allocate_ui_with_layout(egui::vec2(width, height), column, |ui| {
-                lineup::bottom_scroll(ui, "compression plot", |ui| self.plot_ui(ui));
+                crate::ui::placed::vertical_scroll(ui, "compression plot", |ui| self.plot_ui(ui));
             });
             ui.allocate_ui_with_layout(egui::vec2(width, height), column, |ui| {
-                lineup::bottom_scroll(ui, "compression curves", |ui| self.curves_ui(ui, shared));
+                crate::ui::placed::vertical_scroll(ui, "compression curves", |ui| {
+                    self.curves_ui(ui, shared)
+                });
             });
         });
     }

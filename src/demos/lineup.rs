@@ -10,7 +10,7 @@ use crate::anim::measure::CM_PER_CMU_UNIT;
 use crate::mocap::{Clip, Motion, Skeleton, Wrap, procedural};
 use crate::render::{DrawData, Ray};
 use crate::ui::Timeline;
-use crate::ui::{palette, placed};
+use crate::ui::palette;
 use glam::Vec3;
 use std::sync::Arc;
 
@@ -321,19 +321,4 @@ pub fn slider_row(
         slider(ui)
     })
     .inner
-}
-
-/// A bottom panel's content, top to bottom, in a vertical scroll area of its own: it fills
-/// the height it is given, and where a small window or a large UI scale leaves less than its
-/// plots' least size, the rest is reached with the scroll bar instead of spilling into the
-/// next panel.
-pub fn bottom_scroll<R>(ui: &mut egui::Ui, id: &str, add: impl FnOnce(&mut egui::Ui) -> R) -> R {
-    egui::ScrollArea::vertical()
-        .id_salt(id)
-        .auto_shrink([false, false])
-        .show(ui, |ui| {
-            ui.vertical(|ui| placed::scrolled(ui, [false, true], add))
-                .inner
-        })
-        .inner
 }

@@ -193,7 +193,7 @@ impl Demo for MotionViewer {
         let key = self.generation << 16 | self.selected as u64;
         let dt_secs = f64::from(self.motion.clip.frame_time_secs());
         let (curves, playhead_secs) = (&mut self.curves, f64::from(self.timeline.time_secs));
-        super::lineup::bottom_scroll(ui, "motion curves", |ui| {
+        crate::ui::placed::vertical_scroll(ui, "motion curves", |ui| {
             curves.ui(
                 ui,
                 &title,

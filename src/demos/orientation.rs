@@ -368,12 +368,7 @@ impl Demo for OrientationDemo {
     fn bottom_ui(&mut self, ui: &mut egui::Ui, shared: &Shared) {
         // The plots fill what is left; where the settings rows leave too little for them
         // (a small window at a large scale), the panel scrolls.
-        egui::ScrollArea::vertical()
-            .id_salt("orientation curves")
-            .auto_shrink([false, false])
-            .show(ui, |ui| {
-                placed::scrolled(ui, [false, true], |ui| self.plots_ui(ui, shared));
-            });
+        placed::vertical_scroll(ui, "orientation curves", |ui| self.plots_ui(ui, shared));
     }
 
     fn scene(&self, draw: &mut DrawData, _shared: &Shared) {

@@ -178,22 +178,17 @@ impl Demo for Quiz {
             .fill(&[("motion", &MOTIONS[self.motion].label.get())]);
         // The plots fill what is left; where the settings rows leave too little for them
         // (a small window at a large scale), the panel scrolls.
-        egui::ScrollArea::vertical()
-            .id_salt("quiz curves")
-            .auto_shrink([false, false])
-            .show(ui, |ui| {
-                placed::scrolled(ui, [false, true], |ui| {
-                    self.curves.ui(
-                        ui,
-                        &title,
-                        shared.representation,
-                        self.motion as u64,
-                        1.0 / SAMPLES_PER_SEC,
-                        || samples,
-                        f64::from(self.timeline.time_secs),
-                    );
-                });
-            });
+        placed::vertical_scroll(ui, "quiz curves", |ui| {
+            self.curves.ui(
+                ui,
+                &title,
+                shared.representation,
+                self.motion as u64,
+                1.0 / SAMPLES_PER_SEC,
+                || samples,
+                f64::from(self.timeline.time_secs),
+            );
+        });
     }
 
     fn scene(&self, draw: &mut DrawData, _shared: &Shared) {

@@ -431,7 +431,7 @@ impl Demo for RigidBodyDemo {
     }
 
     fn bottom_ui(&mut self, ui: &mut egui::Ui, _shared: &Shared) {
-        super::lineup::bottom_scroll(ui, "rigid-body plots", |ui| self.plots_ui(ui));
+        crate::ui::placed::vertical_scroll(ui, "rigid-body plots", |ui| self.plots_ui(ui));
     }
 
     fn scene(&self, draw: &mut DrawData, _shared: &Shared) {

@@ -377,7 +377,7 @@ impl Demo for SmoothingDemo {
         let key = self.shown_count << 16 | j as u64;
         let (source, shown) = (&self.source, self.shown.as_ref());
         let (curves, playhead_secs) = (&mut self.curves, self.lineup.timeline.time_secs);
-        lineup::bottom_scroll(ui, "smoothing curves", |ui| {
+        crate::ui::placed::vertical_scroll(ui, "smoothing curves", |ui| {
             curves.ui(
                 ui,
                 &title,

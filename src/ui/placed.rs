@@ -70,6 +70,20 @@ pub fn scrolled<R>(ui: &mut Ui, axes: [bool; 2], add: impl FnOnce(&mut Ui) -> R)
     out
 }
 
+/// A bottom panel's content, top to bottom, in a vertical scroll area of its own: it fills
+/// the height it is given, and where a small window or a large UI scale leaves less than its
+/// plots' least size, the rest is reached with the scroll bar instead of spilling into the
+/// next panel.
+pub fn vertical_scroll<R>(ui: &mut Ui, id: &str, add: impl FnOnce(&mut Ui) -> R) -> R {
+    egui::ScrollArea::vertical()
+        .id_salt(id)
+        .auto_shrink([false, false])
+        .show(ui, |ui| {
+            ui.vertical(|ui| scrolled(ui, [false, true], add)).inner
+        })
+        .inner
+}
+
 /// Takes this pass's records (the shell calls it at the start of each pass and keeps what the
 /// last pass left).
 pub fn take(ctx: &egui::Context) -> Vec<Placed> {
