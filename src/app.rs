@@ -7,6 +7,7 @@
 use crate::headless::save_png;
 use crate::render::Gpu;
 use crate::render::offscreen::Offscreen;
+use crate::shell::presenter::Presenter;
 use crate::shell::{FrameInput, Viewer};
 use std::path::PathBuf;
 use std::sync::Arc;
@@ -31,6 +32,8 @@ pub struct StartOptions {
     pub settings: crate::settings::Settings,
     /// Where the settings are saved when the window closes (`None`: nowhere).
     pub settings_path: Option<PathBuf>,
+    /// Open the presenter's window too (`--presenter`).
+    pub presenter: bool,
 }
 
 /// Why the window could not run.
@@ -93,51 +96,151 @@ struct State {
     first_frame_done: bool,
     save_next: bool,
     dropped: Vec<PathBuf>,
+    /// The presenter's window (`--presenter`).
+    presenter: Option<PresenterWindow>,
+}
+
+/// The presenter's window: its own surface and egui state, drawn after the audience window.
+struct PresenterWindow {
+    window: Arc<Window>,
+    surface: wgpu::Surface<'static>,
+    config: wgpu::SurfaceConfiguration,
+    presenter: Presenter,
+    egui_state: egui_winit::State,
+}
+
+/// A window of `title` and `size` (logical pixels) with a surface configured for `gpu`, in a
+/// non-sRGB format (egui blends in gamma space).
+fn window_with_surface(
+    event_loop: &ActiveEventLoop,
+    instance: &wgpu::Instance,
+    title: &str,
+    size: [f64; 2],
+) -> Result<(Arc<Window>, wgpu::Surface<'static>), AppError> {
+    let setup = |e: &dyn std::fmt::Display| AppError::Setup(e.to_string());
+    let window = Arc::new(
+        event_loop
+            .create_window(
+                Window::default_attributes()
+                    .with_title(title)
+                    .with_inner_size(winit::dpi::LogicalSize::new(size[0], size[1])),
+            )
+            .map_err(|e| setup(&e))?,
+    );
+    let surface = instance
+        .create_surface(window.clone())
+        .map_err(|e| setup(&e))?;
+    Ok((window, surface))
+}
+
+/// The configuration of `surface` for `gpu` at the window's size: a non-sRGB format (egui
+/// blends in gamma space), vsync.
+fn configure(
+    gpu: &Gpu,
+    surface: &wgpu::Surface<'_>,
+    window: &Window,
+) -> Result<wgpu::SurfaceConfiguration, AppError> {
+    let size = window.inner_size();
+    let caps = surface.get_capabilities(&gpu.adapter);
+    let format = caps
+        .formats
+        .iter()
+        .copied()
+        .find(|f| !f.is_srgb())
+        .or_else(|| caps.formats.first().copied())
+        .ok_or_else(|| AppError::Setup("the surface supports no format".into()))?;
+    let default = surface
+        .get_default_config(&gpu.adapter, size.width.max(1), size.height.max(1))
+        .ok_or_else(|| AppError::Setup("the GPU adapter cannot draw to this window".into()))?;
+    let config = wgpu::SurfaceConfiguration {
+        format,
+        present_mode: wgpu::PresentMode::AutoVsync,
+        view_formats: vec![],
+        ..default
+    };
+    surface.configure(&gpu.device, &config);
+    Ok(config)
+}
+
+impl PresenterWindow {
+    fn new(
+        event_loop: &ActiveEventLoop,
+        gpu: &Gpu,
+        lang: crate::text::Lang,
+    ) -> Result<Self, AppError> {
+        let title = crate::text::Tr::of(crate::shell::presenter::TEXT.window_title, lang);
+        let (window, surface) =
+            window_with_surface(event_loop, &gpu.instance, title, [1280.0, 800.0])?;
+        let config = configure(gpu, &surface, &window)?;
+        let presenter = Presenter::new(gpu, config.format);
+        let egui_state = egui_winit::State::new(
+            presenter.egui_ctx().clone(),
+            egui::ViewportId::ROOT,
+            &window,
+            Some(window.scale_factor() as f32),
+            None,
+            Some(gpu.device.limits().max_texture_dimension_2d as usize),
+        );
+        Ok(Self {
+            window,
+            surface,
+            config,
+            presenter,
+            egui_state,
+        })
+    }
+
+    fn resize(&mut self, gpu: &Gpu, size: winit::dpi::PhysicalSize<u32>) {
+        if size.width > 0 && size.height > 0 {
+            self.config.width = size.width;
+            self.config.height = size.height;
+            self.surface.configure(&gpu.device, &self.config);
+        }
+    }
+
+    /// One frame of the presenter's window; its keys go to `viewer`.
+    fn redraw(&mut self, gpu: &Gpu, viewer: &mut Viewer) {
+        let size = self.window.inner_size();
+        if size.width == 0 || size.height == 0 {
+            return;
+        }
+        let frame = match self.surface.get_current_texture() {
+            wgpu::CurrentSurfaceTexture::Success(t)
+            | wgpu::CurrentSurfaceTexture::Suboptimal(t) => t,
+            wgpu::CurrentSurfaceTexture::Outdated | wgpu::CurrentSurfaceTexture::Lost => {
+                self.surface.configure(&gpu.device, &self.config);
+                return;
+            }
+            _ => return,
+        };
+        let input = FrameInput {
+            raw: self.egui_state.take_egui_input(&self.window),
+            dt_secs: 0.0,
+            size_px: [self.config.width, self.config.height],
+        };
+        let view = frame
+            .texture
+            .create_view(&wgpu::TextureViewDescriptor::default());
+        let platform = self.presenter.frame(gpu, viewer, input, &view);
+        self.window.pre_present_notify();
+        gpu.queue.present(frame);
+        self.egui_state
+            .handle_platform_output(&self.window, platform);
+    }
 }
 
 impl State {
     fn new(event_loop: &ActiveEventLoop, options: &StartOptions) -> Result<Self, AppError> {
         let setup = |e: &dyn std::fmt::Display| AppError::Setup(e.to_string());
-        let window = Arc::new(
-            event_loop
-                .create_window(
-                    Window::default_attributes()
-                        .with_title(crate::text::Tr::of(
-                            crate::shell::TEXT.app_title,
-                            options.look.lang,
-                        ))
-                        .with_inner_size(winit::dpi::LogicalSize::new(1600.0, 900.0)),
-                )
-                .map_err(|e| setup(&e))?,
-        );
         let instance =
             wgpu::Instance::new(wgpu::InstanceDescriptor::new_with_display_handle_from_env(
                 Box::new(event_loop.owned_display_handle()),
             ));
-        let surface = instance
-            .create_surface(window.clone())
-            .map_err(|e| setup(&e))?;
+        let title = crate::text::Tr::of(crate::shell::TEXT.app_title, options.look.lang);
+        let (window, surface) = window_with_surface(event_loop, &instance, title, [1600.0, 900.0])?;
         let gpu = Gpu::new(instance, Some(&surface)).map_err(|e| setup(&e))?;
-        let size = window.inner_size();
-        let caps = surface.get_capabilities(&gpu.adapter);
-        // egui blends in gamma space and prefers a non-sRGB target.
-        let format = caps
-            .formats
-            .iter()
-            .copied()
-            .find(|f| !f.is_srgb())
-            .or_else(|| caps.formats.first().copied())
-            .ok_or_else(|| AppError::Setup("the surface supports no format".into()))?;
-        let default = surface
-            .get_default_config(&gpu.adapter, size.width.max(1), size.height.max(1))
-            .ok_or_else(|| AppError::Setup("the GPU adapter cannot draw to this window".into()))?;
-        let config = wgpu::SurfaceConfiguration {
-            format,
-            present_mode: wgpu::PresentMode::AutoVsync,
-            view_formats: vec![],
-            ..default
-        };
-        surface.configure(&gpu.device, &config);
+        let config = configure(&gpu, &surface, &window)?;
+        let format = config.format;
         let mut viewer = Viewer::new(&gpu, format, options.msaa);
         viewer.set_look(options.look);
         viewer.set_settings(options.settings.clone());
@@ -167,6 +270,7 @@ impl State {
             first_frame_done: false,
             save_next: false,
             dropped: Vec::new(),
+            presenter: None,
         })
     }
 
@@ -217,13 +321,20 @@ impl State {
                     .duration_since(std::time::UNIX_EPOCH)
                     .map_or(0, |d| d.as_secs())
             ));
-            match target.read_rgba(&self.gpu) {
+            // Where it went (or why not) is shown on screen, not only on stderr.
+            let t = &crate::shell::TEXT;
+            let message = match target.read_rgba(&self.gpu) {
                 Ok(rgba) => match save_png(&path, target.size(), &rgba) {
-                    Ok(()) => eprintln!("kaiten: saved {}", path.display()),
-                    Err(e) => eprintln!("kaiten: {e}"),
+                    Ok(()) => {
+                        let shown = std::path::absolute(&path).unwrap_or(path);
+                        t.saved.fill(&[("path", &shown.display())])
+                    }
+                    Err(e) => t.save_failed.fill(&[("message", &e)]),
                 },
-                Err(_) => eprintln!("kaiten: reading the window back from the GPU failed"),
-            }
+                Err(_) => t.save_failed.fill(&[("message", &"GPU readback")]),
+            };
+            eprintln!("kaiten: {message}");
+            self.viewer.notify(message);
             return out.close;
         }
 
@@ -284,7 +395,17 @@ impl ApplicationHandler for App {
             return;
         }
         match State::new(event_loop, &self.options) {
-            Ok(state) => {
+            Ok(mut state) => {
+                if self.options.presenter {
+                    match PresenterWindow::new(event_loop, &state.gpu, self.options.look.lang) {
+                        Ok(p) => {
+                            p.window.request_redraw();
+                            state.presenter = Some(p);
+                        }
+                        // The talk goes on in the audience window alone.
+                        Err(e) => eprintln!("kaiten: no presenter window: {e}"),
+                    }
+                }
                 state.window.request_redraw();
                 self.state = Some(state);
             }
@@ -295,10 +416,25 @@ impl ApplicationHandler for App {
         }
     }
 
-    fn window_event(&mut self, event_loop: &ActiveEventLoop, _id: WindowId, event: WindowEvent) {
+    fn window_event(&mut self, event_loop: &ActiveEventLoop, id: WindowId, event: WindowEvent) {
         let Some(state) = self.state.as_mut() else {
             return;
         };
+        if let Some(p) = state.presenter.as_mut().filter(|p| p.window.id() == id) {
+            let response = p.egui_state.on_window_event(&p.window, &event);
+            match event {
+                // Closing the presenter's window leaves the talk running.
+                WindowEvent::CloseRequested => state.presenter = None,
+                WindowEvent::Resized(size) => p.resize(&state.gpu, size),
+                WindowEvent::RedrawRequested => {
+                    p.redraw(&state.gpu, &mut state.viewer);
+                    p.window.request_redraw();
+                }
+                _ if response.repaint => p.window.request_redraw(),
+                _ => {}
+            }
+            return;
+        }
         let response = state.egui_state.on_window_event(&state.window, &event);
         match event {
             WindowEvent::CloseRequested => event_loop.exit(),

@@ -3,6 +3,7 @@
 
 use crate::render::offscreen::{OFFSCREEN_FORMAT, Offscreen};
 use crate::render::{Gpu, Msaa, RenderError};
+use crate::shell::presenter::Presenter;
 use crate::shell::{FrameInput, FrameOutput, Viewer};
 use std::path::Path;
 
@@ -48,6 +49,8 @@ pub struct Headless {
     target: Offscreen,
     time_secs: f64,
     pending: Vec<egui::Event>,
+    /// The presenter's window and its target, once [`Headless::presenter_shot`] asked for it.
+    presenter: Option<(Presenter, Offscreen)>,
 }
 
 impl Headless {
@@ -60,7 +63,9 @@ impl Headless {
     /// [`Headless::new`] with the 3D view multisampled as `msaa` asks (`kaiten shot --msaa`).
     pub fn with_msaa(size: [u32; 2], msaa: Msaa) -> Result<Self, HeadlessError> {
         let gpu = Gpu::headless()?;
-        let viewer = Viewer::new(&gpu, OFFSCREEN_FORMAT, msaa);
+        let mut viewer = Viewer::new(&gpu, OFFSCREEN_FORMAT, msaa);
+        // A shot shows the demo itself; a recording turns the title cards back on.
+        viewer.set_title_cards(false);
         let target = Offscreen::new(&gpu, size, OFFSCREEN_FORMAT);
         Ok(Self {
             gpu,
@@ -68,6 +73,7 @@ impl Headless {
             target,
             time_secs: 0.0,
             pending: Vec::new(),
+            presenter: None,
         })
     }
 
@@ -214,6 +220,40 @@ impl Headless {
             self.frame(0.0);
         }
         self.target
+            .read_rgba(&self.gpu)
+            .map_err(|_| HeadlessError::Readback)
+    }
+
+    /// The presenter's window ([`Presenter`]) as it is now, beside the audience window of the
+    /// last frame (take a [`Headless::shot`] first), at the same size, as RGBA8 rows. Three
+    /// frames are drawn so egui's layout has settled.
+    pub fn presenter_shot(&mut self) -> Result<Vec<u8>, HeadlessError> {
+        let size = self.target.size();
+        let (presenter, target) = self.presenter.get_or_insert_with(|| {
+            (
+                Presenter::new(&self.gpu, OFFSCREEN_FORMAT),
+                Offscreen::new(&self.gpu, size, OFFSCREEN_FORMAT),
+            )
+        });
+        for _ in 0..3 {
+            let raw = egui::RawInput {
+                screen_rect: Some(egui::Rect::from_min_size(
+                    egui::Pos2::ZERO,
+                    egui::vec2(size[0] as f32, size[1] as f32),
+                )),
+                time: Some(self.time_secs),
+                focused: true,
+                max_texture_side: Some(self.gpu.device.limits().max_texture_dimension_2d as usize),
+                ..Default::default()
+            };
+            let input = FrameInput {
+                raw,
+                dt_secs: 0.0,
+                size_px: size,
+            };
+            presenter.frame(&self.gpu, &mut self.viewer, input, target.view());
+        }
+        target
             .read_rgba(&self.gpu)
             .map_err(|_| HeadlessError::Readback)
     }

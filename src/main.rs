@@ -16,6 +16,10 @@ struct Cli {
     demo: Option<String>,
     #[command(flatten)]
     viewer: cli::ViewerArgs,
+    /// Open a second window for the presenter (laptop screen): the current and next screen,
+    /// speaker notes, a clock, the elapsed time and a pacing timer; it takes the same keys.
+    #[arg(long)]
+    presenter: bool,
     /// Forget the kept settings (language, stage mode, UI scale, last folder, recent files)
     /// and start with the defaults.
     #[arg(long)]
@@ -55,7 +59,7 @@ fn main() -> ExitCode {
         Some(Command::Bench(cmd)) => cli::bench::run(cmd),
         Some(Command::Shot(args)) => cli::shot::run(args),
         Some(Command::Claims(args)) => cli::claims::run(args),
-        None => cli::no_subcommand(cli.demo, cli.viewer, cli.reset_settings),
+        None => cli::no_subcommand(cli.demo, cli.viewer, cli.presenter, cli.reset_settings),
     };
     match result {
         Ok(code) => code,

@@ -1,19 +1,22 @@
 //! Every registered demo steps 300 fixed frames with every pose and readout finite, and the
-//! registry's ids follow the talk's order. No GPU, no window.
+//! registry is the talk, in its order. No GPU, no window.
 
-use kaiten::demos::{REGISTRY, Shared};
+use kaiten::demos::{Kind, REGISTRY, Shared};
 use kaiten::render::DrawData;
 use kaiten::ui::Representation;
 use kaiten::ui::readouts::slug;
 
-/// The talk's order of demo ids (docs/viewer.md, "Demos"); the registry must be a subsequence.
-const TALK_ORDER: [&str; 14] = [
+/// The talk's order (docs/viewer.md, "Demos"): its screens and demos, title to references.
+const TALK_ORDER: [&str; 19] = [
+    "title",
+    "part1",
     "quiz",
     "playground",
     "orientation",
     "interpolation",
     "composition",
     "averaging",
+    "part2",
     "fk-speed",
     "ik",
     "blend-space",
@@ -22,6 +25,8 @@ const TALK_ORDER: [&str; 14] = [
     "rigid-body",
     "motion",
     "claims",
+    "conclusion",
+    "references",
 ];
 
 #[test]
@@ -39,7 +44,35 @@ fn registry_ids_are_known_unique_and_in_talk_order() {
         positions.windows(2).all(|w| w[0] < w[1]),
         "ids out of the talk's order: {positions:?}"
     );
-    assert_eq!(REGISTRY[0].id, "quiz", "the quiz opens the talk");
+    assert_eq!(
+        positions.len(),
+        TALK_ORDER.len(),
+        "every screen of the talk is registered"
+    );
+    assert_eq!(REGISTRY[0].id, "title", "the title opens the talk");
+}
+
+#[test]
+fn the_screens_are_the_talks_own_and_every_demo_has_a_claim() {
+    for entry in REGISTRY {
+        let screen = ["title", "part1", "part2", "conclusion", "references"].contains(&entry.id);
+        match entry.kind {
+            Kind::Screen => assert!(screen, "{} is a demo", entry.id),
+            Kind::Demo { claim } => {
+                assert!(!screen, "{} is a screen", entry.id);
+                assert!(
+                    claim.en.ends_with('.') && claim.ja.ends_with('。'),
+                    "{}",
+                    entry.id
+                );
+            }
+        }
+        assert!(
+            !entry.notes.en.is_empty() && entry.minutes > 0.0,
+            "{}",
+            entry.id
+        );
+    }
 }
 
 #[test]
@@ -58,8 +91,11 @@ fn every_demo_stays_finite_for_300_frames() {
                 demo.update(1.0 / 60.0);
                 let mut draw = DrawData::default();
                 demo.scene(&mut draw, &shared);
+                // A text screen (the conclusion, the references) may have no 3D.
                 assert!(
-                    !draw.meshes.is_empty() || !draw.lines.is_empty(),
+                    !draw.meshes.is_empty()
+                        || !draw.lines.is_empty()
+                        || matches!(entry.kind, Kind::Screen),
                     "{}: empty scene",
                     entry.id
                 );

@@ -238,12 +238,20 @@ fn presenter_keys_switch_demos_and_a_bad_file_keeps_the_demo() {
     headless.press(egui::Key::PageUp);
     headless.frame(0.0);
     assert_eq!(headless.viewer().current_id(), REGISTRY[0].id);
+    // The talk's ends do not wrap.
     headless.press(egui::Key::ArrowLeft);
     headless.frame(0.0);
-    assert_eq!(
-        headless.viewer().current_id(),
-        REGISTRY[REGISTRY.len() - 1].id
-    );
+    assert_eq!(headless.viewer().current_id(), REGISTRY[0].id);
+    headless.press(egui::Key::End);
+    headless.frame(0.0);
+    assert_eq!(headless.viewer().current_id(), "references");
+    headless.press(egui::Key::ArrowRight);
+    headless.frame(0.0);
+    assert_eq!(headless.viewer().current_id(), "references");
+    headless.press(egui::Key::Home);
+    headless.frame(0.0);
+    assert_eq!(headless.viewer().current_id(), "title");
+    // Digit 1 is the first demo, the quiz, not the first screen.
     headless.press(egui::Key::Num1);
     headless.frame(0.0);
     assert_eq!(headless.viewer().current_id(), "quiz");

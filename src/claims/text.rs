@@ -4,6 +4,10 @@
 crate::text::table! {
     /// The strings of `kaiten claims` and the `claims` screen.
     pub TEXT: Strings {
+        claim: "Every claim of the talk, checked on this clip: it holds, holds with a condition, or does not.",
+            "講演の主張をこのクリップですべて検証: 成り立つ、条件付きで成り立つ、成り立たない。";
+        speaker_notes: "Point at the three counts, then at any row that is conditional and say its condition. Open another clip and the verdicts are recomputed.",
+            "3 つの件数を示し、条件付きの行を示してその条件を述べる。別のクリップを開くと判定が再計算される。";
         holds: "holds",
             "成り立つ";
         conditional: "conditional",

@@ -115,10 +115,12 @@ pub fn whole_number(
 }
 
 /// With no subcommand `kaiten` opens the window, on `demo` if given, with the kept settings
-/// (or none, after removing them, with `reset_settings`).
+/// (or none, after removing them, with `reset_settings`), and the presenter's window beside it
+/// with `presenter`.
 pub fn no_subcommand(
     demo: Option<String>,
     viewer: ViewerArgs,
+    presenter: bool,
     reset_settings: bool,
 ) -> anyhow::Result<ExitCode> {
     let settings_path = Settings::path();
@@ -147,6 +149,7 @@ pub fn no_subcommand(
         look: viewer.look(&settings),
         settings,
         settings_path,
+        presenter,
     })?;
     Ok(ExitCode::SUCCESS)
 }

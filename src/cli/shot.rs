@@ -43,8 +43,21 @@ pub struct Args {
     /// names (e.g. V,E).
     #[arg(long, value_delimiter = ',', value_parser = parse_key)]
     keys: Vec<egui::Key>,
+    /// Which window to render: the audience's (the default) or the presenter's (current and
+    /// next screen, notes, clocks; `kaiten --presenter`).
+    #[arg(long, value_enum, default_value_t = View::Audience)]
+    view: View,
     #[command(flatten)]
     viewer: ViewerArgs,
+}
+
+/// The window `kaiten shot --view` renders.
+#[derive(Clone, Copy, Debug, PartialEq, Eq, clap::ValueEnum)]
+enum View {
+    /// The audience's window.
+    Audience,
+    /// The presenter's window.
+    Presenter,
 }
 
 /// Most frames `--frames` renders: ten minutes at 60 Hz.
@@ -119,7 +132,10 @@ pub fn run(args: Args) -> anyhow::Result<ExitCode> {
         if out.as_os_str().is_empty() && !args.readouts {
             continue;
         }
-        let rgba = headless.shot(id, args.time)?;
+        let mut rgba = headless.shot(id, args.time)?;
+        if args.view == View::Presenter {
+            rgba = headless.presenter_shot()?;
+        }
         if !out.as_os_str().is_empty() {
             save_png(&out, headless.size(), &rgba)?;
             if args.readouts {

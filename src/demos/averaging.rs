@@ -29,6 +29,10 @@ use glam::{DQuat, DVec2, Mat4, Vec3};
 crate::text::table! {
     /// The `averaging` demo's strings (crate::text).
     pub(crate) TEXT: Strings {
+        claim: "An exact blend of N orientations is practically impossible; averaging in log space around a reference beats the weighted sum.",
+            "N 個の姿勢の正確なブレンドは事実上不可能: 基準のまわりの対数空間での平均は加重和より正確。";
+        speaker_notes: "Point at the two headline errors against the Karcher mean. Drag the weights to show where the weighted sum goes wrong. Caveat: both are approximations.",
+            "カーチャー平均に対する見出しの 2 つの誤差を示す。重みをドラッグして加重和が外れる場所を見せる。注意: どちらも近似。";
         // Short: the key list does not wrap, and must fit the narrowest controls panel.
         key_next_preset: "next preset", "次の例";
         heading: "Blending N orientations", "N 個の姿勢のブレンド";

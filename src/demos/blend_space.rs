@@ -38,6 +38,10 @@ use std::f64::consts::TAU;
 crate::text::table! {
     /// The `blend-space` demo's strings (crate::text).
     pub(crate) TEXT: Strings {
+        claim: "Blending sequences laid out on a plane: naive Euler blends jump, quaternion + expmap blends stay smooth.",
+            "平面上に並べたシーケンスのブレンド: 単純なオイラー角のブレンドは跳ね、クォータニオン + expmap のブレンドは滑らか。";
+        speaker_notes: "Drag the point across the plane; point at the three Δ headlines (largest frame-to-frame jump). Caveat: nlerp is close on this data; the gap is in the worst case.",
+            "平面上で点をドラッグ。見出しの 3 つの Δ (フレーム間の最大の跳び) を示す。注意: このデータでは nlerp も近い。差は最悪の場合に出る。";
         key_turning: "the turning pair", "旋回するペア";
         key_path: "move the blend point along a path", "ブレンド点を経路に沿って動かす";
         heading: "Blend space", "ブレンドスペース";

@@ -23,6 +23,10 @@ use glam::{DQuat, DVec3, Vec3};
 crate::text::table! {
     /// The `composition` demo's strings (crate::text).
     pub(crate) TEXT: Strings {
+        claim: "Adding expmaps approximates composition and does not depend on the order; the products q0·q1 and q1·q0 do.",
+            "expmap の加算は合成の近似で、順序に依存しない: 積 q0·q1 と q1·q0 は順序で変わる。";
+        speaker_notes: "Three bunnies: q0·q1, q1·q0 and exp(log q0 + log q1). Point at the order gap (0° for the sum) and at the sum's error, which grows with the angles.",
+            "3 匹のバニー: q0·q1、q1·q0、exp(log q0 + log q1)。順序による差 (和では 0°) と、角度とともに増える和の誤差を示す。";
         heading: "Composition by addition", "加算による回転の合成";
         intro: "Left q0·q1, right q1·q0 (order matters); middle exp(log q0 + log q1), the same either way, ghosted over both.",
             "左が q0·q1、右が q1·q0 (掛ける順序で結果が変わる)。中央は exp(log q0 + log q1) で、どちらの順序でも同じ。左右にも半透明で重ねて表示。";

@@ -30,6 +30,10 @@ use std::sync::Arc;
 crate::text::table! {
     /// The `compression` demo's strings (crate::text).
     pub(crate) TEXT: Strings {
+        claim: "The talk: PCA compresses motion better in expmap than in Euler angles; here raw Euler, unwrapped Euler and expmap side by side.",
+            "講演の主張: 主成分分析 (PCA) による圧縮は、オイラー角より expmap の方がうまくいく。ここでは生のオイラー角、アンラップしたオイラー角、expmap を並べる。";
+        speaker_notes: "Change k with the keys and point at the vertex errors. Be honest: unwrapped Euler can come out ahead on this clip; raw Euler, as files store it, is what the slide means.",
+            "キーで k を変え、頂点誤差を示す。正直に: このクリップではアンラップしたオイラー角が勝つこともある。スライドが言うオイラー角は、ファイルに格納されたままの生の値。";
         heading: "PCA compression", "主成分分析 (PCA) による圧縮";
         k_components: "k components", "主成分の数 k";
         k_hover: "principal components kept; 0 keeps the mean pose only",

@@ -38,6 +38,10 @@ use std::time::Instant;
 crate::text::table! {
     /// The `fk-speed` demo's strings (crate::text).
     pub(crate) TEXT: Strings {
+        claim: "For FK, vector + quaternion (7 floats) beats the 4×4 matrix (16 floats).",
+            "FK ではベクトル + クォータニオン (float 7 個) が 4×4 行列 (float 16 個) より速い。";
+        speaker_notes: "Press R to run the benchmark and point at the µs per 20 frames of each layout. Caveat: the figures are this machine's; the ratio is what carries over.",
+            "R でベンチマークを実行し、各レイアウトの 20 フレームあたりの µs を示す。注意: 数値はこのマシンのもので、比が一般に通用する。";
         // Short: the key list does not wrap, and must fit the narrowest controls panel
         // (134 points, less a 40-point key column: six kanji).
         key_run: "benchmark", "計測を実行";

@@ -32,6 +32,10 @@ use glam::{DQuat, DVec3, Vec3};
 crate::text::table! {
     /// The `interpolation` demo's strings (crate::text).
     pub(crate) TEXT: Strings {
+        claim: "Only quaternion slerp interpolates exactly; linear Euler strays far from the path, linear expmap much less.",
+            "正確に補間できるのはクォータニオンの slerp だけ: オイラー角の線形補間は経路から大きく外れ、expmap の線形補間はずっと近い。";
+        speaker_notes: "Let it play and point at the two headline figures (degrees off the slerp path). The nose traces show the paths. Caveat: expmap's error grows with the angle between the keys.",
+            "再生して見出しの 2 つの数値 (slerp の経路からのずれ) を示す。鼻先の軌跡が経路。注意: expmap の誤差はキー間の角度とともに増える。";
         slerp: "slerp", "slerp";
         nlerp: "nlerp", "nlerp";
         linear_euler: "linear Euler", "オイラー角の線形補間";

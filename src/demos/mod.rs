@@ -1,11 +1,14 @@
 //! The demos: one trait, one registry list, one file per demo.
 //!
-//! [`REGISTRY`] is the only list of demos. It feeds the sidebar, the presenter keys (order),
-//! `kaiten --demo ID`, `kaiten shot --demo ID` / `--all`, the snapshot tests (one PNG per id)
-//! and the smoke test. Ids are in the talk's order: quiz, playground, orientation,
-//! interpolation, composition, averaging, fk-speed, ik, blend-space, smoothing, compression,
-//! rigid-body, motion, then the claims screen (the talk's claims checked on the clip); a new
-//! demo goes in at its place in that order.
+//! [`REGISTRY`] is the only list of what the talk shows, in its order: the title, Part 1
+//! (quiz, playground, orientation, interpolation, composition, averaging), Part 2 (fk-speed,
+//! ik, blend-space, smoothing, compression, rigid-body, motion, then the claims screen: the
+//! talk's claims checked on the clip), the conclusion and the references. The five screens
+//! around the demos ([`Kind::Screen`], [`screens`]) are entries like the demos, so the arrows,
+//! `kaiten shot --all`, the recordings and the tests walk the whole talk. It feeds the sidebar,
+//! the presenter keys (order), `kaiten --demo ID`, `kaiten shot --demo ID` / `--all`, the
+//! snapshot tests and the smoke test; a new demo goes in at its place in that order, with its
+//! claim (the title card) and speaker notes in its own string table.
 
 pub mod averaging;
 pub mod blend_space;
@@ -21,6 +24,7 @@ pub mod orientation;
 pub mod playground;
 pub mod quiz;
 pub mod rigid_body;
+pub mod screens;
 pub mod smoothing;
 
 use crate::mesh::MeshData;
@@ -202,14 +206,46 @@ pub trait Demo {
     }
 }
 
-/// A registry entry: the stable id, the sidebar title and the constructor.
+/// What a registry entry is.
+#[derive(Clone, Copy, Debug)]
+pub enum Kind {
+    /// A screen of the talk around the demos (title, part openers, conclusion, references):
+    /// drawn as a slide, no side panels ([`screens`]).
+    Screen,
+    /// A live demo, opened by a title card with the slide's `claim`: one sentence, the one
+    /// its headline readouts answer.
+    Demo {
+        /// The claim.
+        claim: Tr,
+    },
+}
+
+/// A registry entry: the stable id, the sidebar title, what it is, the presenter's notes and
+/// pacing, and the constructor.
 pub struct Entry {
     /// Short kebab-case id (`--demo`, snapshot file names).
     pub id: &'static str,
     /// Title for the sidebar.
     pub title: Tr,
+    /// A screen or a demo (with its claim).
+    pub kind: Kind,
+    /// The speaker notes of the presenter's window: what to show, which keys, the figure to
+    /// point at, the caveat to mention.
+    pub notes: Tr,
+    /// The time the talk gives this entry, in minutes (the presenter's pacing timer).
+    pub minutes: f32,
     /// Builds the demo.
     pub build: fn() -> Box<dyn Demo>,
+}
+
+impl Entry {
+    /// The claim of a demo's title card; `None` for a screen.
+    pub fn claim(&self) -> Option<Tr> {
+        match self.kind {
+            Kind::Demo { claim } => Some(claim),
+            Kind::Screen => None,
+        }
+    }
 }
 
 crate::text::table! {
@@ -228,90 +264,213 @@ crate::text::table! {
         compression: "PCA compression", "主成分分析 (PCA) による圧縮";
         rigid_body: "Rigid body: the flip", "剛体: 反転";
         motion: "Motion viewer", "モーションビューア";
+        title: "Title", "タイトル";
         claims: "Claims, checked", "講演の主張を検証する";
     }
 }
 
-/// Every demo, in the talk's order.
+/// The whole talk, in its order: the title, Part 1 and its demos, Part 2 and its demos, the
+/// conclusion and the references.
 pub const REGISTRY: &[Entry] = &[
+    Entry {
+        id: "title",
+        title: TEXT.title,
+        kind: Kind::Screen,
+        notes: screens::TEXT.notes_title,
+        minutes: 1.0,
+        build: || Box::new(screens::Title::new()),
+    },
+    Entry {
+        id: "part1",
+        title: screens::TEXT.part1,
+        kind: Kind::Screen,
+        notes: screens::TEXT.notes_part1,
+        minutes: 0.5,
+        build: || Box::new(screens::Section::new(screens::Part::One)),
+    },
     Entry {
         id: "quiz",
         title: TEXT.quiz,
+        kind: Kind::Demo {
+            claim: quiz::TEXT.claim,
+        },
+        notes: quiz::TEXT.speaker_notes,
+        minutes: 3.0,
         build: || Box::new(quiz::Quiz::new()),
     },
     Entry {
         id: "playground",
         title: TEXT.playground,
+        kind: Kind::Demo {
+            claim: playground::TEXT.claim,
+        },
+        notes: playground::TEXT.speaker_notes,
+        minutes: 3.0,
         build: || Box::new(playground::Playground::new()),
     },
     Entry {
         id: "orientation",
         title: TEXT.orientation,
+        kind: Kind::Demo {
+            claim: orientation::TEXT.claim,
+        },
+        notes: orientation::TEXT.speaker_notes,
+        minutes: 3.0,
         build: || Box::new(orientation::OrientationDemo::new()),
     },
     Entry {
         id: "interpolation",
         title: TEXT.interpolation,
+        kind: Kind::Demo {
+            claim: interpolation::TEXT.claim,
+        },
+        notes: interpolation::TEXT.speaker_notes,
+        minutes: 3.0,
         build: || Box::new(interpolation::Interpolation::new()),
     },
     Entry {
         id: "composition",
         title: TEXT.composition,
+        kind: Kind::Demo {
+            claim: composition::TEXT.claim,
+        },
+        notes: composition::TEXT.speaker_notes,
+        minutes: 2.5,
         build: || Box::new(composition::Composition::new()),
     },
     Entry {
         id: "averaging",
         title: TEXT.averaging,
+        kind: Kind::Demo {
+            claim: averaging::TEXT.claim,
+        },
+        notes: averaging::TEXT.speaker_notes,
+        minutes: 2.5,
         build: || Box::new(averaging::Averaging::new()),
+    },
+    Entry {
+        id: "part2",
+        title: screens::TEXT.part2,
+        kind: Kind::Screen,
+        notes: screens::TEXT.notes_part2,
+        minutes: 0.5,
+        build: || Box::new(screens::Section::new(screens::Part::Two)),
     },
     Entry {
         id: "fk-speed",
         title: TEXT.fk_speed,
+        kind: Kind::Demo {
+            claim: fk_speed::TEXT.claim,
+        },
+        notes: fk_speed::TEXT.speaker_notes,
+        minutes: 3.0,
         build: || Box::new(fk_speed::FkSpeed::new()),
     },
     Entry {
         id: "ik",
         title: TEXT.ik,
+        kind: Kind::Demo {
+            claim: ik::TEXT.claim,
+        },
+        notes: ik::TEXT.speaker_notes,
+        minutes: 4.0,
         build: || Box::new(ik::IkDemo::new()),
     },
     Entry {
         id: "blend-space",
         title: TEXT.blend_space,
+        kind: Kind::Demo {
+            claim: blend_space::TEXT.claim,
+        },
+        notes: blend_space::TEXT.speaker_notes,
+        minutes: 3.0,
         build: || Box::new(blend_space::BlendSpaceDemo::new()),
     },
     Entry {
         id: "smoothing",
         title: TEXT.smoothing,
+        kind: Kind::Demo {
+            claim: smoothing::TEXT.claim,
+        },
+        notes: smoothing::TEXT.speaker_notes,
+        minutes: 3.0,
         build: || Box::new(smoothing::SmoothingDemo::new()),
     },
     Entry {
         id: "compression",
         title: TEXT.compression,
+        kind: Kind::Demo {
+            claim: compression::TEXT.claim,
+        },
+        notes: compression::TEXT.speaker_notes,
+        minutes: 3.0,
         build: || Box::new(compression::CompressionDemo::new()),
     },
     Entry {
         id: "rigid-body",
         title: TEXT.rigid_body,
+        kind: Kind::Demo {
+            claim: rigid_body::TEXT.claim,
+        },
+        notes: rigid_body::TEXT.speaker_notes,
+        minutes: 3.0,
         build: || Box::new(rigid_body::RigidBodyDemo::new()),
     },
     Entry {
         id: "motion",
         title: TEXT.motion,
+        kind: Kind::Demo {
+            claim: motion::TEXT.claim,
+        },
+        notes: motion::TEXT.speaker_notes,
+        minutes: 1.0,
         build: || Box::new(motion::MotionViewer::new()),
     },
     Entry {
         id: "claims",
         title: TEXT.claims,
+        kind: Kind::Demo {
+            claim: crate::claims::text::TEXT.claim,
+        },
+        notes: crate::claims::text::TEXT.speaker_notes,
+        minutes: 2.0,
         build: || Box::new(claims::ClaimsDemo::new()),
+    },
+    Entry {
+        id: "conclusion",
+        title: screens::TEXT.conclusion,
+        kind: Kind::Screen,
+        notes: screens::TEXT.notes_conclusion,
+        minutes: 2.0,
+        build: || Box::new(screens::Conclusion),
+    },
+    Entry {
+        id: "references",
+        title: screens::TEXT.references,
+        kind: Kind::Screen,
+        notes: screens::TEXT.notes_references,
+        minutes: 1.0,
+        build: || Box::new(screens::References),
     },
 ];
 
-/// Index in [`REGISTRY`] of the demo `id`.
+/// Index in [`REGISTRY`] of the entry `id`.
 pub fn index_of(id: &str) -> Option<usize> {
     REGISTRY.iter().position(|e| e.id == id)
 }
 
-/// "quiz, blend-space, motion", for error messages.
+/// "title, part1, quiz, …", for error messages.
 pub fn ids() -> String {
     REGISTRY.iter().map(|e| e.id).collect::<Vec<_>>().join(", ")
+}
+
+/// The number a presenter calls a demo by (1 for the quiz): its place among the demos, the
+/// screens not counted (the digit keys and the demo list use it); `None` for a screen or an
+/// unknown id.
+pub fn demo_number(id: &str) -> Option<usize> {
+    REGISTRY
+        .iter()
+        .filter(|e| matches!(e.kind, Kind::Demo { .. }))
+        .position(|e| e.id == id)
+        .map(|i| i + 1)
 }

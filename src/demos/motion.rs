@@ -14,6 +14,10 @@ use glam::{DQuat, Vec3};
 crate::text::table! {
     /// The `motion` demo's strings (crate::text).
     pub(crate) TEXT: Strings {
+        claim: "Mocap playback is FK: joint rotations in, bone positions and orientations out.",
+            "モーションキャプチャの再生は FK: 関節の回転から、ボーンの位置と向きへ。";
+        speaker_notes: "Open a CMU file (Ctrl+O) or play the built-in dance; click a joint to see its curves. Its Euler convention is the file's own.",
+            "CMU のファイルを開く (Ctrl+O) か、内蔵のダンスを再生。関節をクリックするとそのカーブを表示。オイラー角の順序はファイルのもの。";
         heading: "Motion", "モーション";
         dance: "dance (built-in)", "ダンス (内蔵)";
         walk: "walk 1.4 m/s (built-in)", "歩行 1.4 m/s (内蔵)";

@@ -26,6 +26,10 @@ use glam::{DQuat, DVec3, Vec3};
 crate::text::table! {
     /// The `orientation` demo's strings (crate::text).
     pub(crate) TEXT: Strings {
+        claim: "An orientation is a pose, a rotation is a motion: +180° and −180° are one orientation but two different rotations.",
+            "姿勢はポーズ、回転は動き: +180° と −180° は同じ姿勢だが、異なる 2 つの回転。";
+        speaker_notes: "Point at the headline: the orientations are 0° apart while the rotations differ by 360°. Analogy: position and displacement. orientation + orientation is undefined.",
+            "見出しを示す: 2 つの姿勢の差は 0° だが、回転は 360° 異なる。たとえ: 位置と変位。姿勢 + 姿勢は定義されない。";
         key_next_pair: "next pair of angles", "次の角度の組";
         heading: "Orientation vs rotation", "姿勢と回転";
         intro: "Orientation: a pose (one dot on the circle). Rotation: a motion (the spiral, one ring per turn).",

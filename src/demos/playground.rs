@@ -27,6 +27,10 @@ use std::time::Instant;
 crate::text::table! {
     /// The `playground` demo's strings (crate::text).
     pub(crate) TEXT: Strings {
+        claim: "Every representation has its trade-offs; Euler angles lock when the middle angle reaches ±90°.",
+            "どの表現にも得失がある: オイラー角は中央の角が ±90° になるとジンバルロックする。";
+        speaker_notes: "Drag the middle angle to ±90° and point at the headline: the outer axes line up. The table beside it is the talk's comparison with kaiten's own figures. Caveat: the lock is in the numbers, not in the orientation.",
+            "中央の角を ±90° までドラッグし、見出しの数値を示す: 外側の 2 軸が一直線に並ぶ。横の表は講演の比較表に kaiten の計測値を添えたもの。注意: ロックは数値の問題で、姿勢の問題ではない。";
         key_gimbal: "middle angle to gimbal lock", "中間の角度をジンバルロックへ";
         key_wiggle: "wiggle slider 1 then 3", "スライダー 1、次に 3 を揺らす";
         key_table: "trade-off table", "トレードオフ表";

@@ -21,6 +21,10 @@ use std::f64::consts::TAU;
 crate::text::table! {
     /// The `quiz` demo's strings (crate::text).
     pub(crate) TEXT: Strings {
+        claim: "Euler angles are simple one at a time, but three together are not intuitive: guess the motion from its curves.",
+            "オイラー角は 1 軸ずつなら簡単だが、3 軸の組み合わせは直感的でない: カーブだけから動きを当ててみよう。";
+        speaker_notes: "Show only the curves and let the audience guess; V reveals the bunny, M the next motion, E the expmap curves (straight for motion 1). Point: Euler angles for numeric UI, not for storage or computation.",
+            "カーブだけを見せて聴衆に当ててもらう。V でバニーを表示、M で次のモーション、E で expmap のカーブ (モーション 1 は直線)。要点: オイラー角は数値 UI 向けで、保存や計算には使わない。";
         key_reveal: "reveal / hide the 3D view", "3D ビューを表示 / 隠す";
         key_next_motion: "next motion", "次のモーション";
         heading: "What rotation is this?", "これはどんな回転？";

@@ -30,6 +30,10 @@ use glam::{DMat3, DQuat, DVec3, Mat4, Quat, Vec3};
 crate::text::table! {
     /// The `rigid-body` demo's strings (crate::text).
     pub(crate) TEXT: Strings {
+        claim: "Rigid bodies: a quaternion for the pose, expmap for angular velocity and acceleration; Euler-angle rates break near gimbal lock.",
+            "剛体: 姿勢はクォータニオン、角速度と角加速度は expmap: オイラー角の変化率はジンバルロック付近で破綻する。";
+        speaker_notes: "Let the flip play (the tennis-racket effect); point at the orientation errors against RK4. The gimbal-lock preset makes the Euler-angle rates fail.",
+            "反転を再生 (テニスラケットの定理)。RK4 に対する姿勢の誤差を示す。ジンバルロックのプリセットでオイラー角の変化率が破綻する。";
         key_next_preset: "next preset", "次の初期状態";
         key_body: "switch body", "剛体を切替";
         key_restart: "restart", "やり直し";

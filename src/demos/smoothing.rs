@@ -31,6 +31,10 @@ use std::sync::Arc;
 crate::text::table! {
     /// The `smoothing` demo's strings (crate::text).
     pub(crate) TEXT: Strings {
+        claim: "Smoothing filters work on expmap curves; on Euler curves they break joints that wrap or lock.",
+            "平滑化フィルタは expmap のカーブでうまく働く: オイラー角のカーブでは折り返しやロックのある関節が壊れる。";
+        speaker_notes: "Show the original, the Euler-filtered and the expmap-filtered skeletons; point at the two RMS headlines. Caveat: on a joint far from ±180° the two agree.",
+            "元の骨格、オイラー角で平滑化した骨格、expmap で平滑化した骨格を見せ、見出しの 2 つの RMS を示す。注意: ±180° から遠い関節では両者は一致する。";
         heading: "Smoothing: Euler vs expmap", "平滑化: オイラー角 対 expmap";
         noise: "noise", "ノイズ";
         noise_hover: "σ of Gaussian noise on every joint rotation, per rotation-vector axis; 0 filters the clip's own jitter",

@@ -258,6 +258,11 @@ impl Renderers {
         self.samples
     }
 
+    /// The 3D view as last rendered (resolved), if one has been.
+    pub fn scene_view(&self) -> Option<&wgpu::TextureView> {
+        self.target.as_ref().map(|t| &t.resolved)
+    }
+
     /// Replaces the subject mesh (the bunny) for every later frame.
     pub fn set_subject(&mut self, gpu: &Gpu, subject: &MeshData) {
         self.meshes.set_subject(&gpu.device, subject);

@@ -11,7 +11,11 @@ use egui::Key;
 /// them.
 pub const KEYS: &[(Tr, Tr)] = &[
     (T.name_prev_next, T.key_prev_next),
+    (T.name_first_last, T.key_first_last),
     (T.name_jump, T.key_jump),
+    (T.name_overview, T.key_overview),
+    (Tr::new(".", "."), T.key_blackout),
+    (T.name_reset, T.key_reset),
     (Tr::new("Space", "Space"), T.key_play),
     (Tr::new("E", "E"), T.key_curves),
     (Tr::new("H", "H"), T.key_hide),
@@ -33,6 +37,10 @@ pub const SHELL_KEYS: &[Key] = &[
     Key::ArrowRight,
     Key::PageUp,
     Key::PageDown,
+    Key::Home,
+    Key::End,
+    Key::Period,
+    Key::Backspace,
     Key::Space,
     Key::E,
     Key::H,
@@ -46,7 +54,8 @@ pub const SHELL_KEYS: &[Key] = &[
     Key::S,
 ];
 
-/// The digit keys 1–9, which jump to the first nine demos.
+/// The digit keys 1–9, which jump to the first nine demos (the screens not counted,
+/// [`crate::demos::demo_number`]).
 pub const DIGITS: [Key; 9] = [
     Key::Num1,
     Key::Num2,
@@ -85,6 +94,12 @@ impl Viewer {
         if let Some(id) = self.ctx.memory(|m| m.focused()) {
             self.ctx.memory_mut(|m| m.surrender_focus(id));
         }
+        self.press_keys(events);
+    }
+
+    /// The presenter keys of `events`, pressed in this viewer (the window's own, after the
+    /// focus checks above, and the presenter window's).
+    pub fn press_keys(&mut self, events: &[egui::Event]) {
         for event in events {
             match event {
                 egui::Event::Key {
@@ -101,14 +116,28 @@ impl Viewer {
     }
 
     fn key(&mut self, key: Key) {
+        // A title card leaves on a demo's key or Space, which do nothing else then; the
+        // shell's keys act as ever (moving on shows the next screen's card).
+        if self.card.is_some() && (!is_shell_key(key) || key == Key::Space) {
+            self.card = None;
+            return;
+        }
+        if self.overview && self.overview_key(key) {
+            return;
+        }
         if !is_shell_key(key) {
             self.demos[self.current].key(key);
             return;
         }
-        let n = self.demos.len();
+        let last = self.demos.len() - 1;
         match key {
-            Key::ArrowLeft | Key::PageUp => self.current = (self.current + n - 1) % n,
-            Key::ArrowRight | Key::PageDown => self.current = (self.current + 1) % n,
+            // The talk has two ends: the arrows stop there, they never wrap.
+            Key::ArrowLeft | Key::PageUp => self.current = self.current.saturating_sub(1),
+            Key::ArrowRight | Key::PageDown => self.current = (self.current + 1).min(last),
+            Key::Home => self.current = 0,
+            Key::End => self.current = last,
+            Key::Period => self.blackout = !self.blackout,
+            Key::Backspace => self.reset_current(),
             Key::Space => {
                 if let Some(t) = self.demos[self.current].timeline() {
                     t.playing = !t.playing;
@@ -125,16 +154,47 @@ impl Viewer {
                     self.current = claims;
                 }
             }
-            Key::Escape => self.help = false,
+            // Escape closes the help first; otherwise it opens and closes the overview (as
+            // reveal.js does).
+            Key::Escape if self.help => self.help = false,
+            Key::Escape => self.overview = !self.overview,
             Key::F11 => self.keys_out.toggle_fullscreen = true,
             Key::S => self.keys_out.save_png = true,
             _ => {
-                if let Some(digit) = digit(key).filter(|&d| d <= n) {
-                    self.current = digit - 1;
+                if let Some(index) = digit(key).and_then(demo_index) {
+                    self.current = index;
                 }
             }
         }
     }
+
+    /// The overview's own keys: the arrows move the highlight, Enter (or Space) jumps to it and
+    /// closes the overview. Returns true if the key was the overview's.
+    fn overview_key(&mut self, key: Key) -> bool {
+        let last = self.demos.len() - 1;
+        match key {
+            Key::ArrowLeft | Key::PageUp => self.current = self.current.saturating_sub(1),
+            Key::ArrowRight | Key::PageDown => self.current = (self.current + 1).min(last),
+            Key::ArrowUp => self.current = self.current.saturating_sub(OVERVIEW_COLUMNS),
+            Key::ArrowDown => self.current = (self.current + OVERVIEW_COLUMNS).min(last),
+            Key::Enter | Key::Space => self.overview = false,
+            _ => return false,
+        }
+        true
+    }
+}
+
+/// Columns of the overview's grid of screens (the up and down arrows move by a row).
+pub const OVERVIEW_COLUMNS: usize = 5;
+
+/// Registry index of demo number `n` (1 = the quiz), the screens not counted.
+fn demo_index(n: usize) -> Option<usize> {
+    crate::demos::REGISTRY
+        .iter()
+        .enumerate()
+        .filter(|(_, e)| e.claim().is_some())
+        .nth(n.checked_sub(1)?)
+        .map(|(i, _)| i)
 }
 
 /// 1–9 for the digit keys, `None` for other keys.

@@ -8,7 +8,7 @@
 //! headline readouts sit above the scrolled controls, so they are never scrolled away.
 
 use super::{KEYS, TEXT as T, Viewer};
-use crate::demos::REGISTRY;
+use crate::demos::{Kind, REGISTRY, demo_number};
 use crate::ui::{self, placed};
 
 /// Share of the window's width for the demo list, and its least width in points.
@@ -19,12 +19,15 @@ const CONTROLS_SHARE: f32 = 0.28;
 const CONTROLS_MIN: f32 = 150.0;
 /// Share of the height left under the status line for the timeline and F-curves.
 const CURVES_SHARE: f32 = 0.4;
+/// Size in points of a title card's claim (the stage zoom scales it with the window).
+const CARD_PT: f32 = 34.0;
 
 impl Viewer {
     /// The egui layout of one frame.
     pub(super) fn ui(&mut self, ui: &mut egui::Ui) {
         self.visibility.clear();
         let screen = ui.max_rect();
+        let slide = matches!(REGISTRY[self.current].kind, Kind::Screen);
         if !self.panels_hidden {
             let status = egui::Panel::bottom("status").show(ui, |ui| {
                 ui.horizontal_wrapped(|ui| {
@@ -47,6 +50,9 @@ impl Viewer {
                 });
             });
             placed::record(ui, "panel: status", status.response.rect);
+        }
+        // A screen of the talk is a slide: no side panels.
+        if !self.panels_hidden && !slide {
             let width = |share: f32, min: f32| (screen.width() * share).max(min);
             let list = egui::Panel::left("demos")
                 .exact_size(width(LIST_SHARE, LIST_MIN))
@@ -116,12 +122,161 @@ impl Viewer {
                 placed::record(ui, "panel: curves", curves.response.rect);
             }
         }
-        egui::CentralPanel::no_frame().show(ui, |ui| self.view(ui));
+        egui::CentralPanel::no_frame().show(ui, |ui| {
+            self.view(ui);
+            if slide {
+                self.slide(ui);
+            }
+        });
         placed::record(ui, "panel: 3D view", self.view_rect);
+        self.toast_ui(ui);
+        if self.overview {
+            self.overview_ui(ui.ctx(), screen);
+        }
+        if let Some(card) = self.card {
+            self.card_ui(ui.ctx(), screen, card.entry, card.secs_left);
+        }
         if self.help {
             self.help_window(ui.ctx());
         }
         self.dialog_ui(ui.ctx());
+        if self.blackout {
+            // Over everything, the help and the dialog too: the audience sees black.
+            ui.ctx()
+                .layer_painter(egui::LayerId::new(
+                    egui::Order::Debug,
+                    egui::Id::unique("blackout"),
+                ))
+                .rect_filled(screen, 0.0, egui::Color32::BLACK);
+        }
+    }
+
+    /// A screen of the talk: its text over its live 3D view, inside a margin.
+    fn slide(&mut self, ui: &mut egui::Ui) {
+        let margin = (self.view_rect.width().min(self.view_rect.height()) * 0.05).max(8.0);
+        let area = self.view_rect.shrink(margin);
+        ui.scope_builder(egui::UiBuilder::new().max_rect(area), |ui| {
+            egui::ScrollArea::vertical().show(ui, |ui| {
+                placed::scrolled(ui, [false, true], |ui| {
+                    self.demos[self.current].ui(ui, &self.shared);
+                });
+            });
+        });
+    }
+
+    /// The title card of `entry`: its title and its claim, large, over a dimmed window.
+    fn card_ui(&self, ctx: &egui::Context, screen: egui::Rect, entry: usize, secs_left: f32) {
+        let Some(claim) = REGISTRY[entry].claim() else {
+            return;
+        };
+        let layer = egui::LayerId::new(egui::Order::Foreground, egui::Id::unique("title card"));
+        ctx.layer_painter(layer)
+            .rect_filled(screen, 0.0, egui::Color32::from_black_alpha(235));
+        let width = screen.width() * 0.8;
+        egui::Area::new(egui::Id::unique("title card text"))
+            .order(egui::Order::Foreground)
+            .anchor(egui::Align2::CENTER_CENTER, egui::Vec2::ZERO)
+            .interactable(false)
+            .show(ctx, |ui| {
+                ui.set_max_width(width);
+                ui.vertical_centered(|ui| {
+                    let number = demo_number(REGISTRY[entry].id).unwrap_or(0);
+                    let title = format!("{number}  {}", REGISTRY[entry].title.get());
+                    ui.label(
+                        egui::RichText::new(title)
+                            .size(22.0)
+                            .color(egui::Color32::GRAY),
+                    );
+                    ui.add_space(12.0);
+                    ui.add(
+                        egui::Label::new(
+                            egui::RichText::new(claim.get())
+                                .size(CARD_PT)
+                                .color(egui::Color32::WHITE),
+                        )
+                        .wrap(),
+                    );
+                    ui.add_space(12.0);
+                    let secs = format!("{:.0}", secs_left.ceil());
+                    ui.label(
+                        egui::RichText::new(T.card_hint.fill(&[("secs", &secs)]))
+                            .size(14.0)
+                            .color(egui::Color32::DARK_GRAY),
+                    );
+                });
+            });
+    }
+
+    /// Esc: every screen of the talk in a grid, the current one marked; a click (or the arrows
+    /// and Enter) opens one.
+    fn overview_ui(&mut self, ctx: &egui::Context, screen: egui::Rect) {
+        let layer = egui::LayerId::new(egui::Order::Foreground, egui::Id::unique("overview"));
+        ctx.layer_painter(layer)
+            .rect_filled(screen, 0.0, egui::Color32::from_rgb(10, 11, 14));
+        let columns = super::keys::OVERVIEW_COLUMNS;
+        let gap = 8.0;
+        let cell_w = (screen.width() - gap * (columns as f32 + 1.0)) / columns as f32;
+        let rows = REGISTRY.len().div_ceil(columns);
+        let cell_h = ((screen.height() - 40.0) / rows as f32 - gap).max(20.0);
+        let mut chosen = None;
+        egui::Area::new(egui::Id::unique("overview grid"))
+            .order(egui::Order::Foreground)
+            .fixed_pos(screen.min + egui::vec2(gap, gap))
+            .show(ctx, |ui| {
+                ui.label(egui::RichText::new(T.overview_title.get()).strong());
+                egui::Grid::new("overview cells")
+                    .num_columns(columns)
+                    .spacing([gap, gap])
+                    .show(ui, |ui| {
+                        for (i, entry) in REGISTRY.iter().enumerate() {
+                            let title = match demo_number(entry.id) {
+                                Some(n) => format!("{n}  {}", entry.title.get()),
+                                None => entry.title.get().to_string(),
+                            };
+                            let cell = egui::Button::selectable(i == self.current, title)
+                                .wrap()
+                                .min_size(egui::vec2(cell_w, cell_h));
+                            let response = ui.add_sized([cell_w, cell_h], cell);
+                            placed::record(ui, format!("overview: {}", entry.id), response.rect);
+                            if response.clicked() {
+                                chosen = Some(i);
+                            }
+                            if (i + 1) % columns == 0 {
+                                ui.end_row();
+                            }
+                        }
+                    });
+            });
+        if let Some(i) = chosen {
+            self.current = i;
+            self.overview = false;
+        }
+    }
+
+    /// The message of [`Viewer::notify`] (where S saved), at the bottom of the 3D view.
+    fn toast_ui(&self, ui: &mut egui::Ui) {
+        let Some((message, _)) = &self.toast else {
+            return;
+        };
+        egui::Area::new(egui::Id::unique("toast"))
+            .order(egui::Order::Foreground)
+            .fixed_pos(self.view_rect.left_bottom() + egui::vec2(8.0, -48.0))
+            .interactable(false)
+            .show(ui.ctx(), |ui| {
+                egui::Frame::new()
+                    .fill(egui::Color32::from_rgb(20, 60, 30))
+                    .inner_margin(8.0)
+                    .corner_radius(4.0)
+                    .show(ui, |ui| {
+                        ui.set_max_width(self.view_rect.width() - 32.0);
+                        ui.add(
+                            egui::Label::new(
+                                egui::RichText::new(message).color(egui::Color32::WHITE),
+                            )
+                            .wrap(),
+                        );
+                    });
+            });
     }
 
     /// The left panel: the title, the demos, the curve and language switches.
@@ -129,7 +284,11 @@ impl Viewer {
         ui.heading(T.app_name.get());
         ui.separator();
         for (i, entry) in REGISTRY.iter().enumerate() {
-            let label = format!("{}  {}", i + 1, entry.title.get());
+            // Demos by their number (the digit keys), the talk's screens by name alone.
+            let label = match demo_number(entry.id) {
+                Some(n) => format!("{n}  {}", entry.title.get()),
+                None => entry.title.get().to_string(),
+            };
             let item = egui::Button::selectable(self.current == i, label).wrap();
             let response = ui.add(item);
             placed::record(ui, format!("demo: {}", entry.id), response.rect);

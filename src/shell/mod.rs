@@ -19,10 +19,11 @@ use crate::mesh;
 mod keys;
 mod layout;
 mod open;
+pub mod presenter;
 mod text;
 mod view;
 
-pub use keys::{DIGITS, KEYS, SHELL_KEYS, is_shell_key};
+pub use keys::{DIGITS, KEYS, OVERVIEW_COLUMNS, SHELL_KEYS, is_shell_key};
 pub use open::{Intended, OpenError};
 pub use text::TEXT;
 
@@ -127,7 +128,48 @@ pub struct Viewer {
     dialog: Option<open::Dialog>,
     /// Files the dialog or the recent list chose this frame.
     chosen: Vec<std::path::PathBuf>,
+    /// What was opened so far, offered again to a demo put back in its opening state.
+    opened: Opened,
+    /// The entry shown in the last frame (a change starts its title card).
+    shown: Option<usize>,
+    /// Whether entering a demo shows its title card (the window and recordings; not the
+    /// snapshot shots, which show the demo itself).
+    title_cards: bool,
+    /// The title card on show.
+    card: Option<Card>,
+    /// Blackout (key .): the screen is black until the key comes again.
+    blackout: bool,
+    /// The overview of every screen (Esc).
+    overview: bool,
+    /// A message shown for a few seconds over the 3D view (where S saved), and its time left.
+    toast: Option<(String, f32)>,
+    /// Seconds of the talk since it left the title screen (`None` before): the presenter's
+    /// elapsed time and pacing, on the demo clock.
+    talk_secs: Option<f64>,
+    /// Seconds on the current entry.
+    screen_secs: f64,
+    /// Bumped whenever the 3D view's texture is made anew (the presenter registers it again).
+    scene_generation: u64,
 }
+
+/// The files opened so far: the mesh, and each motion (the latest last) with its name.
+#[derive(Default)]
+struct Opened {
+    mesh: Option<mesh::MeshData>,
+    motions: Vec<(crate::mocap::Motion, String)>,
+}
+
+/// A demo's title card: its entry and the seconds it stays up unless a key dismisses it.
+#[derive(Clone, Copy, Debug, PartialEq)]
+struct Card {
+    entry: usize,
+    secs_left: f32,
+}
+
+/// How long a title card stays up, in seconds of the demo clock.
+pub const CARD_SECS: f32 = 4.0;
+/// How long a toast (where S saved) stays up, in seconds.
+const TOAST_SECS: f32 = 6.0;
 
 /// How the viewer looks: what `--lang`, `--stage` and `--scale` set, and the settings file
 /// keeps.
@@ -200,7 +242,94 @@ impl Viewer {
             settings: crate::settings::Settings::default(),
             dialog: None,
             chosen: Vec::new(),
+            opened: Opened::default(),
+            shown: None,
+            title_cards: true,
+            card: None,
+            blackout: false,
+            overview: false,
+            toast: None,
+            talk_secs: None,
+            screen_secs: 0.0,
+            scene_generation: 0,
         }
+    }
+
+    /// Registry index of the entry on show.
+    pub fn current_index(&self) -> usize {
+        self.current
+    }
+
+    /// True in the snapshot tests' mode ([`Viewer::set_deterministic`]).
+    pub fn deterministic(&self) -> bool {
+        self.shared.deterministic
+    }
+
+    /// Seconds since the talk left its title screen (`None` while it has not).
+    pub fn talk_secs(&self) -> Option<f64> {
+        self.talk_secs
+    }
+
+    /// Seconds on the current entry.
+    pub fn screen_secs(&self) -> f64 {
+        self.screen_secs
+    }
+
+    /// The 3D view's texture as last rendered, and its generation (a new one after a resize).
+    pub fn scene_view(&self) -> Option<(&wgpu::TextureView, u64)> {
+        self.renderers
+            .scene_view()
+            .map(|view| (view, self.scene_generation))
+    }
+
+    /// Whether entering a demo shows its title card (on by default; `kaiten shot` and the
+    /// snapshot tests turn it off to show the demo itself).
+    pub fn set_title_cards(&mut self, on: bool) {
+        self.title_cards = on;
+        if !on {
+            self.card = None;
+        }
+    }
+
+    /// The claim of the title card on show, if one is.
+    pub fn title_card(&self) -> Option<crate::text::Tr> {
+        self.card.and_then(|c| REGISTRY[c.entry].claim())
+    }
+
+    /// True while the screen is blacked out (key .).
+    pub fn blacked_out(&self) -> bool {
+        self.blackout
+    }
+
+    /// True while the overview of every screen is on show (Esc).
+    pub fn overview_open(&self) -> bool {
+        self.overview
+    }
+
+    /// Shows `message` over the 3D view for a few seconds (e.g. where S saved the window).
+    pub fn notify(&mut self, message: String) {
+        self.toast = Some((message, TOAST_SECS));
+    }
+
+    /// The message on show, if any ([`Viewer::notify`]).
+    pub fn toast(&self) -> Option<&str> {
+        self.toast.as_ref().map(|(m, _)| m.as_str())
+    }
+
+    /// Puts the current entry back in its opening state (key Backspace): built anew, its
+    /// camera framed again, the files opened so far offered to it again.
+    pub fn reset_current(&mut self) {
+        let i = self.current;
+        let mut demo = (REGISTRY[i].build)();
+        if let Some(mesh) = &self.opened.mesh {
+            demo.open_mesh(mesh);
+        }
+        for (motion, name) in &self.opened.motions {
+            demo.open_motion(motion, name);
+        }
+        self.demos[i] = demo;
+        self.cameras[i] = OrbitCamera::default();
+        self.needs_framing[i] = true;
     }
 
     /// Language, stage mode and UI scale as they are now (F2, F3 and Ctrl+= change them).
@@ -341,11 +470,13 @@ impl Viewer {
             (self.view_rect.width() * ppp).round().max(0.0) as u32,
             (self.view_rect.height() * ppp).round().max(0.0) as u32,
         ];
-        if view_px[0] > 0 && view_px[1] > 0 && !self.demos[self.current].view_hidden() {
+        let hidden = self.demos[self.current].view_hidden() || self.blackout;
+        if view_px[0] > 0 && view_px[1] > 0 && !hidden {
             let (view, recreated) =
                 self.renderers
                     .render_scene(gpu, &mut encoder, view_px, &camera, &draw);
             if recreated {
+                self.scene_generation += 1;
                 match self.scene_texture {
                     Some(id) => self.egui_renderer.update_egui_texture_from_wgpu_texture(
                         &gpu.device,
@@ -449,6 +580,7 @@ impl Viewer {
         self.apply_scale(&input.raw, input.size_px);
         // A stall (window dragged, machine busy) must not make the demos jump far ahead.
         let dt = input.dt_secs.clamp(0.0, 0.25);
+        self.pace_cards(dt);
         self.demos[self.current].update(dt);
         let ctx = self.ctx.clone();
         let full = ctx.run_ui(input.raw, |ui| {
@@ -458,6 +590,38 @@ impl Viewer {
         });
         self.placed = placed::take(&ctx);
         full
+    }
+
+    /// Starts the title card of an entry just entered, and runs the clocks of the card, the
+    /// toast and the presenter's pacing on the demo clock (`dt`), so a recording shows them for
+    /// the same frames anywhere.
+    fn pace_cards(&mut self, dt: f32) {
+        if let Some(t) = &mut self.talk_secs {
+            *t += f64::from(dt);
+        } else if self.current != 0 {
+            self.talk_secs = Some(0.0);
+        }
+        self.screen_secs += f64::from(dt);
+        if self.shown != Some(self.current) {
+            self.shown = Some(self.current);
+            self.screen_secs = 0.0;
+            self.card =
+                (self.title_cards && REGISTRY[self.current].claim().is_some()).then_some(Card {
+                    entry: self.current,
+                    secs_left: CARD_SECS,
+                });
+        } else if let Some(card) = &mut self.card {
+            card.secs_left -= dt;
+            if card.secs_left <= 0.0 {
+                self.card = None;
+            }
+        }
+        if let Some((_, left)) = &mut self.toast {
+            *left -= dt;
+            if *left <= 0.0 {
+                self.toast = None;
+            }
+        }
     }
 
     /// The current demo's camera, framed on its content when asked (first show, F, new file).

@@ -217,6 +217,8 @@ pub fn all() -> Vec<(&'static str, Vec<(&'static str, Tr)>)> {
         ("lineup", crate::demos::lineup::TEXT.entries()),
         ("widgets", crate::ui::widgets::TEXT.entries()),
         ("claims", crate::claims::text::TEXT.entries()),
+        ("screens", crate::demos::screens::TEXT.entries()),
+        ("presenter", crate::shell::presenter::TEXT.entries()),
     ]
 }
 
