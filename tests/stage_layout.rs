@@ -75,18 +75,36 @@ fn hidden_headlines(headless: &mut Headless, case: &str) -> Vec<String> {
 }
 
 /// The demo list and the 3D view keep their share: the list at least 8% of the width, the
-/// view at least a third of the width and half the height.
+/// view at least a third of the width and half the height. A screen of the talk (a slide) has
+/// no demo list: its view is the whole window above the status line.
 fn shares(placed: &[Placed], case: &str) -> Vec<String> {
     let find = |what: &str| placed.iter().find(|p| p.what == what).map(|p| p.rect);
-    let (Some(list), Some(view), Some(status)) = (
-        find("panel: demos"),
+    let slide = kaiten::demos::REGISTRY.iter().any(|e| {
+        matches!(e.kind, kaiten::demos::Kind::Screen) && case.starts_with(&format!("{} at", e.id))
+    });
+    let list = find("panel: demos");
+    let (Some(view), Some(status), true) = (
         find("panel: 3D view"),
         find("panel: status"),
+        list.is_some() != slide,
     ) else {
-        return vec![format!("{case}: a panel is missing from {placed:?}")];
+        return vec![format!(
+            "{case}: a panel is missing (or a slide has the demo list) in {placed:?}"
+        )];
     };
-    let screen = list.union(view).union(status);
+    let screen = list.map_or(view, |l| l.union(view)).union(status);
     let mut out = Vec::new();
+    if slide {
+        if view.width() < screen.width() * 0.99 || view.height() < screen.height() * 0.8 {
+            out.push(format!(
+                "{case}: the slide's view is {:?} of {:?}",
+                view.size(),
+                screen.size()
+            ));
+        }
+        return out;
+    }
+    let list = list.expect("checked above");
     if list.width() < 0.08 * screen.width() {
         out.push(format!(
             "{case}: the demo list is {:.0} pt of {:.0}",
@@ -164,6 +182,7 @@ fn stage_mode_text_is_readable_from_the_back_of_a_hall_at_1920x1080() {
 #[test]
 fn f2_switches_the_language_live_and_f3_the_stage_mode() {
     let mut headless = Headless::new([1280, 720]).expect("a GPU adapter");
+    headless.viewer().select("quiz").expect("quiz");
     let english: Vec<String> = {
         headless.frame(0.0);
         headless

@@ -148,9 +148,9 @@ struct CameraUniform {
     viewport: [f32; 4],
 }
 
-/// The 3D view's render target: a multisampled colour + depth pair resolved into a texture that
-/// egui shows.
-struct SceneTarget {
+/// A 3D view's render target: a multisampled colour + depth pair resolved into a texture that
+/// egui shows (the 3D view's own, or a thumbnail of the overview).
+pub struct SceneTarget {
     size: [u32; 2],
     msaa_color: Option<wgpu::TextureView>,
     depth: wgpu::TextureView,
@@ -158,6 +158,11 @@ struct SceneTarget {
 }
 
 impl SceneTarget {
+    /// The resolved image, for egui.
+    pub fn view(&self) -> &wgpu::TextureView {
+        &self.resolved
+    }
+
     fn new(device: &wgpu::Device, size: [u32; 2], samples: u32) -> Self {
         let extent = wgpu::Extent3d {
             width: size[0],
@@ -279,10 +284,33 @@ impl Renderers {
         draw: &DrawData,
     ) -> (&wgpu::TextureView, bool) {
         let size = [size[0].max(1), size[1].max(1)];
-        let recreated = self.target.as_ref().is_none_or(|t| t.size != size);
-        if recreated {
-            self.target = Some(SceneTarget::new(&gpu.device, size, self.samples));
-        }
+        let target = match self.target.take() {
+            Some(t) if t.size == size => Ok(t),
+            _ => Err(SceneTarget::new(&gpu.device, size, self.samples)),
+        };
+        let recreated = target.is_err();
+        let target = target.unwrap_or_else(|t| t);
+        self.render_into(gpu, encoder, &target, camera, draw);
+        let target = self.target.insert(target);
+        (&target.resolved, recreated)
+    }
+
+    /// A render target of `size` pixels for [`Renderers::render_into`] (an overview thumbnail).
+    pub fn new_target(&self, gpu: &Gpu, size: [u32; 2]) -> SceneTarget {
+        SceneTarget::new(&gpu.device, [size[0].max(1), size[1].max(1)], self.samples)
+    }
+
+    /// Records `draw` seen by `camera` into `target`. The renderers' buffers are written on the
+    /// queue, so a second scene in the same frame must be submitted before the next is prepared.
+    pub fn render_into(
+        &mut self,
+        gpu: &Gpu,
+        encoder: &mut wgpu::CommandEncoder,
+        target: &SceneTarget,
+        camera: &OrbitCamera,
+        draw: &DrawData,
+    ) {
+        let size = target.size;
         let aspect = size[0] as f32 / size[1] as f32;
         let uniform = CameraUniform {
             clip_from_world: camera.clip_from_world(aspect).to_cols_array_2d(),
@@ -302,9 +330,6 @@ impl Renderers {
         }
         self.line_batch.prepare(gpu, draw.line_batch.as_ref());
 
-        let Some(target) = self.target.as_ref() else {
-            unreachable!("target created above")
-        };
         let (view, resolve_target) = match &target.msaa_color {
             Some(msaa) => (msaa, Some(&target.resolved)),
             None => (&target.resolved, None),
@@ -340,7 +365,6 @@ impl Renderers {
             self.line_batch.draw(&mut pass);
             self.meshes.draw_transparent(&mut pass);
         }
-        (&target.resolved, recreated)
     }
 }
 

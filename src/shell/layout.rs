@@ -164,17 +164,19 @@ impl Viewer {
         });
     }
 
-    /// The title card of `entry`: its title and its claim, large, over a dimmed window.
+    /// The title card of `entry`: its title and its claim, large, alone on the window (as a
+    /// slide would show it).
     fn card_ui(&self, ctx: &egui::Context, screen: egui::Rect, entry: usize, secs_left: f32) {
         let Some(claim) = REGISTRY[entry].claim() else {
             return;
         };
         let layer = egui::LayerId::new(egui::Order::Foreground, egui::Id::unique("title card"));
         ctx.layer_painter(layer)
-            .rect_filled(screen, 0.0, egui::Color32::from_black_alpha(235));
+            .rect_filled(screen, 0.0, egui::Color32::from_rgb(10, 11, 14));
         let width = screen.width() * 0.8;
+        // Above the card's own background layer.
         egui::Area::new(egui::Id::unique("title card text"))
-            .order(egui::Order::Foreground)
+            .order(egui::Order::Tooltip)
             .anchor(egui::Align2::CENTER_CENTER, egui::Vec2::ZERO)
             .interactable(false)
             .show(ctx, |ui| {
@@ -201,7 +203,7 @@ impl Viewer {
                     ui.label(
                         egui::RichText::new(T.card_hint.fill(&[("secs", &secs)]))
                             .size(14.0)
-                            .color(egui::Color32::DARK_GRAY),
+                            .color(egui::Color32::GRAY),
                     );
                 });
             });
@@ -219,8 +221,9 @@ impl Viewer {
         let rows = REGISTRY.len().div_ceil(columns);
         let cell_h = ((screen.height() - 40.0) / rows as f32 - gap).max(20.0);
         let mut chosen = None;
+        // Above the overview's own background layer.
         egui::Area::new(egui::Id::unique("overview grid"))
-            .order(egui::Order::Foreground)
+            .order(egui::Order::Tooltip)
             .fixed_pos(screen.min + egui::vec2(gap, gap))
             .show(ctx, |ui| {
                 ui.label(egui::RichText::new(T.overview_title.get()).strong());
@@ -233,11 +236,40 @@ impl Viewer {
                                 Some(n) => format!("{n}  {}", entry.title.get()),
                                 None => entry.title.get().to_string(),
                             };
-                            let cell = egui::Button::selectable(i == self.current, title)
-                                .wrap()
-                                .min_size(egui::vec2(cell_w, cell_h));
-                            let response = ui.add_sized([cell_w, cell_h], cell);
-                            placed::record(ui, format!("overview: {}", entry.id), response.rect);
+                            let (rect, response) = ui.allocate_exact_size(
+                                egui::vec2(cell_w, cell_h),
+                                egui::Sense::click(),
+                            );
+                            let painter = ui.painter_at(rect);
+                            painter.rect_filled(rect, 4.0, egui::Color32::from_rgb(5, 5, 7));
+                            if let Some(texture) = self.thumbnail(i) {
+                                let uv = egui::Rect::from_min_max(
+                                    egui::pos2(0.0, 0.0),
+                                    egui::pos2(1.0, 1.0),
+                                );
+                                painter.image(texture, rect, uv, egui::Color32::WHITE);
+                            }
+                            let galley = painter.layout(
+                                title,
+                                egui::FontId::proportional(13.0),
+                                egui::Color32::WHITE,
+                                rect.width() - 8.0,
+                            );
+                            let text_at =
+                                rect.left_bottom() + egui::vec2(4.0, -galley.size().y - 4.0);
+                            painter.rect_filled(
+                                egui::Rect::from_min_size(text_at, galley.size()).expand(2.0),
+                                2.0,
+                                egui::Color32::from_black_alpha(180),
+                            );
+                            painter.galley(text_at, galley, egui::Color32::WHITE);
+                            let stroke = if i == self.current {
+                                egui::Stroke::new(3.0, egui::Color32::from_rgb(255, 190, 30))
+                            } else {
+                                egui::Stroke::new(1.0, egui::Color32::from_gray(60))
+                            };
+                            painter.rect_stroke(rect, 4.0, stroke, egui::StrokeKind::Inside);
+                            placed::record(ui, format!("overview: {}", entry.id), rect);
                             if response.clicked() {
                                 chosen = Some(i);
                             }

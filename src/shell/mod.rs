@@ -150,7 +150,14 @@ pub struct Viewer {
     screen_secs: f64,
     /// Bumped whenever the 3D view's texture is made anew (the presenter registers it again).
     scene_generation: u64,
+    /// The overview's thumbnails: per entry, its 3D view rendered small, as an egui texture.
+    thumbnails: Vec<Option<(crate::render::SceneTarget, egui::TextureId)>>,
+    /// The entry whose thumbnail the next overview frame renders (one per frame, in turn).
+    next_thumbnail: usize,
 }
+
+/// Size in pixels of an overview thumbnail.
+const THUMBNAIL_PX: [u32; 2] = [320, 180];
 
 /// The files opened so far: the mesh, and each motion (the latest last) with its name.
 #[derive(Default)]
@@ -252,6 +259,8 @@ impl Viewer {
             talk_secs: None,
             screen_secs: 0.0,
             scene_generation: 0,
+            thumbnails: (0..REGISTRY.len()).map(|_| None).collect(),
+            next_thumbnail: 0,
         }
     }
 
@@ -451,6 +460,9 @@ impl Viewer {
         let mut full = self.lay_out(input);
         let ctx = self.ctx.clone();
         self.open_chosen(gpu);
+        if self.overview {
+            self.render_thumbnail(gpu);
+        }
 
         let mut draw = DrawData::default();
         self.demos[self.current].scene(&mut draw, &self.shared);
@@ -622,6 +634,48 @@ impl Viewer {
                 self.toast = None;
             }
         }
+    }
+
+    /// Renders the next entry's 3D view into its overview thumbnail, and submits it at once:
+    /// the renderers' buffers are rewritten for the main view next (one thumbnail a frame, so
+    /// the overview stays live at the cost of one small extra scene).
+    fn render_thumbnail(&mut self, gpu: &Gpu) {
+        let i = self.next_thumbnail % self.demos.len();
+        self.next_thumbnail = i + 1;
+        let mut draw = DrawData::default();
+        self.demos[i].scene(&mut draw, &self.shared);
+        let mut camera = self.cameras[i];
+        if self.needs_framing[i]
+            && let Some((centre, radius)) = draw.bounds()
+        {
+            camera.frame(centre, radius);
+        }
+        let target = match self.thumbnails[i].take() {
+            Some(thumbnail) => thumbnail,
+            None => {
+                let target = self.renderers.new_target(gpu, THUMBNAIL_PX);
+                let id = self.egui_renderer.register_native_texture(
+                    &gpu.device,
+                    target.view(),
+                    wgpu::FilterMode::Linear,
+                );
+                (target, id)
+            }
+        };
+        let mut encoder = gpu
+            .device
+            .create_command_encoder(&wgpu::CommandEncoderDescriptor {
+                label: Some("thumbnail"),
+            });
+        self.renderers
+            .render_into(gpu, &mut encoder, &target.0, &camera, &draw);
+        gpu.queue.submit([encoder.finish()]);
+        self.thumbnails[i] = Some(target);
+    }
+
+    /// The overview thumbnail of entry `i`, once rendered.
+    fn thumbnail(&self, i: usize) -> Option<egui::TextureId> {
+        self.thumbnails[i].as_ref().map(|(_, id)| *id)
     }
 
     /// The current demo's camera, framed on its content when asked (first show, F, new file).
