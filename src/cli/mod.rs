@@ -96,6 +96,26 @@ impl ViewerArgs {
     }
 }
 
+/// Parses a window size `WxH` (`1280x720`), each side 1 to 8192 (`--size` of `kaiten shot`
+/// and `kaiten record`).
+pub fn parse_size(s: &str) -> Result<[u32; 2], String> {
+    let bad = || format!("bad size {s:?}: expected WxH, e.g. 1280x720");
+    let (w, h) = s.split_once(['x', 'X']).ok_or_else(bad)?;
+    let w: u32 = w.trim().parse().map_err(|_| bad())?;
+    let h: u32 = h.trim().parse().map_err(|_| bad())?;
+    if w == 0 || h == 0 || w > 8192 || h > 8192 {
+        return Err(bad());
+    }
+    Ok([w, h])
+}
+
+/// Parses an egui key name (`V`, `E`, `ArrowRight`, `F1`, ...): `--keys` of `kaiten shot` and
+/// `kaiten record`.
+pub fn parse_key(s: &str) -> Result<egui::Key, String> {
+    egui::Key::from_name(s.trim())
+        .ok_or_else(|| format!("unknown key {s:?} (egui key names: V, E, H, ArrowRight, F1, ...)"))
+}
+
 /// A clap value parser for a whole number in `min..=max` (a count or an index): negative
 /// numbers, fractions and numbers too big get kaiten's message naming what was expected, e.g.
 /// `invalid value '-1' for '--frame <FRAME>': expected a frame index, a whole number >= 0`.

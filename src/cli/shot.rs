@@ -21,7 +21,7 @@ pub struct Args {
     #[arg(long, default_value_t = 1.0, allow_negative_numbers = true, value_parser = parse_time)]
     time: f32,
     /// Window size in pixels, WxH.
-    #[arg(long, default_value = "1280x720", value_parser = parse_size)]
+    #[arg(long, default_value = "1280x720", value_parser = super::parse_size)]
     size: [u32; 2],
     /// Output PNG (with --demo).
     #[arg(long)]
@@ -41,7 +41,7 @@ pub struct Args {
     readouts: bool,
     /// Presenter keys to press first (before --frames and the shot), comma-separated egui key
     /// names (e.g. V,E).
-    #[arg(long, value_delimiter = ',', value_parser = parse_key)]
+    #[arg(long, value_delimiter = ',', value_parser = super::parse_key)]
     keys: Vec<egui::Key>,
     #[command(flatten)]
     viewer: ViewerArgs,
@@ -60,24 +60,6 @@ fn parse_time(s: &str) -> Result<f32, String> {
     } else {
         Err(bad())
     }
-}
-
-/// Parses `1280x720`.
-fn parse_size(s: &str) -> Result<[u32; 2], String> {
-    let bad = || format!("bad size {s:?}: expected WxH, e.g. 1280x720");
-    let (w, h) = s.split_once(['x', 'X']).ok_or_else(bad)?;
-    let w: u32 = w.trim().parse().map_err(|_| bad())?;
-    let h: u32 = h.trim().parse().map_err(|_| bad())?;
-    if w == 0 || h == 0 || w > 8192 || h > 8192 {
-        return Err(bad());
-    }
-    Ok([w, h])
-}
-
-/// Parses an egui key name (`V`, `E`, `ArrowRight`, `F1`, ...).
-fn parse_key(s: &str) -> Result<egui::Key, String> {
-    egui::Key::from_name(s.trim())
-        .ok_or_else(|| format!("unknown key {s:?} (egui key names: V, E, H, ArrowRight, F1, ...)"))
 }
 
 /// Runs `kaiten shot`.
