@@ -218,6 +218,53 @@ impl Headless {
             .map_err(|_| HeadlessError::Readback)
     }
 
+    /// The next frame of a recording (`kaiten record`), after [`Headless::shot`] at 0 gave the
+    /// first: the demo's clock advances `dt_secs` in equal steps of at most [`STEP_SECS`]
+    /// (exactly [`STEP_SECS`] when `dt_secs` is a whole number of them, so frame `i` at 30 fps
+    /// shows the state `kaiten shot --time i/30` does), egui's clock by `dt_secs`, then one
+    /// frame is drawn and read back as RGBA8 rows. Background work the step started
+    /// ([`Viewer::busy`]) is waited for, as [`Headless::shot`] does, so the pictures never depend
+    /// on the machine's speed. The frame statistics see no wall time (the status line's rates
+    /// stay "not measured"), so a recording is the same on any machine.
+    pub fn advance(&mut self, dt_secs: f32) -> Result<Vec<u8>, HeadlessError> {
+        if !(0.0..=MAX_SHOT_SECS).contains(&dt_secs) {
+            return Err(HeadlessError::Input(format!(
+                "frame step {dt_secs} s: expected a number of seconds from 0 to {MAX_SHOT_SECS}"
+            )));
+        }
+        // 1/30 over 1/60 may be 2.0000002 in f32: a whole number of steps stays whole.
+        let ratio = dt_secs / STEP_SECS;
+        let steps = (ratio - 1e-3).ceil().max(0.0) as usize;
+        let step = if (ratio - steps as f32).abs() < 1e-3 {
+            STEP_SECS
+        } else {
+            dt_secs / steps as f32
+        };
+        for _ in 0..steps {
+            self.viewer.step(step);
+        }
+        let mut input = self.input(self.target.size(), dt_secs);
+        // The demo was stepped above; a frame's own dt would step it again and count as wall
+        // time in the status line's rates.
+        input.dt_secs = 0.0;
+        self.viewer.frame(&self.gpu, input, self.target.view());
+        if self.viewer.busy() {
+            let start = std::time::Instant::now();
+            while self.viewer.busy() && start.elapsed().as_secs_f32() < BUSY_TIMEOUT_SECS {
+                std::thread::sleep(std::time::Duration::from_millis(20));
+                self.frame(0.0);
+                self.wait();
+            }
+            // The finished work's result, laid out and drawn.
+            for _ in 0..2 {
+                self.frame(0.0);
+            }
+        }
+        self.target
+            .read_rgba(&self.gpu)
+            .map_err(|_| HeadlessError::Readback)
+    }
+
     /// Width and height of the offscreen window.
     pub fn size(&self) -> [u32; 2] {
         self.target.size()
