@@ -39,6 +39,9 @@ enum Command {
     Claims(cli::claims::Args),
     /// Render the window offscreen to PNG (no display needed), or time its frames.
     Shot(cli::shot::Args),
+    /// Record a demo (or every screen) offscreen to an animated GIF, an animated PNG or
+    /// numbered PNGs, paced by the demo's clock: backup recordings of the live demos.
+    Record(cli::record::Args),
     /// Benchmarks (the talk's FK table).
     #[command(subcommand)]
     Bench(cli::bench::BenchCommand),
@@ -54,6 +57,7 @@ fn main() -> ExitCode {
         Some(Command::Ik(args)) => cli::ik::run(args),
         Some(Command::Bench(cmd)) => cli::bench::run(cmd),
         Some(Command::Shot(args)) => cli::shot::run(args),
+        Some(Command::Record(args)) => cli::record::run(args),
         Some(Command::Claims(args)) => cli::claims::run(args),
         None => cli::no_subcommand(cli.demo, cli.viewer, cli.reset_settings),
     };

@@ -7,6 +7,7 @@ pub mod convert;
 pub mod fk;
 pub mod ik;
 pub mod motion;
+pub mod record;
 pub mod shot;
 pub mod smooth;
 

@@ -1,0 +1,671 @@
+//! `kaiten record`: backup recordings of the live demos, the window's frames rendered offscreen
+//! to an animated GIF, an animated PNG (APNG) or numbered PNGs.
+//!
+//! Frames are paced by the demo's clock, never by wall time: frame 0 is `kaiten shot --time 0`
+//! (keys pressed first), and each later frame advances the demo 1/FPS s
+//! ([`Headless::advance`], which waits for background work), with wall-clock figures hidden
+//! ([`Headless::set_deterministic`]). The same arguments give the same bytes on a fast or a
+//! slow machine. Frames are streamed to the encoder as they are drawn; only the previous frame
+//! is kept (GIF and APNG store the rectangle that changed since it).
+
+use super::ViewerArgs;
+use anyhow::{Context, bail};
+use indicatif::{ProgressBar, ProgressDrawTarget, ProgressStyle};
+use kaiten::demos::{self, REGISTRY};
+use kaiten::headless::Headless;
+use std::fs::File;
+use std::io::{BufWriter, IsTerminal};
+use std::path::{Path, PathBuf};
+use std::process::ExitCode;
+use std::time::Instant;
+
+/// Longest recording, in seconds of demo time.
+pub const MAX_SECONDS: f32 = 120.0;
+/// Highest frame rate.
+pub const MAX_FPS: usize = 60;
+/// Highest frame rate of a GIF: its delays are whole hundredths of a second, and players slow
+/// down delays under 2/100 s.
+pub const MAX_GIF_FPS: u32 = 50;
+/// Most pixels in a frame (3840x2160).
+pub const MAX_PIXELS: u64 = 3840 * 2160;
+
+/// What a recording is written as.
+#[derive(Clone, Copy, Debug, PartialEq, Eq, clap::ValueEnum)]
+pub enum Format {
+    /// Animated GIF (FILE.gif): 256 colours per frame, plays everywhere.
+    Gif,
+    /// Animated PNG (FILE.png, APNG): every colour kept.
+    Png,
+    /// Numbered PNGs (DIR/ID-0001.png ...).
+    Frames,
+}
+
+/// Arguments of `kaiten record`.
+#[derive(clap::Args)]
+#[command(after_help = "\
+--out FILE.gif writes an animated GIF, FILE.png an animated PNG (APNG), and a directory (DIR/,
+made if missing) numbered PNGs DIR/ID-0001.png, DIR/ID-0002.png, ... Frames are paced by the
+demo's clock, not wall time: frame i shows the demo at i/FPS seconds (keys pressed first, as
+in kaiten shot), and wall-clock figures are hidden, so the same arguments give the same bytes
+on any machine. A progress bar is drawn on stderr when it is a terminal.
+
+Examples:
+  kaiten record --demo quiz --out quiz.gif                        # 10 s at 30 fps, 1280x720
+  kaiten record --demo rigid-body --keys P --seconds 20 --out rigid-body.png
+  kaiten record --demo motion --fps 60 --size 1920x1080 --lang ja --out frames/
+  kaiten record --all backup/                                     # backup/ID.gif for every screen
+  kaiten record --all backup/ --format png --seconds 5")]
+pub struct Args {
+    /// Demo to record, by id (see --all for every one).
+    #[arg(
+        long,
+        value_name = "ID",
+        conflicts_with = "all",
+        required_unless_present = "all"
+    )]
+    demo: Option<String>,
+    /// Record every screen of the talk (every demo, in the talk's order) into DIR, one
+    /// recording each: DIR/ID.gif, DIR/ID.png or DIR/ID-0001.png ... as --format says.
+    #[arg(long, value_name = "DIR", conflicts_with = "out")]
+    all: Option<PathBuf>,
+    /// With --demo: FILE.gif (animated GIF), FILE.png (animated PNG) or DIR/ (numbered PNGs).
+    #[arg(
+        long,
+        value_name = "FILE.gif|FILE.png|DIR/",
+        required_unless_present = "all"
+    )]
+    out: Option<PathBuf>,
+    /// With --all: gif, png (APNG) or frames (numbered PNGs) [default: gif].
+    #[arg(long, value_enum)]
+    format: Option<Format>,
+    /// Length in seconds of demo time, more than 0 and at most 120; the recording has
+    /// round(SECONDS x FPS) frames, at least one.
+    #[arg(long, default_value_t = 10.0, value_parser = parse_seconds)]
+    seconds: f32,
+    /// Frames per second, 1 to 60 (50 for a GIF): each frame advances the demo 1/FPS s.
+    #[arg(long, default_value_t = 30, allow_negative_numbers = true,
+          value_parser = super::whole_number(1, MAX_FPS, "frames per second"))]
+    fps: usize,
+    /// Window size in pixels, WxH, at most 3840x2160 pixels in all.
+    #[arg(long, default_value = "1280x720", value_parser = parse_record_size)]
+    size: [u32; 2],
+    /// Presenter keys to press before the first frame, comma-separated egui key names (e.g.
+    /// V,E), as in kaiten shot.
+    #[arg(long, value_delimiter = ',', value_parser = super::parse_key)]
+    keys: Vec<egui::Key>,
+    #[command(flatten)]
+    viewer: ViewerArgs,
+}
+
+/// Parses `--seconds`: finite, more than 0, at most [`MAX_SECONDS`].
+fn parse_seconds(s: &str) -> Result<f32, String> {
+    let bad = || format!("expected seconds, a number more than 0 and at most {MAX_SECONDS}");
+    let t: f32 = s.trim().parse().map_err(|_| bad())?;
+    if t > 0.0 && t <= MAX_SECONDS {
+        Ok(t)
+    } else {
+        Err(bad())
+    }
+}
+
+/// Parses `--size` as `kaiten shot` does, with at most [`MAX_PIXELS`] pixels.
+fn parse_record_size(s: &str) -> Result<[u32; 2], String> {
+    let [w, h] = super::parse_size(s)?;
+    if u64::from(w) * u64::from(h) > MAX_PIXELS {
+        return Err(format!(
+            "size {s:?} is too big for a recording: at most 3840x2160 pixels in all"
+        ));
+    }
+    Ok([w, h])
+}
+
+/// Where one recording goes.
+enum Output {
+    /// One animated file.
+    File(PathBuf, Format),
+    /// Numbered PNGs `ID-0001.png ...` in a directory.
+    Frames(PathBuf),
+}
+
+/// What `--out` asks for: a directory (a trailing slash, or one that exists) or a file named
+/// `.gif` or `.png`; anything else is refused, naming it.
+fn output_of(out: &Path) -> anyhow::Result<Output> {
+    let text = out.as_os_str().to_string_lossy();
+    if text.ends_with('/') || text.ends_with(std::path::MAIN_SEPARATOR) || out.is_dir() {
+        return Ok(Output::Frames(out.to_path_buf()));
+    }
+    let ext = out
+        .extension()
+        .and_then(|e| e.to_str())
+        .map(str::to_ascii_lowercase);
+    match ext.as_deref() {
+        Some("gif") => Ok(Output::File(out.to_path_buf(), Format::Gif)),
+        Some("png") => Ok(Output::File(out.to_path_buf(), Format::Png)),
+        _ => bail!(
+            "--out {}: expected FILE.gif (animated GIF), FILE.png (animated PNG) or a \
+             directory DIR/ (numbered PNGs)",
+            out.display()
+        ),
+    }
+}
+
+/// Runs `kaiten record`.
+pub fn run(args: Args) -> anyhow::Result<ExitCode> {
+    if args.format.is_some() && args.all.is_none() {
+        bail!(
+            "--format is for --all; with --demo, --out says the format (FILE.gif, FILE.png or DIR/)"
+        );
+    }
+    let jobs: Vec<(&'static str, Output)> = match (&args.demo, &args.all, &args.out) {
+        (Some(id), None, Some(out)) => {
+            let Some(index) = demos::index_of(id) else {
+                bail!("unknown demo {id:?}; demos: {}", demos::ids());
+            };
+            vec![(REGISTRY[index].id, output_of(out)?)]
+        }
+        (None, Some(dir), None) => {
+            let format = args.format.unwrap_or(Format::Gif);
+            REGISTRY
+                .iter()
+                .map(|e| {
+                    let out = match format {
+                        Format::Frames => Output::Frames(dir.clone()),
+                        _ => {
+                            let ext = if format == Format::Gif { "gif" } else { "png" };
+                            Output::File(dir.join(format!("{}.{ext}", e.id)), format)
+                        }
+                    };
+                    (e.id, out)
+                })
+                .collect()
+        }
+        _ => bail!("kaiten record needs --demo ID --out FILE.gif|FILE.png|DIR/, or --all DIR"),
+    };
+    let fps = args.fps as u32;
+    let gif = jobs
+        .iter()
+        .any(|(_, out)| matches!(out, Output::File(_, Format::Gif)));
+    if gif && fps > MAX_GIF_FPS {
+        bail!(
+            "--fps {fps} is too high for a GIF: its frame delays are whole hundredths of a \
+             second and players slow down delays under 2/100 s; use --fps {MAX_GIF_FPS} or less, \
+             or an animated PNG (FILE.png, --format png)"
+        );
+    }
+    let frames = ((args.seconds * fps as f32).round() as usize).max(1);
+    for dir in args
+        .all
+        .iter()
+        .chain(jobs.iter().filter_map(|(_, out)| match out {
+            Output::Frames(dir) => Some(dir),
+            Output::File(..) => None,
+        }))
+    {
+        std::fs::create_dir_all(dir)
+            .with_context(|| format!("{}: cannot create the directory", dir.display()))?;
+    }
+    let bar = progress_bar((frames * jobs.len()) as u64);
+    let settings = kaiten::settings::Settings::default();
+    for (id, out) in &jobs {
+        bar.set_message(*id);
+        let start = Instant::now();
+        let written = record(&args, id, out, frames, &bar, &settings);
+        if written.is_err()
+            && let Output::File(path, _) = out
+        {
+            // No half-written recording left behind to be mistaken for a backup.
+            let _ = std::fs::remove_file(path);
+        }
+        let written = written?;
+        bar.suspend(|| {
+            println!("{written}");
+            eprintln!(
+                "kaiten record: {id}: {frames} frames ({} s at {fps} fps, {}x{}) in {:.1} s",
+                args.seconds,
+                args.size[0],
+                args.size[1],
+                start.elapsed().as_secs_f64()
+            );
+        });
+    }
+    bar.finish_and_clear();
+    Ok(ExitCode::SUCCESS)
+}
+
+/// A progress bar on stderr, drawn only when stderr is a terminal.
+fn progress_bar(total: u64) -> ProgressBar {
+    let target = if std::io::stderr().is_terminal() {
+        ProgressDrawTarget::stderr()
+    } else {
+        ProgressDrawTarget::hidden()
+    };
+    let bar = ProgressBar::with_draw_target(Some(total), target);
+    if let Ok(style) = ProgressStyle::with_template(
+        "{msg:>14} [{bar:30}] {pos}/{len} frames, {elapsed} (eta {eta})",
+    ) {
+        bar.set_style(style.progress_chars("=> "));
+    }
+    bar
+}
+
+/// Records `frames` frames of demo `id` into `out`, in a viewer of its own (so a recording
+/// made by `--all` is the same as one made alone); returns what was written, for stdout.
+fn record(
+    args: &Args,
+    id: &str,
+    out: &Output,
+    frames: usize,
+    bar: &ProgressBar,
+    settings: &kaiten::settings::Settings,
+) -> anyhow::Result<String> {
+    let mut headless = Headless::with_msaa(args.size, args.viewer.msaa.unwrap_or_default())?;
+    headless.set_deterministic(true);
+    headless.viewer().set_look(args.viewer.look(settings));
+    let files = args.viewer.files();
+    if !files.is_empty() {
+        headless.open_as(&files)?;
+    }
+    headless.viewer().select(id).map_err(anyhow::Error::msg)?;
+    for &key in &args.keys {
+        headless.press(key);
+    }
+    let mut sink = Recording::create(out, id, args.size, args.fps as u32, frames)?;
+    let dt = 1.0 / args.fps as f32;
+    for i in 0..frames {
+        let mut rgba = if i == 0 {
+            headless.shot(id, 0.0)?
+        } else {
+            headless.advance(dt)?
+        };
+        // The window is opaque: every format stores it so.
+        for alpha in rgba.iter_mut().skip(3).step_by(4) {
+            *alpha = 255;
+        }
+        sink.frame(&rgba)?;
+        bar.inc(1);
+    }
+    sink.finish()
+}
+
+/// An encoder that takes frames one at a time.
+enum Sink {
+    Gif {
+        encoder: gif::Encoder<BufWriter<File>>,
+        path: PathBuf,
+        previous: Vec<u8>,
+    },
+    Apng {
+        writer: png::Writer<BufWriter<File>>,
+        path: PathBuf,
+        previous: Vec<u8>,
+    },
+    Frames {
+        dir: PathBuf,
+        id: String,
+    },
+}
+
+/// The state every sink shares: size, rate and the frame count so far.
+struct Recording {
+    sink: Sink,
+    size: [u32; 2],
+    fps: u32,
+    index: usize,
+    scratch: Vec<u8>,
+}
+
+impl Recording {
+    /// A recording into `out`, its file created.
+    fn create(
+        out: &Output,
+        id: &str,
+        size: [u32; 2],
+        fps: u32,
+        frames: usize,
+    ) -> anyhow::Result<Recording> {
+        let create = |path: &Path| {
+            File::create(path)
+                .map(BufWriter::new)
+                .with_context(|| format!("{}: cannot create", path.display()))
+        };
+        let sink = match out {
+            Output::File(path, Format::Gif) => {
+                let mut encoder =
+                    gif::Encoder::new(create(path)?, size[0] as u16, size[1] as u16, &[])
+                        .with_context(|| format!("{}: cannot write GIF", path.display()))?;
+                encoder
+                    .set_repeat(gif::Repeat::Infinite)
+                    .with_context(|| format!("{}: cannot write GIF", path.display()))?;
+                Sink::Gif {
+                    encoder,
+                    path: path.clone(),
+                    previous: Vec::new(),
+                }
+            }
+            Output::File(path, _) => {
+                let png_error = |e| anyhow::anyhow!("{}: cannot write PNG: {e}", path.display());
+                let mut encoder = png_encoder(create(path)?, size);
+                encoder.set_animated(frames as u32, 0).map_err(png_error)?;
+                encoder.set_frame_delay(1, fps as u16).map_err(png_error)?;
+                encoder
+                    .set_dispose_op(png::DisposeOp::None)
+                    .map_err(png_error)?;
+                encoder
+                    .set_blend_op(png::BlendOp::Over)
+                    .map_err(png_error)?;
+                Sink::Apng {
+                    writer: encoder.write_header().map_err(png_error)?,
+                    path: path.clone(),
+                    previous: Vec::new(),
+                }
+            }
+            Output::Frames(dir) => Sink::Frames {
+                dir: dir.clone(),
+                id: id.to_string(),
+            },
+        };
+        Ok(Recording {
+            sink,
+            size,
+            fps,
+            index: 0,
+            scratch: Vec::new(),
+        })
+    }
+}
+
+/// A PNG encoder for RGBA8 frames of `size`, compressed fast (a recording has hundreds).
+fn png_encoder<W: std::io::Write>(w: W, size: [u32; 2]) -> png::Encoder<'static, W> {
+    let mut encoder = png::Encoder::new(w, size[0], size[1]);
+    encoder.set_color(png::ColorType::Rgba);
+    encoder.set_depth(png::BitDepth::Eight);
+    encoder.set_compression(png::Compression::Fast);
+    encoder
+}
+
+impl Recording {
+    /// Encodes the next frame (RGBA8 rows of the recording's size).
+    fn frame(&mut self, rgba: &[u8]) -> anyhow::Result<()> {
+        let [w, h] = self.size;
+        let (width, height) = (w as usize, h as usize);
+        let index = self.index;
+        self.index += 1;
+        match &mut self.sink {
+            Sink::Gif {
+                encoder,
+                path,
+                previous,
+            } => {
+                // Delays are whole hundredths: frame i starts at round(100 i / fps) cs, so
+                // they add up to the demo's time with no drift.
+                let fps = self.fps as usize;
+                let start_cs = |i: usize| (i * 200 + fps) / (2 * fps);
+                let rect = changed(previous, rgba, width, height);
+                let [x, y, cw, ch] = rect;
+                let (palette, indices, transparent) = quantize(previous, rgba, width, rect);
+                let frame = gif::Frame {
+                    left: x as u16,
+                    top: y as u16,
+                    width: cw as u16,
+                    height: ch as u16,
+                    delay: (start_cs(index + 1) - start_cs(index)) as u16,
+                    dispose: gif::DisposalMethod::Keep,
+                    transparent,
+                    palette: Some(palette),
+                    buffer: std::borrow::Cow::Owned(indices),
+                    ..gif::Frame::default()
+                };
+                encoder
+                    .write_frame(&frame)
+                    .with_context(|| format!("{}: cannot write GIF", path.display()))?;
+                keep(previous, rgba);
+            }
+            Sink::Apng {
+                writer,
+                path,
+                previous,
+            } => {
+                let png_error = |e| anyhow::anyhow!("{}: cannot write PNG: {e}", path.display());
+                let rect = changed(previous, rgba, width, height);
+                delta(previous, rgba, width, rect, &mut self.scratch);
+                let [x, y, cw, ch] = rect;
+                if index > 0 {
+                    writer.reset_frame_position().map_err(png_error)?;
+                    writer
+                        .set_frame_dimension(cw as u32, ch as u32)
+                        .map_err(png_error)?;
+                    writer
+                        .set_frame_position(x as u32, y as u32)
+                        .map_err(png_error)?;
+                }
+                writer.write_image_data(&self.scratch).map_err(png_error)?;
+                keep(previous, rgba);
+            }
+            Sink::Frames { dir, id } => {
+                let path = dir.join(format!("{id}-{:04}.png", index + 1));
+                let png_error = |e| anyhow::anyhow!("{}: cannot write PNG: {e}", path.display());
+                let file = File::create(&path)
+                    .with_context(|| format!("{}: cannot create", path.display()))?;
+                let mut writer = png_encoder(BufWriter::new(file), self.size)
+                    .write_header()
+                    .map_err(png_error)?;
+                writer.write_image_data(rgba).map_err(png_error)?;
+                writer.finish().map_err(png_error)?;
+            }
+        }
+        Ok(())
+    }
+
+    /// Ends the file; returns what was written.
+    fn finish(self) -> anyhow::Result<String> {
+        match self.sink {
+            Sink::Gif { encoder, path, .. } => {
+                use std::io::Write;
+                encoder
+                    .into_inner()
+                    .and_then(|mut w| w.flush().map_err(Into::into))
+                    .with_context(|| format!("{}: cannot write GIF", path.display()))?;
+                Ok(path.display().to_string())
+            }
+            Sink::Apng { writer, path, .. } => {
+                writer
+                    .finish()
+                    .map_err(|e| anyhow::anyhow!("{}: cannot write PNG: {e}", path.display()))?;
+                Ok(path.display().to_string())
+            }
+            Sink::Frames { dir, id } => Ok(format!(
+                "{} .. {id}-{:04}.png",
+                dir.join(format!("{id}-0001.png")).display(),
+                self.index
+            )),
+        }
+    }
+}
+
+/// The rectangle `[x, y, w, h]` of `rgba` to encode after `previous`: all of it for the first
+/// frame, else the smallest one holding every pixel that changed (one pixel when none did: a
+/// frame still has to be written for its delay).
+fn changed(previous: &[u8], rgba: &[u8], width: usize, height: usize) -> [usize; 4] {
+    if previous.len() != rgba.len() {
+        return [0, 0, width, height];
+    }
+    let row = width * 4;
+    let differs = |y: usize| previous[y * row..(y + 1) * row] != rgba[y * row..(y + 1) * row];
+    let Some(top) = (0..height).find(|&y| differs(y)) else {
+        return [0, 0, 1, 1];
+    };
+    let bottom = (top..height).rev().find(|&y| differs(y)).unwrap_or(top);
+    let (mut left, mut right) = (width, 0);
+    for y in top..=bottom {
+        let (a, b) = (
+            &previous[y * row..(y + 1) * row],
+            &rgba[y * row..(y + 1) * row],
+        );
+        let pixel_differs = |x: usize| a[x * 4..x * 4 + 4] != b[x * 4..x * 4 + 4];
+        if let Some(x) = (0..left).find(|&x| pixel_differs(x)) {
+            left = x;
+        }
+        if let Some(x) = (right..width).rev().find(|&x| pixel_differs(x)) {
+            right = x + 1;
+        }
+    }
+    [
+        left,
+        top,
+        right.saturating_sub(left).max(1),
+        bottom - top + 1,
+    ]
+}
+
+/// The pixels of the rectangle `[x, y, w, h]` of RGBA8 rows `width` pixels wide, each with
+/// whether it is the same in `previous` (never, when there is no previous frame).
+fn pixels<'a>(
+    previous: &'a [u8],
+    rgba: &'a [u8],
+    width: usize,
+    [x, y, w, h]: [usize; 4],
+) -> impl Iterator<Item = (&'a [u8], bool)> + 'a {
+    (y..y + h).flat_map(move |row| {
+        let start = (row * width + x) * 4;
+        let now = rgba[start..start + w * 4].chunks_exact(4);
+        let before = previous
+            .get(start..start + w * 4)
+            .map(|b| b.chunks_exact(4).map(Some).collect::<Vec<_>>())
+            .unwrap_or_else(|| vec![None; w]);
+        now.zip(before)
+            .map(|(p, b)| (p, b == Some(p)))
+            .collect::<Vec<_>>()
+    })
+}
+
+/// The APNG frame of the rectangle `rect`: changed pixels opaque, unchanged ones fully
+/// transparent, so that the frame blended over the last one gives this one and the runs of
+/// zeros compress well.
+fn delta(previous: &[u8], rgba: &[u8], width: usize, rect: [usize; 4], out: &mut Vec<u8>) {
+    out.clear();
+    for (p, same) in pixels(previous, rgba, width, rect) {
+        if same {
+            out.extend_from_slice(&[0; 4]);
+        } else {
+            out.extend_from_slice(&[p[0], p[1], p[2], 255]);
+        }
+    }
+}
+
+/// The GIF frame of the rectangle `rect`: an RGB palette, one index per pixel and the
+/// transparent index, which the unchanged pixels take so that the last frame shows through.
+/// At most 255 changed colours are kept exactly; more are quantised to 255 (NeuQuant, as the
+/// `gif` crate does), from the changed pixels only.
+fn quantize(
+    previous: &[u8],
+    rgba: &[u8],
+    width: usize,
+    rect: [usize; 4],
+) -> (Vec<u8>, Vec<u8>, Option<u8>) {
+    let mut changed = Vec::new();
+    let mut colours = std::collections::BTreeMap::new();
+    let mut any_same = false;
+    for (p, same) in pixels(previous, rgba, width, rect) {
+        if same {
+            any_same = true;
+        } else {
+            changed.extend_from_slice(&[p[0], p[1], p[2], 255]);
+            if colours.len() <= 255 {
+                colours.insert([p[0], p[1], p[2]], 0u8);
+            }
+        }
+    }
+    let exact = colours.len() <= 255;
+    let quantiser = (!exact).then(|| color_quant::NeuQuant::new(10, 255, &changed));
+    let mut palette: Vec<u8> = match &quantiser {
+        Some(nq) => nq.color_map_rgb(),
+        None => {
+            for (i, v) in colours.values_mut().enumerate() {
+                *v = i as u8;
+            }
+            colours.keys().flatten().copied().collect()
+        }
+    };
+    let index = |p: &[u8]| match &quantiser {
+        Some(nq) => nq.index_of(&[p[0], p[1], p[2], 255]) as u8,
+        None => colours[&[p[0], p[1], p[2]]],
+    };
+    let transparent = any_same.then(|| {
+        let t = (palette.len() / 3) as u8;
+        palette.extend_from_slice(&[0, 0, 0]);
+        t
+    });
+    let indices = pixels(previous, rgba, width, rect)
+        .map(|(p, same)| match (same, transparent) {
+            (true, Some(t)) => t,
+            _ => index(p),
+        })
+        .collect();
+    (palette, indices, transparent)
+}
+
+/// Keeps `rgba` as the previous frame, reusing the buffer.
+fn keep(previous: &mut Vec<u8>, rgba: &[u8]) {
+    previous.clear();
+    previous.extend_from_slice(rgba);
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    #[test]
+    fn the_changed_rectangle_holds_every_changed_pixel_and_no_more() {
+        let (w, h) = (5, 4);
+        let a = vec![0u8; w * h * 4];
+        let mut b = a.clone();
+        assert_eq!(changed(&[], &a, w, h), [0, 0, 5, 4]);
+        assert_eq!(changed(&a, &b, w, h), [0, 0, 1, 1]);
+        b[(w + 3) * 4] = 9; // (3, 1)
+        b[(2 * w + 1) * 4 + 2] = 9; // (1, 2)
+        assert_eq!(changed(&a, &b, w, h), [1, 1, 3, 2]);
+        let mut out = Vec::new();
+        delta(&a, &b, w, [1, 1, 3, 2], &mut out);
+        assert_eq!(out.len(), 3 * 2 * 4);
+        // (3, 1) changed: opaque; (1, 1) did not: transparent.
+        assert_eq!(out[2 * 4..3 * 4], [9, 0, 0, 255]);
+        assert_eq!(out[..4], [0; 4]);
+        let (palette, indices, transparent) = quantize(&a, &b, w, [1, 1, 3, 2]);
+        assert_eq!(
+            transparent,
+            Some(2),
+            "two changed colours, then the transparent one"
+        );
+        assert_eq!(palette.len(), 3 * 3);
+        assert_eq!(indices.len(), 6);
+        assert_eq!(indices.iter().filter(|&&i| i == 2).count(), 4);
+    }
+
+    #[test]
+    fn out_is_a_gif_a_png_or_a_directory() {
+        assert!(matches!(
+            output_of(Path::new("a.GIF")),
+            Ok(Output::File(_, Format::Gif))
+        ));
+        assert!(matches!(
+            output_of(Path::new("a.png")),
+            Ok(Output::File(_, Format::Png))
+        ));
+        assert!(matches!(
+            output_of(Path::new("dir/")),
+            Ok(Output::Frames(_))
+        ));
+        let err = output_of(Path::new("a.mp4")).err().expect("refused");
+        assert!(err.to_string().contains("--out a.mp4"), "{err}");
+    }
+
+    #[test]
+    fn seconds_and_sizes_are_bounded() {
+        assert!(parse_seconds("0").is_err());
+        assert!(parse_seconds("nan").is_err());
+        assert!(parse_seconds("120.5").is_err());
+        assert_eq!(parse_seconds("0.5"), Ok(0.5));
+        assert!(parse_record_size("3840x2160").is_ok());
+        assert!(parse_record_size("8192x8192").is_err());
+    }
+}
