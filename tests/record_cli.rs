@@ -91,6 +91,36 @@ fn apng_pictures(file: &Path) -> Vec<Vec<u8>> {
     pictures
 }
 
+/// Every frame of a GIF as the player shows it: each frame's rectangle drawn over the last
+/// picture, its transparent pixels leaving the last one showing.
+fn gif_pictures(file: &Path) -> Vec<Vec<u8>> {
+    let mut options = gif::DecodeOptions::new();
+    options.set_color_output(gif::ColorOutput::RGBA);
+    let mut decoder = options
+        .read_info(std::fs::File::open(file).expect("GIF"))
+        .expect("a GIF");
+    let width = usize::from(decoder.width());
+    let mut canvas = vec![0u8; width * usize::from(decoder.height()) * 4];
+    let mut pictures = Vec::new();
+    while let Some(frame) = decoder.read_next_frame().expect("frame decodes") {
+        assert_eq!(frame.dispose, gif::DisposalMethod::Keep);
+        let (x, y, w) = (
+            usize::from(frame.left),
+            usize::from(frame.top),
+            usize::from(frame.width),
+        );
+        for (i, src) in frame.buffer.chunks_exact(4).enumerate() {
+            if src[3] != 0 {
+                let at = ((y + i / w) * width + x + i % w) * 4;
+                canvas[at..at + 3].copy_from_slice(&src[..3]);
+                canvas[at + 3] = 255;
+            }
+        }
+        pictures.push(canvas.clone());
+    }
+    pictures
+}
+
 /// The RGBA8 pixels of a PNG.
 fn png_pixels(bytes: &[u8]) -> Vec<u8> {
     let mut reader = png::Decoder::new(std::io::Cursor::new(bytes))
@@ -189,6 +219,18 @@ fn the_apng_and_the_gif_have_the_frames_asked_for() {
     );
     let gif = dir.join("rigid-body.gif");
     record(&args, &gif);
+    // Played back, the GIF shows the same pictures but for its 256 colours a frame (NeuQuant
+    // misses about 0.35% of the pixels, rare saturated colours, by more than 64 in a channel
+    // here). Pixels left transparent where they changed (the last frame showing through)
+    // would add up frame by frame past 1%.
+    for (i, (shown, exact)) in gif_pictures(&gif).iter().zip(&numbered).enumerate() {
+        let far = shown
+            .chunks_exact(4)
+            .zip(exact.chunks_exact(4))
+            .filter(|(a, b)| a.iter().zip(*b).any(|(a, b)| a.abs_diff(*b) > 64))
+            .count();
+        assert!(far * 100 < 320 * 180, "GIF frame {i}: {far} pixels far off");
+    }
     let (frames, size, delays) = gif_frames(&gif);
     assert_eq!(frames, 5);
     assert_eq!(size, [320, 180]);
