@@ -1,5 +1,5 @@
-//! The window's frame rendered offscreen with no display: `kaiten shot`, timing runs and the
-//! snapshot tests. Same [`Viewer::frame`] as the window, into an [`Offscreen`] target.
+//! The window's frame rendered offscreen with no display: `kaiten shot`, `kaiten record`
+//! ([`Headless::advance`]), timing runs and the snapshot tests. Same [`Viewer::frame`] as the window, into an [`Offscreen`] target.
 
 use crate::render::offscreen::{OFFSCREEN_FORMAT, Offscreen};
 use crate::render::{Gpu, Msaa, RenderError};
