@@ -436,8 +436,10 @@ impl Viewer {
         self.demos[self.current].readouts()
     }
 
-    /// Steps the current demo's simulation only (no UI, no GPU): `kaiten shot --time`.
+    /// Steps the current demo's simulation and the clocks of the title card and the talk (no
+    /// UI, no GPU): `kaiten shot --time`, `kaiten record`.
     pub fn step(&mut self, dt_secs: f32) {
+        self.pace_cards(dt_secs);
         self.demos[self.current].update(dt_secs);
     }
 
