@@ -228,3 +228,35 @@ fn the_stanford_scan_is_closed_and_flips_with_its_analytic_period() {
     // The flip is real: the energy of the non-conserving bodies moves, as on the bundled bunny.
     assert!(demo.number("explicit-euler-energy-drift").unwrap() > 1.0);
 }
+
+#[test]
+fn angular_acceleration_is_the_rate_of_change_of_omega() {
+    // The ω-plot body (RK4) during the flip, where ω changes fastest; a central difference of
+    // the ω readouts over two fixed steps against the dω/dt readout at the middle one.
+    let mut demo = RigidBodyDemo::new();
+    run(&mut demo, 5.0);
+    let dt = kaiten::physics::rigid_body::DT_SECS;
+    let omega =
+        |demo: &RigidBodyDemo| [1, 2, 3].map(|k| demo.number(&format!("omega-{k}")).unwrap());
+    let step = |demo: &mut RigidBodyDemo| {
+        let t = demo.number("time").unwrap();
+        demo.timeline().expect("a clock").time_secs = (t + dt) as f32;
+        demo.update(0.0);
+    };
+    let before = omega(&demo);
+    step(&mut demo);
+    let alpha = [1, 2, 3].map(|k| demo.number(&format!("alpha-{k}")).unwrap());
+    step(&mut demo);
+    let after = omega(&demo);
+    let scale = alpha.iter().fold(0.0f64, |m, a| m.max(a.abs()));
+    assert!(scale > 1e-3, "the body's ω changes: |dω/dt| {scale}");
+    for k in 0..3 {
+        let difference = (after[k] - before[k]) / (2.0 * dt);
+        assert!(
+            (difference - alpha[k]).abs() < 1e-3 * scale,
+            "dω{}/dt: readout {} vs finite difference {difference}",
+            k + 1,
+            alpha[k]
+        );
+    }
+}

@@ -21,6 +21,7 @@ use crate::physics::rigid_body::{
 };
 use crate::physics::shapes::{T_HANDLE_BOXES, TriangleMesh};
 use crate::render::{DrawData, MeshKind, Ray};
+use crate::text::Tr;
 use crate::ui::readouts::slug;
 use crate::ui::{Readout, Timeline};
 use crate::ui::{palette, placed};
@@ -60,9 +61,15 @@ crate::text::table! {
         plot_momentum: "|L| drift (%)", "|L| のずれ (%)";
         plot_orientation: "orientation error (°)", "姿勢の誤差 (°)";
         plot_omega: "ω in body frame (rad/s), {integrator}", "物体座標系の ω (rad/s)、{integrator}";
+        plot_alpha: "dω/dt in body frame (rad/s²), {integrator}", "物体座標系の dω/dt (rad/s²)、{integrator}";
+        angular_velocity: "angular velocity ω{k} ({integrator})", "角速度 ω{k} ({integrator})";
+        angular_acceleration: "angular acceleration dω{k}/dt ({integrator})", "角加速度 dω{k}/dt ({integrator})";
         omega_minor: "ω₁ (minor)", "ω₁ (最小)";
         omega_intermediate: "ω₂ (intermediate)", "ω₂ (中間)";
         omega_major: "ω₃ (major)", "ω₃ (最大)";
+        alpha_minor: "dω₁/dt (minor)", "dω₁/dt (最小)";
+        alpha_intermediate: "dω₂/dt (intermediate)", "dω₂/dt (中間)";
+        alpha_major: "dω₃/dt (major)", "dω₃/dt (最大)";
         time: "time", "時刻";
         holes_closed: "holes closed", "閉じた穴";
         mass: "mass", "質量";
@@ -136,10 +143,15 @@ struct Sample {
     orientation_error_deg: [f64; 5],
     /// Body-frame ω of the integrator shown in the ω plot.
     omega: DVec3,
+    /// Its angular acceleration dω/dt (body frame).
+    alpha: DVec3,
 }
 
 /// Reads one integrator's (index) value from a sample, for a plot.
 type SampleValue = fn(&Sample, usize) -> f64;
+/// A plot of a body-frame rate of the ω-plot body: id, title, curve names (one per principal
+/// axis) and the rate read from a sample.
+type RatePlot = (&'static str, Tr, [Tr; 3], fn(&Sample) -> DVec3);
 
 /// A torque impulse dragged in, kept so that replays reproduce it.
 #[derive(Clone, Copy, Debug)]
@@ -306,6 +318,7 @@ impl RigidBodyDemo {
                 orientation_error(b.world_from_body, self.reference.world_from_body).to_degrees()
             }),
             omega: self.bodies[self.omega_plot].omega_in_body,
+            alpha: self.bodies[self.omega_plot].angular_acceleration_in_body(DVec3::ZERO),
         });
     }
 
@@ -558,6 +571,26 @@ impl Demo for RigidBodyDemo {
                 _ => readout,
             });
         }
+        // ω and dω/dt of the ω-plot body, now, in the body frame.
+        let body = self.bodies[self.omega_plot];
+        let integrator = integrator_name(Integrator::ALL[self.omega_plot]);
+        let alpha = body.angular_acceleration_in_body(DVec3::ZERO);
+        for (k, sub) in ["₁", "₂", "₃"].iter().enumerate() {
+            let fill: [(&str, &dyn std::fmt::Display); 2] =
+                [("k", sub), ("integrator", &integrator)];
+            out.push(Readout::quantity(
+                format!("omega-{}", k + 1),
+                TEXT.angular_velocity.fill(&fill),
+                body.omega_in_body[k],
+                "rad/s",
+            ));
+            out.push(Readout::quantity(
+                format!("alpha-{}", k + 1),
+                TEXT.angular_acceleration.fill(&fill),
+                alpha[k],
+                "rad/s²",
+            ));
+        }
         out.push(Readout::quantity(
             "reference-pitch",
             TEXT.reference_pitch.get(),
@@ -690,7 +723,7 @@ impl RigidBodyDemo {
     /// show, and the body-frame ω of the chosen one; each a one-line caption over its plot,
     /// sized to what the panel leaves.
     fn plots_ui(&mut self, ui: &mut egui::Ui) {
-        let cell = crate::ui::fcurves::plot_cell(ui, 4, 1);
+        let cell = crate::ui::fcurves::plot_cell(ui, 5, 1);
         let now = self.sim_time_secs();
         let plots: [(&str, &str, SampleValue); 3] = [
             ("energy drift", TEXT.plot_energy.get(), |s, k| {
@@ -709,7 +742,7 @@ impl RigidBodyDemo {
                 placed::scope(ui, format!("plot: {id}"), |ui| {
                     ui.set_width(cell.x);
                     crate::ui::fcurves::caption(ui, title);
-                    // No legend: four plots share the width, a legend would hide the curves,
+                    // No legend: five plots share the width, a legend would hide the curves,
                     // and the panel's swatches beside the integrators' names are the key.
                     Plot::new(id)
                         .width(cell.x)
@@ -739,42 +772,59 @@ impl RigidBodyDemo {
                         });
                 });
             }
-            placed::scope(ui, "plot: omega in body", |ui| {
-                ui.set_width(cell.x);
-                let title = TEXT.plot_omega.fill(&[(
-                    "integrator",
-                    &integrator_name(Integrator::ALL[self.omega_plot]),
-                )]);
-                crate::ui::fcurves::caption(ui, &title);
-                let plot = Plot::new("omega in body")
-                    .width(cell.x)
-                    .height(cell.y)
-                    .min_size(egui::Vec2::splat(16.0))
-                    .allow_scroll(false);
-                // The legend only where it fits beside the curves (a narrow window drew it
-                // over the next plot); the colours are the principal axes' in the 3D view.
-                let plot = if cell.x >= 160.0 && cell.y >= 90.0 {
-                    plot.legend(Legend::default())
-                } else {
-                    plot
-                };
-                let names = [TEXT.omega_minor, TEXT.omega_intermediate, TEXT.omega_major];
-                plot.show(ui, |plot| {
-                    for (k, name) in names.iter().enumerate() {
-                        let points: Vec<[f64; 2]> = self
-                            .samples
-                            .iter()
-                            .map(|s| [s.time_secs, s.omega[k]])
-                            .collect();
-                        plot.line(
-                            Line::new(name.get(), PlotPoints::from(points))
-                                .color(palette::egui_color(palette::AXIS_COLORS[k]))
-                                .width(1.5),
-                        );
-                    }
-                    plot.vline(VLine::new("", now).color(playhead));
+            // ω and its rate dω/dt, both expmap rates in the body frame (the talk: "expmap for
+            // angular velocity and angular acceleration").
+            let rates: [RatePlot; 2] = [
+                (
+                    "omega in body",
+                    TEXT.plot_omega,
+                    [TEXT.omega_minor, TEXT.omega_intermediate, TEXT.omega_major],
+                    |s| s.omega,
+                ),
+                (
+                    "alpha in body",
+                    TEXT.plot_alpha,
+                    [TEXT.alpha_minor, TEXT.alpha_intermediate, TEXT.alpha_major],
+                    |s| s.alpha,
+                ),
+            ];
+            for (id, title, names, value) in rates {
+                placed::scope(ui, format!("plot: {id}"), |ui| {
+                    ui.set_width(cell.x);
+                    let title = title.fill(&[(
+                        "integrator",
+                        &integrator_name(Integrator::ALL[self.omega_plot]),
+                    )]);
+                    crate::ui::fcurves::caption(ui, &title);
+                    let plot = Plot::new(id)
+                        .width(cell.x)
+                        .height(cell.y)
+                        .min_size(egui::Vec2::splat(16.0))
+                        .allow_scroll(false);
+                    // The legend only where it fits beside the curves (a narrow window drew it
+                    // over the next plot); the colours are the principal axes' in the 3D view.
+                    let plot = if cell.x >= 160.0 && cell.y >= 90.0 {
+                        plot.legend(Legend::default())
+                    } else {
+                        plot
+                    };
+                    plot.show(ui, |plot| {
+                        for (k, name) in names.iter().enumerate() {
+                            let points: Vec<[f64; 2]> = self
+                                .samples
+                                .iter()
+                                .map(|s| [s.time_secs, value(s)[k]])
+                                .collect();
+                            plot.line(
+                                Line::new(name.get(), PlotPoints::from(points))
+                                    .color(palette::egui_color(palette::AXIS_COLORS[k]))
+                                    .width(1.5),
+                            );
+                        }
+                        plot.vline(VLine::new("", now).color(playhead));
+                    });
                 });
-            });
+            }
         });
     }
 }

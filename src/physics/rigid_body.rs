@@ -188,6 +188,15 @@ impl RigidBody {
         0.5 * self.omega_in_body.dot(self.angular_momentum_in_body())
     }
 
+    /// The angular acceleration dω/dt in body coordinates under `torque_in_world` (rad/s²):
+    /// Euler's equations solved for ω̇, the rate of change of the expmap angular velocity.
+    pub fn angular_acceleration_in_body(&self, torque_in_world: DVec3) -> DVec3 {
+        self.omega_dot(
+            self.omega_in_body,
+            self.world_from_body.inverse() * torque_in_world,
+        )
+    }
+
     /// Applies an angular impulse (torque × duration) given in world coordinates.
     pub fn apply_angular_impulse(&mut self, impulse_in_world: DVec3) {
         let in_body = self.world_from_body.inverse() * impulse_in_world;
