@@ -3,7 +3,8 @@
 //!
 //! Three motions, each making one point (all loop seamlessly over [`PERIOD_SECS`]):
 //! 1. one rotation about a single tilted axis: the Euler curves look complicated, yet the
-//!    expmap curves are three straight lines (E shows them);
+//!    expmap curves are three straight lines (E shows them); straight only unwrapped (raw, the
+//!    rotation vector jumps at the half turn), so the quiz opens unwrapped and U switches;
 //! 2. three in-phase sines in Euler XYZ: curves that look simple, for a tumbling motion whose
 //!    axis keeps changing;
 //! 3. two full turns about the vertical: raw Euler curves jump and fold (orientation, one value
@@ -23,14 +24,15 @@ crate::text::table! {
     pub(crate) TEXT: Strings {
         key_reveal: "reveal / hide the 3D view", "3D ビューを表示 / 隠す";
         key_next_motion: "next motion", "次のモーション";
+        key_unwrap: "unwrapped / raw curves", "アンラップ / 生のカーブ";
         heading: "What rotation is this?", "これはどんな回転？";
         intro: "Only the Euler F-curves of a rotating bunny are shown. Guess the motion, then reveal the 3D view.",
             "回転するバニーのオイラー角の F カーブだけを表示しています。動きを当ててから 3D ビューを表示してください。";
         motion_1: "Motion 1", "モーション 1";
         motion_2: "Motion 2", "モーション 2";
         motion_3: "Motion 3", "モーション 3";
-        answer_1: "One turn about a single tilted axis. The Euler curves look tangled, but the rotation is as simple as it gets: the expmap curves (press E) are straight lines.",
-            "傾いた 1 本の軸まわりに 1 回転。オイラー角のカーブは絡み合って見えますが、回転としてはこれ以上なく単純です: expmap のカーブ (E キー) は直線です。";
+        answer_1: "One turn about a single tilted axis. The Euler curves look tangled, but the rotation is as simple as it gets: the unwrapped expmap curves (press E) are straight lines; raw (U), they jump at the half turn.",
+            "傾いた 1 本の軸まわりに 1 回転。オイラー角のカーブは絡み合って見えますが、回転としてはこれ以上なく単純です: アンラップした expmap のカーブ (E キー) は直線です。生のカーブ (U キー) では半回転で跳びます。";
         answer_2: "Three in-phase sines in Euler XYZ (100°, 70°, 100°). Simple curves, yet the bunny tumbles about an axis that keeps moving: the three angles do not add up like vectors.",
             "オイラー角 XYZ の同位相の 3 つの正弦波 (100°, 70°, 100°)。カーブは単純なのに、バニーは動き続ける軸のまわりで転がります: 3 つの角度はベクトルのようには足し合わされません。";
         answer_3: "Two full turns about the vertical axis. Raw Euler curves fold and jump, because an orientation has one value per pose; unwrapped, the curve is the rotation: a straight line to 720°.",
@@ -112,13 +114,14 @@ impl Default for Quiz {
 }
 
 impl Quiz {
-    /// Motion 1, 3D view hidden, raw XYZ curves.
+    /// Motion 1, 3D view hidden, unwrapped XYZ curves (motion 1's claim, straight expmap
+    /// lines, holds unwrapped; U shows the raw ones).
     pub fn new() -> Self {
         let mut quiz = Self {
             motion: 0,
             revealed: false,
             timeline: Timeline::new(PERIOD_SECS as f32),
-            curves: FCurvePanel::new(XYZ, false),
+            curves: FCurvePanel::new(XYZ, true),
             rotation: DQuat::IDENTITY,
         };
         quiz.update(0.0);
@@ -255,6 +258,7 @@ impl Demo for Quiz {
         const KEYS: &[DemoKey] = &[
             DemoKey::new(&[egui::Key::V], TEXT.key_reveal),
             DemoKey::new(&[egui::Key::M], TEXT.key_next_motion),
+            DemoKey::new(&[egui::Key::U], TEXT.key_unwrap),
         ];
         KEYS
     }
@@ -263,8 +267,47 @@ impl Demo for Quiz {
         match key {
             egui::Key::V => self.revealed = !self.revealed,
             egui::Key::M => self.select(self.motion + 1),
+            egui::Key::U => self.curves.unwrap = !self.curves.unwrap,
             _ => return false,
         }
         true
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+    use crate::ui::fcurves::Curves;
+
+    /// The largest step between neighbouring samples of any expmap curve (degrees).
+    fn largest_expmap_step(quiz: &Quiz) -> f64 {
+        let c = &quiz.curves;
+        let curves = Curves::new(
+            &quiz.samples(),
+            1.0 / SAMPLES_PER_SEC,
+            c.convention,
+            c.unwrap,
+        );
+        curves
+            .rotvec_deg
+            .windows(2)
+            .map(|w| (w[1] - w[0]).abs().max_element())
+            .fold(0.0, f64::max)
+    }
+
+    /// Motion 1's claim (straight expmap lines) holds in the opening state; U shows the raw
+    /// curves, which jump at the half turn, and U again brings the straight lines back.
+    #[test]
+    fn the_quiz_opens_unwrapped_and_motion_1s_expmap_curves_do_not_jump() {
+        let mut quiz = Quiz::new();
+        assert!(quiz.curves.unwrap, "opens unwrapped");
+        // One turn in 360 samples: 1° per sample along the axis, no more on any component.
+        let step = largest_expmap_step(&quiz);
+        assert!(step < 1.01, "unwrapped: largest step {step}°");
+        assert!(quiz.key(egui::Key::U));
+        let step = largest_expmap_step(&quiz);
+        assert!(step > 90.0, "raw: the half-turn jump, largest step {step}°");
+        assert!(quiz.key(egui::Key::U));
+        assert!(quiz.curves.unwrap);
     }
 }
