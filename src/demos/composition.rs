@@ -39,6 +39,9 @@ crate::text::table! {
         sum_order_gap: "sum(q0,q1) vs sum(q1,q0) (order)", "和(q0,q1) と 和(q1,q0) の差 (順序)";
         sum_error_q0q1: "sum error vs q0·q1", "和の誤差 (q0·q1 に対して)";
         sum_error_q1q0: "sum error vs q1·q0", "和の誤差 (q1·q0 に対して)";
+        label_q0q1: "q0·q1", "q0·q1";
+        label_q1q0: "q1·q0", "q1·q0";
+        label_sum: "exp(log q0 + log q1)", "exp(log q0 + log q1)";
     }
 }
 
@@ -246,6 +249,14 @@ impl Demo for Composition {
         for (pos, q) in [(left, q0 * q1), (CENTRE, sum), (right, q1 * q0)] {
             draw.axes(pos + Vec3::new(0.0, -1.1, 0.0), q.as_quat(), 0.4, 2.0);
         }
+        // What each bunny is, above it (the bunny fits in a unit sphere).
+        for (pos, text, color) in [
+            (left, TEXT.label_q0q1, BUNNY),
+            (CENTRE, TEXT.label_sum, EXPMAP_WHITE),
+            (right, TEXT.label_q1q0, BUNNY),
+        ] {
+            draw.label(pos + Vec3::Y * 1.25, text.get(), color);
+        }
     }
 
     fn readouts(&self) -> Vec<Readout> {
@@ -330,5 +341,30 @@ mod tests {
         let small = d.errors_deg(0.1)[0];
         let large = d.errors_deg(1.0)[0];
         assert!(small < 1.0 && large > 20.0 * small, "{small} {large}");
+    }
+
+    /// Each bunny is named in the 3D view: one label per bunny, its formula, above it.
+    #[test]
+    fn the_three_bunnies_are_labelled_in_the_scene() {
+        let mut draw = DrawData::default();
+        Composition::new().scene(&mut draw, &Shared::default());
+        let texts: Vec<&str> = draw.labels.iter().map(|l| l.text.as_str()).collect();
+        assert_eq!(texts, ["q0·q1", "exp(log q0 + log q1)", "q1·q0"]);
+        let bunnies: Vec<Vec3> = draw
+            .meshes
+            .iter()
+            .filter(|m| m.mesh == crate::render::MeshKind::Subject && m.color[3] == 1.0)
+            .map(|m| m.transform.w_axis.truncate())
+            .collect();
+        assert_eq!(bunnies.len(), 3);
+        for label in &draw.labels {
+            let below = bunnies.iter().find(|b| (b.x - label.pos.x).abs() < 1e-6);
+            let bunny = below.unwrap_or_else(|| panic!("{}: no bunny under it", label.text));
+            assert!(
+                label.pos.y > bunny.y + 1.0,
+                "{} above its bunny",
+                label.text
+            );
+        }
     }
 }

@@ -86,6 +86,20 @@ pub struct DrawData {
     /// a demo that keeps a walking character in place scrolls the ground under it by minus
     /// the character's travel. Zero for a fixed grid.
     pub grid_offset: Vec2,
+    /// Text at points of the scene, which the shell paints over the 3D view after projecting
+    /// them with the camera (the renderers draw no text). Not part of [`DrawData::bounds`].
+    pub labels: Vec<Label>,
+}
+
+/// A text label at a point of the scene.
+#[derive(Clone, Debug, PartialEq)]
+pub struct Label {
+    /// Where it is anchored (the text is centred on the point's projection).
+    pub pos: Vec3,
+    /// What it says, in the language on show.
+    pub text: String,
+    /// Linear RGBA, like the scene's colours.
+    pub color: [f32; 4],
 }
 
 /// The viewer's own colours (selection highlight, axes), from the one palette. The talk's
@@ -98,6 +112,15 @@ impl DrawData {
         self.meshes.push(MeshInstance {
             mesh,
             transform,
+            color,
+        });
+    }
+
+    /// Adds a label: `text` centred on where `pos` projects, painted over the 3D view.
+    pub fn label(&mut self, pos: Vec3, text: impl Into<String>, color: [f32; 4]) {
+        self.labels.push(Label {
+            pos,
+            text: text.into(),
             color,
         });
     }
@@ -253,6 +276,7 @@ impl DrawData {
             && self.line_batch.iter().all(|b| {
                 b.points.iter().all(|p| p.is_finite()) && b.color.iter().all(|c| c.is_finite())
             })
+            && self.labels.iter().all(|l| l.pos.is_finite())
     }
 }
 

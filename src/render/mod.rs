@@ -21,7 +21,7 @@ pub mod offscreen;
 pub mod shapes;
 
 pub use camera::{OrbitCamera, Ray};
-pub use draw::{DrawData, LineBatch, LineSegment, MeshInstance, MeshKind};
+pub use draw::{DrawData, Label, LineBatch, LineSegment, MeshInstance, MeshKind};
 
 use crate::mesh::MeshData;
 

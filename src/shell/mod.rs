@@ -26,7 +26,7 @@ pub use keys::{DIGITS, KEYS, SHELL_KEYS, is_shell_key};
 pub use open::{Intended, OpenError};
 pub use text::TEXT;
 
-use crate::render::{DrawData, Gpu, Msaa, OrbitCamera, Renderers};
+use crate::render::{DrawData, Gpu, Label, Msaa, OrbitCamera, Renderers};
 use crate::text::Lang;
 use crate::ui::placed::{self, Placed};
 use glam::Vec3;
@@ -106,6 +106,8 @@ pub struct Viewer {
     view_rect: egui::Rect,
     drag_captured: bool,
     bounds: Option<(Vec3, f32)>,
+    /// The labels of the last frame's scene, painted over the 3D view (`view`).
+    labels: Vec<Label>,
     stats: Stats,
     adapter: String,
     keys_out: FrameOutput,
@@ -188,6 +190,7 @@ impl Viewer {
             view_rect: egui::Rect::NOTHING,
             drag_captured: false,
             bounds: None,
+            labels: Vec::new(),
             stats: Stats::default(),
             adapter,
             keys_out: FrameOutput::default(),
@@ -326,6 +329,7 @@ impl Viewer {
         let mut draw = DrawData::default();
         self.demos[self.current].scene(&mut draw, &self.shared);
         self.bounds = draw.bounds();
+        self.labels = std::mem::take(&mut draw.labels);
         if self.demos[self.current].take_reframe() {
             self.needs_framing[self.current] = true;
         }

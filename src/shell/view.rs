@@ -2,7 +2,7 @@
 //! handed to the demo as rays) and the banner of a file that failed to open.
 
 use super::Viewer;
-use crate::render::OrbitCamera;
+use crate::render::{Label, OrbitCamera};
 use egui::{PointerButton, Sense};
 use glam::Vec2;
 
@@ -35,6 +35,7 @@ impl Viewer {
         } else if let Some(texture) = self.scene_texture {
             let uv = egui::Rect::from_min_max(egui::pos2(0.0, 0.0), egui::pos2(1.0, 1.0));
             ui.painter().image(texture, rect, uv, egui::Color32::WHITE);
+            paint_labels(ui, rect, &self.cameras[self.current], &self.labels);
         }
 
         let ray_at = |pos: egui::Pos2, camera: &OrbitCamera| {
@@ -108,5 +109,39 @@ impl Viewer {
                 self.error = None;
             }
         }
+    }
+}
+
+/// Paints the scene's labels over the 3D view in `rect`, each centred on where `camera`
+/// projects its point (labels behind the eye are left out), in the headline text style on a
+/// dark backdrop so it reads at stage scale over any colour.
+fn paint_labels(ui: &egui::Ui, rect: egui::Rect, camera: &OrbitCamera, labels: &[Label]) {
+    let clip_from_world = camera.clip_from_world(rect.width() / rect.height().max(1.0));
+    let font = ui
+        .style()
+        .text_styles
+        .get(&crate::ui::fonts::headline())
+        .cloned()
+        .unwrap_or_else(|| egui::FontId::proportional(20.0));
+    let painter = ui.painter_at(rect);
+    for label in labels {
+        let clip = clip_from_world * label.pos.extend(1.0);
+        if clip.w <= 0.0 {
+            continue;
+        }
+        let ndc = clip.truncate() / clip.w;
+        let at = egui::pos2(
+            rect.min.x + (ndc.x + 1.0) * 0.5 * rect.width(),
+            rect.min.y + (1.0 - ndc.y) * 0.5 * rect.height(),
+        );
+        let color = crate::ui::palette::egui_color(label.color);
+        let galley = painter.layout_no_wrap(label.text.clone(), font.clone(), color);
+        let text_rect = egui::Align2::CENTER_CENTER.anchor_size(at, galley.size());
+        painter.rect_filled(
+            text_rect.expand(4.0),
+            4.0,
+            egui::Color32::from_black_alpha(160),
+        );
+        painter.galley(text_rect.min, galley, color);
     }
 }
