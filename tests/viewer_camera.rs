@@ -1,12 +1,19 @@
-//! Orbit camera and picking rays.
+//! Orbit camera and picking rays, and framing a clip whole.
+
+mod mocap_common;
 
 use glam::{Vec2, Vec3};
-use kaiten::render::OrbitCamera;
+use kaiten::demos::fk_speed::FkSpeed;
+use kaiten::demos::motion::MotionViewer;
+use kaiten::demos::{Demo, Shared};
+use kaiten::headless::Headless;
+use kaiten::mocap::Motion;
+use kaiten::render::{DrawData, OrbitCamera};
 
 #[test]
 fn the_centre_ray_hits_the_target_and_projects_to_the_centre() {
     let mut camera = OrbitCamera::default();
-    camera.frame(Vec3::new(1.0, 2.0, 3.0), 0.5);
+    camera.frame(Vec3::new(1.0, 2.0, 3.0), 0.5, 16.0 / 9.0);
     let ray = camera.ray(Vec2::ZERO, 16.0 / 9.0);
     let t = ray
         .hit_sphere(camera.target, 0.1)
@@ -45,4 +52,72 @@ fn a_plane_hit_lies_on_the_plane() {
         .hit_plane(Vec3::ZERO, Vec3::Y)
         .expect("looking down at the ground");
     assert!(p.y.abs() < 1e-4);
+}
+
+/// The aspect of demo `id`'s 3D view in the shell at the snapshot tests' window size.
+fn view_aspect(id: &str) -> f32 {
+    let mut headless = Headless::new([960, 540]).expect("a GPU adapter (llvmpipe will do)");
+    headless.viewer().select(id).expect("a registered demo");
+    headless.frame(0.0);
+    let rect = headless.viewer().view_rect();
+    rect.width() / rect.height()
+}
+
+/// Frames the default camera on `demo`'s extent as the shell does (first show, F, a new file)
+/// and checks that every joint and bone end drawn in every frame of `motion` projects inside
+/// the view of `aspect` (and fills a fair part of it).
+fn assert_every_frame_in_view(demo: &mut dyn Demo, motion: &Motion, aspect: f32, what: &str) {
+    let (centre, radius) = demo.extent().expect("a clip demo has an extent");
+    let mut camera = OrbitCamera::default();
+    camera.frame(centre, radius, aspect);
+    let clip_from_world = camera.clip_from_world(aspect);
+    let frame_secs = motion.clip.frame_time_secs();
+    let mut reach = 0.0f32;
+    for f in 0..motion.clip.frame_count() {
+        demo.timeline().expect("plays a clip").time_secs = f as f32 * frame_secs;
+        demo.update(0.0);
+        let mut draw = DrawData::default();
+        demo.scene(&mut draw, &Shared::default());
+        let points = draw
+            .meshes
+            .iter()
+            .map(|m| m.transform.w_axis.truncate())
+            .chain(draw.lines.iter().flat_map(|l| [l.a, l.b]));
+        for p in points {
+            let clip = clip_from_world * p.extend(1.0);
+            assert!(clip.w > 0.0, "{what}, frame {f}: {p} behind the eye");
+            let ndc = clip.truncate() / clip.w;
+            reach = reach.max(ndc.x.abs()).max(ndc.y.abs());
+            assert!(
+                ndc.x.abs() <= 1.0 && ndc.y.abs() <= 1.0,
+                "{what}, frame {f}: {p} lands at {ndc} outside the view"
+            );
+        }
+    }
+    eprintln!("{what}: largest |ndc| {reach:.3}");
+    assert!(reach > 0.5, "{what}: framed far too small ({reach})");
+}
+
+#[test]
+fn a_clip_is_framed_whole_over_every_frame() {
+    let dance = kaiten::mocap::procedural::dance();
+    let cmu = mocap_common::mocap_dir().map(|dir| {
+        kaiten::mocap::load(&dir.join("cmu_01_01.amc"), Some(&dir.join("cmu_01.asf")))
+            .expect("CMU 01_01 reads")
+    });
+    for id in ["motion", "fk-speed"] {
+        let aspect = view_aspect(id);
+        let build = || -> Box<dyn Demo> {
+            match id {
+                "motion" => Box::new(MotionViewer::new()),
+                _ => Box::new(FkSpeed::new()),
+            }
+        };
+        assert_every_frame_in_view(build().as_mut(), &dance, aspect, &format!("{id}, dance"));
+        if let Some(cmu) = &cmu {
+            let mut demo = build();
+            assert!(demo.open_motion(cmu, "cmu_01_01.amc"));
+            assert_every_frame_in_view(demo.as_mut(), cmu, aspect, &format!("{id}, CMU 01_01"));
+        }
+    }
 }

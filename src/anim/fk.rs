@@ -11,7 +11,7 @@
 //! All three take joints parents-first (a parent index array, [`NO_PARENT`] for roots), so FK is
 //! one forward loop. [`world_positions`] is the everyday entry point (viewer, `kaiten fk`).
 
-use crate::mocap::{PoseRef, Skeleton};
+use crate::mocap::{Clip, PoseRef, Skeleton};
 use glam::{Mat4, Quat, Vec3, Vec3A};
 
 /// Parent index of a root joint in the flat parent arrays.
@@ -99,6 +99,28 @@ pub fn world_positions(skeleton: &Skeleton, pose: PoseRef<'_>) -> Vec<Vec3> {
             .map(|e| world[e.parent].transform_point(e.offset)),
     );
     out
+}
+
+/// The box (min, max) that every joint and End Site of `clip` stays in over all its frames,
+/// so a view framed on it never cuts the motion off; `None` for a clip without frames. With
+/// `in_place` each frame's root is first moved back over the origin horizontally, as a demo
+/// that plays a travelling clip on the spot draws it.
+pub fn clip_box(skeleton: &Skeleton, clip: &Clip, in_place: bool) -> Option<(Vec3, Vec3)> {
+    let (mut lo, mut hi) = (Vec3::INFINITY, Vec3::NEG_INFINITY);
+    for f in 0..clip.frame_count() {
+        let points = world_positions(skeleton, clip.frame(f));
+        let root = points.first().copied().unwrap_or(Vec3::ZERO);
+        let shift = if in_place {
+            -Vec3::new(root.x, 0.0, root.z)
+        } else {
+            Vec3::ZERO
+        };
+        for p in points {
+            lo = lo.min(p + shift);
+            hi = hi.max(p + shift);
+        }
+    }
+    (lo.x <= hi.x).then_some((lo, hi))
 }
 
 /// Checks (debug builds only) what every FK chain assumes: one local and one world entry per

@@ -665,6 +665,10 @@ impl Demo for CompressionDemo {
         self.fit_worker.busy() || self.recon_worker.busy() || self.sweep_worker.busy()
     }
 
+    fn extent(&self) -> Option<(glam::Vec3, f32)> {
+        self.lineup.extent()
+    }
+
     fn pointer_pressed(&mut self, ray: Ray) -> bool {
         self.lineup.select_at(ray);
         false

@@ -19,7 +19,7 @@
 
 use super::{Demo, DemoKey, Shared, egui_color};
 use crate::anim::crowd::{Crowd, CrowdTiming};
-use crate::anim::fk::{Layout, Workload};
+use crate::anim::fk::{self, Layout, Workload};
 use crate::anim::fk_bench::{DEFAULT_FRAMES, DEFAULT_SAMPLES, FkBenchReport, bench_layouts};
 use crate::mocap::{Motion, procedural};
 use crate::render::{DrawData, LineBatch};
@@ -171,6 +171,8 @@ pub struct FkSpeed {
     /// points. Shared with the frame's draw data, and refilled in place once that is dropped.
     crowd_points: Arc<Vec<Vec3>>,
     reframe: bool,
+    /// [`Demo::extent`] of the single character: the clip over every frame, in place.
+    clip_extent: Option<(Vec3, f32)>,
 }
 
 impl Default for FkSpeed {
@@ -202,6 +204,7 @@ impl FkSpeed {
             crowd_pairs: Arc::new([]),
             crowd_points: Arc::default(),
             reframe: false,
+            clip_extent: None,
         };
         demo.refresh();
         demo
@@ -218,6 +221,8 @@ impl FkSpeed {
     fn refresh(&mut self) {
         let skeleton = &self.motion.skeleton;
         self.parents = skeleton.point_parents();
+        self.clip_extent =
+            fk::clip_box(skeleton, &self.motion.clip, true).map(|b| super::sphere_around(b, 0.0));
         self.timeline = Timeline::new(self.motion.clip.duration_secs());
         self.crowd = None;
         self.history.clear();
@@ -856,6 +861,11 @@ impl Demo for FkSpeed {
 
     fn take_reframe(&mut self) -> bool {
         std::mem::take(&mut self.reframe)
+    }
+
+    /// The single character's clip in place; the crowd is framed on its bounds.
+    fn extent(&self) -> Option<(Vec3, f32)> {
+        self.clip_extent.filter(|_| !self.crowd_on)
     }
 
     fn busy(&self) -> bool {

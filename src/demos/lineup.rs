@@ -160,6 +160,8 @@ pub struct Lineup {
     /// The joint of the F-curves (highlighted in 3D).
     pub selected: usize,
     figures: Vec<(Vec<Vec3>, [f32; 4])>,
+    /// The box the original stays in over every frame ([`Lineup::extent`]).
+    clip_box: Option<(Vec3, Vec3)>,
 }
 
 impl Lineup {
@@ -176,6 +178,7 @@ impl Lineup {
             spacing: height * 0.9,
             layout: Layout::default(),
             figures: Vec::new(),
+            clip_box: fk::clip_box(skeleton, &motion.clip, false),
         }
     }
 
@@ -244,6 +247,21 @@ impl Lineup {
             };
             draw.skeleton(positions, &self.parents, color, radius, selected);
         }
+    }
+
+    /// [`crate::demos::Demo::extent`]: every skeleton of the line-up over every frame (each
+    /// slot is the original's box shifted to it).
+    pub fn extent(&self) -> Option<(Vec3, f32)> {
+        let (lo, hi) = self.clip_box?;
+        let n = self.figures.len().max(1) as f32;
+        let reach = match self.layout {
+            Layout::SideBySide => Vec3::X * self.spacing * (n - 1.0) / 2.0,
+            Layout::Overlaid => Vec3::ZERO,
+        };
+        Some(super::sphere_around(
+            (lo - reach, hi + reach),
+            self.joint_radius,
+        ))
     }
 
     /// Selects the joint (of any skeleton) under `ray`, if there is one.

@@ -50,6 +50,11 @@ pub fn bunny(draw: &mut DrawData, q: DQuat, pos: Vec3, color: [f32; 4]) {
     );
 }
 
+/// The sphere around the box `(lo, hi)` grown by `pad` (a joint's radius), for [`Demo::extent`].
+pub fn sphere_around((lo, hi): (Vec3, Vec3), pad: f32) -> (Vec3, f32) {
+    ((lo + hi) * 0.5, (hi - lo).length() * 0.5 + pad)
+}
+
 /// The gimbal gizmo of `q` in `conv`. [`DrawData::gimbal`] wants intrinsic axes; an extrinsic
 /// convention is the intrinsic one with axes and angles reversed, so it is converted here.
 pub fn gimbal(draw: &mut DrawData, centre: Vec3, radius: f32, conv: EulerConvention, q: DQuat) {
@@ -194,6 +199,13 @@ pub trait Demo {
     /// An OBJ was opened and is now the subject mesh of the 3D view; demos that compute with
     /// the subject's geometry (not just draw it) take it from here. Default: nothing.
     fn open_mesh(&mut self, _mesh: &MeshData) {}
+
+    /// A sphere (centre, radius) around everything the demo will show, e.g. its clip over every
+    /// frame, which framing (first show, F, a new file) fits into the view whole; default
+    /// `None`: the current frame's [`DrawData::bounds`].
+    fn extent(&self) -> Option<(Vec3, f32)> {
+        None
+    }
 
     /// True (once) when the demo's content changed size, e.g. a crowd grew: the shell then
     /// frames the camera on it as on first show. Default: never.

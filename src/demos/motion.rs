@@ -70,6 +70,8 @@ pub struct MotionViewer {
     curves: FCurvePanel,
     selected: usize,
     positions: Vec<Vec3>,
+    /// [`Demo::extent`]: the clip over every frame.
+    extent: Option<(Vec3, f32)>,
 }
 
 impl Default for MotionViewer {
@@ -96,6 +98,7 @@ impl MotionViewer {
             curves: FCurvePanel::new(zyx, true),
             selected: 0,
             positions: Vec::new(),
+            extent: None,
         };
         viewer.refresh();
         viewer
@@ -113,6 +116,8 @@ impl MotionViewer {
         let skeleton = &self.motion.skeleton;
         self.parents = skeleton.point_parents();
         self.joint_radius = skeleton.body_height() * JOINT_RADIUS_FACTOR;
+        self.extent = fk::clip_box(skeleton, &self.motion.clip, false)
+            .map(|b| super::sphere_around(b, self.joint_radius));
         self.timeline = Timeline::new(self.motion.clip.duration_secs());
         self.select(0);
         self.generation += 1;
@@ -236,6 +241,10 @@ impl Demo for MotionViewer {
 
     fn timeline(&mut self) -> Option<&mut Timeline> {
         Some(&mut self.timeline)
+    }
+
+    fn extent(&self) -> Option<(Vec3, f32)> {
+        self.extent
     }
 
     fn pointer_pressed(&mut self, ray: Ray) -> bool {

@@ -473,6 +473,10 @@ impl Demo for SmoothingDemo {
         self.worker.busy()
     }
 
+    fn extent(&self) -> Option<(glam::Vec3, f32)> {
+        self.lineup.extent()
+    }
+
     fn pointer_pressed(&mut self, ray: Ray) -> bool {
         self.lineup.select_at(ray);
         false

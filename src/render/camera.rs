@@ -19,6 +19,8 @@ pub struct OrbitCamera {
 
 /// Radians of orbit per pixel dragged.
 const ORBIT_PER_PX: f32 = 0.008;
+/// How much farther back than touching the view's edges [`OrbitCamera::frame`] stands.
+pub const FRAME_MARGIN: f32 = 1.1;
 /// Pitch limit (89°) that keeps `look_at` well defined.
 const PITCH_LIMIT: f32 = 1.553;
 
@@ -80,11 +82,13 @@ impl OrbitCamera {
         self.target += (-right * delta_px.x + up * delta_px.y) * world_per_px;
     }
 
-    /// Aims at a bounding sphere and backs off until it about fills the view's height (the
-    /// bounds are conservative, so the subject itself ends up smaller).
-    pub fn frame(&mut self, centre: Vec3, radius: f32) {
+    /// Aims at a sphere and backs off until it fits a view of `aspect` (width / height) with
+    /// [`FRAME_MARGIN`] to spare on its narrower side, so nothing inside the sphere is cut off.
+    pub fn frame(&mut self, centre: Vec3, radius: f32, aspect: f32) {
+        let half_y = self.fov_y * 0.5;
+        let half_x = (half_y.tan() * aspect.max(1e-3)).atan();
         self.target = centre;
-        self.distance = (radius.max(1e-3) / (self.fov_y * 0.5).sin()) * 0.8;
+        self.distance = radius.max(1e-3) / half_y.min(half_x).sin() * FRAME_MARGIN;
     }
 
     /// The ray from the eye through `ndc` (x right, y up, both in -1..1) of a view of `aspect`.

@@ -464,14 +464,29 @@ impl Viewer {
         full
     }
 
-    /// The current demo's camera, framed on its content when asked (first show, F, new file).
+    /// The current demo's camera, framed on its content when asked (first show, F, new file):
+    /// on the demo's [`Demo::extent`] where it has one, else on this frame's bounds.
     fn camera_for_frame(&mut self) -> OrbitCamera {
+        let rect = self.view_rect;
+        let aspect = if rect.width() > 0.0 && rect.height() > 0.0 {
+            rect.aspect_ratio()
+        } else {
+            16.0 / 9.0
+        };
+        let sphere = self.demos[self.current].extent().or(self
+            .bounds
+            .map(|(centre, radius)| (centre, radius * BOUNDS_SHARE)));
         let camera = &mut self.cameras[self.current];
         if std::mem::take(&mut self.needs_framing[self.current])
-            && let Some((centre, radius)) = self.bounds
+            && let Some((centre, radius)) = sphere
         {
-            camera.frame(centre, radius);
+            camera.frame(centre, radius, aspect);
         }
         *camera
     }
 }
+
+/// The share of [`DrawData::bounds`]' radius that framing fits into the view: those bounds
+/// count each mesh as the sphere of its largest axis (a bone as a sphere of its length), far
+/// beyond what is drawn, so fitting all of them left the subject small.
+const BOUNDS_SHARE: f32 = 0.8 / crate::render::camera::FRAME_MARGIN;
