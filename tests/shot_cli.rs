@@ -232,7 +232,11 @@ fn readouts_say_which_are_headlines_and_whether_each_is_visible_in_japanese_on_s
             }
         }
         let count = readouts.iter().filter(|r| r["headline"] == true).count();
-        assert!(count <= 3, "{}: {count} headlines", doc["demo"]);
+        assert!(
+            (1..=3).contains(&count),
+            "{}: {count} headlines",
+            doc["demo"]
+        );
     }
     assert!(
         headlines >= docs.len(),

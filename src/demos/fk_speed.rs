@@ -95,6 +95,7 @@ crate::text::table! {
         max_gap: "layouts' max gap", "データ配置間の最大のずれ";
         ppm_of_height: "ppm of height", "ppm (身長比)";
         layout_us: "{layout} µs/{frames} fr", "{layout} µs/{frames} フレーム";
+        pose_floats: "{layout} floats per pose", "{layout}: 姿勢あたりの float";
         crowd_fk: "crowd FK", "群衆 FK";
         crowd_gather: "crowd gather", "群衆 収集";
         crowd_draw_prep: "crowd draw prep", "群衆 描画準備";
@@ -742,10 +743,21 @@ impl Demo for FkSpeed {
 
     fn readouts(&self) -> Vec<Readout> {
         let height = f64::from(self.motion.skeleton.body_height().max(1e-6));
-        // Headlines first: the talk's figures, µs per 20 frames of Mat4 and of Vec3+Quat, and
-        // the live crowd FK time; each in its layout's colour.
-        let mut headlines = Vec::new();
+        // Headlines first, each in its layout's colour: from the start the floats one pose
+        // takes as Vec3+Quat (Mat4's beside it), needing no timing; then the talk's figures,
+        // µs per 20 frames of Mat4 and of Vec3+Quat, and the live crowd FK time, as far as
+        // three headlines go.
+        let joints = self.motion.skeleton.joint_count();
+        let floats = |layout: Layout| {
+            Readout::count(
+                format!("{}-floats-per-pose", slug(layout.name())),
+                TEXT.pose_floats.fill(&[("layout", &layout.name())]),
+                layout.floats_per_joint() * joints,
+            )
+        };
+        let mut headlines = vec![floats(Layout::VecQuat).headline(LAYOUT_COLORS[1])];
         let mut rest = vec![
+            floats(Layout::Mat4),
             Readout::quantity(
                 "time",
                 TEXT.time.get(),
@@ -778,10 +790,12 @@ impl Demo for FkSpeed {
         if self.crowd_on {
             let joint_frames = (self.characters * self.motion.skeleton.joint_count()) as f64;
             let fk_ms = self.recent_ms(|t| t.pose.fk_secs);
-            headlines.push(
-                Readout::timing("crowd-fk", TEXT.crowd_fk.get(), fk_ms, "ms")
-                    .headline(LAYOUT_COLORS[layout_index(self.layout)]),
-            );
+            let crowd_fk = Readout::timing("crowd-fk", TEXT.crowd_fk.get(), fk_ms, "ms");
+            if headlines.len() < 3 {
+                headlines.push(crowd_fk.headline(LAYOUT_COLORS[layout_index(self.layout)]));
+            } else {
+                rest.insert(0, crowd_fk);
+            }
             rest.push(Readout::timing(
                 "crowd-gather",
                 TEXT.crowd_gather.get(),
