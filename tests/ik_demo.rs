@@ -3,10 +3,11 @@
 
 use glam::{DQuat, DVec3, Vec3};
 use kaiten::anim::ik::{Param, gimbal_trap, pose_ref};
-use kaiten::demos::Demo;
 use kaiten::demos::ik::IkDemo;
+use kaiten::demos::{Demo, Shared};
 use kaiten::mocap::procedural;
-use kaiten::render::Ray;
+use kaiten::render::{DrawData, Ray};
+use kaiten::ui::palette::{AXIS_ANGLE_VIOLET, EULER_RED, EXPMAP_WHITE, INCREMENTAL_BLUE};
 use std::process::Command;
 
 /// `kaiten ik --builtin dance ARGS --json`, parsed.
@@ -31,6 +32,7 @@ fn assert_agrees_with_cli(demo: &IkDemo, what: &str) {
         (Param::Euler, "Euler"),
         (Param::ExpMap, "expmap"),
         (Param::Incremental, "incremental"),
+        (Param::AxisAngle, "axis-angle"),
     ] {
         let args = demo.cli_args(param).expect("a start the CLI can reproduce");
         let doc = cli(&args);
@@ -176,4 +178,31 @@ fn a_grabbed_handle_follows_the_pointer_and_both_solvers_follow_it() {
 
 fn skel_of_dance() -> kaiten::mocap::Skeleton {
     procedural::dance().skeleton
+}
+
+/// Whether the scene drawn now holds a skeleton (bones) in `color`.
+fn draws_in(demo: &IkDemo, color: [f32; 4]) -> bool {
+    let mut draw = DrawData::default();
+    demo.scene(&mut draw, &Shared::default());
+    draw.meshes
+        .iter()
+        .any(|m| m.mesh == kaiten::render::MeshKind::Bone && m.color == color)
+}
+
+#[test]
+fn it_opens_with_the_white_and_red_skeletons_and_a_toggles_axis_angle() {
+    // The shell's opening state (E on Euler curves) must already show the slide's comparison.
+    let mut demo = IkDemo::new();
+    assert!(draws_in(&demo, EXPMAP_WHITE), "white (expmap) on show");
+    assert!(draws_in(&demo, EULER_RED), "red (Euler) on show");
+    assert!(!draws_in(&demo, INCREMENTAL_BLUE) && !draws_in(&demo, AXIS_ANGLE_VIOLET));
+    // Axis-angle (optimised in axis-angle, then a quaternion) is solved and read out always,
+    // drawn in violet with A.
+    let mm = demo.number("axis-angle-residual").unwrap();
+    assert!(mm < 0.5, "axis-angle reaches the default targets: {mm} mm");
+    assert!(demo.key(egui::Key::A));
+    assert!(draws_in(&demo, AXIS_ANGLE_VIOLET), "A shows violet");
+    assert!(draws_in(&demo, EXPMAP_WHITE) && draws_in(&demo, EULER_RED));
+    assert!(demo.key(egui::Key::A));
+    assert!(!draws_in(&demo, AXIS_ANGLE_VIOLET), "A again hides it");
 }

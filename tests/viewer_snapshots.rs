@@ -39,7 +39,7 @@ fn cases() -> Vec<(String, &'static str, Vec<egui::Key>)> {
         .collect();
     // The quiz starts with its 3D view hidden; also check the revealed bunny.
     cases.push(("quiz-revealed".into(), "quiz", vec![egui::Key::V]));
-    // IK: the gimbal trap with both skeletons (E twice: Euler + expmap), red stuck, white there.
+    // IK: the gimbal trap (T), red stuck, white there; E twice shows both curve plots too.
     cases.push((
         "ik-trap-both".into(),
         "ik",

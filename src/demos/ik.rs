@@ -1,10 +1,12 @@
 //! `ik`: Jacobian IK live. Grab a target handle (a green sphere) and drag it in the camera
-//! plane, or nudge it with keys; every frame three solvers start from the same pose (the clip's
+//! plane, or nudge it with keys; every frame four solvers start from the same pose (the clip's
 //! current frame, the rest pose, or the gimbal-trap preset) and solve toward the same targets:
-//! white = expmap, red = Euler, blue (optional) = incremental quaternion·exp(δ). The global E
-//! switch shows the Euler solution, the expmap ones, or both overlaid. Readouts per solver
+//! white = expmap, red = Euler, both on show from the start (the slide's comparison); blue
+//! (key B) = incremental quaternion·exp(δ) and violet (key A) = axis-angle, the talk's
+//! "optimise in axis-angle, then convert to quaternion", optional. Readouts per solver
 //! (residual, iterations, µs), a plot of residual against iteration of the last solve, and the
-//! F-curves of a chosen joint's solved parameters over the recent frames.
+//! F-curves (the global E switch: Euler, expmap or both) of a chosen joint's solved parameters
+//! over the recent frames.
 //!
 //! The solve is [`Solver::solve`] with [`Settings::for_skeleton`], as `kaiten ik` runs it, so the
 //! readouts agree with `kaiten ik FILE --frame N --root ROOT --target ... --param P`
@@ -21,7 +23,8 @@ use crate::render::{DrawData, Ray};
 use crate::text::Tr;
 use crate::ui::fcurves::{Channels, ParamTrack, caption, track_plots};
 use crate::ui::palette::{
-    self, EULER_RED, EXPMAP_WHITE, HANDLE_GREEN, INCREMENTAL_BLUE, SELECTED, egui_color,
+    self, AXIS_ANGLE_VIOLET, EULER_RED, EXPMAP_WHITE, HANDLE_GREEN, INCREMENTAL_BLUE, SELECTED,
+    egui_color,
 };
 use crate::ui::{Readout, Timeline, placed};
 use egui_plot::{Line, Plot, PlotPoints, Points};
@@ -38,10 +41,10 @@ crate::text::table! {
         key_trap: "start in the gimbal trap", "ジンバルロックの罠から開始";
         key_reset: "back to the clip's frame, targets reset", "クリップのフレームに戻し、ターゲットをリセット";
         key_blue: "blue: incremental q·exp(δ)", "青: 逐次更新 q·exp(δ)";
+        key_violet: "violet: axis-angle, then quaternion", "紫: 軸角で最適化してクォータニオンへ";
         heading: "Jacobian IK", "ヤコビアン IK";
         formula: "small pose change = J^-1 × small effector move", "姿勢の微小変化 = J^-1 × エフェクタの微小移動";
         builtin_dance: "dance (built-in)", "ダンス (組み込み)";
-        source_hover: "E: Euler (red) / expmap (white) / both", "E: オイラー角 (赤) / expmap (白) / 両方";
         start: "start:", "開始姿勢:";
         start_clip: "clip frame {frame}", "クリップのフレーム {frame}";
         start_rest: "rest pose", "レストポーズ";
@@ -49,6 +52,8 @@ crate::text::table! {
         trap_explanation: "Shoulder Euler middle angle at 90°: its first and third axes coincide, so no Euler angle can swing the arm toward this target; expmap has no such axis.",
             "肩のオイラー角の中央の角が 90°: 1 番目と 3 番目の軸が重なるため、どのオイラー角を動かしても腕をこのターゲットへ振れません。expmap にはそのような軸はありません。";
         show_blue: "blue: incremental q·exp(δ) (B)", "青: 逐次更新 q·exp(δ) (B)";
+        show_violet: "violet: axis-angle, then quaternion (A)", "紫: 軸角で最適化してクォータニオンへ (A)";
+        skeletons: "white: expmap · red: Euler", "白: expmap · 赤: オイラー角";
         no_trap: "the gimbal trap needs joints named LeftArm and LeftHand", "ジンバルロックの罠には LeftArm と LeftHand という名前の関節が必要です";
         solve_failed: "a solve failed: {error}", "求解に失敗しました: {error}";
         units: "residuals in mm of a 1.7 m person (1 unit = {mm} mm)", "残差は身長 1.7 m の人に換算した mm (1 単位 = {mm} mm)";
@@ -59,6 +64,7 @@ crate::text::table! {
         euler_track: "red: Euler {conv} angles (°)", "赤: オイラー角 {conv} (°)";
         expmap_track: "white: expmap rotation vector (°)", "白: expmap 回転ベクトル (°)";
         lane_incremental: "incremental", "逐次更新";
+        lane_axis_angle: "axis-angle", "軸角";
         lane_euler: "Euler", "オイラー角";
         lane_expmap: "expmap", "expmap";
         start_frame: "start frame", "開始フレーム";
@@ -71,12 +77,18 @@ crate::text::table! {
 /// The solvers, in drawing order (a later skeleton covers an earlier one where they coincide,
 /// so white lies on top and red shows where Euler went elsewhere): parameterisation, readout id
 /// prefix (never translated), name on screen, colour.
-const LANES: [(Param, &str, Tr, [f32; 4]); 3] = [
+const LANES: [(Param, &str, Tr, [f32; 4]); 4] = [
     (
         Param::Incremental,
         "incremental",
         TEXT.lane_incremental,
         INCREMENTAL_BLUE,
+    ),
+    (
+        Param::AxisAngle,
+        "axis-angle",
+        TEXT.lane_axis_angle,
+        AXIS_ANGLE_VIOLET,
     ),
     (Param::Euler, "euler", TEXT.lane_euler, EULER_RED),
     (Param::ExpMap, "expmap", TEXT.lane_expmap, EXPMAP_WHITE),
@@ -163,6 +175,9 @@ pub struct IkDemo {
     drag: Option<Drag>,
     lanes: Vec<Lane>,
     show_blue: bool,
+    show_violet: bool,
+    /// The box the clip's skeleton stays in over every frame ([`Demo::extent`]).
+    clip_box: Option<(Vec3, Vec3)>,
     selected_joint: usize,
     clock_secs: f64,
     error: Option<IkError>,
@@ -201,6 +216,8 @@ impl IkDemo {
             drag: None,
             lanes: Vec::new(),
             show_blue: false,
+            show_violet: false,
+            clip_box: None,
             selected_joint: 0,
             clock_secs: 0.0,
             error: None,
@@ -214,6 +231,7 @@ impl IkDemo {
         let skel = &self.motion.skeleton;
         self.parents = skel.point_parents();
         self.joint_radius = skel.body_height() * palette::JOINT_RADIUS_FACTOR;
+        self.clip_box = fk::clip_box(skel, &self.motion.clip, false);
         self.trap = ik::gimbal_trap(skel);
         self.chain_root = skel.find(CHAIN_ROOT).unwrap_or(0);
         self.selected_joint = skel.find("LeftArm").unwrap_or(0);
@@ -410,12 +428,13 @@ impl IkDemo {
         }
     }
 
-    /// Whether lane `param` is on show under the global switch.
-    fn visible(&self, param: Param, shared: &Shared) -> bool {
+    /// Whether lane `param`'s skeleton is on show: white and red always (the slide's
+    /// comparison), blue and violet when switched on.
+    fn visible(&self, param: Param) -> bool {
         match param {
-            Param::Euler => shared.representation.shows_euler(),
-            Param::Incremental => self.show_blue && shared.representation.shows_expmap(),
-            _ => shared.representation.shows_expmap(),
+            Param::Incremental => self.show_blue,
+            Param::AxisAngle => self.show_violet,
+            Param::Euler | Param::ExpMap => true,
         }
     }
 
@@ -436,7 +455,7 @@ impl IkDemo {
 
     /// The residual against iteration plot of the last solves (log scale: DLS converges
     /// geometrically, so a straight line is the healthy case and a flat one a stall).
-    fn residual_plot(&self, ui: &mut egui::Ui, shared: &Shared) {
+    fn residual_plot(&self, ui: &mut egui::Ui) {
         let mm = millimetre(&self.motion.skeleton);
         // In the scrolled controls: as high as a share of the panel's width, so that it grows
         // with the panel and stays short enough to leave the rest in view.
@@ -451,7 +470,7 @@ impl IkDemo {
                 .allow_scroll(false)
                 .allow_drag(false)
                 .show(ui, |plot| {
-                    for lane in self.lanes.iter().filter(|l| self.visible(l.param, shared)) {
+                    for lane in self.lanes.iter().filter(|l| self.visible(l.param)) {
                         let Some(sol) = &lane.solution else { continue };
                         let points: Vec<[f64; 2]> = sol
                             .history
@@ -486,12 +505,11 @@ impl Demo for IkDemo {
         self.solve();
     }
 
-    fn ui(&mut self, ui: &mut egui::Ui, shared: &Shared) {
+    fn ui(&mut self, ui: &mut egui::Ui, _shared: &Shared) {
         ui.heading(TEXT.heading.get());
         ui.label(TEXT.formula.get());
         let source = self.name.as_deref().unwrap_or(TEXT.builtin_dance.get());
-        ui.label(format!("{source} · {}", shared.representation.label()))
-            .on_hover_text(TEXT.source_hover.get());
+        ui.label(format!("{source} · {}", TEXT.skeletons.get()));
         ui.horizontal_wrapped(|ui| {
             ui.label(TEXT.start.get());
             let frame = self.frame_index();
@@ -509,6 +527,7 @@ impl Demo for IkDemo {
             ui.colored_label(palette::WARNING_AMBER, TEXT.trap_explanation.get());
         }
         ui.checkbox(&mut self.show_blue, TEXT.show_blue.get());
+        ui.checkbox(&mut self.show_violet, TEXT.show_violet.get());
         if let Some(e) = &self.error {
             ui.colored_label(palette::ERROR_RED, e.text());
         }
@@ -517,7 +536,7 @@ impl Demo for IkDemo {
             TEXT.units
                 .fill(&[("mm", &format!("{:.1}", 1.0 / millimetre(skel)))]),
         );
-        self.residual_plot(ui, shared);
+        self.residual_plot(ui);
         // Beside the label where the rest of the row holds it, else under it; never wider than the
         // panel, and at most twice egui's usual width.
         let full = ui.available_width();
@@ -550,7 +569,11 @@ impl Demo for IkDemo {
         let tracks: Vec<ParamTrack> = self
             .lanes
             .iter()
-            .filter(|l| l.param != Param::Incremental && self.visible(l.param, shared))
+            .filter(|l| match l.param {
+                Param::Euler => shared.representation.shows_euler(),
+                Param::ExpMap => shared.representation.shows_expmap(),
+                _ => false,
+            })
             .map(|l| {
                 let samples = l.curve.iter().copied().collect();
                 match l.param {
@@ -567,9 +590,9 @@ impl Demo for IkDemo {
         track_plots(ui, &tracks, None);
     }
 
-    fn scene(&self, draw: &mut DrawData, shared: &Shared) {
+    fn scene(&self, draw: &mut DrawData, _shared: &Shared) {
         draw.grid_spacing = Some(self.motion.skeleton.body_height() / 4.0);
-        for lane in self.lanes.iter().filter(|l| self.visible(l.param, shared)) {
+        for lane in self.lanes.iter().filter(|l| self.visible(l.param)) {
             let selected = (lane.param != Param::Euler).then_some(self.selected_joint);
             draw.skeleton(
                 &lane.positions,
@@ -661,6 +684,16 @@ impl Demo for IkDemo {
         Some(&mut self.timeline)
     }
 
+    /// The clip's skeleton over every frame and the target handles.
+    fn extent(&self) -> Option<(Vec3, f32)> {
+        let (lo, hi) = self.clip_box?;
+        let (lo, hi) = self.effectors.iter().fold((lo, hi), |(lo, hi), e| {
+            let t = e.target.as_vec3();
+            (lo.min(t), hi.max(t))
+        });
+        Some(super::sphere_around((lo, hi), self.handle_radius()))
+    }
+
     fn keys(&self) -> &'static [DemoKey] {
         const KEYS: &[DemoKey] = &[
             DemoKey::new(&[egui::Key::J, egui::Key::L], TEXT.key_x),
@@ -670,6 +703,7 @@ impl Demo for IkDemo {
             DemoKey::new(&[egui::Key::T], TEXT.key_trap),
             DemoKey::new(&[egui::Key::R], TEXT.key_reset),
             DemoKey::new(&[egui::Key::B], TEXT.key_blue),
+            DemoKey::new(&[egui::Key::A], TEXT.key_violet),
         ];
         KEYS
     }
@@ -687,6 +721,7 @@ impl Demo for IkDemo {
             Key::T => self.set_start(Start::Trap),
             Key::R => self.set_start(Start::ClipFrame),
             Key::B => self.show_blue = !self.show_blue,
+            Key::A => self.show_violet = !self.show_violet,
             _ => return false,
         }
         true

@@ -17,6 +17,12 @@ pub const EXPMAP_WHITE: [f32; 4] = [0.92, 0.92, 0.90, 1.0];
 pub const EULER_RED: [f32; 4] = [0.85, 0.12, 0.10, 1.0];
 /// The incremental quaternion·exp(δ) results (the IK demo's optional third skeleton).
 pub const INCREMENTAL_BLUE: [f32; 4] = [0.2, 0.4, 1.0, 1.0];
+/// The axis-angle IK solve (the talk's "optimise in axis-angle, then convert to quaternion"),
+/// the IK demo's optional fourth skeleton.
+pub const AXIS_ANGLE_VIOLET: [f32; 4] = [0.7, 0.35, 0.95, 1.0];
+/// Unwrapped Euler angles (the best Euler can do) beside raw Euler's red in the compression
+/// and smoothing demos: a lighter red, still Euler.
+pub const EULER_UNWRAPPED_PINK: [f32; 4] = [0.95, 0.5, 0.6, 1.0];
 /// Expmap-filtered results in the smoothing and compression demos, where white is taken by
 /// nothing but grey (the original) would be too close to it: blue there means "done in expmap".
 pub const EXPMAP_FILTERED_BLUE: [f32; 4] = [0.12, 0.35, 0.95, 1.0];
