@@ -292,3 +292,40 @@ fn an_opened_motion_is_computed_only_once_its_demo_is_shown() {
         assert!(!demo.readouts().is_empty(), "and it is shown");
     }
 }
+
+#[test]
+fn compression_shows_raw_euler_unwrapped_euler_and_expmap_as_headlines() {
+    let mut demo = CompressionDemo::new();
+    settle(&mut demo);
+    let readouts = demo.readouts();
+    let headlines: Vec<&str> = readouts
+        .iter()
+        .filter(|r| r.headline.is_some())
+        .map(|r| r.id.as_str())
+        .collect();
+    assert_eq!(
+        headlines,
+        [
+            "euler-vertex-max",
+            "euler-unwrapped-vertex-max",
+            "expmap-vertex-max"
+        ]
+    );
+    let raw = demo.number("euler-vertex-max").unwrap();
+    let unwrapped = demo.number("euler-unwrapped-vertex-max").unwrap();
+    let expmap = demo.number("expmap-vertex-max").unwrap();
+    eprintln!(
+        "k = 6, max vertex error: raw Euler {raw} cm, unwrapped {unwrapped} cm, expmap {expmap} cm"
+    );
+    // The dance spins past ±180°: raw angles jump there, which PCA cannot follow.
+    assert!(raw > unwrapped, "raw {raw} cm vs unwrapped {unwrapped} cm");
+    // Each is the library's report for its space.
+    for (space, value) in [
+        (Space::Euler, raw),
+        (Space::EulerUnwrapped, unwrapped),
+        (Space::Expmap, expmap),
+    ] {
+        let report = demo.report(space).expect("computed");
+        assert_eq!(report.vertex_error.max_cm, value, "{}", space.name());
+    }
+}

@@ -1,14 +1,16 @@
 //! `compression`: the talk's statistical processing demo, PCA motion compression, Euler vs
 //! expmap vs original. Every frame's joint rotations become one vector in a space (Euler angles
-//! in each joint's channel order, unwrapped; rotation vectors, unwrapped; or quaternion
-//! components), PCA keeps k components, coefficients may be quantised to B bits, and the
-//! reconstructions play beside the original: grey original, red Euler, blue expmap, green
-//! quaternion (optional). Readouts: ratio, ACL-style virtual-vertex error (max, p99) and joint
-//! error in cm; a rate–distortion plot of every space with ACL's published CMU figure as a
-//! labelled point of another method on another scale.
+//! in each joint's channel order, raw as files store them (each in ±180°) and unwrapped (the best
+//! Euler can do); rotation vectors, unwrapped; or quaternion components), PCA keeps k
+//! components, coefficients may be quantised to B bits, and the reconstructions play beside
+//! the original: grey original, red raw Euler (what the slide means by Euler), pink unwrapped
+//! Euler, blue expmap, green quaternion (optional). Readouts: ratio, ACL-style virtual-vertex
+//! error (max, p99) and joint error in cm, the max vertex errors of raw Euler, unwrapped Euler
+//! and expmap as headlines, whichever comes out ahead; a rate–distortion plot of every space
+//! with ACL's published CMU figure as a labelled point of another method on another scale.
 //!
 //! The numbers are [`Pca::compress`] / [`Pca::report`]'s, the calls `kaiten compress` makes,
-//! so window and CLI agree (tested). Fits (three spaces), reconstructions and the sweep each run
+//! so window and CLI agree (tested). Fits (four spaces), reconstructions and the sweep each run
 //! on a [`Worker`] thread with a progress line.
 
 use super::lineup::{self, Lineup, WorkingClip, slider_row, space_color};
@@ -36,10 +38,12 @@ crate::text::table! {
             "残す主成分の数。0 なら平均姿勢のみ";
         quantise: "quantise coefficients", "係数を量子化";
         bits: "bits", "ビット数";
-        space_euler: "Euler", "オイラー角";
+        space_euler_raw: "raw Euler", "生のオイラー角";
+        space_euler_unwrapped: "unwrapped Euler", "アンラップしたオイラー角";
         space_expmap: "expmap", "expmap";
         space_quat: "quaternion", "クォータニオン";
-        detail_euler: "angles in channel order, unwrapped", "チャンネル順の角度、アンラップ";
+        detail_euler_raw: "angles in channel order, each in ±180° as files store them", "チャンネル順の角度、ファイルと同じく各 ±180° の範囲";
+        detail_euler_unwrapped: "angles in channel order, unwrapped", "チャンネル順の角度、アンラップ";
         detail_expmap: "rotation vectors, unwrapped", "回転ベクトル、アンラップ";
         detail_quat: "components, one hemisphere", "成分、片側の半球";
         legend: "{space}: {detail} (D = {d}){ratio}", "{space}: {detail} (D = {d}){ratio}";
@@ -70,8 +74,14 @@ crate::text::table! {
     }
 }
 
-/// The compression spaces, in slot order after the original.
-pub const SPACES: [Space; 3] = [Space::EulerUnwrapped, Space::Expmap, Space::Quat];
+/// The compression spaces, in slot order after the original: raw Euler (what the slide means by
+/// Euler, as files store it), unwrapped Euler (the best Euler can do), expmap, quaternion.
+pub const SPACES: [Space; 4] = [
+    Space::Euler,
+    Space::EulerUnwrapped,
+    Space::Expmap,
+    Space::Quat,
+];
 
 /// What the presenter sets.
 #[derive(Clone, Copy, Debug, PartialEq, Eq)]
@@ -95,9 +105,9 @@ impl Default for CompressionSettings {
 }
 
 impl CompressionSettings {
-    /// The spaces on show: Euler, expmap, (quat).
+    /// The spaces on show: raw Euler, unwrapped Euler, expmap, (quat).
     pub fn spaces(&self) -> &'static [Space] {
-        if self.quat { &SPACES } else { &SPACES[..2] }
+        if self.quat { &SPACES } else { &SPACES[..3] }
     }
 }
 
@@ -108,7 +118,7 @@ struct FitKey {
     cm_per_unit: f64,
 }
 
-/// The three fits of one clip.
+/// The fits of one clip, one per space of [`SPACES`].
 struct Fits {
     key: FitKey,
     pcas: Result<Vec<Arc<Pca>>, String>,
@@ -157,7 +167,8 @@ impl Default for CompressionDemo {
 /// Name of a compression space in the legend and readouts, in the current language.
 fn space_label(space: Space) -> &'static str {
     match space {
-        Space::Euler | Space::EulerUnwrapped => TEXT.space_euler,
+        Space::Euler => TEXT.space_euler_raw,
+        Space::EulerUnwrapped => TEXT.space_euler_unwrapped,
         Space::Expmap => TEXT.space_expmap,
         Space::Quat => TEXT.space_quat,
     }
@@ -167,7 +178,8 @@ fn space_label(space: Space) -> &'static str {
 /// What the space's frame vector holds.
 fn space_detail(space: Space) -> &'static str {
     match space {
-        Space::Euler | Space::EulerUnwrapped => TEXT.detail_euler,
+        Space::Euler => TEXT.detail_euler_raw,
+        Space::EulerUnwrapped => TEXT.detail_euler_unwrapped,
         Space::Expmap => TEXT.detail_expmap,
         Space::Quat => TEXT.detail_quat,
     }
@@ -632,8 +644,8 @@ impl Demo for CompressionDemo {
                 r.vertex_error.max_cm,
                 "cm",
             );
-            // The slide's figures: how far Euler and expmap reconstructions are off at the
-            // same ratio (the quaternion one is the optional third).
+            // The slide's figures: how far raw Euler, unwrapped Euler and expmap
+            // reconstructions are off at the same ratio (the quaternion one is optional).
             out.push(if space == Space::Quat {
                 vertex_max
             } else {

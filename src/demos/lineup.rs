@@ -122,10 +122,12 @@ impl WorkingClip {
     }
 }
 
-/// The line-up's colour of a result in `space`: red Euler, blue expmap, green quaternion.
+/// The line-up's colour of a result in `space`: red raw Euler, pink unwrapped Euler, blue
+/// expmap, green quaternion.
 pub fn space_color(space: Space) -> [f32; 4] {
     match space {
-        Space::Euler | Space::EulerUnwrapped => palette::EULER_RED,
+        Space::Euler => palette::EULER_RED,
+        Space::EulerUnwrapped => palette::EULER_UNWRAPPED_PINK,
         Space::Expmap => palette::EXPMAP_FILTERED_BLUE,
         Space::Quat => palette::QUAT_GREEN,
     }
