@@ -65,7 +65,7 @@ fn view_aspect(id: &str) -> f32 {
 
 /// Frames the default camera on `demo`'s extent as the shell does (first show, F, a new file)
 /// and checks that every joint and bone end drawn in every frame of `motion` projects inside
-/// the view of `aspect` (and fills a fair part of it).
+/// the view of `aspect`, and that the content reaches a fair part of it.
 fn assert_every_frame_in_view(demo: &mut dyn Demo, motion: &Motion, aspect: f32, what: &str) {
     let (centre, radius) = demo.extent().expect("a clip demo has an extent");
     let mut camera = OrbitCamera::default();
@@ -95,16 +95,29 @@ fn assert_every_frame_in_view(demo: &mut dyn Demo, motion: &Motion, aspect: f32,
         }
     }
     eprintln!("{what}: largest |ndc| {reach:.3}");
-    assert!(reach > 0.5, "{what}: framed far too small ({reach})");
+    // A walk spans its whole path, so its figure is smaller; never lost in the distance.
+    assert!(reach > 0.3, "{what}: framed far too small ({reach})");
 }
 
 #[test]
 fn a_clip_is_framed_whole_over_every_frame() {
     let dance = kaiten::mocap::procedural::dance();
-    let cmu = mocap_common::mocap_dir().map(|dir| {
-        kaiten::mocap::load(&dir.join("cmu_01_01.amc"), Some(&dir.join("cmu_01.asf")))
-            .expect("CMU 01_01 reads")
-    });
+    // CMU 01_01 (ASF units, starting far from the origin) and the 131 walk (3ds Max export).
+    let files: Vec<(&str, Motion)> = mocap_common::mocap_dir()
+        .map(|dir| {
+            let load = |file: &str, asf: Option<&str>| {
+                let asf = asf.map(|a| dir.join(a));
+                kaiten::mocap::load(&dir.join(file), asf.as_deref()).expect("the file reads")
+            };
+            vec![
+                ("cmu_01_01.amc", load("cmu_01_01.amc", Some("cmu_01.asf"))),
+                (
+                    "cmu_131_01_walk_3dsmax.bvh",
+                    load("cmu_131_01_walk_3dsmax.bvh", None),
+                ),
+            ]
+        })
+        .unwrap_or_default();
     for id in ["motion", "fk-speed"] {
         let aspect = view_aspect(id);
         let build = || -> Box<dyn Demo> {
@@ -114,10 +127,10 @@ fn a_clip_is_framed_whole_over_every_frame() {
             }
         };
         assert_every_frame_in_view(build().as_mut(), &dance, aspect, &format!("{id}, dance"));
-        if let Some(cmu) = &cmu {
+        for (name, motion) in &files {
             let mut demo = build();
-            assert!(demo.open_motion(cmu, "cmu_01_01.amc"));
-            assert_every_frame_in_view(demo.as_mut(), cmu, aspect, &format!("{id}, CMU 01_01"));
+            assert!(demo.open_motion(motion, name));
+            assert_every_frame_in_view(demo.as_mut(), motion, aspect, &format!("{id}, {name}"));
         }
     }
 }
