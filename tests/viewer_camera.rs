@@ -3,9 +3,7 @@
 mod mocap_common;
 
 use glam::{Vec2, Vec3};
-use kaiten::demos::fk_speed::FkSpeed;
-use kaiten::demos::motion::MotionViewer;
-use kaiten::demos::{Demo, Shared};
+use kaiten::demos::{Demo, REGISTRY, Shared};
 use kaiten::headless::Headless;
 use kaiten::mocap::Motion;
 use kaiten::render::{DrawData, OrbitCamera};
@@ -67,6 +65,8 @@ fn view_aspect(id: &str) -> f32 {
 /// and checks that every joint and bone end drawn in every frame of `motion` projects inside
 /// the view of `aspect`, and that the content reaches a fair part of it.
 fn assert_every_frame_in_view(demo: &mut dyn Demo, motion: &Motion, aspect: f32, what: &str) {
+    // As the shell: the demo updates, then the frame is framed.
+    demo.update(0.0);
     let (centre, radius) = demo.extent().expect("a clip demo has an extent");
     let mut camera = OrbitCamera::default();
     camera.frame(centre, radius, aspect);
@@ -118,15 +118,14 @@ fn a_clip_is_framed_whole_over_every_frame() {
             ]
         })
         .unwrap_or_default();
-    for id in ["motion", "fk-speed"] {
+    // Every demo that plays a clip, on the built-in dance; the two viewers also on the files.
+    for id in ["fk-speed", "ik", "smoothing", "compression", "motion"] {
         let aspect = view_aspect(id);
-        let build = || -> Box<dyn Demo> {
-            match id {
-                "motion" => Box::new(MotionViewer::new()),
-                _ => Box::new(FkSpeed::new()),
-            }
-        };
+        let build = REGISTRY[kaiten::demos::index_of(id).expect("registered")].build;
         assert_every_frame_in_view(build().as_mut(), &dance, aspect, &format!("{id}, dance"));
+        if !matches!(id, "motion" | "fk-speed") {
+            continue;
+        }
         for (name, motion) in &files {
             let mut demo = build();
             assert!(demo.open_motion(motion, name));
