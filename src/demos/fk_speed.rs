@@ -19,7 +19,7 @@
 
 use super::{Demo, DemoKey, Shared, egui_color};
 use crate::anim::crowd::{Crowd, CrowdTiming};
-use crate::anim::fk::{Layout, Workload};
+use crate::anim::fk::{self, Layout, Workload};
 use crate::anim::fk_bench::{DEFAULT_FRAMES, DEFAULT_SAMPLES, FkBenchReport, bench_layouts};
 use crate::mocap::{Motion, procedural};
 use crate::render::{DrawData, LineBatch};
@@ -99,6 +99,7 @@ crate::text::table! {
         max_gap: "layouts' max gap", "データ配置間の最大のずれ";
         ppm_of_height: "ppm of height", "ppm (身長比)";
         layout_us: "{layout} µs/{frames} fr", "{layout} µs/{frames} フレーム";
+        pose_floats: "{layout} floats per pose", "{layout}: 姿勢あたりの float";
         crowd_fk: "crowd FK", "群衆 FK";
         crowd_gather: "crowd gather", "群衆 収集";
         crowd_draw_prep: "crowd draw prep", "群衆 描画準備";
@@ -175,6 +176,8 @@ pub struct FkSpeed {
     /// points. Shared with the frame's draw data, and refilled in place once that is dropped.
     crowd_points: Arc<Vec<Vec3>>,
     reframe: bool,
+    /// [`Demo::extent`] of the single character: the clip over every frame, in place.
+    clip_extent: Option<(Vec3, f32)>,
 }
 
 impl Default for FkSpeed {
@@ -206,6 +209,7 @@ impl FkSpeed {
             crowd_pairs: Arc::new([]),
             crowd_points: Arc::default(),
             reframe: false,
+            clip_extent: None,
         };
         demo.refresh();
         demo
@@ -222,6 +226,8 @@ impl FkSpeed {
     fn refresh(&mut self) {
         let skeleton = &self.motion.skeleton;
         self.parents = skeleton.point_parents();
+        self.clip_extent =
+            fk::clip_box(skeleton, &self.motion.clip, true).map(|b| super::sphere_around(b, 0.0));
         self.timeline = Timeline::new(self.motion.clip.duration_secs());
         self.crowd = None;
         self.history.clear();
@@ -741,10 +747,21 @@ impl Demo for FkSpeed {
 
     fn readouts(&self) -> Vec<Readout> {
         let height = f64::from(self.motion.skeleton.body_height().max(1e-6));
-        // Headlines first: the talk's figures, µs per 20 frames of Mat4 and of Vec3+Quat, and
-        // the live crowd FK time; each in its layout's colour.
-        let mut headlines = Vec::new();
+        // Headlines first, each in its layout's colour: from the start the floats one pose
+        // takes as Vec3+Quat (Mat4's beside it), needing no timing; then the talk's figures,
+        // µs per 20 frames of Mat4 and of Vec3+Quat, and the live crowd FK time, as far as
+        // three headlines go.
+        let joints = self.motion.skeleton.joint_count();
+        let floats = |layout: Layout| {
+            Readout::count(
+                format!("{}-floats-per-pose", slug(layout.name())),
+                TEXT.pose_floats.fill(&[("layout", &layout.name())]),
+                layout.floats_per_joint() * joints,
+            )
+        };
+        let mut headlines = vec![floats(Layout::VecQuat).headline(LAYOUT_COLORS[1])];
         let mut rest = vec![
+            floats(Layout::Mat4),
             Readout::quantity(
                 "time",
                 TEXT.time.get(),
@@ -777,10 +794,12 @@ impl Demo for FkSpeed {
         if self.crowd_on {
             let joint_frames = (self.characters * self.motion.skeleton.joint_count()) as f64;
             let fk_ms = self.recent_ms(|t| t.pose.fk_secs);
-            headlines.push(
-                Readout::timing("crowd-fk", TEXT.crowd_fk.get(), fk_ms, "ms")
-                    .headline(LAYOUT_COLORS[layout_index(self.layout)]),
-            );
+            let crowd_fk = Readout::timing("crowd-fk", TEXT.crowd_fk.get(), fk_ms, "ms");
+            if headlines.len() < 3 {
+                headlines.push(crowd_fk.headline(LAYOUT_COLORS[layout_index(self.layout)]));
+            } else {
+                rest.insert(0, crowd_fk);
+            }
             rest.push(Readout::timing(
                 "crowd-gather",
                 TEXT.crowd_gather.get(),
@@ -860,6 +879,11 @@ impl Demo for FkSpeed {
 
     fn take_reframe(&mut self) -> bool {
         std::mem::take(&mut self.reframe)
+    }
+
+    /// The single character's clip in place; the crowd is framed on its bounds.
+    fn extent(&self) -> Option<(Vec3, f32)> {
+        self.clip_extent.filter(|_| !self.crowd_on)
     }
 
     fn busy(&self) -> bool {

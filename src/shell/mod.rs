@@ -27,7 +27,7 @@ pub use keys::{DIGITS, KEYS, OVERVIEW_COLUMNS, SHELL_KEYS, is_shell_key};
 pub use open::{Intended, OpenError};
 pub use text::TEXT;
 
-use crate::render::{DrawData, Gpu, Msaa, OrbitCamera, Renderers};
+use crate::render::{DrawData, Gpu, Label, Msaa, OrbitCamera, Renderers};
 use crate::text::Lang;
 use crate::ui::placed::{self, Placed};
 use glam::Vec3;
@@ -107,6 +107,8 @@ pub struct Viewer {
     view_rect: egui::Rect,
     drag_captured: bool,
     bounds: Option<(Vec3, f32)>,
+    /// The labels of the last frame's scene, painted over the 3D view (`view`).
+    labels: Vec<Label>,
     stats: Stats,
     adapter: String,
     keys_out: FrameOutput,
@@ -237,6 +239,7 @@ impl Viewer {
             view_rect: egui::Rect::NOTHING,
             drag_captured: false,
             bounds: None,
+            labels: Vec::new(),
             stats: Stats::default(),
             adapter,
             keys_out: FrameOutput::default(),
@@ -469,6 +472,7 @@ impl Viewer {
         let mut draw = DrawData::default();
         self.demos[self.current].scene(&mut draw, &self.shared);
         self.bounds = draw.bounds();
+        self.labels = std::mem::take(&mut draw.labels);
         if self.demos[self.current].take_reframe() {
             self.needs_framing[self.current] = true;
         }
@@ -647,10 +651,14 @@ impl Viewer {
         let mut draw = DrawData::default();
         self.demos[i].scene(&mut draw, &self.shared);
         let mut camera = self.cameras[i];
+        let sphere = self.demos[i].extent().or(draw
+            .bounds()
+            .map(|(centre, radius)| (centre, radius * BOUNDS_SHARE)));
         if self.needs_framing[i]
-            && let Some((centre, radius)) = draw.bounds()
+            && let Some((centre, radius)) = sphere
         {
-            camera.frame(centre, radius);
+            let [w, h] = THUMBNAIL_PX;
+            camera.frame(centre, radius, w as f32 / h as f32);
         }
         let target = match self.thumbnails[i].take() {
             Some(thumbnail) => thumbnail,
@@ -680,14 +688,29 @@ impl Viewer {
         self.thumbnails[i].as_ref().map(|(_, id)| *id)
     }
 
-    /// The current demo's camera, framed on its content when asked (first show, F, new file).
+    /// The current demo's camera, framed on its content when asked (first show, F, new file):
+    /// on the demo's [`Demo::extent`] where it has one, else on this frame's bounds.
     fn camera_for_frame(&mut self) -> OrbitCamera {
+        let rect = self.view_rect;
+        let aspect = if rect.width() > 0.0 && rect.height() > 0.0 {
+            rect.aspect_ratio()
+        } else {
+            16.0 / 9.0
+        };
+        let sphere = self.demos[self.current].extent().or(self
+            .bounds
+            .map(|(centre, radius)| (centre, radius * BOUNDS_SHARE)));
         let camera = &mut self.cameras[self.current];
         if std::mem::take(&mut self.needs_framing[self.current])
-            && let Some((centre, radius)) = self.bounds
+            && let Some((centre, radius)) = sphere
         {
-            camera.frame(centre, radius);
+            camera.frame(centre, radius, aspect);
         }
         *camera
     }
 }
+
+/// The share of [`DrawData::bounds`]' radius that framing fits into the view: those bounds
+/// count each mesh as the sphere of its largest axis (a bone as a sphere of its length), far
+/// beyond what is drawn, so fitting all of them left the subject small.
+const BOUNDS_SHARE: f32 = 0.8 / crate::render::camera::FRAME_MARGIN;
