@@ -232,14 +232,16 @@ fn readouts_say_which_are_headlines_and_whether_each_is_visible_in_japanese_on_s
             }
         }
         let count = readouts.iter().filter(|r| r["headline"] == true).count();
-        assert!(
-            (1..=3).contains(&count),
-            "{}: {count} headlines",
-            doc["demo"]
-        );
+        // Every demo has one to three; the talk's screens (title, conclusion, ...) none.
+        let demo = doc["demo"].as_str().expect("id");
+        let expected = match kaiten::demos::REGISTRY.iter().find(|e| e.id == demo) {
+            Some(e) if e.claim().is_some() => 1..=3,
+            _ => 0..=0,
+        };
+        assert!(expected.contains(&count), "{demo}: {count} headlines");
     }
     assert!(
-        headlines >= docs.len(),
+        headlines >= docs.len() - 5,
         "{headlines} headline readouts in {} demos",
         docs.len()
     );

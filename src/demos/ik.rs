@@ -34,8 +34,8 @@ use std::collections::VecDeque;
 crate::text::table! {
     /// The `ik` demo's strings (crate::text).
     pub(crate) TEXT: Strings {
-        claim: "Jacobian IK in expmap converges where Euler angles get stuck: white is expmap, red is Euler.",
-            "expmap のヤコビアン IK は、オイラー角が行き詰まるところでも収束する: 白が expmap、赤がオイラー角。";
+        claim: "Jacobian IK, white in expmap and red in Euler angles: both reach a target far from gimbal lock; at the lock (T) Euler stalls while expmap converges.",
+            "ヤコビアン IK、白が expmap、赤がオイラー角: ジンバルロックから遠い目標には両方届くが、ロック付近 (T) ではオイラー角が止まり、expmap は収束する。";
         speaker_notes: "Drag the target; white (expmap) follows, red (Euler) lags near gimbal lock. Point at the residuals in the headline. The trap preset shows the worst case.",
             "ターゲットをドラッグ: 白 (expmap) は追従し、赤 (オイラー角) はジンバルロック付近で遅れる。見出しの残差を示す。罠のプリセットが最悪の場合。";
         key_x: "nudge the handle along x", "ハンドルを x 方向に動かす";
