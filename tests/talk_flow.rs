@@ -111,7 +111,49 @@ fn the_overview_shows_every_screen_and_enter_opens_the_chosen_one() {
     h.press(Key::Enter);
     h.frame(0.0);
     assert!(!h.viewer().overview_open());
+
     assert_eq!(h.viewer().current_id(), REGISTRY[columns + 1].id);
+}
+
+#[test]
+fn the_overview_thumbnails_are_live_but_never_show_the_quizs_hidden_bunny() {
+    let mut h = headless();
+    h.press(Key::Escape);
+    // One thumbnail a frame: every entry has one after as many frames as entries.
+    for _ in 0..REGISTRY.len() + 1 {
+        h.frame(0.0);
+    }
+    let placed = h.lay_out(SIZE);
+    let rgba = h.shot("title", 0.0).expect("shot");
+    // The upper half of a cell (the title is written at its bottom), as distinct colours.
+    let colours = |id: &str| {
+        let what = format!("overview: {id}");
+        let rect = placed.iter().find(|p| p.what == what).expect("cell").rect;
+        let mut seen = std::collections::HashSet::new();
+        for y in rect.top() as u32 + 4..(rect.top() + rect.height() / 2.0) as u32 {
+            for x in rect.left() as u32 + 4..rect.right() as u32 - 4 {
+                let i = ((y * SIZE[0] + x) * 4) as usize;
+                seen.insert([rgba[i], rgba[i + 1], rgba[i + 2]]);
+            }
+        }
+        seen.len()
+    };
+    kaiten::headless::save_png(
+        &std::path::PathBuf::from(env!("CARGO_TARGET_TMPDIR")).join("ov.png"),
+        SIZE,
+        &rgba,
+    )
+    .unwrap();
+    assert!(
+        colours("playground") > 30,
+        "a rendered 3D view: {}",
+        colours("playground")
+    );
+    assert!(
+        colours("quiz") <= 2,
+        "the quiz's cell is blank: {}",
+        colours("quiz")
+    );
 }
 
 #[test]

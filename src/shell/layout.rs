@@ -176,6 +176,7 @@ impl Viewer {
         let width = screen.width() * 0.8;
         // Above the card's own background layer.
         egui::Area::new(egui::Id::unique("title card text"))
+            .fade_in(false)
             .order(egui::Order::Tooltip)
             .anchor(egui::Align2::CENTER_CENTER, egui::Vec2::ZERO)
             .interactable(false)
@@ -223,6 +224,7 @@ impl Viewer {
         let mut chosen = None;
         // Above the overview's own background layer.
         egui::Area::new(egui::Id::unique("overview grid"))
+            .fade_in(false)
             .order(egui::Order::Tooltip)
             .fixed_pos(screen.min + egui::vec2(gap, gap))
             .show(ctx, |ui| {
@@ -291,6 +293,7 @@ impl Viewer {
             return;
         };
         egui::Area::new(egui::Id::unique("toast"))
+            .fade_in(false)
             .order(egui::Order::Foreground)
             .fixed_pos(self.view_rect.left_bottom() + egui::vec2(8.0, -48.0))
             .interactable(false)

@@ -683,8 +683,12 @@ impl Viewer {
         self.thumbnails[i] = Some(target);
     }
 
-    /// The overview thumbnail of entry `i`, once rendered.
+    /// The overview thumbnail of entry `i`, once rendered; none while its 3D view is hidden
+    /// (the quiz before its reveal: the overview must not give the answer away).
     fn thumbnail(&self, i: usize) -> Option<egui::TextureId> {
+        if self.demos[i].view_hidden() {
+            return None;
+        }
         self.thumbnails[i].as_ref().map(|(_, id)| *id)
     }
 
