@@ -138,12 +138,6 @@ fn the_overview_thumbnails_are_live_but_never_show_the_quizs_hidden_bunny() {
         }
         seen.len()
     };
-    kaiten::headless::save_png(
-        &std::path::PathBuf::from(env!("CARGO_TARGET_TMPDIR")).join("ov.png"),
-        SIZE,
-        &rgba,
-    )
-    .unwrap();
     assert!(
         colours("playground") > 30,
         "a rendered 3D view: {}",
