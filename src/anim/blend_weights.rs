@@ -366,6 +366,13 @@ impl Layout {
     /// first point (the UI should never send one; this keeps the call total).
     pub fn weights(&self, scheme: WeightScheme, p: DVec2) -> Vec<f64> {
         let p = if p.is_finite() { p } else { self.points[0] };
+        // At a point of the layout every scheme is one-hot by construction; the radial basis
+        // solve of two close points is ill-conditioned and leaves ~1e-12 on the others.
+        if let Some(i) = self.points.iter().position(|&q| q == p) {
+            let mut w = vec![0.0; self.points.len()];
+            w[i] = 1.0;
+            return w;
+        }
         let mut w = match scheme {
             WeightScheme::Barycentric => self.barycentric_weights(p),
             WeightScheme::GradientBand => self.gradient_band_weights(p),
