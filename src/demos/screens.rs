@@ -85,12 +85,16 @@ fn line(ui: &mut egui::Ui, text: &str, size: f32, colour: egui::Color32) {
     ui.add(egui::Label::new(egui::RichText::new(text).size(size).color(colour)).wrap());
 }
 
-/// The bunny turning slowly about the vertical (a tilted spin, so it reads as 3D).
-fn turning_bunny(draw: &mut DrawData, secs: f32) {
+/// The bunny turning slowly about the vertical (a tilted spin, so it reads as 3D), at `at`.
+fn turning_bunny(draw: &mut DrawData, secs: f32, at: Vec3) {
     let q = DQuat::from_axis_angle(DVec3::Y, f64::from(secs) * 0.6)
         * DQuat::from_axis_angle(DVec3::X, 0.25);
-    super::bunny(draw, q, CENTRE, BUNNY);
+    super::bunny(draw, q, at, BUNNY);
 }
+
+/// How far right of the framed centre a section screen puts its subject, in the subject's
+/// radii: the screen's text lists its demos down the left side.
+const STAGE_RIGHT: f32 = 1.2;
 
 /// `title`: the talk's title in both languages, the speaker, and the bunny turning.
 pub struct Title {
@@ -139,7 +143,7 @@ impl Demo for Title {
     }
 
     fn scene(&self, draw: &mut DrawData, _shared: &Shared) {
-        turning_bunny(draw, self.secs);
+        turning_bunny(draw, self.secs, CENTRE);
     }
 }
 
@@ -160,6 +164,9 @@ pub struct Section {
     secs: f32,
     /// Part 2's dancer and its joint positions now.
     dance: Option<(Motion, Vec<Vec3>, Vec<Option<usize>>)>,
+    /// What the camera frames: the subject (over the whole dance) and the room left of it for
+    /// the text.
+    extent: (Vec3, f32),
 }
 
 impl Section {
@@ -170,13 +177,30 @@ impl Section {
             let parents = motion.skeleton.point_parents();
             (motion, Vec::new(), parents)
         });
+        // The bunny is normalised to a unit sphere; the dancer is about its body height tall,
+        // centred where the dance is over every frame.
+        let (centre, radius) = match &dance {
+            Some((motion, _, _)) => {
+                let half = motion.skeleton.body_height() * 0.55;
+                fk::clip_box(&motion.skeleton, &motion.clip, false)
+                    .map_or((CENTRE, half), |(lo, hi)| ((lo + hi) * 0.5, half))
+            }
+            None => (CENTRE, 1.0),
+        };
         let mut section = Self {
             part,
             secs: 0.0,
             dance,
+            extent: (centre, radius * (1.0 + STAGE_RIGHT)),
         };
         section.update(0.0);
         section
+    }
+
+    /// Where the subject is moved to: right of the framed centre (the camera looks down −Z,
+    /// so +X is to the right).
+    fn shift(&self) -> Vec3 {
+        Vec3::X * self.extent.1 * STAGE_RIGHT / (1.0 + STAGE_RIGHT)
     }
 
     /// The registry id of this section screen.
@@ -191,9 +215,13 @@ impl Section {
 impl Demo for Section {
     fn update(&mut self, dt_secs: f32) {
         self.secs += dt_secs;
+        let shift = self.shift();
         if let Some((motion, positions, _)) = &mut self.dance {
             let pose = motion.clip.sample(self.secs, Wrap::Loop);
             *positions = fk::world_positions(&motion.skeleton, pose.view());
+            for p in positions.iter_mut() {
+                *p += shift;
+            }
         }
     }
 
@@ -233,8 +261,12 @@ impl Demo for Section {
                     None,
                 );
             }
-            None => turning_bunny(draw, self.secs),
+            None => turning_bunny(draw, self.secs, CENTRE + self.shift()),
         }
+    }
+
+    fn extent(&self) -> Option<(Vec3, f32)> {
+        Some(self.extent)
     }
 }
 
