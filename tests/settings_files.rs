@@ -9,6 +9,7 @@ use kaiten::settings::Settings;
 #[test]
 fn ctrl_o_opens_the_file_dialog_and_escape_closes_it() {
     let mut headless = Headless::new([960, 540]).expect("a GPU adapter");
+    headless.viewer().select("quiz").expect("quiz");
     headless.frame(0.0);
     assert!(!headless.viewer().dialog_visible());
     headless.press_with(egui::Key::O, egui::Modifiers::COMMAND);
@@ -26,6 +27,10 @@ fn ctrl_o_opens_the_file_dialog_and_escape_closes_it() {
     headless.frame(0.0);
     headless.frame(0.0);
     assert!(!headless.viewer().dialog_visible(), "Escape closes it");
+    assert!(
+        !headless.viewer().overview_open(),
+        "the dialog's Escape is its own, not the overview's"
+    );
 }
 
 #[test]
@@ -41,6 +46,8 @@ fn a_recent_file_opens_with_one_click_and_opening_puts_a_file_first() {
         recent: vec![bvh.clone()],
         ..Settings::default()
     });
+    // The demo list (with the recent files) is beside the demos, not on the talk's slides.
+    headless.viewer().select("quiz").expect("quiz");
     headless.frame(0.0);
     let placed = headless.lay_out([1280, 720]);
     let button = placed

@@ -174,6 +174,26 @@ fn the_presenter_window_renders_headless_and_its_keys_drive_the_talk() {
     }
     let talk = h.viewer().talk_secs().expect("started");
     assert!((talk - 59.0 / 60.0).abs() < 1e-3, "{talk}");
+
+    // The presenter window's keys drive the talk, and F11 and S from it reach the audience
+    // window's host at its next frame.
+    let before = h.viewer().current_id();
+    let press = |key| egui::Event::Key {
+        key,
+        physical_key: None,
+        pressed: true,
+        repeat: false,
+        modifiers: egui::Modifiers::NONE,
+    };
+    // What Presenter::frame does with its window's events.
+    h.viewer()
+        .press_keys(&[press(Key::ArrowRight), press(Key::S)]);
+    assert_ne!(h.viewer().current_id(), before);
+    assert!(
+        h.frame(0.0).save_png,
+        "S from the presenter window saves the audience window"
+    );
+    assert!(!h.frame(0.0).save_png, "once");
 }
 
 #[test]

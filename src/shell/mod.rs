@@ -111,6 +111,8 @@ pub struct Viewer {
     labels: Vec<Label>,
     stats: Stats,
     adapter: String,
+    /// What the keys asked of the host since the last frame (F11, S), from this window or the
+    /// presenter's; the next frame hands it over.
     keys_out: FrameOutput,
     /// The language everything is drawn in (key F2, `--lang`).
     lang: Lang,
@@ -588,11 +590,12 @@ impl Viewer {
         for id in full.textures_delta.free.drain() {
             self.egui_renderer.free_texture(&id);
         }
+        // Nothing is presented: what the keys asked of the host (F11, S) is dropped.
+        self.keys_out = FrameOutput::default();
     }
 
     /// The first half of a frame: keys, the demo's update and egui's layout.
     fn lay_out(&mut self, input: FrameInput) -> egui::FullOutput {
-        self.keys_out = FrameOutput::default();
         self.handle_keys(&input.raw.events);
         crate::text::set_lang(self.lang);
         self.apply_scale(&input.raw, input.size_px);
