@@ -252,3 +252,34 @@ fn readouts_say_which_are_headlines_and_whether_each_is_visible_in_japanese_on_s
         "no Japanese label in the readouts"
     );
 }
+
+#[test]
+fn timing_keeps_its_line_and_passes_time_the_3d_and_egui_passes_apart() {
+    let out = kaiten(&[
+        "shot", "--demo", "ik", "--frames", "5", "--timing", "--passes", "--size", "320x180",
+    ]);
+    assert!(
+        out.status.success(),
+        "{}",
+        String::from_utf8_lossy(&out.stderr)
+    );
+    let stdout = String::from_utf8_lossy(&out.stdout);
+    // Scripts read the first line's shape ("... with the GPU wait median N ms").
+    assert!(stdout.contains("with the GPU wait median "), "{stdout}");
+    let passes = stdout
+        .lines()
+        .find(|l| l.starts_with("ik: passes, each waited for: 3D median "))
+        .unwrap_or_else(|| panic!("no passes line in {stdout}"));
+    let numbers: Vec<f64> = passes
+        .split_whitespace()
+        .filter_map(|w| w.parse().ok())
+        .collect();
+    assert_eq!(numbers.len(), 2, "{passes}");
+    assert!(
+        numbers.iter().all(|&ms| ms > 0.0 && ms.is_finite()),
+        "{passes}"
+    );
+    // Without --timing, --passes is refused.
+    let refused = kaiten(&["shot", "--demo", "ik", "--frames", "5", "--passes"]);
+    assert!(!refused.status.success());
+}

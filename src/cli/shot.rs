@@ -34,6 +34,10 @@ pub struct Args {
     /// Print median and p95 CPU frame time of the --frames frames (GPU wait excluded).
     #[arg(long)]
     timing: bool,
+    /// With --timing: also time the 3D pass and the egui pass of each frame apart (each
+    /// submitted alone and waited for; the frames get slower) and print their medians.
+    #[arg(long, requires = "timing")]
+    passes: bool,
     /// After the shot, print the demo's readouts as JSON on stdout (id, label, value, unit,
     /// kind): an object with --demo, an array of them with --all. The PNG paths then go to
     /// stderr; --out may be left out.
@@ -109,7 +113,9 @@ pub fn run(args: Args) -> anyhow::Result<ExitCode> {
             headless.press(key);
         }
         if args.frames > 0 {
+            headless.viewer().set_profile_passes(args.passes);
             time_frames(&mut headless, id, args.frames, args.timing);
+            headless.viewer().set_profile_passes(false);
         }
         if out.as_os_str().is_empty() && !args.readouts {
             continue;
@@ -162,13 +168,15 @@ fn readouts_json(headless: &mut Headless, id: &str, time_secs: f32) -> serde_jso
 
 /// Renders `frames` frames of demo `id` and, with `print`, reports CPU frame times.
 fn time_frames(headless: &mut Headless, id: &str, frames: usize, print: bool) {
-    // (CPU ms, CPU + GPU wait ms) of each frame.
+    // (CPU ms, CPU + GPU wait ms) of each frame, and its passes when profiled.
+    let mut passes: Vec<[f64; 2]> = Vec::new();
     let (mut cpu_ms, mut total_ms): (Vec<f64>, Vec<f64>) = (0..frames)
         .map(|_| {
             let start = std::time::Instant::now();
             let out = headless.frame(STEP_SECS);
             // Wait so frames do not pile up in the driver; the wait is outside the CPU time.
             headless.wait();
+            passes.extend(out.pass_ms);
             (out.cpu_secs * 1e3, start.elapsed().as_secs_f64() * 1e3)
         })
         .unzip();
@@ -188,4 +196,13 @@ fn time_frames(headless: &mut Headless, id: &str, frames: usize, print: bool) {
         pick(&mut total_ms, 0.5),
         headless.gpu().label()
     );
+    if !passes.is_empty() {
+        let (mut scene, mut egui): (Vec<f64>, Vec<f64>) =
+            passes.iter().map(|&[s, e]| (s, e)).unzip();
+        println!(
+            "{id}: passes, each waited for: 3D median {:.3} ms, egui median {:.3} ms",
+            pick(&mut scene, 0.5),
+            pick(&mut egui, 0.5)
+        );
+    }
 }

@@ -57,6 +57,9 @@ pub struct FrameOutput {
     /// CPU time of the frame: input, demo update, UI, draw data and command encoding; not the
     /// submit, the GPU or presenting.
     pub cpu_secs: f64,
+    /// With [`Viewer::set_profile_passes`]: milliseconds of the 3D pass and of the egui pass
+    /// (with the texture uploads before it), each submitted alone and waited for.
+    pub pass_ms: Option<[f64; 2]>,
 }
 
 /// Frame statistics for the status line, refreshed twice a second.
@@ -154,6 +157,9 @@ pub struct Viewer {
     screen_secs: f64,
     /// Bumped whenever the 3D view's texture is made anew (the presenter registers it again).
     scene_generation: u64,
+    /// Each frame submits its 3D pass alone and waits for it, then the egui pass
+    /// ([`FrameOutput::pass_ms`]): `kaiten shot --timing --passes`.
+    profile_passes: bool,
     /// The overview's thumbnails: per entry, its 3D view rendered small, as an egui texture.
     thumbnails: Vec<Option<(crate::render::SceneTarget, egui::TextureId)>>,
     /// The entry whose thumbnail the next overview frame renders (one per frame, in turn).
@@ -264,9 +270,16 @@ impl Viewer {
             talk_secs: None,
             screen_secs: 0.0,
             scene_generation: 0,
+            profile_passes: false,
             thumbnails: (0..REGISTRY.len()).map(|_| None).collect(),
             next_thumbnail: 0,
         }
+    }
+
+    /// Times the 3D and egui passes of every frame apart ([`FrameOutput::pass_ms`]); each is
+    /// waited for, so frames get slower: for finding where the time goes, not for the fps.
+    pub fn set_profile_passes(&mut self, on: bool) {
+        self.profile_passes = on;
     }
 
     /// Registry index of the entry on show.
@@ -514,6 +527,23 @@ impl Viewer {
                 }
             }
         }
+        // Profiling: the 3D pass alone on the GPU, waited for, its wait kept out of the CPU time.
+        let mut waited = std::time::Duration::ZERO;
+        let mut pass_ms = None;
+        if self.profile_passes {
+            let scene = std::mem::replace(
+                &mut encoder,
+                gpu.device
+                    .create_command_encoder(&wgpu::CommandEncoderDescriptor {
+                        label: Some("frame: egui"),
+                    }),
+            );
+            let wait = Instant::now();
+            gpu.queue.submit([scene.finish()]);
+            let _ = gpu.device.poll(wgpu::PollType::wait_indefinitely());
+            waited = wait.elapsed();
+            pass_ms = Some([waited.as_secs_f64() * 1e3, 0.0]);
+        }
 
         let primitives = ctx.tessellate(std::mem::take(&mut full.shapes), ppp);
         for (id, deltas) in full.textures_delta.set.drain() {
@@ -558,8 +588,13 @@ impl Viewer {
             self.egui_renderer.free_texture(&id);
         }
         buffers.push(encoder.finish());
-        let cpu_secs = start.elapsed().as_secs_f64();
+        let cpu_secs = (start.elapsed() - waited).as_secs_f64();
+        let egui_wait = Instant::now();
         gpu.queue.submit(buffers);
+        if let Some([_, egui_ms]) = &mut pass_ms {
+            let _ = gpu.device.poll(wgpu::PollType::wait_indefinitely());
+            *egui_ms = egui_wait.elapsed().as_secs_f64() * 1e3;
+        }
 
         self.stats.add(f64::from(dt_secs), cpu_secs);
         let close = full.viewport_output.values().any(|v| {
@@ -571,6 +606,7 @@ impl Viewer {
             platform: full.platform_output,
             close,
             cpu_secs,
+            pass_ms,
             ..std::mem::take(&mut self.keys_out)
         }
     }
