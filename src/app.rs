@@ -162,6 +162,18 @@ fn configure(
     Ok(config)
 }
 
+/// egui-winit's state for `window`, feeding `ctx`.
+fn egui_state(ctx: &egui::Context, window: &Window, gpu: &Gpu) -> egui_winit::State {
+    egui_winit::State::new(
+        ctx.clone(),
+        egui::ViewportId::ROOT,
+        window,
+        Some(window.scale_factor() as f32),
+        None,
+        Some(gpu.device.limits().max_texture_dimension_2d as usize),
+    )
+}
+
 impl PresenterWindow {
     fn new(
         event_loop: &ActiveEventLoop,
@@ -173,14 +185,7 @@ impl PresenterWindow {
             window_with_surface(event_loop, &gpu.instance, title, [1280.0, 800.0])?;
         let config = configure(gpu, &surface, &window)?;
         let presenter = Presenter::new(gpu, config.format);
-        let egui_state = egui_winit::State::new(
-            presenter.egui_ctx().clone(),
-            egui::ViewportId::ROOT,
-            &window,
-            Some(window.scale_factor() as f32),
-            None,
-            Some(gpu.device.limits().max_texture_dimension_2d as usize),
-        );
+        let egui_state = egui_state(presenter.egui_ctx(), &window, gpu);
         Ok(Self {
             window,
             surface,
@@ -251,14 +256,7 @@ impl State {
             // A bad file is shown in the window (the viewer keeps its error); the app runs on.
             let _ = viewer.open_as(&gpu, &options.files);
         }
-        let egui_state = egui_winit::State::new(
-            viewer.egui_ctx().clone(),
-            egui::ViewportId::ROOT,
-            &window,
-            Some(window.scale_factor() as f32),
-            None,
-            Some(gpu.device.limits().max_texture_dimension_2d as usize),
-        );
+        let egui_state = egui_state(viewer.egui_ctx(), &window, &gpu);
         Ok(Self {
             window,
             surface,

@@ -166,6 +166,60 @@ pub struct Viewer {
     next_thumbnail: usize,
 }
 
+/// Records egui's frame `full` into `target` (cleared to black) with `renderer`, after what
+/// `encoder` holds already: the textures egui made this frame, its buffers, its pass, then the
+/// textures it freed. Returns the command buffers to submit, in order (the audience window's
+/// frame and the presenter's both draw so).
+pub(crate) fn paint_egui(
+    renderer: &mut egui_wgpu::Renderer,
+    gpu: &Gpu,
+    ctx: &egui::Context,
+    full: &mut egui::FullOutput,
+    mut encoder: wgpu::CommandEncoder,
+    target: &wgpu::TextureView,
+    size_px: [u32; 2],
+) -> Vec<wgpu::CommandBuffer> {
+    let ppp = full.pixels_per_point;
+    let primitives = ctx.tessellate(std::mem::take(&mut full.shapes), ppp);
+    for (id, deltas) in full.textures_delta.set.drain() {
+        for delta in deltas {
+            renderer.update_texture(&gpu.device, &gpu.queue, id, &delta);
+        }
+    }
+    let screen = egui_wgpu::ScreenDescriptor {
+        size_in_pixels: size_px,
+        pixels_per_point: ppp,
+    };
+    let mut buffers =
+        renderer.update_buffers(&gpu.device, &gpu.queue, &mut encoder, &primitives, &screen);
+    {
+        let mut pass = encoder
+            .begin_render_pass(&wgpu::RenderPassDescriptor {
+                label: Some("egui"),
+                color_attachments: &[Some(wgpu::RenderPassColorAttachment {
+                    view: target,
+                    resolve_target: None,
+                    ops: wgpu::Operations {
+                        load: wgpu::LoadOp::Clear(wgpu::Color::BLACK),
+                        store: wgpu::StoreOp::Store,
+                    },
+                    depth_slice: None,
+                })],
+                depth_stencil_attachment: None,
+                timestamp_writes: None,
+                occlusion_query_set: None,
+                multiview_mask: None,
+            })
+            .forget_lifetime();
+        renderer.render(&mut pass, &primitives, &screen);
+    }
+    for id in full.textures_delta.free.drain() {
+        renderer.free_texture(&id);
+    }
+    buffers.push(encoder.finish());
+    buffers
+}
+
 /// Size in pixels of an overview thumbnail.
 const THUMBNAIL_PX: [u32; 2] = [320, 180];
 
@@ -545,49 +599,15 @@ impl Viewer {
             pass_ms = Some([waited.as_secs_f64() * 1e3, 0.0]);
         }
 
-        let primitives = ctx.tessellate(std::mem::take(&mut full.shapes), ppp);
-        for (id, deltas) in full.textures_delta.set.drain() {
-            for delta in deltas {
-                self.egui_renderer
-                    .update_texture(&gpu.device, &gpu.queue, id, &delta);
-            }
-        }
-        let screen = egui_wgpu::ScreenDescriptor {
-            size_in_pixels: size_px,
-            pixels_per_point: ppp,
-        };
-        let mut buffers = self.egui_renderer.update_buffers(
-            &gpu.device,
-            &gpu.queue,
-            &mut encoder,
-            &primitives,
-            &screen,
+        let buffers = paint_egui(
+            &mut self.egui_renderer,
+            gpu,
+            &ctx,
+            &mut full,
+            encoder,
+            target,
+            size_px,
         );
-        {
-            let mut pass = encoder
-                .begin_render_pass(&wgpu::RenderPassDescriptor {
-                    label: Some("egui"),
-                    color_attachments: &[Some(wgpu::RenderPassColorAttachment {
-                        view: target,
-                        resolve_target: None,
-                        ops: wgpu::Operations {
-                            load: wgpu::LoadOp::Clear(wgpu::Color::BLACK),
-                            store: wgpu::StoreOp::Store,
-                        },
-                        depth_slice: None,
-                    })],
-                    depth_stencil_attachment: None,
-                    timestamp_writes: None,
-                    occlusion_query_set: None,
-                    multiview_mask: None,
-                })
-                .forget_lifetime();
-            self.egui_renderer.render(&mut pass, &primitives, &screen);
-        }
-        for id in full.textures_delta.free.drain() {
-            self.egui_renderer.free_texture(&id);
-        }
-        buffers.push(encoder.finish());
         let cpu_secs = (start.elapsed() - waited).as_secs_f64();
         let egui_wait = Instant::now();
         gpu.queue.submit(buffers);

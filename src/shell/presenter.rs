@@ -123,55 +123,20 @@ impl Presenter {
         let mut full = self.ctx.run_ui(input.raw, |ui| {
             egui::CentralPanel::default().show(ui, |ui| draw(ui, viewer, scene));
         });
-        let ppp = full.pixels_per_point;
-        let primitives = self.ctx.tessellate(std::mem::take(&mut full.shapes), ppp);
-        for (id, deltas) in full.textures_delta.set.drain() {
-            for delta in deltas {
-                self.renderer
-                    .update_texture(&gpu.device, &gpu.queue, id, &delta);
-            }
-        }
-        let screen = egui_wgpu::ScreenDescriptor {
-            size_in_pixels: input.size_px,
-            pixels_per_point: ppp,
-        };
-        let mut encoder = gpu
+        let encoder = gpu
             .device
             .create_command_encoder(&wgpu::CommandEncoderDescriptor {
                 label: Some("presenter"),
             });
-        let mut buffers = self.renderer.update_buffers(
-            &gpu.device,
-            &gpu.queue,
-            &mut encoder,
-            &primitives,
-            &screen,
+        let buffers = super::paint_egui(
+            &mut self.renderer,
+            gpu,
+            &self.ctx,
+            &mut full,
+            encoder,
+            target,
+            input.size_px,
         );
-        {
-            let mut pass = encoder
-                .begin_render_pass(&wgpu::RenderPassDescriptor {
-                    label: Some("presenter egui"),
-                    color_attachments: &[Some(wgpu::RenderPassColorAttachment {
-                        view: target,
-                        resolve_target: None,
-                        ops: wgpu::Operations {
-                            load: wgpu::LoadOp::Clear(wgpu::Color::BLACK),
-                            store: wgpu::StoreOp::Store,
-                        },
-                        depth_slice: None,
-                    })],
-                    depth_stencil_attachment: None,
-                    timestamp_writes: None,
-                    occlusion_query_set: None,
-                    multiview_mask: None,
-                })
-                .forget_lifetime();
-            self.renderer.render(&mut pass, &primitives, &screen);
-        }
-        for id in full.textures_delta.free.drain() {
-            self.renderer.free_texture(&id);
-        }
-        buffers.push(encoder.finish());
         gpu.queue.submit(buffers);
         full.platform_output
     }
