@@ -2,6 +2,8 @@
 //! the presenter's window. (The order of the screens and the no-wrap ends are checked in
 //! tests/viewer_smoke.rs and tests/viewer_snapshots.rs.)
 
+mod mocap_common;
+
 use egui::Key;
 use kaiten::demos::{REGISTRY, index_of};
 use kaiten::headless::Headless;
@@ -75,6 +77,29 @@ fn backspace_puts_the_demo_back_in_its_opening_state() {
         "reset stays on the demo"
     );
     assert_eq!(h.viewer().readouts(), opening);
+}
+
+#[test]
+fn reset_keeps_the_clip_that_was_opened() {
+    let Some(bvh) = mocap_common::data_path("mocap/cmu_01_01_jumps.bvh") else {
+        return;
+    };
+    let mut h = headless();
+    h.open(std::slice::from_ref(&bvh)).expect("opens");
+    h.viewer().select("motion").expect("motion");
+    h.frame(0.0);
+    let opening = h.viewer().readouts();
+    for _ in 0..60 {
+        h.frame(1.0 / 60.0);
+    }
+    assert_ne!(h.viewer().readouts(), opening, "a second of the clip plays");
+    h.press(Key::Backspace);
+    h.frame(0.0);
+    assert_eq!(
+        h.viewer().readouts(),
+        opening,
+        "back at the start of the opened clip, not of the built-in dance"
+    );
 }
 
 #[test]

@@ -135,7 +135,7 @@ pub struct Viewer {
     dialog: Option<open::Dialog>,
     /// Files the dialog or the recent list chose this frame.
     chosen: Vec<std::path::PathBuf>,
-    /// What was opened so far, offered again to a demo put back in its opening state.
+    /// What was opened last, offered again to a demo put back in its opening state.
     opened: Opened,
     /// The entry shown in the last frame (a change starts its title card).
     shown: Option<usize>,
@@ -223,11 +223,11 @@ pub(crate) fn paint_egui(
 /// Size in pixels of an overview thumbnail.
 const THUMBNAIL_PX: [u32; 2] = [320, 180];
 
-/// The files opened so far: the mesh, and each motion (the latest last) with its name.
+/// The last mesh and the last motion (with its name) opened: what every demo shows now.
 #[derive(Default)]
 struct Opened {
     mesh: Option<mesh::MeshData>,
-    motions: Vec<(crate::mocap::Motion, String)>,
+    motion: Option<(crate::mocap::Motion, String)>,
 }
 
 /// A demo's title card: its entry and the seconds it stays up unless a key dismisses it.
@@ -398,14 +398,14 @@ impl Viewer {
     }
 
     /// Puts the current entry back in its opening state (key Backspace): built anew, its
-    /// camera framed again, the files opened so far offered to it again.
+    /// camera framed again, the last mesh and motion opened offered to it again.
     pub fn reset_current(&mut self) {
         let i = self.current;
         let mut demo = (REGISTRY[i].build)();
         if let Some(mesh) = &self.opened.mesh {
             demo.open_mesh(mesh);
         }
-        for (motion, name) in &self.opened.motions {
+        if let Some((motion, name)) = &self.opened.motion {
             demo.open_motion(motion, name);
         }
         self.demos[i] = demo;

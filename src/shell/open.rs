@@ -123,8 +123,7 @@ impl Viewer {
         );
         // Every demo that shows motions gets it. The view stays on the current demo if it is
         // one of them, else goes to the last one (the motion viewer closes the registry).
-        self.opened.motions.retain(|(_, n)| *n != name);
-        self.opened.motions.push((motion.clone(), name.clone()));
+        self.opened.motion = Some((motion.clone(), name.clone()));
         let mut accepted = Vec::new();
         for (i, demo) in self.demos.iter_mut().enumerate() {
             if demo.open_motion(motion, &name) {
