@@ -158,10 +158,22 @@ impl Headless {
     /// This frame's input for a window of `size` pixels: the queued events, the clock.
     fn input(&mut self, size: [u32; 2], dt_secs: f32) -> FrameInput {
         self.time_secs += f64::from(dt_secs);
-        let [w, h] = size;
         // In points, as egui-winit gives it: pixels over the UI scale now in use (egui rescales
         // it itself in the frame where the scale changes).
         let zoom = self.viewer.egui_ctx().zoom_factor();
+        let events = std::mem::take(&mut self.pending);
+        self.input_at(size, zoom, dt_secs, events)
+    }
+
+    /// A frame's input for a window of `size` pixels at UI scale `zoom`, at the clock's time.
+    fn input_at(
+        &self,
+        size: [u32; 2],
+        zoom: f32,
+        dt_secs: f32,
+        events: Vec<egui::Event>,
+    ) -> FrameInput {
+        let [w, h] = size;
         let raw = egui::RawInput {
             screen_rect: Some(egui::Rect::from_min_size(
                 egui::Pos2::ZERO,
@@ -171,7 +183,7 @@ impl Headless {
             predicted_dt: dt_secs,
             focused: true,
             max_texture_side: Some(self.gpu.device.limits().max_texture_dimension_2d as usize),
-            events: std::mem::take(&mut self.pending),
+            events,
             ..Default::default()
         };
         FrameInput {
@@ -179,6 +191,19 @@ impl Headless {
             dt_secs,
             size_px: size,
         }
+    }
+
+    /// Draws frames until the current demo's background work ([`Viewer::busy`]) is done, for
+    /// at most [`BUSY_TIMEOUT_SECS`]; returns whether there was any.
+    fn finish_background_work(&mut self) -> bool {
+        let busy = self.viewer.busy();
+        let start = std::time::Instant::now();
+        while self.viewer.busy() && start.elapsed().as_secs_f32() < BUSY_TIMEOUT_SECS {
+            std::thread::sleep(std::time::Duration::from_millis(20));
+            self.frame(0.0);
+            self.wait();
+        }
+        busy
     }
 
     /// Waits for the GPU to finish the frames submitted so far.
@@ -210,12 +235,7 @@ impl Headless {
             self.viewer.step(STEP_SECS);
         }
         self.frame(0.0);
-        let start = std::time::Instant::now();
-        while self.viewer.busy() && start.elapsed().as_secs_f32() < BUSY_TIMEOUT_SECS {
-            std::thread::sleep(std::time::Duration::from_millis(20));
-            self.frame(0.0);
-            self.wait();
-        }
+        self.finish_background_work();
         for _ in 0..3 {
             self.frame(0.0);
         }
@@ -229,33 +249,20 @@ impl Headless {
     /// frames are drawn so egui's layout has settled.
     pub fn presenter_shot(&mut self) -> Result<Vec<u8>, HeadlessError> {
         let size = self.target.size();
-        let (presenter, target) = self.presenter.get_or_insert_with(|| {
+        let (mut presenter, target) = self.presenter.take().unwrap_or_else(|| {
             (
                 Presenter::new(&self.gpu, OFFSCREEN_FORMAT),
                 Offscreen::new(&self.gpu, size, OFFSCREEN_FORMAT),
             )
         });
         for _ in 0..3 {
-            let raw = egui::RawInput {
-                screen_rect: Some(egui::Rect::from_min_size(
-                    egui::Pos2::ZERO,
-                    egui::vec2(size[0] as f32, size[1] as f32),
-                )),
-                time: Some(self.time_secs),
-                focused: true,
-                max_texture_side: Some(self.gpu.device.limits().max_texture_dimension_2d as usize),
-                ..Default::default()
-            };
-            let input = FrameInput {
-                raw,
-                dt_secs: 0.0,
-                size_px: size,
-            };
+            // The presenter's window is at UI scale 1, with no events of its own.
+            let input = self.input_at(size, 1.0, 0.0, Vec::new());
             presenter.frame(&self.gpu, &mut self.viewer, input, target.view());
         }
-        target
-            .read_rgba(&self.gpu)
-            .map_err(|_| HeadlessError::Readback)
+        let rgba = target.read_rgba(&self.gpu);
+        self.presenter = Some((presenter, target));
+        rgba.map_err(|_| HeadlessError::Readback)
     }
 
     /// The next frame of a recording (`kaiten record`), after [`Headless::shot`] at 0 gave the
@@ -288,13 +295,7 @@ impl Headless {
         // time in the status line's rates.
         input.dt_secs = 0.0;
         self.viewer.frame(&self.gpu, input, self.target.view());
-        if self.viewer.busy() {
-            let start = std::time::Instant::now();
-            while self.viewer.busy() && start.elapsed().as_secs_f32() < BUSY_TIMEOUT_SECS {
-                std::thread::sleep(std::time::Duration::from_millis(20));
-                self.frame(0.0);
-                self.wait();
-            }
+        if self.finish_background_work() {
             // The finished work's result, laid out and drawn.
             for _ in 0..2 {
                 self.frame(0.0);

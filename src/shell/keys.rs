@@ -129,13 +129,11 @@ impl Viewer {
             self.demos[self.current].key(key);
             return;
         }
-        let last = self.demos.len() - 1;
         match key {
-            // The talk has two ends: the arrows stop there, they never wrap.
-            Key::ArrowLeft | Key::PageUp => self.current = self.current.saturating_sub(1),
-            Key::ArrowRight | Key::PageDown => self.current = (self.current + 1).min(last),
+            Key::ArrowLeft | Key::PageUp => self.go(-1),
+            Key::ArrowRight | Key::PageDown => self.go(1),
             Key::Home => self.current = 0,
-            Key::End => self.current = last,
+            Key::End => self.current = self.demos.len() - 1,
             Key::Period => self.blackout = !self.blackout,
             Key::Backspace => self.reset_current(),
             Key::Space => {
@@ -168,15 +166,22 @@ impl Viewer {
         }
     }
 
+    /// Moves `by` entries through the talk. It has two ends: moving stops there, it never
+    /// wraps.
+    fn go(&mut self, by: isize) {
+        let last = self.demos.len() - 1;
+        self.current = self.current.saturating_add_signed(by).min(last);
+    }
+
     /// The overview's own keys: the arrows move the highlight, Enter (or Space) jumps to it and
     /// closes the overview. Returns true if the key was the overview's.
     fn overview_key(&mut self, key: Key) -> bool {
-        let last = self.demos.len() - 1;
+        let row = OVERVIEW_COLUMNS as isize;
         match key {
-            Key::ArrowLeft | Key::PageUp => self.current = self.current.saturating_sub(1),
-            Key::ArrowRight | Key::PageDown => self.current = (self.current + 1).min(last),
-            Key::ArrowUp => self.current = self.current.saturating_sub(OVERVIEW_COLUMNS),
-            Key::ArrowDown => self.current = (self.current + OVERVIEW_COLUMNS).min(last),
+            Key::ArrowLeft | Key::PageUp => self.go(-1),
+            Key::ArrowRight | Key::PageDown => self.go(1),
+            Key::ArrowUp => self.go(-row),
+            Key::ArrowDown => self.go(row),
             Key::Enter | Key::Space => self.overview = false,
             _ => return false,
         }
