@@ -1,11 +1,12 @@
-//! The three FK layouts agree on every file in the data dir, and FK from the raw Euler channels
+//! The three FK layouts agree on every file in the data dir, every SoA width this CPU runs
+//! (SSE2, AVX2+FMA, AVX-512F) matches the scalar SoA path, and FK from the raw Euler channels
 //! (rebuilt here in f64 with 3×3 matrices, independent of the reader's quaternions) agrees with
 //! FK from the stored quaternions.
 
 mod mocap_common;
 
 use glam::{DMat3, DVec3, Vec3};
-use kaiten::anim::fk::{Workload, world_positions};
+use kaiten::anim::fk::{Isa, Layout, Workload, world_positions};
 use kaiten::mocap::{Channel, Motion, asf_amc, bvh};
 use kaiten::rotation::euler::EulerConvention;
 use mocap_common::{ASF_AMC_FILES, BVH_FILES, mocap_dir};
@@ -53,6 +54,75 @@ fn three_layouts_agree_on_every_file() {
         let points = m.skeleton.point_names().len();
         let last = world_positions(&m.skeleton, m.clip.frame(n - 1));
         assert_eq!(&vq[(n - 1) * points..], &last[..], "{name}");
+    }
+}
+
+#[test]
+fn every_simd_width_matches_the_scalar_path_on_every_file() {
+    let motions = all_motions();
+    let isas = Isa::available_all();
+    eprintln!(
+        "SoA paths on this CPU: {}",
+        isas.iter().map(|i| i.name()).collect::<Vec<_>>().join(", ")
+    );
+    for (name, m) in &motions {
+        let n = m.clip.frame_count();
+        let tol = 1e-6 * m.skeleton.body_height();
+        let [.., scalar] = Workload::with_isa(&m.skeleton, &m.clip, 0, n, Isa::Scalar).positions();
+        for &isa in &isas[1..] {
+            // Starting at frame 3 as well: blocks then hold other frames together, and the
+            // last block's unused lanes are a different count.
+            for first in [0, 3] {
+                let work = Workload::with_isa(&m.skeleton, &m.clip, first, n - first, isa);
+                assert_eq!(work.isa(), isa);
+                let [.., soa] = work.positions();
+                let points = scalar.len() / n;
+                let d = max_distance(&soa, &scalar[first * points..]);
+                eprintln!(
+                    "{name}: {isa} from frame {first}: {:.3e} of body height",
+                    d / m.skeleton.body_height()
+                );
+                assert!(
+                    d <= tol,
+                    "{name}: {isa} from frame {first} is {d} off the scalar path, tol {tol}"
+                );
+            }
+        }
+    }
+}
+
+#[test]
+fn soa_runs_in_the_widest_instruction_set_the_cpu_has() {
+    let best = Isa::best();
+    assert!(best.available());
+    assert!(
+        Isa::available_all()
+            .iter()
+            .all(|i| i.lanes() <= best.lanes()),
+        "{best} is not the widest of {:?}",
+        Isa::available_all()
+    );
+    #[cfg(any(target_arch = "x86", target_arch = "x86_64"))]
+    {
+        let want = if is_x86_feature_detected!("avx512f") {
+            Isa::Avx512
+        } else if is_x86_feature_detected!("avx2") && is_x86_feature_detected!("fma") {
+            Isa::Avx2
+        } else {
+            Isa::Simd128
+        };
+        assert_eq!(best, want);
+    }
+    let dance = kaiten::mocap::procedural::dance();
+    let work = Workload::new(&dance.skeleton, &dance.clip, 0, 20);
+    assert_eq!(work.isa(), best);
+    assert_eq!(
+        Layout::Soa.bytes_per_joint(),
+        best.bytes_per_joint(),
+        "the SoA layout's bytes are the chosen path's"
+    );
+    for &isa in Isa::ALL {
+        assert_eq!(Isa::from_id(isa.id()), Some(isa));
     }
 }
 

@@ -3,20 +3,23 @@
 //! bench `benches/crowd.rs` holds its speed goal.
 //!
 //! A frame has two timed steps. *Gather* copies each character's local pose for its clip frame
-//! into the layout's buffer (for SoA it transposes 8 characters into the lanes); it stands for an
+//! into the layout's buffer (for SoA it transposes characters into the lanes, as many as the
+//! CPU's widest SIMD path has: [`Isa::best`]); it stands for an
 //! engine's animation sampling. *FK* is the chain alone, the same kernels ([`fk_mat4`],
 //! [`fk_vec_quat`], [`fk_soa`]) the FK bench times. Characters play whole clip frames (no
 //! interpolation) so the gather step stays a copy and the FK figure is not hidden under it.
 
 use super::fk::{
-    LANES, Layout, NO_PARENT, SoaTransform, Transform, Workload, fk_mat4, fk_soa, fk_vec_quat,
+    Isa, Layout, NO_PARENT, SoaBlocks, SoaChain, SoaTransform, Transform, Workload, both_widths,
+    each_width, fk_mat4, fk_vec_quat,
 };
 use crate::mocap::{Clip, Skeleton};
 use glam::{Mat4, Vec3};
 use rayon::prelude::*;
 use std::time::Instant;
 
-/// Characters per rayon task: a multiple of [`LANES`] so SoA blocks are never split, and large
+/// Characters per rayon task: a multiple of every SoA width ([`Isa::lanes`]: 1, 4, 8, 16) so SoA
+/// blocks are never split, and large
 /// enough that scheduling costs little next to the work (~2,000 joints per task).
 const CHARACTERS_PER_TASK: usize = 64;
 
@@ -31,8 +34,8 @@ enum Poses {
         world: Vec<Transform>,
     },
     Soa {
-        locals: Vec<SoaTransform>,
-        world: Vec<SoaTransform>,
+        locals: SoaBlocks,
+        world: SoaBlocks,
     },
 }
 
@@ -48,12 +51,22 @@ impl Poses {
                 world: vec![Transform::IDENTITY; characters * joints],
             },
             Layout::Soa => {
-                let blocks = characters.div_ceil(LANES);
+                let isa = Isa::best();
+                let blocks = characters.div_ceil(isa.lanes());
                 Poses::Soa {
-                    locals: vec![SoaTransform::IDENTITY; blocks * joints],
-                    world: vec![SoaTransform::IDENTITY; blocks * joints],
+                    locals: SoaBlocks::identity(isa, blocks * joints),
+                    world: SoaBlocks::identity(isa, blocks * joints),
                 }
             }
+        }
+    }
+
+    /// Elements of a pose buffer that hold [`CHARACTERS_PER_TASK`] characters of `j` joints.
+    fn task_len(&self, j: usize) -> usize {
+        match self {
+            Poses::Mat4 { .. } | Poses::VecQuat { .. } => j * CHARACTERS_PER_TASK,
+            // One SoA element holds one joint of as many characters as the path has lanes.
+            Poses::Soa { locals, .. } => j * CHARACTERS_PER_TASK / locals.isa().lanes(),
         }
     }
 
@@ -161,7 +174,7 @@ impl Crowd {
             .map(|c| self.clip_frame(c, frame))
             .collect();
         let clip = &self.clip;
-        let task = task_len(layout, j);
+        let task = self.poses.task_len(j);
         match &mut self.poses {
             Poses::Mat4 { locals, .. } => for_tasks(pool, locals, task, |first, chunk| {
                 copy_frames(chunk, &clip.mat4_locals, &frames[first..], j)
@@ -169,17 +182,10 @@ impl Crowd {
             Poses::VecQuat { locals, .. } => for_tasks(pool, locals, task, |first, chunk| {
                 copy_frames(chunk, &clip.vec_quat_locals, &frames[first..], j)
             }),
-            Poses::Soa { locals, .. } => for_tasks(pool, locals, task, |first, chunk| {
-                for (b, block) in chunk.chunks_exact_mut(j).enumerate() {
-                    for k in 0..LANES {
-                        // Lanes past the last character repeat it, like the bench workload.
-                        let c = (first + b * LANES + k).min(frames.len() - 1);
-                        let src = &clip.vec_quat_locals[frames[c] * j..][..j];
-                        for (dst, &x) in block.iter_mut().zip(src) {
-                            dst.set_lane(k, x);
-                        }
-                    }
-                }
+            Poses::Soa { locals, .. } => each_width!(locals, locals => {
+                for_tasks(pool, locals, task, |first, chunk| {
+                    gather_soa(chunk, &clip.vec_quat_locals, &frames, first, j)
+                })
             }),
         }
     }
@@ -187,7 +193,7 @@ impl Crowd {
     /// The FK step of [`Crowd::pose`] alone, on the locals of the last gather.
     pub fn fk(&mut self, pool: Option<&rayon::ThreadPool>) {
         let parents = &self.clip.parents;
-        let task = task_len(self.poses.layout(), parents.len());
+        let task = self.poses.task_len(parents.len());
         match &mut self.poses {
             Poses::Mat4 { locals, world } => {
                 run_chain(pool, parents, (locals, world), task, fk_mat4)
@@ -195,7 +201,9 @@ impl Crowd {
             Poses::VecQuat { locals, world } => {
                 run_chain(pool, parents, (locals, world), task, fk_vec_quat)
             }
-            Poses::Soa { locals, world } => run_chain(pool, parents, (locals, world), task, fk_soa),
+            Poses::Soa { locals, world } => both_widths!((&*locals, world), (l, w) => {
+                run_chain(pool, parents, (l, w), task, SoaChain::chain)
+            }),
         }
     }
 
@@ -212,16 +220,7 @@ impl Crowd {
             Poses::Soa { world, .. } => {
                 let n = self.characters();
                 out.reserve(n * self.joints());
-                for (b, block) in world.chunks_exact(self.joints()).enumerate() {
-                    // Lanes past the last character are padding.
-                    for k in 0..LANES.min(n - b * LANES) {
-                        out.extend(
-                            block
-                                .iter()
-                                .map(|w| Vec3::new(w.t[0][k], w.t[1][k], w.t[2][k])),
-                        );
-                    }
-                }
+                each_width!(world, world => soa_positions(world, n, self.joints(), out));
             }
         }
     }
@@ -251,12 +250,42 @@ fn copy_frames<T: Copy>(dst: &mut [T], clip: &[T], frames: &[usize], j: usize) {
     }
 }
 
-/// Elements of a pose buffer that hold [`CHARACTERS_PER_TASK`] characters of `j` joints.
-fn task_len(layout: Layout, j: usize) -> usize {
-    match layout {
-        Layout::Mat4 | Layout::VecQuat => j * CHARACTERS_PER_TASK,
-        // One SoA element holds one joint of LANES characters.
-        Layout::Soa => j * CHARACTERS_PER_TASK / LANES,
+/// Transposes characters `first..` (clip frames `frames[first..]`, `j` joints each) into the
+/// lanes of `blocks`; lanes past the last character repeat it, like the bench workload.
+fn gather_soa<const L: usize>(
+    blocks: &mut [SoaTransform<L>],
+    clip: &[Transform],
+    frames: &[usize],
+    first: usize,
+    j: usize,
+) {
+    for (b, block) in blocks.chunks_exact_mut(j).enumerate() {
+        for k in 0..L {
+            let c = (first + b * L + k).min(frames.len() - 1);
+            let src = &clip[frames[c] * j..][..j];
+            for (dst, &x) in block.iter_mut().zip(src) {
+                dst.set_lane(k, x);
+            }
+        }
+    }
+}
+
+/// Appends the translation of every joint of the first `n` characters in `world` (blocks of
+/// `j` joints) to `out`, character by character; lanes past the last character are padding.
+fn soa_positions<const L: usize>(
+    world: &[SoaTransform<L>],
+    n: usize,
+    j: usize,
+    out: &mut Vec<Vec3>,
+) {
+    for (b, block) in world.chunks_exact(j).enumerate() {
+        for k in 0..L.min(n - b * L) {
+            out.extend(
+                block
+                    .iter()
+                    .map(|w| Vec3::new(w.t[0][k], w.t[1][k], w.t[2][k])),
+            );
+        }
     }
 }
 

@@ -4,9 +4,13 @@
 //! * [`fk_vec_quat`]: a translation + rotation per joint (7 floats, stored as 8: see
 //!   [`Transform`]), world rotation = parent rotation · local rotation, world translation =
 //!   parent translation + parent rotation · local translation.
-//! * [`fk_soa`]: the Vec3 + Quat chain on [`LANES`] frames at once, one `[f32; LANES]` array per
-//!   component ("frames in SIMD lanes"). The arrays are plain Rust and the compiler vectorises
-//!   the lane loops; no SIMD crate is needed for that.
+//! * [`fk_soa`]: the Vec3 + Quat chain on several frames at once, one `[f32; L]` array per
+//!   component ("frames in SIMD lanes"), `L` the lanes of the widest registers the CPU has
+//!   ([`Isa`]: 16 with AVX-512F, 8 with AVX2 + FMA, else 4 in the baseline SSE2 / NEON; 1 for the
+//!   scalar reference). The chain is written once in plain Rust over the lanes and compiled
+//!   once per width with that width's `#[target_feature]`s; [`Isa::best`] picks at run time, so
+//!   the binary stays portable (no `target-cpu`). No SIMD crate is needed: the compiler
+//!   vectorises the lane loops, and `mul_add` becomes an FMA where FMA is enabled.
 //!
 //! All three take joints parents-first (a parent index array, [`NO_PARENT`] for roots), so FK is
 //! one forward loop. [`world_positions`] is the everyday entry point (viewer, `kaiten fk`).
@@ -178,31 +182,160 @@ pub fn fk_vec_quat(parents: &[u32], locals: &[Transform], world: &mut [Transform
     }
 }
 
-/// Frames per SoA block: one SIMD register of f32 per component. 4 on the default x86-64
-/// target (SSE2); 8 where AVX is enabled (e.g. `-C target-cpu=native`). Measured: on SSE2, 4
-/// lanes beat 8 and 16; with AVX, 8 lanes are about 1.6× faster than 4 (measured on the 2-core
-/// VM when the lane count was chosen).
-#[cfg(not(target_feature = "avx"))]
-pub const LANES: usize = 4;
-/// Frames per SoA block (AVX build: 8 f32 lanes per register).
-#[cfg(target_feature = "avx")]
-pub const LANES: usize = 8;
-
-/// One joint's transform on [`LANES`] frames, component by component.
-#[derive(Clone, Copy, Debug, PartialEq)]
-#[repr(C, align(32))]
-pub struct SoaTransform {
-    /// Translation x, y, z, each over the lanes.
-    pub t: [[f32; LANES]; 3],
-    /// Rotation x, y, z, w, each over the lanes.
-    pub q: [[f32; LANES]; 4],
+/// Items compiled on x86 only: the AVX2 and AVX-512 paths of the SoA chain.
+macro_rules! x86 {
+    ($($item:item)*) => { $(#[cfg(any(target_arch = "x86", target_arch = "x86_64"))] $item)* };
 }
 
-impl SoaTransform {
+/// The instruction sets the SoA chain is compiled for, one lane width each. The binary is built
+/// for the target's baseline (SSE2 on x86-64); the wider paths are compiled with
+/// `#[target_feature]` and chosen at run time ([`Isa::best`]) where the CPU has them, so one
+/// binary runs everywhere and uses the widest registers the CPU offers.
+#[derive(Clone, Copy, Debug, PartialEq, Eq, Hash)]
+pub enum Isa {
+    /// One frame at a time in plain f32 arithmetic: the reference every wider path is tested
+    /// against.
+    Scalar,
+    /// 4 lanes in the target's baseline 128-bit SIMD (SSE2 on x86-64, NEON on aarch64), no FMA.
+    Simd128,
+    /// 8 lanes in 256-bit AVX2 registers, with fused multiply-adds (FMA3).
+    #[cfg(any(target_arch = "x86", target_arch = "x86_64"))]
+    Avx2,
+    /// 16 lanes in 512-bit AVX-512F registers, with fused multiply-adds.
+    #[cfg(any(target_arch = "x86", target_arch = "x86_64"))]
+    Avx512,
+}
+
+impl Isa {
+    /// Every path compiled into this binary, narrowest first.
+    pub const ALL: &[Isa] = &[
+        Isa::Scalar,
+        Isa::Simd128,
+        #[cfg(any(target_arch = "x86", target_arch = "x86_64"))]
+        Isa::Avx2,
+        #[cfg(any(target_arch = "x86", target_arch = "x86_64"))]
+        Isa::Avx512,
+    ];
+
+    /// Frames per SoA block: the f32 lanes of one register.
+    pub fn lanes(self) -> usize {
+        match self {
+            Isa::Scalar => 1,
+            Isa::Simd128 => 4,
+            #[cfg(any(target_arch = "x86", target_arch = "x86_64"))]
+            Isa::Avx2 => 8,
+            #[cfg(any(target_arch = "x86", target_arch = "x86_64"))]
+            Isa::Avx512 => 16,
+        }
+    }
+
+    /// The instruction set as people name it: `scalar`, `SSE2` (`NEON` on aarch64),
+    /// `AVX2+FMA`, `AVX-512F`.
+    pub fn name(self) -> &'static str {
+        match self {
+            Isa::Scalar => "scalar",
+            Isa::Simd128 if cfg!(any(target_arch = "x86", target_arch = "x86_64")) => "SSE2",
+            Isa::Simd128 if cfg!(target_arch = "aarch64") => "NEON",
+            Isa::Simd128 => "128-bit baseline",
+            #[cfg(any(target_arch = "x86", target_arch = "x86_64"))]
+            Isa::Avx2 => "AVX2+FMA",
+            #[cfg(any(target_arch = "x86", target_arch = "x86_64"))]
+            Isa::Avx512 => "AVX-512F",
+        }
+    }
+
+    /// Short lower-case id (`kaiten bench fk --isa`, criterion bench names): `scalar`, `sse2`
+    /// (`neon`, `simd128` elsewhere), `avx2`, `avx512`.
+    pub fn id(self) -> &'static str {
+        match self {
+            Isa::Scalar => "scalar",
+            Isa::Simd128 if cfg!(any(target_arch = "x86", target_arch = "x86_64")) => "sse2",
+            Isa::Simd128 if cfg!(target_arch = "aarch64") => "neon",
+            Isa::Simd128 => "simd128",
+            #[cfg(any(target_arch = "x86", target_arch = "x86_64"))]
+            Isa::Avx2 => "avx2",
+            #[cfg(any(target_arch = "x86", target_arch = "x86_64"))]
+            Isa::Avx512 => "avx512",
+        }
+    }
+
+    /// The path whose [`Isa::id`] is `id`, if this binary has one.
+    pub fn from_id(id: &str) -> Option<Isa> {
+        Isa::ALL.iter().copied().find(|i| i.id() == id)
+    }
+
+    /// Whether this path uses fused multiply-adds (one rounding per a·b + c instead of two).
+    pub fn fused(self) -> bool {
+        self.lanes() > 4
+    }
+
+    /// Whether this CPU (and its OS, which must save the wide registers) can run this path.
+    /// Scalar and the baseline always can.
+    pub fn available(self) -> bool {
+        match self {
+            Isa::Scalar | Isa::Simd128 => true,
+            #[cfg(any(target_arch = "x86", target_arch = "x86_64"))]
+            Isa::Avx2 => is_x86_feature_detected!("avx2") && is_x86_feature_detected!("fma"),
+            #[cfg(any(target_arch = "x86", target_arch = "x86_64"))]
+            Isa::Avx512 => is_x86_feature_detected!("avx512f"),
+        }
+    }
+
+    /// Every path this CPU can run, narrowest first.
+    pub fn available_all() -> Vec<Isa> {
+        Isa::ALL.iter().copied().filter(|i| i.available()).collect()
+    }
+
+    /// The widest path this CPU can run: what [`Layout::Soa`] uses.
+    pub fn best() -> Isa {
+        Isa::ALL
+            .iter()
+            .rev()
+            .copied()
+            .find(|i| i.available())
+            .unwrap_or(Isa::Scalar)
+    }
+
+    /// Bytes one joint takes in this path's [`SoaTransform`]: 7 floats a lane plus the padding
+    /// to its 64-byte alignment, over the lanes (64 scalar, 32 for 4 and 8 lanes, 28 for 16).
+    pub fn bytes_per_joint(self) -> usize {
+        match self {
+            Isa::Scalar => std::mem::size_of::<SoaTransform<1>>(),
+            Isa::Simd128 => std::mem::size_of::<SoaTransform<4>>() / 4,
+            #[cfg(any(target_arch = "x86", target_arch = "x86_64"))]
+            Isa::Avx2 => std::mem::size_of::<SoaTransform<8>>() / 8,
+            #[cfg(any(target_arch = "x86", target_arch = "x86_64"))]
+            Isa::Avx512 => std::mem::size_of::<SoaTransform<16>>() / 16,
+        }
+    }
+}
+
+impl std::fmt::Display for Isa {
+    fn fmt(&self, f: &mut std::fmt::Formatter<'_>) -> std::fmt::Result {
+        f.write_str(self.name())
+    }
+}
+
+/// One joint's transform on `L` frames, component by component: each row is one register of
+/// the path whose width is `L` ([`Isa::lanes`]).
+///
+/// Aligned to 64 bytes, a cache line, so that no row of a 16-lane block straddles two lines;
+/// for 4 and 8 lanes that pads 112 and 224 bytes to 128 and 256 (32 bytes per joint, as a
+/// [`Transform`]).
+#[derive(Clone, Copy, Debug, PartialEq)]
+#[repr(C, align(64))]
+pub struct SoaTransform<const L: usize> {
+    /// Translation x, y, z, each over the lanes.
+    pub t: [[f32; L]; 3],
+    /// Rotation x, y, z, w, each over the lanes.
+    pub q: [[f32; L]; 4],
+}
+
+impl<const L: usize> SoaTransform<L> {
     /// Identity in every lane.
-    pub const IDENTITY: SoaTransform = SoaTransform {
-        t: [[0.0; LANES]; 3],
-        q: [[0.0; LANES], [0.0; LANES], [0.0; LANES], [1.0; LANES]],
+    pub const IDENTITY: SoaTransform<L> = SoaTransform {
+        t: [[0.0; L]; 3],
+        q: [[0.0; L], [0.0; L], [0.0; L], [1.0; L]],
     };
 
     /// Lane `k` as a [`Transform`].
@@ -224,6 +357,254 @@ impl SoaTransform {
     }
 }
 
+/// The SoA chain at one width: implemented by the [`SoaTransform`] of each [`Isa`], so code
+/// generic over the width (the crowd's threading, the bench) calls the right path.
+pub trait SoaChain: Copy + Send + Sync {
+    /// `world[j] = world[parent[j]] · local[j]` in every lane, on one block (one joint list);
+    /// see [`fk_soa`].
+    fn chain(parents: &[u32], locals: &[Self], world: &mut [Self]);
+}
+
+impl SoaChain for SoaTransform<1> {
+    fn chain(parents: &[u32], locals: &[Self], world: &mut [Self]) {
+        soa_chain::<1, false>(parents, locals, world);
+    }
+}
+
+impl SoaChain for SoaTransform<4> {
+    fn chain(parents: &[u32], locals: &[Self], world: &mut [Self]) {
+        soa_chain::<4, false>(parents, locals, world);
+    }
+}
+
+x86! {
+    impl SoaChain for SoaTransform<8> {
+        /// # Panics
+        ///
+        /// If the CPU lacks AVX2 or FMA (a block of this width is only made for
+        /// [`Isa::Avx2`], which [`SoaBlocks::identity`] checks is available).
+        fn chain(parents: &[u32], locals: &[Self], world: &mut [Self]) {
+            assert!(Isa::Avx2.available(), "FK: this CPU has no AVX2+FMA");
+            // SAFETY: the CPU has AVX2 and FMA, checked just above.
+            unsafe { soa_chain_avx2(parents, locals, world) }
+        }
+    }
+
+    impl SoaChain for SoaTransform<16> {
+        /// # Panics
+        ///
+        /// If the CPU lacks AVX-512F (see the 8-lane impl).
+        fn chain(parents: &[u32], locals: &[Self], world: &mut [Self]) {
+            assert!(Isa::Avx512.available(), "FK: this CPU has no AVX-512F");
+            // SAFETY: the CPU has AVX-512F, checked just above.
+            unsafe { soa_chain_avx512(parents, locals, world) }
+        }
+    }
+
+    /// The 8-lane chain compiled for AVX2 + FMA, whatever the binary's target.
+    #[target_feature(enable = "avx2,fma")]
+    fn soa_chain_avx2(parents: &[u32], locals: &[SoaTransform<8>], world: &mut [SoaTransform<8>]) {
+        soa_chain::<8, true>(parents, locals, world);
+    }
+
+    /// The 16-lane chain compiled for AVX-512F (which includes FMA).
+    #[target_feature(enable = "avx512f,fma")]
+    fn soa_chain_avx512(
+        parents: &[u32],
+        locals: &[SoaTransform<16>],
+        world: &mut [SoaTransform<16>],
+    ) {
+        soa_chain::<16, true>(parents, locals, world);
+    }
+}
+
+/// `a·b + c`, fused (one rounding, one FMA instruction) when `FUSED`. Only instantiated
+/// fused inside functions compiled with FMA, where `mul_add` is one instruction rather than a
+/// call to the C library's `fmaf`.
+#[inline(always)]
+fn madd<const FUSED: bool>(a: f32, b: f32, c: f32) -> f32 {
+    if FUSED { a.mul_add(b, c) } else { a * b + c }
+}
+
+/// `a·b − c`, fused when `FUSED` (see [`madd`]).
+#[inline(always)]
+fn msub<const FUSED: bool>(a: f32, b: f32, c: f32) -> f32 {
+    if FUSED { a.mul_add(b, -c) } else { a * b - c }
+}
+
+/// The SoA chain, once for every width: plain arithmetic over `L` lanes, which the compiler
+/// turns into one register operation per line in the function it is inlined into (compiled
+/// with that width's target features). Same arithmetic as [`Transform::mul_transform`],
+/// grouped as multiply-adds so the fused paths need 40 instructions for the 61 flops
+/// ([`FLOPS_PER_JOINT_FRAME`]); the parent's translation is added last, so its rounding is the
+/// same in every path.
+#[inline(always)]
+fn soa_chain<const L: usize, const FUSED: bool>(
+    parents: &[u32],
+    locals: &[SoaTransform<L>],
+    world: &mut [SoaTransform<L>],
+) {
+    debug_check_chain(parents, locals.len(), world.len());
+    let (ma, ms) = (madd::<FUSED>, msub::<FUSED>);
+    for (j, (&p, l)) in parents.iter().zip(locals).enumerate() {
+        if p == NO_PARENT {
+            world[j] = *l;
+            continue;
+        }
+        let pw = world[p as usize];
+        // Written in place, field by field: no whole-struct copy that would store its padding.
+        let out = &mut world[j];
+        for k in 0..L {
+            let (px, py, pz, pq) = (pw.q[0][k], pw.q[1][k], pw.q[2][k], pw.q[3][k]);
+            let (lx, ly, lz, lw) = (l.q[0][k], l.q[1][k], l.q[2][k], l.q[3][k]);
+            out.q[0][k] = ma(pq, lx, ma(px, lw, ms(py, lz, pz * ly)));
+            out.q[1][k] = ma(pq, ly, ma(py, lw, ms(pz, lx, px * lz)));
+            out.q[2][k] = ma(pq, lz, ma(pz, lw, ms(px, ly, py * lx)));
+            out.q[3][k] = ms(pq, lw, ma(px, lx, ma(py, ly, pz * lz)));
+            let (vx, vy, vz) = (l.t[0][k], l.t[1][k], l.t[2][k]);
+            // t = 2·(q × v); rotated v = v + w·t + q × t.
+            let tx = 2.0 * ms(py, vz, pz * vy);
+            let ty = 2.0 * ms(pz, vx, px * vz);
+            let tz = 2.0 * ms(px, vy, py * vx);
+            out.t[0][k] = pw.t[0][k] + ma(pq, tx, vx + ms(py, tz, pz * ty));
+            out.t[1][k] = pw.t[1][k] + ma(pq, ty, vy + ms(pz, tx, px * tz));
+            out.t[2][k] = pw.t[2][k] + ma(pq, tz, vz + ms(px, ty, py * tx));
+        }
+    }
+}
+
+/// SoA blocks (blocks × joints [`SoaTransform`]s) in the width of one [`Isa`].
+#[derive(Clone, Debug, PartialEq)]
+pub enum SoaBlocks {
+    /// [`Isa::Scalar`]: 1 lane.
+    Scalar(Vec<SoaTransform<1>>),
+    /// [`Isa::Simd128`]: 4 lanes.
+    Simd128(Vec<SoaTransform<4>>),
+    /// [`Isa::Avx2`]: 8 lanes.
+    #[cfg(any(target_arch = "x86", target_arch = "x86_64"))]
+    Avx2(Vec<SoaTransform<8>>),
+    /// [`Isa::Avx512`]: 16 lanes.
+    #[cfg(any(target_arch = "x86", target_arch = "x86_64"))]
+    Avx512(Vec<SoaTransform<16>>),
+}
+
+/// `$body` with `$v` bound to the `Vec` of [`SoaTransform`]s that `$blocks` (a [`SoaBlocks`], or
+/// a reference to one) holds, whatever its width: the body is compiled once per width.
+macro_rules! each_width {
+    ($blocks:expr, $v:ident => $body:expr) => {
+        match $blocks {
+            $crate::anim::fk::SoaBlocks::Scalar($v) => $body,
+            $crate::anim::fk::SoaBlocks::Simd128($v) => $body,
+            #[cfg(any(target_arch = "x86", target_arch = "x86_64"))]
+            $crate::anim::fk::SoaBlocks::Avx2($v) => $body,
+            #[cfg(any(target_arch = "x86", target_arch = "x86_64"))]
+            $crate::anim::fk::SoaBlocks::Avx512($v) => $body,
+        }
+    };
+}
+
+/// `$body` with `$l`, `$w` bound to the `Vec`s of two [`SoaBlocks`] of the same width.
+///
+/// Panics if the widths differ.
+macro_rules! both_widths {
+    (($locals:expr, $world:expr), ($l:ident, $w:ident) => $body:expr) => {{
+        use $crate::anim::fk::SoaBlocks as B;
+        match ($locals, $world) {
+            (B::Scalar($l), B::Scalar($w)) => $body,
+            (B::Simd128($l), B::Simd128($w)) => $body,
+            #[cfg(any(target_arch = "x86", target_arch = "x86_64"))]
+            (B::Avx2($l), B::Avx2($w)) => $body,
+            #[cfg(any(target_arch = "x86", target_arch = "x86_64"))]
+            (B::Avx512($l), B::Avx512($w)) => $body,
+            (l, w) => panic!("FK: {} locals with {} world blocks", l.isa(), w.isa()),
+        }
+    }};
+}
+pub(crate) use {both_widths, each_width};
+
+impl SoaBlocks {
+    /// `blocks` identity blocks in `isa`'s width.
+    ///
+    /// # Panics
+    ///
+    /// If this CPU cannot run `isa` ([`Isa::available`]): its blocks could not be posed.
+    pub fn identity(isa: Isa, blocks: usize) -> SoaBlocks {
+        assert!(isa.available(), "FK: this CPU cannot run the {isa} path");
+        match isa {
+            Isa::Scalar => SoaBlocks::Scalar(vec![SoaTransform::IDENTITY; blocks]),
+            Isa::Simd128 => SoaBlocks::Simd128(vec![SoaTransform::IDENTITY; blocks]),
+            #[cfg(any(target_arch = "x86", target_arch = "x86_64"))]
+            Isa::Avx2 => SoaBlocks::Avx2(vec![SoaTransform::IDENTITY; blocks]),
+            #[cfg(any(target_arch = "x86", target_arch = "x86_64"))]
+            Isa::Avx512 => SoaBlocks::Avx512(vec![SoaTransform::IDENTITY; blocks]),
+        }
+    }
+
+    /// The path these blocks are laid out for.
+    pub fn isa(&self) -> Isa {
+        match self {
+            SoaBlocks::Scalar(_) => Isa::Scalar,
+            SoaBlocks::Simd128(_) => Isa::Simd128,
+            #[cfg(any(target_arch = "x86", target_arch = "x86_64"))]
+            SoaBlocks::Avx2(_) => Isa::Avx2,
+            #[cfg(any(target_arch = "x86", target_arch = "x86_64"))]
+            SoaBlocks::Avx512(_) => Isa::Avx512,
+        }
+    }
+
+    /// Number of [`SoaTransform`]s (blocks × joints).
+    pub fn len(&self) -> usize {
+        each_width!(self, v => v.len())
+    }
+
+    /// True when there are none.
+    pub fn is_empty(&self) -> bool {
+        self.len() == 0
+    }
+
+    /// Lane `k` of element `i` as a [`Transform`].
+    pub fn lane(&self, i: usize, k: usize) -> Transform {
+        each_width!(self, v => v[i].lane(k))
+    }
+
+    /// Sets lane `k` of element `i`.
+    pub fn set_lane(&mut self, i: usize, k: usize, x: Transform) {
+        each_width!(self, v => v[i].set_lane(k, x))
+    }
+}
+
+/// SoA chain: `world[j] = world[parent[j]] · local[j]` in every lane of every block, `locals`
+/// and `world` being blocks × joints, in the width of their [`Isa`]. Parents must come first.
+///
+/// # Panics
+///
+/// If `locals` and `world` differ in width; in debug builds, if they are not whole blocks of
+/// `parents.len()` joints, or a joint's parent does not come before it ([`debug_check_chain`]).
+pub fn fk_soa(parents: &[u32], locals: &SoaBlocks, world: &mut SoaBlocks) {
+    both_widths!((locals, world), (l, w) => each_block(parents, l, w, SoaChain::chain));
+}
+
+/// Runs `chain` on each block of `parents.len()` joints of `locals` into the matching slice of
+/// `world`.
+#[inline]
+fn each_block<T>(
+    parents: &[u32],
+    locals: &[T],
+    world: &mut [T],
+    chain: impl Fn(&[u32], &[T], &mut [T]),
+) {
+    let j = parents.len();
+    debug_assert!(
+        j > 0 && locals.len().is_multiple_of(j) && locals.len() == world.len(),
+        "FK: {} locals, {} world entries for {j} joints",
+        locals.len(),
+        world.len()
+    );
+    for (l, w) in locals.chunks_exact(j).zip(world.chunks_exact_mut(j)) {
+        chain(parents, l, w);
+    }
+}
+
 /// The three layouts, in the order every table and chart shows them.
 #[derive(Clone, Copy, Debug, PartialEq, Eq)]
 pub enum Layout {
@@ -231,7 +612,8 @@ pub enum Layout {
     Mat4,
     /// A translation + rotation per joint ([`fk_vec_quat`]).
     VecQuat,
-    /// Vec3 + Quat over [`LANES`] poses at once ([`fk_soa`]).
+    /// Vec3 + Quat over several poses at once, one per SIMD lane, at the CPU's widest
+    /// [`Isa::best`] ([`fk_soa`]).
     Soa,
 }
 
@@ -257,14 +639,14 @@ impl Layout {
     }
 
     /// Bytes one joint's pose takes as stored: 64 for [`Mat4`]; 32 for [`Transform`] (glam
-    /// aligns `Quat` to 16 bytes, so the 7 floats are padded to 8); for [`SoaTransform`] its size
-    /// over [`LANES`]: 7 floats per lane plus whatever its 32-byte alignment pads on (none for 8
-    /// lanes; with 4 lanes 112 bytes round up to 128, i.e. 32 bytes per joint).
+    /// aligns `Quat` to 16 bytes, so the 7 floats are padded to 8); for SoA that of the path
+    /// [`Isa::best`] picks on this CPU ([`Isa::bytes_per_joint`]: 32 for 4 and 8 lanes, 28 for
+    /// 16).
     pub fn bytes_per_joint(self) -> usize {
         match self {
             Layout::Mat4 => std::mem::size_of::<Mat4>(),
             Layout::VecQuat => std::mem::size_of::<Transform>(),
-            Layout::Soa => std::mem::size_of::<SoaTransform>() / LANES,
+            Layout::Soa => Isa::best().bytes_per_joint(),
         }
     }
 }
@@ -273,42 +655,6 @@ impl Layout {
 /// quaternion product 16 mul + 12 add; rotating a vector as v + w·t + q×t with t = 2·q×v:
 /// 18 mul + 12 add; adding the parent translation: 3 add. Used for the arithmetic-limit figure.
 pub const FLOPS_PER_JOINT_FRAME: usize = 61;
-
-/// SoA chain on one block of [`LANES`] frames: `world[j] = world[parent[j]] · local[j]` in every
-/// lane. Same arithmetic as [`Transform::mul_transform`], written over lanes so it vectorises.
-///
-/// # Panics
-///
-/// In debug builds, if `locals` or `world` is not as long as `parents`, or a joint's parent
-/// does not come before it ([`debug_check_chain`]); release builds trust the caller (the
-/// skeleton readers guarantee both).
-pub fn fk_soa(parents: &[u32], locals: &[SoaTransform], world: &mut [SoaTransform]) {
-    debug_check_chain(parents, locals.len(), world.len());
-    for (j, (&p, l)) in parents.iter().zip(locals).enumerate() {
-        if p == NO_PARENT {
-            world[j] = *l;
-            continue;
-        }
-        let pw = world[p as usize];
-        let mut out = SoaTransform::IDENTITY;
-        for k in 0..LANES {
-            let (px, py, pz, pq) = (pw.q[0][k], pw.q[1][k], pw.q[2][k], pw.q[3][k]);
-            let (lx, ly, lz, lw) = (l.q[0][k], l.q[1][k], l.q[2][k], l.q[3][k]);
-            out.q[0][k] = pq * lx + px * lw + py * lz - pz * ly;
-            out.q[1][k] = pq * ly - px * lz + py * lw + pz * lx;
-            out.q[2][k] = pq * lz + px * ly - py * lx + pz * lw;
-            out.q[3][k] = pq * lw - px * lx - py * ly - pz * lz;
-            let (vx, vy, vz) = (l.t[0][k], l.t[1][k], l.t[2][k]);
-            let tx = 2.0 * (py * vz - pz * vy);
-            let ty = 2.0 * (pz * vx - px * vz);
-            let tz = 2.0 * (px * vy - py * vx);
-            out.t[0][k] = pw.t[0][k] + vx + pq * tx + (py * tz - pz * ty);
-            out.t[1][k] = pw.t[1][k] + vy + pq * ty + (pz * tx - px * tz);
-            out.t[2][k] = pw.t[2][k] + vz + pq * tz + (px * ty - py * tx);
-        }
-        world[j] = out;
-    }
-}
 
 /// The same frames of one clip prepared in all three layouts, so each FK run measures the chain
 /// alone. Frames are taken from the clip in order, wrapping if it is shorter than asked.
@@ -321,18 +667,30 @@ pub struct Workload {
     pub mat4_locals: Vec<Mat4>,
     /// frames × joints local transforms.
     pub vec_quat_locals: Vec<Transform>,
-    /// blocks × joints SoA locals; the last block repeats the last frame in unused lanes.
-    pub soa_locals: Vec<SoaTransform>,
+    /// blocks × joints SoA locals in the width of the workload's [`Isa`]; the last block repeats
+    /// the last frame in unused lanes.
+    pub soa_locals: SoaBlocks,
     end_sites: Vec<(usize, Vec3)>,
 }
 
 impl Workload {
-    /// `frames` frames of `clip` starting at `first` (wrapping), in all three layouts.
-    pub fn new(
+    /// `frames` frames of `clip` starting at `first` (wrapping), in all three layouts, SoA in
+    /// the widest path this CPU runs ([`Isa::best`]).
+    pub fn new(skeleton: &Skeleton, clip: &Clip, first: usize, frames: usize) -> Workload {
+        Workload::with_isa(skeleton, clip, first, frames, Isa::best())
+    }
+
+    /// As [`Workload::new`], with SoA laid out for `isa` (to test or time a narrower path).
+    ///
+    /// # Panics
+    ///
+    /// If this CPU cannot run `isa` ([`Isa::available`]).
+    pub fn with_isa(
         skeleton: &Skeleton,
-        clip: &crate::mocap::Clip,
+        clip: &Clip,
         first: usize,
         frames: usize,
+        isa: Isa,
     ) -> Workload {
         let joints = skeleton.joint_count();
         let n = clip.frame_count();
@@ -350,13 +708,14 @@ impl Workload {
             .iter()
             .map(|t| Mat4::from_rotation_translation(t.rotation, t.translation.into()))
             .collect();
-        let blocks = frames.div_ceil(LANES);
-        let mut soa_locals = vec![SoaTransform::IDENTITY; blocks * joints];
+        let lanes = isa.lanes();
+        let blocks = frames.div_ceil(lanes);
+        let mut soa_locals = SoaBlocks::identity(isa, blocks * joints);
         for b in 0..blocks {
-            for k in 0..LANES {
-                let f = (b * LANES + k).min(frames.saturating_sub(1));
+            for k in 0..lanes {
+                let f = (b * lanes + k).min(frames.saturating_sub(1));
                 for j in 0..joints {
-                    soa_locals[b * joints + j].set_lane(k, vec_quat_locals[f * joints + j]);
+                    soa_locals.set_lane(b * joints + j, k, vec_quat_locals[f * joints + j]);
                 }
             }
         }
@@ -379,36 +738,32 @@ impl Workload {
         self.parents.len()
     }
 
-    /// Runs `chain` on each frame (or SoA block) of `locals` into the matching slice of `world`.
-    #[inline]
-    fn each_frame<T>(&self, locals: &[T], world: &mut [T], chain: impl Fn(&[u32], &[T], &mut [T])) {
-        let j = self.joints();
-        for (l, w) in locals.chunks_exact(j).zip(world.chunks_exact_mut(j)) {
-            chain(&self.parents, l, w);
-        }
+    /// The path the SoA locals are laid out for.
+    pub fn isa(&self) -> Isa {
+        self.soa_locals.isa()
     }
 
     /// Runs the Mat4 chain on every frame into `world` (frames × joints).
     pub fn run_mat4(&self, world: &mut [Mat4]) {
-        self.each_frame(&self.mat4_locals, world, fk_mat4);
+        each_block(&self.parents, &self.mat4_locals, world, fk_mat4);
     }
 
     /// Runs the Vec3 + Quat chain on every frame into `world` (frames × joints).
     pub fn run_vec_quat(&self, world: &mut [Transform]) {
-        self.each_frame(&self.vec_quat_locals, world, fk_vec_quat);
+        each_block(&self.parents, &self.vec_quat_locals, world, fk_vec_quat);
     }
 
-    /// Runs the SoA chain on every block into `world` (blocks × joints).
-    pub fn run_soa(&self, world: &mut [SoaTransform]) {
-        self.each_frame(&self.soa_locals, world, fk_soa);
+    /// Runs the SoA chain on every block into `world` (blocks × joints, of the same width).
+    pub fn run_soa(&self, world: &mut SoaBlocks) {
+        fk_soa(&self.parents, &self.soa_locals, world);
     }
 
     /// Output buffers sized for the three runs.
-    pub fn buffers(&self) -> (Vec<Mat4>, Vec<Transform>, Vec<SoaTransform>) {
+    pub fn buffers(&self) -> (Vec<Mat4>, Vec<Transform>, SoaBlocks) {
         (
             vec![Mat4::IDENTITY; self.mat4_locals.len()],
             vec![Transform::IDENTITY; self.vec_quat_locals.len()],
-            vec![SoaTransform::IDENTITY; self.soa_locals.len()],
+            SoaBlocks::identity(self.isa(), self.soa_locals.len()),
         )
     }
 
@@ -420,6 +775,7 @@ impl Workload {
         self.run_vec_quat(&mut v);
         self.run_soa(&mut s);
         let j = self.joints();
+        let lanes = self.isa().lanes();
         // `point(i, p)`: where point p of joint i's frame lands in the world.
         let per_frame = |point: &dyn Fn(usize, Vec3) -> Vec3| -> Vec<Vec3> {
             (0..j)
@@ -432,7 +788,7 @@ impl Workload {
             out[0].extend(per_frame(&|i, p| m[f * j + i].transform_point3(p)));
             out[1].extend(per_frame(&|i, p| v[f * j + i].transform_point(p)));
             out[2].extend(per_frame(&|i, p| {
-                s[(f / LANES) * j + i].lane(f % LANES).transform_point(p)
+                s.lane((f / lanes) * j + i, f % lanes).transform_point(p)
             }));
         }
         out
