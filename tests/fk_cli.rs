@@ -205,6 +205,42 @@ fn bench_fk_prints_the_table() {
 }
 
 #[test]
+fn bench_fk_names_the_instruction_set_and_takes_every_one_this_cpu_runs() {
+    use kaiten::anim::fk::Isa;
+    let o = kaiten(&["bench", "fk", "--samples", "3", "--json"]);
+    assert!(o.status.success(), "{}", stderr(&o));
+    let doc: serde_json::Value =
+        serde_json::from_str(&stdout(&o)).unwrap_or_else(|e| panic!("{e}"));
+    assert_eq!(doc["soa_isa"], Isa::best().name());
+    assert_eq!(doc["layouts"][2]["layout"], "SoA");
+    assert_eq!(doc["layouts"][2]["isa"], Isa::best().name());
+    let ids: Vec<&str> = Isa::available_all().into_iter().map(Isa::id).collect();
+    assert_eq!(doc["isas_available"], serde_json::json!(ids));
+    for isa in Isa::available_all() {
+        let o = kaiten(&["bench", "fk", "--samples", "3", "--isa", isa.id(), "--json"]);
+        assert!(o.status.success(), "{}", stderr(&o));
+        let doc: serde_json::Value =
+            serde_json::from_str(&stdout(&o)).unwrap_or_else(|e| panic!("{e}"));
+        assert_eq!(doc["soa_isa"], isa.name());
+        assert_eq!(doc["layouts"][2]["lanes"], isa.lanes());
+        let share = &doc["layouts"][2]["share_of_peak"];
+        // A share of the peak where the clock is known (Linux).
+        assert!(
+            share.is_null() || share.as_f64().is_some_and(|s| s > 0.0 && s.is_finite()),
+            "{share}"
+        );
+    }
+    let o = kaiten(&["bench", "fk", "--isa", "mmx"]);
+    assert!(!o.status.success());
+    assert!(stderr(&o).contains("--isa mmx"), "{}", stderr(&o));
+    if let Some(missing) = Isa::ALL.iter().find(|i| !i.available()) {
+        let o = kaiten(&["bench", "fk", "--isa", missing.id()]);
+        assert!(!o.status.success());
+        assert!(stderr(&o).contains("this CPU cannot run"), "{}", stderr(&o));
+    }
+}
+
+#[test]
 fn negative_numbers_get_the_options_range_message() {
     let cases: [(&[&str], &str); 3] = [
         (
