@@ -5,7 +5,9 @@
 //! * Run (R) times the three layouts on a background thread with
 //!   [`crate::anim::fk_bench::bench_layouts`], the routine behind `kaiten bench fk`, on the same
 //!   workload (the clip's first 20 frames, 1001 samples): median and quartiles per layout as a
-//!   bar chart with error bars and a table, with the bytes one pose takes in each layout.
+//!   bar chart with error bars and a table, with the bytes one pose takes in each layout, and
+//!   a line naming the instruction set SoA ran in (the widest the CPU has, [`fk::Isa::best`])
+//!   with its GFLOP/s as a share of one core's peak.
 //! * The 3D view draws the current pose from all three layouts overlaid, one colour each, as
 //!   dashes that take turns along every bone (drawing whole skeletons on top of each other would
 //!   z-fight, since their depths differ in the last bits): because the layouts agree, each bone
@@ -80,6 +82,10 @@ crate::text::table! {
         report_info: "{clip}: {joints} joints × {frames} frames; median of {samples} samples × {runs} passes",
             "{clip}: 関節 {joints} 個 × {frames} フレーム、{samples} サンプル × {runs} 回の中央値";
         report_machine: "CPU: {cpu} · build: {profile}", "CPU: {cpu} · ビルド: {profile}";
+        report_isa: "SoA in {isa}, {lanes} lanes (the widest this CPU runs, chosen at run time): {gflops} GFLOP/s, {share} of one core's peak ({peak} GFLOP/s at {mhz} MHz)",
+            "SoA の命令セット: {isa}、{lanes} レーン (この CPU で最も広いものを実行時に選択): {gflops} GFLOP/s、1 コアのピーク性能 ({mhz} MHz で {peak} GFLOP/s) の {share}";
+        report_isa_no_clock: "SoA in {isa}, {lanes} lanes (the widest this CPU runs, chosen at run time): {gflops} GFLOP/s (the clock is unknown here: no share of the peak)",
+            "SoA の命令セット: {isa}、{lanes} レーン (この CPU で最も広いものを実行時に選択): {gflops} GFLOP/s (クロックが不明なため、ピーク性能に対する割合はなし)";
         col_layout: "layout", "データ配置";
         col_floats: "floats/joint", "float/関節";
         col_bytes: "bytes/pose", "バイト/姿勢";
@@ -105,6 +111,8 @@ crate::text::table! {
         crowd_draw_prep: "crowd draw prep", "群衆 描画準備";
         crowd_fk_per_joint: "crowd FK per joint", "群衆 FK (関節あたり)";
         threads: "threads", "スレッド数";
+        soa_isa: "SoA instruction set", "SoA の命令セット";
+        soa_share_of_peak: "SoA share of one core's peak", "SoA: 1 コアのピーク性能に対する割合";
     }
 }
 
@@ -466,6 +474,7 @@ impl FkSpeed {
             TEXT.report_machine
                 .fill(&[("cpu", &report.cpu), ("profile", &report.profile)]),
         );
+        ui.label(soa_isa_line(report));
         // Wider than its column at a large UI scale: it scrolls sideways on its own.
         egui::ScrollArea::horizontal()
             .id_salt("fk-speed table sideways")
@@ -587,6 +596,29 @@ fn grid(n: usize, spacing: f32) -> impl Fn(usize) -> Vec3 {
         let x = (c % cols) as f32 - (cols - 1) as f32 * 0.5;
         let z = (c / cols) as f32 - (rows - 1) as f32 * 0.5;
         Vec3::new(x * spacing, 0.0, z * spacing)
+    }
+}
+
+/// The line under the table naming the SoA path's instruction set and its share of the peak.
+fn soa_isa_line(report: &FkBenchReport) -> String {
+    let Some(soa) = report.layouts.last() else {
+        return String::new();
+    };
+    let gflops = format!("{:.1}", soa.gflops);
+    let (isa, lanes) = (report.soa_isa, soa.lanes);
+    match (soa.share_of_peak, report.soa_peak_gflops, report.clock_mhz) {
+        (Some(share), Some(peak), Some(mhz)) => TEXT.report_isa.fill(&[
+            ("isa", &isa),
+            ("lanes", &lanes),
+            ("gflops", &gflops),
+            ("share", &format!("{:.0} %", share * 100.0)),
+            ("peak", &format!("{peak:.1}")),
+            ("mhz", &format!("{mhz:.0}")),
+        ]),
+        _ => {
+            TEXT.report_isa_no_clock
+                .fill(&[("isa", &isa), ("lanes", &lanes), ("gflops", &gflops)])
+        }
     }
 }
 
@@ -776,6 +808,15 @@ impl Demo for FkSpeed {
             ),
         ];
         if let Some(report) = self.report() {
+            rest.push(Readout::text("soa-isa", TEXT.soa_isa.get(), report.soa_isa));
+            if let Some(share) = report.layouts.last().and_then(|l| l.share_of_peak) {
+                rest.push(Readout::timing(
+                    "soa-share-of-peak",
+                    TEXT.soa_share_of_peak.get(),
+                    share * 100.0,
+                    "%",
+                ));
+            }
             for (i, l) in report.layouts.iter().enumerate() {
                 let r = Readout::timing(
                     format!("{}-us", slug(l.layout)),
