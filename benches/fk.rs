@@ -1,11 +1,13 @@
 //! FK layouts (µs per 20 frames) and reader throughput, criterion.
 //!
 //! Workloads: the built-in 31-joint skeleton's dance and, where the data dir exists, the CMU
-//! jumps file; both as 20-frame FK passes in each layout (the talk's table), plus BVH and
-//! ASF/AMC parse throughput in bytes per second. Run: `cargo bench --bench fk`.
+//! jumps file; both as 20-frame FK passes in each layout (the talk's table), SoA once per width
+//! (`soa_scalar`, `soa_sse2` (128-bit), `soa_avx2` (256-bit), `soa_avx512` (512-bit); a width
+//! this CPU lacks is skipped with a note on stderr), plus BVH and ASF/AMC parse throughput in
+//! bytes per second. Run: `cargo bench --bench fk`.
 
 use criterion::{Criterion, Throughput, criterion_group, criterion_main};
-use kaiten::anim::fk::Workload;
+use kaiten::anim::fk::{Isa, Workload};
 use kaiten::mocap::{Motion, asf_amc, bvh, procedural};
 use std::hint::black_box;
 use std::path::{Path, PathBuf};
@@ -27,14 +29,27 @@ fn fk_layouts(c: &mut Criterion) {
     }
     for (name, m) in &motions {
         let work = Workload::new(&m.skeleton, &m.clip, 0, 20);
-        let (mut mat, mut vq, mut soa) = work.buffers();
+        let (mut mat, mut vq, _) = work.buffers();
         let mut g = c.benchmark_group(format!("fk_20_frames/{name}"));
         g.throughput(Throughput::Elements((work.joints() * work.frames) as u64));
         g.bench_function("mat4", |b| b.iter(|| work.run_mat4(black_box(&mut mat))));
         g.bench_function("vec3_quat", |b| {
             b.iter(|| work.run_vec_quat(black_box(&mut vq)))
         });
-        g.bench_function("soa", |b| b.iter(|| work.run_soa(black_box(&mut soa))));
+        for &isa in Isa::ALL {
+            if !isa.available() {
+                eprintln!(
+                    "skipping fk_20_frames/{name}/soa_{}: this CPU has no {isa}",
+                    isa.id()
+                );
+                continue;
+            }
+            let work = Workload::with_isa(&m.skeleton, &m.clip, 0, 20, isa);
+            let (_, _, mut soa) = work.buffers();
+            g.bench_function(format!("soa_{}", isa.id()), |b| {
+                b.iter(|| work.run_soa(black_box(&mut soa)))
+            });
+        }
         g.finish();
     }
 }
