@@ -104,7 +104,7 @@ fn soa_runs_in_the_widest_instruction_set_the_cpu_has() {
     );
     #[cfg(any(target_arch = "x86", target_arch = "x86_64"))]
     {
-        let want = if is_x86_feature_detected!("avx512f") {
+        let want = if is_x86_feature_detected!("avx512f") && is_x86_feature_detected!("fma") {
             Isa::Avx512
         } else if is_x86_feature_detected!("avx2") && is_x86_feature_detected!("fma") {
             Isa::Avx2

@@ -4,10 +4,11 @@
 //!
 //! A frame has two timed steps. *Gather* copies each character's local pose for its clip frame
 //! into the layout's buffer (for SoA it transposes characters into the lanes, as many as the
-//! CPU's widest SIMD path has: [`Isa::best`]); it stands for an
-//! engine's animation sampling. *FK* is the chain alone, the same kernels ([`fk_mat4`],
-//! [`fk_vec_quat`], [`fk_soa`]) the FK bench times. Characters play whole clip frames (no
-//! interpolation) so the gather step stays a copy and the FK figure is not hidden under it.
+//! CPU's widest SIMD path has: [`Isa::best`]); it stands for an engine's animation sampling.
+//! *FK* is the chain alone, the same kernels ([`fk_mat4`], [`fk_vec_quat`], the SoA chain of
+//! [`fk_soa`](super::fk::fk_soa) at the same width) the FK bench times. Characters play whole
+//! clip frames (no interpolation) so the gather step stays a copy and the FK figure is not
+//! hidden under it.
 
 use super::fk::{
     Isa, Layout, NO_PARENT, SoaBlocks, SoaChain, SoaTransform, Transform, Workload, both_widths,
@@ -18,9 +19,9 @@ use glam::{Mat4, Vec3};
 use rayon::prelude::*;
 use std::time::Instant;
 
-/// Characters per rayon task: a multiple of every SoA width ([`Isa::lanes`]: 1, 4, 8, 16) so SoA
-/// blocks are never split, and large
-/// enough that scheduling costs little next to the work (~2,000 joints per task).
+/// Characters per rayon task: a multiple of every SoA width ([`Isa::lanes`]: 1, 4, 8, 16) so
+/// SoA blocks are never split, and large enough that scheduling costs little next to the work
+/// (~2,000 joints per task).
 const CHARACTERS_PER_TASK: usize = 64;
 
 /// The crowd's local and world poses in the layout it was last posed with.

@@ -201,7 +201,8 @@ pub enum Isa {
     /// 8 lanes in 256-bit AVX2 registers, with fused multiply-adds (FMA3).
     #[cfg(any(target_arch = "x86", target_arch = "x86_64"))]
     Avx2,
-    /// 16 lanes in 512-bit AVX-512F registers, with fused multiply-adds.
+    /// 16 lanes in 512-bit AVX-512F registers, with fused multiply-adds (every AVX-512F CPU
+    /// has FMA3; [`Isa::available`] checks both).
     #[cfg(any(target_arch = "x86", target_arch = "x86_64"))]
     Avx512,
 }
@@ -264,11 +265,6 @@ impl Isa {
         Isa::ALL.iter().copied().find(|i| i.id() == id)
     }
 
-    /// Whether this path uses fused multiply-adds (one rounding per a·b + c instead of two).
-    pub fn fused(self) -> bool {
-        self.lanes() > 4
-    }
-
     /// Whether this CPU (and its OS, which must save the wide registers) can run this path.
     /// Scalar and the baseline always can.
     pub fn available(self) -> bool {
@@ -277,7 +273,7 @@ impl Isa {
             #[cfg(any(target_arch = "x86", target_arch = "x86_64"))]
             Isa::Avx2 => is_x86_feature_detected!("avx2") && is_x86_feature_detected!("fma"),
             #[cfg(any(target_arch = "x86", target_arch = "x86_64"))]
-            Isa::Avx512 => is_x86_feature_detected!("avx512f"),
+            Isa::Avx512 => is_x86_feature_detected!("avx512f") && is_x86_feature_detected!("fma"),
         }
     }
 
