@@ -19,12 +19,14 @@ use crate::mesh;
 mod keys;
 mod layout;
 mod open;
+mod paint;
 pub mod presenter;
 mod text;
 mod view;
 
 pub use keys::{DIGITS, KEYS, OVERVIEW_COLUMNS, SHELL_KEYS, is_shell_key};
 pub use open::{Intended, OpenError};
+pub use paint::UiRenderer;
 pub use text::TEXT;
 
 use crate::render::{DrawData, Gpu, Label, Msaa, OrbitCamera, Renderers};
@@ -94,7 +96,7 @@ impl Stats {
 /// The whole viewer: demos, camera, renderers and egui.
 pub struct Viewer {
     ctx: egui::Context,
-    egui_renderer: egui_wgpu::Renderer,
+    egui_renderer: UiRenderer,
     renderers: Renderers,
     demos: Vec<Box<dyn Demo>>,
     /// One camera per demo.
@@ -166,60 +168,6 @@ pub struct Viewer {
     next_thumbnail: usize,
 }
 
-/// Records egui's frame `full` into `target` (cleared to black) with `renderer`, after what
-/// `encoder` holds already: the textures egui made this frame, its buffers, its pass, then the
-/// textures it freed. Returns the command buffers to submit, in order (the audience window's
-/// frame and the presenter's both draw so).
-pub(crate) fn paint_egui(
-    renderer: &mut egui_wgpu::Renderer,
-    gpu: &Gpu,
-    ctx: &egui::Context,
-    full: &mut egui::FullOutput,
-    mut encoder: wgpu::CommandEncoder,
-    target: &wgpu::TextureView,
-    size_px: [u32; 2],
-) -> Vec<wgpu::CommandBuffer> {
-    let ppp = full.pixels_per_point;
-    let primitives = ctx.tessellate(std::mem::take(&mut full.shapes), ppp);
-    for (id, deltas) in full.textures_delta.set.drain() {
-        for delta in deltas {
-            renderer.update_texture(&gpu.device, &gpu.queue, id, &delta);
-        }
-    }
-    let screen = egui_wgpu::ScreenDescriptor {
-        size_in_pixels: size_px,
-        pixels_per_point: ppp,
-    };
-    let mut buffers =
-        renderer.update_buffers(&gpu.device, &gpu.queue, &mut encoder, &primitives, &screen);
-    {
-        let mut pass = encoder
-            .begin_render_pass(&wgpu::RenderPassDescriptor {
-                label: Some("egui"),
-                color_attachments: &[Some(wgpu::RenderPassColorAttachment {
-                    view: target,
-                    resolve_target: None,
-                    ops: wgpu::Operations {
-                        load: wgpu::LoadOp::Clear(wgpu::Color::BLACK),
-                        store: wgpu::StoreOp::Store,
-                    },
-                    depth_slice: None,
-                })],
-                depth_stencil_attachment: None,
-                timestamp_writes: None,
-                occlusion_query_set: None,
-                multiview_mask: None,
-            })
-            .forget_lifetime();
-        renderer.render(&mut pass, &primitives, &screen);
-    }
-    for id in full.textures_delta.free.drain() {
-        renderer.free_texture(&id);
-    }
-    buffers.push(encoder.finish());
-    buffers
-}
-
 /// Size in pixels of an overview thumbnail.
 const THUMBNAIL_PX: [u32; 2] = [320, 180];
 
@@ -278,11 +226,7 @@ impl Viewer {
         let ctx = egui::Context::default();
         ctx.set_visuals(egui::Visuals::dark());
         crate::ui::fonts::install(&ctx);
-        let egui_renderer = egui_wgpu::Renderer::new(
-            &gpu.device,
-            target_format,
-            egui_wgpu::RendererOptions::default(),
-        );
+        let egui_renderer = UiRenderer::new(&gpu.device, target_format);
         let renderers = Renderers::new(gpu, &mesh::MeshData::bunny(), msaa);
         let adapter = format!("{} · MSAA {}×", gpu.label(), renderers.sample_count());
         Self {
@@ -565,18 +509,10 @@ impl Viewer {
             if recreated {
                 self.scene_generation += 1;
                 match self.scene_texture {
-                    Some(id) => self.egui_renderer.update_egui_texture_from_wgpu_texture(
-                        &gpu.device,
-                        view,
-                        wgpu::FilterMode::Linear,
-                        id,
-                    ),
+                    Some(id) => self.egui_renderer.replace_view(&gpu.device, id, view),
                     None => {
-                        self.scene_texture = Some(self.egui_renderer.register_native_texture(
-                            &gpu.device,
-                            view,
-                            wgpu::FilterMode::Linear,
-                        ));
+                        self.scene_texture =
+                            Some(self.egui_renderer.register_view(&gpu.device, view));
                     }
                 }
             }
@@ -599,18 +535,12 @@ impl Viewer {
             pass_ms = Some([waited.as_secs_f64() * 1e3, 0.0]);
         }
 
-        let buffers = paint_egui(
-            &mut self.egui_renderer,
-            gpu,
-            &ctx,
-            &mut full,
-            encoder,
-            target,
-            size_px,
-        );
+        let buffer = self
+            .egui_renderer
+            .paint(gpu, &ctx, &mut full, encoder, target, size_px);
         let cpu_secs = (start.elapsed() - waited).as_secs_f64();
         let egui_wait = Instant::now();
-        gpu.queue.submit(buffers);
+        gpu.queue.submit([buffer]);
         if let Some([_, egui_ms]) = &mut pass_ms {
             let _ = gpu.device.poll(wgpu::PollType::wait_indefinitely());
             *egui_ms = egui_wait.elapsed().as_secs_f64() * 1e3;
@@ -637,15 +567,9 @@ impl Viewer {
     /// them.
     pub fn lay_out_only(&mut self, gpu: &Gpu, input: FrameInput) {
         let mut full = self.lay_out(input);
-        for (id, deltas) in full.textures_delta.set.drain() {
-            for delta in deltas {
-                self.egui_renderer
-                    .update_texture(&gpu.device, &gpu.queue, id, &delta);
-            }
-        }
-        for id in full.textures_delta.free.drain() {
-            self.egui_renderer.free_texture(&id);
-        }
+        self.egui_renderer
+            .set_textures(gpu, &mut full.textures_delta);
+        self.egui_renderer.free_textures(&mut full.textures_delta);
         // Nothing is presented: what the keys asked of the host (F11, S) is dropped.
         self.keys_out = FrameOutput::default();
     }
@@ -723,11 +647,7 @@ impl Viewer {
             Some(thumbnail) => thumbnail,
             None => {
                 let target = self.renderers.new_target(gpu, THUMBNAIL_PX);
-                let id = self.egui_renderer.register_native_texture(
-                    &gpu.device,
-                    target.view(),
-                    wgpu::FilterMode::Linear,
-                );
+                let id = self.egui_renderer.register_view(&gpu.device, target.view());
                 (target, id)
             }
         };

@@ -7,7 +7,7 @@
 //! It has an egui context and renderer of its own and reads the [`Viewer`]; the audience
 //! window's frame runs first, so the 3D view it shows is the one the audience sees.
 
-use super::{FrameInput, Viewer};
+use super::{FrameInput, UiRenderer, Viewer};
 use crate::demos::{REGISTRY, demo_number};
 use crate::render::Gpu;
 use crate::ui::palette::{HANDLE_GREEN, egui_color};
@@ -80,7 +80,7 @@ pub fn planned_secs() -> f64 {
 /// egui texture.
 pub struct Presenter {
     ctx: egui::Context,
-    renderer: egui_wgpu::Renderer,
+    renderer: UiRenderer,
     /// The audience view's texture in this renderer, and the viewer's scene generation it was
     /// registered at (a resize makes a new one).
     scene: Option<(egui::TextureId, u64)>,
@@ -92,8 +92,7 @@ impl Presenter {
         let ctx = egui::Context::default();
         ctx.set_visuals(egui::Visuals::dark());
         crate::ui::fonts::install(&ctx);
-        let renderer =
-            egui_wgpu::Renderer::new(&gpu.device, format, egui_wgpu::RendererOptions::default());
+        let renderer = UiRenderer::new(&gpu.device, format);
         Self {
             ctx,
             renderer,
@@ -128,16 +127,10 @@ impl Presenter {
             .create_command_encoder(&wgpu::CommandEncoderDescriptor {
                 label: Some("presenter"),
             });
-        let buffers = super::paint_egui(
-            &mut self.renderer,
-            gpu,
-            &self.ctx,
-            &mut full,
-            encoder,
-            target,
-            input.size_px,
-        );
-        gpu.queue.submit(buffers);
+        let buffer = self
+            .renderer
+            .paint(gpu, &self.ctx, &mut full, encoder, target, input.size_px);
+        gpu.queue.submit([buffer]);
         full.platform_output
     }
 
@@ -149,20 +142,11 @@ impl Presenter {
         match self.scene {
             Some((_, g)) if g == generation => {}
             Some((id, _)) => {
-                self.renderer.update_egui_texture_from_wgpu_texture(
-                    &gpu.device,
-                    view,
-                    wgpu::FilterMode::Linear,
-                    id,
-                );
+                self.renderer.replace_view(&gpu.device, id, view);
                 self.scene = Some((id, generation));
             }
             None => {
-                let id = self.renderer.register_native_texture(
-                    &gpu.device,
-                    view,
-                    wgpu::FilterMode::Linear,
-                );
+                let id = self.renderer.register_view(&gpu.device, view);
                 self.scene = Some((id, generation));
             }
         }
