@@ -10,8 +10,12 @@ use std::sync::Arc;
 pub enum MeshKind {
     /// The subject: the bunny, or the OBJ given with `--mesh` (normalised to a unit sphere).
     Subject,
-    /// A unit sphere (joints, handles).
+    /// A unit sphere (handles, the translucent spheres paths lie on).
     Sphere,
+    /// A unit sphere with a quarter of [`MeshKind::Sphere`]'s triangles, for skeleton joints:
+    /// they are a few pixels wide, and a software rasteriser shades vertices on one thread, so
+    /// the joints of four skeletons at full detail were most of a 3D pass (docs/frame-time.md).
+    Joint,
     /// A unit octahedral bone along +Y.
     Bone,
     /// A unit torus around +Y (gimbal rings).
@@ -22,9 +26,10 @@ pub enum MeshKind {
 
 impl MeshKind {
     /// Every kind, in the renderer's storage order.
-    pub const ALL: [MeshKind; 5] = [
+    pub const ALL: [MeshKind; 6] = [
         MeshKind::Subject,
         MeshKind::Sphere,
+        MeshKind::Joint,
         MeshKind::Bone,
         MeshKind::Ring,
         MeshKind::Cube,
@@ -168,7 +173,7 @@ impl DrawData {
         for (i, (&pos, parent)) in positions.iter().zip(parents).enumerate() {
             let joint_color = if selected == Some(i) { SELECTED } else { color };
             self.mesh(
-                MeshKind::Sphere,
+                MeshKind::Joint,
                 Mat4::from_scale_rotation_translation(
                     Vec3::splat(joint_radius),
                     Quat::IDENTITY,

@@ -134,6 +134,7 @@ impl MeshRenderer {
             .map(|kind| match kind {
                 MeshKind::Subject => GpuMesh::new(device, subject),
                 MeshKind::Sphere => GpuMesh::new(device, &shapes::sphere(24, 16)),
+                MeshKind::Joint => GpuMesh::new(device, &shapes::sphere(12, 8)),
                 MeshKind::Bone => GpuMesh::new(device, &shapes::bone()),
                 MeshKind::Ring => GpuMesh::new(device, &shapes::torus(64, 10, 0.035)),
                 MeshKind::Cube => GpuMesh::new(device, &shapes::cube()),
