@@ -71,7 +71,7 @@ pub struct LineBatch {
     /// Index pairs into `points`, one pair per line. Shared, because it changes far less often
     /// than the points: the renderer uploads it again only when it is another `Arc`.
     pub pairs: Arc<[u32]>,
-    /// Linear RGBA of every line.
+    /// Linear RGBA of every line, drawn opaque (give alpha 1).
     pub color: [f32; 4],
 }
 

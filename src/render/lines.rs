@@ -39,6 +39,7 @@ impl LineRenderer {
             topology: wgpu::PrimitiveTopology::TriangleList,
             cull_mode: None,
             depth_write: true,
+            blend: true,
         };
         let pipeline = scene_pipeline(device, layout, samples, spec);
         Self {
@@ -108,6 +109,8 @@ impl LineBatchRenderer {
             topology: wgpu::PrimitiveTopology::LineList,
             cull_mode: None,
             depth_write: true,
+            // One opaque colour for the whole batch.
+            blend: false,
         };
         Self {
             pipeline: scene_pipeline(device, layout, samples, spec),

@@ -126,6 +126,7 @@ impl MeshRenderer {
                 // Ghosts cull back faces so a see-through pose shows one layer, not its inside.
                 cull_mode: transparent.then_some(wgpu::Face::Back),
                 depth_write: !transparent,
+                blend: transparent,
             };
             scene_pipeline(device, layout, samples, spec)
         };

@@ -422,8 +422,8 @@ impl DynamicBuffer {
 }
 
 /// What differs between the scene pipelines. The rest is shared: entry points `vs_main` and
-/// `fs_main`, straight alpha blending into [`SCENE_FORMAT`], depth test `LessEqual` against
-/// [`DEPTH_FORMAT`], the view's MSAA count.
+/// `fs_main`, drawing into [`SCENE_FORMAT`], depth test `LessEqual` against [`DEPTH_FORMAT`],
+/// the view's MSAA count.
 struct PipelineSpec<'a> {
     label: &'static str,
     module: &'a wgpu::ShaderModule,
@@ -433,6 +433,9 @@ struct PipelineSpec<'a> {
     cull_mode: Option<wgpu::Face>,
     /// Ghosts test depth but do not write it.
     depth_write: bool,
+    /// Straight alpha blending, for what may be see-through (ghosts, lines); opaque pipelines
+    /// write without it, which a software rasteriser does for less (no read of the target).
+    blend: bool,
 }
 
 /// Builds one scene pipeline.
@@ -473,7 +476,7 @@ fn scene_pipeline(
             compilation_options: Default::default(),
             targets: &[Some(wgpu::ColorTargetState {
                 format: SCENE_FORMAT,
-                blend: Some(wgpu::BlendState::ALPHA_BLENDING),
+                blend: spec.blend.then_some(wgpu::BlendState::ALPHA_BLENDING),
                 write_mask: wgpu::ColorWrites::ALL,
             })],
         }),
