@@ -98,7 +98,7 @@ pub struct Viewer {
     ctx: egui::Context,
     egui_renderer: UiRenderer,
     renderers: Renderers,
-    demos: Vec<Box<dyn Demo>>,
+    demos: Demos,
     /// One camera per demo.
     cameras: Vec<OrbitCamera>,
     /// Per demo: frame the camera on its content at the next frame (first show, F, new file).
@@ -168,6 +168,59 @@ pub struct Viewer {
     next_thumbnail: usize,
 }
 
+/// The talk's demos, each built the first time it is needed. Building all nineteen at start-up
+/// took about 60 ms of a 300 ms start (blend-space alone 25 ms) for demos that are not shown
+/// for minutes; a demo now costs its build when it is first shown (at most those 25 ms).
+struct Demos(Vec<std::cell::OnceCell<Box<dyn Demo>>>);
+
+impl Demos {
+    fn new() -> Self {
+        Self(
+            REGISTRY
+                .iter()
+                .map(|_| std::cell::OnceCell::new())
+                .collect(),
+        )
+    }
+
+    fn len(&self) -> usize {
+        self.0.len()
+    }
+
+    /// Demo `i` if it has been built.
+    fn built(&self, i: usize) -> Option<&dyn Demo> {
+        self.0[i].get().map(|d| d.as_ref())
+    }
+
+    /// Puts `demo` in place of entry `i` (a reset).
+    fn replace(&mut self, i: usize, demo: Box<dyn Demo>) {
+        self.0[i] = std::cell::OnceCell::from(demo);
+    }
+
+    /// Every demo, building those not built yet (a file opened goes to all of them).
+    fn iter_mut(&mut self) -> impl Iterator<Item = &mut Box<dyn Demo>> {
+        (0..self.len()).for_each(|i| {
+            let _ = &self[i];
+        });
+        self.0.iter_mut().filter_map(std::cell::OnceCell::get_mut)
+    }
+}
+
+impl std::ops::Index<usize> for Demos {
+    type Output = Box<dyn Demo>;
+
+    fn index(&self, i: usize) -> &Box<dyn Demo> {
+        self.0[i].get_or_init(REGISTRY[i].build)
+    }
+}
+
+impl std::ops::IndexMut<usize> for Demos {
+    fn index_mut(&mut self, i: usize) -> &mut Box<dyn Demo> {
+        let _ = &self[i];
+        self.0[i].get_mut().expect("built by the line above")
+    }
+}
+
 /// Size in pixels of an overview thumbnail.
 const THUMBNAIL_PX: [u32; 2] = [320, 180];
 
@@ -233,7 +286,7 @@ impl Viewer {
             ctx,
             egui_renderer,
             renderers,
-            demos: REGISTRY.iter().map(|e| (e.build)()).collect(),
+            demos: Demos::new(),
             cameras: vec![OrbitCamera::default(); REGISTRY.len()],
             needs_framing: vec![true; REGISTRY.len()],
             current: 0,
@@ -352,7 +405,7 @@ impl Viewer {
         if let Some((motion, name)) = &self.opened.motion {
             demo.open_motion(motion, name);
         }
-        self.demos[i] = demo;
+        self.demos.replace(i, demo);
         self.cameras[i] = OrbitCamera::default();
         self.needs_framing[i] = true;
     }
@@ -665,7 +718,7 @@ impl Viewer {
     /// The overview thumbnail of entry `i`, once rendered; none while its 3D view is hidden
     /// (the quiz before its reveal: the overview must not give the answer away).
     fn thumbnail(&self, i: usize) -> Option<egui::TextureId> {
-        if self.demos[i].view_hidden() {
+        if self.demos.built(i).is_none_or(|d| d.view_hidden()) {
             return None;
         }
         self.thumbnails[i].as_ref().map(|(_, id)| *id)

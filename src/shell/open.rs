@@ -88,7 +88,7 @@ impl Viewer {
 
     fn set_mesh(&mut self, gpu: &Gpu, mesh: &mesh::MeshData) {
         self.renderers.set_subject(gpu, mesh);
-        for demo in &mut self.demos {
+        for demo in self.demos.iter_mut() {
             demo.open_mesh(mesh);
         }
         self.opened.mesh = Some(mesh.clone());
