@@ -32,7 +32,11 @@ struct Bound {
 
 /// egui's renderer for one window (the audience's, the presenter's or a headless target).
 pub struct UiRenderer {
-    pipeline: wgpu::RenderPipeline,
+    /// egui's pipeline: premultiplied alpha.
+    blended: wgpu::RenderPipeline,
+    /// For the 3D views' images drawn untinted: they are opaque, and a software rasteriser
+    /// blends at a cost on every pixel (about a third of a full-window image's).
+    opaque: wgpu::RenderPipeline,
     locals: wgpu::Buffer,
     locals_bind_group: wgpu::BindGroup,
     texture_layout: wgpu::BindGroupLayout,
@@ -106,53 +110,57 @@ impl UiRenderer {
             bind_group_layouts: &[Some(&locals_layout), Some(&texture_layout)],
             immediate_size: 0,
         });
-        let pipeline = device.create_render_pipeline(&wgpu::RenderPipelineDescriptor {
-            label: Some("ui"),
-            layout: Some(&layout),
-            vertex: wgpu::VertexState {
-                module: &module,
-                entry_point: Some("vs_main"),
-                compilation_options: Default::default(),
-                buffers: &[Some(wgpu::VertexBufferLayout {
-                    array_stride: VERTEX_BYTES,
-                    step_mode: wgpu::VertexStepMode::Vertex,
-                    attributes: &wgpu::vertex_attr_array![0 => Float32x2, 1 => Float32x2, 2 => Uint32],
-                })],
+        // Premultiplied alpha, as egui-wgpu blends.
+        let premultiplied = wgpu::BlendState {
+            color: wgpu::BlendComponent {
+                src_factor: wgpu::BlendFactor::One,
+                dst_factor: wgpu::BlendFactor::OneMinusSrcAlpha,
+                operation: wgpu::BlendOperation::Add,
             },
-            primitive: wgpu::PrimitiveState::default(),
-            depth_stencil: None,
-            multisample: wgpu::MultisampleState::default(),
-            fragment: Some(wgpu::FragmentState {
-                module: &module,
-                entry_point: Some(if format.is_srgb() {
-                    "fs_linear"
-                } else {
-                    "fs_gamma"
-                }),
-                compilation_options: Default::default(),
-                // Premultiplied alpha, as egui-wgpu blends.
-                targets: &[Some(wgpu::ColorTargetState {
-                    format,
-                    blend: Some(wgpu::BlendState {
-                        color: wgpu::BlendComponent {
-                            src_factor: wgpu::BlendFactor::One,
-                            dst_factor: wgpu::BlendFactor::OneMinusSrcAlpha,
-                            operation: wgpu::BlendOperation::Add,
-                        },
-                        alpha: wgpu::BlendComponent {
-                            src_factor: wgpu::BlendFactor::OneMinusDstAlpha,
-                            dst_factor: wgpu::BlendFactor::One,
-                            operation: wgpu::BlendOperation::Add,
-                        },
+            alpha: wgpu::BlendComponent {
+                src_factor: wgpu::BlendFactor::OneMinusDstAlpha,
+                dst_factor: wgpu::BlendFactor::One,
+                operation: wgpu::BlendOperation::Add,
+            },
+        };
+        let pipeline = |blend: Option<wgpu::BlendState>| {
+            device.create_render_pipeline(&wgpu::RenderPipelineDescriptor {
+                label: Some("ui"),
+                layout: Some(&layout),
+                vertex: wgpu::VertexState {
+                    module: &module,
+                    entry_point: Some("vs_main"),
+                    compilation_options: Default::default(),
+                    buffers: &[Some(wgpu::VertexBufferLayout {
+                        array_stride: VERTEX_BYTES,
+                        step_mode: wgpu::VertexStepMode::Vertex,
+                        attributes: &wgpu::vertex_attr_array![0 => Float32x2, 1 => Float32x2, 2 => Uint32],
+                    })],
+                },
+                primitive: wgpu::PrimitiveState::default(),
+                depth_stencil: None,
+                multisample: wgpu::MultisampleState::default(),
+                fragment: Some(wgpu::FragmentState {
+                    module: &module,
+                    entry_point: Some(if format.is_srgb() {
+                        "fs_linear"
+                    } else {
+                        "fs_gamma"
                     }),
-                    write_mask: wgpu::ColorWrites::ALL,
-                })],
-            }),
-            multiview_mask: None,
-            cache: None,
-        });
+                    compilation_options: Default::default(),
+                    targets: &[Some(wgpu::ColorTargetState {
+                        format,
+                        blend,
+                        write_mask: wgpu::ColorWrites::ALL,
+                    })],
+                }),
+                multiview_mask: None,
+                cache: None,
+            })
+        };
         Self {
-            pipeline,
+            blended: pipeline(Some(premultiplied)),
+            opaque: pipeline(None),
             locals,
             locals_bind_group,
             texture_layout,
@@ -327,7 +335,6 @@ impl UiRenderer {
                 occlusion_query_set: None,
                 multiview_mask: None,
             });
-            pass.set_pipeline(&self.pipeline);
             pass.set_bind_group(0, &self.locals_bind_group, &[]);
             pass.set_vertex_buffer(0, self.vertices.slice(..));
             pass.set_index_buffer(self.indices.slice(..), wgpu::IndexFormat::Uint32);
@@ -337,6 +344,11 @@ impl UiRenderer {
                 };
                 let [x, y, w, h] = draw.scissor;
                 pass.set_scissor_rect(x, y, w, h);
+                pass.set_pipeline(if draw.opaque {
+                    &self.opaque
+                } else {
+                    &self.blended
+                });
                 pass.set_bind_group(1, &texture.bind_group, &[]);
                 pass.draw_indexed(draw.indices.clone(), draw.base_vertex, 0..1);
             }
@@ -368,8 +380,16 @@ impl UiRenderer {
                 continue;
             }
             let first = indices.len() as u32;
+            // The 3D views are the only native textures; their images are opaque (every pass
+            // writes alpha 1), so drawn untinted they need no blending.
+            let opaque = matches!(mesh.texture_id, egui::TextureId::User(_))
+                && mesh
+                    .vertices
+                    .iter()
+                    .all(|v| v.color == egui::Color32::WHITE);
             draws.push(Draw {
                 texture: mesh.texture_id,
+                opaque,
                 scissor,
                 indices: first..first + mesh.indices.len() as u32,
                 base_vertex: vertices.len() as i32,
@@ -396,6 +416,8 @@ impl UiRenderer {
 /// One egui mesh in the shared buffers.
 struct Draw {
     texture: egui::TextureId,
+    /// Drawn with the opaque pipeline.
+    opaque: bool,
     /// x, y, width, height in pixels (never empty).
     scissor: [u32; 4],
     indices: std::ops::Range<u32>,
