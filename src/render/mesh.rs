@@ -126,6 +126,7 @@ impl MeshRenderer {
                 // Ghosts cull back faces so a see-through pose shows one layer, not its inside.
                 cull_mode: transparent.then_some(wgpu::Face::Back),
                 depth_write: !transparent,
+                blend: transparent,
             };
             scene_pipeline(device, layout, samples, spec)
         };
@@ -134,6 +135,7 @@ impl MeshRenderer {
             .map(|kind| match kind {
                 MeshKind::Subject => GpuMesh::new(device, subject),
                 MeshKind::Sphere => GpuMesh::new(device, &shapes::sphere(24, 16)),
+                MeshKind::Joint => GpuMesh::new(device, &shapes::sphere(12, 8)),
                 MeshKind::Bone => GpuMesh::new(device, &shapes::bone()),
                 MeshKind::Ring => GpuMesh::new(device, &shapes::torus(64, 10, 0.035)),
                 MeshKind::Cube => GpuMesh::new(device, &shapes::cube()),

@@ -19,12 +19,14 @@ use crate::mesh;
 mod keys;
 mod layout;
 mod open;
+mod paint;
 pub mod presenter;
 mod text;
 mod view;
 
 pub use keys::{DIGITS, KEYS, OVERVIEW_COLUMNS, SHELL_KEYS, is_shell_key};
 pub use open::{Intended, OpenError};
+pub use paint::UiRenderer;
 pub use text::TEXT;
 
 use crate::render::{DrawData, Gpu, Label, Msaa, OrbitCamera, Renderers};
@@ -94,9 +96,9 @@ impl Stats {
 /// The whole viewer: demos, camera, renderers and egui.
 pub struct Viewer {
     ctx: egui::Context,
-    egui_renderer: egui_wgpu::Renderer,
+    egui_renderer: UiRenderer,
     renderers: Renderers,
-    demos: Vec<Box<dyn Demo>>,
+    demos: Demos,
     /// One camera per demo.
     cameras: Vec<OrbitCamera>,
     /// Per demo: frame the camera on its content at the next frame (first show, F, new file).
@@ -166,58 +168,57 @@ pub struct Viewer {
     next_thumbnail: usize,
 }
 
-/// Records egui's frame `full` into `target` (cleared to black) with `renderer`, after what
-/// `encoder` holds already: the textures egui made this frame, its buffers, its pass, then the
-/// textures it freed. Returns the command buffers to submit, in order (the audience window's
-/// frame and the presenter's both draw so).
-pub(crate) fn paint_egui(
-    renderer: &mut egui_wgpu::Renderer,
-    gpu: &Gpu,
-    ctx: &egui::Context,
-    full: &mut egui::FullOutput,
-    mut encoder: wgpu::CommandEncoder,
-    target: &wgpu::TextureView,
-    size_px: [u32; 2],
-) -> Vec<wgpu::CommandBuffer> {
-    let ppp = full.pixels_per_point;
-    let primitives = ctx.tessellate(std::mem::take(&mut full.shapes), ppp);
-    for (id, deltas) in full.textures_delta.set.drain() {
-        for delta in deltas {
-            renderer.update_texture(&gpu.device, &gpu.queue, id, &delta);
-        }
+/// The talk's demos, each built the first time it is needed. Building all nineteen at start-up
+/// took about 60 ms of a 300 ms start (blend-space alone 25 ms) for demos that are not shown
+/// for minutes; a demo now costs its build when it is first shown (at most those 25 ms).
+struct Demos(Vec<std::cell::OnceCell<Box<dyn Demo>>>);
+
+impl Demos {
+    fn new() -> Self {
+        Self(
+            REGISTRY
+                .iter()
+                .map(|_| std::cell::OnceCell::new())
+                .collect(),
+        )
     }
-    let screen = egui_wgpu::ScreenDescriptor {
-        size_in_pixels: size_px,
-        pixels_per_point: ppp,
-    };
-    let mut buffers =
-        renderer.update_buffers(&gpu.device, &gpu.queue, &mut encoder, &primitives, &screen);
-    {
-        let mut pass = encoder
-            .begin_render_pass(&wgpu::RenderPassDescriptor {
-                label: Some("egui"),
-                color_attachments: &[Some(wgpu::RenderPassColorAttachment {
-                    view: target,
-                    resolve_target: None,
-                    ops: wgpu::Operations {
-                        load: wgpu::LoadOp::Clear(wgpu::Color::BLACK),
-                        store: wgpu::StoreOp::Store,
-                    },
-                    depth_slice: None,
-                })],
-                depth_stencil_attachment: None,
-                timestamp_writes: None,
-                occlusion_query_set: None,
-                multiview_mask: None,
-            })
-            .forget_lifetime();
-        renderer.render(&mut pass, &primitives, &screen);
+
+    fn len(&self) -> usize {
+        self.0.len()
     }
-    for id in full.textures_delta.free.drain() {
-        renderer.free_texture(&id);
+
+    /// Demo `i` if it has been built.
+    fn built(&self, i: usize) -> Option<&dyn Demo> {
+        self.0[i].get().map(|d| d.as_ref())
     }
-    buffers.push(encoder.finish());
-    buffers
+
+    /// Puts `demo` in place of entry `i` (a reset).
+    fn replace(&mut self, i: usize, demo: Box<dyn Demo>) {
+        self.0[i] = std::cell::OnceCell::from(demo);
+    }
+
+    /// Every demo, building those not built yet (a file opened goes to all of them).
+    fn iter_mut(&mut self) -> impl Iterator<Item = &mut Box<dyn Demo>> {
+        (0..self.len()).for_each(|i| {
+            let _ = &self[i];
+        });
+        self.0.iter_mut().filter_map(std::cell::OnceCell::get_mut)
+    }
+}
+
+impl std::ops::Index<usize> for Demos {
+    type Output = Box<dyn Demo>;
+
+    fn index(&self, i: usize) -> &Box<dyn Demo> {
+        self.0[i].get_or_init(REGISTRY[i].build)
+    }
+}
+
+impl std::ops::IndexMut<usize> for Demos {
+    fn index_mut(&mut self, i: usize) -> &mut Box<dyn Demo> {
+        let _ = &self[i];
+        self.0[i].get_mut().expect("built by the line above")
+    }
 }
 
 /// Size in pixels of an overview thumbnail.
@@ -278,18 +279,14 @@ impl Viewer {
         let ctx = egui::Context::default();
         ctx.set_visuals(egui::Visuals::dark());
         crate::ui::fonts::install(&ctx);
-        let egui_renderer = egui_wgpu::Renderer::new(
-            &gpu.device,
-            target_format,
-            egui_wgpu::RendererOptions::default(),
-        );
+        let egui_renderer = UiRenderer::new(&gpu.device, target_format);
         let renderers = Renderers::new(gpu, &mesh::MeshData::bunny(), msaa);
         let adapter = format!("{} · MSAA {}×", gpu.label(), renderers.sample_count());
         Self {
             ctx,
             egui_renderer,
             renderers,
-            demos: REGISTRY.iter().map(|e| (e.build)()).collect(),
+            demos: Demos::new(),
             cameras: vec![OrbitCamera::default(); REGISTRY.len()],
             needs_framing: vec![true; REGISTRY.len()],
             current: 0,
@@ -408,7 +405,7 @@ impl Viewer {
         if let Some((motion, name)) = &self.opened.motion {
             demo.open_motion(motion, name);
         }
-        self.demos[i] = demo;
+        self.demos.replace(i, demo);
         self.cameras[i] = OrbitCamera::default();
         self.needs_framing[i] = true;
     }
@@ -565,18 +562,10 @@ impl Viewer {
             if recreated {
                 self.scene_generation += 1;
                 match self.scene_texture {
-                    Some(id) => self.egui_renderer.update_egui_texture_from_wgpu_texture(
-                        &gpu.device,
-                        view,
-                        wgpu::FilterMode::Linear,
-                        id,
-                    ),
+                    Some(id) => self.egui_renderer.replace_view(&gpu.device, id, view),
                     None => {
-                        self.scene_texture = Some(self.egui_renderer.register_native_texture(
-                            &gpu.device,
-                            view,
-                            wgpu::FilterMode::Linear,
-                        ));
+                        self.scene_texture =
+                            Some(self.egui_renderer.register_view(&gpu.device, view));
                     }
                 }
             }
@@ -599,18 +588,12 @@ impl Viewer {
             pass_ms = Some([waited.as_secs_f64() * 1e3, 0.0]);
         }
 
-        let buffers = paint_egui(
-            &mut self.egui_renderer,
-            gpu,
-            &ctx,
-            &mut full,
-            encoder,
-            target,
-            size_px,
-        );
+        let buffer = self
+            .egui_renderer
+            .paint(gpu, &ctx, &mut full, encoder, target, size_px);
         let cpu_secs = (start.elapsed() - waited).as_secs_f64();
         let egui_wait = Instant::now();
-        gpu.queue.submit(buffers);
+        gpu.queue.submit([buffer]);
         if let Some([_, egui_ms]) = &mut pass_ms {
             let _ = gpu.device.poll(wgpu::PollType::wait_indefinitely());
             *egui_ms = egui_wait.elapsed().as_secs_f64() * 1e3;
@@ -637,15 +620,9 @@ impl Viewer {
     /// them.
     pub fn lay_out_only(&mut self, gpu: &Gpu, input: FrameInput) {
         let mut full = self.lay_out(input);
-        for (id, deltas) in full.textures_delta.set.drain() {
-            for delta in deltas {
-                self.egui_renderer
-                    .update_texture(&gpu.device, &gpu.queue, id, &delta);
-            }
-        }
-        for id in full.textures_delta.free.drain() {
-            self.egui_renderer.free_texture(&id);
-        }
+        self.egui_renderer
+            .set_textures(gpu, &mut full.textures_delta);
+        self.egui_renderer.free_textures(&mut full.textures_delta);
         // Nothing is presented: what the keys asked of the host (F11, S) is dropped.
         self.keys_out = FrameOutput::default();
     }
@@ -723,11 +700,7 @@ impl Viewer {
             Some(thumbnail) => thumbnail,
             None => {
                 let target = self.renderers.new_target(gpu, THUMBNAIL_PX);
-                let id = self.egui_renderer.register_native_texture(
-                    &gpu.device,
-                    target.view(),
-                    wgpu::FilterMode::Linear,
-                );
+                let id = self.egui_renderer.register_view(&gpu.device, target.view());
                 (target, id)
             }
         };
@@ -745,7 +718,7 @@ impl Viewer {
     /// The overview thumbnail of entry `i`, once rendered; none while its 3D view is hidden
     /// (the quiz before its reveal: the overview must not give the answer away).
     fn thumbnail(&self, i: usize) -> Option<egui::TextureId> {
-        if self.demos[i].view_hidden() {
+        if self.demos.built(i).is_none_or(|d| d.view_hidden()) {
             return None;
         }
         self.thumbnails[i].as_ref().map(|(_, id)| *id)
