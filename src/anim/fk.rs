@@ -292,8 +292,8 @@ impl Isa {
             .unwrap_or(Isa::Scalar)
     }
 
-    /// Bytes one joint takes in this path's [`SoaTransform`]: 7 floats a lane plus the padding
-    /// to its 64-byte alignment, over the lanes (64 scalar, 32 for 4 and 8 lanes, 28 for 16).
+    /// Bytes one joint takes in this path's [`SoaTransform`]: 8 floats a lane (7 and a padding
+    /// row), padded to its 64-byte alignment, over the lanes: 64 scalar, 32 for 4, 8 and 16.
     pub fn bytes_per_joint(self) -> usize {
         match self {
             Isa::Scalar => std::mem::size_of::<SoaTransform<1>>(),
@@ -315,9 +315,10 @@ impl std::fmt::Display for Isa {
 /// One joint's transform on `L` frames, component by component: each row is one register of
 /// the path whose width is `L` ([`Isa::lanes`]).
 ///
-/// Aligned to 64 bytes, a cache line, so that no row of a 16-lane block straddles two lines;
-/// for 4 and 8 lanes that pads 112 and 224 bytes to 128 and 256 (32 bytes per joint, as a
-/// [`Transform`]).
+/// Aligned to 64 bytes, a cache line, so that no row of a 16-lane block straddles two lines.
+/// With its padding row a joint takes 32 bytes a lane at every width from 4 (as a
+/// [`Transform`]): the bytes a pose takes, and the figures and golden readouts that quote
+/// them, do not depend on the CPU the SoA path picks.
 #[derive(Clone, Copy, Debug, PartialEq)]
 #[repr(C, align(64))]
 pub struct SoaTransform<const L: usize> {
@@ -325,6 +326,8 @@ pub struct SoaTransform<const L: usize> {
     pub t: [[f32; L]; 3],
     /// Rotation x, y, z, w, each over the lanes.
     pub q: [[f32; L]; 4],
+    /// Unused: the eighth row (see above).
+    pad: [f32; L],
 }
 
 impl<const L: usize> SoaTransform<L> {
@@ -332,6 +335,7 @@ impl<const L: usize> SoaTransform<L> {
     pub const IDENTITY: SoaTransform<L> = SoaTransform {
         t: [[0.0; L]; 3],
         q: [[0.0; L], [0.0; L], [0.0; L], [1.0; L]],
+        pad: [0.0; L],
     };
 
     /// Lane `k` as a [`Transform`].
@@ -636,8 +640,7 @@ impl Layout {
 
     /// Bytes one joint's pose takes as stored: 64 for [`Mat4`]; 32 for [`Transform`] (glam
     /// aligns `Quat` to 16 bytes, so the 7 floats are padded to 8); for SoA that of the path
-    /// [`Isa::best`] picks on this CPU ([`Isa::bytes_per_joint`]: 32 for 4 and 8 lanes, 28 for
-    /// 16).
+    /// [`Isa::best`] picks on this CPU ([`Isa::bytes_per_joint`]: 32 at every SIMD width).
     pub fn bytes_per_joint(self) -> usize {
         match self {
             Layout::Mat4 => std::mem::size_of::<Mat4>(),
@@ -794,6 +797,15 @@ impl Workload {
 #[cfg(all(test, debug_assertions))]
 mod tests {
     use super::*;
+
+    #[test]
+    fn a_joint_takes_32_bytes_at_every_simd_width_whatever_the_cpu_runs() {
+        // Sizes, not runs: the AVX-512 layout is checked on a CPU without AVX-512 too.
+        for isa in Isa::ALL.iter().filter(|i| **i != Isa::Scalar) {
+            assert_eq!(isa.bytes_per_joint(), 32, "{isa}");
+        }
+        assert_eq!(Isa::Scalar.bytes_per_joint(), 64);
+    }
 
     #[test]
     #[should_panic(expected = "parents, 1 locals")]
