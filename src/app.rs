@@ -329,7 +329,7 @@ impl State {
                     }
                     Err(e) => t.save_failed.fill(&[("message", &e)]),
                 },
-                Err(_) => t.save_failed.fill(&[("message", &"GPU readback")]),
+                Err(_) => t.save_failed.fill(&[("message", &t.readback_failed.get())]),
             };
             eprintln!("kaiten: {message}");
             self.viewer.notify(message);

@@ -5,7 +5,26 @@
 //! bounding sphere ([`MeshData::normalized`]) so that any OBJ, whatever its units, sits where the
 //! demos expect the bunny.
 
+use crate::text::Message;
 use std::path::Path;
+
+crate::text::table! {
+    /// The OBJ reader's messages.
+    pub TEXT: Strings {
+        read: "{path}: cannot read: {message}", "{path}: 読み込めません: {message}";
+        at_line: "{path}:{line}: {message}", "{path} の {line} 行目: {message}";
+        empty: "{path}: no triangles (an OBJ needs `v` and `f` lines)",
+            "{path}: 三角形がありません (OBJ には `v` と `f` の行が必要です)";
+        not_text: "expected UTF-8 or UTF-16 text, found bytes that are neither",
+            "UTF-8 または UTF-16 のテキストが必要ですが、どちらでもないバイト列でした";
+        bad_index: "expected {kind} indices from 1 to {total} (or -1 to -{seen} counting back), found `{x}` in `{corner}`",
+            "{kind} の番号は 1 〜 {total} (後ろから数えて -1 〜 -{seen}) でなければなりませんが、`{corner}` に `{x}` がありました";
+        expected_found: "expected {what}, found `{token}`", "{what}が必要ですが、`{token}` でした";
+        vertex_range: "vertex coordinates within ±1e18", "±1e18 以内の頂点座標";
+        finite_normal: "finite normal components", "有限の法線成分";
+        tobj: "{tobj}", "OBJ として読めません ({tobj})";
+    }
+}
 
 /// The Stanford bunny shipped with kaiten (see `assets/ATTRIBUTION.md`), compiled into the binary
 /// so nothing is read at run time.
@@ -23,33 +42,58 @@ pub struct MeshData {
 }
 
 /// Why an OBJ file could not be used; the message names the file and, where known, the line.
-#[derive(Debug, thiserror::Error, PartialEq, Eq)]
+/// [`MeshError::message`] says it in either language (the window's); `Display` is its English
+/// (the CLI's).
+#[derive(Debug, PartialEq)]
 pub enum MeshError {
     /// The file could not be read.
-    #[error("{path}: cannot read: {message}")]
     Read {
         /// The file.
         path: String,
         /// The operating system's reason.
-        message: String,
+        message: Message,
     },
     /// The OBJ text is malformed.
-    #[error("{path}:{line}: {message}")]
     Parse {
         /// The file.
         path: String,
         /// 1-based line of the first offending record (0 when tobj's error cannot be located).
         line: usize,
         /// What is wrong.
-        message: String,
+        message: Message,
     },
     /// The file parsed but holds no triangles.
-    #[error("{path}: no triangles (an OBJ needs `v` and `f` lines)")]
     Empty {
         /// The file.
         path: String,
     },
 }
+
+impl MeshError {
+    /// The whole message: the file, the line where known, and what went wrong.
+    pub fn message(&self) -> Message {
+        match self {
+            MeshError::Read { path, message } => TEXT
+                .read
+                .msg()
+                .with("path", path)
+                .with_msg("message", message.clone()),
+            MeshError::Parse {
+                path,
+                line,
+                message,
+            } => TEXT
+                .at_line
+                .msg()
+                .with("path", path)
+                .with("line", line)
+                .with_msg("message", message.clone()),
+            MeshError::Empty { path } => TEXT.empty.msg().with("path", path),
+        }
+    }
+}
+
+crate::text::error!(MeshError);
 
 /// Reads and parses an OBJ file; see [`parse_obj`]. The read is the mocap readers' own
 /// ([`crate::mocap::read_limited`]): a regular file of at most
@@ -61,7 +105,7 @@ pub fn load_obj(path: &Path) -> Result<MeshData, MeshError> {
         crate::mocap::read_limited(path, crate::mocap::limits::MAX_FILE_BYTES).map_err(|e| {
             MeshError::Read {
                 path: name.clone(),
-                message: e.to_string(),
+                message: crate::mocap::io_reason(&e),
             }
         })?;
     parse_obj_bytes(&bytes, &name)
@@ -70,7 +114,7 @@ pub fn load_obj(path: &Path) -> Result<MeshData, MeshError> {
 /// Parses the bytes of an OBJ file: UTF-8 (a byte-order mark is dropped) or UTF-16 with a
 /// byte-order mark, any line endings ([`crate::mocap::decode_text`]); then as [`parse_obj`].
 pub fn parse_obj_bytes(bytes: &[u8], name: &str) -> Result<MeshData, MeshError> {
-    let parse_err = |line: usize, message: String| MeshError::Parse {
+    let parse_err = |line: usize, message: Message| MeshError::Parse {
         path: name.to_string(),
         line,
         message,
@@ -81,10 +125,7 @@ pub fn parse_obj_bytes(bytes: &[u8], name: &str) -> Result<MeshData, MeshError> 
             .iter()
             .filter(|&&b| b == b'\n')
             .count();
-        parse_err(
-            line,
-            "expected UTF-8 or UTF-16 text, found bytes that are neither".into(),
-        )
+        parse_err(line, TEXT.not_text.msg())
     })?;
     parse_obj(text, name)
 }
@@ -92,7 +133,7 @@ pub fn parse_obj_bytes(bytes: &[u8], name: &str) -> Result<MeshData, MeshError> 
 /// The first face whose `v/vt/vn` indices cannot refer to a record of the file: 0, a positive
 /// index past the file's count of that record, or a negative (relative) one reaching before the
 /// first. Checked before tobj sees the file, whose relative-index arithmetic overflows on them.
-fn bad_face_index(text: &str) -> Option<(usize, String)> {
+fn bad_face_index(text: &str) -> Option<(usize, Message)> {
     const KINDS: [&str; 3] = ["v", "vt", "vn"];
     let mut total = [0usize; 3];
     for line in text.lines() {
@@ -128,10 +169,13 @@ fn bad_face_index(text: &str) -> Option<(usize, String)> {
                 if !ok {
                     return Some((
                         i + 1,
-                        format!(
-                            "expected {} indices from 1 to {} (or -1 to -{} counting back), found `{x}` in `{corner}`",
-                            KINDS[k], total[k], seen[k]
-                        ),
+                        TEXT.bad_index
+                            .msg()
+                            .with("kind", KINDS[k])
+                            .with("total", total[k])
+                            .with("seen", seen[k])
+                            .with("x", x)
+                            .with("corner", corner),
                     ));
                 }
             }
@@ -146,12 +190,12 @@ pub const MAX_COORDINATE: f32 = 1e18;
 
 /// The first `v` or `vn` line of `text` holding a coordinate that is not finite or (for `v`)
 /// beyond [`MAX_COORDINATE`], with that token.
-fn bad_coordinate(text: &str) -> Option<(usize, String, &'static str)> {
+fn bad_coordinate(text: &str) -> Option<(usize, String, crate::text::Tr)> {
     for (i, line) in text.lines().enumerate() {
         let mut words = line.split_whitespace();
         let (limit, what) = match words.next() {
-            Some("v") => (MAX_COORDINATE, "vertex coordinates within ±1e18"),
-            Some("vn") => (f32::MAX, "finite normal components"),
+            Some("v") => (MAX_COORDINATE, TEXT.vertex_range),
+            Some("vn") => (f32::MAX, TEXT.finite_normal),
             _ => continue,
         };
         for w in words.take(3) {
@@ -190,7 +234,11 @@ pub fn parse_obj(text: &str, name: &str) -> Result<MeshData, MeshError> {
         return Err(MeshError::Parse {
             path: name.to_string(),
             line,
-            message: format!("expected {what}, found `{token}`"),
+            message: TEXT
+                .expected_found
+                .msg()
+                .with_msg("what", what.msg())
+                .with("token", token),
         });
     }
     let options = tobj::LoadOptions {
@@ -204,7 +252,7 @@ pub fn parse_obj(text: &str, name: &str) -> Result<MeshData, MeshError> {
             MeshError::Parse {
                 path: name.to_string(),
                 line: locate_error(text, err),
-                message: err.to_string(),
+                message: TEXT.tobj.msg().with("tobj", err),
             }
         })?;
 

@@ -91,6 +91,7 @@ fn check_motion(result: Result<Motion, MocapError>, bytes: &[u8]) -> Result<(), 
             }
         }
         Err(MocapError::Parse { line, message, .. }) => {
+            let message = message.to_string();
             prop_assert!(
                 (1..=line_count(bytes)).contains(&line),
                 "line {line}: {message}"

@@ -4,6 +4,7 @@
 mod mocap_common;
 
 use kaiten::mocap::{MocapError, asf_amc, bvh};
+use kaiten::text::Lang;
 use std::path::Path;
 
 /// A small valid BVH; line numbers below refer to it.
@@ -85,6 +86,14 @@ fn check(
         "{name}: {shown}"
     );
     assert!(shown.contains(expect), "{name}: {shown:?} lacks {expect:?}");
+    // The same error in Japanese (the window's banner): the file and line, and no English
+    // phrase (tests/settings_files.rs shows the check finds the English one).
+    let ja = err.message().of(Lang::Ja);
+    assert!(
+        ja.starts_with(&format!("{path} の {line} 行目: ")),
+        "{name}: {ja}"
+    );
+    assert_eq!(mocap_common::english_run(&ja), None, "{name}: {ja}");
 }
 
 #[test]

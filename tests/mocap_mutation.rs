@@ -71,6 +71,7 @@ fn check(result: Result<kaiten::mocap::Motion, MocapError>, bytes: &[u8]) -> boo
             true
         }
         Err(MocapError::Parse { line, message, .. }) => {
+            let message = message.to_string();
             assert!(
                 (1..=line_count(bytes)).contains(&line),
                 "line {line}: {message}"

@@ -66,3 +66,38 @@ fn a_recent_file_opens_with_one_click_and_opening_puts_a_file_first() {
     assert_eq!(settings.recent, vec![jumps.clone(), bvh]);
     assert_eq!(settings.last_folder.as_deref(), jumps.parent());
 }
+
+/// A file that fails to open shows its error in the language on show: in Japanese with the
+/// file and line and no English sentence (the readers' messages are in the string table too),
+/// and F2 switches the banner with everything else.
+#[test]
+fn the_error_banner_speaks_the_language_on_show() {
+    use kaiten::shell::Look;
+    use kaiten::text::Lang;
+    let dir = std::path::PathBuf::from(env!("CARGO_TARGET_TMPDIR"));
+    let bvh = dir.join("banner.bvh");
+    std::fs::write(&bvh, "HIERARCHY\nROOT Hips\n{\n  OFFSET 0 zero 0\n").expect("a temp file");
+    let obj = dir.join("banner.obj");
+    std::fs::write(&obj, "v 0 0 0\nv 1 0 0\nv 0 1 0\nf 1 2 9\n").expect("a temp file");
+    let mut headless = Headless::new([960, 540]).expect("a GPU adapter");
+    headless.viewer().set_look(Look {
+        lang: Lang::Ja,
+        stage: false,
+        ui_scale: 1.0,
+    });
+    for (path, line) in [(&bvh, 4), (&obj, 4)] {
+        assert!(headless.open(std::slice::from_ref(path)).is_err());
+        headless.frame(0.0);
+        let banner = headless.viewer().error().expect("a banner");
+        assert!(banner.starts_with("開けませんでした: "), "{banner}");
+        let at = format!("{} の {line} 行目: ", path.display());
+        assert!(banner.contains(&at), "{banner:?} lacks {at:?}");
+        assert_eq!(mocap_common::english_run(&banner), None, "{banner}");
+    }
+    headless.press(egui::Key::F2);
+    headless.frame(0.0);
+    let banner = headless.viewer().error().expect("a banner");
+    let at = format!("Could not open: {}:4: expected ", obj.display());
+    assert!(banner.starts_with(&at), "{banner:?} lacks {at:?}");
+    assert!(mocap_common::english_run(&banner).is_some(), "{banner}");
+}

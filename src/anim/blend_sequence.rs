@@ -481,7 +481,7 @@ pub fn exported_channels(motion: &Motion) -> Result<Motion, crate::mocap::ClipEr
     let clip = &motion.clip;
     if skeleton.channel_order != ChannelOrder::Intrinsic {
         return Err(crate::mocap::ClipError::Shape(
-            "exported channels need BVH-style (intrinsic) channels",
+            crate::mocap::text::TEXT.exported_intrinsic,
         ));
     }
     let starts = skeleton.channel_starts();

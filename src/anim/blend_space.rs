@@ -56,26 +56,40 @@ use crate::rotation::average::{AverageError, karcher_mean, log_space_mean, weigh
 use crate::rotation::quat::angle_between;
 use glam::{DQuat, DVec2, DVec3, Vec3};
 
+crate::text::table! {
+    /// The pose-blend methods' names and why a blend could not be made, in both languages.
+    pub TEXT: Strings {
+        nlerp: "quaternion sum (nlerp)", "クォータニオンの和 (nlerp)";
+        log_space: "quaternion + expmap (talk)", "クォータニオン + expmap (講演)";
+        karcher: "Karcher mean", "Karcher 平均";
+        naive_euler: "naive Euler channels", "オイラー角チャンネルの単純ブレンド";
+        no_sequences: "a blend space needs at least one sequence", "ブレンドスペースには 1 つ以上のシーケンスが必要です";
+        skeleton_mismatch: "sequence {name} has a different skeleton from the first sequence",
+            "シーケンス {name} のスケルトンが最初のシーケンスと違います";
+        weight_count: "{got} weights for {expected} sequences", "シーケンス {expected} 個に重みが {got} 個です";
+        no_such: "no sequence {index}", "シーケンス {index} はありません";
+        no_gait: "sequence {name} has no gait cycle from foot contacts",
+            "シーケンス {name} には足の接地から求めた歩行周期がありません";
+        no_euler: "the naive Euler blend needs BVH-style channels",
+            "オイラー角の単純なブレンドには BVH 形式のチャンネルが必要です";
+    }
+}
+
 /// Why a blend could not be made.
-#[derive(Debug, thiserror::Error, PartialEq)]
+#[derive(Debug, PartialEq)]
 pub enum BlendError {
     /// The points do not make a layout.
-    #[error(transparent)]
-    Layout(#[from] LayoutError),
+    Layout(LayoutError),
     /// A rotation average failed (bad weights).
-    #[error(transparent)]
-    Average(#[from] AverageError),
+    Average(AverageError),
     /// No sequences were given.
-    #[error("a blend space needs at least one sequence")]
     NoSequences,
     /// A sequence's skeleton differs from the first one's (joint names or count).
-    #[error("sequence {name:?} has a different skeleton from the first sequence")]
     SkeletonMismatch {
         /// The sequence.
         name: String,
     },
     /// The weight vector's length is not the number of sequences.
-    #[error("{got} weights for {expected} sequences")]
     WeightCount {
         /// Number of sequences.
         expected: usize,
@@ -83,18 +97,54 @@ pub enum BlendError {
         got: usize,
     },
     /// A point index is out of range.
-    #[error("no sequence {0}")]
     NoSuchSequence(usize),
     /// Foot-contact alignment was asked for but this sequence has no gait cycle.
-    #[error("sequence {name:?} has no gait cycle from foot contacts")]
     NoGaitCycle {
         /// The sequence.
         name: String,
     },
     /// The naive Euler baseline needs BVH-style channels (ASF/AMC rotations are conjugated by
     /// the bone axis, so their raw channels are not a joint's Euler angles).
-    #[error("the naive Euler blend needs BVH-style channels")]
     NoEulerChannels,
+}
+
+impl BlendError {
+    /// What went wrong, in either language.
+    pub fn message(&self) -> crate::text::Message {
+        match self {
+            BlendError::Layout(e) => e.message(),
+            BlendError::Average(e) => e.message(),
+            BlendError::NoSequences => TEXT.no_sequences.msg(),
+            BlendError::SkeletonMismatch { name } => TEXT
+                .skeleton_mismatch
+                .msg()
+                .with("name", format!("{name:?}")),
+            BlendError::WeightCount { expected, got } => TEXT
+                .weight_count
+                .msg()
+                .with("expected", expected)
+                .with("got", got),
+            BlendError::NoSuchSequence(i) => TEXT.no_such.msg().with("index", i),
+            BlendError::NoGaitCycle { name } => {
+                TEXT.no_gait.msg().with("name", format!("{name:?}"))
+            }
+            BlendError::NoEulerChannels => TEXT.no_euler.msg(),
+        }
+    }
+}
+
+crate::text::error!(BlendError);
+
+impl From<LayoutError> for BlendError {
+    fn from(e: LayoutError) -> Self {
+        BlendError::Layout(e)
+    }
+}
+
+impl From<AverageError> for BlendError {
+    fn from(e: AverageError) -> Self {
+        BlendError::Average(e)
+    }
 }
 
 /// How joint rotations are blended.
@@ -119,13 +169,13 @@ impl PoseBlend {
         PoseBlend::NaiveEuler,
     ];
 
-    /// A short label for menus and readouts.
-    pub fn name(self) -> &'static str {
+    /// A short label for menus, in both languages.
+    pub fn label(self) -> crate::text::Tr {
         match self {
-            PoseBlend::Nlerp => "quaternion sum (nlerp)",
-            PoseBlend::LogSpace => "quaternion + expmap",
-            PoseBlend::Karcher => "Karcher mean",
-            PoseBlend::NaiveEuler => "naive Euler channels",
+            PoseBlend::Nlerp => TEXT.nlerp,
+            PoseBlend::LogSpace => TEXT.log_space,
+            PoseBlend::Karcher => TEXT.karcher,
+            PoseBlend::NaiveEuler => TEXT.naive_euler,
         }
     }
 }

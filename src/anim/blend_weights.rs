@@ -57,30 +57,42 @@ impl WeightScheme {
         WeightScheme::RadialBasis,
     ];
 
-    /// A short label for menus and readouts.
-    pub fn name(self) -> &'static str {
+    /// A short label for menus, in both languages.
+    pub fn label(self) -> crate::text::Tr {
         match self {
-            WeightScheme::Barycentric => "barycentric (Delaunay)",
-            WeightScheme::GradientBand => "gradient band",
-            WeightScheme::RadialBasis => "radial basis",
+            WeightScheme::Barycentric => TEXT.barycentric,
+            WeightScheme::GradientBand => TEXT.gradient_band,
+            WeightScheme::RadialBasis => TEXT.radial_basis,
         }
     }
 }
 
+crate::text::table! {
+    /// The weight schemes' names and why points make no layout, in both languages.
+    pub TEXT: Strings {
+        barycentric: "barycentric (Delaunay)", "重心座標 (Delaunay)";
+        gradient_band: "gradient band", "グラディエントバンド";
+        radial_basis: "radial basis", "放射基底関数";
+        empty: "a blend layout needs at least one point", "ブレンドの配置には 1 点以上が必要です";
+        not_finite: "point {index} has a non-finite coordinate", "点 {index} の座標が有限ではありません";
+        too_close: "points {a} and {b} are closer than {min}", "点 {a} と {b} が {min} より近すぎます";
+        setup: "layout setup failed: {reason}", "配置の準備に失敗しました: {reason}";
+        delaunay: "Delaunay triangulation: {error}", "ドロネー三角形分割: {error}";
+        singular: "radial-basis system is singular", "放射基底関数の連立方程式が特異です";
+    }
+}
+
 /// Why a set of points cannot be a layout.
-#[derive(Debug, thiserror::Error, PartialEq)]
+#[derive(Debug, PartialEq)]
 pub enum LayoutError {
     /// No points at all.
-    #[error("a blend layout needs at least one point")]
     Empty,
     /// A coordinate is NaN or infinite.
-    #[error("point {index} has a non-finite coordinate")]
     NotFinite {
         /// Index of the point.
         index: usize,
     },
     /// Two points (nearly) coincide.
-    #[error("points {a} and {b} are closer than {MIN_SEPARATION}")]
     TooClose {
         /// First point.
         a: usize,
@@ -88,9 +100,27 @@ pub enum LayoutError {
         b: usize,
     },
     /// The triangulation or the radial-basis solve failed (not expected for valid points).
-    #[error("layout setup failed: {0}")]
-    Setup(String),
+    Setup(crate::text::Message),
 }
+
+impl LayoutError {
+    /// What went wrong, in either language.
+    pub fn message(&self) -> crate::text::Message {
+        match self {
+            LayoutError::Empty => TEXT.empty.msg(),
+            LayoutError::NotFinite { index } => TEXT.not_finite.msg().with("index", index),
+            LayoutError::TooClose { a, b } => TEXT
+                .too_close
+                .msg()
+                .with("a", a)
+                .with("b", b)
+                .with("min", MIN_SEPARATION),
+            LayoutError::Setup(reason) => TEXT.setup.msg().with_msg("reason", reason.clone()),
+        }
+    }
+}
+
+crate::text::error!(LayoutError);
 
 /// A vertex in the triangulation that remembers which point it is.
 #[derive(Clone, Copy, Debug)]
@@ -258,7 +288,7 @@ impl Layout {
             .collect();
         DelaunayTriangulation::<Site>::bulk_load(sites)
             .map(|t| Barycentric::Triangles(Box::new(t)))
-            .map_err(|e| LayoutError::Setup(format!("Delaunay triangulation: {e:?}")))
+            .map_err(|e| LayoutError::Setup(TEXT.delaunay.msg().with("error", format!("{e:?}"))))
     }
 
     fn rbf_setup(points: &[DVec2]) -> Result<(DMatrix<f64>, f64), LayoutError> {
@@ -291,7 +321,7 @@ impl Layout {
         let coefficients = system
             .lu()
             .solve(&rhs)
-            .ok_or_else(|| LayoutError::Setup("radial-basis system is singular".into()))?;
+            .ok_or_else(|| LayoutError::Setup(TEXT.singular.msg()))?;
         Ok((coefficients, width))
     }
 

@@ -64,11 +64,22 @@ pub const ACL_CMU: PublishedFigure = PublishedFigure {
     virtual_vertex_cm: 3.0,
 };
 
+crate::text::table! {
+    /// Why a clip cannot be compressed, in both languages.
+    pub TEXT: Strings {
+        not_finite: "joint {joint} has a non-finite rotation at frame {frame}",
+            "関節 {joint} のフレーム {frame} の回転が有限ではありません";
+        too_many: "{asked} components asked, but the {space} space has only {dims} dimensions",
+            "主成分を {asked} 個求めましたが、{space} の空間は {dims} 次元しかありません";
+        bad_bits: "{bits} bits per coefficient: expected 1 to 31 (or none for f32)",
+            "係数あたり {bits} ビット: 1 〜 31 (f32 ならなし) が必要です";
+    }
+}
+
 /// Why a clip cannot be compressed.
-#[derive(Debug, thiserror::Error, PartialEq, Eq)]
+#[derive(Debug, PartialEq, Eq)]
 pub enum CompressionError {
     /// A rotation curve holds NaN or infinity (the fit needs finite data).
-    #[error("joint {joint} has a non-finite rotation at frame {frame}")]
     NotFinite {
         /// The joint.
         joint: usize,
@@ -76,7 +87,6 @@ pub enum CompressionError {
         frame: usize,
     },
     /// More components asked than the space has dimensions.
-    #[error("{asked} components asked, but the {space} space has only {dims} dimensions")]
     TooManyComponents {
         /// Components asked.
         asked: usize,
@@ -86,9 +96,30 @@ pub enum CompressionError {
         space: &'static str,
     },
     /// Quantisation bit widths run from 1 to 31 (32 is plain f32: give no bit width).
-    #[error("{0} bits per coefficient: expected 1 to 31 (or none for f32)")]
     BadBits(u32),
 }
+
+impl CompressionError {
+    /// What went wrong, in either language.
+    pub fn message(&self) -> crate::text::Message {
+        match self {
+            CompressionError::NotFinite { joint, frame } => TEXT
+                .not_finite
+                .msg()
+                .with("joint", joint)
+                .with("frame", frame),
+            CompressionError::TooManyComponents { asked, dims, space } => TEXT
+                .too_many
+                .msg()
+                .with("asked", asked)
+                .with("dims", dims)
+                .with("space", space),
+            CompressionError::BadBits(bits) => TEXT.bad_bits.msg().with("bits", bits),
+        }
+    }
+}
+
+crate::text::error!(CompressionError);
 
 /// A PCA of one clip in one space, ready to compress at any k and bit width.
 /// Plain data: fit it on a worker thread and send it back if a fit is too slow for a frame.

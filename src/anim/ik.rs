@@ -261,11 +261,32 @@ impl Effector {
     }
 }
 
+crate::text::table! {
+    /// Why a solve could not start, in both languages.
+    pub TEXT: Strings {
+        no_such_joint: "effector {effector}: joint index {joint} is out of range (skeleton has {joints})",
+            "エフェクタ {effector}: 関節番号 {joint} が範囲外です (スケルトンの関節は {joints} 個)";
+        bad_effector: "effector {effector}: target, point, weight or orientation is not finite or out of range",
+            "エフェクタ {effector}: 目標、点、重み、向きのいずれかが有限でないか範囲外です";
+        pose_shape: "start pose has {got} joints, the skeleton {want}",
+            "開始姿勢の関節は {got} 個ですが、スケルトンは {want} 個です";
+        not_ancestor: "joint {root} is not an ancestor of (or equal to) joint {tip}",
+            "関節 {root} は関節 {tip} の祖先 (または同じ関節) ではありません";
+        bad_settings: "bad IK settings: {what}", "IK の設定が不正です: {what}";
+        lambda: "lambda must be finite and > 0", "λ は有限で 0 より大きくなければなりません";
+        step: "max_step_rad and max_error must be finite and > 0",
+            "max_step_rad と max_error は有限で 0 より大きくなければなりません";
+        tolerances: "tolerances must be finite and ≥ 0", "許容誤差は有限で 0 以上でなければなりません";
+        iterations: "max_iterations must be at most MAX_ITERATIONS (10,000)",
+            "max_iterations は MAX_ITERATIONS (10,000) 以下でなければなりません";
+        too_many: "{n} effectors: at most {max} per solve", "エフェクタ {n} 個: 一度の求解は {max} 個までです";
+    }
+}
+
 /// Why a solve could not start.
-#[derive(Debug, thiserror::Error, PartialEq)]
+#[derive(Debug, PartialEq)]
 pub enum IkError {
     /// An effector names a joint the skeleton lacks.
-    #[error("effector {effector}: joint index {joint} is out of range (skeleton has {joints})")]
     NoSuchJoint {
         /// Effector index.
         effector: usize,
@@ -275,10 +296,8 @@ pub enum IkError {
         joints: usize,
     },
     /// A target, point, weight or orientation is NaN, infinite or beyond [`MAX_COORDINATE`].
-    #[error("effector {0}: target, point, weight or orientation is not finite or out of range")]
     BadEffector(usize),
     /// The start pose does not have one translation and rotation per joint.
-    #[error("start pose has {got} joints, the skeleton {want}")]
     PoseShape {
         /// Joints in the pose.
         got: usize,
@@ -286,7 +305,6 @@ pub enum IkError {
         want: usize,
     },
     /// A chain root is not an ancestor of an effector joint.
-    #[error("joint {root} is not an ancestor of (or equal to) joint {tip}")]
     NotAnAncestor {
         /// Chain root.
         root: usize,
@@ -294,12 +312,41 @@ pub enum IkError {
         tip: usize,
     },
     /// Settings out of range (λ ≤ 0, non-positive clamp or tolerance, …).
-    #[error("bad IK settings: {0}")]
-    BadSettings(&'static str),
+    BadSettings(crate::text::Tr),
     /// More effectors than [`MAX_EFFECTORS`].
-    #[error("{0} effectors: at most {MAX_EFFECTORS} per solve")]
     TooManyEffectors(usize),
 }
+
+impl IkError {
+    /// What went wrong, in either language.
+    pub fn message(&self) -> crate::text::Message {
+        match self {
+            IkError::NoSuchJoint {
+                effector,
+                joint,
+                joints,
+            } => TEXT
+                .no_such_joint
+                .msg()
+                .with("effector", effector)
+                .with("joint", joint)
+                .with("joints", joints),
+            IkError::BadEffector(e) => TEXT.bad_effector.msg().with("effector", e),
+            IkError::PoseShape { got, want } => {
+                TEXT.pose_shape.msg().with("got", got).with("want", want)
+            }
+            IkError::NotAnAncestor { root, tip } => {
+                TEXT.not_ancestor.msg().with("root", root).with("tip", tip)
+            }
+            IkError::BadSettings(what) => TEXT.bad_settings.msg().with_msg("what", what.msg()),
+            IkError::TooManyEffectors(n) => {
+                TEXT.too_many.msg().with("n", n).with("max", MAX_EFFECTORS)
+            }
+        }
+    }
+}
+
+crate::text::error!(IkError);
 
 /// Which joints may rotate.
 #[derive(Clone, Debug, PartialEq, Eq)]
@@ -409,21 +456,17 @@ impl Solver {
         if let Method::Dls { lambda } = settings.method
             && !ok(lambda)
         {
-            return Err(IkError::BadSettings("lambda must be finite and > 0"));
+            return Err(IkError::BadSettings(TEXT.lambda));
         }
         if !ok(settings.max_step_rad) || !ok(settings.max_error) {
-            return Err(IkError::BadSettings(
-                "max_step_rad and max_error must be finite and > 0",
-            ));
+            return Err(IkError::BadSettings(TEXT.step));
         }
         let non_negative = |x: f64| x.is_finite() && x >= 0.0;
         if !non_negative(settings.tolerance) || !non_negative(settings.orientation_tolerance_rad) {
-            return Err(IkError::BadSettings("tolerances must be finite and ≥ 0"));
+            return Err(IkError::BadSettings(TEXT.tolerances));
         }
         if settings.max_iterations > MAX_ITERATIONS {
-            return Err(IkError::BadSettings(
-                "max_iterations must be at most MAX_ITERATIONS (10,000)",
-            ));
+            return Err(IkError::BadSettings(TEXT.iterations));
         }
         let n = skeleton.joint_count();
         let mut chain = chain;

@@ -55,10 +55,6 @@ crate::text::table! {
         markley_off: "Markley: off Karcher", "Markley: Karcher 平均とのずれ";
         karcher_iterations: "Karcher iterations", "Karcher 平均の反復回数";
         karcher_converged: "Karcher converged", "Karcher 平均が収束";
-        error_empty: "cannot average an empty set of orientations", "姿勢が 1 つもないため平均できません";
-        error_lengths: "{quats} orientations but {weights} weights", "姿勢が {quats} 個なのに重みが {weights} 個です";
-        error_weights: "weights must be finite, non-negative and not all zero", "重みは有限で負でなく、すべてが 0 であってはいけません";
-        error_quaternion: "orientation {k} is zero or not finite", "姿勢 {k} がゼロまたは有限でありません";
     }
 }
 
@@ -225,14 +221,7 @@ fn key_name(k: usize) -> String {
 
 /// Why there is no blend, in the current language.
 fn error_text(e: &AverageError) -> String {
-    match e {
-        AverageError::Empty => TEXT.error_empty.get().to_string(),
-        AverageError::LengthMismatch { quats, weights } => TEXT
-            .error_lengths
-            .fill(&[("quats", quats), ("weights", weights)]),
-        AverageError::BadWeights => TEXT.error_weights.get().to_string(),
-        AverageError::BadQuaternion(i) => TEXT.error_quaternion.fill(&[("k", &(i + 1))]),
-    }
+    e.message().get()
 }
 
 /// Barycentric coordinates of `p` in triangle `[a, b, c]`.

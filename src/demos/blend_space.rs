@@ -26,7 +26,7 @@ use crate::anim::blend_space::{
 use crate::anim::fk;
 use crate::render::{DrawData, Ray};
 use crate::rotation::{Axis, EulerConvention};
-use crate::text::Tr;
+use crate::text::{Message, Tr};
 use crate::ui::palette::{self, EULER_RED, EXPMAP_WHITE, NLERP_CYAN};
 use crate::ui::plane::{AxisTicks, Grab, Heatmap, Plane, PlaneEvent, padded_bounds};
 use crate::ui::readouts::slug;
@@ -60,13 +60,6 @@ crate::text::table! {
         heatmap: "heatmap", "ヒートマップ";
         pose_blend: "pose blend", "姿勢のブレンド";
         fcurves_of: "F-curves of", "F カーブの関節";
-        scheme_barycentric: "barycentric (Delaunay)", "重心座標 (Delaunay)";
-        scheme_gradient_band: "gradient band", "グラディエントバンド";
-        scheme_radial_basis: "radial basis", "放射基底関数";
-        method_nlerp: "quaternion sum (nlerp)", "クォータニオンの和 (nlerp)";
-        method_log_space: "quaternion + expmap (talk)", "クォータニオン + expmap (講演)";
-        method_karcher: "Karcher mean", "Karcher 平均";
-        method_naive: "naive Euler channels", "オイラー角チャンネルの単純ブレンド";
         short_nlerp: "nlerp", "nlerp";
         short_log_space: "quat+expmap", "四元数+expmap";
         short_karcher: "Karcher", "Karcher";
@@ -127,12 +120,12 @@ impl Preset {
     }
 
     /// The blend space of this preset. Both are built from constant, built-in data.
-    fn build(self) -> Result<BlendSpace, String> {
+    fn build(self) -> Result<BlendSpace, Message> {
         match self {
-            Preset::BuiltIn => BlendSpace::builtin().map_err(|e| e.to_string()),
+            Preset::BuiltIn => BlendSpace::builtin().map_err(|e| e.message()),
             Preset::TurningPair => {
-                let pair = turning_pair().map_err(|e| e.to_string())?;
-                BlendSpace::new(pair).map_err(|e| e.to_string())
+                let pair = turning_pair().map_err(|e| e.message())?;
+                BlendSpace::new(pair).map_err(|e| e.message())
             }
         }
     }
@@ -226,7 +219,7 @@ pub struct BlendSpaceDemo {
     heatmap: Heatmap<(WeightScheme, usize, u64)>,
     /// What a drag on the canvas holds: a sequence point or the blend point (background).
     drag: Option<Grab>,
-    error: Option<String>,
+    error: Option<Message>,
 }
 
 impl Default for BlendSpaceDemo {
@@ -520,7 +513,7 @@ impl Demo for BlendSpaceDemo {
             .advance(&self.space, &self.weights, self.method, dt)
         {
             Ok(pose) => self.positions = world(pose),
-            Err(e) => self.error = Some(e.to_string()),
+            Err(e) => self.error = Some(e.message()),
         }
         self.naive_positions = naive
             .advance(&self.space, &self.weights, PoseBlend::NaiveEuler, dt)
@@ -643,7 +636,7 @@ impl Demo for BlendSpaceDemo {
         };
         ui.label(TEXT.alignment.fill(&[("alignment", &alignment.get())]));
         if let Some(e) = &self.error {
-            ui.colored_label(palette::ERROR_RED, e);
+            ui.colored_label(palette::ERROR_RED, e.get());
         }
     }
 
@@ -850,12 +843,7 @@ fn labelled_combo(
 
 /// Menu label of a weight scheme.
 fn scheme_label(s: WeightScheme) -> &'static str {
-    match s {
-        WeightScheme::Barycentric => TEXT.scheme_barycentric,
-        WeightScheme::GradientBand => TEXT.scheme_gradient_band,
-        WeightScheme::RadialBasis => TEXT.scheme_radial_basis,
-    }
-    .get()
+    s.label().get()
 }
 
 /// A sequence's name on screen: the built-in walks, dance and jump in the current language,
@@ -873,13 +861,7 @@ fn sequence_label(name: &str) -> String {
 
 /// Menu label of a pose-blend method.
 fn method_label(m: PoseBlend) -> &'static str {
-    match m {
-        PoseBlend::Nlerp => TEXT.method_nlerp,
-        PoseBlend::LogSpace => TEXT.method_log_space,
-        PoseBlend::Karcher => TEXT.method_karcher,
-        PoseBlend::NaiveEuler => TEXT.method_naive,
-    }
-    .get()
+    m.label().get()
 }
 
 /// Readout label of a method.

@@ -16,11 +16,13 @@
 use super::lineup::{self, Lineup, WorkingClip, slider_row, space_color};
 use super::{Demo, Shared, egui_color};
 use crate::anim::compression::{
-    ACL_CMU, Compressed, CompressionReport, DEMO_COMPONENTS, Pca, sweep_components,
+    ACL_CMU, Compressed, CompressionError, CompressionReport, DEMO_COMPONENTS, Pca,
+    sweep_components,
 };
 use crate::anim::curves::{Space, joint_rotations};
 use crate::mocap::Motion;
 use crate::render::{DrawData, Ray};
+use crate::text::{Message, Tr};
 use crate::ui::palette::{self, ORIGINAL_GREY};
 use crate::ui::placed;
 use crate::ui::widgets::swatch;
@@ -125,21 +127,21 @@ struct FitKey {
 /// The fits of one clip, one per space of [`SPACES`].
 struct Fits {
     key: FitKey,
-    pcas: Result<Vec<Arc<Pca>>, String>,
+    pcas: Result<Vec<Arc<Pca>>, Message>,
 }
 
 /// Reconstructions at one setting.
 struct Reconstructions {
     key: FitKey,
     settings: CompressionSettings,
-    results: Result<Vec<Compressed>, String>,
+    results: Result<Vec<Compressed>, CompressionError>,
 }
 
 /// The rate–distortion curves at one bit width.
 struct Sweep {
     key: FitKey,
     bits: Option<u32>,
-    curves: Result<Vec<Vec<CompressionReport>>, String>,
+    curves: Result<Vec<Vec<CompressionReport>>, CompressionError>,
 }
 
 /// The compression demo.
@@ -170,13 +172,17 @@ impl Default for CompressionDemo {
 
 /// Name of a compression space in the legend and readouts, in the current language.
 fn space_label(space: Space) -> &'static str {
+    space_name(space).get()
+}
+
+/// The space's name in both languages (a worker's message is shown in the UI's language).
+fn space_name(space: Space) -> Tr {
     match space {
         Space::Euler => TEXT.space_euler_raw,
         Space::EulerUnwrapped => TEXT.space_euler_unwrapped,
         Space::Expmap => TEXT.space_expmap,
         Space::Quat => TEXT.space_quat,
     }
-    .get()
 }
 
 /// What the space's frame vector holds.
@@ -306,7 +312,9 @@ impl CompressionDemo {
                                     .map(Arc::new)
                                     .map_err(|e| {
                                         TEXT.pca_failed
-                                            .fill(&[("space", &space_label(space)), ("error", &e)])
+                                            .msg()
+                                            .with_msg("space", space_name(space).msg())
+                                            .with_msg("error", e.message())
                                     });
                             progress.step();
                             pca
@@ -334,7 +342,7 @@ impl CompressionDemo {
                         .map(|p| {
                             let c = p.compress(settings.components, settings.bits);
                             progress.step();
-                            c.map_err(|e| e.to_string())
+                            c
                         })
                         .collect();
                     Reconstructions {
@@ -360,7 +368,7 @@ impl CompressionDemo {
                                 .map(|&k| {
                                     let r = p.report(k, bits);
                                     progress.step();
-                                    r.map_err(|e| e.to_string())
+                                    r
                                 })
                                 .collect::<Result<Vec<_>, _>>()
                         })
@@ -589,7 +597,7 @@ impl Demo for CompressionDemo {
         self.recon_worker.status_ui(ui);
         self.sweep_worker.status_ui(ui);
         if let Some(Err(e)) = self.fits.as_ref().map(|f| &f.pcas) {
-            ui.colored_label(palette::ERROR_RED, e);
+            ui.colored_label(palette::ERROR_RED, e.get());
         }
         let raw = self.shown_result(Space::Expmap).map(|c| c.report);
         if let Some(r) = raw {

@@ -20,6 +20,7 @@ use crate::anim::ik::{
 use crate::mocap::{Motion, Pose, Skeleton, procedural};
 use crate::render::draw::MeshKind;
 use crate::render::{DrawData, Ray};
+use crate::text::Message;
 use crate::text::Tr;
 use crate::ui::fcurves::{Channels, ParamTrack, caption, track_plots};
 use crate::ui::palette::{
@@ -149,14 +150,14 @@ enum IkError {
     /// The gimbal trap was asked for on a skeleton without its joints.
     NoTrap,
     /// A solver refused (the solver's own message).
-    Solve(String),
+    Solve(Message),
 }
 
 impl IkError {
     fn text(&self) -> String {
         match self {
             IkError::NoTrap => TEXT.no_trap.get().to_string(),
-            IkError::Solve(e) => TEXT.solve_failed.fill(&[("error", e)]),
+            IkError::Solve(e) => TEXT.solve_failed.fill(&[("error", &e.get())]),
         }
     }
 }
@@ -410,7 +411,7 @@ impl IkDemo {
             let solution = match lane.solver.solve(pose_ref(&start), &self.effectors) {
                 Ok(s) => s,
                 Err(e) => {
-                    self.error = Some(IkError::Solve(e.to_string()));
+                    self.error = Some(IkError::Solve(e.message()));
                     continue;
                 }
             };

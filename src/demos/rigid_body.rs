@@ -14,7 +14,7 @@
 
 use super::{Demo, DemoKey, Shared};
 use crate::mesh::MeshData;
-use crate::physics::mass::MassProperties;
+use crate::physics::mass::{MassError, MassProperties};
 use crate::physics::rigid_body::{
     DENSITY_KG_PER_M3, DT_SECS, Integrator, RigidBody, SpinPreset, orientation_error,
     step_side_by_side, torque_free_period, zyx_angles,
@@ -176,7 +176,7 @@ struct Drag {
 pub struct RigidBodyDemo {
     subject: Subject,
     subject_mesh: TriangleMesh,
-    mass: Result<MassProperties, String>,
+    mass: Result<MassProperties, MassError>,
     preset: SpinPreset,
     shown: [bool; 5],
     omega_plot: usize,
@@ -212,7 +212,7 @@ impl RigidBodyDemo {
                 let bunny = MeshData::bunny();
                 TriangleMesh::from_f32(&bunny.positions, &bunny.indices)
             },
-            mass: Err(String::new()),
+            mass: Err(MassError::NotClosed { open_edges: 0 }),
             preset: SpinPreset::IntermediateAxis,
             shown: [true; 5],
             omega_plot: 2,
@@ -241,8 +241,7 @@ impl RigidBodyDemo {
         // A scan with holes (the real Stanford bunny has five in its base) bounds no volume
         // until they are closed; the fans are not drawn, only integrated.
         self.holes_closed = mesh.close_holes();
-        self.mass = MassProperties::from_mesh(&mesh.positions, &mesh.triangles, DENSITY_KG_PER_M3)
-            .map_err(|e| e.to_string());
+        self.mass = MassProperties::from_mesh(&mesh.positions, &mesh.triangles, DENSITY_KG_PER_M3);
         let com = self.mass.as_ref().map_or(DVec3::ZERO, |m| m.center_of_mass);
         self.radius = mesh
             .positions
@@ -442,7 +441,10 @@ impl Demo for RigidBodyDemo {
                 ]));
             }
             Err(e) => {
-                ui.colored_label(palette::ERROR_RED, TEXT.no_mass.fill(&[("error", e)]));
+                ui.colored_label(
+                    palette::ERROR_RED,
+                    TEXT.no_mass.fill(&[("error", &e.message().get())]),
+                );
             }
         }
     }

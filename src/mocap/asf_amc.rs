@@ -16,11 +16,13 @@
 use super::clip::Clip;
 use super::limits::{MAX_DEPTH, MAX_FRAMES, MAX_VALUES};
 use super::skeleton::{Channel, ChannelOrder, EndSite, Joint, Skeleton};
+use super::text::TEXT as T;
 use super::{
-    MocapError, Motion, SkeletonLines, check_skeleton, decode, first_non_finite, parse_number,
-    read_file, show_token,
+    MocapError, Motion, SkeletonLines, check_skeleton, decode, expected, expected_token,
+    first_non_finite, parse_number, read_file, show_token,
 };
 use crate::rotation::euler::Axis;
+use crate::text::{Message, Tr};
 use glam::{DQuat, Quat, Vec3};
 use std::collections::HashMap;
 use std::path::Path;
@@ -66,7 +68,7 @@ impl<'a> Lines<'a> {
         }
     }
 
-    fn err(&self, line: usize, message: impl Into<String>) -> MocapError {
+    fn err(&self, line: usize, message: impl Into<Message>) -> MocapError {
         MocapError::parse(self.path, line, message)
     }
 
@@ -79,10 +81,7 @@ impl<'a> Lines<'a> {
             self.pos += len + 1;
             self.last += 1;
             let text = std::str::from_utf8(raw.trim_ascii()).map_err(|_| {
-                self.err(
-                    self.last,
-                    format!("expected text, found bytes {}", show_token(raw)),
-                )
+                self.err(self.last, T.not_text.msg().with("bytes", show_token(raw)))
             })?;
             if !text.is_empty() {
                 return Ok(Some((self.last, text)));
@@ -92,15 +91,18 @@ impl<'a> Lines<'a> {
     }
 }
 
-fn number(lines: &Lines, line: usize, tok: Option<&str>, what: &str) -> Result<f32, MocapError> {
+fn number(
+    lines: &Lines,
+    line: usize,
+    tok: Option<&str>,
+    what: impl Into<Message>,
+) -> Result<f32, MocapError> {
+    let what = what.into();
     match tok {
-        Some(t) => parse_number(t.as_bytes()).map(|v| v as f32).ok_or_else(|| {
-            lines.err(
-                line,
-                format!("expected {what}, found {}", show_token(t.as_bytes())),
-            )
-        }),
-        None => Err(lines.err(line, format!("expected {what}, found the end of the line"))),
+        Some(t) => parse_number(t.as_bytes())
+            .map(|v| v as f32)
+            .ok_or_else(|| lines.err(line, expected_token(what, t.as_bytes()))),
+        None => Err(lines.err(line, expected(what, T.end_of_line))),
     }
 }
 
@@ -108,12 +110,18 @@ fn vec3(
     lines: &Lines,
     line: usize,
     toks: &mut std::str::SplitAsciiWhitespace,
-    what: &str,
+    what: Tr,
 ) -> Result<Vec3, MocapError> {
+    let part = |axis: &str| {
+        T.component
+            .msg()
+            .with_msg("what", what.msg())
+            .with("axis", axis)
+    };
     Ok(Vec3::new(
-        number(lines, line, toks.next(), &format!("{what} x"))?,
-        number(lines, line, toks.next(), &format!("{what} y"))?,
-        number(lines, line, toks.next(), &format!("{what} z"))?,
+        number(lines, line, toks.next(), part("x"))?,
+        number(lines, line, toks.next(), part("y"))?,
+        number(lines, line, toks.next(), part("z"))?,
     ))
 }
 
@@ -174,26 +182,27 @@ pub fn parse_asf(bytes: &[u8], path: &Path) -> Result<Asf, MocapError> {
         let first = toks.next().unwrap_or_default();
         if let Some(kw) = first.strip_prefix(':') {
             if current.is_some() {
-                return Err(lines.err(n, format!("expected `end` closing the bone, found `:{kw}`")));
+                let found = super::quoted(&format!(":{kw}"));
+                return Err(lines.err(n, expected(T.end_closing_bone, found)));
             }
             section = kw.to_ascii_lowercase();
             match section.as_str() {
                 "version" | "name" | "units" | "documentation" | "bonedata" => {}
                 "root" => root_line = Some(n),
                 "hierarchy" => seen_hierarchy = true,
-                _ => return Err(lines.err(n, format!("expected an ASF section (:units, :root, :bonedata, :hierarchy …), found {}", show_token(first.as_bytes())))),
+                _ => return Err(lines.err(n, expected_token(T.asf_section, first.as_bytes()))),
             }
             continue;
         }
         let key = first.to_ascii_lowercase();
         match section.as_str() {
             "units" => match key.as_str() {
-                "length" => length_unit = number(&lines, n, toks.next(), "the length unit")?,
+                "length" => length_unit = number(&lines, n, toks.next(), T.length_unit)?,
                 "angle" => {
                     degrees = match toks.next().map(str::to_ascii_lowercase).as_deref() {
                         Some("deg") => true,
                         Some("rad") => false,
-                        _ => return Err(lines.err(n, "expected `angle deg` or `angle rad`")),
+                        _ => return Err(lines.err(n, T.angle_unit)),
                     }
                 }
                 _ => {}
@@ -203,13 +212,7 @@ pub fn parse_asf(bytes: &[u8], path: &Path) -> Result<Asf, MocapError> {
                     root.channels.clear();
                     for t in toks {
                         root.channels.push(dof_channel(t, true).ok_or_else(|| {
-                            lines.err(
-                                n,
-                                format!(
-                                    "expected root channels TX TY TZ RX RY RZ, found {}",
-                                    show_token(t.as_bytes())
-                                ),
-                            )
+                            lines.err(n, expected_token(T.root_channels, t.as_bytes()))
                         })?);
                     }
                 }
@@ -217,25 +220,18 @@ pub fn parse_asf(bytes: &[u8], path: &Path) -> Result<Asf, MocapError> {
                     root.axis_order = toks.next().unwrap_or_default().to_string();
                     root.axis_line = n;
                 }
-                "position" => root.position = vec3(&lines, n, &mut toks, "the root position")?,
+                "position" => root.position = vec3(&lines, n, &mut toks, T.root_position)?,
                 "orientation" => {
-                    root.orientation =
-                        vec3(&lines, n, &mut toks, "the root orientation")?.to_array()
+                    root.orientation = vec3(&lines, n, &mut toks, T.root_orientation)?.to_array()
                 }
                 _ => {
-                    return Err(lines.err(
-                        n,
-                        format!(
-                            "expected order, axis, position or orientation in :root, found {}",
-                            show_token(first.as_bytes())
-                        ),
-                    ));
+                    return Err(lines.err(n, expected_token(T.root_field, first.as_bytes())));
                 }
             },
             "bonedata" => {
                 if key == "begin" {
                     if current.is_some() {
-                        return Err(lines.err(n, "expected `end` before the next `begin`"));
+                        return Err(lines.err(n, T.end_before_begin));
                     }
                     current = Some(Bone {
                         name: String::new(),
@@ -248,22 +244,16 @@ pub fn parse_asf(bytes: &[u8], path: &Path) -> Result<Asf, MocapError> {
                     continue;
                 }
                 let Some(bone) = current.as_mut() else {
-                    return Err(lines.err(
-                        n,
-                        format!(
-                            "expected `begin` of a bone, found {}",
-                            show_token(first.as_bytes())
-                        ),
-                    ));
+                    return Err(lines.err(n, expected_token(T.bone_begin, first.as_bytes())));
                 };
                 match key.as_str() {
                     "end" => {
                         let bone = current.take().unwrap_or_else(|| unreachable!());
                         if bone.name.is_empty() {
-                            return Err(lines.err(n, "expected a `name` in the bone ending here"));
+                            return Err(lines.err(n, T.bone_no_name));
                         }
                         if bones.iter().any(|b| b.name == bone.name) || bone.name == "root" {
-                            return Err(lines.err(n, format!("bone `{}` is defined twice", bone.name)));
+                            return Err(lines.err(n, T.bone_twice.msg().with("name", &bone.name)));
                         }
                         bones.push(bone);
                     }
@@ -271,23 +261,23 @@ pub fn parse_asf(bytes: &[u8], path: &Path) -> Result<Asf, MocapError> {
                     "name" => {
                         bone.name = toks.next().unwrap_or_default().to_string();
                     }
-                    "direction" => bone.direction = vec3(&lines, n, &mut toks, "the bone direction")?,
-                    "length" => bone.length = number(&lines, n, toks.next(), "the bone length")?,
+                    "direction" => bone.direction = vec3(&lines, n, &mut toks, T.bone_direction)?,
+                    "length" => bone.length = number(&lines, n, toks.next(), T.bone_length)?,
                     "axis" => {
-                        let v = vec3(&lines, n, &mut toks, "the bone axis")?;
+                        let v = vec3(&lines, n, &mut toks, T.bone_axis)?;
                         let order = toks.next().unwrap_or("XYZ").to_string();
                         bone.axis = Some((v.to_array(), order, n));
                     }
                     "dof" => {
                         for t in toks {
                             bone.dof.push(dof_channel(t, false).ok_or_else(|| {
-                                lines.err(n, format!("expected bone DOFs rx, ry, rz, found {}", show_token(t.as_bytes())))
+                                lines.err(n, expected_token(T.bone_dofs, t.as_bytes()))
                             })?);
                         }
                     }
                     // Limit lines (`limits (a b)` then more `(a b)` lines) do not affect FK.
                     _ if key == "limits" || key.starts_with('(') => {}
-                    _ => return Err(lines.err(n, format!("expected a bone field (name, direction, length, axis, dof, limits, end), found {}", show_token(first.as_bytes())))),
+                    _ => return Err(lines.err(n, expected_token(T.bone_field, first.as_bytes()))),
                 }
             }
             "hierarchy" => match key.as_str() {
@@ -298,28 +288,22 @@ pub fn parse_asf(bytes: &[u8], path: &Path) -> Result<Asf, MocapError> {
         }
     }
     if !any_line {
-        return Err(lines.err(1, "expected an ASF skeleton, found an empty file"));
+        return Err(lines.err(1, T.empty_asf));
     }
     if let Some(b) = current {
         return Err(lines.err(
             lines.last,
-            format!(
-                "expected `end` closing bone `{}` (begun on line {}), found the end of the file",
-                b.name, b.line
-            ),
+            T.bone_unclosed
+                .msg()
+                .with("name", &b.name)
+                .with("line", b.line),
         ));
     }
     if !seen_hierarchy {
-        return Err(lines.err(
-            lines.last,
-            "expected a `:hierarchy` section, found the end of the file",
-        ));
+        return Err(lines.err(lines.last, T.no_hierarchy));
     }
     let Some(root_line) = root_line else {
-        return Err(lines.err(
-            lines.last,
-            "expected a `:root` section (the root's order, axis, position and orientation), found the end of the file",
-        ));
+        return Err(lines.err(lines.last, T.no_root));
     };
     let asf = build(
         &lines,
@@ -331,10 +315,7 @@ pub fn parse_asf(bytes: &[u8], path: &Path) -> Result<Asf, MocapError> {
         degrees,
     )?;
     if asf.skeleton.channel_count() == 0 {
-        return Err(lines.err(
-            root_line,
-            "expected channels to animate (`order` in :root or `dof` in a bone), found none",
-        ));
+        return Err(lines.err(root_line, T.no_dofs));
     }
     Ok(asf)
 }
@@ -384,12 +365,10 @@ fn build(
         if name == "root" {
             Ok(0)
         } else {
-            index.get(name).copied().ok_or_else(|| {
-                lines.err(
-                    line,
-                    format!("expected a bone named in :bonedata, found `{name}`"),
-                )
-            })
+            index
+                .get(name)
+                .copied()
+                .ok_or_else(|| lines.err(line, T.unknown_bone.msg().with("name", name)))
         }
     };
     // kids[i]: children of node i (0 = root, i = bones[i - 1]), in hierarchy order.
@@ -401,20 +380,15 @@ fn build(
         for c in list {
             let c = lookup(c, *line)?;
             if c == 0 {
-                return Err(lines.err(
-                    *line,
-                    format!(
-                        "expected bones under `{parent}`, found `root`: the root has no parent"
-                    ),
-                ));
+                return Err(lines.err(*line, T.root_as_child.msg().with("parent", parent)));
             }
             if let Some((_, first)) = parent_of[c] {
                 return Err(lines.err(
                     *line,
-                    format!(
-                        "bone `{}` is given a second parent (the first on line {first})",
-                        bones[c - 1].name
-                    ),
+                    T.second_parent
+                        .msg()
+                        .with("name", &bones[c - 1].name)
+                        .with("first", first),
                 ));
             }
             parent_of[c] = Some((p, *line));
@@ -424,10 +398,7 @@ fn build(
     let root_c = axis_rotation(root.orientation, &root.axis_order, degrees).ok_or_else(|| {
         lines.err(
             root.axis_line,
-            format!(
-                "expected a root axis order such as XYZ, found `{}`",
-                root.axis_order
-            ),
+            T.root_axis_order.msg().with("order", &root.axis_order),
         )
     })?;
     let mut joints = vec![Joint {
@@ -454,7 +425,10 @@ fn build(
         if depth > MAX_DEPTH {
             return Err(lines.err(
                 bone.line,
-                format!("expected bones nested at most {MAX_DEPTH} deep (the depth limit), found `{}` deeper", bone.name),
+                T.bone_depth_limit
+                    .msg()
+                    .with("max", MAX_DEPTH)
+                    .with("name", &bone.name),
             ));
         }
         at.joint_name.push(bone.line);
@@ -473,10 +447,10 @@ fn build(
                 axis_rotation(*angles, order, degrees).ok_or_else(|| {
                     lines.err(
                         *line,
-                        format!(
-                            "expected an axis order such as XYZ for bone `{}`, found `{order}`",
-                            bone.name
-                        ),
+                        T.bone_axis_order
+                            .msg()
+                            .with("name", &bone.name)
+                            .with("order", order),
                     )
                 })?
             }
@@ -501,10 +475,7 @@ fn build(
     }
     if let Some(orphan) = (1..=bones.len()).find(|&i| parent_of[i].is_none()) {
         let b = &bones[orphan - 1];
-        return Err(lines.err(
-            b.line,
-            format!("bone `{}` is not in the :hierarchy under root", b.name),
-        ));
+        return Err(lines.err(b.line, T.orphan.msg().with("name", &b.name)));
     }
     if let Some(lost) = (1..=bones.len()).find(|&i| !reached[i]) {
         // Every bone has a parent, so following parents from `lost` never reaches the root
@@ -532,11 +503,10 @@ fn build(
         let line = parent_of[lost].map_or(bones[lost - 1].line, |(_, l)| l);
         return Err(lines.err(
             line,
-            format!(
-                "expected every bone to hang from root, found `{}` in a cycle of parents detached from it ({})",
-                bones[lost - 1].name,
-                names.join(" ← ")
-            ),
+            T.cycle
+                .msg()
+                .with("name", &bones[lost - 1].name)
+                .with("chain", names.join(" ← ")),
         ));
     }
     let skeleton = Skeleton {
@@ -569,7 +539,10 @@ fn check_frame_complete(
     {
         Some((j, _)) => Err(lines.err(
             at,
-            format!("expected a line for bone `{}` in frame {num}", j.name),
+            T.bone_missing
+                .msg()
+                .with("name", &j.name)
+                .with("frame", num),
         )),
         None => Ok(()),
     }
@@ -590,10 +563,7 @@ pub fn parse_amc(asf: &Asf, bytes: &[u8], path: &Path) -> Result<Motion, MocapEr
     let starts = skel.channel_starts();
     let width = skel.channel_count();
     if width == 0 {
-        return Err(lines.err(
-            1,
-            "expected an ASF skeleton with channels (`order` in :root or `dof` in a bone), found one with none",
-        ));
+        return Err(lines.err(1, T.asf_without_dofs));
     }
     let mut frame_lines: Vec<usize> = Vec::new();
     let mut channels: Vec<f64> = Vec::new();
@@ -615,17 +585,11 @@ pub fn parse_amc(asf: &Asf, bytes: &[u8], path: &Path) -> Result<Motion, MocapEr
         let mut toks = text.split_ascii_whitespace();
         let first = toks.next().unwrap_or_default();
         if first.bytes().all(|b| b.is_ascii_digit()) {
-            let num: i64 = first.parse().map_err(|_| {
-                lines.err(
-                    n,
-                    format!(
-                        "expected a frame number, found {}",
-                        show_token(first.as_bytes())
-                    ),
-                )
-            })?;
+            let num: i64 = first
+                .parse()
+                .map_err(|_| lines.err(n, expected_token(T.frame_number_amc, first.as_bytes())))?;
             if toks.next().is_some() {
-                return Err(lines.err(n, "expected a frame number alone on its line"));
+                return Err(lines.err(n, T.frame_number_alone));
             }
             if let Some(prev) = frame_number {
                 check_frame_complete(skel, &seen, prev, &lines, n)?;
@@ -633,27 +597,27 @@ pub fn parse_amc(asf: &Asf, bytes: &[u8], path: &Path) -> Result<Motion, MocapEr
                     Some(want) if want == num => {}
                     Some(want) => {
                         return Err(
-                            lines.err(n, format!("expected frame {want}, found frame {num}"))
+                            lines.err(n, T.frame_order.msg().with("want", want).with("num", num))
                         );
                     }
                     None => {
                         return Err(lines.err(
                             n,
-                            format!("expected no frame after frame {prev} (the largest frame number), found frame {num}"),
+                            T.frame_overflow.msg().with("prev", prev).with("num", num),
                         ));
                     }
                 }
             }
             if frames as u64 >= MAX_FRAMES {
-                return Err(lines.err(
-                    n,
-                    format!("expected at most {MAX_FRAMES} frames (the frame limit), found more"),
-                ));
+                return Err(lines.err(n, T.amc_frame_limit.msg().with("max", MAX_FRAMES)));
             }
             if (frames + 1).saturating_mul(width) > MAX_VALUES {
                 return Err(lines.err(
                     n,
-                    format!("expected at most {MAX_VALUES} channel values in all (the value limit), found more at frame {num}"),
+                    T.amc_value_limit
+                        .msg()
+                        .with("max", MAX_VALUES)
+                        .with("frame", num),
                 ));
             }
             frame_lines.push(n);
@@ -664,25 +628,18 @@ pub fn parse_amc(asf: &Asf, bytes: &[u8], path: &Path) -> Result<Motion, MocapEr
             continue;
         }
         let Some(num) = frame_number else {
-            return Err(lines.err(
-                n,
-                format!(
-                    "expected a frame number, found {}",
-                    show_token(first.as_bytes())
-                ),
-            ));
+            return Err(lines.err(n, expected_token(T.frame_number_amc, first.as_bytes())));
         };
-        let j = *index.get(first).ok_or_else(|| {
-            lines.err(
-                n,
-                format!(
-                    "expected a bone of the ASF, found {}",
-                    show_token(first.as_bytes())
-                ),
-            )
-        })?;
+        let j = *index
+            .get(first)
+            .ok_or_else(|| lines.err(n, expected_token(T.asf_bone, first.as_bytes())))?;
         if seen[j] {
-            return Err(lines.err(n, format!("bone `{first}` appears twice in frame {num}")));
+            let message = T
+                .bone_twice_in_frame
+                .msg()
+                .with("name", first)
+                .with("frame", num);
+            return Err(lines.err(n, message));
         }
         seen[j] = true;
         let want = skel.joints[j].channels.len();
@@ -692,29 +649,31 @@ pub fn parse_amc(asf: &Asf, bytes: &[u8], path: &Path) -> Result<Motion, MocapEr
             if got == want {
                 return Err(lines.err(
                     n,
-                    format!("expected {want} values for bone `{first}`, found more"),
+                    T.bone_values_more
+                        .msg()
+                        .with("want", want)
+                        .with("name", first),
                 ));
             }
             channels[base + got] = parse_number(t.as_bytes()).ok_or_else(|| {
-                lines.err(
-                    n,
-                    format!(
-                        "expected a number for bone `{first}`, found {}",
-                        show_token(t.as_bytes())
-                    ),
-                )
+                let what = T.bone_number.msg().with("name", first);
+                lines.err(n, expected_token(what, t.as_bytes()))
             })?;
             got += 1;
         }
         if got != want {
             return Err(lines.err(
                 n,
-                format!("expected {want} values for bone `{first}`, found {got}"),
+                T.bone_values_fewer
+                    .msg()
+                    .with("want", want)
+                    .with("name", first)
+                    .with("got", got),
             ));
         }
     }
     if frames == 0 {
-        return Err(lines.err(lines.last.max(1), "expected AMC frames, found none"));
+        return Err(lines.err(lines.last.max(1), T.no_amc_frames));
     }
     if let Some(last) = frame_number {
         check_frame_complete(skel, &seen, last, &lines, lines.last)?;
@@ -742,13 +701,11 @@ pub fn parse_amc(asf: &Asf, bytes: &[u8], path: &Path) -> Result<Motion, MocapEr
     }
     let channels = channels.iter().map(|&v| v as f32).collect();
     let clip = Clip::from_parts(skel, AMC_FRAME_TIME_SECS, translations, rotations, channels)
-        .map_err(|e| lines.err(lines.last, e.to_string()))?;
+        .map_err(|e| lines.err(lines.last, e.message()))?;
     if let Some((f, point)) = first_non_finite(skel, &clip) {
         return Err(lines.err(
             frame_lines.get(f).copied().unwrap_or(1),
-            format!(
-                "expected values whose forward kinematics stays finite in f32, found {point} at a non-finite position in the frame starting here"
-            ),
+            T.amc_fk_not_finite.msg().with_msg("point", point),
         ));
     }
     Ok(Motion {

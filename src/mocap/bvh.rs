@@ -15,11 +15,13 @@ use super::limits::{
     MIN_FRAME_TIME_SECS,
 };
 use super::skeleton::{Channel, ChannelOrder, EndSite, Joint, Skeleton};
+use super::text::TEXT as T;
 use super::{
-    Lexer, MocapError, Motion, SkeletonLines, check_skeleton, decode, first_non_finite,
-    parse_number, read_file, show_token,
+    Lexer, MocapError, Motion, SkeletonLines, check_skeleton, decode, expected, expected_token,
+    first_non_finite, parse_number, quoted, read_file,
 };
 use crate::rotation::euler::{EulerConvention, unwrap_sequence};
+use crate::text::Message;
 use glam::{DVec3, Vec3};
 use std::fmt::Write as _;
 use std::path::Path;
@@ -64,97 +66,87 @@ enum Open {
 }
 
 impl<'a> Parser<'a, '_> {
-    fn err(&self, line: usize, message: impl Into<String>) -> MocapError {
+    fn err(&self, line: usize, message: impl Into<Message>) -> MocapError {
         MocapError::parse(self.path, line, message)
     }
 
-    fn token(&mut self, expected: &str) -> Result<(&'a [u8], usize), MocapError> {
-        self.lex.next_token().ok_or_else(|| {
-            self.err(
-                self.lex.line(),
-                format!("expected {expected}, found the end of the file"),
-            )
-        })
+    fn token(&mut self, what: impl Into<Message>) -> Result<(&'a [u8], usize), MocapError> {
+        let what = what.into();
+        self.lex
+            .next_token()
+            .ok_or_else(|| self.err(self.lex.line(), expected(what, T.end_of_file)))
     }
 
     fn keyword(&mut self, word: &str) -> Result<usize, MocapError> {
-        let (tok, line) = self.token(&format!("`{word}`"))?;
+        let (tok, line) = self.token(quoted(word))?;
         if tok.eq_ignore_ascii_case(word.as_bytes()) {
             Ok(line)
         } else {
-            Err(self.err(
-                line,
-                format!("expected `{word}`, found {}", show_token(tok)),
-            ))
+            Err(self.err(line, expected_token(quoted(word), tok)))
         }
     }
 
-    fn number(&mut self, what: &str) -> Result<f32, MocapError> {
+    fn number(&mut self, what: crate::text::Tr) -> Result<f32, MocapError> {
         let (tok, line) = self.token(what)?;
         parse_number(tok)
             .map(|v| v as f32)
-            .ok_or_else(|| self.err(line, format!("expected {what}, found {}", show_token(tok))))
+            .ok_or_else(|| self.err(line, expected_token(what, tok)))
     }
 
     /// `OFFSET x y z` and its line.
     fn offset(&mut self) -> Result<(Vec3, usize), MocapError> {
         let line = self.keyword("OFFSET")?;
         Ok(Vec3::new(
-            self.number("the OFFSET x value")?,
-            self.number("the OFFSET y value")?,
-            self.number("the OFFSET z value")?,
+            self.number(T.offset_x)?,
+            self.number(T.offset_y)?,
+            self.number(T.offset_z)?,
         ))
         .map(|v| (v, line))
     }
 
     /// A joint name and its line.
     fn name(&mut self, after: &str) -> Result<(String, usize), MocapError> {
-        let (tok, line) = self.token(&format!("a name after `{after}`"))?;
+        let what = || T.name_after.msg().with("after", after);
+        let (tok, line) = self.token(what())?;
         match std::str::from_utf8(tok) {
             Ok(s) if s != "{" && s != "}" => Ok((s.to_string(), line)),
-            _ => Err(self.err(
-                line,
-                format!("expected a name after `{after}`, found {}", show_token(tok)),
-            )),
+            _ => Err(self.err(line, expected_token(what(), tok))),
         }
     }
 
     fn channels(&mut self, joint: &str) -> Result<Vec<Channel>, MocapError> {
-        let (tok, line) = self.token("a channel count")?;
+        let (tok, line) = self.token(T.channel_count)?;
         let count = std::str::from_utf8(tok)
             .ok()
             .and_then(|s| s.parse::<usize>().ok())
             .filter(|&n| n <= MAX_CHANNELS_PER_JOINT)
             .ok_or_else(|| {
-                self.err(
-                    line,
-                    format!(
-                        "expected a channel count from 0 to {MAX_CHANNELS_PER_JOINT} for joint `{joint}`, found {}",
-                        show_token(tok)
-                    ),
-                )
+                let what = T
+                    .channel_count_for
+                    .msg()
+                    .with("max", MAX_CHANNELS_PER_JOINT)
+                    .with("joint", joint);
+                self.err(line, expected_token(what, tok))
             })?;
         self.channels += count;
         if self.channels > MAX_CHANNELS {
             return Err(self.err(
                 line,
-                format!("expected at most {MAX_CHANNELS} channels in all (the channel limit), found more at joint `{joint}`"),
+                T.channel_limit
+                    .msg()
+                    .with("max", MAX_CHANNELS)
+                    .with("joint", joint),
             ));
         }
         let mut channels = Vec::with_capacity(count);
         for _ in 0..count {
-            let (tok, line) = self.token("a channel name")?;
+            let (tok, line) = self.token(T.channel_name)?;
             let ch = std::str::from_utf8(tok)
                 .ok()
                 .and_then(Channel::from_bvh_name)
                 .ok_or_else(|| {
-                    self.err(
-                        line,
-                        format!(
-                            "expected a channel name (Xposition … Zrotation) for joint `{joint}`, found {}",
-                            show_token(tok)
-                        ),
-                    )
+                    let what = T.channel_name_for.msg().with("joint", joint);
+                    self.err(line, expected_token(what, tok))
                 })?;
             channels.push(ch);
         }
@@ -172,15 +164,19 @@ impl<'a> Parser<'a, '_> {
         if joints.len() == MAX_JOINTS {
             return Err(self.err(
                 name_line,
-                format!(
-                    "expected at most {MAX_JOINTS} joints (the joint limit), found more at `{name}`"
-                ),
+                T.joint_limit_at
+                    .msg()
+                    .with("max", MAX_JOINTS)
+                    .with("name", &name),
             ));
         }
         if depth > MAX_DEPTH {
             return Err(self.err(
                 name_line,
-                format!("expected joints nested at most {MAX_DEPTH} deep (the depth limit), found `{name}` deeper"),
+                T.depth_limit
+                    .msg()
+                    .with("max", MAX_DEPTH)
+                    .with("name", &name),
             ));
         }
         self.keyword("{")?;
@@ -190,7 +186,7 @@ impl<'a> Parser<'a, '_> {
         let mut lookahead = self.lex.clone();
         let channels = match lookahead.next_token() {
             Some((tok, _)) if tok.eq_ignore_ascii_case(b"CHANNELS") => {
-                self.token("CHANNELS")?;
+                self.token(quoted("CHANNELS"))?;
                 self.channels(&name)?
             }
             _ => Vec::new(),
@@ -206,7 +202,7 @@ impl<'a> Parser<'a, '_> {
 
     fn hierarchy(&mut self) -> Result<Skeleton, MocapError> {
         if self.lex.at_end() {
-            return Err(self.err(1, "expected `HIERARCHY`, found an empty file"));
+            return Err(self.err(1, T.empty_bvh));
         }
         self.keyword("HIERARCHY")?;
         let mut joints: Vec<Joint> = Vec::new();
@@ -214,9 +210,9 @@ impl<'a> Parser<'a, '_> {
         let mut stack: Vec<Open> = Vec::new();
         loop {
             let (tok, line) = self.token(if stack.is_empty() {
-                "`ROOT` or `MOTION`"
+                T.root_motion
             } else {
-                "`JOINT`, `End Site` or `}`"
+                T.joint_end_site
             })?;
             let word = tok.to_ascii_uppercase();
             match (stack.last(), word.as_slice()) {
@@ -227,7 +223,7 @@ impl<'a> Parser<'a, '_> {
                 }
                 (None, b"MOTION") => {
                     if joints.is_empty() {
-                        return Err(self.err(line, "expected `ROOT` before `MOTION`"));
+                        return Err(self.err(line, T.root_before_motion));
                     }
                     break;
                 }
@@ -254,32 +250,14 @@ impl<'a> Parser<'a, '_> {
                     stack.pop();
                 }
                 (Some(Open::EndSite), _) => {
-                    return Err(self.err(
-                        line,
-                        format!(
-                            "expected `}}` closing the End Site, found {}",
-                            show_token(tok)
-                        ),
-                    ));
+                    return Err(self.err(line, expected_token(T.end_site_close, tok)));
                 }
                 (Some(Open::Joint(j)), _) => {
-                    return Err(self.err(
-                        line,
-                        format!(
-                            "expected `JOINT`, `End Site` or `}}` inside joint `{}`, found {}",
-                            joints[*j].name,
-                            show_token(tok)
-                        ),
-                    ));
+                    let what = T.inside_joint.msg().with("joint", &joints[*j].name);
+                    return Err(self.err(line, expected_token(what, tok)));
                 }
                 (None, _) => {
-                    return Err(self.err(
-                        line,
-                        format!(
-                            "expected `ROOT` or `MOTION` (is there an extra `}}`?), found {}",
-                            show_token(tok)
-                        ),
-                    ));
+                    return Err(self.err(line, expected_token(T.root_or_motion, tok)));
                 }
             }
         }
@@ -289,73 +267,66 @@ impl<'a> Parser<'a, '_> {
             channel_order: ChannelOrder::Intrinsic,
         };
         if skeleton.channel_count() == 0 {
-            return Err(self.err(self.lex.line(), "expected joints with CHANNELS, found none"));
+            return Err(self.err(self.lex.line(), T.no_channels));
         }
         check_skeleton(&skeleton, &self.lines, self.path)?;
         Ok(skeleton)
     }
 
     fn motion(&mut self, skeleton: &Skeleton) -> Result<Clip, MocapError> {
-        let (tok, line) = self.token("`Frames:`")?;
+        let (tok, line) = self.token(quoted("Frames:"))?;
         if !tok.eq_ignore_ascii_case(b"Frames:") {
-            return Err(self.err(
-                line,
-                format!("expected `Frames:`, found {}", show_token(tok)),
-            ));
+            return Err(self.err(line, expected_token(quoted("Frames:"), tok)));
         }
-        let (tok, line) = self.token("the frame count")?;
+        let (tok, line) = self.token(T.frame_count)?;
         let digits = !tok.is_empty() && tok.iter().all(u8::is_ascii_digit);
         let declared = std::str::from_utf8(tok)
             .ok()
             .and_then(|s| s.parse::<u64>().ok())
             .filter(|&n| (1..=MAX_FRAMES).contains(&n))
             .ok_or_else(|| {
-                let limit = if digits {
-                    format!(" (the frame limit is {MAX_FRAMES})")
-                } else {
-                    String::new()
-                };
+                let what = T.frame_count_range.msg().with("max", MAX_FRAMES);
+                let message = expected_token(what, tok);
                 self.err(
                     line,
-                    format!(
-                        "expected a frame count from 1 to {MAX_FRAMES} after `Frames:`, found {}{limit}",
-                        show_token(tok)
-                    ),
+                    if digits {
+                        T.frame_limit
+                            .msg()
+                            .with_msg("message", message)
+                            .with("max", MAX_FRAMES)
+                    } else {
+                        message
+                    },
                 )
             })?;
         let width = skeleton.channel_count();
         if declared.saturating_mul(width as u64) > MAX_VALUES as u64 {
             return Err(self.err(
                 line,
-                format!(
-                    "expected at most {MAX_VALUES} channel values in all (the value limit), found {declared} frames of {width} channels declared"
-                ),
+                T.value_limit
+                    .msg()
+                    .with("max", MAX_VALUES)
+                    .with("declared", declared)
+                    .with("width", width),
             ));
         }
         self.keyword("Frame")?;
         self.keyword("Time:")?;
-        let (tok, line) = self.token("the frame time in seconds")?;
+        let (tok, line) = self.token(T.frame_time)?;
         let frame_time = parse_number(tok)
             .filter(|t| (MIN_FRAME_TIME_SECS..=MAX_FRAME_TIME_SECS).contains(t))
             .map(|t| t as f32)
             .ok_or_else(|| {
-                self.err(
-                    line,
-                    format!(
-                        "expected a frame time from {MIN_FRAME_TIME_SECS} to {MAX_FRAME_TIME_SECS} seconds after `Frame Time:`, found {}",
-                        show_token(tok)
-                    ),
-                )
+                let what = T
+                    .frame_time_range
+                    .msg()
+                    .with("min", MIN_FRAME_TIME_SECS)
+                    .with("max", MAX_FRAME_TIME_SECS);
+                self.err(line, expected_token(what, tok))
             })?;
         let rest = self.lex.rest_of_line();
         if !rest.iter().all(u8::is_ascii_whitespace) {
-            return Err(self.err(
-                line,
-                format!(
-                    "expected the end of the `Frame Time:` line, found {}",
-                    show_token(rest.trim_ascii())
-                ),
-            ));
+            return Err(self.err(line, expected_token(T.frame_time_end, rest.trim_ascii())));
         }
         let mut values: Vec<f64> = Vec::new();
         let mut frame_lines: Vec<usize> = Vec::new();
@@ -364,9 +335,10 @@ impl<'a> Parser<'a, '_> {
             if self.lex.at_end() {
                 return Err(self.err(
                     self.lex.line(),
-                    format!(
-                        "expected {declared} frames as `Frames:` declared, found the end of the file after {frames}"
-                    ),
+                    T.frames_short
+                        .msg()
+                        .with("declared", declared)
+                        .with("frames", frames),
                 ));
             }
             let line = self.lex.line();
@@ -377,17 +349,10 @@ impl<'a> Parser<'a, '_> {
                 .filter(|t| !t.is_empty())
             {
                 if values.len() - before == width {
-                    return Err(self.err(
-                        line,
-                        format!("expected {width} values on a frame line, found more"),
-                    ));
+                    return Err(self.err(line, T.values_more.msg().with("width", width)));
                 }
-                let v = parse_number(tok).ok_or_else(|| {
-                    self.err(
-                        line,
-                        format!("expected a number in frame data, found {}", show_token(tok)),
-                    )
-                })?;
+                let v = parse_number(tok)
+                    .ok_or_else(|| self.err(line, expected_token(T.frame_number, tok)))?;
                 values.push(v);
             }
             match values.len() - before {
@@ -397,32 +362,26 @@ impl<'a> Parser<'a, '_> {
                     frame_lines.push(line);
                 }
                 n => {
-                    return Err(self.err(
-                        line,
-                        format!("expected {width} values on a frame line, found {n}"),
-                    ));
+                    return Err(
+                        self.err(line, T.values_fewer.msg().with("width", width).with("n", n))
+                    );
                 }
             }
         }
         if !self.lex.at_end() {
-            let (tok, line) = self.token("the end of the file")?;
-            return Err(self.err(
-                line,
-                format!(
-                    "expected the end of the file after {declared} frames as `Frames:` declared, found {}",
-                    show_token(tok)
-                ),
-            ));
+            let (tok, line) = self.token(T.end_of_file)?;
+            let what = T.after_frames.msg().with("declared", declared);
+            return Err(self.err(line, expected_token(what, tok)));
         }
         let clip = Clip::from_channels(skeleton, frame_time, &values)
-            .map_err(|e| self.err(self.lex.line(), e.to_string()))?;
+            .map_err(|e| self.err(self.lex.line(), e.message()))?;
         if let Some((f, point)) = first_non_finite(skeleton, &clip) {
             return Err(self.err(
                 frame_lines.get(f).copied().unwrap_or(1),
-                format!(
-                    "expected values whose forward kinematics stays finite in f32, found {point} at a non-finite position in frame {}",
-                    f + 1
-                ),
+                T.fk_not_finite
+                    .msg()
+                    .with_msg("point", point)
+                    .with("frame", f + 1),
             ));
         }
         Ok(clip)

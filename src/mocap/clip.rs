@@ -2,6 +2,8 @@
 //! raw channel values exactly as read, for the F-curve plots.
 
 use super::skeleton::{Channel, ChannelOrder, Skeleton};
+use super::text::TEXT as T;
+use crate::text::{Message, Tr};
 use glam::{DQuat, Quat, Vec3};
 
 /// What sampling does outside the clip's time range.
@@ -53,19 +55,29 @@ impl PoseRef<'_> {
     }
 }
 
-/// Why clip parts do not fit together.
-#[derive(Debug, thiserror::Error, PartialEq, Eq)]
+/// Why clip parts do not fit together; [`ClipError::message`] says it in either language.
+#[derive(Debug, PartialEq, Eq)]
 pub enum ClipError {
     /// The clip must hold at least one frame.
-    #[error("a clip needs at least one frame")]
     NoFrames,
     /// Frame time must be finite and positive.
-    #[error("frame time must be a finite positive number of seconds")]
     BadFrameTime,
-    /// Array lengths disagree with the skeleton.
-    #[error("clip arrays do not match the skeleton: {0}")]
-    Shape(&'static str),
+    /// Array lengths disagree with the skeleton (what disagrees).
+    Shape(Tr),
 }
+
+impl ClipError {
+    /// What went wrong.
+    pub fn message(&self) -> Message {
+        match self {
+            ClipError::NoFrames => T.no_frames.msg(),
+            ClipError::BadFrameTime => T.bad_frame_time.msg(),
+            ClipError::Shape(what) => T.shape.msg().with_msg("what", what.msg()),
+        }
+    }
+}
+
+crate::text::error!(ClipError);
 
 /// Frames of local poses of one skeleton (frames × joints, row-major by frame).
 #[derive(Clone, Debug, PartialEq)]
@@ -94,19 +106,17 @@ impl Clip {
             return Err(ClipError::BadFrameTime);
         }
         if joint_count == 0 || !translations.len().is_multiple_of(joint_count) {
-            return Err(ClipError::Shape("translations are not frames × joints"));
+            return Err(ClipError::Shape(T.translations_shape));
         }
         let frames = translations.len() / joint_count;
         if frames == 0 {
             return Err(ClipError::NoFrames);
         }
         if rotations.len() != translations.len() {
-            return Err(ClipError::Shape(
-                "rotations and translations differ in length",
-            ));
+            return Err(ClipError::Shape(T.rotations_shape));
         }
         if channels.len() != frames * channel_count {
-            return Err(ClipError::Shape("channels are not frames × channels"));
+            return Err(ClipError::Shape(T.channels_shape));
         }
         Ok(Clip {
             frame_time_secs,
@@ -127,17 +137,15 @@ impl Clip {
         channels: &[f64],
     ) -> Result<Clip, ClipError> {
         if skeleton.channel_order != ChannelOrder::Intrinsic {
-            return Err(ClipError::Shape(
-                "from_channels needs BVH-style (intrinsic) channels",
-            ));
+            return Err(ClipError::Shape(T.intrinsic_channels));
         }
         let width = skeleton.channel_count();
         let joints = skeleton.joint_count();
         if width == 0 {
-            return Err(ClipError::Shape("the skeleton has no channels"));
+            return Err(ClipError::Shape(T.no_channel));
         }
         if !channels.len().is_multiple_of(width) {
-            return Err(ClipError::Shape("channels are not frames × channels"));
+            return Err(ClipError::Shape(T.channels_shape));
         }
         let frames = channels.len() / width;
         let mut translations = Vec::with_capacity(frames * joints);

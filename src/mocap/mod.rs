@@ -15,11 +15,14 @@ pub mod bvh;
 pub mod clip;
 pub mod procedural;
 pub mod skeleton;
+pub mod text;
 
 pub use clip::{Clip, ClipError, Pose, PoseRef, Wrap};
 pub use skeleton::{Channel, ChannelOrder, EndSite, Joint, Skeleton};
 
+use crate::text::Message;
 use std::path::{Path, PathBuf};
+use text::TEXT as T;
 
 /// A skeleton and one clip on it: what a reader returns and what the built-in motions are.
 #[derive(Clone, Debug, PartialEq)]
@@ -37,22 +40,16 @@ pub fn load(path: &Path, asf: Option<&Path>) -> Result<Motion, MocapError> {
         .extension()
         .and_then(|e| e.to_str())
         .map(str::to_ascii_lowercase);
-    let unsupported = |message: &str| MocapError::Unsupported {
+    let unsupported = |message: crate::text::Tr| MocapError::Unsupported {
         path: path.to_path_buf(),
-        message: message.to_string(),
+        message: message.msg(),
     };
     match (ext.as_deref(), asf) {
         (Some("bvh"), None) => bvh::load(path),
-        (Some("bvh"), Some(_)) => Err(unsupported(
-            "a BVH holds its own skeleton; an ASF skeleton is only for AMC files",
-        )),
+        (Some("bvh"), Some(_)) => Err(unsupported(T.bvh_with_asf)),
         (Some("amc"), Some(asf)) => asf_amc::load(asf, path),
-        (Some("amc"), None) => Err(unsupported(
-            "an AMC motion needs its ASF skeleton (kaiten fk FILE.amc --asf FILE.asf)",
-        )),
-        _ => Err(unsupported(
-            "expected a .bvh file, or a .amc file with its .asf skeleton",
-        )),
+        (Some("amc"), None) => Err(unsupported(T.amc_without_asf)),
+        _ => Err(unsupported(T.unknown_kind)),
     }
 }
 
@@ -87,26 +84,25 @@ pub fn find_asf(amc: &Path) -> Result<PathBuf, MocapError> {
         (None, [only]) => Ok(only.clone()),
         _ => Err(MocapError::Unsupported {
             path: amc.to_path_buf(),
-            message: "no matching .asf skeleton next to it; open it with its .asf (kaiten --amc FILE --asf FILE)".into(),
+            message: T.no_asf.msg(),
         }),
     }
 }
 
-/// Why a mocap file could not be read.
-#[derive(Debug, thiserror::Error)]
+/// Why a mocap file could not be read. [`MocapError::message`] says it in either language
+/// (the window's); `Display` is its English (the CLI's).
+#[derive(Debug)]
 pub enum MocapError {
     /// The file's kind (by extension) or the combination of files is not one kaiten reads.
-    #[error("{}: {message}", path.display())]
     Unsupported {
         /// The file.
         path: PathBuf,
         /// What was expected.
-        message: String,
+        message: Message,
     },
     /// The file could not be opened or read.
     /// (The OS reason is part of the message rather than a chained `source`, so the window,
-    /// which shows `to_string()`, and the CLI, which prints the chain, both say it once.)
-    #[error("{}: {reason}", path.display())]
+    /// which shows the message, and the CLI, which prints the chain, both say it once.)
     Io {
         /// The file.
         path: PathBuf,
@@ -114,24 +110,51 @@ pub enum MocapError {
         reason: std::io::Error,
     },
     /// The file was read but its content is wrong at `line` (1-based).
-    #[error("{}:{line}: {message}", path.display())]
     Parse {
         /// The file (or the label given to an in-memory parse).
         path: PathBuf,
         /// 1-based line number where the problem was seen.
         line: usize,
         /// What was expected and what was found.
-        message: String,
+        message: Message,
     },
 }
 
+crate::text::error!(MocapError);
+
 impl MocapError {
     /// A parse error at `line` of `path`.
-    pub fn parse(path: &Path, line: usize, message: impl Into<String>) -> MocapError {
+    pub fn parse(path: &Path, line: usize, message: impl Into<Message>) -> MocapError {
         MocapError::Parse {
             path: path.to_path_buf(),
             line,
             message: message.into(),
+        }
+    }
+
+    /// The whole message: the file, the line of a parse error, and what went wrong.
+    pub fn message(&self) -> Message {
+        match self {
+            MocapError::Unsupported { path, message } => T
+                .at_file
+                .msg()
+                .with("path", path.display())
+                .with_msg("message", message.clone()),
+            MocapError::Io { path, reason } => T
+                .at_file
+                .msg()
+                .with("path", path.display())
+                .with_msg("message", io_reason(reason)),
+            MocapError::Parse {
+                path,
+                line,
+                message,
+            } => T
+                .at_line
+                .msg()
+                .with("path", path.display())
+                .with("line", line)
+                .with_msg("message", message.clone()),
         }
     }
 
@@ -166,6 +189,23 @@ pub mod limits {
     pub const MAX_FRAME_TIME_SECS: f64 = 3600.0;
 }
 
+/// What the OS (or [`read_limited`]) said about a failed read, in both languages: the
+/// readers' own reasons are messages already; the OS's English is kept after a Japanese gist.
+pub fn io_reason(e: &std::io::Error) -> Message {
+    if let Some(m) = e
+        .get_ref()
+        .and_then(|inner| inner.downcast_ref::<Message>())
+    {
+        return m.clone();
+    }
+    let gist = match e.kind() {
+        std::io::ErrorKind::NotFound => T.io_not_found,
+        std::io::ErrorKind::PermissionDenied => T.io_denied,
+        _ => T.io_os,
+    };
+    gist.msg().with("os", e)
+}
+
 /// Reads a whole file, mapping I/O failure to [`MocapError::Io`]; see [`read_limited`].
 pub(crate) fn read_file(path: &Path) -> Result<Vec<u8>, MocapError> {
     read_limited(path, limits::MAX_FILE_BYTES).map_err(|reason| MocapError::Io {
@@ -187,15 +227,13 @@ pub fn read_limited(path: &Path, max_bytes: u64) -> std::io::Result<Vec<u8>> {
         let kind = file_kind(&meta.file_type());
         return Err(std::io::Error::new(
             std::io::ErrorKind::InvalidInput,
-            format!("expected a regular file, found {kind}"),
+            T.not_regular.msg().with_msg("kind", kind.msg()),
         ));
     }
     let too_big = || {
         std::io::Error::new(
             std::io::ErrorKind::InvalidData,
-            format!(
-                "expected a file of at most {max_bytes} bytes (the read limit), found a larger one"
-            ),
+            T.too_big.msg().with("max", max_bytes),
         )
     };
     if meta.len() > max_bytes {
@@ -212,28 +250,24 @@ pub fn read_limited(path: &Path, max_bytes: u64) -> std::io::Result<Vec<u8>> {
 }
 
 /// What a file that is not a regular one is, for [`read_limited`]'s message.
-fn file_kind(t: &std::fs::FileType) -> &'static str {
+fn file_kind(t: &std::fs::FileType) -> crate::text::Tr {
     #[cfg(unix)]
     {
         use std::os::unix::fs::FileTypeExt as _;
         if t.is_fifo() {
-            return "a FIFO (named pipe)";
+            return T.kind_fifo;
         }
         if t.is_char_device() {
-            return "a character device";
+            return T.kind_char;
         }
         if t.is_block_device() {
-            return "a block device";
+            return T.kind_block;
         }
         if t.is_socket() {
-            return "a socket";
+            return T.kind_socket;
         }
     }
-    if t.is_dir() {
-        "a directory"
-    } else {
-        "something that is not a regular file"
-    }
+    if t.is_dir() { T.kind_dir } else { T.kind_other }
 }
 
 /// Text bytes as the readers parse them, decoded once: a UTF-8 byte-order mark is dropped,
@@ -241,9 +275,9 @@ fn file_kind(t: &std::fs::FileType) -> &'static str {
 /// line endings become LF, so line numbers count lines as any editor shows them. Bytes that need
 /// none of this are borrowed. Fails only on UTF-16 that does not decode (an odd byte count or an
 /// unpaired surrogate), with the 1-based line of the fault.
-pub fn decode_text(bytes: &[u8]) -> Result<std::borrow::Cow<'_, [u8]>, (usize, String)> {
+pub fn decode_text(bytes: &[u8]) -> Result<std::borrow::Cow<'_, [u8]>, (usize, Message)> {
     use std::borrow::Cow;
-    let utf16 = |be: bool| -> Result<Vec<u8>, (usize, String)> {
+    let utf16 = |be: bool| -> Result<Vec<u8>, (usize, Message)> {
         let body = &bytes[2..];
         let units = body.chunks(2).map(|c| match c {
             [a, b] if be => Ok(u16::from_be_bytes([*a, *b])),
@@ -256,10 +290,7 @@ pub fn decode_text(bytes: &[u8]) -> Result<std::borrow::Cow<'_, [u8]>, (usize, S
                 Ok(u) => buf.push(u),
                 Err(()) => {
                     let line = 1 + buf.iter().filter(|&&u| u == 0x0A).count();
-                    return Err((
-                        line,
-                        "expected UTF-16 text (as its byte-order mark says), found an odd number of bytes".into(),
-                    ));
+                    return Err((line, T.utf16_odd.msg()));
                 }
             }
         }
@@ -272,13 +303,8 @@ pub fn decode_text(bytes: &[u8]) -> Result<std::borrow::Cow<'_, [u8]>, (usize, S
                     out.push(c);
                 }
                 Err(e) => {
-                    return Err((
-                        line,
-                        format!(
-                            "expected UTF-16 text (as its byte-order mark says), found an unpaired surrogate {:#06x}",
-                            e.unpaired_surrogate()
-                        ),
-                    ));
+                    let unit = format!("{:#06x}", e.unpaired_surrogate());
+                    return Err((line, T.utf16_surrogate.msg().with("unit", unit)));
                 }
             }
         }
@@ -332,11 +358,10 @@ pub(crate) fn check_skeleton(
         return Err(MocapError::parse(
             path,
             jl(limits::MAX_JOINTS),
-            format!(
-                "expected at most {} joints (the joint limit), found {}",
-                limits::MAX_JOINTS,
-                skel.joints.len()
-            ),
+            T.joint_limit
+                .msg()
+                .with("max", limits::MAX_JOINTS)
+                .with("n", skel.joints.len()),
         ));
     }
     let mut channels = 0;
@@ -346,11 +371,10 @@ pub(crate) fn check_skeleton(
             return Err(MocapError::parse(
                 path,
                 jl(j),
-                format!(
-                    "expected at most {} channels in all (the channel limit), found more at joint `{}`",
-                    limits::MAX_CHANNELS,
-                    joint.name
-                ),
+                T.channel_limit
+                    .msg()
+                    .with("max", limits::MAX_CHANNELS)
+                    .with("joint", &joint.name),
             ));
         }
     }
@@ -360,11 +384,10 @@ pub(crate) fn check_skeleton(
             return Err(MocapError::parse(
                 path,
                 jl(j),
-                format!(
-                    "expected a joint name used once, found `{}` again (first on line {}); kaiten looks joints up by name",
-                    joint.name,
-                    jl(k)
-                ),
+                T.name_twice
+                    .msg()
+                    .with("name", &joint.name)
+                    .with("first", jl(k)),
             ));
         }
         first.insert(&joint.name, j);
@@ -374,29 +397,34 @@ pub(crate) fn check_skeleton(
             return Err(MocapError::parse(
                 path,
                 el(e),
-                format!(
-                    "expected End Site names unlike joint names, found End Site `{}` and a joint of that name (line {})",
-                    end.name,
-                    jl(k)
-                ),
+                T.end_site_name
+                    .msg()
+                    .with("name", &end.name)
+                    .with("line", jl(k)),
             ));
         }
     }
     let rest = skel.rest_positions();
     if let Some(i) = rest.iter().position(|p| !p.is_finite()) {
-        let (line, name) = if i < skel.joints.len() {
-            (ol(i), format!("joint `{}`", skel.joints[i].name))
+        let (line, point) = if i < skel.joints.len() {
+            (
+                ol(i),
+                T.joint_named.msg().with("name", &skel.joints[i].name),
+            )
         } else {
             let e = i - skel.joints.len();
-            (el(e), format!("End Site `{}`", skel.end_sites[e].name))
+            (
+                el(e),
+                T.end_site_named.msg().with("name", &skel.end_sites[e].name),
+            )
         };
         return Err(MocapError::parse(
             path,
             line,
-            format!(
-                "expected offsets whose sum stays finite in f32, found {name} at {} in the rest pose",
-                rest[i]
-            ),
+            T.rest_not_finite
+                .msg()
+                .with_msg("point", point)
+                .with("at", rest[i]),
         ));
     }
     Ok(())
@@ -416,7 +444,7 @@ pub(crate) struct SkeletonLines {
 /// Forward kinematics of every frame in f32, as `kaiten fk` and the viewer compute it: the first
 /// frame whose world positions are not all finite (values near the f32 limit), with the name of
 /// the first such joint or End Site, or `None`.
-pub(crate) fn first_non_finite(skel: &Skeleton, clip: &Clip) -> Option<(usize, String)> {
+pub(crate) fn first_non_finite(skel: &Skeleton, clip: &Clip) -> Option<(usize, Message)> {
     let n = skel.joints.len();
     let mut pos = vec![glam::Vec3::ZERO; n];
     let mut rot = vec![glam::Quat::IDENTITY; n];
@@ -429,16 +457,37 @@ pub(crate) fn first_non_finite(skel: &Skeleton, clip: &Clip) -> Option<(usize, S
                 None => (t, r),
             };
             if !pos[j].is_finite() || !rot[j].is_finite() {
-                return Some((f, format!("joint `{}`", joint.name)));
+                return Some((f, T.joint_named.msg().with("name", &joint.name)));
             }
         }
         for e in &skel.end_sites {
             if !(pos[e.parent] + rot[e.parent] * e.offset).is_finite() {
-                return Some((f, format!("End Site `{}`", e.name)));
+                return Some((f, T.end_site_named.msg().with("name", &e.name)));
             }
         }
     }
     None
+}
+
+/// "expected {what}, found {found}": the shape of most of the readers' messages.
+pub(crate) fn expected(what: impl Into<Message>, found: impl Into<Message>) -> Message {
+    T.expected_found
+        .msg()
+        .with_msg("what", what.into())
+        .with_msg("found", found.into())
+}
+
+/// [`expected`] a phrase, found a token of the file ([`show_token`]).
+pub(crate) fn expected_token(what: impl Into<Message>, tok: &[u8]) -> Message {
+    T.expected_found
+        .msg()
+        .with_msg("what", what.into())
+        .with("found", show_token(tok))
+}
+
+/// A keyword of the file's format, as messages quote it.
+pub(crate) fn quoted(word: &str) -> Message {
+    T.quoted.msg().with("word", word)
 }
 
 /// Shows a token in an error message: printable ASCII as is (cut to 40 bytes), anything else as

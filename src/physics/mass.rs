@@ -27,11 +27,22 @@ pub struct MassProperties {
     pub principal_axes: DMat3,
 }
 
+crate::text::table! {
+    /// Why a mesh has no mass properties, in both languages.
+    pub TEXT: Strings {
+        bad_index: "triangle {triangle} uses vertex {vertex}, but the mesh has {count} vertices",
+            "三角形 {triangle} が頂点 {vertex} を使っていますが、メッシュの頂点は {count} 個です";
+        not_closed: "the mesh is not closed: {open_edges} edges are not matched by an opposite edge of another triangle",
+            "メッシュが閉じていません: {open_edges} 本の辺に、別の三角形の逆向きの辺がありません";
+        zero_volume: "the mesh encloses no volume ({volume})", "メッシュが体積を囲んでいません ({volume})";
+        bad_density: "density must be positive and finite, got {density}", "密度は正の有限値でなければなりませんが、{density} でした";
+    }
+}
+
 /// Why a mesh has no well-defined mass properties.
-#[derive(Debug, thiserror::Error, PartialEq)]
+#[derive(Debug, PartialEq)]
 pub enum MassError {
     /// A triangle names a vertex that does not exist.
-    #[error("triangle {triangle} uses vertex {vertex}, but the mesh has {count} vertices")]
     BadIndex {
         triangle: usize,
         vertex: u32,
@@ -39,17 +50,39 @@ pub enum MassError {
     },
     /// Some edges are not shared by exactly two triangles of opposite winding: the mesh has holes
     /// or inconsistent winding, so it encloses no well-defined volume.
-    #[error(
-        "the mesh is not closed: {open_edges} edges are not matched by an opposite edge of another triangle"
-    )]
     NotClosed { open_edges: usize },
     /// The enclosed volume is (numerically) zero.
-    #[error("the mesh encloses no volume ({volume:e})")]
     ZeroVolume { volume: f64 },
     /// Density must be positive and finite.
-    #[error("density must be positive and finite, got {0}")]
     BadDensity(f64),
 }
+
+impl MassError {
+    /// What went wrong, in either language.
+    pub fn message(&self) -> crate::text::Message {
+        match self {
+            MassError::BadIndex {
+                triangle,
+                vertex,
+                count,
+            } => TEXT
+                .bad_index
+                .msg()
+                .with("triangle", triangle)
+                .with("vertex", vertex)
+                .with("count", count),
+            MassError::NotClosed { open_edges } => {
+                TEXT.not_closed.msg().with("open_edges", open_edges)
+            }
+            MassError::ZeroVolume { volume } => {
+                TEXT.zero_volume.msg().with("volume", format!("{volume:e}"))
+            }
+            MassError::BadDensity(density) => TEXT.bad_density.msg().with("density", density),
+        }
+    }
+}
+
+crate::text::error!(MassError);
 
 impl MassProperties {
     /// Computes the mass properties of the solid bounded by a closed, consistently wound triangle

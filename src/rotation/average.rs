@@ -12,14 +12,22 @@ use crate::rotation::quat::{LogQuat, canonical};
 use glam::{DQuat, DVec3};
 use nalgebra::{Matrix4, SymmetricEigen, Vector4};
 
+crate::text::table! {
+    /// Why an average could not be taken, in both languages.
+    pub TEXT: Strings {
+        empty: "cannot average an empty set of orientations", "姿勢が 1 つもないため平均できません";
+        lengths: "{quats} orientations but {weights} weights", "姿勢が {quats} 個なのに重みが {weights} 個です";
+        weights: "weights must be finite, non-negative and not all zero", "重みは有限で負でなく、すべてが 0 であってはいけません";
+        quaternion: "orientation {k} is zero or not finite", "姿勢 {k} がゼロまたは有限でありません";
+    }
+}
+
 /// Why an average could not be taken.
-#[derive(Debug, thiserror::Error, PartialEq)]
+#[derive(Debug, PartialEq)]
 pub enum AverageError {
     /// No orientations.
-    #[error("cannot average an empty set of orientations")]
     Empty,
     /// Orientation and weight counts differ.
-    #[error("{quats} orientations but {weights} weights")]
     LengthMismatch {
         /// Number of orientations.
         quats: usize,
@@ -27,12 +35,29 @@ pub enum AverageError {
         weights: usize,
     },
     /// A weight is negative or not finite, or all are zero.
-    #[error("weights must be finite, non-negative and not all zero")]
     BadWeights,
     /// A quaternion is zero or has a non-finite component (the eigen solver would not converge).
-    #[error("orientation {0} is zero or not finite")]
     BadQuaternion(usize),
 }
+
+impl AverageError {
+    /// What went wrong, in either language (orientations counted from 1, as the averaging
+    /// demo's keys name them).
+    pub fn message(&self) -> crate::text::Message {
+        match self {
+            AverageError::Empty => TEXT.empty.msg(),
+            AverageError::LengthMismatch { quats, weights } => TEXT
+                .lengths
+                .msg()
+                .with("quats", quats)
+                .with("weights", weights),
+            AverageError::BadWeights => TEXT.weights.msg(),
+            AverageError::BadQuaternion(i) => TEXT.quaternion.msg().with("k", i + 1),
+        }
+    }
+}
+
+crate::text::error!(AverageError);
 
 /// Unit quaternions and weights divided by their sum, after checking counts, signs and that
 /// every quaternion is a usable (finite, non-zero) orientation.

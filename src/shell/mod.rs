@@ -105,7 +105,8 @@ pub struct Viewer {
     shared: Shared,
     panels_hidden: bool,
     help: bool,
-    error: Option<String>,
+    /// A file that failed to open: the banner over the 3D view, in the language on show.
+    error: Option<crate::text::Message>,
     scene_texture: Option<egui::TextureId>,
     view_rect: egui::Rect,
     drag_captured: bool,
@@ -515,9 +516,16 @@ impl Viewer {
         self.demos[self.current].update(dt_secs);
     }
 
-    /// The error shown in the window, if any (a file that failed to open).
-    pub fn error(&self) -> Option<&str> {
-        self.error.as_deref()
+    /// The banner shown in the window, if any (a file that failed to open), in the language
+    /// on show.
+    pub fn error(&self) -> Option<String> {
+        let message = self.error.clone()?;
+        Some(
+            TEXT.could_not_open
+                .msg()
+                .with_msg("message", message)
+                .of(self.lang),
+        )
     }
 
     /// Runs one frame: keys, demo update, egui, draw data, the 3D view and egui rendered into

@@ -40,13 +40,23 @@ pub enum OpenError {
     Mesh(#[from] MeshError),
 }
 
+impl OpenError {
+    /// The reader's message, in either language.
+    pub fn message(&self) -> crate::text::Message {
+        match self {
+            OpenError::Mocap(e) => e.message(),
+            OpenError::Mesh(e) => e.message(),
+        }
+    }
+}
+
 impl Viewer {
     /// Opens files: `.obj` replaces the subject mesh, a motion (`.bvh`, or `.amc` with its `.asf`
     /// given or found next to it) goes to the demos that show motions. On failure the error is
     /// returned and shown in the window, and what was on show stays.
     pub fn open(&mut self, gpu: &Gpu, paths: &[PathBuf]) -> Result<(), OpenError> {
         let result = self.try_open(gpu, paths);
-        self.error = result.as_ref().err().map(ToString::to_string);
+        self.error = result.as_ref().err().map(OpenError::message);
         if result.is_ok() {
             self.remember(paths.iter().map(PathBuf::as_path));
         }
@@ -77,7 +87,7 @@ impl Viewer {
             }
             Ok::<(), OpenError>(())
         });
-        self.error = result.as_ref().err().map(ToString::to_string);
+        self.error = result.as_ref().err().map(OpenError::message);
         if result.is_ok() {
             self.remember(files.iter().map(|f| match f {
                 Intended::Mesh(p) | Intended::Bvh(p) | Intended::Amc { amc: p, .. } => p.as_path(),

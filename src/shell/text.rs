@@ -36,6 +36,7 @@ crate::text::table! {
         card_hint: "any key or {secs} s", "任意のキーまたは {secs} 秒";
         saved: "saved {path}", "保存しました: {path}";
         save_failed: "could not save: {message}", "保存できませんでした: {message}";
+        readback_failed: "reading the frame back from the GPU failed", "GPU からのフレームの読み戻しに失敗しました";
         overview_title: "Overview: arrows choose, Enter opens, Esc closes", "一覧: 矢印で選択、Enter で開く、Esc で閉じる";
         key_jump: "jump to demo 1 - 9", "デモ 1 - 9 へ移動";
         key_play: "play / pause", "再生 / 一時停止";

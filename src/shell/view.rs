@@ -84,7 +84,7 @@ impl Viewer {
             self.needs_framing[self.current] = true;
         }
 
-        if let Some(message) = self.error.clone() {
+        if let Some(banner_text) = self.error() {
             let banner = egui::Rect::from_min_size(
                 rect.min + egui::vec2(8.0, 8.0),
                 egui::vec2(rect.width() - 16.0, 0.0),
@@ -97,10 +97,7 @@ impl Viewer {
                     .corner_radius(4.0)
                     .show(ui, |ui| {
                         ui.horizontal_wrapped(|ui| {
-                            ui.colored_label(
-                                egui::Color32::WHITE,
-                                super::TEXT.could_not_open.fill(&[("message", &message)]),
-                            );
+                            ui.colored_label(egui::Color32::WHITE, banner_text);
                             dismissed = ui.button(super::TEXT.dismiss.get()).clicked();
                         });
                     });

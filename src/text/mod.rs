@@ -139,6 +139,14 @@ impl Tr {
         out
     }
 
+    /// A [`Message`] of this text, to be given its values with [`Message::with`].
+    pub fn msg(self) -> Message {
+        Message {
+            text: self,
+            args: Vec::new(),
+        }
+    }
+
     /// The `{name}` placeholders of `text`, sorted.
     pub fn placeholders(text: &str) -> Vec<&str> {
         let mut names: Vec<&str> = text
@@ -153,6 +161,88 @@ impl Tr {
         names
     }
 }
+
+/// A text of the table with the values of its `{name}` placeholders, kept apart until it is
+/// shown, so that one value can be shown in either language: what library errors carry (the
+/// window shows them in its language; their `Display`, which the CLI prints, is English). A
+/// value is verbatim (a number, a file or joint name, a token of the file) or itself a message
+/// (a phrase of the table).
+#[derive(Clone, Debug, PartialEq)]
+pub struct Message {
+    text: Tr,
+    args: Vec<(&'static str, Arg)>,
+}
+
+/// A placeholder's value in a [`Message`].
+#[derive(Clone, Debug, PartialEq)]
+enum Arg {
+    Verbatim(String),
+    Phrase(Message),
+}
+
+impl Message {
+    /// `{name}` shows `value` as it is, in both languages.
+    pub fn with(mut self, name: &'static str, value: impl Display) -> Self {
+        self.args.push((name, Arg::Verbatim(value.to_string())));
+        self
+    }
+
+    /// `{name}` shows `phrase` in the message's language.
+    pub fn with_msg(mut self, name: &'static str, phrase: Message) -> Self {
+        self.args.push((name, Arg::Phrase(phrase)));
+        self
+    }
+
+    /// The message in `lang`.
+    pub fn of(&self, lang: Lang) -> String {
+        let mut out = self.text.of(lang).to_string();
+        for (name, value) in &self.args {
+            let value = match value {
+                Arg::Verbatim(s) => s.clone(),
+                Arg::Phrase(m) => m.of(lang),
+            };
+            out = out.replace(&format!("{{{name}}}"), &value);
+        }
+        out
+    }
+
+    /// The message in the current language ([`lang`]).
+    pub fn get(&self) -> String {
+        self.of(lang())
+    }
+}
+
+impl From<Tr> for Message {
+    fn from(text: Tr) -> Self {
+        text.msg()
+    }
+}
+
+/// English: what the CLI prints.
+impl Display for Message {
+    fn fmt(&self, f: &mut std::fmt::Formatter<'_>) -> std::fmt::Result {
+        f.write_str(&self.of(Lang::En))
+    }
+}
+
+impl std::error::Error for Message {}
+
+/// `Display` (English: what the CLI prints) and `Error` for an error type whose
+/// `fn message(&self) -> Message` says it in either language (what the window shows): the
+/// table is the one source of both.
+#[macro_export]
+macro_rules! text_error {
+    ($ty:ty) => {
+        impl std::fmt::Display for $ty {
+            fn fmt(&self, f: &mut std::fmt::Formatter<'_>) -> std::fmt::Result {
+                f.write_str(&self.message().of($crate::text::Lang::En))
+            }
+        }
+
+        impl std::error::Error for $ty {}
+    };
+}
+pub use text_error as error;
 
 /// Declares a string table: a struct with one [`Tr`] field per entry, a const holding it, and
 /// `entries()` listing them by name (what [`all`] collects for the tests).
@@ -219,6 +309,20 @@ pub fn all() -> Vec<(&'static str, Vec<(&'static str, Tr)>)> {
         ("claims", crate::claims::text::TEXT.entries()),
         ("screens", crate::demos::screens::TEXT.entries()),
         ("presenter", crate::shell::presenter::TEXT.entries()),
+        ("mocap", crate::mocap::text::TEXT.entries()),
+        ("mesh", crate::mesh::TEXT.entries()),
+        (
+            "compression-errors",
+            crate::anim::compression::TEXT.entries(),
+        ),
+        ("blend-weights", crate::anim::blend_weights::TEXT.entries()),
+        (
+            "blend-space-errors",
+            crate::anim::blend_space::TEXT.entries(),
+        ),
+        ("ik-errors", crate::anim::ik::TEXT.entries()),
+        ("mass-errors", crate::physics::mass::TEXT.entries()),
+        ("average-errors", crate::rotation::average::TEXT.entries()),
     ]
 }
 

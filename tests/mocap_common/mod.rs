@@ -111,3 +111,24 @@ pub const ASF_AMC_FILES: [(&str, &str, usize); 2] = [
     ("cmu_01.asf", "cmu_01_01.amc", 2751),
     ("cmu_11.asf", "cmu_11_01.amc", 597),
 ];
+
+/// The first run of three or more English words in `text` outside `backquoted` spans (a file's
+/// own tokens and keywords), or `None`: what a message translated into Japanese must not hold.
+/// Identifiers and keywords of the formats (`OFFSET`, `End Site`, `Xposition`, `:root`) are one
+/// or two words, so they pass; an English phrase of the readers has three or more.
+pub fn english_run(text: &str) -> Option<String> {
+    let outside: String = text.split('`').step_by(2).collect::<Vec<_>>().join(" ");
+    let mut run: Vec<&str> = Vec::new();
+    for word in outside.split_whitespace() {
+        let word = word.trim_matches(|c: char| ",.;()".contains(c));
+        if !word.is_empty() && word.chars().all(|c| c.is_ascii_alphabetic()) {
+            run.push(word);
+            if run.len() == 3 {
+                return Some(run.join(" "));
+            }
+        } else {
+            run.clear();
+        }
+    }
+    None
+}
