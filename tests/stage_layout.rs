@@ -142,6 +142,55 @@ fn every_demo_lays_out_in_japanese_at_every_size_and_scale() {
     assert_no_problems(Lang::Ja);
 }
 
+/// The F1 help at every size, scale and language, over the demo with the most keys: the window
+/// fits the screen, and its rows (names and descriptions, wrapped) fit the window's width; a
+/// list taller than the screen scrolls.
+#[test]
+fn the_help_fits_the_screen_at_every_size_scale_and_language() {
+    let mut headless = Headless::new([64, 64]).expect("a GPU adapter");
+    headless.set_deterministic(true);
+    let mut out = Vec::new();
+    for lang in Lang::ALL {
+        for scale in SCALES {
+            headless.viewer().set_look(Look {
+                lang,
+                stage: scale.is_none(),
+                ui_scale: scale.unwrap_or(1.0),
+            });
+            headless.viewer().select("ik").expect("the IK demo");
+            for size in SIZES {
+                headless.lay_out(size);
+                headless.press(egui::Key::F1);
+                for _ in 0..3 {
+                    headless.lay_out(size);
+                }
+                let help: Vec<Placed> = headless
+                    .lay_out(size)
+                    .into_iter()
+                    .filter(|p| p.what.starts_with("window: help") || p.what.starts_with("help:"))
+                    .collect();
+                let case = format!("{}x{} {scale:?} {}", size[0], size[1], lang.code());
+                if help.len() != 2 {
+                    out.push(format!("{case}: the help window is not on show: {help:?}"));
+                }
+                out.extend(
+                    placed::problems(&help)
+                        .into_iter()
+                        .map(|p| format!("{case}: {p}")),
+                );
+                headless.press(egui::Key::F1);
+                headless.lay_out(size);
+            }
+        }
+    }
+    assert!(
+        out.is_empty(),
+        "{} problems:\n{}",
+        out.len(),
+        out.join("\n")
+    );
+}
+
 #[test]
 fn stage_mode_text_is_readable_from_the_back_of_a_hall_at_1920x1080() {
     let mut headless = Headless::new([64, 64]).expect("a GPU adapter");

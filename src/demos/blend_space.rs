@@ -388,7 +388,6 @@ impl BlendSpaceDemo {
         let axes = self.space.axes();
         let (f_lo, f_hi) = (axes.features_at(lo), axes.features_at(hi));
         let canvas = Plane::new(lo, hi)
-            .margins(30.0, 16.0, 6.0, 28.0)
             .x_axis(AxisTicks {
                 label: TEXT.x_axis.get(),
                 lo: f_lo.mean_speed_mps,
@@ -431,7 +430,9 @@ impl BlendSpaceDemo {
                 .collect();
             canvas.path(&path, Stroke::new(1.0, palette::WARNING_AMBER));
         }
-        let font = egui::FontId::proportional(10.5);
+        // Labels need room: on a plot narrower than ten rows of text (a small window at a large
+        // UI scale) they would cover each other, and the heatmap menu names the points.
+        let labelled = canvas.map.rect.width() >= 10.0 * canvas.row;
         for (i, (s, &p)) in self.space.sequences().iter().zip(&points).enumerate() {
             let w = self.weights.get(i).copied().unwrap_or(0.0) as f32;
             if w > 0.0 {
@@ -445,12 +446,21 @@ impl BlendSpaceDemo {
             };
             painter.circle_filled(p, 4.0, fill);
             painter.circle_stroke(p, 4.0, Stroke::new(1.0, Color32::BLACK));
-            // Centred under the point: neighbours on a row do not overlap, edges stay on.
+            if !labelled {
+                continue;
+            }
+            // Centred under the point (over it in the plot's lower half, off the axis below),
+            // speed over turn rate: neighbours on a row do not overlap, edges stay on.
+            let (offset, align) = if p.y > canvas.map.rect.center().y {
+                (vec2(0.0, -5.0), egui::Align2::CENTER_BOTTOM)
+            } else {
+                (vec2(0.0, 5.0), egui::Align2::CENTER_TOP)
+            };
             painter.text(
-                p + vec2(0.0, 5.0),
-                egui::Align2::CENTER_TOP,
-                Self::short_label(&s.name),
-                font.clone(),
+                p + offset,
+                align,
+                Self::short_label(&s.name).replacen(' ', "\n", 1),
+                canvas.font.clone(),
                 fill,
             );
         }

@@ -614,10 +614,18 @@ impl Demo for CompressionDemo {
 
     fn bottom_ui(&mut self, ui: &mut egui::Ui, shared: &Shared) {
         // Two columns, the rate–distortion plot and the F-curves, each filling its height and
-        // scrolling where a small window leaves less than its least size.
+        // scrolling where a small window leaves less than its least size; one column, the
+        // plot over the curves, where two would be too narrow to read (ten rows of text).
         let spacing = ui.spacing().item_spacing.x;
         let width = (ui.available_width() - spacing) / 2.0;
         let height = ui.available_height();
+        if width < 10.0 * ui.text_style_height(&egui::TextStyle::Body) {
+            crate::ui::placed::vertical_scroll(ui, "compression bottom", |ui| {
+                self.plot_ui(ui);
+                self.curves_ui(ui, shared);
+            });
+            return;
+        }
         let column = egui::Layout::top_down(egui::Align::Min);
         ui.horizontal_top(|ui| {
             ui.allocate_ui_with_layout(egui::vec2(width, height), column, |ui| {

@@ -195,6 +195,41 @@ impl Default for IkDemo {
 }
 
 impl IkDemo {
+    /// The bottom panel's content: the selected joint's curves of each solver on show.
+    fn curves_ui(&self, ui: &mut egui::Ui, shared: &Shared) {
+        let skel = &self.motion.skeleton;
+        let joint = self.selected_joint;
+        caption(
+            ui,
+            &TEXT
+                .curves_title
+                .fill(&[("joint", &skel.joints[joint].name), ("n", &CURVE_SAMPLES)]),
+        );
+        let conv = skel.joint_convention(joint);
+        let tracks: Vec<ParamTrack> = self
+            .lanes
+            .iter()
+            .filter(|l| match l.param {
+                Param::Euler => shared.representation.shows_euler(),
+                Param::ExpMap => shared.representation.shows_expmap(),
+                _ => false,
+            })
+            .map(|l| {
+                let samples = l.curve.iter().copied().collect();
+                match l.param {
+                    Param::Euler => ParamTrack::new(
+                        TEXT.euler_track.fill(&[("conv", &conv)]),
+                        Channels::Euler(conv),
+                        samples,
+                    ),
+                    _ => ParamTrack::new(TEXT.expmap_track.get(), Channels::RotVec, samples)
+                        .unwrapped(),
+                }
+            })
+            .collect();
+        track_plots(ui, &tracks, None);
+    }
+
     /// The built-in dance, paused at frame 300 (5 s), targets a little away from the hands.
     pub fn new() -> Self {
         let mut demo = Self::with_motion(procedural::dance(), None);
@@ -562,37 +597,7 @@ impl Demo for IkDemo {
     }
 
     fn bottom_ui(&mut self, ui: &mut egui::Ui, shared: &Shared) {
-        let skel = &self.motion.skeleton;
-        let joint = self.selected_joint;
-        caption(
-            ui,
-            &TEXT
-                .curves_title
-                .fill(&[("joint", &skel.joints[joint].name), ("n", &CURVE_SAMPLES)]),
-        );
-        let conv = skel.joint_convention(joint);
-        let tracks: Vec<ParamTrack> = self
-            .lanes
-            .iter()
-            .filter(|l| match l.param {
-                Param::Euler => shared.representation.shows_euler(),
-                Param::ExpMap => shared.representation.shows_expmap(),
-                _ => false,
-            })
-            .map(|l| {
-                let samples = l.curve.iter().copied().collect();
-                match l.param {
-                    Param::Euler => ParamTrack::new(
-                        TEXT.euler_track.fill(&[("conv", &conv)]),
-                        Channels::Euler(conv),
-                        samples,
-                    ),
-                    _ => ParamTrack::new(TEXT.expmap_track.get(), Channels::RotVec, samples)
-                        .unwrapped(),
-                }
-            })
-            .collect();
-        track_plots(ui, &tracks, None);
+        crate::ui::placed::vertical_scroll(ui, "ik curves", |ui| self.curves_ui(ui, shared));
     }
 
     fn scene(&self, draw: &mut DrawData, _shared: &Shared) {

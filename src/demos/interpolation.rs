@@ -133,6 +133,41 @@ impl Default for Interpolation {
 }
 
 impl Interpolation {
+    /// The angular speed of every method along the path, with the playhead.
+    fn speed_plot_ui(&self, ui: &mut egui::Ui) {
+        let t = self.t();
+        let cell = plot_cell(ui, 1, 1);
+        // The legend's four rows need room; in a short plot the method list beside the 3D view,
+        // in the same colours, is the legend.
+        let legend = cell.y >= LEGEND_ROWS * ui.text_style_height(&egui::TextStyle::Body);
+        placed::scope(ui, "plot: angular speed", |ui| {
+            caption(ui, TEXT.speed_plot.get());
+            let plot = Plot::new("interpolation speed")
+                .width(cell.x)
+                .height(cell.y)
+                .min_size(egui::Vec2::splat(16.0));
+            let plot = if legend {
+                plot.legend(egui_plot::Legend::default())
+            } else {
+                plot
+            };
+            plot.include_y(0.0)
+                .include_x(0.0)
+                .include_x(1.0)
+                .allow_scroll(false)
+                .show(ui, |plot| {
+                    for m in Method::ALL {
+                        plot.line(
+                            Line::new(m.label().get(), PlotPoints::from(self.speeds_deg(m)))
+                                .color(egui_color(m.color()))
+                                .width(if m == Method::Slerp { 3.0 } else { 1.5 }),
+                        );
+                    }
+                    plot.vline(VLine::new("", t).color(palette::PLAYHEAD));
+                });
+        });
+    }
+
     /// Keys XYZ (−30°, 40°, 10°) and (140°, 0°, −140°), playing: 129° apart, and the nose's
     /// paths face the default camera.
     pub fn new() -> Self {
@@ -268,37 +303,7 @@ impl Demo for Interpolation {
     }
 
     fn bottom_ui(&mut self, ui: &mut egui::Ui, _shared: &Shared) {
-        let t = self.t();
-        let cell = plot_cell(ui, 1, 1);
-        // The legend's four rows need room; in a short plot the method list beside the 3D view,
-        // in the same colours, is the legend.
-        let legend = cell.y >= LEGEND_ROWS * ui.text_style_height(&egui::TextStyle::Body);
-        placed::scope(ui, "plot: angular speed", |ui| {
-            caption(ui, TEXT.speed_plot.get());
-            let plot = Plot::new("interpolation speed")
-                .width(cell.x)
-                .height(cell.y)
-                .min_size(egui::Vec2::splat(16.0));
-            let plot = if legend {
-                plot.legend(egui_plot::Legend::default())
-            } else {
-                plot
-            };
-            plot.include_y(0.0)
-                .include_x(0.0)
-                .include_x(1.0)
-                .allow_scroll(false)
-                .show(ui, |plot| {
-                    for m in Method::ALL {
-                        plot.line(
-                            Line::new(m.label().get(), PlotPoints::from(self.speeds_deg(m)))
-                                .color(egui_color(m.color()))
-                                .width(if m == Method::Slerp { 3.0 } else { 1.5 }),
-                        );
-                    }
-                    plot.vline(VLine::new("", t).color(palette::PLAYHEAD));
-                });
-        });
+        placed::vertical_scroll(ui, "interpolation plot", |ui| self.speed_plot_ui(ui));
     }
 
     fn scene(&self, draw: &mut DrawData, shared: &Shared) {

@@ -22,9 +22,9 @@ use crate::physics::rigid_body::{
 use crate::physics::shapes::{T_HANDLE_BOXES, TriangleMesh};
 use crate::render::{DrawData, MeshKind, Ray};
 use crate::text::Tr;
+use crate::ui::palette;
 use crate::ui::readouts::slug;
 use crate::ui::{Readout, Timeline};
-use crate::ui::{palette, placed};
 use egui_plot::{Legend, Line, Plot, PlotPoints, VLine};
 use glam::{DMat3, DQuat, DVec3, Mat4, Quat, Vec3};
 
@@ -743,9 +743,9 @@ impl RigidBodyDemo {
             }),
         ];
         let playhead = palette::PLAYHEAD;
-        ui.horizontal_top(|ui| {
+        ui.horizontal_wrapped(|ui| {
             for (id, title, value) in plots {
-                placed::scope(ui, format!("plot: {id}"), |ui| {
+                crate::ui::fcurves::plot_cell_ui(ui, cell, format!("plot: {id}"), |ui| {
                     ui.set_width(cell.x);
                     crate::ui::fcurves::caption(ui, title);
                     // No legend: five plots share the width, a legend would hide the curves,
@@ -795,7 +795,7 @@ impl RigidBodyDemo {
                 ),
             ];
             for (id, title, names, value) in rates {
-                placed::scope(ui, format!("plot: {id}"), |ui| {
+                crate::ui::fcurves::plot_cell_ui(ui, cell, format!("plot: {id}"), |ui| {
                     ui.set_width(cell.x);
                     let title = title.fill(&[(
                         "integrator",

@@ -19,6 +19,10 @@ const CONTROLS_SHARE: f32 = 0.28;
 const CONTROLS_MIN: f32 = 150.0;
 /// Share of the height left under the status line for the timeline and F-curves.
 const CURVES_SHARE: f32 = 0.4;
+/// The help window's widest (points; it is narrower where the screen is) and the share of its
+/// width for the keys' names, the descriptions taking the rest.
+const HELP_MAX_WIDTH: f32 = 720.0;
+const HELP_NAME_SHARE: f32 = 0.4;
 /// Size in points of a title card's claim (the stage zoom scales it with the window).
 const CARD_PT: f32 = 34.0;
 
@@ -137,7 +141,7 @@ impl Viewer {
             self.card_ui(ui.ctx(), screen, card.entry, card.secs_left);
         }
         if self.help {
-            self.help_window(ui.ctx());
+            self.help_window(ui, screen);
         }
         self.dialog_ui(ui.ctx());
         if self.blackout {
@@ -344,43 +348,73 @@ impl Viewer {
     }
 
     /// F1: the shell's keys and the current demo's, over the 3D view; what it covers is not
-    /// visible (the readouts' `visible` flag says so).
-    fn help_window(&mut self, ctx: &egui::Context) {
+    /// visible (the readouts' `visible` flag says so). The window fits the screen at any size
+    /// and scale: each key's name takes a share of its width and the description the rest,
+    /// both wrapping, and the list scrolls when it is taller than the screen.
+    fn help_window(&mut self, ui: &egui::Ui, screen: egui::Rect) {
+        let margin = 2.0 * ui.spacing().item_spacing.y + 8.0;
+        let width = (screen.width() - 2.0 * margin).min(HELP_MAX_WIDTH);
+        // The title bar and the window's frame, above and below the list.
+        let chrome = 2.0 * ui.spacing().interact_size.y + 4.0 * ui.spacing().window_margin.topf();
+        let height = screen.height() - 2.0 * margin - chrome;
         let window = egui::Window::new(T.help_title.get())
             .collapsible(false)
             .resizable(false)
             .anchor(egui::Align2::CENTER_CENTER, egui::Vec2::ZERO)
-            .show(ctx, |ui| {
-                egui::ScrollArea::vertical().show(ui, |ui| {
-                    egui::Grid::new("keys")
-                        .num_columns(2)
-                        .striped(true)
-                        .show(ui, |ui| {
-                            for (key, what) in KEYS {
-                                ui.strong(key.get());
-                                ui.label(what.get());
-                                ui.end_row();
-                            }
-                            let entry = &REGISTRY[self.current];
-                            for (i, k) in self.demos[self.current].keys().iter().enumerate() {
-                                if i == 0 {
-                                    ui.end_row();
-                                    ui.strong(entry.title.get());
-                                    ui.end_row();
-                                }
-                                ui.strong(k.names());
-                                ui.label(k.does.get());
-                                ui.end_row();
-                            }
+            .min_width(width)
+            .max_width(width)
+            .show(ui.ctx(), |ui| {
+                egui::ScrollArea::vertical()
+                    .max_height(height)
+                    .min_scrolled_height(height)
+                    .auto_shrink([false, true])
+                    .show(ui, |ui| {
+                        placed::scrolled(ui, [false, true], |ui| {
+                            placed::scope(ui, "help: keys", |ui| self.help_rows(ui));
                         });
-                });
+                    });
             });
+        if let Some(window) = &window {
+            placed::record(ui, "window: help", window.response.rect);
+        }
         // Readouts under the window are covered: no longer visible.
         if let Some(window) = window {
             for shown in &mut self.visibility {
                 if shown.rect.intersects(window.response.rect) {
                     shown.visible = false;
                 }
+            }
+        }
+    }
+
+    /// The help's rows: the shell's keys, then the demo's under its title.
+    fn help_rows(&self, ui: &mut egui::Ui) {
+        let name_width = (ui.available_width() * HELP_NAME_SHARE).floor();
+        let row = |ui: &mut egui::Ui, name: &str, what: &str| {
+            ui.horizontal_top(|ui| {
+                ui.allocate_ui_with_layout(
+                    egui::vec2(name_width, 0.0),
+                    egui::Layout::top_down(egui::Align::Min),
+                    |ui| {
+                        ui.set_width(name_width);
+                        ui.add(egui::Label::new(egui::RichText::new(name).strong()).wrap());
+                    },
+                );
+                ui.add(egui::Label::new(what).wrap());
+            });
+        };
+        for (key, what) in KEYS {
+            row(ui, key.get(), what.get());
+        }
+        let keys = self.demos[self.current].keys();
+        if !keys.is_empty() {
+            ui.add_space(ui.spacing().interact_size.y / 2.0);
+            ui.add(
+                egui::Label::new(egui::RichText::new(REGISTRY[self.current].title.get()).strong())
+                    .wrap(),
+            );
+            for k in keys {
+                row(ui, &k.names(), k.does.get());
             }
         }
     }

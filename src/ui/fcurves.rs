@@ -234,18 +234,46 @@ pub fn draw_series<'a>(
     }
 }
 
+/// The least plot a person can read, in rows of body text (width, height): where `cols` ×
+/// `rows` cells would be smaller, [`plot_cell`] puts fewer on a row and the panel scrolls.
+const PLOT_LEAST_ROWS: [f32; 2] = [7.0, 5.0];
+
 /// The plot size of each of `cols` × `rows` cells filling what `ui` has left, each cell a
-/// one-line caption over its plot: net of egui's item spacing, so that the cells never spill
-/// into the next panel, at any UI scale (at least 16 points a side).
+/// one-line caption over its plot, net of egui's item spacing, at any UI scale. Where that
+/// would make plots smaller than [`PLOT_LEAST_ROWS`] (a small window at a large UI scale),
+/// fewer go on a row, each at least that tall: the callers lay the cells out with
+/// [`plot_cell_ui`] in `horizontal_wrapped` rows, inside a vertical scroll area
+/// ([`super::placed::vertical_scroll`]) that reaches the rest.
 pub fn plot_cell(ui: &egui::Ui, cols: usize, rows: usize) -> egui::Vec2 {
     let spacing = ui.spacing().item_spacing;
-    let caption = ui.text_style_height(&egui::TextStyle::Body) + spacing.y;
-    let (cols, rows) = (cols.max(1) as f32, rows.max(1) as f32);
+    let body = ui.text_style_height(&egui::TextStyle::Body);
+    let caption = body + spacing.y;
+    let least = egui::vec2(PLOT_LEAST_ROWS[0], PLOT_LEAST_ROWS[1]) * body;
+    let cells = cols.max(1) * rows.max(1);
+    let fit = ((ui.available_width() + spacing.x) / (least.x + spacing.x)).floor() as usize;
+    let cols = cols.clamp(1, fit.max(1));
+    let (cols, rows) = (cols as f32, cells.div_ceil(cols) as f32);
     egui::vec2(
         (ui.available_width() - spacing.x * (cols - 1.0)) / cols,
-        (ui.available_height() - spacing.y * (rows - 1.0)) / rows - caption,
+        ((ui.available_height() - spacing.y * (rows - 1.0)) / rows - caption).max(least.y),
     )
     .max(egui::Vec2::splat(16.0))
+}
+
+/// One cell of a row of plots (`horizontal_wrapped`), recorded as `what`: its plot of size
+/// `cell` ([`plot_cell`]) and caption are allocated before `add` draws them, so a cell that
+/// does not fit on the row goes to the next one.
+pub fn plot_cell_ui<R>(
+    ui: &mut egui::Ui,
+    cell: egui::Vec2,
+    what: impl Into<String>,
+    add: impl FnOnce(&mut egui::Ui) -> R,
+) -> R {
+    let caption = ui.text_style_height(&egui::TextStyle::Body) + ui.spacing().item_spacing.y;
+    ui.allocate_ui(egui::vec2(cell.x, cell.y + caption), |ui| {
+        super::placed::scope(ui, what, add)
+    })
+    .inner
 }
 
 /// A plot's one-line caption: cut with an ellipsis where the cell is narrower than the text,
@@ -258,7 +286,7 @@ pub fn caption(ui: &mut egui::Ui, text: &str) {
 /// axis, with a legend), and a playhead at `playhead_secs` if given.
 pub fn track_plots(ui: &mut egui::Ui, tracks: &[ParamTrack], playhead_secs: Option<f64>) {
     let cell = plot_cell(ui, tracks.len(), 1);
-    ui.horizontal(|ui| {
+    ui.horizontal_wrapped(|ui| {
         for track in tracks {
             let names = track.channels.names();
             let points: [Vec<PlotPoint>; 3] = [0, 1, 2].map(|k| {
@@ -276,7 +304,7 @@ pub fn track_plots(ui: &mut egui::Ui, tracks: &[ParamTrack], playhead_secs: Opti
                     points: &points[k],
                 })
                 .collect();
-            super::placed::scope(ui, format!("plot: {}", track.title), |ui| {
+            plot_cell_ui(ui, cell, format!("plot: {}", track.title), |ui| {
                 ui.set_width(cell.x);
                 caption(ui, &track.title);
                 Plot::new(track.title.as_str())

@@ -175,6 +175,15 @@ pub enum PlaneEvent {
     Clicked(Grab, DVec2),
 }
 
+/// Length of an axis tick in points.
+const TICK: f32 = 3.0;
+
+/// The plane's text (tick labels, axis titles, the labels a demo puts on its points): the UI's
+/// body style, so that it grows with the UI scale and the stage mode like every other text.
+pub fn text_font(ui: &egui::Ui) -> egui::FontId {
+    egui::TextStyle::Body.resolve(ui.style())
+}
+
 /// A plane canvas to show: the view, size and axes.
 pub struct Plane<'a> {
     view: (DVec2, DVec2),
@@ -212,8 +221,8 @@ impl<'a> Plane<'a> {
         self
     }
 
-    /// Space between the allocated rectangle and the plot (left, top, right, bottom), for tick
-    /// labels and titles.
+    /// Space between the allocated rectangle and the plot (left, top, right, bottom), beyond
+    /// what the axes' tick labels and titles take (sized from [`text_font`]).
     pub fn margins(mut self, left: f32, top: f32, right: f32, bottom: f32) -> Self {
         self.margins = [left, top, right, bottom];
         self
@@ -239,9 +248,43 @@ impl<'a> Plane<'a> {
         let width = self
             .width
             .unwrap_or_else(|| ui.available_width().max(120.0));
+        let font = text_font(ui);
+        // The axis titles are labels above and below the canvas: they wrap where the panel is
+        // narrow.
+        let title = |ui: &mut egui::Ui, axis: &Option<AxisTicks<'_>>| {
+            if let Some(axis) = axis {
+                let text = egui::RichText::new(axis.label)
+                    .font(font.clone())
+                    .color(palette::PLANE_TEXT);
+                ui.add(egui::Label::new(text).wrap());
+            }
+        };
+        title(ui, &self.y_axis);
         let (response, painter) =
             ui.allocate_painter(vec2(width, width * self.aspect), Sense::click_and_drag());
-        let [l, t, r, b] = self.margins;
+        title(ui, &self.x_axis);
+        let [mut l, t, mut r, mut b] = self.margins;
+        let row = ui.fonts_mut(|f| f.row_height(&font));
+        let text_width = |text: String| {
+            painter
+                .layout_no_wrap(text, font.clone(), Color32::WHITE)
+                .size()
+                .x
+        };
+        if let Some(axis) = &self.x_axis {
+            // Ticks under the plot; half the last tick label past its right end.
+            b += TICK + row;
+            let last = ticks(axis.lo, axis.hi).last().map(|&v| (axis.format)(v));
+            r += last.map_or(0.0, |s| text_width(s) / 2.0);
+        }
+        if let Some(axis) = &self.y_axis {
+            // Tick labels left of the plot.
+            let widest = ticks(axis.lo, axis.hi)
+                .into_iter()
+                .map(|v| text_width((axis.format)(v)))
+                .fold(0.0, f32::max);
+            l += widest + TICK + 1.0;
+        }
         let rect = Rect::from_min_max(
             response.rect.min + vec2(l, t),
             response.rect.max - vec2(r, b),
@@ -254,6 +297,8 @@ impl<'a> Plane<'a> {
             },
             response,
             painter,
+            font,
+            row,
             x_axis: self.x_axis,
             y_axis: self.y_axis,
             frame: self.frame,
@@ -269,6 +314,9 @@ pub struct PlaneUi<'a> {
     pub response: egui::Response,
     /// Painter clipped to the canvas.
     pub painter: egui::Painter,
+    /// The plane's text ([`text_font`]) and its row height.
+    pub font: egui::FontId,
+    pub row: f32,
     x_axis: Option<AxisTicks<'a>>,
     y_axis: Option<AxisTicks<'a>>,
     frame: bool,
@@ -345,22 +393,21 @@ impl PlaneUi<'_> {
         events
     }
 
-    /// Ticks, tick labels, axis titles and the frame, on top of the content.
+    /// Ticks, tick labels and the frame, on top of the content, in the margins
+    /// [`Plane::show`] left for them.
     pub fn finish(self) {
         let plot = self.map.rect;
         let painter = &self.painter;
         let text = palette::PLANE_TEXT;
-        let font = egui::FontId::proportional(10.0);
+        let font = &self.font;
+        let tick = Stroke::new(1.0, text);
         if let Some(axis) = self.x_axis {
             for v in ticks(axis.lo, axis.hi) {
                 let u = (v - axis.lo) / (axis.hi - axis.lo);
                 let x = plot.min.x + u as f32 * plot.width();
-                painter.line_segment(
-                    [pos2(x, plot.max.y), pos2(x, plot.max.y + 3.0)],
-                    Stroke::new(1.0, text),
-                );
+                painter.line_segment([pos2(x, plot.max.y), pos2(x, plot.max.y + TICK)], tick);
                 painter.text(
-                    pos2(x, plot.max.y + 3.0),
+                    pos2(x, plot.max.y + TICK),
                     egui::Align2::CENTER_TOP,
                     (axis.format)(v),
                     font.clone(),
@@ -372,36 +419,15 @@ impl PlaneUi<'_> {
             for v in ticks(axis.lo, axis.hi) {
                 let u = (v - axis.lo) / (axis.hi - axis.lo);
                 let y = plot.max.y - u as f32 * plot.height();
-                painter.line_segment(
-                    [pos2(plot.min.x - 3.0, y), pos2(plot.min.x, y)],
-                    Stroke::new(1.0, text),
-                );
+                painter.line_segment([pos2(plot.min.x - TICK, y), pos2(plot.min.x, y)], tick);
                 painter.text(
-                    pos2(plot.min.x - 4.0, y),
+                    pos2(plot.min.x - TICK - 1.0, y),
                     egui::Align2::RIGHT_CENTER,
                     (axis.format)(v),
                     font.clone(),
                     text,
                 );
             }
-        }
-        if let Some(axis) = self.x_axis {
-            painter.text(
-                pos2(plot.center().x, plot.max.y + 15.0),
-                egui::Align2::CENTER_TOP,
-                axis.label,
-                font.clone(),
-                text,
-            );
-        }
-        if let Some(axis) = self.y_axis {
-            painter.text(
-                plot.left_top() - vec2(26.0, 3.0),
-                egui::Align2::LEFT_BOTTOM,
-                axis.label,
-                font,
-                text,
-            );
         }
         if self.frame {
             painter.rect_stroke(

@@ -121,9 +121,9 @@ impl TrackComparison {
         let cell = super::fcurves::plot_cell(ui, 3, rows.len());
         let group = ui.make_persistent_id("track comparison");
         for (euler, names) in rows {
-            ui.horizontal(|ui| {
+            ui.horizontal_wrapped(|ui| {
                 for (k, name) in names.iter().enumerate() {
-                    super::placed::scope(ui, format!("plot: {name}"), |ui| {
+                    super::fcurves::plot_cell_ui(ui, cell, format!("plot: {name}"), |ui| {
                         ui.set_width(cell.x);
                         super::fcurves::caption(ui, name);
                         Plot::new(group.with((euler, k)))
