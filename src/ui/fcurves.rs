@@ -236,7 +236,7 @@ pub fn draw_series<'a>(
 
 /// The least plot a person can read, in rows of body text (width, height): where `cols` ×
 /// `rows` cells would be smaller, [`plot_cell`] puts fewer on a row and the panel scrolls.
-const PLOT_LEAST_ROWS: [f32; 2] = [7.0, 5.0];
+const PLOT_LEAST_ROWS: [f32; 2] = [6.0, 5.0];
 
 /// The plot size of each of `cols` × `rows` cells filling what `ui` has left, each cell a
 /// one-line caption over its plot, net of egui's item spacing, at any UI scale. Where that
@@ -253,8 +253,9 @@ pub fn plot_cell(ui: &egui::Ui, cols: usize, rows: usize) -> egui::Vec2 {
     let fit = ((ui.available_width() + spacing.x) / (least.x + spacing.x)).floor() as usize;
     let cols = cols.clamp(1, fit.max(1));
     let (cols, rows) = (cols as f32, cells.div_ceil(cols) as f32);
+    // Whole points: a row of cells a fraction too wide would wrap its last one.
     egui::vec2(
-        (ui.available_width() - spacing.x * (cols - 1.0)) / cols,
+        ((ui.available_width() - spacing.x * (cols - 1.0)) / cols).floor(),
         ((ui.available_height() - spacing.y * (rows - 1.0)) / rows - caption).max(least.y),
     )
     .max(egui::Vec2::splat(16.0))
