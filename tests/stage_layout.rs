@@ -164,14 +164,27 @@ fn the_help_fits_the_screen_at_every_size_scale_and_language() {
                 for _ in 0..3 {
                     headless.lay_out(size);
                 }
-                let help: Vec<Placed> = headless
-                    .lay_out(size)
-                    .into_iter()
-                    .filter(|p| p.what.starts_with("window: help") || p.what.starts_with("help:"))
-                    .collect();
+                let (help, rest): (Vec<Placed>, Vec<Placed>) =
+                    headless.lay_out(size).into_iter().partition(|p| {
+                        p.what.starts_with("window: help") || p.what.starts_with("help:")
+                    });
                 let case = format!("{}x{} {scale:?} {}", size[0], size[1], lang.code());
                 if help.len() != 2 {
                     out.push(format!("{case}: the help window is not on show: {help:?}"));
+                }
+                // The window inside the screen (the panels' union): egui does not clip a
+                // window to it, so the check is explicit.
+                let screen = rest
+                    .iter()
+                    .filter(|p| p.what.starts_with("panel: "))
+                    .fold(egui::Rect::NOTHING, |a, p| a.union(p.rect));
+                for w in help.iter().filter(|p| p.what == "window: help") {
+                    if !screen.expand(1.5).contains_rect(w.rect) {
+                        out.push(format!(
+                            "{case}: the help at {:?} leaves the screen {screen:?}",
+                            w.rect
+                        ));
+                    }
                 }
                 out.extend(
                     placed::problems(&help)
