@@ -26,7 +26,7 @@ use crate::anim::blend_space::{
 use crate::anim::fk;
 use crate::render::{DrawData, Ray};
 use crate::rotation::{Axis, EulerConvention};
-use crate::text::Tr;
+use crate::text::{Message, Tr};
 use crate::ui::palette::{self, EULER_RED, EXPMAP_WHITE, NLERP_CYAN};
 use crate::ui::plane::{AxisTicks, Grab, Heatmap, Plane, PlaneEvent, padded_bounds};
 use crate::ui::readouts::slug;
@@ -60,13 +60,6 @@ crate::text::table! {
         heatmap: "heatmap", "ヒートマップ";
         pose_blend: "pose blend", "姿勢のブレンド";
         fcurves_of: "F-curves of", "F カーブの関節";
-        scheme_barycentric: "barycentric (Delaunay)", "重心座標 (Delaunay)";
-        scheme_gradient_band: "gradient band", "グラディエントバンド";
-        scheme_radial_basis: "radial basis", "放射基底関数";
-        method_nlerp: "quaternion sum (nlerp)", "クォータニオンの和 (nlerp)";
-        method_log_space: "quaternion + expmap (talk)", "クォータニオン + expmap (講演)";
-        method_karcher: "Karcher mean", "Karcher 平均";
-        method_naive: "naive Euler channels", "オイラー角チャンネルの単純ブレンド";
         short_nlerp: "nlerp", "nlerp";
         short_log_space: "quat+expmap", "四元数+expmap";
         short_karcher: "Karcher", "Karcher";
@@ -127,12 +120,12 @@ impl Preset {
     }
 
     /// The blend space of this preset. Both are built from constant, built-in data.
-    fn build(self) -> Result<BlendSpace, String> {
+    fn build(self) -> Result<BlendSpace, Message> {
         match self {
-            Preset::BuiltIn => BlendSpace::builtin().map_err(|e| e.to_string()),
+            Preset::BuiltIn => BlendSpace::builtin().map_err(|e| e.message()),
             Preset::TurningPair => {
-                let pair = turning_pair().map_err(|e| e.to_string())?;
-                BlendSpace::new(pair).map_err(|e| e.to_string())
+                let pair = turning_pair().map_err(|e| e.message())?;
+                BlendSpace::new(pair).map_err(|e| e.message())
             }
         }
     }
@@ -226,7 +219,7 @@ pub struct BlendSpaceDemo {
     heatmap: Heatmap<(WeightScheme, usize, u64)>,
     /// What a drag on the canvas holds: a sequence point or the blend point (background).
     drag: Option<Grab>,
-    error: Option<String>,
+    error: Option<Message>,
 }
 
 impl Default for BlendSpaceDemo {
@@ -395,7 +388,6 @@ impl BlendSpaceDemo {
         let axes = self.space.axes();
         let (f_lo, f_hi) = (axes.features_at(lo), axes.features_at(hi));
         let canvas = Plane::new(lo, hi)
-            .margins(30.0, 16.0, 6.0, 28.0)
             .x_axis(AxisTicks {
                 label: TEXT.x_axis.get(),
                 lo: f_lo.mean_speed_mps,
@@ -438,7 +430,9 @@ impl BlendSpaceDemo {
                 .collect();
             canvas.path(&path, Stroke::new(1.0, palette::WARNING_AMBER));
         }
-        let font = egui::FontId::proportional(10.5);
+        // Labels need room: on a plot narrower than ten rows of text (a small window at a large
+        // UI scale) they would cover each other, and the heatmap menu names the points.
+        let labelled = canvas.map.rect.width() >= 10.0 * canvas.row;
         for (i, (s, &p)) in self.space.sequences().iter().zip(&points).enumerate() {
             let w = self.weights.get(i).copied().unwrap_or(0.0) as f32;
             if w > 0.0 {
@@ -452,12 +446,21 @@ impl BlendSpaceDemo {
             };
             painter.circle_filled(p, 4.0, fill);
             painter.circle_stroke(p, 4.0, Stroke::new(1.0, Color32::BLACK));
-            // Centred under the point: neighbours on a row do not overlap, edges stay on.
+            if !labelled {
+                continue;
+            }
+            // Centred under the point (over it in the plot's lower half, off the axis below),
+            // speed over turn rate: neighbours on a row do not overlap, edges stay on.
+            let (offset, align) = if p.y > canvas.map.rect.center().y {
+                (vec2(0.0, -5.0), egui::Align2::CENTER_BOTTOM)
+            } else {
+                (vec2(0.0, 5.0), egui::Align2::CENTER_TOP)
+            };
             painter.text(
-                p + vec2(0.0, 5.0),
-                egui::Align2::CENTER_TOP,
-                Self::short_label(&s.name),
-                font.clone(),
+                p + offset,
+                align,
+                Self::short_label(&s.name).replacen(' ', "\n", 1),
+                canvas.font.clone(),
                 fill,
             );
         }
@@ -520,7 +523,7 @@ impl Demo for BlendSpaceDemo {
             .advance(&self.space, &self.weights, self.method, dt)
         {
             Ok(pose) => self.positions = world(pose),
-            Err(e) => self.error = Some(e.to_string()),
+            Err(e) => self.error = Some(e.message()),
         }
         self.naive_positions = naive
             .advance(&self.space, &self.weights, PoseBlend::NaiveEuler, dt)
@@ -643,7 +646,7 @@ impl Demo for BlendSpaceDemo {
         };
         ui.label(TEXT.alignment.fill(&[("alignment", &alignment.get())]));
         if let Some(e) = &self.error {
-            ui.colored_label(palette::ERROR_RED, e);
+            ui.colored_label(palette::ERROR_RED, e.get());
         }
     }
 
@@ -850,12 +853,7 @@ fn labelled_combo(
 
 /// Menu label of a weight scheme.
 fn scheme_label(s: WeightScheme) -> &'static str {
-    match s {
-        WeightScheme::Barycentric => TEXT.scheme_barycentric,
-        WeightScheme::GradientBand => TEXT.scheme_gradient_band,
-        WeightScheme::RadialBasis => TEXT.scheme_radial_basis,
-    }
-    .get()
+    s.label().get()
 }
 
 /// A sequence's name on screen: the built-in walks, dance and jump in the current language,
@@ -873,13 +871,7 @@ fn sequence_label(name: &str) -> String {
 
 /// Menu label of a pose-blend method.
 fn method_label(m: PoseBlend) -> &'static str {
-    match m {
-        PoseBlend::Nlerp => TEXT.method_nlerp,
-        PoseBlend::LogSpace => TEXT.method_log_space,
-        PoseBlend::Karcher => TEXT.method_karcher,
-        PoseBlend::NaiveEuler => TEXT.method_naive,
-    }
-    .get()
+    m.label().get()
 }
 
 /// Readout label of a method.
