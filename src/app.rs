@@ -398,6 +398,8 @@ impl ApplicationHandler for App {
                     match PresenterWindow::new(event_loop, &state.gpu, self.options.look.lang) {
                         Ok(p) => {
                             p.window.request_redraw();
+                            // The presenter's window shows the audience's 3D view.
+                            state.viewer.share_scene(true);
                             state.presenter = Some(p);
                         }
                         // The talk goes on in the audience window alone.
@@ -422,7 +424,10 @@ impl ApplicationHandler for App {
             let response = p.egui_state.on_window_event(&p.window, &event);
             match event {
                 // Closing the presenter's window leaves the talk running.
-                WindowEvent::CloseRequested => state.presenter = None,
+                WindowEvent::CloseRequested => {
+                    state.presenter = None;
+                    state.viewer.share_scene(false);
+                }
                 WindowEvent::Resized(size) => p.resize(&state.gpu, size),
                 WindowEvent::RedrawRequested => {
                     p.redraw(&state.gpu, &mut state.viewer);

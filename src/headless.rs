@@ -245,10 +245,14 @@ impl Headless {
     }
 
     /// The presenter's window ([`Presenter`]) as it is now, beside the audience window of the
-    /// last frame (take a [`Headless::shot`] first), at the same size, as RGBA8 rows. Three
-    /// frames are drawn so egui's layout has settled.
+    /// last frame (take a [`Headless::shot`] first), at the same size, as RGBA8 rows. The
+    /// audience window draws one more frame, with no time passing, to give its 3D view a
+    /// texture the presenter can show ([`Viewer::share_scene`]); three presenter frames are
+    /// drawn so egui's layout has settled.
     pub fn presenter_shot(&mut self) -> Result<Vec<u8>, HeadlessError> {
         let size = self.target.size();
+        self.viewer.share_scene(true);
+        self.frame(0.0);
         let (mut presenter, target) = self.presenter.take().unwrap_or_else(|| {
             (
                 Presenter::new(&self.gpu, OFFSCREEN_FORMAT),

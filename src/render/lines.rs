@@ -2,7 +2,9 @@
 //! the line batch, 1-pixel lines between shared points in one indexed draw
 //! (shaders/line_batch.wgsl).
 
-use super::{DynamicBuffer, Gpu, LineBatch, LineSegment, PipelineSpec, scene_pipeline};
+use super::{
+    ColorTarget, DynamicBuffer, Gpu, LineBatch, LineSegment, PipelineSpec, scene_pipeline,
+};
 use std::sync::Arc;
 
 /// Keep in sync with `Segment` in shaders/lines.wgsl.
@@ -22,7 +24,11 @@ pub(super) struct LineRenderer {
 }
 
 impl LineRenderer {
-    pub(super) fn new(device: &wgpu::Device, layout: &wgpu::PipelineLayout, samples: u32) -> Self {
+    pub(super) fn new(
+        device: &wgpu::Device,
+        layout: &wgpu::PipelineLayout,
+        target: ColorTarget,
+    ) -> Self {
         let module = device.create_shader_module(wgpu::ShaderModuleDescriptor {
             label: Some("lines.wgsl"),
             source: wgpu::ShaderSource::Wgsl(include_str!("../../shaders/lines.wgsl").into()),
@@ -41,7 +47,7 @@ impl LineRenderer {
             depth_write: true,
             blend: true,
         };
-        let pipeline = scene_pipeline(device, layout, samples, spec);
+        let pipeline = scene_pipeline(device, layout, target, spec);
         Self {
             pipeline,
             segments: DynamicBuffer::new(device, "line segments"),
@@ -85,7 +91,11 @@ pub(super) struct LineBatchRenderer {
 }
 
 impl LineBatchRenderer {
-    pub(super) fn new(device: &wgpu::Device, layout: &wgpu::PipelineLayout, samples: u32) -> Self {
+    pub(super) fn new(
+        device: &wgpu::Device,
+        layout: &wgpu::PipelineLayout,
+        target: ColorTarget,
+    ) -> Self {
         let module = device.create_shader_module(wgpu::ShaderModuleDescriptor {
             label: Some("line_batch.wgsl"),
             source: wgpu::ShaderSource::Wgsl(include_str!("../../shaders/line_batch.wgsl").into()),
@@ -113,7 +123,7 @@ impl LineBatchRenderer {
             blend: false,
         };
         Self {
-            pipeline: scene_pipeline(device, layout, samples, spec),
+            pipeline: scene_pipeline(device, layout, target, spec),
             points: DynamicBuffer::new(device, "line batch points"),
             pairs: DynamicBuffer::with_usage(device, "line batch pairs", wgpu::BufferUsages::INDEX),
             color: DynamicBuffer::new(device, "line batch colour"),

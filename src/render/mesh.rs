@@ -1,7 +1,9 @@
 //! The lit mesh renderer: instanced triangle meshes with a transform and a colour (alpha < 1 for
 //! ghost poses) per instance. Shader: shaders/mesh.wgsl.
 
-use super::{DynamicBuffer, Gpu, MeshInstance, MeshKind, PipelineSpec, scene_pipeline, shapes};
+use super::{
+    ColorTarget, DynamicBuffer, Gpu, MeshInstance, MeshKind, PipelineSpec, scene_pipeline, shapes,
+};
 use crate::mesh::MeshData;
 use wgpu::util::DeviceExt;
 
@@ -95,7 +97,7 @@ impl MeshRenderer {
     pub(super) fn new(
         device: &wgpu::Device,
         layout: &wgpu::PipelineLayout,
-        samples: u32,
+        target: ColorTarget,
         subject: &MeshData,
     ) -> Self {
         let module = device.create_shader_module(wgpu::ShaderModuleDescriptor {
@@ -128,7 +130,7 @@ impl MeshRenderer {
                 depth_write: !transparent,
                 blend: transparent,
             };
-            scene_pipeline(device, layout, samples, spec)
+            scene_pipeline(device, layout, target, spec)
         };
         let meshes = MeshKind::ALL
             .iter()

@@ -10,8 +10,13 @@
 //! thick-line renderer (grid). Two shaders cover everything, and a bone drawn by the skeleton
 //! builder is lit exactly like a mesh, which keeps the look consistent.
 //!
-//! Colour: the 3D view renders into an `Rgba8UnormSrgb` texture, so the shaders work in linear
-//! light and the hardware encodes to sRGB on store; egui then samples it as a normal texture.
+//! Where the 3D view goes: straight into the window's target inside the view's rectangle
+//! ([`Renderers::render_direct`], before egui draws over the rest), or into a texture of its
+//! own ([`SceneTarget`]) that egui shows as an image: the presenter's copy of the view and the
+//! overview's thumbnails. Drawing it straight saves a software rasteriser a textured pass over
+//! every pixel of the view (docs/frame-time.md). Both are in the window's format, so both look
+//! the same: the shaders' values are stored as they are (a plain, non-sRGB format, as egui
+//! wants), and egui shows the texture's values as they are.
 
 pub mod camera;
 pub mod draw;
@@ -25,8 +30,6 @@ pub use draw::{DrawData, Label, LineBatch, LineSegment, MeshInstance, MeshKind};
 
 use crate::mesh::MeshData;
 
-/// Format of the 3D view's colour target (sRGB-encoded on store, linear in the shaders).
-pub const SCENE_FORMAT: wgpu::TextureFormat = wgpu::TextureFormat::Rgba8UnormSrgb;
 /// Format of the 3D view's depth buffer.
 pub const DEPTH_FORMAT: wgpu::TextureFormat = wgpu::TextureFormat::Depth32Float;
 /// Background of the 3D view (linear).
@@ -107,16 +110,16 @@ impl Gpu {
         self.adapter.get_info().device_type == wgpu::DeviceType::Cpu
     }
 
-    /// The 3D view's sample count for `msaa`: [`Msaa::Auto`] is 1 on a CPU adapter (4× MSAA
-    /// multiplies a software rasteriser's fragment work) and 4 elsewhere; 4 falls back to 1
-    /// where the adapter cannot multisample and resolve both scene formats.
-    fn scene_sample_count(&self, msaa: Msaa) -> u32 {
+    /// The 3D view's sample count for `msaa` in `format`: [`Msaa::Auto`] is 1 on a CPU adapter
+    /// (4× MSAA multiplies a software rasteriser's fragment work) and 4 elsewhere; 4 falls back
+    /// to 1 where the adapter cannot multisample and resolve `format` and the depth format.
+    fn scene_sample_count(&self, msaa: Msaa, format: wgpu::TextureFormat) -> u32 {
         let wanted = match msaa {
             Msaa::Auto if self.is_cpu() => 1,
             Msaa::Auto | Msaa::X4 => 4,
             Msaa::X1 => 1,
         };
-        let color = self.adapter.get_texture_format_features(SCENE_FORMAT);
+        let color = self.adapter.get_texture_format_features(format);
         let depth = self.adapter.get_texture_format_features(DEPTH_FORMAT);
         let ok = color.flags.sample_count_supported(wanted)
             && color
@@ -148,12 +151,76 @@ struct CameraUniform {
     viewport: [f32; 4],
 }
 
-/// A 3D view's render target: a multisampled colour + depth pair resolved into a texture that
-/// egui shows (the 3D view's own, or a thumbnail of the overview).
-pub struct SceneTarget {
+/// The colour target every scene pipeline draws into: its format and multisample count.
+#[derive(Clone, Copy, Debug)]
+struct ColorTarget {
+    format: wgpu::TextureFormat,
+    samples: u32,
+}
+
+/// The buffers of a 3D pass besides the colour target it draws into: the depth buffer and,
+/// when multisampled, the colour buffer resolved into that target. The target's size.
+struct Attachments {
     size: [u32; 2],
     msaa_color: Option<wgpu::TextureView>,
     depth: wgpu::TextureView,
+}
+
+impl Attachments {
+    fn new(device: &wgpu::Device, size: [u32; 2], target: ColorTarget) -> Self {
+        let attach = wgpu::TextureUsages::RENDER_ATTACHMENT;
+        let samples = target.samples;
+        Self {
+            size,
+            msaa_color: (samples > 1)
+                .then(|| texture_view(device, "scene msaa", size, target.format, attach, samples)),
+            depth: texture_view(device, "scene depth", size, DEPTH_FORMAT, attach, samples),
+        }
+    }
+
+    /// The colour attachment and where it resolves to, for a pass into `target`.
+    fn color<'a>(
+        &'a self,
+        target: &'a wgpu::TextureView,
+    ) -> (&'a wgpu::TextureView, Option<&'a wgpu::TextureView>) {
+        match &self.msaa_color {
+            Some(msaa) => (msaa, Some(target)),
+            None => (target, None),
+        }
+    }
+}
+
+/// A 2D texture of `size` pixels, as a view.
+fn texture_view(
+    device: &wgpu::Device,
+    label: &str,
+    size: [u32; 2],
+    format: wgpu::TextureFormat,
+    usage: wgpu::TextureUsages,
+    sample_count: u32,
+) -> wgpu::TextureView {
+    device
+        .create_texture(&wgpu::TextureDescriptor {
+            label: Some(label),
+            size: wgpu::Extent3d {
+                width: size[0],
+                height: size[1],
+                depth_or_array_layers: 1,
+            },
+            mip_level_count: 1,
+            sample_count,
+            dimension: wgpu::TextureDimension::D2,
+            format,
+            usage,
+            view_formats: &[],
+        })
+        .create_view(&wgpu::TextureViewDescriptor::default())
+}
+
+/// A 3D view's own render target: a texture that egui shows (the presenter's copy of the view,
+/// or a thumbnail of the overview), and the pass's buffers.
+pub struct SceneTarget {
+    buffers: Attachments,
     resolved: wgpu::TextureView,
 }
 
@@ -163,58 +230,38 @@ impl SceneTarget {
         &self.resolved
     }
 
-    fn new(device: &wgpu::Device, size: [u32; 2], samples: u32) -> Self {
-        let extent = wgpu::Extent3d {
-            width: size[0],
-            height: size[1],
-            depth_or_array_layers: 1,
-        };
-        let texture = |label, format, usage, sample_count| {
-            device
-                .create_texture(&wgpu::TextureDescriptor {
-                    label: Some(label),
-                    size: extent,
-                    mip_level_count: 1,
-                    sample_count,
-                    dimension: wgpu::TextureDimension::D2,
-                    format,
-                    usage,
-                    view_formats: &[],
-                })
-                .create_view(&wgpu::TextureViewDescriptor::default())
-        };
-        let attach = wgpu::TextureUsages::RENDER_ATTACHMENT;
+    fn new(device: &wgpu::Device, size: [u32; 2], target: ColorTarget) -> Self {
+        let usage = wgpu::TextureUsages::RENDER_ATTACHMENT | wgpu::TextureUsages::TEXTURE_BINDING;
         Self {
-            size,
-            msaa_color: (samples > 1).then(|| texture("scene msaa", SCENE_FORMAT, attach, samples)),
-            depth: texture("scene depth", DEPTH_FORMAT, attach, samples),
-            resolved: texture(
-                "scene",
-                SCENE_FORMAT,
-                attach | wgpu::TextureUsages::TEXTURE_BINDING,
-                1,
-            ),
+            buffers: Attachments::new(device, size, target),
+            resolved: texture_view(device, "scene", size, target.format, usage, 1),
         }
     }
 }
 
-/// All renderers and the 3D target; created once per device.
+/// All renderers and the 3D targets; created once per device.
 pub struct Renderers {
-    samples: u32,
+    target: ColorTarget,
     camera_buffer: wgpu::Buffer,
     camera_bind_group: wgpu::BindGroup,
     meshes: mesh::MeshRenderer,
     lines: lines::LineRenderer,
     line_batch: lines::LineBatchRenderer,
-    target: Option<SceneTarget>,
+    /// The 3D view's own texture, when it is drawn into one ([`Renderers::render_scene`]).
+    scene: Option<SceneTarget>,
+    /// The buffers of [`Renderers::render_direct`].
+    direct: Option<Attachments>,
 }
 
 impl Renderers {
-    /// Builds the pipelines (multisampled as `msaa` asks) and uploads the built-in shapes and
-    /// `subject` (the bunny or a user's mesh).
-    pub fn new(gpu: &Gpu, subject: &MeshData, msaa: Msaa) -> Self {
+    /// Builds the pipelines for targets of `format` (the window's; multisampled as `msaa` asks)
+    /// and uploads the built-in shapes and `subject` (the bunny or a user's mesh).
+    pub fn new(gpu: &Gpu, subject: &MeshData, msaa: Msaa, format: wgpu::TextureFormat) -> Self {
         let device = &gpu.device;
-        let samples = gpu.scene_sample_count(msaa);
+        let target = ColorTarget {
+            format,
+            samples: gpu.scene_sample_count(msaa, format),
+        };
         let camera_buffer = device.create_buffer(&wgpu::BufferDescriptor {
             label: Some("camera"),
             size: std::mem::size_of::<CameraUniform>() as u64,
@@ -248,24 +295,25 @@ impl Renderers {
             immediate_size: 0,
         });
         Self {
-            samples,
+            target,
             camera_buffer,
             camera_bind_group,
-            meshes: mesh::MeshRenderer::new(device, &layout, samples, subject),
-            lines: lines::LineRenderer::new(device, &layout, samples),
-            line_batch: lines::LineBatchRenderer::new(device, &layout, samples),
-            target: None,
+            meshes: mesh::MeshRenderer::new(device, &layout, target, subject),
+            lines: lines::LineRenderer::new(device, &layout, target),
+            line_batch: lines::LineBatchRenderer::new(device, &layout, target),
+            scene: None,
+            direct: None,
         }
     }
 
     /// Multisample count of the 3D view (1 or 4).
     pub fn sample_count(&self) -> u32 {
-        self.samples
+        self.target.samples
     }
 
-    /// The 3D view as last rendered (resolved), if one has been.
+    /// The 3D view's own texture as last rendered ([`Renderers::render_scene`]), if one has been.
     pub fn scene_view(&self) -> Option<&wgpu::TextureView> {
-        self.target.as_ref().map(|t| &t.resolved)
+        self.scene.as_ref().map(|t| &t.resolved)
     }
 
     /// Replaces the subject mesh (the bunny) for every later frame.
@@ -284,20 +332,53 @@ impl Renderers {
         draw: &DrawData,
     ) -> (&wgpu::TextureView, bool) {
         let size = [size[0].max(1), size[1].max(1)];
-        let target = match self.target.take() {
-            Some(t) if t.size == size => Ok(t),
-            _ => Err(SceneTarget::new(&gpu.device, size, self.samples)),
+        let target = match self.scene.take() {
+            Some(t) if t.buffers.size == size => Ok(t),
+            _ => Err(SceneTarget::new(&gpu.device, size, self.target)),
         };
         let recreated = target.is_err();
         let target = target.unwrap_or_else(|t| t);
         self.render_into(gpu, encoder, &target, camera, draw);
-        let target = self.target.insert(target);
+        let target = self.scene.insert(target);
         (&target.resolved, recreated)
+    }
+
+    /// Records the 3D view of `draw` seen by `camera` straight into `target` (a window's target
+    /// of `target_size` pixels) inside `view` (x, y, width, height in pixels, within the
+    /// target): the whole target is cleared to the view's background first, so this goes
+    /// before egui, whose pass then loads it and draws over everything but the view.
+    #[allow(clippy::too_many_arguments)]
+    pub fn render_direct(
+        &mut self,
+        gpu: &Gpu,
+        encoder: &mut wgpu::CommandEncoder,
+        target: &wgpu::TextureView,
+        target_size: [u32; 2],
+        view: [u32; 4],
+        camera: &OrbitCamera,
+        draw: &DrawData,
+    ) {
+        let size = [target_size[0].max(1), target_size[1].max(1)];
+        let direct = match self.direct.take() {
+            Some(d) if d.size == size => d,
+            _ => Attachments::new(&gpu.device, size, self.target),
+        };
+        let (color, resolve) = direct.color(target);
+        self.record(
+            gpu,
+            encoder,
+            [color, &direct.depth],
+            resolve,
+            view,
+            camera,
+            draw,
+        );
+        self.direct = Some(direct);
     }
 
     /// A render target of `size` pixels for [`Renderers::render_into`] (an overview thumbnail).
     pub fn new_target(&self, gpu: &Gpu, size: [u32; 2]) -> SceneTarget {
-        SceneTarget::new(&gpu.device, [size[0].max(1), size[1].max(1)], self.samples)
+        SceneTarget::new(&gpu.device, [size[0].max(1), size[1].max(1)], self.target)
     }
 
     /// Records `draw` seen by `camera` into `target`. The renderers' buffers are written on the
@@ -310,12 +391,41 @@ impl Renderers {
         camera: &OrbitCamera,
         draw: &DrawData,
     ) {
-        let size = target.size;
-        let aspect = size[0] as f32 / size[1] as f32;
+        let (color, resolve) = target.buffers.color(&target.resolved);
+        let [w, h] = target.buffers.size;
+        let depth = &target.buffers.depth;
+        self.record(
+            gpu,
+            encoder,
+            [color, depth],
+            resolve,
+            [0, 0, w, h],
+            camera,
+            draw,
+        );
+    }
+
+    /// The one 3D pass: `draw` seen by `camera` into `attachments` (colour, depth; the colour
+    /// resolved into `resolve` when multisampled), both cleared, drawn inside `view` (x, y,
+    /// width, height in pixels).
+    #[allow(clippy::too_many_arguments)]
+    fn record(
+        &mut self,
+        gpu: &Gpu,
+        encoder: &mut wgpu::CommandEncoder,
+        [color, depth]: [&wgpu::TextureView; 2],
+        resolve: Option<&wgpu::TextureView>,
+        view: [u32; 4],
+        camera: &OrbitCamera,
+        draw: &DrawData,
+    ) {
+        let [x, y, w, h] = [view[0], view[1], view[2].max(1), view[3].max(1)];
         let uniform = CameraUniform {
-            clip_from_world: camera.clip_from_world(aspect).to_cols_array_2d(),
+            clip_from_world: camera
+                .clip_from_world(w as f32 / h as f32)
+                .to_cols_array_2d(),
             eye_in_world: camera.eye().extend(1.0).to_array(),
-            viewport: [size[0] as f32, size[1] as f32, 0.0, 0.0],
+            viewport: [w as f32, h as f32, 0.0, 0.0],
         };
         gpu.queue
             .write_buffer(&self.camera_buffer, 0, bytemuck::bytes_of(&uniform));
@@ -330,41 +440,37 @@ impl Renderers {
         }
         self.line_batch.prepare(gpu, draw.line_batch.as_ref());
 
-        let (view, resolve_target) = match &target.msaa_color {
-            Some(msaa) => (msaa, Some(&target.resolved)),
-            None => (&target.resolved, None),
-        };
-        {
-            let mut pass = encoder.begin_render_pass(&wgpu::RenderPassDescriptor {
-                label: Some("scene"),
-                color_attachments: &[Some(wgpu::RenderPassColorAttachment {
-                    view,
-                    resolve_target,
-                    ops: wgpu::Operations {
-                        load: wgpu::LoadOp::Clear(CLEAR),
-                        store: wgpu::StoreOp::Store,
-                    },
-                    depth_slice: None,
-                })],
-                depth_stencil_attachment: Some(wgpu::RenderPassDepthStencilAttachment {
-                    view: &target.depth,
-                    depth_ops: Some(wgpu::Operations {
-                        load: wgpu::LoadOp::Clear(1.0),
-                        store: wgpu::StoreOp::Discard,
-                    }),
-                    stencil_ops: None,
+        let mut pass = encoder.begin_render_pass(&wgpu::RenderPassDescriptor {
+            label: Some("scene"),
+            color_attachments: &[Some(wgpu::RenderPassColorAttachment {
+                view: color,
+                resolve_target: resolve,
+                ops: wgpu::Operations {
+                    load: wgpu::LoadOp::Clear(CLEAR),
+                    store: wgpu::StoreOp::Store,
+                },
+                depth_slice: None,
+            })],
+            depth_stencil_attachment: Some(wgpu::RenderPassDepthStencilAttachment {
+                view: depth,
+                depth_ops: Some(wgpu::Operations {
+                    load: wgpu::LoadOp::Clear(1.0),
+                    store: wgpu::StoreOp::Discard,
                 }),
-                timestamp_writes: None,
-                occlusion_query_set: None,
-                multiview_mask: None,
-            });
-            pass.set_bind_group(0, &self.camera_bind_group, &[]);
-            // Opaque meshes, then lines, then see-through ghosts over both.
-            self.meshes.draw_opaque(&mut pass);
-            self.lines.draw(&mut pass);
-            self.line_batch.draw(&mut pass);
-            self.meshes.draw_transparent(&mut pass);
-        }
+                stencil_ops: None,
+            }),
+            timestamp_writes: None,
+            occlusion_query_set: None,
+            multiview_mask: None,
+        });
+        pass.set_viewport(x as f32, y as f32, w as f32, h as f32, 0.0, 1.0);
+        pass.set_scissor_rect(x, y, w, h);
+        pass.set_bind_group(0, &self.camera_bind_group, &[]);
+        // Opaque meshes, then lines, then see-through ghosts over both.
+        self.meshes.draw_opaque(&mut pass);
+        self.lines.draw(&mut pass);
+        self.line_batch.draw(&mut pass);
+        self.meshes.draw_transparent(&mut pass);
     }
 }
 
@@ -422,8 +528,8 @@ impl DynamicBuffer {
 }
 
 /// What differs between the scene pipelines. The rest is shared: entry points `vs_main` and
-/// `fs_main`, drawing into [`SCENE_FORMAT`], depth test `LessEqual` against [`DEPTH_FORMAT`],
-/// the view's MSAA count.
+/// `fs_main`, drawing into the [`ColorTarget`] (format and MSAA count), depth test `LessEqual`
+/// against [`DEPTH_FORMAT`].
 struct PipelineSpec<'a> {
     label: &'static str,
     module: &'a wgpu::ShaderModule,
@@ -442,7 +548,7 @@ struct PipelineSpec<'a> {
 fn scene_pipeline(
     device: &wgpu::Device,
     layout: &wgpu::PipelineLayout,
-    samples: u32,
+    target: ColorTarget,
     spec: PipelineSpec<'_>,
 ) -> wgpu::RenderPipeline {
     device.create_render_pipeline(&wgpu::RenderPipelineDescriptor {
@@ -467,7 +573,7 @@ fn scene_pipeline(
             bias: wgpu::DepthBiasState::default(),
         }),
         multisample: wgpu::MultisampleState {
-            count: samples,
+            count: target.samples,
             ..Default::default()
         },
         fragment: Some(wgpu::FragmentState {
@@ -475,7 +581,7 @@ fn scene_pipeline(
             entry_point: Some("fs_main"),
             compilation_options: Default::default(),
             targets: &[Some(wgpu::ColorTargetState {
-                format: SCENE_FORMAT,
+                format: target.format,
                 blend: spec.blend.then_some(wgpu::BlendState::ALPHA_BLENDING),
                 write_mask: wgpu::ColorWrites::ALL,
             })],

@@ -110,6 +110,11 @@ pub struct Viewer {
     /// A file that failed to open: the banner over the 3D view, in the language on show.
     error: Option<crate::text::Message>,
     scene_texture: Option<egui::TextureId>,
+    /// The 3D view is drawn into a texture of its own, shown as an egui image, rather than
+    /// straight into the window's target: for the presenter's window, which shows that texture
+    /// ([`Viewer::share_scene`]). Straight is the default: it saves a software rasteriser a
+    /// textured pass over every pixel of the view.
+    share_scene: bool,
     view_rect: egui::Rect,
     drag_captured: bool,
     bounds: Option<(Vec3, f32)>,
@@ -281,7 +286,7 @@ impl Viewer {
         ctx.set_visuals(egui::Visuals::dark());
         crate::ui::fonts::install(&ctx);
         let egui_renderer = UiRenderer::new(&gpu.device, target_format);
-        let renderers = Renderers::new(gpu, &mesh::MeshData::bunny(), msaa);
+        let renderers = Renderers::new(gpu, &mesh::MeshData::bunny(), msaa, target_format);
         let adapter = format!("{} · MSAA {}×", gpu.label(), renderers.sample_count());
         Self {
             ctx,
@@ -296,6 +301,7 @@ impl Viewer {
             help: false,
             error: None,
             scene_texture: None,
+            share_scene: false,
             view_rect: egui::Rect::NOTHING,
             drag_captured: false,
             bounds: None,
@@ -354,7 +360,14 @@ impl Viewer {
         self.screen_secs
     }
 
-    /// The 3D view's texture as last rendered, and its generation (a new one after a resize).
+    /// From the next frame on, draws the 3D view into a texture of its own as well as showing
+    /// it ([`Viewer::scene_view`]): a presenter's window is showing it.
+    pub fn share_scene(&mut self, on: bool) {
+        self.share_scene = on;
+    }
+
+    /// The 3D view's texture as last rendered, and its generation (a new one after a resize):
+    /// there is one once [`Viewer::share_scene`] is on.
     pub fn scene_view(&self) -> Option<(&wgpu::TextureView, u64)> {
         self.renderers
             .scene_view()
@@ -558,12 +571,23 @@ impl Viewer {
             .create_command_encoder(&wgpu::CommandEncoderDescriptor {
                 label: Some("frame"),
             });
+        // The view's pixels, within the target.
+        let px = |v: f32, max: u32| ((v * ppp).round().max(0.0) as u32).min(max);
+        let (x, y) = (
+            px(self.view_rect.min.x, size_px[0]),
+            px(self.view_rect.min.y, size_px[1]),
+        );
         let view_px = [
-            (self.view_rect.width() * ppp).round().max(0.0) as u32,
-            (self.view_rect.height() * ppp).round().max(0.0) as u32,
+            px(self.view_rect.max.x, size_px[0]).saturating_sub(x),
+            px(self.view_rect.max.y, size_px[1]).saturating_sub(y),
         ];
         let hidden = self.demos[self.current].view_hidden() || self.blackout;
-        if view_px[0] > 0 && view_px[1] > 0 && !hidden {
+        let drawn = view_px[0] > 0 && view_px[1] > 0 && !hidden;
+        if drawn && !self.share_scene {
+            let view = [x, y, view_px[0], view_px[1]];
+            self.renderers
+                .render_direct(gpu, &mut encoder, target, size_px, view, &camera, &draw);
+        } else if drawn {
             let (view, recreated) =
                 self.renderers
                     .render_scene(gpu, &mut encoder, view_px, &camera, &draw);
@@ -596,9 +620,11 @@ impl Viewer {
             pass_ms = Some([waited.as_secs_f64() * 1e3, 0.0]);
         }
 
+        // egui draws over the 3D view drawn straight into the target, or clears it.
+        let clear = !drawn || self.share_scene;
         let buffer = self
             .egui_renderer
-            .paint(gpu, &ctx, &mut full, encoder, target, size_px);
+            .paint(gpu, &ctx, &mut full, encoder, target, size_px, clear);
         let cpu_secs = (start.elapsed() - waited).as_secs_f64();
         let egui_wait = Instant::now();
         gpu.queue.submit([buffer]);

@@ -296,9 +296,11 @@ impl UiRenderer {
         );
     }
 
-    /// Records egui's frame `full` into `target` (cleared to black) after what `encoder` holds
+    /// Records egui's frame `full` into `target` (cleared to black first with `clear`, else
+    /// over what is there: a 3D view drawn straight into it) after what `encoder` holds
     /// already: the textures egui made this frame, its meshes, then the textures it freed.
     /// Returns the command buffer to submit.
+    #[allow(clippy::too_many_arguments)]
     pub fn paint(
         &mut self,
         gpu: &Gpu,
@@ -307,6 +309,7 @@ impl UiRenderer {
         mut encoder: wgpu::CommandEncoder,
         target: &wgpu::TextureView,
         size_px: [u32; 2],
+        clear: bool,
     ) -> wgpu::CommandBuffer {
         let ppp = full.pixels_per_point;
         let primitives = ctx.tessellate(std::mem::take(&mut full.shapes), ppp);
@@ -325,7 +328,11 @@ impl UiRenderer {
                     view: target,
                     resolve_target: None,
                     ops: wgpu::Operations {
-                        load: wgpu::LoadOp::Clear(wgpu::Color::BLACK),
+                        load: if clear {
+                            wgpu::LoadOp::Clear(wgpu::Color::BLACK)
+                        } else {
+                            wgpu::LoadOp::Load
+                        },
                         store: wgpu::StoreOp::Store,
                     },
                     depth_slice: None,

@@ -127,9 +127,15 @@ impl Presenter {
             .create_command_encoder(&wgpu::CommandEncoderDescriptor {
                 label: Some("presenter"),
             });
-        let buffer = self
-            .renderer
-            .paint(gpu, &self.ctx, &mut full, encoder, target, input.size_px);
+        let buffer = self.renderer.paint(
+            gpu,
+            &self.ctx,
+            &mut full,
+            encoder,
+            target,
+            input.size_px,
+            true,
+        );
         gpu.queue.submit([buffer]);
         full.platform_output
     }

@@ -32,9 +32,13 @@ impl Viewer {
                 egui::FontId::proportional(16.0),
                 egui::Color32::from_gray(140),
             );
-        } else if let Some(texture) = self.scene_texture {
-            let uv = egui::Rect::from_min_max(egui::pos2(0.0, 0.0), egui::pos2(1.0, 1.0));
-            ui.painter().image(texture, rect, uv, egui::Color32::WHITE);
+        } else {
+            // The 3D view itself is drawn straight into the window before egui, unless it has
+            // a texture of its own ([`Viewer::share_scene`]).
+            if let Some(texture) = self.scene_texture.filter(|_| self.share_scene) {
+                let uv = egui::Rect::from_min_max(egui::pos2(0.0, 0.0), egui::pos2(1.0, 1.0));
+                ui.painter().image(texture, rect, uv, egui::Color32::WHITE);
+            }
             paint_labels(ui, rect, &self.cameras[self.current], &self.labels);
         }
 
