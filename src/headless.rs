@@ -62,19 +62,27 @@ impl Headless {
 
     /// [`Headless::new`] with the 3D view multisampled as `msaa` asks (`kaiten shot --msaa`).
     pub fn with_msaa(size: [u32; 2], msaa: Msaa) -> Result<Self, HeadlessError> {
-        let gpu = Gpu::headless()?;
+        Ok(Self::on(Gpu::headless()?, size, msaa))
+    }
+
+    /// [`Headless::new`] on `backends` only ([`Gpu::headless_on`]: the snapshot tests, on GL).
+    pub fn on_backends(size: [u32; 2], backends: wgpu::Backends) -> Result<Self, HeadlessError> {
+        Ok(Self::on(Gpu::headless_on(backends)?, size, Msaa::Auto))
+    }
+
+    fn on(gpu: Gpu, size: [u32; 2], msaa: Msaa) -> Self {
         let mut viewer = Viewer::new(&gpu, OFFSCREEN_FORMAT, msaa);
         // A shot shows the demo itself; a recording turns the title cards back on.
         viewer.set_title_cards(false);
         let target = Offscreen::new(&gpu, size, OFFSCREEN_FORMAT);
-        Ok(Self {
+        Self {
             gpu,
             viewer,
             target,
             time_secs: 0.0,
             pending: Vec::new(),
             presenter: None,
-        })
+        }
     }
 
     /// Hides wall-clock figures, so that a state always renders the same picture (the snapshot

@@ -154,8 +154,11 @@ fn every_demo_matches_its_snapshot() {
     let update = std::env::var_os("KAITEN_UPDATE_SNAPSHOTS").is_some();
     let mut failures = Vec::new();
     for (name, id, keys) in cases() {
-        // A fresh viewer per shot, so one shot's keys cannot leak into the next.
-        let mut headless = Headless::new(SIZE).expect("a GPU adapter (llvmpipe is enough)");
+        // A fresh viewer per shot, so one shot's keys cannot leak into the next; on GL, as the
+        // goldens were made (lavapipe's Vulkan rounds the interpolation demo's see-through
+        // ghosts differently: 93 pixels).
+        let mut headless = Headless::on_backends(SIZE, wgpu::Backends::GL)
+            .expect("a GPU adapter on GL (llvmpipe is enough)");
         headless.set_deterministic(true);
         for key in keys {
             headless.press(key);

@@ -495,7 +495,6 @@ impl CompressionDemo {
                         .formatter(decade)
                         .label_spacing(28.0..=40.0),
                 ])
-                .y_axis_label(TEXT.y_axis.get())
                 .y_axis_formatter(decade)
                 .label_formatter(|hover| match hover {
                     HoverPosition::NearDataPoint {
@@ -513,6 +512,15 @@ impl CompressionDemo {
             // the panel's swatches name the colours too, and ACL's point is labelled.
             let plot = if cell.y >= 260.0 && cell.x >= 300.0 {
                 plot.legend(Legend::default().position(egui_plot::Corner::RightBottom))
+            } else {
+                plot
+            };
+            // The y axis's title and ACL's note only where they fit beside the curves: in a
+            // plot a few lines tall (1024x768 at UI scale 2) they ran over the caption and each
+            // other. The caption names both axes; hovering ACL's diamond names it.
+            let roomy = cell.y >= 10.0 * ui.text_style_height(&egui::TextStyle::Body);
+            let plot = if roomy {
+                plot.y_axis_label(TEXT.y_axis.get())
             } else {
                 plot
             };
@@ -561,16 +569,18 @@ impl CompressionDemo {
                         .color(acl_color)
                         .radius(6.0),
                 );
-                plot.text(
-                    Text::new(
-                        acl_name,
-                        egui_plot::PlotPoint::new(acl[0], acl[1]),
-                        TEXT.acl_note
-                            .fill(&[("ratio", &format!("{:.2}", ACL_CMU.ratio))]),
-                    )
-                    .color(acl_color)
-                    .anchor(egui::Align2::LEFT_CENTER),
-                );
+                if roomy {
+                    plot.text(
+                        Text::new(
+                            acl_name,
+                            egui_plot::PlotPoint::new(acl[0], acl[1]),
+                            TEXT.acl_note
+                                .fill(&[("ratio", &format!("{:.2}", ACL_CMU.ratio))]),
+                        )
+                        .color(acl_color)
+                        .anchor(egui::Align2::LEFT_CENTER),
+                    );
+                }
             });
         });
     }

@@ -72,6 +72,14 @@ impl Gpu {
         Self::new(instance, None)
     }
 
+    /// [`Gpu::headless`] on `backends` only, whatever `WGPU_BACKEND` says: the snapshot goldens
+    /// are GL renders, and lavapipe's Vulkan rounds see-through ghosts a little differently.
+    pub fn headless_on(backends: wgpu::Backends) -> Result<Self, RenderError> {
+        let mut descriptor = wgpu::InstanceDescriptor::new_without_display_handle_from_env();
+        descriptor.backends = backends;
+        Self::new(wgpu::Instance::new(descriptor), None)
+    }
+
     /// Opens a device on an adapter able to draw to `surface` (if any).
     pub fn new(
         instance: wgpu::Instance,
