@@ -1,6 +1,6 @@
 // Lit, instanced triangle meshes: the subject (bunny), bones, joint spheres, gimbal rings.
 // Keep `Camera` in sync with `CameraUniform` and `Instance` with `MeshInstanceGpu`
-// (src/render/mod.rs, src/render/mesh.rs). Colours are linear; the target is sRGB.
+// (src/render/mod.rs, src/render/mesh.rs). Colours are written as they are, into the window's plain (non-sRGB) format.
 
 struct Camera {
     clip_from_world: mat4x4<f32>,
