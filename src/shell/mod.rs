@@ -205,9 +205,9 @@ impl Demos {
 
     /// Every demo, building those not built yet (a file opened goes to all of them).
     fn iter_mut(&mut self) -> impl Iterator<Item = &mut Box<dyn Demo>> {
-        (0..self.len()).for_each(|i| {
+        for i in 0..self.len() {
             let _ = &self[i];
-        });
+        }
         self.0.iter_mut().filter_map(std::cell::OnceCell::get_mut)
     }
 }
@@ -583,7 +583,9 @@ impl Viewer {
         ];
         let hidden = self.demos[self.current].view_hidden() || self.blackout;
         let drawn = view_px[0] > 0 && view_px[1] > 0 && !hidden;
-        if drawn && !self.share_scene {
+        // Straight into the target, unless the presenter's window needs the view as a texture.
+        let direct = drawn && !self.share_scene;
+        if direct {
             let view = [x, y, view_px[0], view_px[1]];
             self.renderers
                 .render_direct(gpu, &mut encoder, target, size_px, view, &camera, &draw);
@@ -621,7 +623,7 @@ impl Viewer {
         }
 
         // egui draws over the 3D view drawn straight into the target, or clears it.
-        let clear = !drawn || self.share_scene;
+        let clear = !direct;
         let buffer = self
             .egui_renderer
             .paint(gpu, &ctx, &mut full, encoder, target, size_px, clear);
