@@ -44,8 +44,10 @@ impl LineRenderer {
             buffers: &buffers,
             topology: wgpu::PrimitiveTopology::TriangleList,
             cull_mode: None,
+            depth_test: true,
             depth_write: true,
             blend: true,
+            constants: &[],
         };
         let pipeline = scene_pipeline(device, layout, target, spec);
         Self {
@@ -118,9 +120,11 @@ impl LineBatchRenderer {
             buffers: &buffers,
             topology: wgpu::PrimitiveTopology::LineList,
             cull_mode: None,
+            depth_test: true,
             depth_write: true,
             // One opaque colour for the whole batch.
             blend: false,
+            constants: &[],
         };
         Self {
             pipeline: scene_pipeline(device, layout, target, spec),

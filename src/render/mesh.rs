@@ -127,8 +127,10 @@ impl MeshRenderer {
                 topology: wgpu::PrimitiveTopology::TriangleList,
                 // Ghosts cull back faces so a see-through pose shows one layer, not its inside.
                 cull_mode: transparent.then_some(wgpu::Face::Back),
+                depth_test: true,
                 depth_write: !transparent,
                 blend: transparent,
+                constants: &[],
             };
             scene_pipeline(device, layout, target, spec)
         };

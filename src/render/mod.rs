@@ -40,6 +40,27 @@ const CLEAR: wgpu::Color = wgpu::Color {
     a: 1.0,
 };
 
+/// The clear value that stores `rgba` (sRGB-encoded bytes, as egui's colours are) in a target
+/// of `format`: as they are in a plain format, decoded to linear for an sRGB one, which
+/// encodes them again on store.
+pub fn clear_color(rgba: [u8; 4], format: wgpu::TextureFormat) -> wgpu::Color {
+    let gamma = |c: u8| f64::from(c) / 255.0;
+    let channel = |c: u8| {
+        let c = gamma(c);
+        match format.is_srgb() {
+            false => c,
+            true if c <= 0.04045 => c / 12.92,
+            true => ((c + 0.055) / 1.055).powf(2.4),
+        }
+    };
+    wgpu::Color {
+        r: channel(rgba[0]),
+        g: channel(rgba[1]),
+        b: channel(rgba[2]),
+        a: gamma(rgba[3]),
+    }
+}
+
 /// Why no GPU could be used.
 #[derive(Debug, thiserror::Error)]
 pub enum RenderError {
@@ -255,6 +276,8 @@ pub struct Renderers {
     meshes: mesh::MeshRenderer,
     lines: lines::LineRenderer,
     line_batch: lines::LineBatchRenderer,
+    /// The view's background where it is drawn straight into a window (shaders/background.wgsl).
+    background: wgpu::RenderPipeline,
     /// The 3D view's own texture, when it is drawn into one ([`Renderers::render_scene`]).
     scene: Option<SceneTarget>,
     /// The buffers of [`Renderers::render_direct`].
@@ -302,10 +325,26 @@ impl Renderers {
             bind_group_layouts: &[Some(&camera_layout)],
             immediate_size: 0,
         });
+        let module = device.create_shader_module(wgpu::ShaderModuleDescriptor {
+            label: Some("background.wgsl"),
+            source: wgpu::ShaderSource::Wgsl(include_str!("../../shaders/background.wgsl").into()),
+        });
+        let background = PipelineSpec {
+            label: "background",
+            module: &module,
+            buffers: &[],
+            topology: wgpu::PrimitiveTopology::TriangleList,
+            cull_mode: None,
+            depth_test: false,
+            depth_write: false,
+            blend: false,
+            constants: &[("r", CLEAR.r), ("g", CLEAR.g), ("b", CLEAR.b)],
+        };
         Self {
             target,
             camera_buffer,
             camera_bind_group,
+            background: scene_pipeline(device, &layout, target, background),
             meshes: mesh::MeshRenderer::new(device, &layout, target, subject),
             lines: lines::LineRenderer::new(device, &layout, target),
             line_batch: lines::LineBatchRenderer::new(device, &layout, target),
@@ -353,8 +392,9 @@ impl Renderers {
 
     /// Records the 3D view of `draw` seen by `camera` straight into `target` (a window's target
     /// of `target_size` pixels) inside `view` (x, y, width, height in pixels, within the
-    /// target): the whole target is cleared to the view's background first, so this goes
-    /// before egui, whose pass then loads it and draws over everything but the view.
+    /// target): the whole target is cleared to `surround` (sRGB-encoded bytes: the panels'
+    /// colour, which egui then need not fill), the view to its background. This goes before
+    /// egui, whose pass then loads the target and draws over everything but the view.
     #[allow(clippy::too_many_arguments)]
     pub fn render_direct(
         &mut self,
@@ -363,6 +403,7 @@ impl Renderers {
         target: &wgpu::TextureView,
         target_size: [u32; 2],
         view: [u32; 4],
+        surround: [u8; 4],
         camera: &OrbitCamera,
         draw: &DrawData,
     ) {
@@ -372,12 +413,13 @@ impl Renderers {
             _ => Attachments::new(&gpu.device, size, self.target),
         };
         let (color, resolve) = direct.color(target);
+        let surround = clear_color(surround, self.target.format);
         self.record(
             gpu,
             encoder,
             [color, &direct.depth],
             resolve,
-            view,
+            (view, Some(surround)),
             camera,
             draw,
         );
@@ -407,7 +449,7 @@ impl Renderers {
             encoder,
             [color, depth],
             resolve,
-            [0, 0, w, h],
+            ([0, 0, w, h], None),
             camera,
             draw,
         );
@@ -415,7 +457,8 @@ impl Renderers {
 
     /// The one 3D pass: `draw` seen by `camera` into `attachments` (colour, depth; the colour
     /// resolved into `resolve` when multisampled), both cleared, drawn inside `view` (x, y,
-    /// width, height in pixels).
+    /// width, height in pixels). The colour is cleared to the view's background, or with a
+    /// `surround` colour to that, and the view then filled with its background.
     #[allow(clippy::too_many_arguments)]
     fn record(
         &mut self,
@@ -423,7 +466,7 @@ impl Renderers {
         encoder: &mut wgpu::CommandEncoder,
         [color, depth]: [&wgpu::TextureView; 2],
         resolve: Option<&wgpu::TextureView>,
-        view: [u32; 4],
+        (view, surround): ([u32; 4], Option<wgpu::Color>),
         camera: &OrbitCamera,
         draw: &DrawData,
     ) {
@@ -454,7 +497,7 @@ impl Renderers {
                 view: color,
                 resolve_target: resolve,
                 ops: wgpu::Operations {
-                    load: wgpu::LoadOp::Clear(CLEAR),
+                    load: wgpu::LoadOp::Clear(surround.unwrap_or(CLEAR)),
                     store: wgpu::StoreOp::Store,
                 },
                 depth_slice: None,
@@ -474,6 +517,10 @@ impl Renderers {
         pass.set_viewport(x as f32, y as f32, w as f32, h as f32, 0.0, 1.0);
         pass.set_scissor_rect(x, y, w, h);
         pass.set_bind_group(0, &self.camera_bind_group, &[]);
+        if surround.is_some() {
+            pass.set_pipeline(&self.background);
+            pass.draw(0..3, 0..1);
+        }
         // Opaque meshes, then lines, then see-through ghosts over both.
         self.meshes.draw_opaque(&mut pass);
         self.lines.draw(&mut pass);
@@ -545,11 +592,17 @@ struct PipelineSpec<'a> {
     /// Triangles for meshes and thick segments, lines for the line batch.
     topology: wgpu::PrimitiveTopology,
     cull_mode: Option<wgpu::Face>,
+    /// Whether to test depth: all but the view's background, drawn first over the cleared
+    /// buffer, where a test would cost a software rasteriser a depth read per pixel for
+    /// nothing (about 4 ms a frame at 1280x720 on lavapipe).
+    depth_test: bool,
     /// Ghosts test depth but do not write it.
     depth_write: bool,
     /// Straight alpha blending, for what may be see-through (ghosts, lines); opaque pipelines
     /// write without it, which a software rasteriser does for less (no read of the target).
     blend: bool,
+    /// The fragment shader's pipeline-overridable constants.
+    constants: &'a [(&'a str, f64)],
 }
 
 /// Builds one scene pipeline.
@@ -576,7 +629,11 @@ fn scene_pipeline(
         depth_stencil: Some(wgpu::DepthStencilState {
             format: DEPTH_FORMAT,
             depth_write_enabled: Some(spec.depth_write),
-            depth_compare: Some(wgpu::CompareFunction::LessEqual),
+            depth_compare: Some(if spec.depth_test {
+                wgpu::CompareFunction::LessEqual
+            } else {
+                wgpu::CompareFunction::Always
+            }),
             stencil: wgpu::StencilState::default(),
             bias: wgpu::DepthBiasState::default(),
         }),
@@ -587,7 +644,10 @@ fn scene_pipeline(
         fragment: Some(wgpu::FragmentState {
             module: spec.module,
             entry_point: Some("fs_main"),
-            compilation_options: Default::default(),
+            compilation_options: wgpu::PipelineCompilationOptions {
+                constants: spec.constants,
+                ..Default::default()
+            },
             targets: &[Some(wgpu::ColorTargetState {
                 format: target.format,
                 blend: spec.blend.then_some(wgpu::BlendState::ALPHA_BLENDING),

@@ -7,7 +7,7 @@
 //! width, the bottom panel a fraction of the height, and whatever may not fit scrolls. The
 //! headline readouts sit above the scrolled controls, so they are never scrolled away.
 
-use super::{KEYS, TEXT as T, Viewer};
+use super::{KEYS, TEXT as T, Viewer, unfilled};
 use crate::demos::{Kind, REGISTRY, demo_number};
 use crate::ui::{self, placed};
 
@@ -32,8 +32,9 @@ impl Viewer {
         self.visibility.clear();
         let screen = ui.max_rect();
         let slide = matches!(REGISTRY[self.current].kind, Kind::Screen);
+        let panel = unfilled(egui::Frame::side_top_panel(ui.style()));
         if !self.panels_hidden {
-            let status = egui::Panel::bottom("status").show(ui, |ui| {
+            let status = egui::Panel::bottom("status").frame(panel).show(ui, |ui| {
                 ui.horizontal_wrapped(|ui| {
                     // Until half a second of frames has passed (always, headless) there is
                     // nothing to average yet.
@@ -59,6 +60,7 @@ impl Viewer {
         if !self.panels_hidden && !slide {
             let width = |share: f32, min: f32| (screen.width() * share).max(min);
             let list = egui::Panel::left("demos")
+                .frame(panel)
                 .exact_size(width(LIST_SHARE, LIST_MIN))
                 .resizable(false)
                 .show(ui, |ui| {
@@ -72,6 +74,7 @@ impl Viewer {
             let deterministic = self.shared.deterministic;
             // One panel (and so one scroll position) per demo.
             let controls = egui::Panel::right(("controls", self.current))
+                .frame(panel)
                 .exact_size(width(CONTROLS_SHARE, CONTROLS_MIN))
                 .resizable(false)
                 .show(ui, |ui| {
@@ -110,6 +113,7 @@ impl Viewer {
                 // content-sized panel would shrink by a rounding step every frame.
                 let height = (ui.available_height() * CURVES_SHARE).max(60.0);
                 let curves = egui::Panel::bottom("curves")
+                    .frame(panel)
                     .exact_size(height)
                     .resizable(false)
                     // Its separator line would run on across the controls panel (egui draws

@@ -278,6 +278,20 @@ pub fn stage_zoom(w: f32, h: f32) -> f32 {
     (1.6 * (w / 1920.0).min(h / 1080.0)).max(1.0)
 }
 
+/// The panels' colour (`visuals.panel_fill`): the window's target is cleared to it, and the
+/// panels' frames are [`unfilled`].
+fn panel_colour(ctx: &egui::Context) -> egui::Color32 {
+    ctx.global_style().visuals.panel_fill
+}
+
+/// `frame` (a panel's) without its fill: the target under it is cleared to [`panel_colour`]
+/// instead. A clear costs a software rasteriser next to nothing, where egui's fills were a
+/// blended pass over most of the window: about 4 ms a frame at 1280x720 on lavapipe, 9 ms at
+/// 1920x1080 (docs/frame-time.md).
+fn unfilled(frame: egui::Frame) -> egui::Frame {
+    frame.fill(egui::Color32::TRANSPARENT)
+}
+
 impl Viewer {
     /// A viewer drawing into targets of `target_format`, on the first demo, its 3D view
     /// multisampled as `msaa` asks.
@@ -585,10 +599,20 @@ impl Viewer {
         let drawn = view_px[0] > 0 && view_px[1] > 0 && !hidden;
         // Straight into the target, unless the presenter's window needs the view as a texture.
         let direct = drawn && !self.share_scene;
+        let surround = panel_colour(&ctx);
         if direct {
             let view = [x, y, view_px[0], view_px[1]];
-            self.renderers
-                .render_direct(gpu, &mut encoder, target, size_px, view, &camera, &draw);
+            let surround = surround.to_array();
+            self.renderers.render_direct(
+                gpu,
+                &mut encoder,
+                target,
+                size_px,
+                view,
+                surround,
+                &camera,
+                &draw,
+            );
         } else if drawn {
             let (view, recreated) =
                 self.renderers
@@ -622,8 +646,9 @@ impl Viewer {
             pass_ms = Some([waited.as_secs_f64() * 1e3, 0.0]);
         }
 
-        // egui draws over the 3D view drawn straight into the target, or clears it.
-        let clear = !direct;
+        // egui draws over the 3D view drawn straight into the target (and the panels' colour
+        // around it), or clears the target to the panels' colour.
+        let clear = (!direct).then_some(surround);
         let buffer = self
             .egui_renderer
             .paint(gpu, &ctx, &mut full, encoder, target, size_px, clear);

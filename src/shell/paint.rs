@@ -10,7 +10,7 @@
 //! (shaders/ui.wgsl) that gives the same pixels, dithering included. Paint callbacks are not
 //! supported: kaiten has none.
 
-use crate::render::Gpu;
+use crate::render::{self, Gpu};
 use std::collections::HashMap;
 use std::num::NonZeroU64;
 
@@ -45,6 +45,8 @@ pub struct UiRenderer {
     next_user_id: u64,
     vertices: wgpu::Buffer,
     indices: wgpu::Buffer,
+    /// The targets' format.
+    format: wgpu::TextureFormat,
 }
 
 const VERTEX_BYTES: u64 = std::mem::size_of::<egui::epaint::Vertex>() as u64;
@@ -169,6 +171,7 @@ impl UiRenderer {
             next_user_id: 0,
             vertices: mesh_buffer(device, wgpu::BufferUsages::VERTEX, 1 << 16),
             indices: mesh_buffer(device, wgpu::BufferUsages::INDEX, 1 << 16),
+            format,
         }
     }
 
@@ -296,8 +299,9 @@ impl UiRenderer {
         );
     }
 
-    /// Records egui's frame `full` into `target` (cleared to black first with `clear`, else
-    /// over what is there: a 3D view drawn straight into it) after what `encoder` holds
+    /// Records egui's frame `full` into `target` (cleared to the colour `clear` first, if
+    /// given: the panels' colour, as their frames have no fill; else over what is there, a 3D
+    /// view drawn straight into it) after what `encoder` holds
     /// already: the textures egui made this frame, its meshes, then the textures it freed.
     /// Returns the command buffer to submit.
     #[allow(clippy::too_many_arguments)]
@@ -309,7 +313,7 @@ impl UiRenderer {
         mut encoder: wgpu::CommandEncoder,
         target: &wgpu::TextureView,
         size_px: [u32; 2],
-        clear: bool,
+        clear: Option<egui::Color32>,
     ) -> wgpu::CommandBuffer {
         let ppp = full.pixels_per_point;
         let primitives = ctx.tessellate(std::mem::take(&mut full.shapes), ppp);
@@ -328,10 +332,12 @@ impl UiRenderer {
                     view: target,
                     resolve_target: None,
                     ops: wgpu::Operations {
-                        load: if clear {
-                            wgpu::LoadOp::Clear(wgpu::Color::BLACK)
-                        } else {
-                            wgpu::LoadOp::Load
+                        load: match clear {
+                            Some(c) => wgpu::LoadOp::Clear(render::clear_color(
+                                c.to_array(),
+                                self.format,
+                            )),
+                            None => wgpu::LoadOp::Load,
                         },
                         store: wgpu::StoreOp::Store,
                     },

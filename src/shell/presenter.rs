@@ -120,7 +120,10 @@ impl Presenter {
         self.sync_scene(gpu, viewer);
         let scene = self.scene.map(|(id, _)| id);
         let mut full = self.ctx.run_ui(input.raw, |ui| {
-            egui::CentralPanel::default().show(ui, |ui| draw(ui, viewer, scene));
+            let frame = super::unfilled(egui::Frame::central_panel(ui.style()));
+            egui::CentralPanel::default()
+                .frame(frame)
+                .show(ui, |ui| draw(ui, viewer, scene));
         });
         let encoder = gpu
             .device
@@ -134,7 +137,7 @@ impl Presenter {
             encoder,
             target,
             input.size_px,
-            true,
+            Some(super::panel_colour(&self.ctx)),
         );
         gpu.queue.submit([buffer]);
         full.platform_output
