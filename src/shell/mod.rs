@@ -22,6 +22,7 @@ mod open;
 mod paint;
 pub mod presenter;
 mod text;
+mod thin;
 mod view;
 
 pub use keys::{DIGITS, KEYS, OVERVIEW_COLUMNS, SHELL_KEYS, is_shell_key};

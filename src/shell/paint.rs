@@ -316,7 +316,9 @@ impl UiRenderer {
         clear: Option<egui::Color32>,
     ) -> wgpu::CommandBuffer {
         let ppp = full.pixels_per_point;
-        let primitives = ctx.tessellate(std::mem::take(&mut full.shapes), ppp);
+        let mut shapes = std::mem::take(&mut full.shapes);
+        super::thin::thin(&mut shapes, ppp);
+        let primitives = ctx.tessellate(shapes, ppp);
         self.set_textures(gpu, &mut full.textures_delta);
         let locals = Locals {
             screen_size_points: [size_px[0] as f32 / ppp, size_px[1] as f32 / ppp],
@@ -333,10 +335,9 @@ impl UiRenderer {
                     resolve_target: None,
                     ops: wgpu::Operations {
                         load: match clear {
-                            Some(c) => wgpu::LoadOp::Clear(render::clear_color(
-                                c.to_array(),
-                                self.format,
-                            )),
+                            Some(c) => {
+                                wgpu::LoadOp::Clear(render::clear_color(c.to_array(), self.format))
+                            }
                             None => wgpu::LoadOp::Load,
                         },
                         store: wgpu::StoreOp::Store,
