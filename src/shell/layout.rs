@@ -7,7 +7,7 @@
 //! width, the bottom panel a fraction of the height, and whatever may not fit scrolls. The
 //! headline readouts sit above the scrolled controls, so they are never scrolled away.
 
-use super::{KEYS, TEXT as T, Viewer, unfilled};
+use super::{KEYS, TEXT as T, Viewer, as_if_filled, unfilled};
 use crate::demos::{Kind, REGISTRY, demo_number};
 use crate::ui::{self, placed};
 
@@ -64,9 +64,11 @@ impl Viewer {
                 .exact_size(width(LIST_SHARE, LIST_MIN))
                 .resizable(false)
                 .show(ui, |ui| {
-                    egui::ScrollArea::vertical().show(ui, |ui| {
-                        placed::scrolled(ui, [false, true], |ui| self.demo_list(ui));
-                    });
+                    as_if_filled(ui, |ui| {
+                        egui::ScrollArea::vertical().show(ui, |ui| {
+                            placed::scrolled(ui, [false, true], |ui| self.demo_list(ui));
+                        })
+                    })
                 });
             placed::record(ui, "panel: demos", list.response.rect);
             let demo = &mut self.demos[self.current];
@@ -78,34 +80,36 @@ impl Viewer {
                 .exact_size(width(CONTROLS_SHARE, CONTROLS_MIN))
                 .resizable(false)
                 .show(ui, |ui| {
-                    let headlines = ui::readouts::show_headlines(ui, &readouts, deterministic);
-                    if !headlines.is_empty() {
-                        ui.separator();
-                    }
-                    self.visibility.extend(headlines);
-                    // Vertical only, so that text wraps to the panel; a demo's wide table
-                    // scrolls sideways in a scroll area of its own.
-                    egui::ScrollArea::vertical().show(ui, |ui| {
-                        placed::scrolled(ui, [false, true], |ui| {
-                            demo.ui(ui, &self.shared);
-                            if readouts.iter().any(|r| r.headline.is_none()) {
-                                ui.separator();
-                                let shown = ui::readouts::show(ui, &readouts, deterministic);
-                                self.visibility.extend(shown);
-                            }
-                            let keys = demo.keys();
-                            if !keys.is_empty() {
-                                ui.separator();
-                                egui::Grid::new("demo keys").num_columns(2).show(ui, |ui| {
-                                    for k in keys {
-                                        ui.strong(k.names());
-                                        ui.add(egui::Label::new(k.does.get()).wrap());
-                                        ui.end_row();
-                                    }
-                                });
-                            }
+                    as_if_filled(ui, |ui| {
+                        let headlines = ui::readouts::show_headlines(ui, &readouts, deterministic);
+                        if !headlines.is_empty() {
+                            ui.separator();
+                        }
+                        self.visibility.extend(headlines);
+                        // Vertical only, so that text wraps to the panel; a demo's wide table
+                        // scrolls sideways in a scroll area of its own.
+                        egui::ScrollArea::vertical().show(ui, |ui| {
+                            placed::scrolled(ui, [false, true], |ui| {
+                                demo.ui(ui, &self.shared);
+                                if readouts.iter().any(|r| r.headline.is_none()) {
+                                    ui.separator();
+                                    let shown = ui::readouts::show(ui, &readouts, deterministic);
+                                    self.visibility.extend(shown);
+                                }
+                                let keys = demo.keys();
+                                if !keys.is_empty() {
+                                    ui.separator();
+                                    egui::Grid::new("demo keys").num_columns(2).show(ui, |ui| {
+                                        for k in keys {
+                                            ui.strong(k.names());
+                                            ui.add(egui::Label::new(k.does.get()).wrap());
+                                            ui.end_row();
+                                        }
+                                    });
+                                }
+                            });
                         });
-                    });
+                    })
                 });
             placed::record(ui, "panel: controls", controls.response.rect);
             if demo.timeline().is_some() {
@@ -121,11 +125,13 @@ impl Viewer {
                     // view's edge marks the boundary anyway.
                     .show_separator_line(false)
                     .show(ui, |ui| {
-                        if let Some(t) = demo.timeline() {
-                            t.ui(ui);
-                        }
-                        ui.separator();
-                        demo.bottom_ui(ui, &self.shared);
+                        as_if_filled(ui, |ui| {
+                            if let Some(t) = demo.timeline() {
+                                t.ui(ui);
+                            }
+                            ui.separator();
+                            demo.bottom_ui(ui, &self.shared);
+                        })
                     });
                 placed::record(ui, "panel: curves", curves.response.rect);
             }

@@ -293,6 +293,16 @@ fn unfilled(frame: egui::Frame) -> egui::Frame {
     frame.fill(egui::Color32::TRANSPARENT)
 }
 
+/// Runs `add` in `ui` (an [`unfilled`] panel's) as if inside a frame of the panels' colour,
+/// which it is on screen: egui's scroll areas fade their edges into the colour of the frames
+/// around them, and an unfilled frame has none.
+fn as_if_filled<R>(ui: &mut egui::Ui, add: impl FnOnce(&mut egui::Ui) -> R) -> R {
+    let frame = egui::Frame::NONE.fill(panel_colour(ui.ctx()));
+    let info = egui::UiStackInfo::default().with_frame(frame);
+    ui.scope_builder(egui::UiBuilder::new().ui_stack_info(info), add)
+        .inner
+}
+
 impl Viewer {
     /// A viewer drawing into targets of `target_format`, on the first demo, its 3D view
     /// multisampled as `msaa` asks.

@@ -121,9 +121,9 @@ impl Presenter {
         let scene = self.scene.map(|(id, _)| id);
         let mut full = self.ctx.run_ui(input.raw, |ui| {
             let frame = super::unfilled(egui::Frame::central_panel(ui.style()));
-            egui::CentralPanel::default()
-                .frame(frame)
-                .show(ui, |ui| draw(ui, viewer, scene));
+            egui::CentralPanel::default().frame(frame).show(ui, |ui| {
+                super::as_if_filled(ui, |ui| draw(ui, viewer, scene))
+            });
         });
         let encoder = gpu
             .device

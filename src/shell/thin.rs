@@ -1,11 +1,13 @@
 //! Thins egui's lines before they are tessellated: drops the points of a line (an open
 //! [`egui::Shape::Path`]) or a plot band (a [`egui::Shape::Band`]: egui_plot draws a curve as one
-//! sample per pixel column) that would move it by less than a quarter of a pixel.
+//! sample per pixel column) that would move it by less than a tenth of a pixel.
 //!
 //! Why: on a software rasteriser every triangle costs its set-up and binning whatever its size,
 //! and a feathered band is about six triangles a column. The smoothing demo's three plots were
 //! 11,500 of the egui pass's 18,500 triangles at 1280x720, and thinning them took about 4.6 ms off
-//! its 16.5 ms on lavapipe (docs/frame-time.md). What is drawn moves by at most the tolerance.
+//! its 16.5 ms on lavapipe (docs/frame-time.md). What is drawn moves by at most the tolerance:
+//! an edge pixel's coverage changes by a tenth at most, and no pixel of the goldens
+//! (tests/viewer_snapshots.rs) moves by more than their tolerance.
 //!
 //! Ramer–Douglas–Peucker, written here: the crate that has it (geo) is a GIS library, and
 //! bands need their own error (vertical, both edges). It runs over windows of at most
@@ -14,8 +16,9 @@
 use egui::epaint::{BandPoint, ClippedShape, ColorMode};
 use egui::{Pos2, Shape};
 
-/// How far (in physical pixels) a dropped point may be from the thinned line.
-const TOLERANCE_PX: f32 = 0.25;
+/// How far (in physical pixels) a dropped point may be from the thinned line. A quarter of a
+/// pixel did as well for speed but changed a sloping edge's pixels by up to a quarter.
+const TOLERANCE_PX: f32 = 0.1;
 
 /// Points per window of the simplification; a window's ends are always kept.
 const WINDOW: usize = 256;
@@ -150,7 +153,7 @@ mod tests {
     use egui::{Color32, Stroke, pos2};
     use proptest::prelude::*;
 
-    const TOL: f32 = 0.25;
+    const TOL: f32 = 0.1;
 
     fn band(points: &[(f32, f32, f32)]) -> Vec<BandPoint> {
         points
@@ -170,9 +173,9 @@ mod tests {
 
     #[test]
     fn a_bend_beyond_the_tolerance_stays_and_one_within_goes() {
-        let line = [pos2(0.0, 0.0), pos2(5.0, 0.2), pos2(10.0, 0.0)];
+        let line = [pos2(0.0, 0.0), pos2(5.0, 0.09), pos2(10.0, 0.0)];
         assert_eq!(thinned_line(&line, TOL), [line[0], line[2]]);
-        let line = [pos2(0.0, 0.0), pos2(5.0, 0.3), pos2(10.0, 0.0)];
+        let line = [pos2(0.0, 0.0), pos2(5.0, 0.11), pos2(10.0, 0.0)];
         assert_eq!(thinned_line(&line, TOL), line);
     }
 
@@ -187,9 +190,9 @@ mod tests {
     fn a_band_keeps_a_bump_in_either_edge() {
         let flat = band(&[(0.0, 0.0, 1.0), (1.0, 0.0, 1.0), (2.0, 0.0, 1.0)]);
         assert_eq!(thinned_band(&flat, TOL), [flat[0], flat[2]]);
-        let upper = band(&[(0.0, 0.0, 1.0), (1.0, 0.0, 1.5), (2.0, 0.0, 1.0)]);
+        let upper = band(&[(0.0, 0.0, 1.0), (1.0, 0.0, 1.2), (2.0, 0.0, 1.0)]);
         assert_eq!(thinned_band(&upper, TOL), upper);
-        let lower = band(&[(0.0, 0.0, 1.0), (1.0, -0.5, 1.0), (2.0, 0.0, 1.0)]);
+        let lower = band(&[(0.0, 0.0, 1.0), (1.0, -0.2, 1.0), (2.0, 0.0, 1.0)]);
         assert_eq!(thinned_band(&lower, TOL), lower);
     }
 
@@ -233,9 +236,9 @@ mod tests {
     }
 
     #[test]
-    fn the_tolerance_is_a_quarter_of_a_physical_pixel() {
-        // 0.1 points off is 0.2 px at 2 points per pixel (dropped), 0.3 px at 3 (kept).
-        let line = vec![pos2(0.0, 0.0), pos2(5.0, 0.1), pos2(10.0, 0.0)];
+    fn the_tolerance_is_a_tenth_of_a_physical_pixel() {
+        // 0.04 points off is 0.08 px at 2 pixels per point (dropped), 0.12 px at 3 (kept).
+        let line = vec![pos2(0.0, 0.0), pos2(5.0, 0.04), pos2(10.0, 0.0)];
         let shape = |ppp| {
             let mut shapes = [ClippedShape {
                 clip_rect: egui::Rect::EVERYTHING,
