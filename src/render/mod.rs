@@ -7,14 +7,17 @@
 //! Deviation from the original layout (docs/architecture.md): the skeleton, the ground grid and the
 //! gimbal gizmo are not separate pipelines but [`DrawData`] builders (`draw.rs`) over the two real
 //! renderers, the lit mesh renderer (octahedron bones, sphere joints, torus rings) and the
-//! thick-line renderer (grid). Two shaders cover everything, and a bone drawn by the skeleton
-//! builder is lit exactly like a mesh, which keeps the look consistent.
+//! thick-line renderer (grid). Two shaders cover the scene (plus the crowd's line batch and the
+//! view's background, shaders/background.wgsl), and a bone drawn by the skeleton builder is lit
+//! exactly like a mesh, which keeps the look consistent.
 //!
 //! Where the 3D view goes: straight into the window's target inside the view's rectangle
 //! ([`Renderers::render_direct`], before egui draws over the rest), or into a texture of its
 //! own ([`SceneTarget`]) that egui shows as an image: the presenter's copy of the view and the
 //! overview's thumbnails. Drawing it straight saves a software rasteriser a textured pass over
-//! every pixel of the view (docs/frame-time.md). Both are in the window's format, so both look
+//! every pixel of the view (docs/frame-time.md); the target is cleared to the panels' colour
+//! there (egui's panels have no fill of their own) and the view filled with its background.
+//! Both are in the window's format, so both look
 //! the same: the shaders' values are stored as they are (a plain, non-sRGB format, as egui
 //! wants), and egui shows the texture's values as they are.
 

@@ -4,10 +4,10 @@
 //!
 //! Why: on a software rasteriser every triangle costs its set-up and binning whatever its size,
 //! and a feathered band is about six triangles a column. The smoothing demo's three plots were
-//! 11,500 of the egui pass's 18,500 triangles at 1280x720, and thinning them took about 4.6 ms off
-//! its 16.5 ms on lavapipe (docs/frame-time.md). What is drawn moves by at most the tolerance:
-//! an edge pixel's coverage changes by a tenth at most, and no pixel of the goldens
-//! (tests/viewer_snapshots.rs) moves by more than their tolerance.
+//! 11,500 of the egui pass's 18,500 triangles at 1280x720, and thinning them took its egui
+//! pass from 12.5 to 9.7 ms on lavapipe (docs/frame-time.md). What is drawn moves by at most
+//! the tolerance: an edge pixel's coverage changes by a tenth at most, and no pixel of the
+//! goldens (tests/viewer_snapshots.rs) moves by more than their tolerance.
 //!
 //! Ramer–Douglas–Peucker, written here: the crate that has it (geo) is a GIS library, and
 //! bands need their own error (vertical, both edges). It runs over windows of at most
