@@ -17,9 +17,9 @@
 //! overview's thumbnails. Drawing it straight saves a software rasteriser a textured pass over
 //! every pixel of the view (docs/frame-time.md); the target is cleared to the panels' colour
 //! there (egui's panels have no fill of their own) and the view filled with its background.
-//! Both are in the window's format, so both look
-//! the same: the shaders' values are stored as they are (a plain, non-sRGB format, as egui
-//! wants), and egui shows the texture's values as they are.
+//! Both are in the window's format, so both look the same: the shaders' values are stored as
+//! they are (a plain, non-sRGB format, as egui wants), and egui shows the texture's values as
+//! they are.
 
 pub mod camera;
 pub mod draw;

@@ -613,14 +613,13 @@ impl Viewer {
         let surround = panel_colour(&ctx);
         if direct {
             let view = [x, y, view_px[0], view_px[1]];
-            let surround = surround.to_array();
             self.renderers.render_direct(
                 gpu,
                 &mut encoder,
                 target,
                 size_px,
                 view,
-                surround,
+                surround.to_array(),
                 &camera,
                 &draw,
             );
