@@ -661,3 +661,24 @@ fn scene_pipeline(
         cache: None,
     })
 }
+
+#[cfg(test)]
+mod tests {
+    use super::clear_color;
+
+    #[test]
+    fn clear_colours_are_stored_as_given_in_a_plain_target_and_decoded_for_an_srgb_one() {
+        let plain = clear_color([27, 128, 255, 255], wgpu::TextureFormat::Bgra8Unorm);
+        assert_eq!(
+            [plain.r, plain.g, plain.b, plain.a],
+            [27.0 / 255.0, 128.0 / 255.0, 1.0, 1.0]
+        );
+        // sRGB 27 and 128 are linear 0.010960 and 0.215861 (IEC 61966-2-1's curve), and an
+        // sRGB target encodes them back to the same bytes; alpha is never encoded.
+        let srgb = clear_color([27, 128, 255, 128], wgpu::TextureFormat::Bgra8UnormSrgb);
+        assert!((srgb.r - 0.010960).abs() < 1e-6, "{}", srgb.r);
+        assert!((srgb.g - 0.215861).abs() < 1e-6, "{}", srgb.g);
+        assert!((srgb.b - 1.0).abs() < 1e-12);
+        assert_eq!(srgb.a, 128.0 / 255.0);
+    }
+}
