@@ -6,11 +6,13 @@
 
 pub mod anim;
 pub mod app;
+pub mod catalogue;
 pub mod claims;
 pub mod demos;
 pub mod headless;
 pub mod mesh;
 pub mod mocap;
+pub mod painter;
 pub mod physics;
 pub mod render;
 pub mod rotation;

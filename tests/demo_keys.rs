@@ -40,8 +40,8 @@ fn every_demo_takes_exactly_the_keys_it_declares() {
     }
     for entry in REGISTRY {
         let mut demo = (entry.build)();
-        let declared: Vec<egui::Key> = demo
-            .keys()
+        let declared: Vec<egui::Key> = entry
+            .keys
             .iter()
             .flat_map(|k| k.keys.iter().copied())
             .collect();
@@ -77,7 +77,7 @@ fn expected_tables() -> [String; 2] {
     }
     let mut out = String::from("| demo | keys | does |\n|---|---|---|\n");
     for entry in REGISTRY {
-        for k in (entry.build)().keys() {
+        for k in entry.keys {
             out += &format!("| `{}` | {} | {} |\n", entry.id, k.names(), k.does.en);
         }
     }

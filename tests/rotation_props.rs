@@ -98,7 +98,7 @@ proptest! {
         let rotvec = RotVec::from_quat(q);
         prop_assert!((AxisAngle::from_quat(q).to_rotvec().0 - rotvec.0).length() < 1e-14);
         prop_assert!((rotvec.to_log().0 - LogQuat::from_orientation(q).0).length() < 1e-15);
-        prop_assert!(angle_between(rotvec.to_log().to_rotvec().to_quat(), q) < ROUND_OFF);
+        prop_assert!(angle_between(RotVec::from_log(rotvec.to_log()).to_quat(), q) < ROUND_OFF);
     }
 
     #[test]
@@ -115,7 +115,7 @@ proptest! {
         let o = LogQuat::from_orientation(q);
         prop_assert!(o.0.length() <= FRAC_PI_2 + 1e-15);
         prop_assert!(angle_between(o.to_quat(), q) < ROUND_OFF);
-        prop_assert!(angle_between(o.to_rotvec().to_quat(), q) < ROUND_OFF);
+        prop_assert!(angle_between(RotVec::from_log(o).to_quat(), q) < ROUND_OFF);
     }
 
     #[test]

@@ -5,7 +5,7 @@
 mod mocap_common;
 
 use egui::Key;
-use kaiten::demos::{REGISTRY, index_of};
+use kaiten::demos::REGISTRY;
 use kaiten::headless::Headless;
 use kaiten::shell::CARD_SECS;
 
@@ -23,7 +23,7 @@ fn a_demo_opens_with_its_claim_which_leaves_after_a_few_seconds_or_on_a_key() {
     h.viewer().set_title_cards(true);
     h.viewer().select("ik").expect("ik");
     h.frame(1.0 / 30.0);
-    let claim = REGISTRY[index_of("ik").unwrap()].claim().unwrap();
+    let claim = REGISTRY[REGISTRY.index_of("ik").unwrap()].claim().unwrap();
     assert_eq!(h.viewer().title_card(), Some(claim));
     let frames = (CARD_SECS * 30.0) as usize;
     for _ in 0..frames - 2 {

@@ -121,7 +121,7 @@ fn a_clip_is_framed_whole_over_every_frame() {
     // Every demo that plays a clip, on the built-in dance; the two viewers also on the files.
     for id in ["fk-speed", "ik", "smoothing", "compression", "motion"] {
         let aspect = view_aspect(id);
-        let build = REGISTRY[kaiten::demos::index_of(id).expect("registered")].build;
+        let build = REGISTRY[REGISTRY.index_of(id).expect("registered")].build;
         assert_every_frame_in_view(build().as_mut(), &dance, aspect, &format!("{id}, dance"));
         if !matches!(id, "motion" | "fk-speed") {
             continue;

@@ -11,7 +11,7 @@
 use super::ViewerArgs;
 use anyhow::{Context, bail};
 use indicatif::{ProgressBar, ProgressDrawTarget, ProgressStyle};
-use kaiten::demos::{self, REGISTRY};
+use kaiten::demos::REGISTRY;
 use kaiten::headless::Headless;
 use std::fs::File;
 use std::io::{BufWriter, IsTerminal};
@@ -162,8 +162,8 @@ pub fn run(args: Args) -> anyhow::Result<ExitCode> {
     }
     let jobs: Vec<(&'static str, Output)> = match (&args.demo, &args.all, &args.out) {
         (Some(id), None, Some(out)) => {
-            let Some(index) = demos::index_of(id) else {
-                bail!("unknown demo {id:?}; demos: {}", demos::ids());
+            let Some(index) = REGISTRY.index_of(id) else {
+                bail!("unknown demo {id:?}; demos: {}", REGISTRY.ids());
             };
             vec![(REGISTRY[index].id, output_of(out)?)]
         }

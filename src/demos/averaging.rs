@@ -12,7 +12,8 @@
 //!
 //! The global Euler/expmap switch does not apply: no method here uses Euler angles.
 
-use super::{BUNNY, CENTRE, Demo, DemoKey, NOSE_IN_MODEL, Shared, egui_color};
+use super::demo::{Demo, DemoKey, Entry, Kind, Shared};
+use super::scene::{CENTRE, NOSE_IN_MODEL};
 use crate::render::{DrawData, MeshKind};
 use crate::rotation::average::{
     AverageError, PRESETS, karcher_mean, log_space_mean, markley_mean, weighted_nlerp,
@@ -21,6 +22,7 @@ use crate::rotation::quat::angle_between;
 use crate::rotation::{Axis, EulerConvention};
 use crate::text::Tr;
 use crate::ui::palette::{self, EXPMAP_WHITE};
+use crate::ui::palette::{BUNNY, egui_color};
 use crate::ui::plane::Plane;
 use crate::ui::widgets::fitted_slider;
 use crate::ui::{Readout, placed};
@@ -29,6 +31,7 @@ use glam::{DQuat, DVec2, Mat4, Vec3};
 crate::text::table! {
     /// The `averaging` demo's strings (crate::text).
     pub(crate) TEXT: Strings {
+        title: "Blending N orientations", "N 個の姿勢のブレンド";
         claim: "An exact blend of N orientations is practically impossible; averaging in log space around a reference beats the weighted sum.",
             "N 個の姿勢の正確なブレンドは事実上不可能: 基準のまわりの対数空間での平均は加重和より正確。";
         speaker_notes: "Point at the two headline errors against the Karcher mean. Drag the weights to show where the weighted sum goes wrong. Caveat: both are approximations.",
@@ -57,6 +60,21 @@ crate::text::table! {
         karcher_converged: "Karcher converged", "Karcher 平均が収束";
     }
 }
+
+/// The averaging demo in the talk's registry.
+pub const ENTRY: Entry = Entry {
+    id: "averaging",
+    title: TEXT.title,
+    kind: Kind::Demo { claim: TEXT.claim },
+    notes: TEXT.speaker_notes,
+    minutes: 2.5,
+    keys: KEYS,
+    build: || Box::new(Averaging::new()),
+    strings: || TEXT.entries(),
+};
+
+/// The keys this demo takes.
+const KEYS: &[DemoKey] = &[DemoKey::new(&[egui::Key::P], TEXT.key_next_preset)];
 
 /// Radius of the sphere the nose dots sit on.
 const NOSE_RADIUS: f32 = 1.35;
@@ -278,7 +296,7 @@ impl Demo for Averaging {
                 let slider = egui::Slider::new(&mut self.weights[k], 0.0..=1.0);
                 changed |= fitted_slider(ui, slider, TEXT.weight.get(), "0.000").changed();
             });
-            changed |= super::euler_deg_editor(ui, "", XYZ, &mut self.keys[k]);
+            changed |= crate::ui::widgets::euler_deg_editor(ui, "", XYZ, &mut self.keys[k]);
         }
         if self.keys.len() == 3 {
             placed::scope(ui, "plot: weights triangle", |ui| {
@@ -319,7 +337,7 @@ impl Demo for Averaging {
     fn scene(&self, draw: &mut DrawData, _shared: &Shared) {
         draw.grid_spacing = Some(0.5);
         let dot = |draw: &mut DrawData, q: DQuat, color: [f32; 4], radius: f32| {
-            super::sphere(draw, Self::nose(q), radius, color);
+            super::scene::sphere(draw, Self::nose(q), radius, color);
         };
         for (k, &key) in self.keys.iter().enumerate() {
             let pos = self.key_position(k);
@@ -331,9 +349,9 @@ impl Demo for Averaging {
             dot(draw, key, palette::KEY_DOT, 0.05);
             draw.line(pos, Self::nose(key), palette::KEY_LEAD, 1.0);
         }
-        super::nose_sphere(draw, NOSE_RADIUS);
+        super::scene::nose_sphere(draw, NOSE_RADIUS);
         let Ok(b) = &self.blends else { return };
-        super::bunny(draw, b.karcher, CENTRE, BUNNY);
+        super::scene::bunny(draw, b.karcher, CENTRE, BUNNY);
         for (q, color) in [
             (b.nlerp, NLERP_COLOR),
             (b.log_space, LOG_COLOR),
@@ -341,16 +359,11 @@ impl Demo for Averaging {
         ] {
             // A ghost on top of the solid bunny would only tint it; it appears once it drifts.
             if angle_between(q, b.karcher) > GHOST_MIN_ANGLE_DEG.to_radians() {
-                super::bunny(draw, q, CENTRE, [color[0], color[1], color[2], 0.3]);
+                super::scene::bunny(draw, q, CENTRE, [color[0], color[1], color[2], 0.3]);
             }
             dot(draw, q, color, 0.06);
         }
         dot(draw, b.karcher, EXPMAP_WHITE, 0.075);
-    }
-
-    fn keys(&self) -> &'static [DemoKey] {
-        const KEYS: &[DemoKey] = &[DemoKey::new(&[egui::Key::P], TEXT.key_next_preset)];
-        KEYS
     }
 
     fn key(&mut self, key: egui::Key) -> bool {

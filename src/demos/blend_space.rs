@@ -18,7 +18,7 @@
 //! sliding, the F-curves) take several milliseconds, so they are recomputed only when the
 //! weights changed, at most every [`ANALYSIS_INTERVAL_SECS`].
 
-use super::{Demo, DemoKey, Shared};
+use super::demo::{Demo, DemoKey, Entry, Kind, Shared};
 use crate::anim::blend_space::{
     BlendSpace, CYCLE_SAMPLES, Features, FootSliding, MethodDeviation, Playback, PoseBlend,
     WeightScheme, turning_pair,
@@ -38,6 +38,7 @@ use std::f64::consts::TAU;
 crate::text::table! {
     /// The `blend-space` demo's strings (crate::text).
     pub(crate) TEXT: Strings {
+        title: "Blend space: sequences on a plane", "ブレンドスペース: 平面上のシーケンス";
         claim: "Blending sequences laid out on a plane: naive Euler blends jump, quaternion + expmap blends stay smooth.",
             "平面上に並べたシーケンスのブレンド: 単純なオイラー角のブレンドは跳ね、クォータニオン + expmap のブレンドは滑らか。";
         speaker_notes: "Drag the point across the plane; point at the three Δ headlines (largest frame-to-frame jump). Caveat: nlerp is close on this data; the gap is in the worst case.",
@@ -83,6 +84,24 @@ crate::text::table! {
         phase: "phase", "位相";
     }
 }
+
+/// The blend-space demo in the talk's registry.
+pub const ENTRY: Entry = Entry {
+    id: "blend-space",
+    title: TEXT.title,
+    kind: Kind::Demo { claim: TEXT.claim },
+    notes: TEXT.speaker_notes,
+    minutes: 3.0,
+    keys: KEYS,
+    build: || Box::new(BlendSpaceDemo::new()),
+    strings: || TEXT.entries(),
+};
+
+/// The keys this demo takes.
+const KEYS: &[DemoKey] = &[
+    DemoKey::new(&[egui::Key::T], TEXT.key_turning),
+    DemoKey::new(&[egui::Key::P], TEXT.key_path),
+];
 
 /// The pose-blend methods the white character can use (the naive one is the red baseline).
 const METHODS: [PoseBlend; 3] = [PoseBlend::Nlerp, PoseBlend::LogSpace, PoseBlend::Karcher];
@@ -790,14 +809,6 @@ impl Demo for BlendSpaceDemo {
 
     fn timeline(&mut self) -> Option<&mut Timeline> {
         Some(&mut self.timeline)
-    }
-
-    fn keys(&self) -> &'static [DemoKey] {
-        const KEYS: &[DemoKey] = &[
-            DemoKey::new(&[egui::Key::T], TEXT.key_turning),
-            DemoKey::new(&[egui::Key::P], TEXT.key_path),
-        ];
-        KEYS
     }
 
     fn key(&mut self, key: egui::Key) -> bool {

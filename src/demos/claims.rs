@@ -9,14 +9,15 @@
 //! for a CMU file in a debug build), in the language on show, and again when it changes. The
 //! FK timing is left out: the screen is deterministic, and the speed row says it was not timed.
 
+use super::demo::{Demo, Entry, Kind, Shared};
 use super::lineup::WorkingClip;
-use super::{Demo, Shared, egui_color};
 use crate::anim::fk;
 use crate::claims::text::TEXT;
 use crate::claims::{self, ClaimRow, FigureKind, Options, Verdict};
 use crate::mocap::Motion;
 use crate::render::DrawData;
 use crate::text::{Lang, lang, set_lang};
+use crate::ui::palette::egui_color;
 use crate::ui::palette::{self, EXPMAP_WHITE, JOINT_RADIUS_FACTOR};
 use crate::ui::worker::Worker;
 use crate::ui::{Readout, Value};
@@ -45,6 +46,18 @@ impl Default for ClaimsDemo {
         Self::new()
     }
 }
+
+/// The claims screen in the talk's registry.
+pub const ENTRY: Entry = Entry {
+    id: "claims",
+    title: TEXT.screen_title,
+    kind: Kind::Demo { claim: TEXT.claim },
+    notes: TEXT.speaker_notes,
+    minutes: 2.0,
+    keys: &[],
+    build: || Box::new(ClaimsDemo::new()),
+    strings: || TEXT.entries(),
+};
 
 /// A verdict's colour in the table.
 fn verdict_color(v: Verdict) -> egui::Color32 {

@@ -9,12 +9,14 @@
 //!
 //! The global Euler/expmap switch does not apply: this demo is about expmap by construction.
 
-use super::{BUNNY, CENTRE, Demo, Shared, egui_color};
+use super::demo::{Demo, Entry, Kind, Shared};
+use super::scene::CENTRE;
 use crate::render::DrawData;
 use crate::rotation::AxisAngle;
 use crate::rotation::interpolate::{expmap_add, expmap_add_error};
 use crate::rotation::quat::angle_between;
 use crate::ui::palette::{self, EULER_RED, EXPMAP_WHITE};
+use crate::ui::palette::{BUNNY, egui_color};
 use crate::ui::widgets::fitted_slider;
 use crate::ui::{Readout, placed};
 use egui_plot::{Line, Plot, PlotPoints, Points};
@@ -23,6 +25,7 @@ use glam::{DQuat, DVec3, Vec3};
 crate::text::table! {
     /// The `composition` demo's strings (crate::text).
     pub(crate) TEXT: Strings {
+        title: "Composition by addition", "加算による合成";
         claim: "Adding expmaps approximates composition and does not depend on the order; the products q0·q1 and q1·q0 do.",
             "expmap の加算は合成の近似で、順序に依存しない: 積 q0·q1 と q1·q0 は順序で変わる。";
         speaker_notes: "Three bunnies: q0·q1, q1·q0 and exp(log q0 + log q1). Point at the order gap (0° for the sum) and at the sum's error, which grows with the angles.",
@@ -48,6 +51,18 @@ crate::text::table! {
         label_sum: "exp(log q0 + log q1)", "exp(log q0 + log q1)";
     }
 }
+
+/// The composition demo in the talk's registry.
+pub const ENTRY: Entry = Entry {
+    id: "composition",
+    title: TEXT.title,
+    kind: Kind::Demo { claim: TEXT.claim },
+    notes: TEXT.speaker_notes,
+    minutes: 2.5,
+    keys: &[],
+    build: || Box::new(Composition::new()),
+    strings: || TEXT.entries(),
+};
 
 /// Horizontal distance between the three bunnies.
 const SPACING: f32 = 2.4;
@@ -234,11 +249,11 @@ impl Demo for Composition {
         let sum = expmap_add(q0, q1);
         let left = CENTRE - Vec3::X * SPACING;
         let right = CENTRE + Vec3::X * SPACING;
-        super::bunny(draw, q0 * q1, left, BUNNY);
-        super::bunny(draw, q1 * q0, right, BUNNY);
-        super::bunny(draw, sum, CENTRE, EXPMAP_WHITE);
+        super::scene::bunny(draw, q0 * q1, left, BUNNY);
+        super::scene::bunny(draw, q1 * q0, right, BUNNY);
+        super::scene::bunny(draw, sum, CENTRE, EXPMAP_WHITE);
         for pos in [left, right] {
-            super::bunny(draw, sum, pos, palette::with_alpha(EXPMAP_WHITE, 0.28));
+            super::scene::bunny(draw, sum, pos, palette::with_alpha(EXPMAP_WHITE, 0.28));
         }
         // The two rotation axes through the middle bunny, in the colours of their editors.
         for (k, r) in self.rotations.iter().enumerate() {

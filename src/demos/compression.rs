@@ -13,8 +13,8 @@
 //! so window and CLI agree (tested). Fits (four spaces), reconstructions and the sweep each run
 //! on a [`Worker`] thread with a progress line.
 
+use super::demo::{Demo, Entry, Kind, Shared};
 use super::lineup::{self, Lineup, WorkingClip, slider_row, space_color};
-use super::{Demo, Shared, egui_color};
 use crate::anim::compression::{
     ACL_CMU, Compressed, CompressionError, CompressionReport, DEMO_COMPONENTS, Pca,
     sweep_components,
@@ -23,6 +23,7 @@ use crate::anim::curves::{Space, joint_rotations};
 use crate::mocap::Motion;
 use crate::render::{DrawData, Ray};
 use crate::text::{Message, Tr};
+use crate::ui::palette::egui_color;
 use crate::ui::palette::{self, ORIGINAL_GREY};
 use crate::ui::placed;
 use crate::ui::widgets::swatch;
@@ -34,6 +35,7 @@ use std::sync::Arc;
 crate::text::table! {
     /// The `compression` demo's strings (crate::text).
     pub(crate) TEXT: Strings {
+        title: "PCA compression", "主成分分析 (PCA) による圧縮";
         claim: "The talk: PCA compresses motion better in expmap than in Euler angles; here raw Euler, unwrapped Euler and expmap side by side.",
             "講演の主張: 主成分分析 (PCA) による圧縮は、オイラー角より expmap の方がうまくいく。ここでは生のオイラー角、アンラップしたオイラー角、expmap を並べる。";
         speaker_notes: "Change k with the keys and point at the vertex errors. Be honest: unwrapped Euler can come out ahead on this clip; raw Euler, as files store it, is what the slide means.",
@@ -79,6 +81,18 @@ crate::text::table! {
         joint_max: "{name}: joint max", "{name}: 関節の最大誤差";
     }
 }
+
+/// The compression demo in the talk's registry.
+pub const ENTRY: Entry = Entry {
+    id: "compression",
+    title: TEXT.title,
+    kind: Kind::Demo { claim: TEXT.claim },
+    notes: TEXT.speaker_notes,
+    minutes: 3.0,
+    keys: &[],
+    build: || Box::new(CompressionDemo::new()),
+    strings: || TEXT.entries(),
+};
 
 /// The compression spaces, in slot order after the original: raw Euler (what the slide means by
 /// Euler, as files store it), unwrapped Euler (the best Euler can do), expmap, quaternion.

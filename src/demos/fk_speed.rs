@@ -19,13 +19,14 @@
 //!   uploaded only when N changes. Reading the positions out for it ("draw prep", the CPU side
 //!   of drawing) is timed and plotted beside FK and gather.
 
-use super::{Demo, DemoKey, Shared, egui_color};
+use super::demo::{Demo, DemoKey, Entry, Kind, Shared};
 use crate::anim::crowd::{Crowd, CrowdTiming};
 use crate::anim::fk::{self, Layout, Workload};
 use crate::anim::fk_bench::{DEFAULT_FRAMES, DEFAULT_SAMPLES, FkBenchReport, bench_layouts};
 use crate::mocap::{Motion, procedural};
 use crate::render::{DrawData, LineBatch};
 use crate::ui::fcurves::{caption, plot_cell};
+use crate::ui::palette::egui_color;
 use crate::ui::placed;
 use crate::ui::readouts::slug;
 use crate::ui::widgets::fitted_slider;
@@ -40,6 +41,7 @@ use std::time::Instant;
 crate::text::table! {
     /// The `fk-speed` demo's strings (crate::text).
     pub(crate) TEXT: Strings {
+        title: "FK speed: 16 vs 7 floats", "順運動学 (FK) の速度: float 16 個 対 7 個";
         claim: "For FK, vector + quaternion (7 floats) beats the 4×4 matrix (16 floats).",
             "FK ではベクトル + クォータニオン (float 7 個) が 4×4 行列 (float 16 個) より速い。";
         speaker_notes: "Press R to run the benchmark and point at the µs per 20 frames of each layout. Caveat: the figures are this machine's; the ratio is what carries over.",
@@ -115,6 +117,30 @@ crate::text::table! {
         soa_share_of_peak: "SoA share of one core's peak", "SoA: 1 コアのピーク性能に対する割合";
     }
 }
+
+/// The fk-speed demo in the talk's registry.
+pub const ENTRY: Entry = Entry {
+    id: "fk-speed",
+    title: TEXT.title,
+    kind: Kind::Demo { claim: TEXT.claim },
+    notes: TEXT.speaker_notes,
+    minutes: 3.0,
+    keys: KEYS,
+    build: || Box::new(FkSpeed::new()),
+    strings: || TEXT.entries(),
+};
+
+/// The keys this demo takes.
+const KEYS: &[DemoKey] = &[
+    DemoKey::new(&[egui::Key::R], TEXT.key_run),
+    DemoKey::new(&[egui::Key::C], TEXT.key_crowd),
+    DemoKey::new(&[egui::Key::L], TEXT.key_layout),
+    DemoKey::new(&[egui::Key::T], TEXT.key_threads),
+    DemoKey::new(
+        &[egui::Key::OpenBracket, egui::Key::CloseBracket],
+        TEXT.key_count,
+    ),
+];
 
 /// Linear RGBA of each layout (Mat4, Vec3+Quat, SoA), in the 3D view and the charts.
 pub use crate::ui::palette::LAYOUT_COLORS;
@@ -234,8 +260,8 @@ impl FkSpeed {
     fn refresh(&mut self) {
         let skeleton = &self.motion.skeleton;
         self.parents = skeleton.point_parents();
-        self.clip_extent =
-            fk::clip_box(skeleton, &self.motion.clip, true).map(|b| super::sphere_around(b, 0.0));
+        self.clip_extent = fk::clip_box(skeleton, &self.motion.clip, true)
+            .map(|b| super::scene::sphere_around(b, 0.0));
         self.timeline = Timeline::new(self.motion.clip.duration_secs());
         self.crowd = None;
         self.history.clear();
@@ -871,20 +897,6 @@ impl Demo for FkSpeed {
 
     fn timeline(&mut self) -> Option<&mut Timeline> {
         Some(&mut self.timeline)
-    }
-
-    fn keys(&self) -> &'static [DemoKey] {
-        const KEYS: &[DemoKey] = &[
-            DemoKey::new(&[egui::Key::R], TEXT.key_run),
-            DemoKey::new(&[egui::Key::C], TEXT.key_crowd),
-            DemoKey::new(&[egui::Key::L], TEXT.key_layout),
-            DemoKey::new(&[egui::Key::T], TEXT.key_threads),
-            DemoKey::new(
-                &[egui::Key::OpenBracket, egui::Key::CloseBracket],
-                TEXT.key_count,
-            ),
-        ];
-        KEYS
     }
 
     fn key(&mut self, key: egui::Key) -> bool {

@@ -12,7 +12,7 @@
 //! readouts agree with `kaiten ik FILE --frame N --root ROOT --target ... --param P`
 //! ([`IkDemo::cli_args`] spells that command out; a test runs it).
 
-use super::{Demo, DemoKey, Shared};
+use super::demo::{Demo, DemoKey, Entry, Kind, Shared};
 use crate::anim::fk;
 use crate::anim::ik::{
     self, Chain, Effector, GimbalTrap, Param, Settings, Solution, Solver, millimetre, pose_ref,
@@ -35,6 +35,7 @@ use std::collections::VecDeque;
 crate::text::table! {
     /// The `ik` demo's strings (crate::text).
     pub(crate) TEXT: Strings {
+        title: "Jacobian IK: Euler vs expmap", "ヤコビアン IK: オイラー角 対 expmap";
         claim: "Jacobian IK, white in expmap and red in Euler angles: both reach a target far from gimbal lock; at the lock (T) Euler stalls while expmap converges.",
             "ヤコビアン IK、白が expmap、赤がオイラー角: ジンバルロックから遠い目標には両方届くが、ロック付近 (T) ではオイラー角が止まり、expmap は収束する。";
         speaker_notes: "Drag the target; white (expmap) follows, red (Euler) lags near gimbal lock. Point at the residuals in the headline. The trap preset shows the worst case.",
@@ -78,6 +79,30 @@ crate::text::table! {
         solve_time: "{solver} solve", "求解時間 ({solver})";
     }
 }
+
+/// The ik demo in the talk's registry.
+pub const ENTRY: Entry = Entry {
+    id: "ik",
+    title: TEXT.title,
+    kind: Kind::Demo { claim: TEXT.claim },
+    notes: TEXT.speaker_notes,
+    minutes: 4.0,
+    keys: KEYS,
+    build: || Box::new(IkDemo::new()),
+    strings: || TEXT.entries(),
+};
+
+/// The keys this demo takes.
+const KEYS: &[DemoKey] = &[
+    DemoKey::new(&[egui::Key::J, egui::Key::L], TEXT.key_x),
+    DemoKey::new(&[egui::Key::K, egui::Key::I], TEXT.key_y),
+    DemoKey::new(&[egui::Key::U, egui::Key::O], TEXT.key_z),
+    DemoKey::new(&[egui::Key::N], TEXT.key_next_handle),
+    DemoKey::new(&[egui::Key::T], TEXT.key_trap),
+    DemoKey::new(&[egui::Key::R], TEXT.key_reset),
+    DemoKey::new(&[egui::Key::B], TEXT.key_blue),
+    DemoKey::new(&[egui::Key::A], TEXT.key_violet),
+];
 
 /// The solvers, in drawing order (a later skeleton covers an earlier one where they coincide,
 /// so white lies on top and red shows where Euler went elsewhere): parameterisation, readout id
@@ -701,21 +726,7 @@ impl Demo for IkDemo {
             let t = e.target.as_vec3();
             (lo.min(t), hi.max(t))
         });
-        Some(super::sphere_around((lo, hi), self.handle_radius()))
-    }
-
-    fn keys(&self) -> &'static [DemoKey] {
-        const KEYS: &[DemoKey] = &[
-            DemoKey::new(&[egui::Key::J, egui::Key::L], TEXT.key_x),
-            DemoKey::new(&[egui::Key::K, egui::Key::I], TEXT.key_y),
-            DemoKey::new(&[egui::Key::U, egui::Key::O], TEXT.key_z),
-            DemoKey::new(&[egui::Key::N], TEXT.key_next_handle),
-            DemoKey::new(&[egui::Key::T], TEXT.key_trap),
-            DemoKey::new(&[egui::Key::R], TEXT.key_reset),
-            DemoKey::new(&[egui::Key::B], TEXT.key_blue),
-            DemoKey::new(&[egui::Key::A], TEXT.key_violet),
-        ];
-        KEYS
+        Some(super::scene::sphere_around((lo, hi), self.handle_radius()))
     }
 
     fn key(&mut self, key: egui::Key) -> bool {

@@ -12,7 +12,8 @@
 //! All four paths are always drawn; the global switch (E) picks which linear method also gets
 //! a ghost bunny following it beside the slerp bunny (Euler, expmap or both).
 
-use super::{BUNNY, CENTRE, Demo, NOSE_IN_MODEL, Shared, egui_color};
+use super::demo::{Demo, Entry, Kind, Shared};
+use super::scene::{CENTRE, NOSE_IN_MODEL};
 use crate::render::{DrawData, Ray};
 use crate::rotation::interpolate::{
     angular_speeds, euler_keys, lerp_euler, lerp_expmap, max_distance_to_arc,
@@ -22,6 +23,7 @@ use crate::rotation::{Axis, EulerConvention};
 use crate::text::Tr;
 use crate::ui::fcurves::{caption, plot_cell};
 use crate::ui::palette::{self, EULER_RED, EXPMAP_WHITE, SELECTED};
+use crate::ui::palette::{BUNNY, egui_color};
 use crate::ui::placed;
 use crate::ui::readouts::slug;
 use crate::ui::widgets::fitted_slider;
@@ -32,6 +34,7 @@ use glam::{DQuat, DVec3, Vec3};
 crate::text::table! {
     /// The `interpolation` demo's strings (crate::text).
     pub(crate) TEXT: Strings {
+        title: "Interpolation", "補間";
         claim: "Only quaternion slerp interpolates exactly; linear Euler strays far from the path, linear expmap much less.",
             "正確に補間できるのはクォータニオンの slerp だけ: オイラー角の線形補間は経路から大きく外れ、expmap の線形補間はずっと近い。";
         speaker_notes: "Let it play and point at the two headline figures (degrees off the slerp path). The nose traces show the paths. Caveat: expmap's error grows with the angle between the keys.",
@@ -53,6 +56,18 @@ crate::text::table! {
         off_timing: "{method}: off slerp at same t", "{method}: 同じ t での slerp からのずれ";
     }
 }
+
+/// The interpolation demo in the talk's registry.
+pub const ENTRY: Entry = Entry {
+    id: "interpolation",
+    title: TEXT.title,
+    kind: Kind::Demo { claim: TEXT.claim },
+    notes: TEXT.speaker_notes,
+    minutes: 3.0,
+    keys: &[],
+    build: || Box::new(Interpolation::new()),
+    strings: || TEXT.entries(),
+};
 
 /// Length of one pass from key A to key B.
 const PASS_SECS: f32 = 3.0;
@@ -275,9 +290,14 @@ impl Demo for Interpolation {
     fn ui(&mut self, ui: &mut egui::Ui, shared: &Shared) {
         ui.heading(TEXT.heading.get());
         ui.label(TEXT.intro.get());
-        super::convention_picker(ui, "interpolation convention", &mut self.convention);
+        crate::ui::widgets::convention_picker(ui, "interpolation convention", &mut self.convention);
         for (k, name) in [TEXT.key_a, TEXT.key_b].into_iter().enumerate() {
-            super::euler_deg_editor(ui, name.get(), self.convention, &mut self.keys[k]);
+            crate::ui::widgets::euler_deg_editor(
+                ui,
+                name.get(),
+                self.convention,
+                &mut self.keys[k],
+            );
         }
         let mut t = self.t();
         if fitted_slider(ui, egui::Slider::new(&mut t, 0.0..=1.0), "t", "0.000").changed() {
@@ -309,12 +329,12 @@ impl Demo for Interpolation {
     fn scene(&self, draw: &mut DrawData, shared: &Shared) {
         draw.grid_spacing = Some(0.5);
         let t = self.t();
-        super::bunny(draw, self.at(Method::Slerp, t), CENTRE, BUNNY);
+        super::scene::bunny(draw, self.at(Method::Slerp, t), CENTRE, BUNNY);
         for m in Method::ALL
             .into_iter()
             .filter(|&m| Self::ghosted(m, shared))
         {
-            super::bunny(
+            super::scene::bunny(
                 draw,
                 self.at(m, t),
                 CENTRE,
@@ -323,22 +343,22 @@ impl Demo for Interpolation {
         }
         for (k, &key) in self.keys.iter().enumerate() {
             let shade = palette::KEY_GREYS[usize::from(k > 0)];
-            super::bunny(draw, key, CENTRE, palette::grey(shade, 0.18));
+            super::scene::bunny(draw, key, CENTRE, palette::grey(shade, 0.18));
             let color = if self.dragging == Some(k) {
                 SELECTED
             } else {
                 palette::grey(shade, 1.0)
             };
-            super::sphere(draw, Self::nose(key), HANDLE_RADIUS, color);
+            super::scene::sphere(draw, Self::nose(key), HANDLE_RADIUS, color);
         }
-        super::nose_sphere(draw, PATH_RADIUS);
+        super::scene::nose_sphere(draw, PATH_RADIUS);
         for m in Method::ALL {
             let points: Vec<Vec3> = (0..=PATH_SAMPLES)
                 .map(|i| Self::nose(self.at(m, i as f64 / PATH_SAMPLES as f64)))
                 .collect();
             let width = if m == Method::Slerp { 7.0 } else { 2.5 };
             draw.polyline(&points, m.color(), width);
-            super::sphere(draw, Self::nose(self.at(m, t)), 0.045, m.color());
+            super::scene::sphere(draw, Self::nose(self.at(m, t)), 0.045, m.color());
         }
     }
 

@@ -260,7 +260,7 @@ impl Lineup {
             Layout::SideBySide => Vec3::X * self.spacing * (n - 1.0) / 2.0,
             Layout::Overlaid => Vec3::ZERO,
         };
-        Some(super::sphere_around(
+        Some(super::scene::sphere_around(
             (lo - reach, hi + reach),
             self.joint_radius,
         ))

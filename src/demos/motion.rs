@@ -2,7 +2,7 @@
 //! `--amc FILE --asf FILE`, or a file dropped on the window) with the F-curves of the selected
 //! joint (click a joint in 3D or pick it from the list).
 
-use super::{Demo, Shared};
+use super::demo::{Demo, Entry, Kind, Shared};
 use crate::anim::fk;
 use crate::mocap::{Motion, Wrap, procedural};
 use crate::render::{DrawData, Ray};
@@ -14,6 +14,7 @@ use glam::{DQuat, Vec3};
 crate::text::table! {
     /// The `motion` demo's strings (crate::text).
     pub(crate) TEXT: Strings {
+        title: "Motion viewer", "モーションビューア";
         claim: "Mocap playback is FK: joint rotations in, bone positions and orientations out.",
             "モーションキャプチャの再生は FK: 関節の回転から、ボーンの位置と向きへ。";
         speaker_notes: "Open a CMU file (Ctrl+O) or play the built-in dance; click a joint to see its curves. Its Euler convention is the file's own.",
@@ -33,6 +34,18 @@ crate::text::table! {
         root_z: "root z", "ルート z";
     }
 }
+
+/// The motion demo in the talk's registry.
+pub const ENTRY: Entry = Entry {
+    id: "motion",
+    title: TEXT.title,
+    kind: Kind::Demo { claim: TEXT.claim },
+    notes: TEXT.speaker_notes,
+    minutes: 1.0,
+    keys: &[],
+    build: || Box::new(MotionViewer::new()),
+    strings: || TEXT.entries(),
+};
 
 /// A built-in clip: its name and constructor.
 type BuiltIn = (crate::text::Tr, fn() -> Motion);
@@ -121,7 +134,7 @@ impl MotionViewer {
         self.parents = skeleton.point_parents();
         self.joint_radius = skeleton.body_height() * JOINT_RADIUS_FACTOR;
         self.extent = fk::clip_box(skeleton, &self.motion.clip, false)
-            .map(|b| super::sphere_around(b, self.joint_radius));
+            .map(|b| super::scene::sphere_around(b, self.joint_radius));
         self.timeline = Timeline::new(self.motion.clip.duration_secs());
         self.select(0);
         self.generation += 1;

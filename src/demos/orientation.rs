@@ -10,13 +10,15 @@
 //! components with and without hemisphere continuity. The readouts give each curve's largest
 //! step between samples: the jumps are what "raw" means.
 
-use super::{BUNNY, CENTRE, Demo, DemoKey, Shared, egui_color};
+use super::demo::{Demo, DemoKey, Entry, Kind, Shared};
+use super::scene::CENTRE;
 use crate::render::DrawData;
 use crate::rotation::quat::{angle_between, canonical, unwrap_hemispheres};
 use crate::rotation::{Axis, EulerConvention};
 use crate::text::Tr;
 use crate::ui::fcurves::{Curves, Series, draw_series};
 use crate::ui::palette::{self, CURVE_COLORS, PAIR_CYAN, PAIR_ORANGE, SELECTED};
+use crate::ui::palette::{BUNNY, egui_color};
 use crate::ui::placed;
 use crate::ui::widgets::fitted_slider;
 use crate::ui::{FCurvePanel, Readout, Timeline};
@@ -26,6 +28,7 @@ use glam::{DQuat, DVec3, Vec3};
 crate::text::table! {
     /// The `orientation` demo's strings (crate::text).
     pub(crate) TEXT: Strings {
+        title: "Orientation vs rotation", "姿勢と回転";
         claim: "An orientation is a pose, a rotation is a motion: +180° and −180° are one orientation but two different rotations.",
             "姿勢はポーズ、回転は動き: +180° と −180° は同じ姿勢だが、異なる 2 つの回転。";
         speaker_notes: "Point at the headline: the orientations are 0° apart while the rotations differ by 360°. Analogy: position and displacement. orientation + orientation is undefined.",
@@ -54,6 +57,21 @@ crate::text::table! {
         step_quat_continuous: "largest step: quat continuous", "最大の変化: クォータニオン (連続)";
     }
 }
+
+/// The orientation demo in the talk's registry.
+pub const ENTRY: Entry = Entry {
+    id: "orientation",
+    title: TEXT.title,
+    kind: Kind::Demo { claim: TEXT.claim },
+    notes: TEXT.speaker_notes,
+    minutes: 3.0,
+    keys: KEYS,
+    build: || Box::new(OrientationDemo::new()),
+    strings: || TEXT.entries(),
+};
+
+/// The keys this demo takes.
+const KEYS: &[DemoKey] = &[DemoKey::new(&[egui::Key::P], TEXT.key_next_pair)];
 
 /// Length of the spin.
 const PERIOD_SECS: f64 = 6.0;
@@ -378,13 +396,13 @@ impl Demo for OrientationDemo {
     fn scene(&self, draw: &mut DrawData, _shared: &Shared) {
         draw.grid_spacing = Some(0.5);
         let u = f64::from(self.timeline.time_secs) / PERIOD_SECS;
-        super::bunny(draw, spin(u), CENTRE, BUNNY);
+        super::scene::bunny(draw, spin(u), CENTRE, BUNNY);
         let axis = spin_axis().as_vec3();
         draw.line(CENTRE - axis * 1.4, CENTRE + axis * 1.4, SELECTED, 3.0);
         let progress = self.progress();
         for (deg, pos, color) in [(self.a_deg, A_POS, A_COLOR), (self.b_deg, B_POS, B_COLOR)] {
             let angle = (deg * progress).to_radians();
-            super::bunny(draw, DQuat::from_rotation_y(angle), pos, BUNNY);
+            super::scene::bunny(draw, DQuat::from_rotation_y(angle), pos, BUNNY);
             // The rotation so far as a spiral on the ground under the bunny (seen from above
             // it turns the same way as the bunny, anticlockwise for positive angles).
             let steps = ((deg.abs() / 3.0).ceil() as usize).max(2);
@@ -467,11 +485,6 @@ impl Demo for OrientationDemo {
                 "",
             ),
         ]
-    }
-
-    fn keys(&self) -> &'static [DemoKey] {
-        const KEYS: &[DemoKey] = &[DemoKey::new(&[egui::Key::P], TEXT.key_next_pair)];
-        KEYS
     }
 
     fn key(&mut self, key: egui::Key) -> bool {

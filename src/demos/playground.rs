@@ -10,13 +10,15 @@
 //! The global switch (E) picks the 3D gizmo: Euler shows the gimbal rings, expmap the rotation
 //! vector as an arrow (axis × angle), both shows both.
 
-use super::{BUNNY, CENTRE, Demo, DemoKey, Shared};
+use super::demo::{Demo, DemoKey, Entry, Kind, Shared};
+use super::scene::CENTRE;
 use crate::render::DrawData;
 use crate::rotation::euler::LOCK_WARN_DEG;
 use crate::rotation::tradeoffs::{Cost, Describes, TABLE};
 use crate::rotation::{Axis, AxisAngle, EulerConvention, LogQuat, RotVec};
 use crate::text::Tr;
 use crate::ui::Readout;
+use crate::ui::palette::BUNNY;
 use crate::ui::palette::{self, AXIS_COLORS, EXPMAP_WHITE, SELECTED};
 use crate::ui::placed;
 use crate::ui::widgets::fitted_slider;
@@ -27,6 +29,7 @@ use std::time::Instant;
 crate::text::table! {
     /// The `playground` demo's strings (crate::text).
     pub(crate) TEXT: Strings {
+        title: "Playground: every representation", "プレイグラウンド: すべての表現";
         claim: "Every representation has its trade-offs; Euler angles lock when the middle angle reaches ±90°.",
             "どの表現にも得失がある: オイラー角は中央の角が ±90° になるとジンバルロックする。";
         speaker_notes: "Drag the middle angle to ±90° and point at the headline: the outer axes line up. The table beside it is the talk's comparison with kaiten's own figures. Caveat: the lock is in the numbers, not in the orientation.",
@@ -80,6 +83,25 @@ crate::text::table! {
         rotation_angle: "rotation angle", "回転角";
     }
 }
+
+/// The playground demo in the talk's registry.
+pub const ENTRY: Entry = Entry {
+    id: "playground",
+    title: TEXT.title,
+    kind: Kind::Demo { claim: TEXT.claim },
+    notes: TEXT.speaker_notes,
+    minutes: 3.0,
+    keys: KEYS,
+    build: || Box::new(Playground::new()),
+    strings: || TEXT.entries(),
+};
+
+/// The keys this demo takes.
+const KEYS: &[DemoKey] = &[
+    DemoKey::new(&[egui::Key::G], TEXT.key_gimbal),
+    DemoKey::new(&[egui::Key::W], TEXT.key_wiggle),
+    DemoKey::new(&[egui::Key::T], TEXT.key_table),
+];
 
 /// The names of the rows of [`TABLE`], in its order (its own `name`s, in both languages: a
 /// test checks the English against the table).
@@ -392,7 +414,7 @@ impl Playground {
     fn editors_ui(&mut self, ui: &mut egui::Ui) {
         let (scale, suffix) = self.unit();
         ui.horizontal_wrapped(|ui| {
-            if super::convention_picker(ui, "playground convention", &mut self.conv) {
+            if crate::ui::widgets::convention_picker(ui, "playground convention", &mut self.conv) {
                 self.euler = self.conv.extract(self.q).angles;
             }
             ui.selectable_value(&mut self.degrees, true, TEXT.deg.get());
@@ -619,9 +641,9 @@ impl Demo for Playground {
     fn scene(&self, draw: &mut DrawData, shared: &Shared) {
         draw.grid_spacing = Some(0.5);
         let q = self.conv.to_quat(self.shown_euler());
-        super::bunny(draw, q, CENTRE, BUNNY);
+        super::scene::bunny(draw, q, CENTRE, BUNNY);
         if shared.representation.shows_euler() {
-            super::gimbal(draw, CENTRE, 1.55, self.conv, q);
+            super::scene::gimbal(draw, CENTRE, 1.55, self.conv, q);
         }
         if shared.representation.shows_expmap() {
             // The rotation vector drawn at 1 unit per half turn.
@@ -662,15 +684,6 @@ impl Demo for Playground {
                 unit,
             ),
         ]
-    }
-
-    fn keys(&self) -> &'static [DemoKey] {
-        const KEYS: &[DemoKey] = &[
-            DemoKey::new(&[egui::Key::G], TEXT.key_gimbal),
-            DemoKey::new(&[egui::Key::W], TEXT.key_wiggle),
-            DemoKey::new(&[egui::Key::T], TEXT.key_table),
-        ];
-        KEYS
     }
 
     fn key(&mut self, key: egui::Key) -> bool {

@@ -10,10 +10,12 @@
 //! 3. two full turns about the vertical: raw Euler curves jump and fold (orientation, one value
 //!    per pose), unwrapped ones are straight (rotation, 720° is not 0°).
 
-use super::{BUNNY, CENTRE, Demo, DemoKey, Shared};
+use super::demo::{Demo, DemoKey, Entry, Kind, Shared};
+use super::scene::CENTRE;
 use crate::render::DrawData;
 use crate::rotation::{Axis, EulerConvention};
 use crate::text::Tr;
+use crate::ui::palette::BUNNY;
 use crate::ui::palette::{AXIS_COLORS, SELECTED, START_GHOST};
 use crate::ui::{FCurvePanel, Readout, Timeline, placed};
 use glam::{DQuat, DVec3};
@@ -22,6 +24,7 @@ use std::f64::consts::TAU;
 crate::text::table! {
     /// The `quiz` demo's strings (crate::text).
     pub(crate) TEXT: Strings {
+        title: "Quiz: guess the rotation", "クイズ: この回転は？";
         claim: "Euler angles are simple one at a time, but three together are not intuitive: guess the motion from its curves.",
             "オイラー角は 1 軸ずつなら簡単だが、3 軸の組み合わせは直感的でない: カーブだけから動きを当ててみよう。";
         speaker_notes: "Show only the curves and let the audience guess; V reveals the bunny, M the next motion, E the expmap curves (straight for motion 1). Point: Euler angles for numeric UI, not for storage or computation.",
@@ -49,6 +52,25 @@ crate::text::table! {
         expmap_angle: "expmap angle (from the start pose)", "expmap の角度 (開始姿勢から)";
     }
 }
+
+/// The quiz demo in the talk's registry.
+pub const ENTRY: Entry = Entry {
+    id: "quiz",
+    title: TEXT.title,
+    kind: Kind::Demo { claim: TEXT.claim },
+    notes: TEXT.speaker_notes,
+    minutes: 3.0,
+    keys: KEYS,
+    build: || Box::new(Quiz::new()),
+    strings: || TEXT.entries(),
+};
+
+/// The keys this demo takes.
+const KEYS: &[DemoKey] = &[
+    DemoKey::new(&[egui::Key::V], TEXT.key_reveal),
+    DemoKey::new(&[egui::Key::M], TEXT.key_next_motion),
+    DemoKey::new(&[egui::Key::U], TEXT.key_unwrap),
+];
 
 /// Length of every quiz motion.
 pub const PERIOD_SECS: f64 = 6.0;
@@ -200,10 +222,10 @@ impl Demo for Quiz {
 
     fn scene(&self, draw: &mut DrawData, _shared: &Shared) {
         draw.grid_spacing = Some(0.5);
-        super::bunny(draw, self.rotation, CENTRE, BUNNY);
+        super::scene::bunny(draw, self.rotation, CENTRE, BUNNY);
         // A ghost of the starting orientation, so the rotation so far can be read off.
-        super::bunny(draw, glam::DQuat::IDENTITY, CENTRE, START_GHOST);
-        super::gimbal(draw, CENTRE, 1.55, self.curves.convention, self.rotation);
+        super::scene::bunny(draw, glam::DQuat::IDENTITY, CENTRE, START_GHOST);
+        super::scene::gimbal(draw, CENTRE, 1.55, self.curves.convention, self.rotation);
         if let Some(axis) = MOTIONS[self.motion].axis {
             let axis = axis.normalize().as_vec3();
             draw.line(CENTRE - axis * 1.9, CENTRE + axis * 1.9, SELECTED, 3.0);
@@ -256,15 +278,6 @@ impl Demo for Quiz {
 
     fn view_hidden(&self) -> bool {
         !self.revealed
-    }
-
-    fn keys(&self) -> &'static [DemoKey] {
-        const KEYS: &[DemoKey] = &[
-            DemoKey::new(&[egui::Key::V], TEXT.key_reveal),
-            DemoKey::new(&[egui::Key::M], TEXT.key_next_motion),
-            DemoKey::new(&[egui::Key::U], TEXT.key_unwrap),
-        ];
-        KEYS
     }
 
     fn key(&mut self, key: egui::Key) -> bool {

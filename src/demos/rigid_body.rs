@@ -12,7 +12,7 @@
 //! (the simulation is deterministic, and torque impulses dragged in are replayed at their
 //! times), so a presenter can scrub to the flip.
 
-use super::{Demo, DemoKey, Shared};
+use super::demo::{Demo, DemoKey, Entry, Kind, Shared};
 use crate::mesh::MeshData;
 use crate::physics::mass::{MassError, MassProperties};
 use crate::physics::rigid_body::{
@@ -31,6 +31,7 @@ use glam::{DMat3, DQuat, DVec3, Mat4, Quat, Vec3};
 crate::text::table! {
     /// The `rigid-body` demo's strings (crate::text).
     pub(crate) TEXT: Strings {
+        title: "Rigid body: the flip", "剛体: 反転";
         claim: "Rigid bodies: a quaternion for the pose, expmap for angular velocity and acceleration; Euler-angle rates break near gimbal lock.",
             "剛体: 姿勢はクォータニオン、角速度と角加速度は expmap: オイラー角の変化率はジンバルロック付近で破綻する。";
         speaker_notes: "Let the flip play (the tennis-racket effect); point at the orientation errors against RK4. The gimbal-lock preset makes the Euler-angle rates fail.",
@@ -88,6 +89,25 @@ crate::text::table! {
         momentum_drift: "{name} |L| drift", "{name}: |L| のずれ";
     }
 }
+
+/// The rigid-body demo in the talk's registry.
+pub const ENTRY: Entry = Entry {
+    id: "rigid-body",
+    title: TEXT.title,
+    kind: Kind::Demo { claim: TEXT.claim },
+    notes: TEXT.speaker_notes,
+    minutes: 3.0,
+    keys: KEYS,
+    build: || Box::new(RigidBodyDemo::new()),
+    strings: || TEXT.entries(),
+};
+
+/// The keys this demo takes.
+const KEYS: &[DemoKey] = &[
+    DemoKey::new(&[egui::Key::P], TEXT.key_next_preset),
+    DemoKey::new(&[egui::Key::T], TEXT.key_body),
+    DemoKey::new(&[egui::Key::R], TEXT.key_restart),
+];
 
 /// An integrator's name in the current language (its English [`Integrator::label`] makes the
 /// readout ids, which are never translated).
@@ -635,15 +655,6 @@ impl Demo for RigidBodyDemo {
 
     fn timeline(&mut self) -> Option<&mut Timeline> {
         Some(&mut self.timeline)
-    }
-
-    fn keys(&self) -> &'static [DemoKey] {
-        const KEYS: &[DemoKey] = &[
-            DemoKey::new(&[egui::Key::P], TEXT.key_next_preset),
-            DemoKey::new(&[egui::Key::T], TEXT.key_body),
-            DemoKey::new(&[egui::Key::R], TEXT.key_restart),
-        ];
-        KEYS
     }
 
     fn key(&mut self, key: egui::Key) -> bool {

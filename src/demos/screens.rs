@@ -1,20 +1,23 @@
 //! The talk's own screens around the demos: the title, the openers of Part 1 (representations)
 //! and Part 2 (character animation), the conclusion and the references. They are registry
-//! entries like the demos ([`super::Kind::Screen`]), drawn as slides: no side panels, the
+//! entries like the demos ([`Kind::Screen`]), drawn as slides: no side panels, the
 //! screen's text over its live 3D view (the bunny turning, the dance playing), all of it from
 //! the string table.
 
-use super::{BUNNY, CENTRE, Demo, Kind, REGISTRY, Shared};
+use super::demo::{Demo, Entry, Kind, Shared};
+use super::scene::CENTRE;
 use crate::anim::fk;
 use crate::mocap::{Motion, Wrap, procedural};
 use crate::render::DrawData;
 use crate::text::Tr;
+use crate::ui::palette::BUNNY;
 use crate::ui::palette::{EULER_RED, EXPMAP_WHITE, JOINT_RADIUS_FACTOR, egui_color};
 use glam::{DQuat, DVec3, Vec3};
 
 crate::text::table! {
     /// The talk screens' strings (crate::text).
     pub(crate) TEXT: Strings {
+        title: "Title", "タイトル";
         title_ja: "3次元回転を極める", "3次元回転を極める";
         subtitle_ja: "1歩進んだキャラクターアニメーションプログラミング", "1歩進んだキャラクターアニメーションプログラミング";
         title_en: "Mastering 3D rotation: character-animation programming, one step further",
@@ -75,6 +78,55 @@ crate::text::table! {
     }
 }
 
+/// A screen's registry entry: no claim, no keys, the screens' one string table.
+const fn screen(
+    id: &'static str,
+    title: Tr,
+    notes: Tr,
+    minutes: f32,
+    build: fn() -> Box<dyn Demo>,
+) -> Entry {
+    Entry {
+        id,
+        title,
+        kind: Kind::Screen,
+        notes,
+        minutes,
+        keys: &[],
+        build,
+        strings: || TEXT.entries(),
+    }
+}
+
+/// The title screen.
+pub const TITLE: Entry = screen("title", TEXT.title, TEXT.notes_title, 1.0, || {
+    Box::new(Title::new())
+});
+/// Part 1's opener.
+pub const PART1: Entry = screen("part1", TEXT.part1, TEXT.notes_part1, 0.5, || {
+    Box::new(Section::new(Part::One))
+});
+/// Part 2's opener.
+pub const PART2: Entry = screen("part2", TEXT.part2, TEXT.notes_part2, 0.5, || {
+    Box::new(Section::new(Part::Two))
+});
+/// The conclusion.
+pub const CONCLUSION: Entry = screen(
+    "conclusion",
+    TEXT.conclusion,
+    TEXT.notes_conclusion,
+    2.0,
+    || Box::new(Conclusion),
+);
+/// The references.
+pub const REFERENCES: Entry = screen(
+    "references",
+    TEXT.references,
+    TEXT.notes_references,
+    1.0,
+    || Box::new(References),
+);
+
 /// Size in points of a slide's heading (the stage zoom scales it with the window).
 const HEADING_PT: f32 = 40.0;
 /// Size in points of a slide's body lines.
@@ -89,7 +141,7 @@ fn line(ui: &mut egui::Ui, text: &str, size: f32, colour: egui::Color32) {
 fn turning_bunny(draw: &mut DrawData, secs: f32, at: Vec3) {
     let q = DQuat::from_axis_angle(DVec3::Y, f64::from(secs) * 0.6)
         * DQuat::from_axis_angle(DVec3::X, 0.25);
-    super::bunny(draw, q, at, BUNNY);
+    super::scene::bunny(draw, q, at, BUNNY);
 }
 
 /// How far right of the framed centre a section screen puts its subject, in the subject's
@@ -225,7 +277,7 @@ impl Demo for Section {
         }
     }
 
-    fn ui(&mut self, ui: &mut egui::Ui, _shared: &Shared) {
+    fn ui(&mut self, ui: &mut egui::Ui, shared: &Shared) {
         let (heading, lead) = match self.part {
             Part::One => (TEXT.part1, TEXT.part1_lead),
             Part::Two => (TEXT.part2, TEXT.part2_lead),
@@ -233,12 +285,13 @@ impl Demo for Section {
         line(ui, heading.get(), HEADING_PT, egui::Color32::WHITE);
         line(ui, lead.get(), BODY_PT, egui::Color32::LIGHT_GRAY);
         ui.add_space(BODY_PT * 0.5);
-        let start = super::index_of(self.id()).map_or(0, |i| i + 1);
-        for entry in REGISTRY[start..]
+        let talk = shared.talk;
+        let start = talk.index_of(self.id()).map_or(0, |i| i + 1);
+        for entry in talk[start..]
             .iter()
             .take_while(|e| matches!(e.kind, Kind::Demo { .. }))
         {
-            let number = super::demo_number(entry.id).unwrap_or(0);
+            let number = talk.demo_number(entry.id).unwrap_or(0);
             line(
                 ui,
                 &format!("{number}  {}", entry.title.get()),
@@ -321,7 +374,7 @@ pub struct Conclusion;
 impl Demo for Conclusion {
     fn update(&mut self, _dt_secs: f32) {}
 
-    fn ui(&mut self, ui: &mut egui::Ui, _shared: &Shared) {
+    fn ui(&mut self, ui: &mut egui::Ui, shared: &Shared) {
         line(ui, TEXT.conclusion.get(), HEADING_PT, egui::Color32::WHITE);
         let red = egui_color(EULER_RED);
         let white = egui_color(EXPMAP_WHITE);
@@ -364,7 +417,7 @@ impl Demo for Conclusion {
             let shown = use_row
                 .shown_in
                 .iter()
-                .filter_map(|id| super::demo_number(id))
+                .filter_map(|id| shared.talk.demo_number(id))
                 .map(|n| n.to_string())
                 .collect::<Vec<_>>()
                 .join(", ");
@@ -410,11 +463,12 @@ impl Demo for References {
 #[cfg(test)]
 mod tests {
     use super::*;
+    use crate::demos::REGISTRY;
 
     #[test]
     fn the_sections_list_the_demos_up_to_the_next_screen() {
-        let part1 = super::super::index_of("part1").unwrap();
-        let part2 = super::super::index_of("part2").unwrap();
+        let part1 = crate::demos::REGISTRY.index_of("part1").unwrap();
+        let part2 = crate::demos::REGISTRY.index_of("part2").unwrap();
         assert_eq!(REGISTRY[part1 + 1].id, "quiz");
         assert!(matches!(REGISTRY[part2 - 1].kind, Kind::Demo { .. }));
         assert_eq!(REGISTRY[part2 + 1].id, "fk-speed");
@@ -440,7 +494,7 @@ mod tests {
     fn every_suggested_use_row_names_demos_that_exist() {
         for row in &SUGGESTED {
             for id in row.shown_in {
-                assert!(super::super::demo_number(id).is_some(), "{id}");
+                assert!(crate::demos::REGISTRY.demo_number(id).is_some(), "{id}");
             }
         }
     }

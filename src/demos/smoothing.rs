@@ -14,14 +14,15 @@
 //! filter averages across the jumps and the red body flips over, while the blue one follows the
 //! original.
 
+use super::demo::{Demo, Entry, Kind, Shared};
 use super::lineup::{self, Lineup, WorkingClip, slider_row, space_color};
-use super::{Demo, Shared, egui_color};
 use crate::anim::curves::{Space, joint_rotations};
 use crate::anim::smoothing::{
     DEMO_FILTER, DEMO_NOISE_DEG, DEMO_SEED, Filter, Kernel, Smoothed, SmoothingSession,
 };
 use crate::mocap::Motion;
 use crate::render::{DrawData, Ray};
+use crate::ui::palette::egui_color;
 use crate::ui::palette::{EULER_RED, EXPMAP_FILTERED_BLUE, NOISY_AMBER, ORIGINAL_GREY, QUAT_GREEN};
 use crate::ui::widgets::swatch;
 use crate::ui::worker::Worker;
@@ -31,6 +32,7 @@ use std::sync::Arc;
 crate::text::table! {
     /// The `smoothing` demo's strings (crate::text).
     pub(crate) TEXT: Strings {
+        title: "Smoothing: Euler vs expmap", "平滑化: オイラー角 対 expmap";
         claim: "Smoothing filters work on expmap curves; on Euler curves they break joints that wrap or lock.",
             "平滑化フィルタは expmap のカーブでうまく働く: オイラー角のカーブでは折り返しやロックのある関節が壊れる。";
         speaker_notes: "Show the original, the Euler-filtered and the expmap-filtered skeletons; point at the two RMS headlines. Caveat: on a joint far from ±180° the two agree.",
@@ -74,6 +76,18 @@ crate::text::table! {
         filtering: "filtering", "平滑化中";
     }
 }
+
+/// The smoothing demo in the talk's registry.
+pub const ENTRY: Entry = Entry {
+    id: "smoothing",
+    title: TEXT.title,
+    kind: Kind::Demo { claim: TEXT.claim },
+    notes: TEXT.speaker_notes,
+    minutes: 3.0,
+    keys: &[],
+    build: || Box::new(SmoothingDemo::new()),
+    strings: || TEXT.entries(),
+};
 
 /// What the presenter sets.
 #[derive(Clone, Copy, Debug, PartialEq)]

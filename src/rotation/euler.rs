@@ -154,7 +154,7 @@ impl EulerConvention {
         let mut moved = angles;
         moved[k] += H;
         let dq = self.to_quat(moved) * self.to_quat(angles).inverse();
-        crate::rotation::RotVec::from_quat(dq).0 / H
+        crate::rotation::rotvec::RotVec::from_quat(dq).0 / H
     }
 
     /// Angle in degrees between the lines of the turning axes of the first and third angle at

@@ -3,7 +3,7 @@
 //! glam's `DQuat` is the quaternion type (x, y, z vector part, w scalar part; `a * b` applies `b`
 //! first). The logarithm here is the talk's (D3DXQuaternionLn): for q = (u·sin θ, cos θ) with unit
 //! axis u, log q = u·θ, the HALF-angle vector. It is wrapped in [`LogQuat`] so that it cannot be
-//! mixed silently with the rotation vector (axis·angle = 2·log q, [`crate::rotation::RotVec`]).
+//! mixed silently with the rotation vector (axis·angle = 2·log q, `rotation::RotVec`).
 
 use glam::{DQuat, DVec3};
 
@@ -15,7 +15,7 @@ pub const SMALL_ANGLE_EPS: f64 = 1e-3;
 /// The talk's quaternion logarithm: the half-angle vector v with q = exp(v) = (v/|v|·sin|v|, cos|v|).
 ///
 /// |v| is half the rotation angle. Adding, scaling and averaging these vectors is the talk's
-/// "expmap" arithmetic. To get axis·angle, use [`LogQuat::to_rotvec`] (it doubles).
+/// "expmap" arithmetic. To get axis·angle, use `RotVec::from_log` (it doubles).
 #[derive(Clone, Copy, Debug, PartialEq, Default)]
 pub struct LogQuat(pub DVec3);
 
@@ -67,11 +67,6 @@ impl LogQuat {
         let theta = self.0.length();
         let v = self.0 * sinc(theta);
         DQuat::from_xyzw(v.x, v.y, v.z, theta.cos())
-    }
-
-    /// The rotation vector axis·angle (2·v): the same rotation in scipy's `rotvec` convention.
-    pub fn to_rotvec(self) -> crate::rotation::RotVec {
-        crate::rotation::RotVec(self.0 * 2.0)
     }
 }
 

@@ -17,12 +17,18 @@ impl RotVec {
     /// canonical first, so the angle |v| is in [0, π]. At exactly π both ±axis are valid; the
     /// canonical quaternion (w = 0, first non-zero of x, y, z positive) decides, as in scipy.
     pub fn from_quat(q: DQuat) -> RotVec {
-        LogQuat::from_orientation(q).to_rotvec()
+        Self::from_log(LogQuat::from_orientation(q))
     }
 
     /// The quaternion exp(v/2). Any length is valid; angles beyond π give w < 0.
     pub fn to_quat(self) -> DQuat {
         self.to_log().to_quat()
+    }
+
+    /// The rotation vector of the talk's half-angle log `log` (2·v): the same rotation in
+    /// scipy's `rotvec` convention.
+    pub fn from_log(log: LogQuat) -> Self {
+        Self(log.0 * 2.0)
     }
 
     /// The talk's half-angle log of the same rotation (v/2).
@@ -84,7 +90,7 @@ mod tests {
     #[test]
     fn rotvec_is_twice_the_log() {
         let v = RotVec(DVec3::new(0.3, -0.2, 0.9));
-        assert_eq!(v.to_log().to_rotvec(), v);
+        assert_eq!(RotVec::from_log(v.to_log()), v);
         assert!((RotVec::from_quat(v.to_quat()).0 - v.0).length() < 1e-15);
     }
 

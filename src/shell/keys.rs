@@ -1,8 +1,8 @@
 //! Key routing: the shell's own keys (the same in every demo), then the demo's
 //! ([`crate::demos::Demo::key`]).
 
-use super::Viewer;
 use super::text::TEXT as T;
+use super::viewer::Viewer;
 use crate::text::Tr;
 use egui::Key;
 
@@ -55,7 +55,7 @@ pub const SHELL_KEYS: &[Key] = &[
 ];
 
 /// The digit keys 1–9, which jump to the first nine demos (the screens not counted,
-/// [`crate::demos::demo_number`]).
+/// [`crate::demos::Talk::demo_number`]).
 pub const DIGITS: [Key; 9] = [
     Key::Num1,
     Key::Num2,
@@ -86,13 +86,13 @@ impl Viewer {
             self.open_dialog();
         }
         // The dialog's own keys (typing a path, Escape) are its alone.
-        if self.ctx.text_edit_focused() || self.dialog_visible() {
+        if self.gfx.ctx.text_edit_focused() || self.dialog_visible() {
             return;
         }
         // Any other focused widget (reached with Tab) gives its focus up: otherwise egui would
         // also take Space as a click on it and the arrows as focus moves.
-        if let Some(id) = self.ctx.memory(|m| m.focused()) {
-            self.ctx.memory_mut(|m| m.surrender_focus(id));
+        if let Some(id) = self.gfx.ctx.memory(|m| m.focused()) {
+            self.gfx.ctx.memory_mut(|m| m.surrender_focus(id));
         }
         self.press_keys(events);
     }
@@ -109,7 +109,7 @@ impl Viewer {
                     modifiers,
                     ..
                 } if !(modifiers.command || modifiers.ctrl || modifiers.alt) => self.key(*key),
-                egui::Event::Text(t) if t == "?" => self.help = !self.help,
+                egui::Event::Text(t) if t == "?" => self.overlay.help = !self.overlay.help,
                 _ => {}
             }
         }
@@ -118,49 +118,49 @@ impl Viewer {
     fn key(&mut self, key: Key) {
         // A title card leaves on a demo's key or Space, which do nothing else then; the
         // shell's keys act as ever (moving on shows the next screen's card).
-        if self.card.is_some() && (!is_shell_key(key) || key == Key::Space) {
-            self.card = None;
+        if self.talk.card.is_some() && (!is_shell_key(key) || key == Key::Space) {
+            self.talk.card = None;
             return;
         }
-        if self.overview && self.overview_key(key) {
+        if self.talk.overview && self.overview_key(key) {
             return;
         }
         if !is_shell_key(key) {
-            self.demos[self.current].key(key);
+            self.demos[self.talk.current].key(key);
             return;
         }
         match key {
             Key::ArrowLeft | Key::PageUp => self.go(-1),
             Key::ArrowRight | Key::PageDown => self.go(1),
-            Key::Home => self.current = 0,
-            Key::End => self.current = self.demos.len() - 1,
-            Key::Period => self.blackout = !self.blackout,
+            Key::Home => self.talk.current = 0,
+            Key::End => self.talk.current = self.demos.len() - 1,
+            Key::Period => self.talk.blackout = !self.talk.blackout,
             Key::Backspace => self.reset_current(),
             Key::Space => {
-                if let Some(t) = self.demos[self.current].timeline() {
+                if let Some(t) = self.demos[self.talk.current].timeline() {
                     t.playing = !t.playing;
                 }
             }
             Key::E => self.shared.representation = self.shared.representation.next(),
-            Key::H => self.panels_hidden = !self.panels_hidden,
-            Key::F => self.needs_framing[self.current] = true,
-            Key::F1 => self.help = !self.help,
-            Key::F2 => self.lang = self.lang.next(),
-            Key::F3 => self.stage = !self.stage,
+            Key::H => self.overlay.panels_hidden = !self.overlay.panels_hidden,
+            Key::F => self.views.needs_framing[self.talk.current] = true,
+            Key::F1 => self.overlay.help = !self.overlay.help,
+            Key::F2 => self.look.lang = self.look.lang.next(),
+            Key::F3 => self.look.stage = !self.look.stage,
             Key::F4 => {
-                if let Some(claims) = crate::demos::index_of("claims") {
-                    self.current = claims;
+                if let Some(claims) = crate::demos::REGISTRY.index_of("claims") {
+                    self.talk.current = claims;
                 }
             }
             // Escape closes the help first; otherwise it opens and closes the overview (as
             // reveal.js does).
-            Key::Escape if self.help => self.help = false,
-            Key::Escape => self.overview = !self.overview,
+            Key::Escape if self.overlay.help => self.overlay.help = false,
+            Key::Escape => self.talk.overview = !self.talk.overview,
             Key::F11 => self.keys_out.toggle_fullscreen = true,
             Key::S => self.keys_out.save_png = true,
             _ => {
                 if let Some(index) = digit(key).and_then(demo_index) {
-                    self.current = index;
+                    self.talk.current = index;
                 }
             }
         }
@@ -170,7 +170,7 @@ impl Viewer {
     /// wraps.
     fn go(&mut self, by: isize) {
         let last = self.demos.len() - 1;
-        self.current = self.current.saturating_add_signed(by).min(last);
+        self.talk.current = self.talk.current.saturating_add_signed(by).min(last);
     }
 
     /// The overview's own keys: the arrows move the highlight, Enter (or Space) jumps to it and
@@ -182,7 +182,7 @@ impl Viewer {
             Key::ArrowRight | Key::PageDown => self.go(1),
             Key::ArrowUp => self.go(-row),
             Key::ArrowDown => self.go(row),
-            Key::Enter | Key::Space => self.overview = false,
+            Key::Enter | Key::Space => self.talk.overview = false,
             _ => return false,
         }
         true

@@ -7,8 +7,10 @@
 //! width, the bottom panel a fraction of the height, and whatever may not fit scrolls. The
 //! headline readouts sit above the scrolled controls, so they are never scrolled away.
 
-use super::{KEYS, TEXT as T, Viewer, as_if_filled, unfilled};
-use crate::demos::{Kind, REGISTRY, demo_number};
+use super::keys::KEYS;
+use super::text::TEXT as T;
+use super::viewer::{Viewer, as_if_filled, unfilled};
+use crate::demos::{Kind, REGISTRY};
 use crate::ui::{self, placed};
 
 /// Share of the window's width for the demo list, and its least width in points.
@@ -29,26 +31,26 @@ const CARD_PT: f32 = 34.0;
 impl Viewer {
     /// The egui layout of one frame.
     pub(super) fn ui(&mut self, ui: &mut egui::Ui) {
-        self.visibility.clear();
+        self.report.visibility.clear();
         let screen = ui.max_rect();
-        let slide = matches!(REGISTRY[self.current].kind, Kind::Screen);
+        let slide = matches!(REGISTRY[self.talk.current].kind, Kind::Screen);
         let panel = unfilled(egui::Frame::side_top_panel(ui.style()));
-        if !self.panels_hidden {
+        if !self.overlay.panels_hidden {
             let status = egui::Panel::bottom("status").frame(panel).show(ui, |ui| {
                 ui.horizontal_wrapped(|ui| {
                     // Until half a second of frames has passed (always, headless) there is
                     // nothing to average yet.
-                    let rates = if self.stats.fps > 0.0 {
+                    let rates = if self.report.stats.fps > 0.0 {
                         format!(
                             "{:5.1} fps · CPU {:5.2} ms",
-                            self.stats.fps, self.stats.cpu_ms
+                            self.report.stats.fps, self.report.stats.cpu_ms
                         )
                     } else {
                         T.fps_not_measured.get().to_string()
                     };
-                    ui.monospace(format!("{rates} · {}", self.adapter));
-                    ui.label(T.language.fill(&[("name", &self.lang.name())]));
-                    if self.stage {
+                    ui.monospace(format!("{rates} · {}", self.gfx.adapter));
+                    ui.label(T.language.fill(&[("name", &self.look.lang.name())]));
+                    if self.look.stage {
                         ui.label(T.stage_on.get());
                     }
                     ui.label(T.help_hint.get());
@@ -57,7 +59,7 @@ impl Viewer {
             placed::record(ui, "panel: status", status.response.rect);
         }
         // A screen of the talk is a slide: no side panels.
-        if !self.panels_hidden && !slide {
+        if !self.overlay.panels_hidden && !slide {
             let width = |share: f32, min: f32| (screen.width() * share).max(min);
             let list = egui::Panel::left("demos")
                 .frame(panel)
@@ -71,11 +73,11 @@ impl Viewer {
                     })
                 });
             placed::record(ui, "panel: demos", list.response.rect);
-            let demo = &mut self.demos[self.current];
+            let demo = &mut self.demos[self.talk.current];
             let readouts = demo.readouts();
             let deterministic = self.shared.deterministic;
             // One panel (and so one scroll position) per demo.
-            let controls = egui::Panel::right(("controls", self.current))
+            let controls = egui::Panel::right(("controls", self.talk.current))
                 .frame(panel)
                 .exact_size(width(CONTROLS_SHARE, CONTROLS_MIN))
                 .resizable(false)
@@ -85,7 +87,7 @@ impl Viewer {
                         if !headlines.is_empty() {
                             ui.separator();
                         }
-                        self.visibility.extend(headlines);
+                        self.report.visibility.extend(headlines);
                         // Vertical only, so that text wraps to the panel; a demo's wide table
                         // scrolls sideways in a scroll area of its own.
                         egui::ScrollArea::vertical().show(ui, |ui| {
@@ -94,9 +96,9 @@ impl Viewer {
                                 if readouts.iter().any(|r| r.headline.is_none()) {
                                     ui.separator();
                                     let shown = ui::readouts::show(ui, &readouts, deterministic);
-                                    self.visibility.extend(shown);
+                                    self.report.visibility.extend(shown);
                                 }
-                                let keys = demo.keys();
+                                let keys = REGISTRY[self.talk.current].keys;
                                 if !keys.is_empty() {
                                     ui.separator();
                                     egui::Grid::new("demo keys").num_columns(2).show(ui, |ui| {
@@ -142,19 +144,19 @@ impl Viewer {
                 self.slide(ui);
             }
         });
-        placed::record(ui, "panel: 3D view", self.view_rect);
+        placed::record(ui, "panel: 3D view", self.views.view_rect);
         self.toast_ui(ui);
-        if self.overview {
+        if self.talk.overview {
             self.overview_ui(ui.ctx(), screen);
         }
-        if let Some(card) = self.card {
+        if let Some(card) = self.talk.card {
             self.card_ui(ui.ctx(), screen, card.entry, card.secs_left);
         }
-        if self.help {
+        if self.overlay.help {
             self.help_window(ui, screen);
         }
         self.dialog_ui(ui.ctx());
-        if self.blackout {
+        if self.talk.blackout {
             // Over everything, the help and the dialog too: the audience sees black.
             ui.ctx()
                 .layer_painter(egui::LayerId::new(
@@ -167,12 +169,18 @@ impl Viewer {
 
     /// A screen of the talk: its text over its live 3D view, inside a margin.
     fn slide(&mut self, ui: &mut egui::Ui) {
-        let margin = (self.view_rect.width().min(self.view_rect.height()) * 0.05).max(8.0);
-        let area = self.view_rect.shrink(margin);
+        let margin = (self
+            .views
+            .view_rect
+            .width()
+            .min(self.views.view_rect.height())
+            * 0.05)
+            .max(8.0);
+        let area = self.views.view_rect.shrink(margin);
         ui.scope_builder(egui::UiBuilder::new().max_rect(area), |ui| {
             egui::ScrollArea::vertical().show(ui, |ui| {
                 placed::scrolled(ui, [false, true], |ui| {
-                    self.demos[self.current].ui(ui, &self.shared);
+                    self.demos[self.talk.current].ui(ui, &self.shared);
                 });
             });
         });
@@ -197,7 +205,7 @@ impl Viewer {
             .show(ctx, |ui| {
                 ui.set_max_width(width);
                 ui.vertical_centered(|ui| {
-                    let number = demo_number(REGISTRY[entry].id).unwrap_or(0);
+                    let number = REGISTRY.demo_number(REGISTRY[entry].id).unwrap_or(0);
                     let title = format!("{number}  {}", REGISTRY[entry].title.get());
                     ui.label(
                         egui::RichText::new(title)
@@ -248,7 +256,7 @@ impl Viewer {
                     .spacing([gap, gap])
                     .show(ui, |ui| {
                         for (i, entry) in REGISTRY.iter().enumerate() {
-                            let title = match demo_number(entry.id) {
+                            let title = match REGISTRY.demo_number(entry.id) {
                                 Some(n) => format!("{n}  {}", entry.title.get()),
                                 None => entry.title.get().to_string(),
                             };
@@ -279,7 +287,7 @@ impl Viewer {
                                 egui::Color32::from_black_alpha(180),
                             );
                             painter.galley(text_at, galley, egui::Color32::WHITE);
-                            let stroke = if i == self.current {
+                            let stroke = if i == self.talk.current {
                                 egui::Stroke::new(3.0, egui::Color32::from_rgb(255, 190, 30))
                             } else {
                                 egui::Stroke::new(1.0, egui::Color32::from_gray(60))
@@ -296,20 +304,20 @@ impl Viewer {
                     });
             });
         if let Some(i) = chosen {
-            self.current = i;
-            self.overview = false;
+            self.talk.current = i;
+            self.talk.overview = false;
         }
     }
 
     /// The message of [`Viewer::notify`] (where S saved), at the bottom of the 3D view.
     fn toast_ui(&self, ui: &mut egui::Ui) {
-        let Some((message, _)) = &self.toast else {
+        let Some((message, _)) = &self.overlay.toast else {
             return;
         };
         egui::Area::new(egui::Id::unique("toast"))
             .fade_in(false)
             .order(egui::Order::Foreground)
-            .fixed_pos(self.view_rect.left_bottom() + egui::vec2(8.0, -48.0))
+            .fixed_pos(self.views.view_rect.left_bottom() + egui::vec2(8.0, -48.0))
             .interactable(false)
             .show(ui.ctx(), |ui| {
                 egui::Frame::new()
@@ -317,7 +325,7 @@ impl Viewer {
                     .inner_margin(8.0)
                     .corner_radius(4.0)
                     .show(ui, |ui| {
-                        ui.set_max_width(self.view_rect.width() - 32.0);
+                        ui.set_max_width(self.views.view_rect.width() - 32.0);
                         ui.add(
                             egui::Label::new(
                                 egui::RichText::new(message).color(egui::Color32::WHITE),
@@ -334,15 +342,15 @@ impl Viewer {
         ui.separator();
         for (i, entry) in REGISTRY.iter().enumerate() {
             // Demos by their number (the digit keys), the talk's screens by name alone.
-            let label = match demo_number(entry.id) {
+            let label = match REGISTRY.demo_number(entry.id) {
                 Some(n) => format!("{n}  {}", entry.title.get()),
                 None => entry.title.get().to_string(),
             };
-            let item = egui::Button::selectable(self.current == i, label).wrap();
+            let item = egui::Button::selectable(self.talk.current == i, label).wrap();
             let response = ui.add(item);
             placed::record(ui, format!("demo: {}", entry.id), response.rect);
             if response.clicked() {
-                self.current = i;
+                self.talk.current = i;
             }
         }
         ui.separator();
@@ -389,7 +397,7 @@ impl Viewer {
         }
         // Readouts under the window are covered: no longer visible.
         if let Some(window) = window {
-            for shown in &mut self.visibility {
+            for shown in &mut self.report.visibility {
                 if shown.rect.intersects(window.response.rect) {
                     shown.visible = false;
                 }
@@ -416,12 +424,14 @@ impl Viewer {
         for (key, what) in KEYS {
             row(ui, key.get(), what.get());
         }
-        let keys = self.demos[self.current].keys();
+        let keys = REGISTRY[self.talk.current].keys;
         if !keys.is_empty() {
             ui.add_space(ui.spacing().interact_size.y / 2.0);
             ui.add(
-                egui::Label::new(egui::RichText::new(REGISTRY[self.current].title.get()).strong())
-                    .wrap(),
+                egui::Label::new(
+                    egui::RichText::new(REGISTRY[self.talk.current].title.get()).strong(),
+                )
+                .wrap(),
             );
             for k in keys {
                 row(ui, &k.names(), k.does.get());

@@ -5,50 +5,13 @@
 //! (`--mesh`, `--bvh`, `--amc`/`--asf`) go through [`Viewer::open_as`] instead: there the flag
 //! decides what the file is meant to be, whatever its extension.
 
-use super::Viewer;
-use crate::mesh::{self, MeshError};
-use crate::mocap::{self, MocapError, Motion};
+use super::files::{Dialog, Intended, OpenError};
+use super::viewer::Viewer;
+use crate::mesh;
+use crate::mocap::{self, Motion};
 use crate::render::Gpu;
 use crate::settings::Settings;
 use std::path::{Path, PathBuf};
-
-/// A file with what it is meant to be, as a command-line flag says: the reader is the flag's,
-/// not the extension's (`--mesh walk.bvh` is read as an OBJ and fails as one).
-#[derive(Clone, Debug, PartialEq, Eq)]
-pub enum Intended {
-    /// `--mesh`: an OBJ mesh.
-    Mesh(PathBuf),
-    /// `--bvh`: a BVH motion.
-    Bvh(PathBuf),
-    /// `--amc` with its `--asf` skeleton.
-    Amc {
-        /// The AMC motion.
-        amc: PathBuf,
-        /// Its ASF skeleton.
-        asf: PathBuf,
-    },
-}
-
-/// Why files could not be opened: a reader's error, naming the file (and line).
-#[derive(Debug, thiserror::Error)]
-pub enum OpenError {
-    /// A motion file (or its skeleton).
-    #[error(transparent)]
-    Mocap(#[from] MocapError),
-    /// A mesh.
-    #[error(transparent)]
-    Mesh(#[from] MeshError),
-}
-
-impl OpenError {
-    /// The reader's message, in either language.
-    pub fn message(&self) -> crate::text::Message {
-        match self {
-            OpenError::Mocap(e) => e.message(),
-            OpenError::Mesh(e) => e.message(),
-        }
-    }
-}
 
 impl Viewer {
     /// Opens files: `.obj` replaces the subject mesh, a motion (`.bvh`, or `.amc` with its `.asf`
@@ -56,7 +19,7 @@ impl Viewer {
     /// returned and shown in the window, and what was on show stays.
     pub fn open(&mut self, gpu: &Gpu, paths: &[PathBuf]) -> Result<(), OpenError> {
         let result = self.try_open(gpu, paths);
-        self.error = result.as_ref().err().map(OpenError::message);
+        self.overlay.error = result.as_ref().err().map(OpenError::message);
         if result.is_ok() {
             self.remember(paths.iter().map(PathBuf::as_path));
         }
@@ -70,7 +33,7 @@ impl Viewer {
                 .extension()
                 .is_some_and(|e| e.eq_ignore_ascii_case("asf"))
             {
-                self.settings.opened(path);
+                self.files.settings.opened(path);
             }
         }
     }
@@ -87,7 +50,7 @@ impl Viewer {
             }
             Ok::<(), OpenError>(())
         });
-        self.error = result.as_ref().err().map(OpenError::message);
+        self.overlay.error = result.as_ref().err().map(OpenError::message);
         if result.is_ok() {
             self.remember(files.iter().map(|f| match f {
                 Intended::Mesh(p) | Intended::Bvh(p) | Intended::Amc { amc: p, .. } => p.as_path(),
@@ -97,11 +60,11 @@ impl Viewer {
     }
 
     fn set_mesh(&mut self, gpu: &Gpu, mesh: &mesh::MeshData) {
-        self.renderers.set_subject(gpu, mesh);
+        self.gfx.renderers.set_subject(gpu, mesh);
         for demo in self.demos.iter_mut() {
             demo.open_mesh(mesh);
         }
-        self.opened.mesh = Some(mesh.clone());
+        self.files.opened.mesh = Some(mesh.clone());
     }
 
     fn try_open(&mut self, gpu: &Gpu, paths: &[PathBuf]) -> Result<(), OpenError> {
@@ -133,57 +96,19 @@ impl Viewer {
         );
         // Every demo that shows motions gets it. The view stays on the current demo if it is
         // one of them, else goes to the last one (the motion viewer closes the registry).
-        self.opened.motion = Some((motion.clone(), name.clone()));
+        self.files.opened.motion = Some((motion.clone(), name.clone()));
         let mut accepted = Vec::new();
         for (i, demo) in self.demos.iter_mut().enumerate() {
             if demo.open_motion(motion, &name) {
-                self.needs_framing[i] = true;
+                self.views.needs_framing[i] = true;
                 accepted.push(i);
             }
         }
-        if !accepted.contains(&self.current)
+        if !accepted.contains(&self.talk.current)
             && let Some(&last) = accepted.last()
         {
-            self.current = last;
+            self.talk.current = last;
         }
-    }
-}
-
-/// The file dialog on show: for any file kaiten opens, or for the skeleton of an AMC whose ASF
-/// was not found next to it.
-pub(super) struct Dialog {
-    dialog: egui_file::FileDialog,
-    /// The AMC waiting for this dialog's ASF.
-    amc: Option<PathBuf>,
-}
-
-impl Dialog {
-    /// A dialog in `folder` showing the files whose extension is one of `extensions` (and
-    /// folders), titled `title`, its buttons in the current language.
-    fn new(folder: Option<&Path>, extensions: &'static [&'static str], title: &str) -> Self {
-        let t = &super::TEXT;
-        let filter = Box::new(move |p: &Path| {
-            p.extension()
-                .and_then(|e| e.to_str())
-                .is_some_and(|e| extensions.iter().any(|x| e.eq_ignore_ascii_case(x)))
-        });
-        let mut dialog = egui_file::FileDialog::open_file()
-            .title(title)
-            .show_files_filter(filter)
-            .show_rename(false)
-            .show_new_folder(false)
-            .open_button_text(t.dialog_open.get().into())
-            .cancel_button_text(t.dialog_cancel.get().into())
-            .file_label_text(t.dialog_file.get().into())
-            .show_hidden_checkbox_text(t.dialog_hidden.get().into())
-            .parent_folder_button_hover_text(t.dialog_parent.get().into())
-            .refresh_button_hover_text(t.dialog_refresh.get().into())
-            .default_size([640.0, 420.0]);
-        if let Some(folder) = folder {
-            dialog = dialog.initial_path(folder);
-        }
-        dialog.open();
-        Self { dialog, amc: None }
     }
 }
 
@@ -196,21 +121,21 @@ impl Viewer {
             lang: Some(look.lang),
             stage: look.stage,
             ui_scale: look.ui_scale,
-            ..self.settings.clone()
+            ..self.files.settings.clone()
         }
     }
 
     /// Takes the recent files and last folder of `settings` (the window's, from the settings
     /// file; the look is set apart with [`Viewer::set_look`]).
     pub fn set_settings(&mut self, settings: Settings) {
-        self.settings = settings;
+        self.files.settings = settings;
     }
 
     /// Opens the file dialog (Open… and Ctrl+O) in the last folder, showing .bvh, .amc and
     /// .obj files.
     pub fn open_dialog(&mut self) {
-        self.dialog = Some(Dialog::new(
-            self.settings.last_folder.as_deref(),
+        self.files.dialog = Some(Dialog::new(
+            self.files.settings.last_folder.as_deref(),
             &["bvh", "amc", "obj"],
             super::TEXT.dialog_title.get(),
         ));
@@ -218,34 +143,39 @@ impl Viewer {
 
     /// True while the file dialog is on show.
     pub fn dialog_visible(&self) -> bool {
-        self.dialog.as_ref().is_some_and(|d| d.dialog.visible())
+        self.files
+            .dialog
+            .as_ref()
+            .is_some_and(|d| d.dialog.visible())
     }
 
     /// Shows the file dialog if one is open. A chosen file is opened in this frame
     /// ([`Viewer::open_chosen`]); an AMC with no ASF beside it asks for one first.
     pub(super) fn dialog_ui(&mut self, ctx: &egui::Context) {
-        let Some(d) = &mut self.dialog else { return };
+        let Some(d) = &mut self.files.dialog else {
+            return;
+        };
         let chosen = match d.dialog.show(ctx).state() {
             egui_file::State::Open => return,
             egui_file::State::Selected => d.dialog.path().map(Path::to_path_buf),
             _ => None,
         };
         let amc = d.amc.take();
-        self.dialog = None;
+        self.files.dialog = None;
         let Some(path) = chosen else { return };
         let is_amc = path
             .extension()
             .is_some_and(|e| e.eq_ignore_ascii_case("amc"));
         match amc {
-            Some(amc) => self.chosen = vec![path, amc],
+            Some(amc) => self.files.chosen = vec![path, amc],
             None if is_amc && mocap::find_asf(&path).is_err() => {
                 let name = path.file_name().unwrap_or_default().to_string_lossy();
                 let title = super::TEXT.dialog_asf_title.fill(&[("amc", &name)]);
                 let mut asf = Dialog::new(path.parent(), &["asf"], &title);
                 asf.amc = Some(path);
-                self.dialog = Some(asf);
+                self.files.dialog = Some(asf);
             }
-            None => self.chosen = vec![path],
+            None => self.files.chosen = vec![path],
         }
     }
 
@@ -254,17 +184,17 @@ impl Viewer {
         if ui.button(super::TEXT.open_button.get()).clicked() {
             self.open_dialog();
         }
-        if self.settings.recent.is_empty() {
+        if self.files.settings.recent.is_empty() {
             return;
         }
         ui.label(super::TEXT.recent.get());
-        for path in &self.settings.recent {
+        for path in &self.files.settings.recent {
             let name = path.file_name().unwrap_or_default().to_string_lossy();
             let button = egui::Button::new(egui::RichText::new(name.as_ref()).small()).wrap();
             let response = ui.add(button).on_hover_text(path.display().to_string());
             crate::ui::placed::record(ui, format!("recent: {name}"), response.rect);
             if response.clicked() {
-                self.chosen = vec![path.clone()];
+                self.files.chosen = vec![path.clone()];
             }
         }
     }
@@ -272,7 +202,7 @@ impl Viewer {
     /// Opens what the dialog or the recent list chose (here, where the GPU is at hand for a
     /// mesh); a failure shows in the window as a dropped file's would.
     pub(super) fn open_chosen(&mut self, gpu: &Gpu) {
-        let chosen = std::mem::take(&mut self.chosen);
+        let chosen = std::mem::take(&mut self.files.chosen);
         if !chosen.is_empty() {
             let _ = self.open(gpu, &chosen);
         }

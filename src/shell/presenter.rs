@@ -7,8 +7,9 @@
 //! It has an egui context and renderer of its own and reads the [`Viewer`]; the audience
 //! window's frame runs first, so the 3D view it shows is the one the audience sees.
 
-use super::{FrameInput, UiRenderer, Viewer};
-use crate::demos::{REGISTRY, demo_number};
+use super::viewer::{FrameInput, Viewer, as_if_filled, panel_colour, unfilled};
+use crate::demos::REGISTRY;
+use crate::painter::UiRenderer;
 use crate::render::Gpu;
 use crate::ui::palette::{HANDLE_GREEN, egui_color};
 
@@ -120,10 +121,10 @@ impl Presenter {
         self.sync_scene(gpu, viewer);
         let scene = self.scene.map(|(id, _)| id);
         let mut full = self.ctx.run_ui(input.raw, |ui| {
-            let frame = super::unfilled(egui::Frame::central_panel(ui.style()));
-            egui::CentralPanel::default().frame(frame).show(ui, |ui| {
-                super::as_if_filled(ui, |ui| draw(ui, viewer, scene))
-            });
+            let frame = unfilled(egui::Frame::central_panel(ui.style()));
+            egui::CentralPanel::default()
+                .frame(frame)
+                .show(ui, |ui| as_if_filled(ui, |ui| draw(ui, viewer, scene)));
         });
         let encoder = gpu
             .device
@@ -137,7 +138,7 @@ impl Presenter {
             encoder,
             target,
             input.size_px,
-            Some(super::panel_colour(&self.ctx)),
+            Some(panel_colour(&self.ctx)),
         );
         gpu.queue.submit([buffer]);
         full.platform_output
@@ -211,7 +212,7 @@ fn draw(ui: &mut egui::Ui, viewer: &Viewer, scene: Option<egui::TextureId>) {
         );
     }
     ui.separator();
-    let title = |e: &crate::demos::Entry| match demo_number(e.id) {
+    let title = |e: &crate::demos::Entry| match REGISTRY.demo_number(e.id) {
         Some(n) => format!("{n}  {}", e.title.get()),
         None => e.title.get().to_string(),
     };

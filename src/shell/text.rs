@@ -5,7 +5,6 @@ crate::text::table! {
     pub TEXT: Strings {
         app_title: "kaiten 回転: mastering 3D rotations", "kaiten 回転: 3次元回転を極める";
         app_name: "kaiten 回転", "kaiten 回転";
-        space_key: "Space", "スペース";
         curves: "curves: {representation} (E)", "カーブ: {representation} (E)";
         fps_not_measured: "fps: not measured yet", "fps: 計測中";
         help_hint: "F1: keys", "F1: キー一覧";

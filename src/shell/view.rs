@@ -1,7 +1,7 @@
 //! The central 3D view: the renderers' image, the mouse (orbit, pan, zoom, picking and dragging
 //! handed to the demo as rays) and the banner of a file that failed to open.
 
-use super::Viewer;
+use super::viewer::Viewer;
 use crate::render::{Label, OrbitCamera};
 use egui::{PointerButton, Sense};
 use glam::Vec2;
@@ -10,9 +10,9 @@ impl Viewer {
     /// The central 3D view with its mouse handling and the error banner.
     pub(super) fn view(&mut self, ui: &mut egui::Ui) {
         let rect = ui.max_rect();
-        self.view_rect = rect;
+        self.views.view_rect = rect;
         let response = ui.allocate_rect(rect, Sense::click_and_drag());
-        let demo = &mut self.demos[self.current];
+        let demo = &mut self.demos[self.talk.current];
         if demo.view_hidden() {
             ui.painter()
                 .rect_filled(rect, 0.0, egui::Color32::from_rgb(12, 13, 17));
@@ -35,11 +35,16 @@ impl Viewer {
         } else {
             // The 3D view itself is drawn straight into the window before egui, unless it has
             // a texture of its own ([`Viewer::share_scene`]).
-            if let Some(texture) = self.scene_texture.filter(|_| self.share_scene) {
+            if let Some(texture) = self.gfx.scene_texture.filter(|_| self.gfx.share_scene) {
                 let uv = egui::Rect::from_min_max(egui::pos2(0.0, 0.0), egui::pos2(1.0, 1.0));
                 ui.painter().image(texture, rect, uv, egui::Color32::WHITE);
             }
-            paint_labels(ui, rect, &self.cameras[self.current], &self.labels);
+            paint_labels(
+                ui,
+                rect,
+                &self.views.cameras[self.talk.current],
+                &self.views.labels,
+            );
         }
 
         let ray_at = |pos: egui::Pos2, camera: &OrbitCamera| {
@@ -49,7 +54,7 @@ impl Viewer {
             );
             camera.ray(ndc, rect.width() / rect.height().max(1.0))
         };
-        let camera = &mut self.cameras[self.current];
+        let camera = &mut self.views.cameras[self.talk.current];
         if response.clicked()
             && let Some(pos) = response.interact_pointer_pos()
         {
@@ -57,12 +62,13 @@ impl Viewer {
         }
         if response.drag_started_by(PointerButton::Primary) {
             let origin = ui.input(|i| i.pointer.press_origin());
-            self.drag_captured = origin.is_some_and(|p| demo.pointer_pressed(ray_at(p, camera)));
+            self.views.drag_captured =
+                origin.is_some_and(|p| demo.pointer_pressed(ray_at(p, camera)));
         }
         let delta = response.drag_delta();
         let delta = Vec2::new(delta.x, delta.y);
         if response.dragged_by(PointerButton::Primary) {
-            if self.drag_captured {
+            if self.views.drag_captured {
                 if let Some(pos) = response.interact_pointer_pos() {
                     demo.pointer_dragged(ray_at(pos, camera));
                 }
@@ -76,7 +82,7 @@ impl Viewer {
             camera.pan(delta, rect.height());
         }
         if response.drag_stopped() {
-            self.drag_captured = false;
+            self.views.drag_captured = false;
         }
         if response.hovered() {
             let scroll = ui.input(|i| i.smooth_scroll_delta.y);
@@ -85,7 +91,7 @@ impl Viewer {
             }
         }
         if response.double_clicked() {
-            self.needs_framing[self.current] = true;
+            self.views.needs_framing[self.talk.current] = true;
         }
 
         if let Some(banner_text) = self.error() {
@@ -107,7 +113,7 @@ impl Viewer {
                     });
             });
             if dismissed {
-                self.error = None;
+                self.overlay.error = None;
             }
         }
     }

@@ -3,9 +3,10 @@
 //! A string is a [`Tr`], an English and a Japanese text side by side; [`Tr::get`] gives the one
 //! in the current language ([`lang`]). Strings live in tables declared with [`table!`], one per
 //! area (the shell, each demo, the shared widgets), next to the code that shows them: the macro
-//! will not compile an entry without both languages, and [`all`] lists every table, so that the
-//! tests can check every string (a glyph for every character in the bundled fonts, the same
-//! `{name}` placeholders in both languages).
+//! will not compile an entry without both languages. This module is only the machinery and
+//! knows no table; `crate::catalogue` lists every table (each demo's through its registry
+//! entry), so that the tests can check every string (a glyph for every character in the
+//! bundled fonts, the same `{name}` placeholders in both languages).
 //!
 //! Why a typed table and not a localisation crate (fluent, rust-i18n): egui redraws every
 //! frame, so a lookup must be a field read, not a parse or a hash lookup by string key, and a
@@ -245,7 +246,7 @@ macro_rules! text_error {
 pub use text_error as error;
 
 /// Declares a string table: a struct with one [`Tr`] field per entry, a const holding it, and
-/// `entries()` listing them by name (what [`all`] collects for the tests).
+/// `entries()` listing them by name (what `crate::catalogue` collects for the tests).
 ///
 /// ```text
 /// crate::text::table! {
@@ -284,47 +285,6 @@ macro_rules! text_table {
     };
 }
 pub use text_table as table;
-
-/// Every table, by area: what the glyph and placeholder tests walk. A new table goes here.
-pub fn all() -> Vec<(&'static str, Vec<(&'static str, Tr)>)> {
-    vec![
-        ("shell", crate::shell::TEXT.entries()),
-        ("demos", crate::demos::TEXT.entries()),
-        ("readouts", crate::ui::readouts::TEXT.entries()),
-        ("quiz", crate::demos::quiz::TEXT.entries()),
-        ("playground", crate::demos::playground::TEXT.entries()),
-        ("orientation", crate::demos::orientation::TEXT.entries()),
-        ("interpolation", crate::demos::interpolation::TEXT.entries()),
-        ("composition", crate::demos::composition::TEXT.entries()),
-        ("averaging", crate::demos::averaging::TEXT.entries()),
-        ("fk-speed", crate::demos::fk_speed::TEXT.entries()),
-        ("ik", crate::demos::ik::TEXT.entries()),
-        ("blend-space", crate::demos::blend_space::TEXT.entries()),
-        ("smoothing", crate::demos::smoothing::TEXT.entries()),
-        ("compression", crate::demos::compression::TEXT.entries()),
-        ("rigid-body", crate::demos::rigid_body::TEXT.entries()),
-        ("motion", crate::demos::motion::TEXT.entries()),
-        ("lineup", crate::demos::lineup::TEXT.entries()),
-        ("widgets", crate::ui::widgets::TEXT.entries()),
-        ("claims", crate::claims::text::TEXT.entries()),
-        ("screens", crate::demos::screens::TEXT.entries()),
-        ("presenter", crate::shell::presenter::TEXT.entries()),
-        ("mocap", crate::mocap::text::TEXT.entries()),
-        ("mesh", crate::mesh::TEXT.entries()),
-        (
-            "compression-errors",
-            crate::anim::compression::TEXT.entries(),
-        ),
-        ("blend-weights", crate::anim::blend_weights::TEXT.entries()),
-        (
-            "blend-space-errors",
-            crate::anim::blend_space::TEXT.entries(),
-        ),
-        ("ik-errors", crate::anim::ik::TEXT.entries()),
-        ("mass-errors", crate::physics::mass::TEXT.entries()),
-        ("average-errors", crate::rotation::average::TEXT.entries()),
-    ]
-}
 
 #[cfg(test)]
 mod tests {
@@ -371,27 +331,5 @@ mod tests {
         set_lang(Lang::En);
         assert_eq!(t.fill(&[("n", &3), ("t", &"4.3")]), "3 frames at 4.3 s");
         assert_eq!(Tr::placeholders(t.ja), vec!["n", "t"]);
-    }
-
-    /// Every string of every table: not empty, and the same placeholders in both languages
-    /// (a Japanese sentence that drops `{t}` would show a figure in English only).
-    #[test]
-    fn every_entry_has_both_languages_with_the_same_placeholders() {
-        let mut count = 0;
-        for (area, entries) in all() {
-            for (name, tr) in entries {
-                assert!(!tr.en.trim().is_empty(), "{area}.{name}: empty English");
-                assert!(!tr.ja.trim().is_empty(), "{area}.{name}: empty Japanese");
-                assert_eq!(
-                    Tr::placeholders(tr.en),
-                    Tr::placeholders(tr.ja),
-                    "{area}.{name}: placeholders differ between {:?} and {:?}",
-                    tr.en,
-                    tr.ja
-                );
-                count += 1;
-            }
-        }
-        assert!(count > 20, "only {count} strings in the table");
     }
 }

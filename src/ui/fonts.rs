@@ -46,30 +46,6 @@ pub fn install(ctx: &egui::Context) {
 mod tests {
     use super::*;
 
-    /// Every character of every string in both languages has a glyph: no tofu boxes.
-    #[test]
-    fn every_string_of_the_table_has_glyphs_in_the_bundled_fonts() {
-        let mut fonts = egui::epaint::text::Fonts::new(Default::default(), definitions());
-        let mut missing = std::collections::BTreeMap::<char, String>::new();
-        for (area, entries) in crate::text::all() {
-            for (name, tr) in entries {
-                for text in [tr.en, tr.ja] {
-                    for c in text.chars().filter(|c| !c.is_whitespace()) {
-                        for family in [FontFamily::Proportional, FontFamily::Monospace] {
-                            if !fonts.has_glyph(&FontId::new(13.0, family), c) {
-                                missing.entry(c).or_insert_with(|| format!("{area}.{name}"));
-                            }
-                        }
-                    }
-                }
-            }
-        }
-        assert!(
-            missing.is_empty(),
-            "no glyph for (run tools/subset-font.sh): {missing:?}"
-        );
-    }
-
     /// A user's data in Japanese renders too: every kana and the Jōyō kanji of everyday
     /// joint names.
     #[test]

@@ -51,7 +51,7 @@ impl Timeline {
             let label = if self.playing { text.pause } else { text.play }.get();
             if ui
                 .button(label)
-                .on_hover_text(crate::shell::TEXT.space_key.get())
+                .on_hover_text(super::widgets::TEXT.space_key.get())
                 .clicked()
             {
                 self.playing = !self.playing;

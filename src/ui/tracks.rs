@@ -9,7 +9,7 @@
 //! minimum and maximum of every bucket of [`MAX_BUCKETS`] buckets, so spikes and jumps survive
 //! while a 2,752-frame CMU clip costs a few hundred points per curve instead of thousands.
 
-use super::Representation;
+use super::fcurves::Representation;
 use super::fcurves::{Curves, Series, draw_series};
 use super::widgets::TEXT;
 use crate::rotation::EulerConvention;

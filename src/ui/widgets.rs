@@ -9,6 +9,7 @@ crate::text::table! {
     /// The strings of the shared widgets (this file, the timeline, the F-curve panel, the
     /// track plots, the worker's status line).
     pub TEXT: Strings {
+        space_key: "Space", "スペース";
         euler_conv: "Euler {conv}", "オイラー角 {conv}";
         intrinsic: "intrinsic", "内因性";
         extrinsic: "extrinsic", "外因性";

@@ -10,6 +10,8 @@
 //! (shaders/ui.wgsl) that gives the same pixels, dithering included. Paint callbacks are not
 //! supported: kaiten has none.
 
+pub mod thin;
+
 use crate::render::{self, Gpu};
 use std::collections::HashMap;
 use std::num::NonZeroU64;
@@ -302,7 +304,7 @@ impl UiRenderer {
     /// Records egui's frame `full` into `target` (cleared to the colour `clear` first, if
     /// given: the panels' colour, as their frames have no fill; else over what is there, a 3D
     /// view drawn straight into it) after what `encoder` holds already: the textures egui made
-    /// this frame, its meshes (their lines thinned first: [`super::thin`]), then the textures
+    /// this frame, its meshes (their lines thinned first: [`thin`]), then the textures
     /// it freed. Returns the command buffer to submit.
     #[allow(clippy::too_many_arguments)]
     pub fn paint(
@@ -317,7 +319,7 @@ impl UiRenderer {
     ) -> wgpu::CommandBuffer {
         let ppp = full.pixels_per_point;
         let mut shapes = std::mem::take(&mut full.shapes);
-        super::thin::thin(&mut shapes, ppp);
+        thin::thin(&mut shapes, ppp);
         let primitives = ctx.tessellate(shapes, ppp);
         self.set_textures(gpu, &mut full.textures_delta);
         let locals = Locals {

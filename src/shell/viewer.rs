@@ -1,0 +1,828 @@
+//! The viewer's state, a few parts with one job each ([`Viewer`]), and the one frame function
+//! the window and `kaiten shot` call ([`Viewer::frame`]).
+
+use super::files::Files;
+use super::text::TEXT;
+use crate::demos::{Demo, REGISTRY, Shared};
+use crate::mesh;
+use crate::painter::UiRenderer;
+use crate::render::{DrawData, Gpu, Label, Msaa, OrbitCamera, Renderers};
+use crate::text::Lang;
+use crate::ui::placed::{self, Placed};
+use glam::Vec3;
+use std::time::Instant;
+
+/// One frame's input: egui's events plus the target's size.
+pub struct FrameInput {
+    /// Events, time and screen rectangle (in points).
+    pub raw: egui::RawInput,
+    /// Seconds since the last frame (the demos' `update` step).
+    pub dt_secs: f32,
+    /// Target size in pixels.
+    pub size_px: [u32; 2],
+}
+
+/// What a frame asks of its host besides presenting.
+#[derive(Default)]
+pub struct FrameOutput {
+    /// egui's requests (cursor, clipboard, viewport commands).
+    pub platform: egui::PlatformOutput,
+    /// F11 was pressed.
+    pub toggle_fullscreen: bool,
+    /// S was pressed: save a PNG of the window.
+    pub save_png: bool,
+    /// egui asked to close (Ctrl+Q).
+    pub close: bool,
+    /// CPU time of the frame: input, demo update, UI, draw data and command encoding; not the
+    /// submit, the GPU or presenting.
+    pub cpu_secs: f64,
+    /// With [`Viewer::set_profile_passes`]: milliseconds of the 3D pass and of the egui pass
+    /// (with the texture uploads before it), each submitted alone and waited for.
+    pub pass_ms: Option<[f64; 2]>,
+}
+
+/// Frame statistics for the status line, refreshed twice a second.
+#[derive(Default)]
+pub(super) struct Stats {
+    pub(super) fps: f64,
+    pub(super) cpu_ms: f64,
+    pub(super) frames: u32,
+    pub(super) wall_secs: f64,
+    pub(super) cpu_secs: f64,
+}
+
+impl Stats {
+    /// Adds one frame of `dt_secs` wall time and `cpu_secs` CPU time; every half second the
+    /// shown figures become the averages over that half second.
+    pub(super) fn add(&mut self, dt_secs: f64, cpu_secs: f64) {
+        self.frames += 1;
+        self.wall_secs += dt_secs;
+        self.cpu_secs += cpu_secs;
+        if self.wall_secs >= 0.5 {
+            self.fps = f64::from(self.frames) / self.wall_secs;
+            self.cpu_ms = self.cpu_secs / f64::from(self.frames) * 1e3;
+            *self = Stats {
+                fps: self.fps,
+                cpu_ms: self.cpu_ms,
+                ..Stats::default()
+            };
+        }
+    }
+}
+
+/// The whole viewer, a few parts with one job each.
+pub struct Viewer {
+    /// The GPU and egui plumbing: the egui context, its painter, the 3D renderers.
+    pub(super) gfx: Gfx,
+    /// The talk's demos, built when first shown.
+    pub(super) demos: Demos,
+    /// The shell state every demo may read.
+    pub(super) shared: Shared,
+    /// Where the talk is and its clocks: the entry on show, title cards, blackout, overview.
+    pub(super) talk: Pacing,
+    /// How everything is drawn: language, stage mode, UI scale.
+    pub(super) look: Look,
+    /// The 3D views: one camera per entry, the view's rectangle and mouse, the overview's
+    /// thumbnails.
+    pub(super) views: Views,
+    /// What is drawn over the panels and the view: the help, the error banner, the toast.
+    pub(super) overlay: Overlay,
+    /// Files: the settings (recent files, last folder), the dialog, what was opened.
+    pub(super) files: Files,
+    /// What the last frame laid out (readouts' visibility, placed rectangles) and its speed.
+    pub(super) report: Report,
+    /// What the keys asked of the host since the last frame (F11, S), from this window or the
+    /// presenter's; the next frame hands it over.
+    pub(super) keys_out: FrameOutput,
+}
+
+/// The GPU and egui plumbing of a [`Viewer`].
+pub(super) struct Gfx {
+    pub(super) ctx: egui::Context,
+    pub(super) painter: UiRenderer,
+    pub(super) renderers: Renderers,
+    /// The adapter and MSAA, for the status line.
+    pub(super) adapter: String,
+    pub(super) scene_texture: Option<egui::TextureId>,
+    /// The 3D view is drawn into a texture of its own, shown as an egui image, rather than
+    /// straight into the window's target: for the presenter's window, which shows that texture
+    /// ([`Viewer::share_scene`]). Straight is the default: it saves a software rasteriser a
+    /// textured pass over every pixel of the view.
+    pub(super) share_scene: bool,
+    /// Bumped whenever the 3D view's texture is made anew (the presenter registers it again).
+    pub(super) scene_generation: u64,
+    /// Each frame submits its 3D pass alone and waits for it, then the egui pass
+    /// ([`FrameOutput::pass_ms`]): `kaiten shot --timing --passes`.
+    pub(super) profile_passes: bool,
+    /// Whether the last frame was in stage mode (to restore the UI scale when it ends).
+    pub(super) was_stage: bool,
+}
+
+/// Where the talk is, and its clocks.
+pub(super) struct Pacing {
+    /// The entry on show (registry index).
+    pub(super) current: usize,
+    /// The entry shown in the last frame (a change starts its title card).
+    pub(super) shown: Option<usize>,
+    /// Whether entering a demo shows its title card (the window and recordings; not the
+    /// snapshot shots, which show the demo itself).
+    pub(super) title_cards: bool,
+    /// The title card on show.
+    pub(super) card: Option<Card>,
+    /// Blackout (key .): the screen is black until the key comes again.
+    pub(super) blackout: bool,
+    /// The overview of every screen (Esc).
+    pub(super) overview: bool,
+    /// Seconds of the talk since it left the title screen (`None` before): the presenter's
+    /// elapsed time and pacing, on the demo clock.
+    pub(super) talk_secs: Option<f64>,
+    /// Seconds on the current entry.
+    pub(super) screen_secs: f64,
+}
+
+/// The 3D views: cameras, the view's rectangle and mouse, the overview's thumbnails.
+pub(super) struct Views {
+    /// One camera per entry.
+    pub(super) cameras: Vec<OrbitCamera>,
+    /// Per entry: frame the camera on its content at the next frame (first show, F, new file).
+    pub(super) needs_framing: Vec<bool>,
+    /// Where the 3D view was laid out (points).
+    pub(super) view_rect: egui::Rect,
+    /// A drag on the view belongs to the demo (it picked something), not the camera.
+    pub(super) drag_captured: bool,
+    /// The last frame's bounds of what it drew.
+    pub(super) bounds: Option<(Vec3, f32)>,
+    /// The labels of the last frame's scene, painted over the 3D view (`view`).
+    pub(super) labels: Vec<Label>,
+    /// The overview's thumbnails: per entry, its 3D view rendered small, as an egui texture.
+    pub(super) thumbnails: Vec<Option<(crate::render::SceneTarget, egui::TextureId)>>,
+    /// The entry whose thumbnail the next overview frame renders (one per frame, in turn).
+    pub(super) next_thumbnail: usize,
+}
+
+/// What is drawn over the panels and the 3D view.
+#[derive(Default)]
+pub(super) struct Overlay {
+    /// The panels are hidden (H): the 3D view fills the window.
+    pub(super) panels_hidden: bool,
+    /// The F1 help is on show.
+    pub(super) help: bool,
+    /// A file that failed to open: the banner over the 3D view, in the language on show.
+    pub(super) error: Option<crate::text::Message>,
+    /// A message shown for a few seconds over the 3D view (where S saved), and its time left.
+    pub(super) toast: Option<(String, f32)>,
+}
+
+/// What the last frame laid out, and how fast frames go.
+#[derive(Default)]
+pub(super) struct Report {
+    /// The readouts shown in the last frame, where, and whether fully visible.
+    pub(super) visibility: Vec<crate::ui::readouts::Shown>,
+    /// Where the last frame laid out its panels, plots, tables and headlines.
+    pub(super) placed: Vec<Placed>,
+    /// The status line's figures.
+    pub(super) stats: Stats,
+}
+
+/// The talk's demos, each built the first time it is needed. Building all nineteen at start-up
+/// took about 60 ms of a 300 ms start (blend-space alone 25 ms) for demos that are not shown
+/// for minutes; a demo now costs its build when it is first shown (at most those 25 ms).
+pub(super) struct Demos(Vec<std::cell::OnceCell<Box<dyn Demo>>>);
+
+impl Demos {
+    pub(super) fn new() -> Self {
+        Self(
+            REGISTRY
+                .iter()
+                .map(|_| std::cell::OnceCell::new())
+                .collect(),
+        )
+    }
+
+    pub(super) fn len(&self) -> usize {
+        self.0.len()
+    }
+
+    /// Demo `i` if it has been built.
+    pub(super) fn built(&self, i: usize) -> Option<&dyn Demo> {
+        self.0[i].get().map(|d| d.as_ref())
+    }
+
+    /// Puts `demo` in place of entry `i` (a reset).
+    pub(super) fn replace(&mut self, i: usize, demo: Box<dyn Demo>) {
+        self.0[i] = std::cell::OnceCell::from(demo);
+    }
+
+    /// Every demo, building those not built yet (a file opened goes to all of them).
+    pub(super) fn iter_mut(&mut self) -> impl Iterator<Item = &mut Box<dyn Demo>> {
+        for i in 0..self.len() {
+            let _ = &self[i];
+        }
+        self.0.iter_mut().filter_map(std::cell::OnceCell::get_mut)
+    }
+}
+
+impl std::ops::Index<usize> for Demos {
+    type Output = Box<dyn Demo>;
+
+    fn index(&self, i: usize) -> &Box<dyn Demo> {
+        self.0[i].get_or_init(REGISTRY[i].build)
+    }
+}
+
+impl std::ops::IndexMut<usize> for Demos {
+    fn index_mut(&mut self, i: usize) -> &mut Box<dyn Demo> {
+        let _ = &self[i];
+        self.0[i].get_mut().expect("built by the line above")
+    }
+}
+
+/// Size in pixels of an overview thumbnail.
+pub(super) const THUMBNAIL_PX: [u32; 2] = [320, 180];
+
+/// A demo's title card: its entry and the seconds it stays up unless a key dismisses it.
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub(super) struct Card {
+    pub(super) entry: usize,
+    pub(super) secs_left: f32,
+}
+
+/// How long a title card stays up, in seconds of the demo clock.
+pub const CARD_SECS: f32 = 4.0;
+/// How long a toast (where S saved) stays up, in seconds.
+pub(super) const TOAST_SECS: f32 = 6.0;
+
+/// How the viewer looks: what `--lang`, `--stage` and `--scale` set, and the settings file
+/// keeps.
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub struct Look {
+    /// The language of everything on screen.
+    pub lang: Lang,
+    /// Stage mode ([`stage_zoom`]).
+    pub stage: bool,
+    /// The UI scale outside stage mode.
+    pub ui_scale: f32,
+}
+
+impl Default for Look {
+    fn default() -> Self {
+        Self {
+            lang: Lang::En,
+            stage: false,
+            ui_scale: 1.0,
+        }
+    }
+}
+
+/// The UI scale of stage mode for a window of `w`×`h` points at scale 1: 1.6 at 1920×1080
+/// (body text 13 pt → 20.8 px, headlines 20 pt → 32 px), in proportion to the window's
+/// smaller side ratio, never below 1.
+pub fn stage_zoom(w: f32, h: f32) -> f32 {
+    (1.6 * (w / 1920.0).min(h / 1080.0)).max(1.0)
+}
+
+/// The panels' colour (`visuals.panel_fill`): the window's target is cleared to it, and the
+/// panels' frames are [`unfilled`].
+pub(super) fn panel_colour(ctx: &egui::Context) -> egui::Color32 {
+    ctx.global_style().visuals.panel_fill
+}
+
+/// `frame` (a panel's) without its fill: the target under it is cleared to [`panel_colour`]
+/// instead. A clear costs a software rasteriser next to nothing, where egui's fills were a
+/// blended pass over most of the window: about 4 ms a frame at 1280x720 on lavapipe, 9 ms at
+/// 1920x1080 (docs/frame-time.md).
+pub(super) fn unfilled(frame: egui::Frame) -> egui::Frame {
+    frame.fill(egui::Color32::TRANSPARENT)
+}
+
+/// Runs `add` in `ui` (an [`unfilled`] panel's) as if inside a frame of the panels' colour,
+/// which it is on screen: egui's scroll areas fade their edges into the colour of the frames
+/// around them, and an unfilled frame has none.
+pub(super) fn as_if_filled<R>(ui: &mut egui::Ui, add: impl FnOnce(&mut egui::Ui) -> R) -> R {
+    let frame = egui::Frame::NONE.fill(panel_colour(ui.ctx()));
+    let info = egui::UiStackInfo::default().with_frame(frame);
+    ui.scope_builder(egui::UiBuilder::new().ui_stack_info(info), add)
+        .inner
+}
+
+impl Viewer {
+    /// A viewer drawing into targets of `target_format`, on the first demo, its 3D view
+    /// multisampled as `msaa` asks.
+    pub fn new(gpu: &Gpu, target_format: wgpu::TextureFormat, msaa: Msaa) -> Self {
+        let ctx = egui::Context::default();
+        ctx.set_visuals(egui::Visuals::dark());
+        crate::ui::fonts::install(&ctx);
+        let painter = UiRenderer::new(&gpu.device, target_format);
+        let renderers = Renderers::new(gpu, &mesh::MeshData::bunny(), msaa, target_format);
+        let adapter = format!("{} · MSAA {}×", gpu.label(), renderers.sample_count());
+        Self {
+            gfx: Gfx {
+                ctx,
+                painter,
+                renderers,
+                adapter,
+                scene_texture: None,
+                share_scene: false,
+                scene_generation: 0,
+                profile_passes: false,
+                was_stage: false,
+            },
+            demos: Demos::new(),
+            shared: Shared {
+                talk: REGISTRY,
+                ..Shared::default()
+            },
+            talk: Pacing {
+                current: 0,
+                shown: None,
+                title_cards: true,
+                card: None,
+                blackout: false,
+                overview: false,
+                talk_secs: None,
+                screen_secs: 0.0,
+            },
+            look: Look::default(),
+            views: Views {
+                cameras: vec![OrbitCamera::default(); REGISTRY.len()],
+                needs_framing: vec![true; REGISTRY.len()],
+                view_rect: egui::Rect::NOTHING,
+                drag_captured: false,
+                bounds: None,
+                labels: Vec::new(),
+                thumbnails: (0..REGISTRY.len()).map(|_| None).collect(),
+                next_thumbnail: 0,
+            },
+            overlay: Overlay::default(),
+            files: Files::default(),
+            report: Report::default(),
+            keys_out: FrameOutput::default(),
+        }
+    }
+
+    /// Times the 3D and egui passes of every frame apart ([`FrameOutput::pass_ms`]); each is
+    /// waited for, so frames get slower: for finding where the time goes, not for the fps.
+    pub fn set_profile_passes(&mut self, on: bool) {
+        self.gfx.profile_passes = on;
+    }
+
+    /// Registry index of the entry on show.
+    pub fn current_index(&self) -> usize {
+        self.talk.current
+    }
+
+    /// True in the snapshot tests' mode ([`Viewer::set_deterministic`]).
+    pub fn deterministic(&self) -> bool {
+        self.shared.deterministic
+    }
+
+    /// Seconds since the talk left its title screen (`None` while it has not).
+    pub fn talk_secs(&self) -> Option<f64> {
+        self.talk.talk_secs
+    }
+
+    /// Seconds on the current entry.
+    pub fn screen_secs(&self) -> f64 {
+        self.talk.screen_secs
+    }
+
+    /// From the next frame on, draws the 3D view into a texture of its own as well as showing
+    /// it ([`Viewer::scene_view`]): a presenter's window is showing it.
+    pub fn share_scene(&mut self, on: bool) {
+        self.gfx.share_scene = on;
+    }
+
+    /// The 3D view's texture as last rendered, and its generation (a new one after a resize):
+    /// there is one once [`Viewer::share_scene`] is on.
+    pub fn scene_view(&self) -> Option<(&wgpu::TextureView, u64)> {
+        self.gfx
+            .renderers
+            .scene_view()
+            .map(|view| (view, self.gfx.scene_generation))
+    }
+
+    /// Whether entering a demo shows its title card (on by default; `kaiten shot` and the
+    /// snapshot tests turn it off to show the demo itself).
+    pub fn set_title_cards(&mut self, on: bool) {
+        self.talk.title_cards = on;
+        if !on {
+            self.talk.card = None;
+        }
+    }
+
+    /// The claim of the title card on show, if one is.
+    pub fn title_card(&self) -> Option<crate::text::Tr> {
+        self.talk.card.and_then(|c| REGISTRY[c.entry].claim())
+    }
+
+    /// True while the screen is blacked out (key .).
+    pub fn blacked_out(&self) -> bool {
+        self.talk.blackout
+    }
+
+    /// True while the overview of every screen is on show (Esc).
+    pub fn overview_open(&self) -> bool {
+        self.talk.overview
+    }
+
+    /// Shows `message` over the 3D view for a few seconds (e.g. where S saved the window).
+    pub fn notify(&mut self, message: String) {
+        self.overlay.toast = Some((message, TOAST_SECS));
+    }
+
+    /// The message on show, if any ([`Viewer::notify`]).
+    pub fn toast(&self) -> Option<&str> {
+        self.overlay.toast.as_ref().map(|(m, _)| m.as_str())
+    }
+
+    /// Puts the current entry back in its opening state (key Backspace): built anew, its
+    /// camera framed again, the last mesh and motion opened offered to it again.
+    pub fn reset_current(&mut self) {
+        let i = self.talk.current;
+        let mut demo = (REGISTRY[i].build)();
+        if let Some(mesh) = &self.files.opened.mesh {
+            demo.open_mesh(mesh);
+        }
+        if let Some((motion, name)) = &self.files.opened.motion {
+            demo.open_motion(motion, name);
+        }
+        self.demos.replace(i, demo);
+        self.views.cameras[i] = OrbitCamera::default();
+        self.views.needs_framing[i] = true;
+    }
+
+    /// Language, stage mode and UI scale as they are now (F2, F3 and Ctrl+= change them).
+    pub fn look(&self) -> Look {
+        self.look
+    }
+
+    /// Draws from the next frame on in `look` (the UI scale clamped to 0.5..=4).
+    pub fn set_look(&mut self, look: Look) {
+        self.look.lang = look.lang;
+        self.look.stage = look.stage;
+        self.look.ui_scale = look.ui_scale.clamp(0.5, 4.0);
+        if !self.look.stage {
+            self.gfx.ctx.set_zoom_factor(self.look.ui_scale);
+        }
+    }
+
+    /// Per readout shown in the last frame, its id and whether it was fully visible (inside
+    /// the window, not scrolled away or covered).
+    pub fn readout_visibility(&self) -> &[crate::ui::readouts::Shown] {
+        &self.report.visibility
+    }
+
+    /// Where the last frame laid out its panels, plots, tables and headline readouts
+    /// ([`placed::problems`] finds overlaps in them).
+    pub fn placed(&self) -> &[Placed] {
+        &self.report.placed
+    }
+
+    /// Stage mode's UI scale for this frame, or the user's scale when it ends.
+    pub(super) fn apply_scale(&mut self, raw: &egui::RawInput, size_px: [u32; 2]) {
+        let zoom = self.gfx.ctx.zoom_factor();
+        self.gfx
+            .ctx
+            .options_mut(|o| o.zoom_with_keyboard = !self.look.stage);
+        if self.look.stage {
+            if !self.gfx.was_stage {
+                self.look.ui_scale = zoom;
+            }
+            let native = raw.viewport().native_pixels_per_point.unwrap_or(1.0);
+            let z = stage_zoom(size_px[0] as f32 / native, size_px[1] as f32 / native);
+            if (z - zoom).abs() > 1e-4 {
+                self.gfx.ctx.set_zoom_factor(z);
+            }
+        } else if self.gfx.was_stage {
+            self.gfx.ctx.set_zoom_factor(self.look.ui_scale);
+        } else {
+            self.look.ui_scale = zoom;
+        }
+        self.gfx.was_stage = self.look.stage;
+    }
+
+    /// Switches to demo `id`; an unknown id is an error listing the known ones.
+    pub fn select(&mut self, id: &str) -> Result<(), String> {
+        let index = REGISTRY
+            .index_of(id)
+            .ok_or_else(|| format!("unknown demo {id:?}; demos: {}", REGISTRY.ids()))?;
+        self.talk.current = index;
+        Ok(())
+    }
+
+    /// The egui context (the window's egui-winit state feeds it).
+    pub fn egui_ctx(&self) -> &egui::Context {
+        &self.gfx.ctx
+    }
+
+    /// Id of the demo on show.
+    pub fn current_id(&self) -> &'static str {
+        REGISTRY[self.talk.current].id
+    }
+
+    /// True while the current demo waits for background work ([`Demo::busy`]).
+    pub fn busy(&self) -> bool {
+        self.demos[self.talk.current].busy()
+    }
+
+    /// Hides wall-clock figures ([`Shared::deterministic`]): the snapshot tests' mode.
+    pub fn set_deterministic(&mut self, on: bool) {
+        self.shared.deterministic = on;
+    }
+
+    /// The 3D view's multisample count (1 or 4; the status line shows it).
+    pub fn msaa_samples(&self) -> u32 {
+        self.gfx.renderers.sample_count()
+    }
+
+    /// Where the 3D view was laid out in the last frame (points).
+    pub fn view_rect(&self) -> egui::Rect {
+        self.views.view_rect
+    }
+
+    /// The current demo's readouts.
+    pub fn readouts(&self) -> Vec<crate::ui::Readout> {
+        self.demos[self.talk.current].readouts()
+    }
+
+    /// Steps the current demo's simulation and the clocks of the title card and the talk (no
+    /// UI, no GPU): `kaiten shot --time`, `kaiten record`.
+    pub fn step(&mut self, dt_secs: f32) {
+        self.pace_cards(dt_secs);
+        self.demos[self.talk.current].update(dt_secs);
+    }
+
+    /// The banner shown in the window, if any (a file that failed to open), in the language
+    /// on show.
+    pub fn error(&self) -> Option<String> {
+        let message = self.overlay.error.clone()?;
+        Some(
+            TEXT.could_not_open
+                .msg()
+                .with_msg("message", message)
+                .of(self.look.lang),
+        )
+    }
+
+    /// Runs one frame: keys, demo update, egui, draw data, the 3D view and egui rendered into
+    /// `target` (a surface or offscreen texture of the format given to [`Viewer::new`]).
+    pub fn frame(
+        &mut self,
+        gpu: &Gpu,
+        input: FrameInput,
+        target: &wgpu::TextureView,
+    ) -> FrameOutput {
+        let start = Instant::now();
+        let size_px = input.size_px;
+        let dt_secs = input.dt_secs;
+        let mut full = self.lay_out(input);
+        let ctx = self.gfx.ctx.clone();
+        self.open_chosen(gpu);
+        if self.talk.overview {
+            self.render_thumbnail(gpu);
+        }
+
+        let mut draw = DrawData::default();
+        self.demos[self.talk.current].scene(&mut draw, &self.shared);
+        self.views.bounds = draw.bounds();
+        self.views.labels = std::mem::take(&mut draw.labels);
+        if self.demos[self.talk.current].take_reframe() {
+            self.views.needs_framing[self.talk.current] = true;
+        }
+        let camera = self.camera_for_frame();
+
+        let ppp = full.pixels_per_point;
+        let mut encoder = gpu
+            .device
+            .create_command_encoder(&wgpu::CommandEncoderDescriptor {
+                label: Some("frame"),
+            });
+        // The view's pixels, within the target.
+        let px = |v: f32, max: u32| ((v * ppp).round().max(0.0) as u32).min(max);
+        let (x, y) = (
+            px(self.views.view_rect.min.x, size_px[0]),
+            px(self.views.view_rect.min.y, size_px[1]),
+        );
+        let view_px = [
+            px(self.views.view_rect.max.x, size_px[0]).saturating_sub(x),
+            px(self.views.view_rect.max.y, size_px[1]).saturating_sub(y),
+        ];
+        let hidden = self.demos[self.talk.current].view_hidden() || self.talk.blackout;
+        let drawn = view_px[0] > 0 && view_px[1] > 0 && !hidden;
+        // Straight into the target, unless the presenter's window needs the view as a texture.
+        let direct = drawn && !self.gfx.share_scene;
+        let surround = panel_colour(&ctx);
+        if direct {
+            let view = [x, y, view_px[0], view_px[1]];
+            self.gfx.renderers.render_direct(
+                gpu,
+                &mut encoder,
+                target,
+                size_px,
+                view,
+                surround.to_array(),
+                &camera,
+                &draw,
+            );
+        } else if drawn {
+            let (view, recreated) =
+                self.gfx
+                    .renderers
+                    .render_scene(gpu, &mut encoder, view_px, &camera, &draw);
+            if recreated {
+                self.gfx.scene_generation += 1;
+                match self.gfx.scene_texture {
+                    Some(id) => self.gfx.painter.replace_view(&gpu.device, id, view),
+                    None => {
+                        self.gfx.scene_texture =
+                            Some(self.gfx.painter.register_view(&gpu.device, view));
+                    }
+                }
+            }
+        }
+        // Profiling: the 3D pass alone on the GPU, waited for, its wait kept out of the CPU time.
+        let mut waited = std::time::Duration::ZERO;
+        let mut pass_ms = None;
+        if self.gfx.profile_passes {
+            let scene = std::mem::replace(
+                &mut encoder,
+                gpu.device
+                    .create_command_encoder(&wgpu::CommandEncoderDescriptor {
+                        label: Some("frame: egui"),
+                    }),
+            );
+            let wait = Instant::now();
+            gpu.queue.submit([scene.finish()]);
+            let _ = gpu.device.poll(wgpu::PollType::wait_indefinitely());
+            waited = wait.elapsed();
+            pass_ms = Some([waited.as_secs_f64() * 1e3, 0.0]);
+        }
+
+        // egui draws over the 3D view drawn straight into the target (and the panels' colour
+        // around it), or clears the target to the panels' colour.
+        let clear = (!direct).then_some(surround);
+        let buffer = self
+            .gfx
+            .painter
+            .paint(gpu, &ctx, &mut full, encoder, target, size_px, clear);
+        let cpu_secs = (start.elapsed() - waited).as_secs_f64();
+        let egui_wait = Instant::now();
+        gpu.queue.submit([buffer]);
+        if let Some([_, egui_ms]) = &mut pass_ms {
+            let _ = gpu.device.poll(wgpu::PollType::wait_indefinitely());
+            *egui_ms = egui_wait.elapsed().as_secs_f64() * 1e3;
+        }
+
+        self.report.stats.add(f64::from(dt_secs), cpu_secs);
+        let close = full.viewport_output.values().any(|v| {
+            v.commands
+                .iter()
+                .any(|c| matches!(c, egui::ViewportCommand::Close))
+        });
+        FrameOutput {
+            platform: full.platform_output,
+            close,
+            cpu_secs,
+            pass_ms,
+            ..std::mem::take(&mut self.keys_out)
+        }
+    }
+
+    /// A frame's layout and nothing drawn: keys, the demo's update and egui's layout (what
+    /// [`Viewer::placed`] and [`Viewer::readout_visibility`] report), for the layout tests at
+    /// any window size. The textures egui made (new glyphs) are uploaded, so later frames have
+    /// them.
+    pub fn lay_out_only(&mut self, gpu: &Gpu, input: FrameInput) {
+        let mut full = self.lay_out(input);
+        self.gfx.painter.set_textures(gpu, &mut full.textures_delta);
+        self.gfx.painter.free_textures(&mut full.textures_delta);
+        // Nothing is presented: what the keys asked of the host (F11, S) is dropped.
+        self.keys_out = FrameOutput::default();
+    }
+
+    /// The first half of a frame: keys, the demo's update and egui's layout.
+    pub(super) fn lay_out(&mut self, input: FrameInput) -> egui::FullOutput {
+        self.handle_keys(&input.raw.events);
+        crate::text::set_lang(self.look.lang);
+        self.apply_scale(&input.raw, input.size_px);
+        // A stall (window dragged, machine busy) must not make the demos jump far ahead.
+        let dt = input.dt_secs.clamp(0.0, 0.25);
+        self.pace_cards(dt);
+        self.demos[self.talk.current].update(dt);
+        let ctx = self.gfx.ctx.clone();
+        let full = ctx.run_ui(input.raw, |ui| {
+            // A pass egui discards and reruns must not leave its records behind.
+            placed::take(ui.ctx());
+            self.ui(ui);
+        });
+        self.report.placed = placed::take(&ctx);
+        full
+    }
+
+    /// Starts the title card of an entry just entered, and runs the clocks of the card, the
+    /// toast and the presenter's pacing on the demo clock (`dt`), so a recording shows them for
+    /// the same frames anywhere.
+    pub(super) fn pace_cards(&mut self, dt: f32) {
+        if let Some(t) = &mut self.talk.talk_secs {
+            *t += f64::from(dt);
+        } else if self.talk.current != 0 {
+            self.talk.talk_secs = Some(0.0);
+        }
+        self.talk.screen_secs += f64::from(dt);
+        if self.talk.shown != Some(self.talk.current) {
+            self.talk.shown = Some(self.talk.current);
+            self.talk.screen_secs = 0.0;
+            self.talk.card = (self.talk.title_cards
+                && REGISTRY[self.talk.current].claim().is_some())
+            .then_some(Card {
+                entry: self.talk.current,
+                secs_left: CARD_SECS,
+            });
+        } else if let Some(card) = &mut self.talk.card {
+            card.secs_left -= dt;
+            if card.secs_left <= 0.0 {
+                self.talk.card = None;
+            }
+        }
+        if let Some((_, left)) = &mut self.overlay.toast {
+            *left -= dt;
+            if *left <= 0.0 {
+                self.overlay.toast = None;
+            }
+        }
+    }
+
+    /// Renders the next entry's 3D view into its overview thumbnail, and submits it at once:
+    /// the renderers' buffers are rewritten for the main view next (one thumbnail a frame, so
+    /// the overview stays live at the cost of one small extra scene).
+    pub(super) fn render_thumbnail(&mut self, gpu: &Gpu) {
+        let i = self.views.next_thumbnail % self.demos.len();
+        self.views.next_thumbnail = i + 1;
+        let mut draw = DrawData::default();
+        self.demos[i].scene(&mut draw, &self.shared);
+        let mut camera = self.views.cameras[i];
+        let sphere = self.demos[i].extent().or(draw
+            .bounds()
+            .map(|(centre, radius)| (centre, radius * BOUNDS_SHARE)));
+        if self.views.needs_framing[i]
+            && let Some((centre, radius)) = sphere
+        {
+            let [w, h] = THUMBNAIL_PX;
+            camera.frame(centre, radius, w as f32 / h as f32);
+        }
+        let target = match self.views.thumbnails[i].take() {
+            Some(thumbnail) => thumbnail,
+            None => {
+                let target = self.gfx.renderers.new_target(gpu, THUMBNAIL_PX);
+                let id = self.gfx.painter.register_view(&gpu.device, target.view());
+                (target, id)
+            }
+        };
+        let mut encoder = gpu
+            .device
+            .create_command_encoder(&wgpu::CommandEncoderDescriptor {
+                label: Some("thumbnail"),
+            });
+        self.gfx
+            .renderers
+            .render_into(gpu, &mut encoder, &target.0, &camera, &draw);
+        gpu.queue.submit([encoder.finish()]);
+        self.views.thumbnails[i] = Some(target);
+    }
+
+    /// The overview thumbnail of entry `i`, once rendered; none while its 3D view is hidden
+    /// (the quiz before its reveal: the overview must not give the answer away).
+    pub(super) fn thumbnail(&self, i: usize) -> Option<egui::TextureId> {
+        if self.demos.built(i).is_none_or(|d| d.view_hidden()) {
+            return None;
+        }
+        self.views.thumbnails[i].as_ref().map(|(_, id)| *id)
+    }
+
+    /// The current demo's camera, framed on its content when asked (first show, F, new file):
+    /// on the demo's [`Demo::extent`] where it has one, else on this frame's bounds.
+    pub(super) fn camera_for_frame(&mut self) -> OrbitCamera {
+        let rect = self.views.view_rect;
+        let aspect = if rect.width() > 0.0 && rect.height() > 0.0 {
+            rect.aspect_ratio()
+        } else {
+            16.0 / 9.0
+        };
+        let sphere = self.demos[self.talk.current].extent().or(self
+            .views
+            .bounds
+            .map(|(centre, radius)| (centre, radius * BOUNDS_SHARE)));
+        let camera = &mut self.views.cameras[self.talk.current];
+        if std::mem::take(&mut self.views.needs_framing[self.talk.current])
+            && let Some((centre, radius)) = sphere
+        {
+            camera.frame(centre, radius, aspect);
+        }
+        *camera
+    }
+}
+
+/// The share of [`DrawData::bounds`]' radius that framing fits into the view: those bounds
+/// count each mesh as the sphere of its largest axis (a bone as a sphere of its length), far
+/// beyond what is drawn, so fitting all of them left the subject small.
+pub(super) const BOUNDS_SHARE: f32 = 0.8 / crate::render::camera::FRAME_MARGIN;
