@@ -14,6 +14,7 @@ pub mod mesh;
 pub mod mocap;
 pub mod painter;
 pub mod physics;
+pub mod readout;
 pub mod render;
 pub mod rotation;
 pub mod settings;

@@ -5,7 +5,7 @@
 use kaiten::anim::blend_space::WeightScheme;
 use kaiten::demos::Demo;
 use kaiten::demos::blend_space::{BlendSpaceDemo, Preset};
-use kaiten::ui::Readout;
+use kaiten::readout::Readout;
 
 /// The numbers of the readouts whose id starts with `prefix`, with their ids.
 fn with_prefix(readouts: &[Readout], prefix: &str) -> Vec<(String, f64)> {
@@ -58,8 +58,7 @@ fn on_the_turning_pair_the_naive_euler_blend_strays_and_the_talks_form_does_not(
     let mut demo = BlendSpaceDemo::new();
     demo.load(Preset::TurningPair);
     let readouts = demo.readouts();
-    let value =
-        |id: &str| kaiten::ui::readouts::number(&readouts, id).unwrap_or_else(|e| panic!("{e}"));
+    let value = |id: &str| kaiten::readout::number(&readouts, id).unwrap_or_else(|e| panic!("{e}"));
     let weights: Vec<f64> = with_prefix(&readouts, "weight-")
         .iter()
         .map(|r| r.1)

@@ -637,7 +637,7 @@ fn the_screen_shows_the_cli_rows_as_readouts() {
     settle(&mut screen);
     let rows = claims::check(&procedural::dance(), &OPTIONS);
     for r in &rows {
-        let verdict = kaiten::ui::readouts::find(&screen.readouts(), &format!("{}-verdict", r.id))
+        let verdict = kaiten::readout::find(&screen.readouts(), &format!("{}-verdict", r.id))
             .map(|x| x.value.display());
         assert_eq!(verdict.as_deref(), Some(r.verdict.id()), "{}", r.id);
         for f in &r.figures {

@@ -4,7 +4,7 @@ mod mocap_common;
 
 use kaiten::demos::Demo;
 use kaiten::demos::rigid_body::RigidBodyDemo;
-use kaiten::ui::readouts::slug;
+use kaiten::readout::slug;
 
 fn run(demo: &mut RigidBodyDemo, secs: f32) {
     for _ in 0..(secs * 60.0).round() as usize {

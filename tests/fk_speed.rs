@@ -168,8 +168,8 @@ fn run_key_benchmarks_off_the_ui_thread_with_the_library_routine() {
     for l in &report.layouts {
         assert!(l.q1_us <= l.median_us && l.median_us <= l.q3_us, "{l:?}");
         assert!(l.median_us > 0.0 && l.median_us.is_finite(), "{l:?}");
-        let id = format!("{}-us", kaiten::ui::readouts::slug(l.layout));
-        let shown = kaiten::ui::readouts::number(&readouts, &id).unwrap_or_else(|e| panic!("{e}"));
+        let id = format!("{}-us", kaiten::readout::slug(l.layout));
+        let shown = kaiten::readout::number(&readouts, &id).unwrap_or_else(|e| panic!("{e}"));
         assert_eq!(shown, l.median_us, "the readout is the report's median");
     }
 }
@@ -258,8 +258,7 @@ fn crowd_mode_poses_and_draws_every_character_each_frame() {
     let crowd = demo.crowd().expect("crowd on");
     assert_eq!((crowd.characters(), crowd.layout()), (150, Layout::Soa));
     let readouts = demo.readouts();
-    let value =
-        |id: &str| kaiten::ui::readouts::number(&readouts, id).unwrap_or_else(|e| panic!("{e}"));
+    let value = |id: &str| kaiten::readout::number(&readouts, id).unwrap_or_else(|e| panic!("{e}"));
     assert_eq!(value("threads"), 2.0);
     assert!(value("crowd-fk") > 0.0);
 

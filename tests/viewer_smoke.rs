@@ -2,9 +2,9 @@
 //! registry is the talk, in its order. No GPU, no window.
 
 use kaiten::demos::{Kind, REGISTRY, Shared};
+use kaiten::readout::slug;
 use kaiten::render::DrawData;
 use kaiten::ui::Representation;
-use kaiten::ui::readouts::slug;
 
 /// The talk's order (docs/viewer.md, "Demos"): its screens and demos, title to references.
 const TALK_ORDER: [&str; 19] = [

@@ -40,7 +40,7 @@
 //! every phase-aligned sequence; blending the same quantity keeps blended feet nearly planted.
 //! The root height is blended as a value.
 //!
-//! Deviation from the original layout (docs/architecture.md): the weight schemes live in
+//! Where the parts live: the weight schemes are in
 //! `blend_weights.rs` and the per-sequence analysis (features, contacts, alignment) in
 //! `blend_sequence.rs`; this file ties them together.
 

@@ -20,7 +20,7 @@
 //! r = min(F, D) of them, sorted by singular value, from the eigenvectors of the smaller Gram
 //! matrix (D × D when F ≥ D, else F × F after a QR of Xᵀ: see `principal_axes`). Memory
 //! grows with F·D, never D²: a file with thousands of joints (D in the thousands, a D × D
-//! matrix of gigabytes) fits in a few F·D matrices (issue 19; measured in docs/smoothing.md).
+//! matrix of gigabytes) fits in a few F·D matrices (measured in docs/smoothing.md).
 //! Components past r would span directions the data does not reach: their coefficients are
 //! zero, so k > r reconstructs as k = r, while sizes count k as asked.
 //!

@@ -3,9 +3,8 @@
 //! ([`crate::anim::compression`]) both work on these curves, so that "Euler", "expmap" and
 //! "quaternion" mean exactly the same thing in both demos.
 //!
-//! Deviation from the original layout (docs/architecture.md): this file (and
-//! [`crate::anim::measure`]) was not planned; it holds what the smoothing and compression modules
-//! share.
+//! Why a file of its own: this file (and [`crate::anim::measure`]) holds what the smoothing and
+//! compression modules share.
 
 use crate::mocap::{Channel, Clip, Skeleton};
 use crate::rotation::quat::unwrap_hemispheres;

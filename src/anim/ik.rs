@@ -36,7 +36,7 @@
 //! definite; a step that is not finite (or a failed factorisation) ends the solve with the last
 //! finite pose; zero-length bones and coincident effectors only give zero or repeated columns.
 //!
-//! Deviations from the original layout (docs/architecture.md): the solver runs its own forward pass
+//! Design: the solver runs its own forward pass
 //! in `f64` (the same parents-first loop as [`crate::anim::fk::fk_vec_quat`], which is `f32` for
 //! the talk's speed table), because the 1 mm tolerance, the finite-difference checks of J and the
 //! angle extraction of the Euler form all want f64. The root's translation is never a parameter

@@ -16,7 +16,7 @@
 //! Euler curves are coordinates in that order): they are marked [`FigureKind::ChannelOrder`],
 //! and only the others are promised to survive rewriting the clip in another order.
 //!
-//! Deviation from the original layout (docs/architecture.md): not planned. It sits between the
+//! Where it sits (docs/architecture.md): between the
 //! demos and the algorithms (`demos → claims → anim, physics, rotation`) because a claim spans
 //! several of them and the `claims` screen and the CLI must show the same rows. Its words are
 //! in [`text`], with their Japanese, so that the string table can take them over.
@@ -108,9 +108,9 @@ impl Figure {
     /// The value as a person reads it, with its unit (the readouts' display rule).
     pub fn display(&self) -> String {
         if self.count {
-            crate::ui::Value::Count(self.value as u64).display()
+            crate::readout::Value::Count(self.value as u64).display()
         } else {
-            crate::ui::Value::Quantity {
+            crate::readout::Value::Quantity {
                 value: self.value,
                 unit: self.unit,
             }
@@ -300,5 +300,5 @@ fn fill(text: Tr, values: &[(&str, String)]) -> String {
 
 /// `value` with the display rule of the readouts (four significant digits, never "-0").
 fn shown(value: f64) -> String {
-    crate::ui::readouts::format_number(value)
+    crate::readout::format_number(value)
 }

@@ -3,7 +3,7 @@
 
 use super::smooth::ClipArgs;
 use kaiten::claims::{self, ClaimRow, FigureKind, Options};
-use kaiten::ui::Value;
+use kaiten::readout::Value;
 use std::process::ExitCode;
 
 /// Arguments of `kaiten claims`.

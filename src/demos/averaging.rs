@@ -14,6 +14,7 @@
 
 use super::demo::{Demo, DemoKey, Entry, Kind, Shared};
 use super::scene::{CENTRE, NOSE_IN_MODEL};
+use crate::readout::Readout;
 use crate::render::{DrawData, MeshKind};
 use crate::rotation::average::{
     AverageError, PRESETS, karcher_mean, log_space_mean, markley_mean, weighted_nlerp,
@@ -23,9 +24,9 @@ use crate::rotation::{Axis, EulerConvention};
 use crate::text::Tr;
 use crate::ui::palette::{self, EXPMAP_WHITE};
 use crate::ui::palette::{BUNNY, egui_color};
+use crate::ui::placed;
 use crate::ui::plane::Plane;
 use crate::ui::widgets::fitted_slider;
-use crate::ui::{Readout, placed};
 use glam::{DQuat, DVec2, Mat4, Vec3};
 
 crate::text::table! {
@@ -442,8 +443,8 @@ mod tests {
             assert!(d.number(m).unwrap() < 0.5, "{m}: {}", d.number(m).unwrap());
         }
         assert!(matches!(
-            crate::ui::readouts::find(&d.readouts(), "karcher-converged").map(|r| &r.value),
-            Some(crate::ui::Value::Flag(true))
+            crate::readout::find(&d.readouts(), "karcher-converged").map(|r| &r.value),
+            Some(crate::readout::Value::Flag(true))
         ));
         d.load(2);
         // Spread keys: every cheap method is off, by degrees (Markley and log space by > 10°).

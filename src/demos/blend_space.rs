@@ -24,13 +24,14 @@ use crate::anim::blend_space::{
     WeightScheme, turning_pair,
 };
 use crate::anim::fk;
+use crate::readout::Readout;
+use crate::readout::slug;
 use crate::render::{DrawData, Ray};
 use crate::rotation::{Axis, EulerConvention};
 use crate::text::{Message, Tr};
 use crate::ui::palette::{self, EULER_RED, EXPMAP_WHITE, NLERP_CYAN};
 use crate::ui::plane::{AxisTicks, Grab, Heatmap, Plane, PlaneEvent, padded_bounds};
-use crate::ui::readouts::slug;
-use crate::ui::{FCurvePanel, Readout, Timeline, placed};
+use crate::ui::{FCurvePanel, Timeline, placed};
 use egui::{Color32, Pos2, Stroke, vec2};
 use glam::{DQuat, DVec2, Vec2, Vec3};
 use std::f64::consts::TAU;

@@ -4,8 +4,8 @@
 //! `CLAIM-verdict`). The 3D view shows the clip's first frame.
 //!
 //! A motion opened anywhere becomes the clip measured here, but [`Demo::open_motion`] answers
-//! false, so that the shell still takes the file to the motion viewer, the last demo that shows
-//! motions, as before this screen existed. The rows are computed on a [`Worker`] (about a second
+//! false, so that the shell takes the file to the motion viewer, the last demo that shows
+//! motions. The rows are computed on a [`Worker`] (about a second
 //! for a CMU file in a debug build), in the language on show, and again when it changes. The
 //! FK timing is left out: the screen is deterministic, and the speed row says it was not timed.
 
@@ -15,12 +15,12 @@ use crate::anim::fk;
 use crate::claims::text::TEXT;
 use crate::claims::{self, ClaimRow, FigureKind, Options, Verdict};
 use crate::mocap::Motion;
+use crate::readout::{Readout, Value};
 use crate::render::DrawData;
 use crate::text::{Lang, lang, set_lang};
 use crate::ui::palette::egui_color;
 use crate::ui::palette::{self, EXPMAP_WHITE, JOINT_RADIUS_FACTOR};
 use crate::ui::worker::Worker;
-use crate::ui::{Readout, Value};
 use glam::Vec3;
 
 /// Rows computed for one clip (its generation) in one language.

@@ -11,14 +11,15 @@
 
 use super::demo::{Demo, Entry, Kind, Shared};
 use super::scene::CENTRE;
+use crate::readout::Readout;
 use crate::render::DrawData;
 use crate::rotation::AxisAngle;
 use crate::rotation::interpolate::{expmap_add, expmap_add_error};
 use crate::rotation::quat::angle_between;
 use crate::ui::palette::{self, EULER_RED, EXPMAP_WHITE};
 use crate::ui::palette::{BUNNY, egui_color};
+use crate::ui::placed;
 use crate::ui::widgets::fitted_slider;
-use crate::ui::{Readout, placed};
 use egui_plot::{Line, Plot, PlotPoints, Points};
 use glam::{DQuat, DVec3, Vec3};
 

@@ -21,6 +21,7 @@ use crate::anim::compression::{
 };
 use crate::anim::curves::{Space, joint_rotations};
 use crate::mocap::Motion;
+use crate::readout::Readout;
 use crate::render::{DrawData, Ray};
 use crate::text::{Message, Tr};
 use crate::ui::palette::egui_color;
@@ -28,7 +29,7 @@ use crate::ui::palette::{self, ORIGINAL_GREY};
 use crate::ui::placed;
 use crate::ui::widgets::swatch;
 use crate::ui::worker::Worker;
-use crate::ui::{Readout, Timeline, Track, TrackComparison};
+use crate::ui::{Timeline, Track, TrackComparison};
 use egui_plot::{HoverPosition, Legend, Line, MarkerShape, Plot, PlotPoints, Points, Text};
 use std::sync::Arc;
 

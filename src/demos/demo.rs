@@ -7,9 +7,10 @@
 
 use crate::mesh::MeshData;
 use crate::mocap::Motion;
+use crate::readout::Readout;
 use crate::render::{DrawData, Ray};
 use crate::text::Tr;
-use crate::ui::{Readout, Representation, Timeline};
+use crate::ui::{Representation, Timeline};
 use glam::Vec3;
 
 /// A key (or a group of keys doing one thing) a demo takes. [`Entry::keys`] is the one list:
@@ -77,7 +78,7 @@ pub trait Demo {
 
     /// The number of readout `id` (a count as f64); the error lists the ids there are.
     fn number(&self, id: &str) -> Result<f64, String> {
-        crate::ui::readouts::number(&self.readouts(), id)
+        crate::readout::number(&self.readouts(), id)
     }
 
     /// The demo's playback, if it plays something (drives the bottom panel and Space).

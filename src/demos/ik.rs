@@ -18,6 +18,7 @@ use crate::anim::ik::{
     self, Chain, Effector, GimbalTrap, Param, Settings, Solution, Solver, millimetre, pose_ref,
 };
 use crate::mocap::{Motion, Pose, Skeleton, procedural};
+use crate::readout::Readout;
 use crate::render::draw::MeshKind;
 use crate::render::{DrawData, Ray};
 use crate::text::Message;
@@ -27,7 +28,7 @@ use crate::ui::palette::{
     self, AXIS_ANGLE_VIOLET, EULER_RED, EXPMAP_WHITE, HANDLE_GREEN, INCREMENTAL_BLUE, SELECTED,
     egui_color,
 };
-use crate::ui::{Readout, Timeline, placed};
+use crate::ui::{Timeline, placed};
 use egui_plot::{Line, Plot, PlotPoints, Points};
 use glam::{DVec3, Mat4, Quat, Vec3};
 use std::collections::VecDeque;

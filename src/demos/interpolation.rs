@@ -14,6 +14,8 @@
 
 use super::demo::{Demo, Entry, Kind, Shared};
 use super::scene::{CENTRE, NOSE_IN_MODEL};
+use crate::readout::Readout;
+use crate::readout::slug;
 use crate::render::{DrawData, Ray};
 use crate::rotation::interpolate::{
     angular_speeds, euler_keys, lerp_euler, lerp_expmap, max_distance_to_arc,
@@ -21,13 +23,12 @@ use crate::rotation::interpolate::{
 use crate::rotation::quat::{angle_between, nlerp, slerp};
 use crate::rotation::{Axis, EulerConvention};
 use crate::text::Tr;
+use crate::ui::Timeline;
 use crate::ui::fcurves::{caption, plot_cell};
 use crate::ui::palette::{self, EULER_RED, EXPMAP_WHITE, SELECTED};
 use crate::ui::palette::{BUNNY, egui_color};
 use crate::ui::placed;
-use crate::ui::readouts::slug;
 use crate::ui::widgets::fitted_slider;
-use crate::ui::{Readout, Timeline};
 use egui_plot::{Line, Plot, PlotPoints, VLine};
 use glam::{DQuat, DVec3, Vec3};
 

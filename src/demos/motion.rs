@@ -5,10 +5,11 @@
 use super::demo::{Demo, Entry, Kind, Shared};
 use crate::anim::fk;
 use crate::mocap::{Motion, Wrap, procedural};
+use crate::readout::Readout;
 use crate::render::{DrawData, Ray};
 use crate::rotation::{Axis, EulerConvention};
 use crate::ui::palette::{EXPMAP_WHITE, JOINT_RADIUS_FACTOR};
-use crate::ui::{FCurvePanel, Readout, Timeline};
+use crate::ui::{FCurvePanel, Timeline};
 use glam::{DQuat, Vec3};
 
 crate::text::table! {

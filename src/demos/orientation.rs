@@ -12,6 +12,7 @@
 
 use super::demo::{Demo, DemoKey, Entry, Kind, Shared};
 use super::scene::CENTRE;
+use crate::readout::Readout;
 use crate::render::DrawData;
 use crate::rotation::quat::{angle_between, canonical, unwrap_hemispheres};
 use crate::rotation::{Axis, EulerConvention};
@@ -21,7 +22,7 @@ use crate::ui::palette::{self, CURVE_COLORS, PAIR_CYAN, PAIR_ORANGE, SELECTED};
 use crate::ui::palette::{BUNNY, egui_color};
 use crate::ui::placed;
 use crate::ui::widgets::fitted_slider;
-use crate::ui::{FCurvePanel, Readout, Timeline};
+use crate::ui::{FCurvePanel, Timeline};
 use egui_plot::{Plot, PlotPoint};
 use glam::{DQuat, DVec3, Vec3};
 

@@ -12,12 +12,12 @@
 
 use super::demo::{Demo, DemoKey, Entry, Kind, Shared};
 use super::scene::CENTRE;
+use crate::readout::Readout;
 use crate::render::DrawData;
 use crate::rotation::euler::LOCK_WARN_DEG;
 use crate::rotation::tradeoffs::{Cost, Describes, TABLE};
 use crate::rotation::{Axis, AxisAngle, EulerConvention, LogQuat, RotVec};
 use crate::text::Tr;
-use crate::ui::Readout;
 use crate::ui::palette::BUNNY;
 use crate::ui::palette::{self, AXIS_COLORS, EXPMAP_WHITE, SELECTED};
 use crate::ui::placed;

@@ -12,12 +12,13 @@
 
 use super::demo::{Demo, DemoKey, Entry, Kind, Shared};
 use super::scene::CENTRE;
+use crate::readout::Readout;
 use crate::render::DrawData;
 use crate::rotation::{Axis, EulerConvention};
 use crate::text::Tr;
 use crate::ui::palette::BUNNY;
 use crate::ui::palette::{AXIS_COLORS, SELECTED, START_GHOST};
-use crate::ui::{FCurvePanel, Readout, Timeline, placed};
+use crate::ui::{FCurvePanel, Timeline, placed};
 use glam::{DQuat, DVec3};
 use std::f64::consts::TAU;
 

@@ -20,11 +20,12 @@ use crate::physics::rigid_body::{
     step_side_by_side, torque_free_period, zyx_angles,
 };
 use crate::physics::shapes::{T_HANDLE_BOXES, TriangleMesh};
+use crate::readout::Readout;
+use crate::readout::slug;
 use crate::render::{DrawData, MeshKind, Ray};
 use crate::text::Tr;
+use crate::ui::Timeline;
 use crate::ui::palette;
-use crate::ui::readouts::slug;
-use crate::ui::{Readout, Timeline};
 use egui_plot::{Legend, Line, Plot, PlotPoints, VLine};
 use glam::{DMat3, DQuat, DVec3, Mat4, Quat, Vec3};
 

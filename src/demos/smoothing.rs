@@ -21,12 +21,13 @@ use crate::anim::smoothing::{
     DEMO_FILTER, DEMO_NOISE_DEG, DEMO_SEED, Filter, Kernel, Smoothed, SmoothingSession,
 };
 use crate::mocap::Motion;
+use crate::readout::Readout;
 use crate::render::{DrawData, Ray};
 use crate::ui::palette::egui_color;
 use crate::ui::palette::{EULER_RED, EXPMAP_FILTERED_BLUE, NOISY_AMBER, ORIGINAL_GREY, QUAT_GREEN};
 use crate::ui::widgets::swatch;
 use crate::ui::worker::Worker;
-use crate::ui::{Readout, Timeline, Track, TrackComparison};
+use crate::ui::{Timeline, Track, TrackComparison};
 use std::sync::Arc;
 
 crate::text::table! {

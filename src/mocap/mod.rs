@@ -6,7 +6,7 @@
 //! values as read). Readers never panic on bad input: every failure is a [`MocapError`] naming
 //! the file, the line and what was expected.
 //!
-//! Deviation from the original layout (docs/architecture.md): the error type lives here, shared by
+//! Why here: the error type lives in this file, shared by
 //! both readers, rather than one per file, because the two formats fail in the same ways (file,
 //! line, expectation).
 

@@ -64,7 +64,7 @@ impl Integrator {
     }
 }
 
-/// Fixed simulation step (the dt = 1/120 s).
+/// Fixed simulation step, 1/120 s.
 pub const DT_SECS: f64 = 1.0 / 120.0;
 /// RK4 steps of the reference solution per simulation step (it runs at dt/16).
 pub const REFERENCE_SUBSTEPS: u32 = 16;

@@ -4,7 +4,7 @@
 //! [`DrawData`] (meshes with transforms and colours, line segments) and never call wgpu. This
 //! module knows nothing of demos, mocap formats or egui.
 //!
-//! Deviation from the original layout (docs/architecture.md): the skeleton, the ground grid and the
+//! Why two renderers: the skeleton, the ground grid and the
 //! gimbal gizmo are not separate pipelines but [`DrawData`] builders (`draw.rs`) over the two real
 //! renderers, the lit mesh renderer (octahedron bones, sphere joints, torus rings) and the
 //! thick-line renderer (grid). Two shaders cover the scene (plus the crowd's line batch and the

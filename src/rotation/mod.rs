@@ -11,7 +11,7 @@
 //! - The talk's quaternion log ([`LogQuat`], half-angle vector) and the rotation vector
 //!   ([`RotVec`], axis·angle = 2·log) are distinct types.
 //!
-//! Deviations from the original layout (docs/architecture.md): interpolation other than slerp/nlerp
+//! Why these files: interpolation other than slerp/nlerp
 //! (linear Euler, linear expmap, log space about a reference) and the expmap-addition approximation
 //! have their own file, `interpolate.rs`, since they span several representations; `format.rs`
 //! holds the six textual forms (names, number counts, encode/decode) so that `kaiten convert`,

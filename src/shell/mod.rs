@@ -11,7 +11,7 @@
 //! `keys`, `layout`, `view` and `open` adds the methods of its job to [`Viewer`]; the viewer
 //! imports none of them, so the arrows point one way.
 //!
-//! Deviation from the original layout (docs/architecture.md): the shell was not planned. The
+//! Why a shell (docs/architecture.md): the
 //! frame function needs the demos, the renderers and egui together, and both the window and
 //! headless call it, so it lives between them (`app/headless → shell → demos`) rather than
 //! inside either.

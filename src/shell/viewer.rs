@@ -184,9 +184,9 @@ pub(super) struct Report {
     pub(super) stats: Stats,
 }
 
-/// The talk's demos, each built the first time it is needed. Building all nineteen at start-up
-/// took about 60 ms of a 300 ms start (blend-space alone 25 ms) for demos that are not shown
-/// for minutes; a demo now costs its build when it is first shown (at most those 25 ms).
+/// The talk's demos, each built the first time it is needed: building every one at start-up
+/// costs tens of milliseconds (blend-space alone about 25 ms) for demos not shown for minutes,
+/// so a demo costs its build when it is first shown.
 pub(super) struct Demos(Vec<std::cell::OnceCell<Box<dyn Demo>>>);
 
 impl Demos {
@@ -541,7 +541,7 @@ impl Viewer {
     }
 
     /// The current demo's readouts.
-    pub fn readouts(&self) -> Vec<crate::ui::Readout> {
+    pub fn readouts(&self) -> Vec<crate::readout::Readout> {
         self.demos[self.talk.current].readouts()
     }
 

@@ -14,6 +14,5 @@ pub mod widgets;
 pub mod worker;
 
 pub use fcurves::{FCurvePanel, Representation};
-pub use readouts::{Readout, Value};
 pub use timeline::Timeline;
 pub use tracks::{Track, TrackComparison};
