@@ -1,0 +1,14 @@
+//! The `kaiten` subcommands (`src/cli/`) run as processes, as a user would run them.
+//! One module per unit.
+
+#[path = "../common/mod.rs"]
+mod common;
+
+mod claims;
+mod compress;
+mod convert;
+mod fk;
+mod ik;
+mod record;
+mod shot;
+mod smooth;

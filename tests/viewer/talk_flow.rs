@@ -1,0 +1,244 @@
+//! The talk as a presenter drives it, headless: title cards, reset, blackout, the overview and
+//! the presenter's window. (The order of the screens and the no-wrap ends are checked in
+//! tests/viewer/smoke.rs and tests/viewer/snapshots.rs.)
+
+use crate::common;
+
+use egui::Key;
+use kaiten::demos::{REGISTRY, index_of};
+use kaiten::headless::Headless;
+use kaiten::shell::CARD_SECS;
+
+const SIZE: [u32; 2] = [640, 360];
+
+fn headless() -> Headless {
+    let mut headless = Headless::new(SIZE).expect("a GPU adapter (llvmpipe is enough)");
+    headless.set_deterministic(true);
+    headless
+}
+
+#[test]
+fn a_demo_opens_with_its_claim_which_leaves_after_a_few_seconds_or_on_a_key() {
+    let mut h = headless();
+    h.viewer().set_title_cards(true);
+    h.viewer().select("ik").expect("ik");
+    h.frame(1.0 / 30.0);
+    let claim = REGISTRY[index_of("ik").unwrap()].claim().unwrap();
+    assert_eq!(h.viewer().title_card(), Some(claim));
+    let frames = (CARD_SECS * 30.0) as usize;
+    for _ in 0..frames - 2 {
+        h.frame(1.0 / 30.0);
+    }
+    assert!(h.viewer().title_card().is_some(), "up for {CARD_SECS} s");
+    for _ in 0..4 {
+        h.frame(1.0 / 30.0);
+    }
+    assert_eq!(h.viewer().title_card(), None, "gone after {CARD_SECS} s");
+
+    // On the quiz, V (its reveal key) only dismisses the card: the view stays hidden.
+    h.viewer().select("quiz").expect("quiz");
+    h.frame(0.0);
+    assert!(h.viewer().title_card().is_some());
+    h.press(Key::V);
+    h.frame(0.0);
+    assert_eq!(h.viewer().title_card(), None);
+    h.press(Key::V);
+    h.frame(0.0);
+    let revealed = h.shot("quiz", 0.0).expect("shot");
+    h.press(Key::Backspace);
+    let reset = h.shot("quiz", 0.0).expect("shot");
+    assert_ne!(revealed, reset, "the reset hides the view again");
+
+    // A screen of the talk has no card; the next demo does.
+    h.viewer().select("part2").expect("part2");
+    h.frame(0.0);
+    assert_eq!(h.viewer().title_card(), None);
+    h.press(Key::ArrowRight);
+    h.frame(0.0);
+    assert_eq!(h.viewer().current_id(), "fk-speed");
+    assert!(h.viewer().title_card().is_some());
+}
+
+#[test]
+fn backspace_puts_the_demo_back_in_its_opening_state() {
+    let mut h = headless();
+    h.viewer().select("rigid-body").expect("rigid-body");
+    let opening = h.viewer().readouts();
+    for _ in 0..120 {
+        h.frame(1.0 / 60.0);
+    }
+    let later = h.viewer().readouts();
+    assert_ne!(opening, later, "two seconds of the flip change the figures");
+    h.press(Key::Backspace);
+    h.frame(0.0);
+    assert_eq!(
+        h.viewer().current_id(),
+        "rigid-body",
+        "reset stays on the demo"
+    );
+    assert_eq!(h.viewer().readouts(), opening);
+}
+
+#[test]
+fn reset_keeps_the_clip_that_was_opened() {
+    let Some(bvh) = common::data::data_path("mocap/cmu_01_01_jumps.bvh") else {
+        return;
+    };
+    let mut h = headless();
+    h.open(std::slice::from_ref(&bvh)).expect("opens");
+    h.viewer().select("motion").expect("motion");
+    h.frame(0.0);
+    let opening = h.viewer().readouts();
+    for _ in 0..60 {
+        h.frame(1.0 / 60.0);
+    }
+    assert_ne!(h.viewer().readouts(), opening, "a second of the clip plays");
+    h.press(Key::Backspace);
+    h.frame(0.0);
+    assert_eq!(
+        h.viewer().readouts(),
+        opening,
+        "back at the start of the opened clip, not of the built-in dance"
+    );
+}
+
+#[test]
+fn blackout_blanks_the_whole_window_and_the_same_key_brings_it_back() {
+    let mut h = headless();
+    let before = h.shot("title", 0.5).expect("shot");
+    assert!(before.chunks(4).any(|p| p[..3] != [0, 0, 0]));
+    h.press(Key::Period);
+    let black = h.shot("title", 0.5).expect("shot");
+    assert!(h.viewer().blacked_out());
+    assert!(black.chunks(4).all(|p| p[..3] == [0, 0, 0]), "all black");
+    h.press(Key::Period);
+    let back = h.shot("title", 0.5).expect("shot");
+    assert!(!h.viewer().blacked_out());
+    assert!(back.chunks(4).any(|p| p[..3] != [0, 0, 0]));
+}
+
+#[test]
+fn the_overview_shows_every_screen_and_enter_opens_the_chosen_one() {
+    let mut h = headless();
+    h.press(Key::Escape);
+    let placed = h.lay_out(SIZE);
+    assert!(h.viewer().overview_open());
+    for entry in REGISTRY {
+        let what = format!("overview: {}", entry.id);
+        assert!(placed.iter().any(|p| p.what == what), "no {what}");
+    }
+    h.press(Key::ArrowDown);
+    h.press(Key::ArrowRight);
+    h.frame(0.0);
+    let columns = kaiten::shell::OVERVIEW_COLUMNS;
+    assert_eq!(h.viewer().current_id(), REGISTRY[columns + 1].id);
+    assert!(h.viewer().overview_open(), "moving does not close it");
+    h.press(Key::Enter);
+    h.frame(0.0);
+    assert!(!h.viewer().overview_open());
+
+    assert_eq!(h.viewer().current_id(), REGISTRY[columns + 1].id);
+}
+
+#[test]
+fn the_overview_thumbnails_are_live_but_never_show_the_quizs_hidden_bunny() {
+    let mut h = headless();
+    h.press(Key::Escape);
+    // One thumbnail a frame: every entry has one after as many frames as entries.
+    for _ in 0..REGISTRY.len() + 1 {
+        h.frame(0.0);
+    }
+    let placed = h.lay_out(SIZE);
+    let rgba = h.shot("title", 0.0).expect("shot");
+    // The upper half of a cell (the title is written at its bottom), as distinct colours.
+    let colours = |id: &str| {
+        let what = format!("overview: {id}");
+        let rect = placed.iter().find(|p| p.what == what).expect("cell").rect;
+        let mut seen = std::collections::HashSet::new();
+        for y in rect.top() as u32 + 4..(rect.top() + rect.height() / 2.0) as u32 {
+            for x in rect.left() as u32 + 4..rect.right() as u32 - 4 {
+                let i = ((y * SIZE[0] + x) * 4) as usize;
+                seen.insert([rgba[i], rgba[i + 1], rgba[i + 2]]);
+            }
+        }
+        seen.len()
+    };
+    assert!(
+        colours("playground") > 30,
+        "a rendered 3D view: {}",
+        colours("playground")
+    );
+    assert!(
+        colours("quiz") <= 2,
+        "the quiz's cell is blank: {}",
+        colours("quiz")
+    );
+}
+
+#[test]
+fn the_presenter_window_renders_headless_and_its_keys_drive_the_talk() {
+    let mut h = headless();
+    let audience = h.shot("ik", 1.0).expect("shot");
+    let presenter = h.presenter_shot().expect("presenter shot");
+    assert_eq!(presenter.len(), audience.len());
+    assert_ne!(presenter, audience);
+    let distinct: std::collections::HashSet<&[u8]> = presenter.chunks(4).collect();
+    assert!(
+        distinct.len() > 50,
+        "text and the 3D view, not a blank window"
+    );
+    // The same state draws the same presenter window (the clock is hidden in this mode).
+    assert_eq!(h.presenter_shot().expect("again"), presenter);
+
+    // The presenter's pacing runs on the demo clock from leaving the title.
+    let mut h = headless();
+    assert_eq!(h.viewer().talk_secs(), None);
+    h.press(Key::ArrowRight);
+    for _ in 0..60 {
+        h.frame(1.0 / 60.0);
+    }
+    let talk = h.viewer().talk_secs().expect("started");
+    assert!((talk - 59.0 / 60.0).abs() < 1e-3, "{talk}");
+
+    // The presenter window's keys drive the talk, and F11 and S from it reach the audience
+    // window's host at its next frame.
+    let before = h.viewer().current_id();
+    let press = |key| egui::Event::Key {
+        key,
+        physical_key: None,
+        pressed: true,
+        repeat: false,
+        modifiers: egui::Modifiers::NONE,
+    };
+    // What Presenter::frame does with its window's events.
+    h.viewer()
+        .press_keys(&[press(Key::ArrowRight), press(Key::S)]);
+    assert_ne!(h.viewer().current_id(), before);
+    assert!(
+        h.frame(0.0).save_png,
+        "S from the presenter window saves the audience window"
+    );
+    assert!(!h.frame(0.0).save_png, "once");
+}
+
+#[test]
+fn shot_renders_the_presenter_view_from_the_command_line() {
+    let out = std::path::PathBuf::from(env!("CARGO_TARGET_TMPDIR")).join("presenter.png");
+    let status = std::process::Command::new(env!("CARGO_BIN_EXE_kaiten"))
+        .args([
+            "shot",
+            "--demo",
+            "quiz",
+            "--view",
+            "presenter",
+            "--size",
+            "640x360",
+        ])
+        .arg("--out")
+        .arg(&out)
+        .status()
+        .expect("runs kaiten");
+    assert!(status.success());
+    let image = image::open(&out).expect("a PNG");
+    assert_eq!((image.width(), image.height()), (640, 360));
+}
