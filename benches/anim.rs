@@ -1,11 +1,11 @@
-//! Smoothing and PCA compression at the demo's sizes (criterion): the issue's target is a PCA
+//! Smoothing and PCA compression at the demo's sizes (criterion): the target is a PCA
 //! fit of 2,752 frames × 31 joints within 50 ms in release, so that a slider can refit at once.
 //!
 //! The clip is CMU 01_01 (2,752 frames, 31 joints) from `KAITEN_DATA_DIR`; without the data the
 //! built-in dance is tiled to the same 2,752 frames, so the sizes (and so the timings) match.
 //! The fits are also timed on the built-in dance as it is (480 frames, 31 joints), the clip every
 //! demo opens on, and on a synthetic 60 frames × 2,000 joints (D = 6,000), a file with far more
-//! numbers per frame than frames (issue 19).
+//! numbers per frame than frames.
 
 use criterion::{Criterion, criterion_group, criterion_main};
 use kaiten::anim::compression::Pca;
@@ -62,7 +62,7 @@ fn fits(g: &mut criterion::BenchmarkGroup<'_, criterion::measurement::WallTime>,
 }
 
 /// A root and `joints - 1` children of it, each turning on its own curve, `frames` frames: a
-/// file with far more numbers per frame than frames (issue 19), as in tests/compression_memory.rs.
+/// file with far more numbers per frame than frames, as in tests/anim/compression_memory.rs.
 fn wide(joints: usize, frames: usize) -> Motion {
     use std::fmt::Write;
     let mut s = String::from(
@@ -109,8 +109,8 @@ fn pca(c: &mut Criterion) {
     fits(&mut g, &dance);
     g.finish();
 
-    // Fewer frames than numbers per frame: 60 frames × 2,000 joints (D = 6,000), only the new
-    // fit can do it (the D × D scatter of before would be 288 MB and its SVD minutes).
+    // Fewer frames than numbers per frame: 60 frames × 2,000 joints (D = 6,000), the fit works
+    // on an F × F matrix here (a D × D scatter would be 288 MB and its SVD minutes).
     let w = wide(2000, 60);
     let mut g = c.benchmark_group("pca_wide_60x2000");
     g.sample_size(10);

@@ -1,6 +1,6 @@
 //! One frame of every screen of the talk, and of the crowd of 10,000, through the window's own
 //! frame function, headless, with the GPU wait (what `kaiten shot --demo ID --frames N --timing`
-//! reports as "with the GPU wait"), at the two sizes: the frame-rate goals (≥ 30 fps at
+//! reports as "with the GPU wait"), at two sizes: the frame-rate goals (≥ 30 fps at
 //! 1280x720, ≥ 20 fps at 1920x1080, the crowd ≥ 15 fps at 1280x720, on a software rasteriser)
 //! as criterion figures. With no GPU this is llvmpipe or lavapipe (`WGPU_BACKEND=gl|vulkan`
 //! picks one). Run: `cargo bench --bench frame`.

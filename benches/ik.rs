@@ -11,7 +11,7 @@
 //!   cycled, each 2 units off): J has 3N rows and 93 columns, so the step's linear system is the
 //!   smaller of the two, 93 × 93, once 3N > 93 (docs/ik.md, "Many targets").
 //!
-//! Issue targets: an iteration ≤ 50 µs, a full solve ≤ 1 ms (release).
+//! Targets: an iteration ≤ 50 µs, a full solve ≤ 1 ms (release).
 
 use criterion::{BatchSize, Criterion, criterion_group, criterion_main};
 use glam::{DQuat, DVec3};

@@ -384,7 +384,7 @@ impl MeshData {
 
     /// The bundled bunny, parsed and normalised.
     pub fn bunny() -> Self {
-        // The bundled file is tested (tests/viewer_mesh.rs); failing here would be a build defect.
+        // The bundled file is tested (tests/viewer/mesh.rs); failing here would be a build defect.
         parse_obj(BUNNY_OBJ, "assets/bunny.obj").expect("bundled assets/bunny.obj parses")
     }
 }

@@ -7,7 +7,7 @@
 # punctuation, hiragana, katakana (and half-width forms), full-width ASCII, the 2,136 Jōyō kanji,
 # and every non-ASCII character that appears in src/ (the string table), so a user's Japanese
 # joint and file names and every string kaiten shows have a glyph. Rerun after adding strings
-# with new characters; tests/fonts.rs fails until you do.
+# with new characters; the glyph tests of src/ui/fonts.rs fail until you do.
 #
 # Needs node/npm and python3 with fonttools (`pip install fonttools`).
 set -euo pipefail

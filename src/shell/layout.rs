@@ -3,7 +3,7 @@
 //! overlay; the 3D view fills the rest ([`super::view`]).
 //!
 //! Every size is a share of the window, so that a layout holds at any window size and UI
-//! scale (tests/stage_layout.rs): the demo list and the controls take set fractions of the
+//! scale (tests/viewer/stage_layout.rs): the demo list and the controls take set fractions of the
 //! width, the bottom panel a fraction of the height, and whatever may not fit scrolls. The
 //! headline readouts sit above the scrolled controls, so they are never scrolled away.
 

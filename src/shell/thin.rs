@@ -7,7 +7,7 @@
 //! 11,500 of the egui pass's 18,500 triangles at 1280x720, and thinning them took its egui
 //! pass from 12.5 to 9.7 ms on lavapipe (docs/frame-time.md). What is drawn moves by at most
 //! the tolerance: an edge pixel's coverage changes by a tenth at most, and no pixel of the
-//! goldens (tests/viewer_snapshots.rs) moves by more than their tolerance.
+//! goldens (tests/viewer/snapshots.rs) moves by more than their tolerance.
 //! It runs every frame, as egui makes its shapes anew: about 0.07 ms of CPU a frame on the
 //! smoothing demo (CPU frame time median 1.39 → 1.47 ms), for some 3 ms less GPU wait.
 //!

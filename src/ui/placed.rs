@@ -1,6 +1,6 @@
 //! Where the panels, plots, tables and headline readouts of a frame were laid out, so that a
 //! test can find overlaps and things cut off from egui's own layout at any window size, UI
-//! scale and language (tests/stage_layout.rs).
+//! scale and language (tests/viewer/stage_layout.rs).
 //!
 //! The shell records its panels; [`scope`] records a plot or a table as the whole rectangle its
 //! widgets took (axes and labels included, not only the plot frame). Records live in egui's
