@@ -160,7 +160,7 @@ pub const MAX_COORDINATE: f64 = 1e12;
 pub const MAX_ITERATIONS: usize = 10_000;
 
 /// Most effectors one solve accepts (each is 3 or 6 rows of J). The step's linear system is the
-/// smaller of rows × rows and columns × columns (see [`dls_step`]), so an iteration's cost grows
+/// smaller of rows × rows and columns × columns (see `dls_step`), so an iteration's cost grows
 /// only linearly in the effectors past the parameter count; the bound keeps J itself small.
 pub const MAX_EFFECTORS: usize = 256;
 

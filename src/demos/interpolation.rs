@@ -248,7 +248,7 @@ impl Interpolation {
     }
 
     /// Angular speed of method `m` along t (degrees per unit t), at the midpoints of
-    /// [`PATH_SAMPLES`] steps.
+    /// `PATH_SAMPLES` steps.
     pub fn speeds_deg(&self, m: Method) -> Vec<[f64; 2]> {
         angular_speeds(|t| self.at(m, t), PATH_SAMPLES)
             .into_iter()

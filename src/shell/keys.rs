@@ -7,7 +7,7 @@ use crate::text::Tr;
 use egui::Key;
 
 /// The shell's own keys, the same in every demo (each demo's own come from
-/// [`Demo::keys`]): (key names, what they do). The help overlay and README's key table show
+/// [`Demo::keys`](crate::demos::Demo::keys)): (key names, what they do). The help overlay and README's key table show
 /// them.
 pub const KEYS: &[(Tr, Tr)] = &[
     (T.name_prev_next, T.key_prev_next),

@@ -302,7 +302,7 @@ impl UiRenderer {
     /// Records egui's frame `full` into `target` (cleared to the colour `clear` first, if
     /// given: the panels' colour, as their frames have no fill; else over what is there, a 3D
     /// view drawn straight into it) after what `encoder` holds already: the textures egui made
-    /// this frame, its meshes (their lines thinned first: [`super::thin`]), then the textures
+    /// this frame, its meshes (their lines thinned first: `shell::thin`), then the textures
     /// it freed. Returns the command buffer to submit.
     #[allow(clippy::too_many_arguments)]
     pub fn paint(

@@ -240,7 +240,7 @@ const PLOT_LEAST_ROWS: [f32; 2] = [6.0, 5.0];
 
 /// The plot size of each of `cols` × `rows` cells filling what `ui` has left, each cell a
 /// one-line caption over its plot, net of egui's item spacing, at any UI scale. Where that
-/// would make plots smaller than [`PLOT_LEAST_ROWS`] (a small window at a large UI scale),
+/// would make plots smaller than `PLOT_LEAST_ROWS` (a small window at a large UI scale),
 /// fewer go on a row, each at least that tall: the callers lay the cells out with
 /// [`plot_cell_ui`] in `horizontal_wrapped` rows, inside a vertical scroll area
 /// ([`super::placed::vertical_scroll`]) that reaches the rest.

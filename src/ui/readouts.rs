@@ -109,7 +109,7 @@ fn trim_zeros(s: &str) -> &str {
 /// Significant digits of a shown quantity.
 const SIGNIFICANT: i32 = 4;
 
-/// `value` with [`SIGNIFICANT`] significant digits for an audience: fixed notation from 1e-3 to
+/// `value` with `SIGNIFICANT` significant digits for an audience: fixed notation from 1e-3 to
 /// below 1e6 (379.2, 41.03, 0.05123, 12345), scientific outside it (3e-11, 1.2e7), no trailing
 /// zeros (60, not 60.00; 2.5, not 2.500), "0" for zero and for anything that rounds to it,
 /// never "-0"; "NaN", "∞" and "-∞" as themselves.

@@ -94,7 +94,7 @@ const MIN_TRACK: f32 = 60.0;
 /// Adds `slider` with its text `text` and its track shortened so that the track, its value box
 /// (as wide as `widest_value` needs) and the text fit in the width `ui` has left: a slider does
 /// not wrap, and at egui's fixed track width it runs out of a narrow panel. Where even a
-/// [`MIN_TRACK`] track does not fit beside the text, the text goes on a line of its own above
+/// `MIN_TRACK` track does not fit beside the text, the text goes on a line of its own above
 /// the slider; in a wrapping row, a slider that does not fit after what came before it starts
 /// the next row. `slider` comes without [`egui::Slider::text`]: this adds it.
 pub fn fitted_slider(
