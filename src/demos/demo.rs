@@ -143,7 +143,7 @@ pub trait Demo {
 #[derive(Clone, Copy, Debug)]
 pub enum Kind {
     /// A screen of the talk around the demos (title, part openers, conclusion, references):
-    /// drawn as a slide, no side panels ([`screens`]).
+    /// drawn as a slide, no side panels ([`screens`](super::screens)).
     Screen,
     /// A live demo, opened by a title card with the slide's `claim`: one sentence, the one
     /// its headline readouts answer.
