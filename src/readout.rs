@@ -152,7 +152,7 @@ pub struct Readout {
     /// The value.
     pub value: Value,
     /// A headline readout (the figure the slide is about), in this colour (linear RGBA, from
-    /// the palette): shown first and large ([`show_headlines`]).
+    /// the palette): shown first and large (`ui::readouts::show_headlines`).
     pub headline: Option<[f32; 4]>,
     /// Below this magnitude the value is shown as 0 (rounding noise of a quantity that is 0
     /// in exact arithmetic, 1.4e-14°); the value itself, in JSON and tests, is kept.
