@@ -258,8 +258,8 @@ impl Section {
     /// The registry id of this section screen.
     fn id(&self) -> &'static str {
         match self.part {
-            Part::One => "part1",
-            Part::Two => "part2",
+            Part::One => PART1.id,
+            Part::Two => PART2.id,
         }
     }
 }
@@ -467,11 +467,11 @@ mod tests {
 
     #[test]
     fn the_sections_list_the_demos_up_to_the_next_screen() {
-        let part1 = crate::demos::REGISTRY.index_of("part1").unwrap();
-        let part2 = crate::demos::REGISTRY.index_of("part2").unwrap();
-        assert_eq!(REGISTRY[part1 + 1].id, "quiz");
+        let part1 = REGISTRY.index_of(PART1.id).unwrap();
+        let part2 = REGISTRY.index_of(PART2.id).unwrap();
+        assert_eq!(REGISTRY[part1 + 1].id, crate::demos::quiz::ENTRY.id);
         assert!(matches!(REGISTRY[part2 - 1].kind, Kind::Demo { .. }));
-        assert_eq!(REGISTRY[part2 + 1].id, "fk-speed");
+        assert_eq!(REGISTRY[part2 + 1].id, crate::demos::fk_speed::ENTRY.id);
     }
 
     #[test]

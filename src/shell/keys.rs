@@ -148,7 +148,7 @@ impl Viewer {
             Key::F2 => self.look.lang = self.look.lang.next(),
             Key::F3 => self.look.stage = !self.look.stage,
             Key::F4 => {
-                if let Some(claims) = crate::demos::REGISTRY.index_of("claims") {
+                if let Some(claims) = crate::demos::REGISTRY.index_of(crate::demos::claims::ENTRY.id) {
                     self.talk.current = claims;
                 }
             }
