@@ -39,6 +39,9 @@ enum Command {
     /// Inverse kinematics: solve one frame toward joint targets (Jacobian DLS/SDLS, Euler or
     /// expmap parameterisations), print residuals, iterations, time and joint positions.
     Ik(cli::ik::Args),
+    /// Skinning: the twist rig blended as matrices, dual quaternions, the talk's quaternion
+    /// log blend and Alexa's matrix log; volume and smallest section per method.
+    Skin(cli::skin::Args),
     /// Every claim of the talk measured on a clip, with a verdict and its thresholds.
     Claims(cli::claims::Args),
     /// Render the window offscreen to PNG (no display needed), or time its frames.
@@ -63,6 +66,7 @@ fn main() -> ExitCode {
         Some(Command::Shot(args)) => cli::shot::run(args),
         Some(Command::Record(args)) => cli::record::run(args),
         Some(Command::Claims(args)) => cli::claims::run(args),
+        Some(Command::Skin(args)) => cli::skin::run(args),
         None => cli::no_subcommand(cli.demo, cli.viewer, cli.presenter, cli.reset_settings),
     };
     match result {

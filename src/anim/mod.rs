@@ -1,5 +1,5 @@
-//! Algorithms on poses: forward kinematics, Jacobian IK, 2D blend spaces, motion smoothing and
-//! PCA compression. Depends on [`crate::rotation`] and [`crate::mocap`].
+//! Algorithms on poses: forward kinematics, Jacobian IK, 2D blend spaces, motion smoothing,
+//! PCA compression and skinning. Depends on [`crate::rotation`] and [`crate::mocap`].
 //!
 //! Deviations from the original layout (docs/architecture.md):
 //! - the FK timing routine lives in its own file, [`fk_bench`], in the library rather than in
@@ -19,4 +19,5 @@ pub mod fk;
 pub mod fk_bench;
 pub mod ik;
 pub mod measure;
+pub mod skin;
 pub mod smoothing;

@@ -9,6 +9,7 @@ pub mod ik;
 pub mod motion;
 pub mod record;
 pub mod shot;
+pub mod skin;
 pub mod smooth;
 
 use kaiten::settings::Settings;

@@ -321,6 +321,7 @@ pub fn all() -> Vec<(&'static str, Vec<(&'static str, Tr)>)> {
             crate::anim::blend_space::TEXT.entries(),
         ),
         ("ik-errors", crate::anim::ik::TEXT.entries()),
+        ("skin-errors", crate::anim::skin::TEXT.entries()),
         ("mass-errors", crate::physics::mass::TEXT.entries()),
         ("average-errors", crate::rotation::average::TEXT.entries()),
     ]

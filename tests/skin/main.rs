@@ -1,0 +1,8 @@
+//! Skinning: the twist rig against closed forms, the four methods' invariants, Alexa's
+//! combination on both sides of the half turn, the f32 SIMD path against the f64 reference,
+//! bad input, and `kaiten skin`.
+
+mod cli;
+mod methods;
+mod rig;
+mod simd;
