@@ -142,6 +142,11 @@ fn verdict_from_figures(r: &ClaimRow) -> Verdict {
             (false, true) => Verdict::Conditional,
             (_, false) => Verdict::DoesNotHold,
         },
+        "skinning-volume" => holds(
+            100.0 - f("lbs-volume-at-180") > t(0)
+                && f("dqs-largest-change") <= t(1)
+                && f("qexp-largest-change") <= t(1),
+        ),
         "rigid-body-momentum" => {
             let kept = |x: f64| x <= t(0);
             match (
@@ -159,7 +164,7 @@ fn verdict_from_figures(r: &ClaimRow) -> Verdict {
 
 /// The claims that hold on every clip kaiten has: if one of their figures crossed its
 /// threshold, the verdict (checked against the figures above) would change and this fails.
-const HOLD_EVERYWHERE: [&str; 9] = [
+const HOLD_EVERYWHERE: [&str; 10] = [
     "composition-order",
     "expmap-addition-error",
     "slerp-constant-speed",
@@ -169,6 +174,7 @@ const HOLD_EVERYWHERE: [&str; 9] = [
     "ik-gimbal-trap",
     "blend-raw-euler",
     "blend-vs-expmap-sum",
+    "skinning-volume",
 ];
 
 fn check_rows(name: &str, rows: &[ClaimRow]) {

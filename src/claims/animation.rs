@@ -1,5 +1,5 @@
 //! The claims of the talk's second part (character animation): FK layouts, Jacobian IK,
-//! blending sequences, smoothing, PCA compression, rigid-body dynamics.
+//! blending sequences, skinning, smoothing, PCA compression, rigid-body dynamics.
 
 use super::text::TEXT;
 use super::{
@@ -12,6 +12,8 @@ use crate::anim::curves::Space;
 use crate::anim::fk::{Layout, Workload};
 use crate::anim::fk_bench::{DEFAULT_FRAMES, DEFAULT_SAMPLES, bench_layouts};
 use crate::anim::ik::{Param, Settings, Solver, gimbal_trap, millimetre, pose_ref};
+use crate::anim::skin::Method;
+use crate::anim::skin::rig::{self, TwistMeasure};
 use crate::anim::smoothing::{DEMO_FILTER, DEMO_NOISE_DEG, DEMO_SEED, SmoothingSession};
 use crate::mocap::{Motion, procedural};
 use crate::physics::mass::MassProperties;
@@ -41,6 +43,11 @@ const ARTEFACT_MIN_RATIO: f64 = 5.0;
 /// PCA errors are compared only where one of them is above this (cm): below it both are exact
 /// (the compression demo's plot floor).
 const PCA_FLOOR_CM: f64 = 1e-3;
+/// Skinning: the matrix blend "loses" volume when its loss at 180° of twist is above this, and
+/// a rotation blend "keeps" it when its largest change over the sweep is at most the second
+/// figure (%).
+const SKIN_LOSES_MIN_PCT: f64 = 1.0;
+const SKIN_KEEPS_MAX_PCT: f64 = 1.0;
 /// The rigid-body run: this long, and the thresholds on how far world L turns (degrees).
 const RIGID_SECS: f64 = 10.0;
 const KEPT_MAX_DEG: f64 = 0.01;
@@ -53,6 +60,7 @@ pub fn rows(motion: &Motion, options: &Options) -> Vec<ClaimRow> {
         fk_speed(motion, options),
         ik_trap(motion),
         sequence_blend(),
+        skinning(),
         smoothing(motion, options),
         pca(motion, options),
         rigid_body(),
@@ -303,6 +311,157 @@ fn sequence_blend() -> ClaimRow {
             fill(TEXT.sequence_why_not, &values)
         },
         sweep: None,
+    }
+}
+
+/// What the skinning row measures on the twist rig, once per process (it does not depend on
+/// the clip): each method's volume-against-twist sweep, and each bent 90°.
+struct SkinFigures {
+    vertices: usize,
+    sweeps: Vec<(Method, Vec<TwistMeasure>)>,
+    bent: Vec<TwistMeasure>,
+}
+
+fn skin_figures() -> &'static Result<SkinFigures, String> {
+    static FIGURES: std::sync::OnceLock<Result<SkinFigures, String>> = std::sync::OnceLock::new();
+    FIGURES.get_or_init(|| {
+        let twist_rig = rig::twist_rig(rig::SEGMENTS);
+        let rest = rig::volume(&twist_rig.rest, &twist_rig.triangles).map_err(|e| e.to_string())?;
+        let mut sweeps = Vec::new();
+        let mut bent = Vec::new();
+        for m in Method::ALL {
+            sweeps.push((
+                m,
+                rig::twist_sweep(&twist_rig, rest, m, 0.0).map_err(|e| e.to_string())?,
+            ));
+            bent.push(
+                rig::measure_twist(&twist_rig, rest, m, 0.0, 90f64.to_radians())
+                    .map_err(|e| e.to_string())?,
+            );
+        }
+        Ok(SkinFigures {
+            vertices: twist_rig.rest.len(),
+            sweeps,
+            bent,
+        })
+    })
+}
+
+fn skinning() -> ClaimRow {
+    let figures = match skin_figures() {
+        Ok(f) => f,
+        Err(e) => {
+            let input = fill(TEXT.skin_input, &[("vertices", "?".to_string())]);
+            return unmeasured("skinning-volume", TEXT.skin_claim, input, e.clone());
+        }
+    };
+    let input = fill(
+        TEXT.skin_input,
+        &[("vertices", figures.vertices.to_string())],
+    );
+    let sweep_of = |m: Method| {
+        figures
+            .sweeps
+            .iter()
+            .find(|(k, _)| *k == m)
+            .map(|(_, s)| s.as_slice())
+            .unwrap_or(&[])
+    };
+    let bent_of = |m: Method| figures.bent.iter().find(|t| t.method == m);
+    // The largest |volume change| in %, over the twist sweep and the 90° bend.
+    let worst = |m: Method| {
+        sweep_of(m)
+            .iter()
+            .chain(bent_of(m))
+            .map(|t| (t.volume_ratio - 1.0).abs() * 100.0)
+            .fold(0.0, f64::max)
+    };
+    let lbs_180 = sweep_of(Method::Lbs).last();
+    let lbs_volume = lbs_180.map_or(f64::NAN, |t| t.volume_ratio * 100.0);
+    let lbs_section = lbs_180.map_or(f64::NAN, |t| t.min_section_ratio * 100.0);
+    let lbs_bent = bent_of(Method::Lbs).map_or(f64::NAN, |t| t.volume_ratio * 100.0);
+    let (dqs, qexp, alexa) = (
+        worst(Method::Dqs),
+        worst(Method::QExp),
+        worst(Method::Alexa),
+    );
+    let holds = 100.0 - lbs_volume > SKIN_LOSES_MIN_PCT
+        && dqs <= SKIN_KEEPS_MAX_PCT
+        && qexp <= SKIN_KEEPS_MAX_PCT;
+    let values = [
+        ("lbs", shown(lbs_volume)),
+        ("section", shown(lbs_section)),
+        ("dqs", shown(dqs)),
+        ("qexp", shown(qexp)),
+    ];
+    let curve = |m: Method| -> Vec<[f64; 2]> {
+        rig::SWEEP_DEG
+            .iter()
+            .zip(sweep_of(m))
+            .map(|(d, t)| [*d, t.volume_ratio * 100.0])
+            .collect()
+    };
+    ClaimRow {
+        id: "skinning-volume",
+        claim: TEXT.skin_claim,
+        input,
+        figures: vec![
+            figure(
+                "lbs-volume-at-180",
+                TEXT.skin_lbs_volume_180,
+                lbs_volume,
+                "%",
+            ),
+            figure(
+                "lbs-section-at-180",
+                TEXT.skin_lbs_section_180,
+                lbs_section,
+                "%",
+            ),
+            figure(
+                "lbs-volume-bent-90",
+                TEXT.skin_lbs_volume_bent,
+                lbs_bent,
+                "%",
+            ),
+            figure("dqs-largest-change", TEXT.skin_dqs_change, dqs, "%"),
+            figure("qexp-largest-change", TEXT.skin_qexp_change, qexp, "%"),
+            figure("alexa-largest-change", TEXT.skin_alexa_change, alexa, "%"),
+        ],
+        thresholds: vec![
+            threshold(TEXT.skin_loses_above, SKIN_LOSES_MIN_PCT, "%"),
+            threshold(TEXT.skin_keeps_within, SKIN_KEEPS_MAX_PCT, "%"),
+        ],
+        verdict: pick(holds),
+        why: if holds {
+            fill(TEXT.skin_why_holds, &values)
+        } else {
+            fill(TEXT.skin_why_not, &values)
+        },
+        sweep: Some(Sweep {
+            x: TEXT.skin_sweep_x,
+            x_unit: "°",
+            y_unit: "%",
+            series: vec![
+                Series {
+                    name: TEXT.skin_sweep_lbs,
+                    points: curve(Method::Lbs),
+                },
+                Series {
+                    name: TEXT.skin_sweep_dqs,
+                    points: curve(Method::Dqs),
+                },
+                Series {
+                    name: TEXT.skin_sweep_qexp,
+                    points: curve(Method::QExp),
+                },
+                Series {
+                    name: TEXT.skin_sweep_alexa,
+                    points: curve(Method::Alexa),
+                },
+            ],
+            crossover: None,
+        }),
     }
 }
 

@@ -306,6 +306,40 @@ crate::text::table! {
             "k による。k = {euler_ks} ではオイラー角の方が、残り {wins} 通りでは expmap の方が誤差が小さい。";
         pca_why_not: "Euler loses less at every k compared ({wins} values).",
             "比較したすべての k（{wins} 通り）でオイラー角の方が誤差が小さい。";
+        skin_claim: "Blending joint rotations as matrices loses volume; blending them as rotations keeps it.",
+            "関節の回転を行列として混ぜると体積が失われ、回転として混ぜると保たれる。";
+        skin_input: "the twist rig: a cylinder of radius 1 and length 4 ({vertices} vertices) on two joints, bone 1 twisted 0–180° and bent 90°; volume against the rest pose",
+            "ツイストリグ: 半径 1、長さ 4 の円柱（頂点 {vertices} 個）を 2 つのジョイントで変形し、ボーン 1 を 0〜180° ねじり 90° 曲げる。体積はレストポーズとの比";
+        skin_lbs_volume_180: "matrix blend (LBS): volume at 180° of twist",
+            "行列ブレンド（LBS）: 180° ねじったときの体積";
+        skin_lbs_section_180: "matrix blend (LBS): smallest section at 180° of twist",
+            "行列ブレンド（LBS）: 180° ねじったときの最小断面";
+        skin_lbs_volume_bent: "matrix blend (LBS): volume bent 90°",
+            "行列ブレンド（LBS）: 90° 曲げたときの体積";
+        skin_dqs_change: "dual quaternions: largest volume change",
+            "デュアルクォータニオン: 体積変化の最大";
+        skin_qexp_change: "talk's blend (quaternion + expmap): largest volume change",
+            "講演のブレンド（クォータニオン＋expmap）: 体積変化の最大";
+        skin_alexa_change: "Alexa's log-matrix blend: largest volume change",
+            "Alexa の行列対数ブレンド: 体積変化の最大";
+        skin_loses_above: "the matrix blend loses volume: its loss at 180° above",
+            "行列ブレンドが体積を失う: 180° での減少がこれを超える";
+        skin_keeps_within: "a rotation blend keeps volume: its largest change at most",
+            "回転のブレンドが体積を保つ: 最大の変化がこれ以下";
+        skin_sweep_x: "twist of bone 1",
+            "ボーン 1 のねじれ";
+        skin_sweep_lbs: "matrix blend (LBS)",
+            "行列ブレンド（LBS）";
+        skin_sweep_dqs: "dual quaternions",
+            "デュアルクォータニオン";
+        skin_sweep_qexp: "talk's blend",
+            "講演のブレンド";
+        skin_sweep_alexa: "Alexa",
+            "Alexa";
+        skin_why_holds: "At 180° of twist the matrix blend keeps {lbs} % of the volume and its section shrinks to {section} % of the radius; dual quaternions and the talk's blend change the volume by at most {dqs} % and {qexp} %.",
+            "180° ねじると行列ブレンドの体積は {lbs} % になり断面は半径の {section} % まで細るが、デュアルクォータニオンと講演のブレンドの体積変化は最大でも {dqs} % と {qexp} %。";
+        skin_why_not: "Not here: the matrix blend keeps {lbs} % of the volume at 180°; dual quaternions and the talk's blend change it by up to {dqs} % and {qexp} %.",
+            "ここでは成り立たない: 行列ブレンドの 180° での体積は {lbs} %、デュアルクォータニオンと講演のブレンドの変化は最大 {dqs} % と {qexp} %。";
         rigid_claim: "A quaternion pose advanced by exp of the angular velocity keeps the rigid body's world angular momentum, where integrating Euler-angle rates drifts near ±90° pitch.",
             "クォータニオンの姿勢を角速度の exp で進めれば剛体の世界座標系での角運動量が保たれるが、オイラー角の変化率を積分すると ±90° のピッチ付近でずれる。";
         rigid_input: "the rigid-body demo's T-handle in its gimbal-lock spin (pitch passes ±90° twice a turn), {secs} s at 1/120 s steps; quaternion + expmap by Lie splitting",

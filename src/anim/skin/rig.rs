@@ -101,9 +101,24 @@ pub fn twist_pose(twist: f64, bend: f64) -> [JointXform; 2] {
     ]
 }
 
-/// The volume a closed mesh encloses ([`MassProperties::from_mesh`], divergence theorem).
+/// The volume a closed mesh encloses ([`MassProperties::from_mesh`], divergence theorem),
+/// after checking that it is closed.
 pub fn volume(positions: &[DVec3], triangles: &[[u32; 3]]) -> Result<f64, MassError> {
     MassProperties::from_mesh(positions, triangles, 1.0).map(|m| m.volume)
+}
+
+/// The signed volume Σ p₀·(p₁ × p₂)/6 of a triangle mesh, without the closedness check: the
+/// same integral as [`volume`], for a skinned mesh whose triangles are the rest mesh's, which
+/// [`volume`] has already checked (skinning moves vertices, never the connectivity).
+pub fn posed_volume(positions: &[DVec3], triangles: &[[u32; 3]]) -> f64 {
+    triangles
+        .iter()
+        .map(|t| {
+            let [a, b, c] = t.map(|i| positions[i as usize]);
+            a.dot(b.cross(c))
+        })
+        .sum::<f64>()
+        / 6.0
 }
 
 /// Distance from p to the segment a–b.
@@ -135,43 +150,41 @@ pub struct TwistMeasure {
     pub min_section_ratio: f64,
 }
 
-/// Why a twist-rig measure could not be taken.
-#[derive(Debug)]
-pub enum MeasureError {
-    /// The skin could not be applied.
-    Skin(SkinError),
-    /// The skinned mesh's volume could not be taken.
-    Volume(MassError),
-}
-
-impl std::fmt::Display for MeasureError {
-    fn fmt(&self, f: &mut std::fmt::Formatter<'_>) -> std::fmt::Result {
-        match self {
-            MeasureError::Skin(e) => e.fmt(f),
-            MeasureError::Volume(e) => e.fmt(f),
-        }
-    }
-}
-
-impl std::error::Error for MeasureError {}
-
 /// Skins `rig` with the twist rig's pose (`twist`, `bend` in radians) by `method` and measures
-/// it. `rest_volume` is [`volume`] of the rest mesh (taken once by the caller).
+/// it. `rest_volume` is [`volume`] of the rest mesh (taken, and the mesh checked closed, once
+/// by the caller); the posed volume is [`posed_volume`].
 pub fn measure_twist(
     rig: &Rig,
     rest_volume: f64,
     method: Method,
     twist: f64,
     bend: f64,
-) -> Result<TwistMeasure, MeasureError> {
-    let pose = SkinPose::new(&twist_pose(twist, bend)).map_err(MeasureError::Skin)?;
-    let skinned = pose
-        .skin(method, &rig.rest, &rig.influences)
-        .map_err(MeasureError::Skin)?;
-    let v = volume(&skinned, &rig.triangles).map_err(MeasureError::Volume)?;
+) -> Result<TwistMeasure, SkinError> {
+    let pose = SkinPose::new(&twist_pose(twist, bend))?;
+    let skinned = pose.skin(method, &rig.rest, &rig.influences)?;
+    let v = posed_volume(&skinned, &rig.triangles);
     Ok(TwistMeasure {
         method,
         volume_ratio: v / rest_volume,
         min_section_ratio: min_section_ratio(rig, &skinned, DQuat::from_rotation_x(bend)),
     })
+}
+
+/// The twist angles (degrees) of the volume-against-twist curve that the claims row and the
+/// demo show: 0 to 180 in steps of 15.
+pub const SWEEP_DEG: [f64; 13] = [
+    0.0, 15.0, 30.0, 45.0, 60.0, 75.0, 90.0, 105.0, 120.0, 135.0, 150.0, 165.0, 180.0,
+];
+
+/// [`measure_twist`] at each twist of [`SWEEP_DEG`], with the bend `bend` (radians).
+pub fn twist_sweep(
+    rig: &Rig,
+    rest_volume: f64,
+    method: Method,
+    bend: f64,
+) -> Result<Vec<TwistMeasure>, SkinError> {
+    SWEEP_DEG
+        .iter()
+        .map(|d| measure_twist(rig, rest_volume, method, d.to_radians(), bend))
+        .collect()
 }

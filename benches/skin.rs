@@ -1,0 +1,101 @@
+//! Skinning cost per vertex, criterion: each method on the twist rig (25,666 vertices, two
+//! joints a vertex where it bends), as the f64 reference and the f32 path on glam's SIMD types,
+//! and on 25,600 vertices with four joints each out of 32. Throughput is in vertices, so
+//! criterion's elements/s is the rate; time per vertex is the time over 25,666 (or 25,600).
+//! Run: `cargo bench --bench skin`.
+
+use criterion::{Criterion, Throughput, criterion_group, criterion_main};
+use glam::{DQuat, DVec3, Vec3A};
+use kaiten::anim::skin::rig::{twist_pose, twist_rig};
+use kaiten::anim::skin::simd::{PackedSkin, SkinPoseF32};
+use kaiten::anim::skin::{Influences, JointXform, Method, SkinPose};
+use std::hint::black_box;
+use std::time::Duration;
+
+/// A rest mesh with its influences and a pose, by name.
+struct Case {
+    name: &'static str,
+    rest: Vec<DVec3>,
+    influences: Vec<Influences>,
+    joints: Vec<JointXform>,
+}
+
+fn four_joint_case() -> Case {
+    let mut seed = 0x2545f4914f6cdd1du64;
+    let mut next = move || {
+        seed ^= seed << 13;
+        seed ^= seed >> 7;
+        seed ^= seed << 17;
+        (seed >> 11) as f64 / (1u64 << 53) as f64
+    };
+    let joints = (0..32)
+        .map(|_| JointXform {
+            rotation: DQuat::from_axis_angle(
+                DVec3::new(next() - 0.5, next() - 0.5, next() - 0.5).normalize(),
+                next() * 3.0,
+            ),
+            rest_center: DVec3::new(next(), next(), next()),
+            posed_center: DVec3::new(next(), next(), next()),
+        })
+        .collect();
+    let n = 25_600;
+    let rest = (0..n).map(|_| DVec3::new(next(), next(), next())).collect();
+    let influences = (0..n)
+        .map(|_| {
+            let first = (next() * 28.0) as u32;
+            let pairs: Vec<(u32, f64)> = (0..4).map(|k| (first + k, next() + 0.1)).collect();
+            Influences::strongest(&pairs).unwrap()
+        })
+        .collect();
+    Case {
+        name: "four_joints",
+        rest,
+        influences,
+        joints,
+    }
+}
+
+fn skin_per_vertex(c: &mut Criterion) {
+    let rig = twist_rig(64);
+    let cases = [
+        Case {
+            name: "twist_rig",
+            rest: rig.rest.clone(),
+            influences: rig.influences.clone(),
+            joints: twist_pose(120f64.to_radians(), 45f64.to_radians()).to_vec(),
+        },
+        four_joint_case(),
+    ];
+    for case in &cases {
+        let pose = SkinPose::new(&case.joints).unwrap();
+        let fast = SkinPoseF32::new(&pose);
+        let packed = PackedSkin::new(&case.influences, case.joints.len()).unwrap();
+        let rest32: Vec<Vec3A> = case.rest.iter().map(|p| p.as_vec3().into()).collect();
+        let mut out64 = vec![DVec3::ZERO; case.rest.len()];
+        let mut out32 = vec![Vec3A::ZERO; case.rest.len()];
+        let mut g = c.benchmark_group(format!("skin/{}", case.name));
+        g.throughput(Throughput::Elements(case.rest.len() as u64));
+        g.measurement_time(Duration::from_secs(3));
+        g.warm_up_time(Duration::from_secs(1));
+        for method in Method::ALL {
+            g.bench_function(format!("{}_f64", method.id()), |b| {
+                b.iter(|| {
+                    for ((o, p), inf) in out64.iter_mut().zip(&case.rest).zip(&case.influences) {
+                        *o = pose.vertex(method, *p, inf);
+                    }
+                    black_box(&mut out64);
+                })
+            });
+            g.bench_function(format!("{}_f32_simd", method.id()), |b| {
+                b.iter(|| {
+                    fast.skin(method, &packed, &rest32, black_box(&mut out32))
+                        .unwrap()
+                })
+            });
+        }
+        g.finish();
+    }
+}
+
+criterion_group!(benches, skin_per_vertex);
+criterion_main!(benches);
