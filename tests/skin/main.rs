@@ -2,6 +2,7 @@
 //! combination on both sides of the half turn, the f32 SIMD path against the f64 reference,
 //! bad input, and `kaiten skin`.
 
+mod bind;
 mod cli;
 mod methods;
 mod rig;

@@ -46,6 +46,7 @@ fn the_rig_is_the_issue_s_cylinder() {
     // A 64-gon's area is 32·sin(2π/64); the rest volume is that times the length.
     let polygon = 32.0 * (std::f64::consts::TAU / 64.0).sin();
     assert!((rest_volume(&r) - 4.0 * polygon).abs() < 1e-10);
+    assert!((rig::posed_volume(&r.rest, &r.triangles) / rest_volume(&r) - 1.0).abs() < 1e-12);
     for (p, inf) in r.rest.iter().zip(&r.influences) {
         let w = (p.y - 1.5).clamp(0.0, 1.0);
         let w1: f64 = (0..4)

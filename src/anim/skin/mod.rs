@@ -39,6 +39,7 @@
 //! [`simd::F32_TOLERANCE`] of the mesh's extent. [`rig`] builds the twist rig of the tests and
 //! `kaiten skin` and measures volume and the smallest section.
 
+pub mod bind;
 pub mod rig;
 pub mod simd;
 
