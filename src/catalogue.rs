@@ -36,6 +36,7 @@ pub fn all() -> Vec<(&'static str, Table)> {
             crate::anim::blend_space::TEXT.entries(),
         ),
         ("ik-errors", crate::anim::ik::TEXT.entries()),
+        ("skin-errors", crate::anim::skin::TEXT.entries()),
         ("mass-errors", crate::physics::mass::TEXT.entries()),
         ("average-errors", crate::rotation::average::TEXT.entries()),
     ]);

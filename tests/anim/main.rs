@@ -1,5 +1,5 @@
 //! Animation on top of the motions (`kaiten::anim`): blend spaces and weights, PCA compression,
-//! FK layouts, IK, smoothing.
+//! FK layouts, IK, skinning, smoothing.
 //! One module per unit.
 
 #[path = "../common/mod.rs"]
@@ -15,5 +15,6 @@ mod fk_layouts;
 mod ik_robust;
 mod ik_solver;
 mod ik_success;
+mod skin;
 mod smoothing_cmu;
 mod smoothing_filters;
