@@ -7,6 +7,7 @@
 pub mod anim;
 pub mod app;
 pub mod claims;
+pub mod codec;
 pub mod demos;
 pub mod headless;
 pub mod mesh;

@@ -36,6 +36,9 @@ enum Command {
     Smooth(cli::smooth::Args),
     /// PCA compression of joint rotations in Euler, expmap or quaternion space.
     Compress(cli::compress::Args),
+    /// An animation codec: encode under an error budget in ACL's metric (expmap, quat, Euler,
+    /// raw Euler), compare with ACL 2.1 on the same clip; save, load and decode .kac files.
+    Codec(cli::codec::Args),
     /// Inverse kinematics: solve one frame toward joint targets (Jacobian DLS/SDLS, Euler or
     /// expmap parameterisations), print residuals, iterations, time and joint positions.
     Ik(cli::ik::Args),
@@ -58,6 +61,7 @@ fn main() -> ExitCode {
         Some(Command::Fk(args)) => cli::fk::run(args),
         Some(Command::Smooth(args)) => cli::smooth::run(args),
         Some(Command::Compress(args)) => cli::compress::run(args),
+        Some(Command::Codec(args)) => cli::codec::run(args),
         Some(Command::Ik(args)) => cli::ik::run(args),
         Some(Command::Bench(cmd)) => cli::bench::run(cmd),
         Some(Command::Shot(args)) => cli::shot::run(args),

@@ -2,6 +2,7 @@
 
 pub mod bench;
 pub mod claims;
+pub mod codec;
 pub mod compress;
 pub mod convert;
 pub mod fk;

@@ -1,0 +1,370 @@
+//! The decoder: parses a stream once into an index (per segment and track: bit rate, stride,
+//! range, where its keys start), then decodes any frame, or a whole pose at any time t, by
+//! reading only the keys around it.
+
+use super::bits::{BitReader, read_bits_at};
+use super::space::coords_to_quat;
+use super::stream::{
+    MAX_BITS, MAX_STRIDE_CODE, TrackKind, component_bits, dequantize, key_count, key_span, lerp3,
+    segment_range,
+};
+use super::{CodecError, CodecSpace};
+use crate::anim::curves::clip_with_rotations;
+use crate::mocap::{Clip, Pose, Skeleton, Wrap};
+use crate::rotation::EulerConvention;
+use glam::{DQuat, Quat, Vec3};
+
+fn rd(r: &mut BitReader, bits: u32, what: &'static str) -> Result<u32, CodecError> {
+    let bit = r.position();
+    r.read(bits).ok_or(CodecError::Truncated { what, bit })
+}
+
+fn read3(r: &mut BitReader, what: &'static str) -> Result<[f32; 3], CodecError> {
+    let mut c = [0.0f32; 3];
+    for v in &mut c {
+        *v = f32::from_bits(rd(r, 32, what)?);
+        if !v.is_finite() {
+            return Err(CodecError::Corrupt(format!("non-finite {what}")));
+        }
+    }
+    Ok(c)
+}
+
+/// Where one track's keys of one segment are and how to read them.
+#[derive(Clone, Copy, Debug)]
+struct SegTrack {
+    offset: usize,
+    bits: [u32; 3],
+    key_bits: u32,
+    shift: u32,
+    lo: [f32; 3],
+    ext: [f32; 3],
+}
+
+/// A compressed clip ready for random access.
+#[derive(Clone, Debug)]
+pub struct Decoder {
+    space: CodecSpace,
+    convs: Vec<EulerConvention>,
+    frames: usize,
+    frame_time: f32,
+    seg_frames: usize,
+    segments: usize,
+    fixed_t: Vec<Vec3>,
+    fixed_q: Vec<Quat>,
+    tracks: Vec<(usize, bool)>,
+    index: Vec<SegTrack>,
+    data: Vec<u8>,
+    stream_len: usize,
+}
+
+impl Decoder {
+    /// Parses a stream written by [`super::encode`] for `skeleton`. Every count, code and value is
+    /// checked, and nothing is read past the end: a stream cut short or holding values no encoder
+    /// writes is refused.
+    pub fn new(stream: &[u8], skeleton: &Skeleton) -> Result<Decoder, CodecError> {
+        let mut r = BitReader::new(stream);
+        let corrupt = |s: String| Err(CodecError::Corrupt(s));
+        let space_code = rd(&mut r, 8, "the space")?;
+        let Some(space) = CodecSpace::from_code(space_code) else {
+            return corrupt(format!("space code {space_code}"));
+        };
+        let flags = rd(&mut r, 8, "the flags")?;
+        if flags > 3 || flags == 2 {
+            return corrupt(format!("flags {flags:#x}"));
+        }
+        let segment_ranges = flags & 1 == 1;
+        let per_component = flags & 2 == 2;
+        let seg_frames = rd(&mut r, 8, "the segment length")? as usize;
+        if seg_frames == 0 {
+            return corrupt("segments of 0 frames".into());
+        }
+        let frames = rd(&mut r, 32, "the frame count")? as usize;
+        if frames == 0 || frames as u64 > crate::mocap::limits::MAX_FRAMES {
+            return corrupt(format!("{frames} frames"));
+        }
+        let frame_time = f32::from_bits(rd(&mut r, 32, "the frame time")?);
+        if !(frame_time.is_finite() && frame_time > 0.0) {
+            return corrupt(format!("frame time {frame_time}"));
+        }
+        let joints = rd(&mut r, 16, "the joint count")? as usize;
+        if joints != skeleton.joint_count() {
+            return Err(CodecError::SkeletonMismatch {
+                stream: joints,
+                skeleton: skeleton.joint_count(),
+            });
+        }
+        if frames.saturating_mul(joints) > crate::mocap::limits::MAX_VALUES {
+            return corrupt(format!(
+                "{frames} frames of {joints} joints: more than a clip may hold"
+            ));
+        }
+        let mut kinds = Vec::with_capacity(joints);
+        for _ in 0..joints {
+            let rk = rd(&mut r, 2, "a track kind")?;
+            let tk = rd(&mut r, 2, "a track kind")?;
+            match (TrackKind::from_code(rk), TrackKind::from_code(tk)) {
+                (Some(a), Some(b)) => kinds.push((a, b)),
+                _ => return corrupt("track kind code 3".into()),
+            }
+        }
+        let convs = skeleton.joint_conventions();
+        let mut fixed_t: Vec<Vec3> = skeleton.joints.iter().map(|j| j.offset).collect();
+        let mut fixed_q = vec![Quat::IDENTITY; joints];
+        let mut tracks = Vec::new();
+        for (j, &(rk, tk)) in kinds.iter().enumerate() {
+            if rk == TrackKind::Constant {
+                fixed_q[j] = coords_to_quat(space, convs[j], read3(&mut r, "a constant rotation")?);
+            }
+            if tk == TrackKind::Constant {
+                fixed_t[j] = Vec3::from_array(read3(&mut r, "a constant translation")?);
+            }
+            if rk == TrackKind::Animated {
+                tracks.push((j, true));
+            }
+            if tk == TrackKind::Animated {
+                tracks.push((j, false));
+            }
+        }
+        let mut ranges = Vec::with_capacity(tracks.len());
+        for _ in &tracks {
+            let mut lo = [0.0f32; 3];
+            let mut ext = [0.0f32; 3];
+            for k in 0..3 {
+                lo[k] = f32::from_bits(rd(&mut r, 32, "a clip range")?);
+                ext[k] = f32::from_bits(rd(&mut r, 32, "a clip range")?);
+                if !(lo[k].is_finite() && ext[k].is_finite() && ext[k] >= 0.0) {
+                    return corrupt(format!("clip range {} + {}", lo[k], ext[k]));
+                }
+            }
+            ranges.push((lo, ext));
+        }
+        let segments = frames.div_ceil(seg_frames);
+        let mut index = Vec::new();
+        for seg in 0..segments {
+            let m = seg_frames.min(frames - seg * seg_frames);
+            let last = seg + 1 == segments;
+            for &(clip_lo, clip_ext) in &ranges {
+                let bits = rd(&mut r, 5, "a bit rate")?;
+                let code = rd(&mut r, 3, "a key stride")?;
+                if bits > MAX_BITS || code > MAX_STRIDE_CODE {
+                    return corrupt(format!(
+                        "bit rate {bits} or stride code {code} in segment {seg}"
+                    ));
+                }
+                let (mut lo, mut ext) = (clip_lo, clip_ext);
+                let mut codes = [[0u8; 2]; 3];
+                if segment_ranges {
+                    for k in 0..3 {
+                        let a = rd(&mut r, 8, "a segment range")? as u8;
+                        let b = rd(&mut r, 8, "a segment range")? as u8;
+                        if b < a {
+                            return corrupt(format!("segment range {a}..{b} in segment {seg}"));
+                        }
+                        codes[k] = [a, b];
+                        (lo[k], ext[k]) = segment_range(clip_lo[k], clip_ext[k], [a, b]);
+                    }
+                }
+                let b = component_bits(bits, &codes, per_component);
+                let key_bits = b[0] + b[1] + b[2];
+                let offset = r.position();
+                let keys = key_count(1 << code, m, last);
+                let bit = r.position();
+                r.skip(keys * key_bits as usize)
+                    .ok_or(CodecError::Truncated { what: "keys", bit })?;
+                index.push(SegTrack {
+                    offset,
+                    bits: b,
+                    key_bits,
+                    shift: code,
+                    lo,
+                    ext,
+                });
+            }
+        }
+        if r.remaining() >= 8 {
+            return corrupt(format!(
+                "{} bytes after the last segment",
+                r.remaining() / 8
+            ));
+        }
+        let mut data = stream.to_vec();
+        data.extend_from_slice(&[0u8; 8]);
+        Ok(Decoder {
+            space,
+            convs,
+            frames,
+            frame_time,
+            seg_frames,
+            segments,
+            fixed_t,
+            fixed_q,
+            tracks,
+            index,
+            data,
+            stream_len: stream.len(),
+        })
+    }
+
+    /// The space rotations are stored in.
+    pub fn space(&self) -> CodecSpace {
+        self.space
+    }
+
+    /// Frames in the clip.
+    pub fn frame_count(&self) -> usize {
+        self.frames
+    }
+
+    /// Seconds between frames.
+    pub fn frame_time_secs(&self) -> f32 {
+        self.frame_time
+    }
+
+    /// Joints per pose.
+    pub fn joint_count(&self) -> usize {
+        self.fixed_q.len()
+    }
+
+    /// Bytes of the stream.
+    pub fn stream_bytes(&self) -> usize {
+        self.stream_len
+    }
+
+    #[inline]
+    fn key(&self, st: &SegTrack, k: usize) -> [f32; 3] {
+        let [b0, b1, b2] = st.bits;
+        let at = st.offset + k * st.key_bits as usize;
+        let q0 = read_bits_at(&self.data, at, b0);
+        let q1 = read_bits_at(&self.data, at + b0 as usize, b1);
+        let q2 = read_bits_at(&self.data, at + (b0 + b1) as usize, b2);
+        [
+            dequantize(q0, st.lo[0], st.ext[0], b0),
+            dequantize(q1, st.lo[1], st.ext[1], b1),
+            dequantize(q2, st.lo[2], st.ext[2], b2),
+        ]
+    }
+
+    /// Stored frame `frame` (clamped to the last) into `translations` and `rotations` (one per
+    /// joint).
+    pub fn decode_frame(&self, frame: usize, translations: &mut [Vec3], rotations: &mut [Quat]) {
+        let f = frame.min(self.frames - 1);
+        translations.copy_from_slice(&self.fixed_t);
+        rotations.copy_from_slice(&self.fixed_q);
+        let seg = f / self.seg_frames;
+        let i = f - seg * self.seg_frames;
+        let m = self.seg_frames.min(self.frames - seg * self.seg_frames);
+        let last = seg + 1 == self.segments;
+        let n = self.tracks.len();
+        let row = &self.index[seg * n..(seg + 1) * n];
+        for (ti, (&(j, rot), st)) in self.tracks.iter().zip(row).enumerate() {
+            let (k, span) = key_span(i, 1 << st.shift, m, last);
+            let c = match span {
+                None => self.key(st, k),
+                Some((w, true)) => lerp3(
+                    self.key(st, k),
+                    self.key(&self.index[(seg + 1) * n + ti], 0),
+                    w,
+                ),
+                Some((w, false)) => lerp3(self.key(st, k), self.key(st, k + 1), w),
+            };
+            if rot {
+                rotations[j] = coords_to_quat(self.space, self.convs[j], c);
+            } else {
+                translations[j] = Vec3::from_array(c);
+            }
+        }
+    }
+
+    /// The pose at time `t_secs`, interpolated between the two nearest decoded frames as
+    /// [`Clip::sample`] interpolates the raw clip (translations lerped, rotations slerped; on a
+    /// frame time or clamped past an end, that frame).
+    pub fn sample(&self, t_secs: f32, wrap: Wrap) -> Pose {
+        let n = self.joint_count();
+        let mut out = Pose {
+            translations: vec![Vec3::ZERO; n],
+            rotations: vec![Quat::IDENTITY; n],
+        };
+        let mut scratch = out.clone();
+        self.sample_into(t_secs, wrap, &mut out, &mut scratch);
+        out
+    }
+
+    /// [`Decoder::sample`] into `out`, with `scratch` for the second frame (both must hold one
+    /// translation and one rotation per joint).
+    pub fn sample_into(&self, t_secs: f32, wrap: Wrap, out: &mut Pose, scratch: &mut Pose) {
+        let n = self.frames;
+        let f = if t_secs.is_finite() {
+            t_secs / self.frame_time
+        } else {
+            0.0
+        };
+        let (a, b, w) = match wrap {
+            Wrap::Clamp => {
+                let f = f.clamp(0.0, (n - 1) as f32);
+                let a = (f.floor() as usize).min(n - 1);
+                (a, (a + 1).min(n - 1), f - a as f32)
+            }
+            Wrap::Loop => {
+                let f = f.rem_euclid(n as f32);
+                let a = (f.floor() as usize).min(n - 1);
+                (a, (a + 1) % n, f - a as f32)
+            }
+        };
+        self.decode_frame(a, &mut out.translations, &mut out.rotations);
+        if w == 0.0 {
+            return;
+        }
+        self.decode_frame(b, &mut scratch.translations, &mut scratch.rotations);
+        for (x, y) in out.translations.iter_mut().zip(&scratch.translations) {
+            *x = x.lerp(*y, w);
+        }
+        for (x, y) in out.rotations.iter_mut().zip(&scratch.rotations) {
+            *x = x.slerp(*y, w);
+        }
+    }
+
+    /// Every frame decoded, as a clip of `skeleton` (the one the stream was made for); its raw
+    /// channels are rebuilt from the decoded rotations in each joint's own convention.
+    pub fn to_clip(&self, skeleton: &Skeleton) -> Result<Clip, CodecError> {
+        let joints = self.joint_count();
+        if skeleton.joint_count() != joints {
+            return Err(CodecError::SkeletonMismatch {
+                stream: joints,
+                skeleton: skeleton.joint_count(),
+            });
+        }
+        let mut translations = vec![Vec3::ZERO; self.frames * joints];
+        let mut rotations = vec![Quat::IDENTITY; self.frames * joints];
+        for f in 0..self.frames {
+            let r = f * joints..(f + 1) * joints;
+            self.decode_frame(f, &mut translations[r.clone()], &mut rotations[r]);
+        }
+        let shape = |e: crate::mocap::ClipError| CodecError::Corrupt(e.to_string());
+        let channels = vec![0.0; self.frames * skeleton.channel_count()];
+        let template = Clip::from_parts(
+            skeleton,
+            self.frame_time,
+            translations.clone(),
+            rotations.clone(),
+            channels,
+        )
+        .map_err(shape)?;
+        let per_joint: Vec<Vec<DQuat>> = (0..joints)
+            .map(|j| {
+                (0..self.frames)
+                    .map(|f| rotations[f * joints + j].as_dquat())
+                    .collect()
+            })
+            .collect();
+        let rebuilt = clip_with_rotations(skeleton, &template, &per_joint);
+        Clip::from_parts(
+            skeleton,
+            self.frame_time,
+            translations,
+            rotations,
+            rebuilt.all_channels().to_vec(),
+        )
+        .map_err(shape)
+    }
+}
