@@ -98,8 +98,7 @@ pub fn write_bvh(motion: &Motion) -> Result<String, WriteError> {
                 .collect(),
         );
     }
-    for f in 0..frames {
-        let pose = clip.frame(f);
+    for (f, pose) in (0..frames).map(|f| (f, clip.frame(f))) {
         let mut line = String::new();
         for (j, joint) in skel.joints.iter().enumerate() {
             let mut angles = angle_of[j].iter();

@@ -733,12 +733,11 @@ impl<'a> SegEval<'a> {
         for &d in sub {
             self.scratch_err[d] = 0.0;
         }
-        for f in 0..self.m {
+        for (f, &v) in vals.iter().enumerate().take(self.m) {
             for &d in sub {
                 let i = f * n + d;
                 let mut local = self.locals[i];
                 if d == joint {
-                    let v = vals[f];
                     if rot {
                         local.rotation = Quat::from_array(v);
                     } else {

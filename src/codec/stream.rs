@@ -100,7 +100,11 @@ pub fn key_count(s: usize, m: usize, last: bool) -> usize {
         return 0;
     }
     let n = (m - 1) / s + 1;
-    if last && (m - 1) % s != 0 { n + 1 } else { n }
+    if last && !(m - 1).is_multiple_of(s) {
+        n + 1
+    } else {
+        n
+    }
 }
 
 /// Where frame `i` of a segment reads from: key `k` alone (`None`), or between key `k` and the
