@@ -16,6 +16,7 @@ use crate::anim::fk::{NO_PARENT, Transform, fk_vec_quat};
 use crate::mocap::{Clip, Skeleton};
 use crate::rotation::EulerConvention;
 use glam::{Mat3, Quat, Vec3, Vec3A};
+use rayon::prelude::*;
 
 /// A clip encoded: the stream, and where its bytes went.
 #[derive(Clone, Debug, PartialEq)]
@@ -251,8 +252,10 @@ pub fn encode(
             .iter()
             .map(|t| if t.rot { eps / lev[t.joint] } else { eps })
             .collect();
+        // Tracks are independent here; rayon keeps the order, so the bytes do not depend on
+        // the thread count.
         let cands: Vec<Vec<Candidate>> = tracks
-            .iter()
+            .par_iter()
             .zip(&base)
             .zip(&next_key0)
             .map(|((t, &b), &n0)| ctx.candidates(t, a, m, last, n0, b))
@@ -594,7 +597,16 @@ impl Context<'_> {
                 };
             debug_assert_eq!(pos.len(), key_count(s, m, last));
             let per_component = parts.segment_ranges && parts.component_bits;
-            for bits in 0..=MAX_BITS {
+            // Rates whose quantisation step alone (about ext / 2^bits, an angle of up to a few
+            // times that) is over the loosest target no scale can take; start 3 bits below.
+            let widest = ext.iter().copied().fold(0.0f32, f32::max);
+            let start = if widest > 0.0 {
+                ((widest / (base * ALPHA_MAX)).log2().ceil() as i64 - 3)
+                    .clamp(0, i64::from(MAX_BITS)) as u32
+            } else {
+                0
+            };
+            for bits in start..=MAX_BITS {
                 let b = component_bits(bits, &ranges, per_component);
                 let q: Vec<[u32; 3]> = exact
                     .iter()
