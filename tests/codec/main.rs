@@ -8,6 +8,7 @@
 mod mocap_common;
 
 mod bits;
+mod cli;
 mod file;
 
 use glam::{DQuat, DVec3};
