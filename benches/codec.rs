@@ -59,11 +59,10 @@ fn pose_decode(c: &mut Criterion) {
             translations: vec![glam::Vec3::ZERO; n],
             rotations: vec![glam::Quat::IDENTITY; n],
         };
-        let mut scratch = out.clone();
         g.bench_function(format!("codec_{}_sample_into", space.name()), |b| {
             b.iter(|| {
                 k = (k + 1) & 1023;
-                dec.sample_into(black_box(ts[k]), Wrap::Clamp, &mut out, &mut scratch);
+                dec.sample_into(black_box(ts[k]), Wrap::Clamp, &mut out);
                 black_box(&out);
             })
         });

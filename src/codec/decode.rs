@@ -5,8 +5,8 @@
 use super::bits::{BitReader, read_bits_at};
 use super::space::coords_to_quat;
 use super::stream::{
-    MAX_BITS, MAX_STRIDE_CODE, TrackKind, component_bits, dequantize, key_count, key_span, lerp3,
-    segment_range,
+    MAX_BITS, MAX_STRIDE_CODE, TrackKind, component_bits, dequantize_params, key_count, key_span,
+    lerp3, segment_range,
 };
 use super::{CodecError, CodecSpace};
 use crate::anim::curves::clip_with_rotations;
@@ -37,8 +37,18 @@ struct SegTrack {
     bits: [u32; 3],
     key_bits: u32,
     shift: u32,
-    lo: [f32; 3],
-    ext: [f32; 3],
+    base: [f32; 3],
+    step: [f32; 3],
+}
+
+/// Where a frame sits: its segment's first index row, its index in the segment, the segment's
+/// length and whether it is the last.
+#[derive(Clone, Copy)]
+struct FrameAt {
+    row: usize,
+    i: usize,
+    m: usize,
+    last: bool,
 }
 
 /// A compressed clip ready for random access.
@@ -172,13 +182,15 @@ impl Decoder {
                 let bit = r.position();
                 r.skip(keys * key_bits as usize)
                     .ok_or(CodecError::Truncated { what: "keys", bit })?;
+                let params: [(f32, f32); 3] =
+                    std::array::from_fn(|k| dequantize_params(lo[k], ext[k], b[k]));
                 index.push(SegTrack {
                     offset,
                     bits: b,
                     key_bits,
                     shift: code,
-                    lo,
-                    ext,
+                    base: params.map(|p| p.0),
+                    step: params.map(|p| p.1),
                 });
             }
         }
@@ -239,35 +251,49 @@ impl Decoder {
         let q1 = read_bits_at(&self.data, at + b0 as usize, b1);
         let q2 = read_bits_at(&self.data, at + (b0 + b1) as usize, b2);
         [
-            dequantize(q0, st.lo[0], st.ext[0], b0),
-            dequantize(q1, st.lo[1], st.ext[1], b1),
-            dequantize(q2, st.lo[2], st.ext[2], b2),
+            st.base[0] + q0 as f32 * st.step[0],
+            st.base[1] + q1 as f32 * st.step[1],
+            st.base[2] + q2 as f32 * st.step[2],
         ]
+    }
+
+    #[inline]
+    fn frame_at(&self, frame: usize) -> FrameAt {
+        let f = frame.min(self.frames - 1);
+        let seg = f / self.seg_frames;
+        let a = seg * self.seg_frames;
+        FrameAt {
+            row: seg * self.tracks.len(),
+            i: f - a,
+            m: self.seg_frames.min(self.frames - a),
+            last: seg + 1 == self.segments,
+        }
+    }
+
+    /// Track `ti`'s 3 numbers at a frame.
+    #[inline]
+    fn coords(&self, at: FrameAt, ti: usize) -> [f32; 3] {
+        let st = &self.index[at.row + ti];
+        let (k, span) = key_span(at.i, st.shift, at.m, at.last);
+        match span {
+            None => self.key(st, k),
+            Some((w, true)) => lerp3(
+                self.key(st, k),
+                self.key(&self.index[at.row + self.tracks.len() + ti], 0),
+                w,
+            ),
+            Some((w, false)) => lerp3(self.key(st, k), self.key(st, k + 1), w),
+        }
     }
 
     /// Stored frame `frame` (clamped to the last) into `translations` and `rotations` (one per
     /// joint).
     pub fn decode_frame(&self, frame: usize, translations: &mut [Vec3], rotations: &mut [Quat]) {
-        let f = frame.min(self.frames - 1);
         translations.copy_from_slice(&self.fixed_t);
         rotations.copy_from_slice(&self.fixed_q);
-        let seg = f / self.seg_frames;
-        let i = f - seg * self.seg_frames;
-        let m = self.seg_frames.min(self.frames - seg * self.seg_frames);
-        let last = seg + 1 == self.segments;
-        let n = self.tracks.len();
-        let row = &self.index[seg * n..(seg + 1) * n];
-        for (ti, (&(j, rot), st)) in self.tracks.iter().zip(row).enumerate() {
-            let (k, span) = key_span(i, 1 << st.shift, m, last);
-            let c = match span {
-                None => self.key(st, k),
-                Some((w, true)) => lerp3(
-                    self.key(st, k),
-                    self.key(&self.index[(seg + 1) * n + ti], 0),
-                    w,
-                ),
-                Some((w, false)) => lerp3(self.key(st, k), self.key(st, k + 1), w),
-            };
+        let at = self.frame_at(frame);
+        for (ti, &(j, rot)) in self.tracks.iter().enumerate() {
+            let c = self.coords(at, ti);
             if rot {
                 rotations[j] = coords_to_quat(self.space, self.convs[j], c);
             } else {
@@ -285,14 +311,13 @@ impl Decoder {
             translations: vec![Vec3::ZERO; n],
             rotations: vec![Quat::IDENTITY; n],
         };
-        let mut scratch = out.clone();
-        self.sample_into(t_secs, wrap, &mut out, &mut scratch);
+        self.sample_into(t_secs, wrap, &mut out);
         out
     }
 
-    /// [`Decoder::sample`] into `out`, with `scratch` for the second frame (both must hold one
-    /// translation and one rotation per joint).
-    pub fn sample_into(&self, t_secs: f32, wrap: Wrap, out: &mut Pose, scratch: &mut Pose) {
+    /// [`Decoder::sample`] into `out`, which must hold one translation and one rotation per
+    /// joint. Both frames of each track are read in one pass.
+    pub fn sample_into(&self, t_secs: f32, wrap: Wrap, out: &mut Pose) {
         let n = self.frames;
         let f = if t_secs.is_finite() {
             t_secs / self.frame_time
@@ -311,16 +336,26 @@ impl Decoder {
                 (a, (a + 1) % n, f - a as f32)
             }
         };
-        self.decode_frame(a, &mut out.translations, &mut out.rotations);
         if w == 0.0 {
+            self.decode_frame(a, &mut out.translations, &mut out.rotations);
             return;
         }
-        self.decode_frame(b, &mut scratch.translations, &mut scratch.rotations);
-        for (x, y) in out.translations.iter_mut().zip(&scratch.translations) {
-            *x = x.lerp(*y, w);
+        // Fixed translations lerped with themselves, as the raw clip's sampling does.
+        for (o, t) in out.translations.iter_mut().zip(&self.fixed_t) {
+            *o = t.lerp(*t, w);
         }
-        for (x, y) in out.rotations.iter_mut().zip(&scratch.rotations) {
-            *x = x.slerp(*y, w);
+        out.rotations.copy_from_slice(&self.fixed_q);
+        let (at_a, at_b) = (self.frame_at(a), self.frame_at(b));
+        for (ti, &(j, rot)) in self.tracks.iter().enumerate() {
+            let (ca, cb) = (self.coords(at_a, ti), self.coords(at_b, ti));
+            if rot {
+                let conv = self.convs[j];
+                let qa = coords_to_quat(self.space, conv, ca);
+                let qb = coords_to_quat(self.space, conv, cb);
+                out.rotations[j] = qa.slerp(qb, w);
+            } else {
+                out.translations[j] = Vec3::from_array(ca).lerp(Vec3::from_array(cb), w);
+            }
         }
     }
 

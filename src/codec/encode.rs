@@ -526,7 +526,7 @@ impl Context<'_> {
         vals.clear();
         let mut err = 0.0f32;
         for i in 0..m {
-            let (k, span) = key_span(i, s, m, last);
+            let (k, span) = key_span(i, s.trailing_zeros(), m, last);
             let c = match span {
                 None => keys[k],
                 Some((w, true)) => lerp3(keys[k], next0, w),

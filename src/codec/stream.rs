@@ -48,14 +48,22 @@ pub fn quantize(v: f32, lo: f32, ext: f32, bits: u32) -> u32 {
     ((v - lo) / ext * max).round().clamp(0.0, max) as u32
 }
 
+/// The (base, step) of [`dequantize`]: value = base + q · step. The decoder keeps them per
+/// segment and component, so a key costs a multiply and an add per component.
+#[inline]
+pub fn dequantize_params(lo: f32, ext: f32, bits: u32) -> (f32, f32) {
+    if bits == 0 {
+        (lo + ext * 0.5, 0.0)
+    } else {
+        (lo, ext / ((1u64 << bits) - 1) as f32)
+    }
+}
+
 /// The value integer `q` of `bits` bits stands for in [lo, lo + ext]; 0 bits give the middle.
 #[inline]
 pub fn dequantize(q: u32, lo: f32, ext: f32, bits: u32) -> f32 {
-    if bits == 0 {
-        return lo + ext * 0.5;
-    }
-    let max = ((1u64 << bits) - 1) as f32;
-    lo + ext * (q as f32 / max)
+    let (base, step) = dequantize_params(lo, ext, bits);
+    base + q as f32 * step
 }
 
 /// The 8-bit bounds of a segment range holding [kmin, kmax] inside a clip range: the lower
@@ -107,12 +115,13 @@ pub fn key_count(s: usize, m: usize, last: bool) -> usize {
     }
 }
 
-/// Where frame `i` of a segment reads from: key `k` alone (`None`), or between key `k` and the
+/// Where frame `i` of a segment reads from at stride 2^`shift`: key `k` alone (`None`), or between key `k` and the
 /// next key (`Some((w, next_in_next_segment))`, w the weight of the next key).
 #[inline]
-pub fn key_span(i: usize, s: usize, m: usize, last: bool) -> (usize, Option<(f32, bool)>) {
-    let k = i / s;
-    let p0 = k * s;
+pub fn key_span(i: usize, shift: u32, m: usize, last: bool) -> (usize, Option<(f32, bool)>) {
+    let s = 1usize << shift;
+    let k = i >> shift;
+    let p0 = k << shift;
     if p0 == i {
         return (k, None);
     }
