@@ -3,12 +3,12 @@
 //! reading only the keys around it.
 
 use super::bits::{BitReader, read_bits_at};
+use super::settings::{CodecError, CodecSpace};
 use super::space::coords_to_quat;
 use super::stream::{
     MAX_BITS, MAX_STRIDE_CODE, TrackKind, component_bits, dequantize_params, key_count, key_span,
     lerp3, segment_range,
 };
-use super::{CodecError, CodecSpace};
 use crate::anim::curves::clip_with_rotations;
 use crate::mocap::{Clip, Pose, Skeleton, Wrap};
 use crate::rotation::EulerConvention;

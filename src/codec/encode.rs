@@ -5,13 +5,13 @@
 //! budget.
 
 use super::bits::BitWriter;
+use super::settings::{CodecError, CodecSpace, Settings};
 use super::space::{coords_to_quat, rotation_coords};
 use super::stream::{
     MAX_BITS, MAX_STRIDE_CODE, SEGMENT_HEADER_BITS, SEGMENT_RANGE_BITS, TrackKind, component_bits,
     dequantize, key_count, key_positions, key_span, lerp3, quantize, segment_range,
     segment_range_codes,
 };
-use super::{CodecError, CodecSpace, Settings};
 use crate::anim::fk::{NO_PARENT, Transform, fk_vec_quat};
 use crate::mocap::{Clip, Skeleton};
 use crate::rotation::EulerConvention;

@@ -17,7 +17,8 @@
 //! checksum before it parses anything, then parses the skeleton and the stream with every read
 //! bounds-checked ([`super::Decoder::new`]).
 
-use super::{CodecError, Decoder};
+use super::decode::Decoder;
+use super::settings::CodecError;
 use crate::mocap::limits::{MAX_FILE_BYTES, MAX_JOINTS};
 use crate::mocap::{Channel, ChannelOrder, EndSite, Joint, Skeleton};
 use crate::rotation::euler::Axis;

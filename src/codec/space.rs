@@ -2,7 +2,7 @@
 //! quaternion that the encoder's search and the decoder share (so the error the encoder
 //! measures is the error of what the decoder produces, bit for bit).
 
-use super::CodecSpace;
+use super::settings::CodecSpace;
 use crate::anim::curves::{self, Space};
 use crate::rotation::EulerConvention;
 use crate::rotation::euler::Axis;
