@@ -6,13 +6,16 @@
 
 pub mod anim;
 pub mod app;
+pub mod catalogue;
 pub mod claims;
 pub mod codec;
 pub mod demos;
 pub mod headless;
 pub mod mesh;
 pub mod mocap;
+pub mod painter;
 pub mod physics;
+pub mod readout;
 pub mod render;
 pub mod rotation;
 pub mod settings;

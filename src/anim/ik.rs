@@ -36,7 +36,7 @@
 //! definite; a step that is not finite (or a failed factorisation) ends the solve with the last
 //! finite pose; zero-length bones and coincident effectors only give zero or repeated columns.
 //!
-//! Deviations from the original layout (docs/architecture.md): the solver runs its own forward pass
+//! Design: the solver runs its own forward pass
 //! in `f64` (the same parents-first loop as [`crate::anim::fk::fk_vec_quat`], which is `f32` for
 //! the talk's speed table), because the 1 mm tolerance, the finite-difference checks of J and the
 //! angle extraction of the Euler form all want f64. The root's translation is never a parameter
@@ -160,7 +160,7 @@ pub const MAX_COORDINATE: f64 = 1e12;
 pub const MAX_ITERATIONS: usize = 10_000;
 
 /// Most effectors one solve accepts (each is 3 or 6 rows of J). The step's linear system is the
-/// smaller of rows × rows and columns × columns (see [`dls_step`]), so an iteration's cost grows
+/// smaller of rows × rows and columns × columns (see `dls_step`), so an iteration's cost grows
 /// only linearly in the effectors past the parameter count; the bound keeps J itself small.
 pub const MAX_EFFECTORS: usize = 256;
 

@@ -4,8 +4,8 @@
 //! decoded clip; the .kac file refusing every truncation and bit flip it cannot decode within
 //! budget; the BVH written from a decoded clip; proptests of the bit packing.
 
-#[path = "../mocap_common/mod.rs"]
-mod mocap_common;
+#[path = "../common/mod.rs"]
+mod common;
 
 mod bits;
 mod cli;
@@ -105,7 +105,7 @@ fn built_in_motions_round_trip_within_budget_in_every_space() {
 
 /// Every clip in the shared mocap folder, with its length unit.
 fn shared_clips() -> Vec<(&'static str, Motion, f64)> {
-    let Some(dir) = mocap_common::mocap_dir() else {
+    let Some(dir) = common::data::mocap_dir() else {
         return Vec::new();
     };
     let bvh = |f: &str| mocap::bvh::load(&dir.join(f)).expect("the shared BVH reads");
@@ -148,7 +148,7 @@ fn every_shared_clip_round_trips_within_budget_in_expmap_and_euler() {
 
 #[test]
 fn the_dance_round_trips_in_all_four_spaces_and_beats_acl() {
-    let Some(dir) = mocap_common::mocap_dir() else {
+    let Some(dir) = common::data::mocap_dir() else {
         return;
     };
     let m = mocap::bvh::load(&dir.join("cmu_05_06_dance.bvh")).expect("reads");
@@ -281,7 +281,7 @@ fn the_decoded_bvh_reads_back_within_a_ten_thousandth_of_a_cm() {
         .into_iter()
         .map(|(n, m)| (n, m, CM_PER_CMU_UNIT))
         .collect();
-    if let Some(dir) = mocap_common::mocap_dir() {
+    if let Some(dir) = common::data::mocap_dir() {
         // Mixed rotation orders (root ZYX, the rest ZXY): each joint keeps its own channels.
         let m = mocap::bvh::load(&dir.join("cmu_60_05_salsa_daz_scaled.bvh")).expect("reads");
         let m = Motion {
