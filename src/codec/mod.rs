@@ -2,7 +2,7 @@
 //! so that the talk's question (which rotation representation compresses better) can be asked
 //! where engines compress: a clip is encoded to bytes under an error budget in ACL's own metric,
 //! in any of four spaces, decoded a whole pose at a time at any time t, and saved in a
-//! documented file (`.kac`, [`file`]). Depends on [`crate::anim`], [`crate::mocap`] and
+//! documented file (`.kac`, [`mod@file`]). Depends on [`crate::anim`], [`crate::mocap`] and
 //! [`crate::rotation`]; docs/codec.md has the design and each part's measured effect.
 //!
 //! # The error budget
