@@ -8,6 +8,7 @@ pub mod anim;
 pub mod app;
 pub mod catalogue;
 pub mod claims;
+pub mod codec;
 pub mod demos;
 pub mod headless;
 pub mod mesh;
