@@ -22,6 +22,7 @@ pub fn all() -> Vec<(&'static str, Table)> {
         ("shell", crate::shell::TEXT.entries()),
         ("presenter", crate::shell::presenter::TEXT.entries()),
         ("lineup", crate::demos::lineup::TEXT.entries()),
+        ("talk", crate::demos::talk::TEXT.entries()),
         ("readouts", crate::ui::readouts::TEXT.entries()),
         ("widgets", crate::ui::widgets::TEXT.entries()),
         ("mocap", crate::mocap::text::TEXT.entries()),

@@ -41,6 +41,9 @@ enum Command {
     Ik(cli::ik::Args),
     /// Every claim of the talk measured on a clip, with a verdict and its thresholds.
     Claims(cli::claims::Args),
+    /// The talk as data: every entry in order, its claims with their verdicts, its title card
+    /// and speaker notes (JSON).
+    Talk(cli::talk::Args),
     /// Render the window offscreen to PNG (no display needed), or time its frames.
     Shot(cli::shot::Args),
     /// Record a demo (or every screen) offscreen to an animated GIF, an animated PNG or
@@ -63,6 +66,7 @@ fn main() -> ExitCode {
         Some(Command::Shot(args)) => cli::shot::run(args),
         Some(Command::Record(args)) => cli::record::run(args),
         Some(Command::Claims(args)) => cli::claims::run(args),
+        Some(Command::Talk(args)) => cli::talk::run(args),
         None => cli::no_subcommand(cli.demo, cli.viewer, cli.presenter, cli.reset_settings),
     };
     match result {

@@ -108,6 +108,7 @@ fn verdict_from_figures(r: &ClaimRow) -> Verdict {
             let better = |talk: f64, rough: f64| talk < rough - tie;
             let worse = |talk: f64, rough: f64| rough < talk - tie;
             let presets = [
+                (f("talk-central"), f("rough-central")),
                 (f("talk-spread"), f("rough-spread")),
                 (f("talk-moderate"), f("rough-moderate")),
             ];
@@ -186,7 +187,7 @@ fn check_rows(name: &str, rows: &[ClaimRow]) {
             r.why
         );
         assert!(
-            !r.why.contains('{'),
+            !r.why.get().contains('{'),
             "{name}: {} why left a placeholder: {}",
             r.id,
             r.why
@@ -431,7 +432,7 @@ fn figures_equal_the_demo_readouts() {
     }
 
     let mut a = averaging::Averaging::new();
-    for (preset, which) in [(2, "spread"), (0, "moderate")] {
+    for (preset, which) in [(1, "spread"), (2, "moderate"), (0, "central")] {
         a.load(preset);
         same(
             &rows,

@@ -1,10 +1,11 @@
 //! The claims of the talk's second part (character animation): FK layouts, Jacobian IK,
 //! blending sequences, smoothing, PCA compression, rigid-body dynamics.
 
+use super::ids;
 use super::text::TEXT;
 use super::{
     ClaimRow, Figure, FigureKind, Options, Series, Sweep, Verdict, count, figure, fill,
-    first_crossing, shown, threshold,
+    first_crossing, say, shown, threshold,
 };
 use crate::anim::blend_space::{BlendSpace, CYCLE_SAMPLES, PoseBlend, WeightScheme, turning_pair};
 use crate::anim::compression::{DEMO_COMPONENTS, Pca, sweep_components};
@@ -80,7 +81,7 @@ fn unmeasured(id: &'static str, claim: Tr, input: String, error: String) -> Clai
         figures: Vec::new(),
         thresholds: Vec::new(),
         verdict: Verdict::Conditional,
-        why: fill(TEXT.not_measured, &[("error", error)]),
+        why: say(TEXT.not_measured, &[("error", error)]),
         sweep: None,
     }
 }
@@ -96,7 +97,7 @@ fn fk_bytes(motion: &Motion) -> ClaimRow {
     let holds = vq < SMALLER_MAX_RATIO * mat4;
     let values = [("vq", shown(vq)), ("mat4", shown(mat4))];
     ClaimRow {
-        id: "fk-pose-bytes",
+        id: ids::FK_POSE_BYTES,
         claim: TEXT.fk_bytes_claim,
         input: fill(TEXT.fk_input, &[("joints", joints.to_string())]),
         figures: vec![
@@ -107,9 +108,9 @@ fn fk_bytes(motion: &Motion) -> ClaimRow {
         thresholds: vec![threshold(TEXT.smaller_below, SMALLER_MAX_RATIO, "")],
         verdict: pick(holds),
         why: if holds {
-            fill(TEXT.fk_bytes_why_holds, &values)
+            say(TEXT.fk_bytes_why_holds, &values)
         } else {
-            fill(TEXT.fk_bytes_why_not, &values)
+            say(TEXT.fk_bytes_why_not, &values)
         },
         sweep: None,
     }
@@ -130,13 +131,13 @@ fn fk_speed(motion: &Motion, options: &Options) -> ClaimRow {
         ],
     );
     let row = ClaimRow {
-        id: "fk-speed",
+        id: ids::FK_SPEED,
         claim: TEXT.fk_speed_claim,
         input,
         figures: Vec::new(),
         thresholds: vec![threshold(TEXT.faster_above, FASTER_MIN_SPEEDUP, "")],
         verdict: Verdict::Conditional,
-        why: TEXT.fk_speed_why_untimed.get().to_string(),
+        why: TEXT.fk_speed_why_untimed.msg(),
         sweep: None,
     };
     if !options.timings {
@@ -152,14 +153,11 @@ fn fk_speed(motion: &Motion, options: &Options) -> ClaimRow {
         ("soa", shown(soa.speedup_vs_mat4)),
     ];
     let (verdict, why) = if report.profile == "debug" {
-        (
-            Verdict::Conditional,
-            TEXT.fk_speed_why_debug.get().to_string(),
-        )
+        (Verdict::Conditional, TEXT.fk_speed_why_debug.msg())
     } else if speedup > FASTER_MIN_SPEEDUP {
-        (Verdict::Holds, fill(TEXT.fk_speed_why_holds, &values))
+        (Verdict::Holds, say(TEXT.fk_speed_why_holds, &values))
     } else {
-        (Verdict::DoesNotHold, fill(TEXT.fk_speed_why_not, &values))
+        (Verdict::DoesNotHold, say(TEXT.fk_speed_why_not, &values))
     };
     ClaimRow {
         figures: vec![
@@ -189,7 +187,7 @@ fn ik_trap(motion: &Motion) -> ClaimRow {
     let input = fill(TEXT.ik_input, &[("skeleton", skeleton_name.to_string())]);
     let Some(trap) = gimbal_trap(skeleton) else {
         return unmeasured(
-            "ik-gimbal-trap",
+            ids::IK_GIMBAL_TRAP,
             TEXT.ik_claim,
             input,
             "no gimbal trap".into(),
@@ -208,7 +206,7 @@ fn ik_trap(motion: &Motion) -> ClaimRow {
     let (euler, expmap) = match (solve(Param::Euler), solve(Param::ExpMap)) {
         (Ok(e), Ok(x)) => (e, x),
         (Err(e), _) | (_, Err(e)) => {
-            return unmeasured("ik-gimbal-trap", TEXT.ik_claim, input, e.to_string());
+            return unmeasured(ids::IK_GIMBAL_TRAP, TEXT.ik_claim, input, e.to_string());
         }
     };
     let holds = euler.0 > REACHED_MAX_MM && expmap.0 <= REACHED_MAX_MM;
@@ -219,7 +217,7 @@ fn ik_trap(motion: &Motion) -> ClaimRow {
         ("iterations", expmap.1.to_string()),
     ];
     ClaimRow {
-        id: "ik-gimbal-trap",
+        id: ids::IK_GIMBAL_TRAP,
         claim: TEXT.ik_claim,
         input,
         // All of them: the trap itself is built in the skeleton's own Euler order.
@@ -246,9 +244,9 @@ fn ik_trap(motion: &Motion) -> ClaimRow {
         thresholds: vec![threshold(TEXT.converged_below, REACHED_MAX_MM, "mm")],
         verdict: pick(holds),
         why: if holds {
-            fill(TEXT.ik_why_holds, &values)
+            say(TEXT.ik_why_holds, &values)
         } else {
-            fill(TEXT.ik_why_not, &values)
+            say(TEXT.ik_why_not, &values)
         },
         sweep: None,
     }
@@ -264,7 +262,7 @@ fn sequence_blend() -> ClaimRow {
         .and_then(|pair| BlendSpace::new(pair).map_err(|e| e.to_string()));
     let space = match space {
         Ok(s) => s,
-        Err(e) => return unmeasured("blend-raw-euler", TEXT.sequence_claim, input, e),
+        Err(e) => return unmeasured(ids::BLEND_RAW_EULER, TEXT.sequence_claim, input, e),
     };
     // Halfway between the two, as the blend-space demo weighs a point there: equal weights.
     let points = space.layout().points();
@@ -284,7 +282,7 @@ fn sequence_blend() -> ClaimRow {
     let holds = naive > BREAKS_MIN_DEG && log < SOUND_MAX_DEG;
     let values = [("naive", shown(naive)), ("log", shown(log))];
     ClaimRow {
-        id: "blend-raw-euler",
+        id: ids::BLEND_RAW_EULER,
         claim: TEXT.sequence_claim,
         input,
         figures: vec![
@@ -298,9 +296,9 @@ fn sequence_blend() -> ClaimRow {
         ],
         verdict: pick(holds),
         why: if holds {
-            fill(TEXT.sequence_why_holds, &values)
+            say(TEXT.sequence_why_holds, &values)
         } else {
-            fill(TEXT.sequence_why_not, &values)
+            say(TEXT.sequence_why_not, &values)
         },
         sweep: None,
     }
@@ -329,7 +327,7 @@ fn smoothing(motion: &Motion, options: &Options) -> ClaimRow {
     ];
     let order = |f| kind(FigureKind::ChannelOrder, f);
     ClaimRow {
-        id: "smoothing-wraps",
+        id: ids::SMOOTHING_WRAPS,
         claim: TEXT.smoothing_claim,
         input: fill(
             TEXT.smoothing_input,
@@ -358,9 +356,9 @@ fn smoothing(motion: &Motion, options: &Options) -> ClaimRow {
             Verdict::Conditional
         },
         why: if holds {
-            fill(TEXT.smoothing_why_holds, &values)
+            say(TEXT.smoothing_why_holds, &values)
         } else {
-            fill(TEXT.smoothing_why_conditional, &values)
+            say(TEXT.smoothing_why_conditional, &values)
         },
         sweep: None,
     }
@@ -379,7 +377,12 @@ fn pca(motion: &Motion, options: &Options) -> ClaimRow {
                 TEXT.pca_input,
                 &[("dims", "?".into()), ("k", DEMO_COMPONENTS.to_string())],
             );
-            return unmeasured("pca-expmap-vs-euler", TEXT.pca_claim, input, e.to_string());
+            return unmeasured(
+                ids::PCA_EXPMAP_VS_EULER,
+                TEXT.pca_claim,
+                input,
+                e.to_string(),
+            );
         }
     };
     let dims = euler.dims();
@@ -433,7 +436,7 @@ fn pca(motion: &Motion, options: &Options) -> ClaimRow {
     ];
     let crossover = first_crossing(&expmap_curve, &euler_curve, 0.0);
     ClaimRow {
-        id: "pca-expmap-vs-euler",
+        id: ids::PCA_EXPMAP_VS_EULER,
         claim: TEXT.pca_claim,
         input: fill(
             TEXT.pca_input,
@@ -470,9 +473,9 @@ fn pca(motion: &Motion, options: &Options) -> ClaimRow {
         thresholds: vec![threshold(TEXT.compared_above, PCA_FLOOR_CM, "cm")],
         verdict,
         why: match verdict {
-            Verdict::Holds => fill(TEXT.pca_why_holds, &values),
-            Verdict::Conditional => fill(TEXT.pca_why_conditional, &values),
-            Verdict::DoesNotHold => fill(TEXT.pca_why_not, &values),
+            Verdict::Holds => say(TEXT.pca_why_holds, &values),
+            Verdict::Conditional => say(TEXT.pca_why_conditional, &values),
+            Verdict::DoesNotHold => say(TEXT.pca_why_not, &values),
         },
         sweep: Some(Sweep {
             x: TEXT.pca_sweep_x,
@@ -514,7 +517,7 @@ fn rigid_body() -> ClaimRow {
         Ok(m) => m,
         Err(e) => {
             return unmeasured(
-                "rigid-body-momentum",
+                ids::RIGID_BODY_MOMENTUM,
                 TEXT.rigid_claim,
                 input,
                 e.to_string(),
@@ -553,7 +556,7 @@ fn rigid_body() -> ClaimRow {
         ("rates", shown(rates)),
     ];
     ClaimRow {
-        id: "rigid-body-momentum",
+        id: ids::RIGID_BODY_MOMENTUM,
         claim: TEXT.rigid_claim,
         input,
         figures: vec![
@@ -589,9 +592,9 @@ fn rigid_body() -> ClaimRow {
         ],
         verdict,
         why: match verdict {
-            Verdict::Holds => fill(TEXT.rigid_why_holds, &values),
-            Verdict::Conditional => fill(TEXT.rigid_why_conditional, &values),
-            Verdict::DoesNotHold => fill(TEXT.rigid_why_not, &values),
+            Verdict::Holds => say(TEXT.rigid_why_holds, &values),
+            Verdict::Conditional => say(TEXT.rigid_why_conditional, &values),
+            Verdict::DoesNotHold => say(TEXT.rigid_why_not, &values),
         },
         sweep: None,
     }

@@ -26,11 +26,64 @@ mod representations;
 pub mod text;
 
 use crate::mocap::Motion;
-use crate::text::Tr;
+use crate::text::{Message, Tr};
 use serde::Serialize;
 use serde_json::json;
 use std::fmt::Display;
 use text::TEXT;
+
+/// The claims' ids, as `kaiten claims` prints them: the rows carry them and the talk's entries
+/// name them ([`crate::demos::Entry::claims`]), so that a typo is a compile error.
+pub mod ids {
+    /// Composing matrices or quaternions depends on the order; adding expmaps does not.
+    pub const COMPOSITION_ORDER: &str = "composition-order";
+    /// Adding expmaps approximates composition, exactly at 0.
+    pub const EXPMAP_ADDITION_ERROR: &str = "expmap-addition-error";
+    /// Only slerp runs at constant angular speed.
+    pub const SLERP_CONSTANT_SPEED: &str = "slerp-constant-speed";
+    /// Linear Euler interpolation leaves the great arc.
+    pub const EULER_LEAVES_ARC: &str = "euler-leaves-arc";
+    /// The talk's blend against the normalised matrix sum.
+    pub const BLEND_VS_MATRIX_SUM: &str = "blend-vs-matrix-sum";
+    /// The talk's blend against the normalised quaternion sum.
+    pub const BLEND_VS_QUATERNION_SUM: &str = "blend-vs-quaternion-sum";
+    /// The talk's blend against the expmap sum about the identity.
+    pub const BLEND_VS_EXPMAP_SUM: &str = "blend-vs-expmap-sum";
+    /// Euler angles lose a degree of freedom at gimbal lock; expmap does not.
+    pub const GIMBAL_LOCK: &str = "gimbal-lock";
+    /// A vector3 + quaternion pose is smaller than a 4×4 matrix.
+    pub const FK_POSE_BYTES: &str = "fk-pose-bytes";
+    /// FK is faster with vector3 + quaternion poses (a timing).
+    pub const FK_SPEED: &str = "fk-speed";
+    /// Euler-parameterised IK stalls in the gimbal trap where expmap converges.
+    pub const IK_GIMBAL_TRAP: &str = "ik-gimbal-trap";
+    /// Blending sequences by raw Euler channels breaks.
+    pub const BLEND_RAW_EULER: &str = "blend-raw-euler";
+    /// Smoothing raw Euler channels makes wrap artefacts.
+    pub const SMOOTHING_WRAPS: &str = "smoothing-wraps";
+    /// PCA of expmap curves loses less than PCA of Euler curves.
+    pub const PCA_EXPMAP_VS_EULER: &str = "pca-expmap-vs-euler";
+    /// The quaternion + exp step keeps the rigid body's angular momentum.
+    pub const RIGID_BODY_MOMENTUM: &str = "rigid-body-momentum";
+    /// Every id, in the talk's order (the order of [`super::check`]).
+    pub const ALL: [&str; 15] = [
+        COMPOSITION_ORDER,
+        EXPMAP_ADDITION_ERROR,
+        SLERP_CONSTANT_SPEED,
+        EULER_LEAVES_ARC,
+        BLEND_VS_MATRIX_SUM,
+        BLEND_VS_QUATERNION_SUM,
+        BLEND_VS_EXPMAP_SUM,
+        GIMBAL_LOCK,
+        FK_POSE_BYTES,
+        FK_SPEED,
+        IK_GIMBAL_TRAP,
+        BLEND_RAW_EULER,
+        SMOOTHING_WRAPS,
+        PCA_EXPMAP_VS_EULER,
+        RIGID_BODY_MOMENTUM,
+    ];
+}
 
 /// A verdict on a claim, on the data at hand.
 #[derive(Clone, Copy, Debug, PartialEq, Eq, Serialize)]
@@ -194,8 +247,9 @@ pub struct ClaimRow {
     pub thresholds: Vec<Threshold>,
     /// The verdict.
     pub verdict: Verdict,
-    /// One line: why, or when.
-    pub why: String,
+    /// One line: why, or when (the condition, where the verdict is conditional), with its
+    /// figures, in either language: the title cards and the speaker notes show it as it is.
+    pub why: Message,
     /// The claim's condition swept, where it has one.
     pub sweep: Option<Sweep>,
 }
@@ -253,10 +307,16 @@ impl ClaimRow {
             "figures": figures,
             "thresholds": thresholds,
             "verdict": self.verdict.id(),
-            "why": self.why,
+            "why": self.why.get(),
             "sweep": sweep,
         })
     }
+}
+
+/// Whether claim `id`'s verdict rests on a wall-clock timing: measured only with
+/// [`Options::timings`], so a screen shows it as still being measured until a timed check is in.
+pub fn needs_timing(id: &str) -> bool {
+    id == ids::FK_SPEED
 }
 
 /// What the checks need besides the clip.
@@ -296,6 +356,11 @@ fn fill(text: Tr, values: &[(&str, String)]) -> String {
         .map(|(k, v)| (*k, v as &dyn Display))
         .collect();
     text.fill(&args)
+}
+
+/// `text` with each `{name}` of `values` filled in, kept in both languages (a row's `why`).
+fn say(text: Tr, values: &[(&'static str, String)]) -> Message {
+    values.iter().fold(text.msg(), |m, (k, v)| m.with(k, v))
 }
 
 /// `value` with the display rule of the readouts (four significant digits, never "-0").

@@ -1,16 +1,18 @@
 //! The claims of the talk's first part (representations): composition, the expmap-addition
 //! error, interpolation, blending N orientations, gimbal lock.
 
+use super::ids;
 use super::text::TEXT;
 use super::{
-    ClaimRow, Figure, FigureKind, Series, Sweep, Verdict, count, figure, fill, first_crossing,
+    ClaimRow, Figure, FigureKind, Series, Sweep, Verdict, count, figure, fill, first_crossing, say,
     shown, threshold,
 };
 use crate::anim::curves::joint_rotations;
 use crate::anim::ik::left_jacobian;
 use crate::mocap::{Channel, Motion};
 use crate::rotation::average::{
-    AverageError, PRESETS, karcher_mean, log_space_mean, markley_mean, weighted_nlerp,
+    AverageError, PRESET_CENTRAL, PRESET_CLOSE, PRESET_MODERATE, PRESET_SPREAD, PRESETS,
+    karcher_mean, log_space_mean, markley_mean, weighted_nlerp,
 };
 use crate::rotation::euler::LOCK_WARN_DEG;
 use crate::rotation::interpolate::{
@@ -19,7 +21,7 @@ use crate::rotation::interpolate::{
 };
 use crate::rotation::quat::{LogQuat, angle_between, nlerp, slerp};
 use crate::rotation::{Axis, AxisAngle, EulerConvention, RotVec};
-use crate::text::Tr;
+use crate::text::{Message, Tr};
 use glam::{DMat3, DQuat, DVec3};
 use std::f64::consts::FRAC_PI_2;
 
@@ -102,7 +104,7 @@ fn composition() -> ClaimRow {
         && sum_gap <= ORDER_FREE_MAX_DEG;
     let values = [("gap", shown(quat_gap)), ("sum_gap", shown(sum_gap))];
     ClaimRow {
-        id: "composition-order",
+        id: ids::COMPOSITION_ORDER,
         claim: TEXT.composition_claim,
         input: TEXT.composition_input.get().to_string(),
         figures: vec![
@@ -120,9 +122,9 @@ fn composition() -> ClaimRow {
             Verdict::DoesNotHold
         },
         why: if holds {
-            fill(TEXT.composition_why_holds, &values)
+            say(TEXT.composition_why_holds, &values)
         } else {
-            fill(TEXT.composition_why_not, &values)
+            say(TEXT.composition_why_not, &values)
         },
         sweep: None,
     }
@@ -166,7 +168,7 @@ fn expmap_addition() -> ClaimRow {
         ("at0", shown(at0)),
     ];
     ClaimRow {
-        id: "expmap-addition-error",
+        id: ids::EXPMAP_ADDITION_ERROR,
         claim: TEXT.expmap_add_claim,
         input: TEXT.expmap_add_input.get().to_string(),
         figures: vec![
@@ -182,9 +184,9 @@ fn expmap_addition() -> ClaimRow {
         ],
         verdict,
         why: match verdict {
-            Verdict::Holds => fill(TEXT.expmap_add_why_holds, &values),
-            Verdict::Conditional => fill(TEXT.expmap_add_why_conditional, &values),
-            Verdict::DoesNotHold => fill(TEXT.expmap_add_why_not, &values),
+            Verdict::Holds => say(TEXT.expmap_add_why_holds, &values),
+            Verdict::Conditional => say(TEXT.expmap_add_why_conditional, &values),
+            Verdict::DoesNotHold => say(TEXT.expmap_add_why_not, &values),
         },
         sweep: Some(Sweep {
             x: TEXT.add_sweep_x,
@@ -229,7 +231,7 @@ fn slerp_speed() -> ClaimRow {
     let holds = slerp_pct <= CONSTANT_SPEED_MAX_PCT && least > CONSTANT_SPEED_MAX_PCT;
     let values = [("slerp", shown(slerp_pct)), ("least", shown(least))];
     ClaimRow {
-        id: "slerp-constant-speed",
+        id: ids::SLERP_CONSTANT_SPEED,
         claim: TEXT.slerp_claim,
         input: TEXT.interpolation_input.get().to_string(),
         figures: vec![
@@ -269,9 +271,9 @@ fn slerp_speed() -> ClaimRow {
             Verdict::DoesNotHold
         },
         why: if holds {
-            fill(TEXT.slerp_why_holds, &values)
+            say(TEXT.slerp_why_holds, &values)
         } else {
-            fill(TEXT.slerp_why_not, &values)
+            say(TEXT.slerp_why_not, &values)
         },
         sweep: None,
     }
@@ -319,7 +321,7 @@ fn euler_arc(motion: &Motion) -> ClaimRow {
     let values = [("demo", shown(euler)), ("clip", shown(clip))];
     let key_secs = clip_key_step(motion) as f64 * f64::from(motion.clip.frame_time_secs());
     ClaimRow {
-        id: "euler-leaves-arc",
+        id: ids::EULER_LEAVES_ARC,
         claim: TEXT.euler_arc_claim,
         input: fill(TEXT.euler_arc_input, &[("key_secs", shown(key_secs))]),
         figures: vec![
@@ -336,9 +338,9 @@ fn euler_arc(motion: &Motion) -> ClaimRow {
         thresholds: vec![threshold(TEXT.leaves_arc_above, OFF_ARC_MIN_DEG, "°")],
         verdict,
         why: match verdict {
-            Verdict::Holds => fill(TEXT.euler_arc_why_holds, &values),
-            Verdict::Conditional => fill(TEXT.euler_arc_why_conditional, &values),
-            Verdict::DoesNotHold => fill(TEXT.euler_arc_why_not, &values),
+            Verdict::Holds => say(TEXT.euler_arc_why_holds, &values),
+            Verdict::Conditional => say(TEXT.euler_arc_why_conditional, &values),
+            Verdict::DoesNotHold => say(TEXT.euler_arc_why_not, &values),
         },
         sweep: None,
     }
@@ -405,15 +407,20 @@ fn clip_blend_errors(motion: &Motion, rough: RoughBlend) -> Vec<(f64, f64)> {
 
 fn blend(motion: &Motion, rough: RoughBlend) -> ClaimRow {
     let (id, claim) = match rough {
-        RoughBlend::Matrix => ("blend-vs-matrix-sum", TEXT.blend_matrix_claim),
-        RoughBlend::Quaternion => ("blend-vs-quaternion-sum", TEXT.blend_quat_claim),
-        RoughBlend::ExpmapAboutIdentity => ("blend-vs-expmap-sum", TEXT.blend_expmap_claim),
+        RoughBlend::Matrix => (ids::BLEND_VS_MATRIX_SUM, TEXT.blend_matrix_claim),
+        RoughBlend::Quaternion => (ids::BLEND_VS_QUATERNION_SUM, TEXT.blend_quat_claim),
+        RoughBlend::ExpmapAboutIdentity => (ids::BLEND_VS_EXPMAP_SUM, TEXT.blend_expmap_claim),
     };
     let preset = |i: usize| {
         let (qs, w) = PRESETS[i].keys_and_weights();
         blend_errors(rough, &qs, &w).unwrap_or((f64::NAN, f64::NAN))
     };
-    let (moderate, close, spread) = (preset(0), preset(1), preset(2));
+    let (central, moderate, close, spread) = (
+        preset(PRESET_CENTRAL),
+        preset(PRESET_MODERATE),
+        preset(PRESET_CLOSE),
+        preset(PRESET_SPREAD),
+    );
     let joints = clip_blend_errors(motion, rough);
     let talk_wins = joints
         .iter()
@@ -427,7 +434,7 @@ fn blend(motion: &Motion, rough: RoughBlend) -> ClaimRow {
     let (talk_max, rough_max) = (worst(|e| e.0), worst(|e| e.1));
 
     // The widely spread preset, each key's rotation from key 1 (the identity) scaled by s.
-    let (qs, w) = PRESETS[2].keys_and_weights();
+    let (qs, w) = PRESETS[PRESET_SPREAD].keys_and_weights();
     let (mut talk_curve, mut rough_curve) = (Vec::new(), Vec::new());
     for i in 1..=SPREAD_SWEEP_STEPS {
         let s = i as f64 / SPREAD_SWEEP_STEPS as f64;
@@ -447,6 +454,7 @@ fn blend(motion: &Motion, rough: RoughBlend) -> ClaimRow {
     let crossover = first_crossing(&talk_curve, &rough_curve, BLEND_TIE_DEG);
 
     let presets = [
+        (central, TEXT.blend_where_central),
         (spread, TEXT.blend_where_spread),
         (moderate, TEXT.blend_where_moderate),
         (close, TEXT.blend_where_close),
@@ -455,16 +463,13 @@ fn blend(motion: &Motion, rough: RoughBlend) -> ClaimRow {
         .iter()
         .filter(|(e, _)| e.0 < e.1 - BLEND_TIE_DEG)
         .count();
-    let mut rough_better: Vec<String> = presets
+    let mut rough_better: Vec<Message> = presets
         .iter()
         .filter(|(e, _)| e.1 < e.0 - BLEND_TIE_DEG)
-        .map(|(_, name)| name.en.to_string())
+        .map(|(_, name)| name.msg())
         .collect();
     if rough_wins > 0 {
-        rough_better.push(fill(
-            TEXT.blend_where_joints,
-            &[("n", rough_wins.to_string())],
-        ));
+        rough_better.push(TEXT.blend_where_joints.msg().with("n", rough_wins));
     }
     let verdict = if presets_talk_better == 0 && talk_wins == 0 {
         Verdict::DoesNotHold
@@ -476,23 +481,24 @@ fn blend(motion: &Motion, rough: RoughBlend) -> ClaimRow {
     let presets_tie = presets
         .iter()
         .all(|(e, _)| (e.0 - e.1).abs() <= BLEND_TIE_DEG);
-    let crossover_text = crossover.map_or(String::new(), |a| {
-        fill(TEXT.blend_crossover, &[("angle", shown(a))])
+    let crossover_text = crossover.map_or(Message::empty(), |a| {
+        TEXT.blend_crossover.msg().with("angle", shown(a))
     });
     let values = [
         ("talk_wins", talk_wins.to_string()),
         ("presets", presets_talk_better.to_string()),
-        ("where", rough_better.join(", ")),
-        ("crossover", crossover_text),
-        (
-            "note",
-            if presets_tie {
-                TEXT.blend_where_equal.get().to_string()
-            } else {
-                String::new()
-            },
-        ),
     ];
+    let note = if presets_tie {
+        TEXT.blend_where_equal.msg()
+    } else {
+        Message::empty()
+    };
+    let why = |text: Tr| {
+        say(text, &values)
+            .with_list("where", rough_better.clone())
+            .with_msg("crossover", crossover_text.clone())
+            .with_msg("note", note.clone())
+    };
     let frames: Vec<String> = clip_blend_frames(motion)
         .iter()
         .map(usize::to_string)
@@ -502,6 +508,8 @@ fn blend(motion: &Motion, rough: RoughBlend) -> ClaimRow {
         claim,
         input: fill(TEXT.blend_input, &[("frames", frames.join(", "))]),
         figures: vec![
+            figure("talk-central", TEXT.talk_central, central.0, "°"),
+            figure("rough-central", TEXT.rough_central, central.1, "°"),
             figure("talk-spread", TEXT.talk_spread, spread.0, "°"),
             figure("rough-spread", TEXT.rough_spread, spread.1, "°"),
             figure("talk-moderate", TEXT.talk_moderate, moderate.0, "°"),
@@ -514,9 +522,9 @@ fn blend(motion: &Motion, rough: RoughBlend) -> ClaimRow {
         thresholds: vec![threshold(TEXT.tie_below, BLEND_TIE_DEG, "°")],
         verdict,
         why: match verdict {
-            Verdict::Holds => fill(TEXT.blend_why_holds, &values),
-            Verdict::Conditional => fill(TEXT.blend_why_conditional, &values),
-            Verdict::DoesNotHold => fill(TEXT.blend_why_not, &values),
+            Verdict::Holds => why(TEXT.blend_why_holds),
+            Verdict::Conditional => why(TEXT.blend_why_conditional),
+            Verdict::DoesNotHold => why(TEXT.blend_why_not),
         },
         sweep: Some(Sweep {
             x: TEXT.blend_sweep_x,
@@ -593,7 +601,7 @@ fn gimbal_lock(motion: &Motion) -> ClaimRow {
         ("axes", shown(axes_apart)),
     ];
     ClaimRow {
-        id: "gimbal-lock",
+        id: ids::GIMBAL_LOCK,
         claim: TEXT.gimbal_claim,
         input: TEXT.gimbal_input.get().to_string(),
         figures: vec![
@@ -628,9 +636,9 @@ fn gimbal_lock(motion: &Motion) -> ClaimRow {
             Verdict::DoesNotHold
         },
         why: if holds {
-            fill(TEXT.gimbal_why_holds, &values)
+            say(TEXT.gimbal_why_holds, &values)
         } else {
-            fill(TEXT.gimbal_why_not, &values)
+            say(TEXT.gimbal_why_not, &values)
         },
         sweep: None,
     }
@@ -703,5 +711,9 @@ mod tests {
             fill(TEXT.not_measured, &[("error", "no file".into())]),
             "Not measured here: no file."
         );
+        let why = say(TEXT.not_measured, &[("error", "no file".into())]);
+        assert_eq!(why.of(crate::text::Lang::En), "Not measured here: no file.");
+        assert!(why.of(crate::text::Lang::Ja).contains("no file"));
+        assert_ne!(why.of(crate::text::Lang::Ja), why.of(crate::text::Lang::En));
     }
 }

@@ -116,6 +116,10 @@ crate::text::table! {
             "クォータニオン＋expmap によるブレンドは、単位元まわりの expmap の重み付き和より正確である。";
         blend_input: "the averaging demo's presets, and every joint of this clip blending its rotations at frames {frames} (equal weights); error = angle from the Karcher mean",
             "平均化デモのプリセットと、このクリップの全関節でフレーム {frames} の回転をブレンド（等しい重み）。誤差はカルチャー平均からの角度";
+        talk_central: "talk's blend: key-1-central preset (the demo's opening)",
+            "講演のブレンド: キー 1 が中心の例（デモの最初の状態）";
+        rough_central: "rough blend: key-1-central preset (the demo's opening)",
+            "簡易ブレンド: キー 1 が中心の例（デモの最初の状態）";
         talk_spread: "talk's blend: widely spread preset",
             "講演のブレンド: 広く散らばったプリセット";
         rough_spread: "rough blend: widely spread preset",
@@ -140,12 +144,14 @@ crate::text::table! {
             "講演のブレンドとカルチャー平均の差";
         blend_sweep_rough: "rough blend vs Karcher",
             "簡易ブレンドとカルチャー平均の差";
-        blend_why_holds: "Never farther from the Karcher mean than the rough blend: closer on {presets} of 3 presets{note} and on {talk_wins} of this clip's moving joints.",
-            "簡易ブレンドよりカルチャー平均から遠くなることはない。3 つのプリセットのうち {presets} つ{note}、このクリップの動く関節のうち {talk_wins} 関節でより近い。";
-        blend_why_conditional: "Closer on {talk_wins} of this clip's moving joints and {presets} of 3 presets; the rough blend is closer {where}{crossover}.",
-            "このクリップの動く関節のうち {talk_wins} 関節と 3 つのプリセットのうち {presets} つで講演のブレンドが近い。簡易ブレンドの方が近いのは: {where}{crossover}。";
+        blend_why_holds: "Never farther from the Karcher mean than the rough blend: closer on {presets} of 4 presets{note} and on {talk_wins} of this clip's moving joints.",
+            "簡易ブレンドよりカルチャー平均から遠くなることはない。4 つのプリセットのうち {presets} つ{note}、このクリップの動く関節のうち {talk_wins} 関節でより近い。";
+        blend_why_conditional: "Closer on {talk_wins} of this clip's moving joints and {presets} of 4 presets; the rough blend is closer {where}{crossover}.",
+            "このクリップの動く関節のうち {talk_wins} 関節と 4 つのプリセットのうち {presets} つで講演のブレンドが近い。簡易ブレンドの方が近いのは: {where}{crossover}。";
         blend_why_not: "Never closer here: {where}.",
             "ここでは一度も近くならない: {where}。";
+        blend_where_central: "on the key-1-central preset",
+            "キー 1 が中心のプリセット";
         blend_where_spread: "on the widely spread preset",
             "広く散らばったプリセット";
         blend_where_moderate: "on the moderate preset",

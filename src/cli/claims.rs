@@ -82,5 +82,5 @@ fn print_row(row: &ClaimRow) {
     {
         println!("  crossover: {} {}", s.x.get(), shown(x, s.x_unit));
     }
-    println!("  {}: {}", row.verdict.text().get(), row.why);
+    println!("  {}: {}", row.verdict.text().get(), row.why.get());
 }

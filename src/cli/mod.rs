@@ -10,6 +10,7 @@ pub mod motion;
 pub mod record;
 pub mod shot;
 pub mod smooth;
+pub mod talk;
 
 use kaiten::settings::Settings;
 use kaiten::shell::Intended;

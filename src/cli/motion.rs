@@ -16,6 +16,22 @@ pub enum Builtin {
     Jump,
 }
 
+impl Builtin {
+    /// The library's name for it.
+    pub fn builtin(self) -> procedural::Builtin {
+        match self {
+            Builtin::Dance => procedural::Builtin::Dance,
+            Builtin::Walk => procedural::Builtin::Walk,
+            Builtin::Jump => procedural::Builtin::Jump,
+        }
+    }
+
+    /// The motion.
+    pub fn motion(self) -> Motion {
+        self.builtin().motion()
+    }
+}
+
 /// Where the motion comes from: a BVH, an AMC with its ASF, or a built-in motion.
 #[derive(clap::Args, Debug)]
 pub struct MotionArgs {
@@ -36,11 +52,7 @@ impl MotionArgs {
             if self.asf.is_some() {
                 bail!("--asf needs an AMC file: kaiten fk FILE.amc --asf FILE.asf");
             }
-            return Ok(match self.builtin.unwrap_or(Builtin::Dance) {
-                Builtin::Dance => procedural::dance(),
-                Builtin::Walk => procedural::walk(1.4, 20.0),
-                Builtin::Jump => procedural::jump(),
-            });
+            return Ok(self.builtin.unwrap_or(Builtin::Dance).motion());
         };
         Ok(mocap::load(file, self.asf.as_deref())?)
     }

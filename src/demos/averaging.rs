@@ -14,6 +14,8 @@
 
 use super::demo::{Demo, DemoKey, Entry, Kind, Shared};
 use super::scene::{CENTRE, NOSE_IN_MODEL};
+use crate::claims::ids;
+use crate::mocap::procedural::Builtin;
 use crate::render::{DrawData, MeshKind};
 use crate::rotation::average::{
     AverageError, PRESETS, karcher_mean, log_space_mean, markley_mean, weighted_nlerp,
@@ -34,11 +36,12 @@ crate::text::table! {
         title: "Blending N orientations", "N 個の姿勢のブレンド";
         claim: "An exact blend of N orientations is practically impossible; averaging in log space around a reference beats the weighted sum.",
             "N 個の姿勢の正確なブレンドは事実上不可能: 基準のまわりの対数空間での平均は加重和より正確。";
-        speaker_notes: "Point at the two headline errors against the Karcher mean. Drag the weights to show where the weighted sum goes wrong. Caveat: both are approximations.",
-            "カーチャー平均に対する見出しの 2 つの誤差を示す。重みをドラッグして加重和が外れる場所を見せる。注意: どちらも近似。";
+        speaker_notes: "It opens with key 1 central among the keys: the talk's form (log space about key 1) is nearly on the Karcher mean, the weighted sum visibly off; point at the two headline errors. Then P: the widely spread preset, key 1 far from the mean, where one log-space step about it falls short and the weighted sum comes closer. The talk's form is exact only when its reference is the mean. Caveat: both are approximations.",
+            "キー 1 が他のキーの中心にある例から始まる: 講演の式 (キー 1 まわりの対数空間) はカーチャー平均にほぼ一致し、加重和は目に見えてずれる。見出しの 2 つの誤差を示す。次に P: 大きく散らばる例、キー 1 が平均から遠く、その まわりの 1 ステップでは足りず、加重和の方が近い。講演の式が正確なのは基準が平均のときだけ。注意: どちらも近似。";
         // Short: the key list does not wrap, and must fit the narrowest controls panel.
         key_next_preset: "next preset", "次の例";
         heading: "Blending N orientations", "N 個の姿勢のブレンド";
+        preset_central: "key 1 central (4 keys)", "キー 1 が中心 (キー 4 個)";
         preset_moderate: "moderate (3 keys)", "中程度 (キー 3 個)";
         preset_close: "close (3 keys)", "近い (キー 3 個)";
         preset_spread: "widely spread (5 keys)", "大きく散らばる (キー 5 個)";
@@ -68,6 +71,12 @@ pub const ENTRY: Entry = Entry {
     kind: Kind::Demo { claim: TEXT.claim },
     notes: TEXT.speaker_notes,
     minutes: 2.5,
+    claims: &[
+        ids::BLEND_VS_MATRIX_SUM,
+        ids::BLEND_VS_QUATERNION_SUM,
+        ids::BLEND_VS_EXPMAP_SUM,
+    ],
+    clip: Builtin::Dance,
     keys: KEYS,
     build: || Box::new(Averaging::new()),
     strings: || TEXT.entries(),
@@ -93,7 +102,12 @@ const MAX_KEYS: usize = 5;
 const GHOST_MIN_ANGLE_DEG: f64 = 1.0;
 
 /// The presets' names on screen, in the order of [`PRESETS`] (whose English names they are).
-const PRESET_NAMES: [Tr; 3] = [TEXT.preset_moderate, TEXT.preset_close, TEXT.preset_spread];
+const PRESET_NAMES: [Tr; 4] = [
+    TEXT.preset_central,
+    TEXT.preset_spread,
+    TEXT.preset_moderate,
+    TEXT.preset_close,
+];
 /// The four blends of the current keys.
 #[derive(Clone, Copy, Debug, PartialEq)]
 struct Blends {

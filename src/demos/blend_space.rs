@@ -24,6 +24,8 @@ use crate::anim::blend_space::{
     WeightScheme, turning_pair,
 };
 use crate::anim::fk;
+use crate::claims::ids;
+use crate::mocap::procedural::Builtin;
 use crate::render::{DrawData, Ray};
 use crate::rotation::{Axis, EulerConvention};
 use crate::text::{Message, Tr};
@@ -92,6 +94,8 @@ pub const ENTRY: Entry = Entry {
     kind: Kind::Demo { claim: TEXT.claim },
     notes: TEXT.speaker_notes,
     minutes: 3.0,
+    claims: &[ids::BLEND_RAW_EULER],
+    clip: Builtin::Dance,
     keys: KEYS,
     build: || Box::new(BlendSpaceDemo::new()),
     strings: || TEXT.entries(),

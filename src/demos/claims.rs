@@ -15,6 +15,7 @@ use crate::anim::fk;
 use crate::claims::text::TEXT;
 use crate::claims::{self, ClaimRow, FigureKind, Options, Verdict};
 use crate::mocap::Motion;
+use crate::mocap::procedural::Builtin;
 use crate::render::DrawData;
 use crate::text::{Lang, lang, set_lang};
 use crate::ui::palette::egui_color;
@@ -54,13 +55,15 @@ pub const ENTRY: Entry = Entry {
     kind: Kind::Demo { claim: TEXT.claim },
     notes: TEXT.speaker_notes,
     minutes: 2.0,
+    claims: &[],
+    clip: Builtin::Dance,
     keys: &[],
     build: || Box::new(ClaimsDemo::new()),
     strings: || TEXT.entries(),
 };
 
-/// A verdict's colour in the table.
-fn verdict_color(v: Verdict) -> egui::Color32 {
+/// A verdict's colour in the table (and on the title cards and the conclusion).
+pub fn verdict_color(v: Verdict) -> egui::Color32 {
     match v {
         Verdict::Holds => egui_color(palette::LOG_GREEN),
         Verdict::Conditional => palette::WARNING_AMBER,
@@ -124,7 +127,7 @@ impl ClaimsDemo {
                 thresholds.join("; ")
             ));
         }
-        ui.label(egui::RichText::new(&row.why).italics());
+        ui.label(egui::RichText::new(row.why.get()).italics());
     }
 }
 

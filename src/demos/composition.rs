@@ -11,6 +11,8 @@
 
 use super::demo::{Demo, Entry, Kind, Shared};
 use super::scene::CENTRE;
+use crate::claims::ids;
+use crate::mocap::procedural::Builtin;
 use crate::render::DrawData;
 use crate::rotation::AxisAngle;
 use crate::rotation::interpolate::{expmap_add, expmap_add_error};
@@ -59,6 +61,8 @@ pub const ENTRY: Entry = Entry {
     kind: Kind::Demo { claim: TEXT.claim },
     notes: TEXT.speaker_notes,
     minutes: 2.5,
+    claims: &[ids::COMPOSITION_ORDER, ids::EXPMAP_ADDITION_ERROR],
+    clip: Builtin::Dance,
     keys: &[],
     build: || Box::new(Composition::new()),
     strings: || TEXT.entries(),

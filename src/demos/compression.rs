@@ -20,7 +20,9 @@ use crate::anim::compression::{
     sweep_components,
 };
 use crate::anim::curves::{Space, joint_rotations};
+use crate::claims::ids;
 use crate::mocap::Motion;
+use crate::mocap::procedural::Builtin;
 use crate::render::{DrawData, Ray};
 use crate::text::{Message, Tr};
 use crate::ui::palette::egui_color;
@@ -89,6 +91,8 @@ pub const ENTRY: Entry = Entry {
     kind: Kind::Demo { claim: TEXT.claim },
     notes: TEXT.speaker_notes,
     minutes: 3.0,
+    claims: &[ids::PCA_EXPMAP_VS_EULER],
+    clip: Builtin::Dance,
     keys: &[],
     build: || Box::new(CompressionDemo::new()),
     strings: || TEXT.entries(),

@@ -7,6 +7,7 @@
 
 use crate::mesh::MeshData;
 use crate::mocap::Motion;
+use crate::mocap::procedural::Builtin;
 use crate::render::{DrawData, Ray};
 use crate::text::Tr;
 use crate::ui::{Readout, Representation, Timeline};
@@ -50,6 +51,9 @@ pub struct Shared {
     /// Wall-clock figures (timings) are hidden, so that the same state always draws the same
     /// picture: the snapshot tests' mode.
     pub deterministic: bool,
+    /// The talk's claims measured on the clips its entries open with (empty until measured):
+    /// what the title cards, the notes and the conclusion's verdicts read.
+    pub claims: std::sync::Arc<super::talk::Measured>,
 }
 
 /// One demo. The shell calls, per frame: [`Demo::update`] (unless paused by the demo's own
@@ -168,6 +172,12 @@ pub struct Entry {
     pub notes: Tr,
     /// The time the talk gives this entry, in minutes (the presenter's pacing timer).
     pub minutes: f32,
+    /// The claims it shows, as `kaiten claims` names them ([`crate::claims::ids`]): a demo's
+    /// title card shows their verdicts and its notes lead with those that do not simply hold;
+    /// the conclusion lists the claims its rows rest on.
+    pub claims: &'static [&'static str],
+    /// The built-in motion it opens with: the clip its claims are measured on.
+    pub clip: Builtin,
     /// The keys the demo takes: the F1 overlay, the key list under its readouts and README's
     /// key tables come from it; [`Demo::key`] takes exactly these.
     pub keys: &'static [DemoKey],

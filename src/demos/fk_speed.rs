@@ -23,6 +23,8 @@ use super::demo::{Demo, DemoKey, Entry, Kind, Shared};
 use crate::anim::crowd::{Crowd, CrowdTiming};
 use crate::anim::fk::{self, Layout, Workload};
 use crate::anim::fk_bench::{DEFAULT_FRAMES, DEFAULT_SAMPLES, FkBenchReport, bench_layouts};
+use crate::claims::ids;
+use crate::mocap::procedural::Builtin;
 use crate::mocap::{Motion, procedural};
 use crate::render::{DrawData, LineBatch};
 use crate::ui::fcurves::{caption, plot_cell};
@@ -125,6 +127,8 @@ pub const ENTRY: Entry = Entry {
     kind: Kind::Demo { claim: TEXT.claim },
     notes: TEXT.speaker_notes,
     minutes: 3.0,
+    claims: &[ids::FK_POSE_BYTES, ids::FK_SPEED],
+    clip: Builtin::Dance,
     keys: KEYS,
     build: || Box::new(FkSpeed::new()),
     strings: || TEXT.entries(),
@@ -167,9 +171,9 @@ pub struct CrowdFrameTiming {
     pub draw_prep_secs: f64,
 }
 
-/// The layouts whose benchmark figures are headlines: the talk's two, Mat4 and Vec3+Quat
-/// (the first two of [`Layout::ALL`]); SoA is kaiten's own addition.
-const HEADLINE_LAYOUTS: usize = 2;
+/// The layouts whose benchmark figures are headlines: all three of [`Layout::ALL`], the
+/// talk's Mat4 and Vec3+Quat and kaiten's SoA, since the claim holds only laid out SoA.
+const HEADLINE_LAYOUTS: usize = 3;
 
 /// Crowd frames kept for the live plot.
 const HISTORY: usize = 300;
@@ -805,10 +809,10 @@ impl Demo for FkSpeed {
 
     fn readouts(&self) -> Vec<Readout> {
         let height = f64::from(self.motion.skeleton.body_height().max(1e-6));
-        // Headlines first, each in its layout's colour: from the start the floats one pose
-        // takes as Vec3+Quat (Mat4's beside it), needing no timing; then the talk's figures,
-        // µs per 20 frames of Mat4 and of Vec3+Quat, and the live crowd FK time, as far as
-        // three headlines go.
+        // Headlines first, each in its layout's colour: until the benchmark is in, the floats
+        // one pose takes as Vec3+Quat (Mat4's beside it), needing no timing; then the µs per
+        // 20 frames of each layout, Mat4, Vec3+Quat and SoA (the claim's condition), and the
+        // live crowd FK time while fewer than three headlines are up.
         let joints = self.motion.skeleton.joint_count();
         let floats = |layout: Layout| {
             Readout::count(
@@ -817,8 +821,13 @@ impl Demo for FkSpeed {
                 layout.floats_per_joint() * joints,
             )
         };
-        let mut headlines = vec![floats(Layout::VecQuat).headline(LAYOUT_COLORS[1])];
-        let mut rest = vec![
+        let report = self.report();
+        let vq_floats = floats(Layout::VecQuat);
+        let (mut headlines, mut rest) = match report {
+            None => (vec![vq_floats.headline(LAYOUT_COLORS[1])], Vec::new()),
+            Some(_) => (Vec::new(), vec![vq_floats]),
+        };
+        rest.extend([
             floats(Layout::Mat4),
             Readout::quantity(
                 "time",
@@ -832,8 +841,8 @@ impl Demo for FkSpeed {
                 f64::from(self.layout_gap) / height * 1e6,
                 TEXT.ppm_of_height.get(),
             ),
-        ];
-        if let Some(report) = self.report() {
+        ]);
+        if let Some(report) = report {
             rest.push(Readout::text("soa-isa", TEXT.soa_isa.get(), report.soa_isa));
             if let Some(share) = report.layouts.last().and_then(|l| l.share_of_peak) {
                 rest.push(Readout::timing(

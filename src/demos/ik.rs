@@ -17,6 +17,8 @@ use crate::anim::fk;
 use crate::anim::ik::{
     self, Chain, Effector, GimbalTrap, Param, Settings, Solution, Solver, millimetre, pose_ref,
 };
+use crate::claims::ids;
+use crate::mocap::procedural::Builtin;
 use crate::mocap::{Motion, Pose, Skeleton, procedural};
 use crate::render::draw::MeshKind;
 use crate::render::{DrawData, Ray};
@@ -36,16 +38,16 @@ crate::text::table! {
     /// The `ik` demo's strings (crate::text).
     pub(crate) TEXT: Strings {
         title: "Jacobian IK: Euler vs expmap", "ヤコビアン IK: オイラー角 対 expmap";
-        claim: "Jacobian IK, white in expmap and red in Euler angles: both reach a target far from gimbal lock; at the lock (T) Euler stalls while expmap converges.",
-            "ヤコビアン IK、白が expmap、赤がオイラー角: ジンバルロックから遠い目標には両方届くが、ロック付近 (T) ではオイラー角が止まり、expmap は収束する。";
-        speaker_notes: "Drag the target; white (expmap) follows, red (Euler) lags near gimbal lock. Point at the residuals in the headline. The trap preset shows the worst case.",
-            "ターゲットをドラッグ: 白 (expmap) は追従し、赤 (オイラー角) はジンバルロック付近で遅れる。見出しの残差を示す。罠のプリセットが最悪の場合。";
+        claim: "Jacobian IK, white in expmap and red in Euler angles: at gimbal lock Euler stalls while expmap converges; far from the lock (R) both reach the target.",
+            "ヤコビアン IK、白が expmap、赤がオイラー角: ジンバルロックではオイラー角が止まり、expmap は収束する。ロックから遠い目標 (R) には両方届く。";
+        speaker_notes: "It opens in the gimbal trap: point at the residuals in the headline, red (Euler) stuck far off, white (expmap) on the target. Then R: the clip's frame, far from the lock, where both reach their targets; drag a target and red lags only as it nears the lock. T comes back to the trap.",
+            "ジンバルロックの罠から始まる: 見出しの残差を示す。赤 (オイラー角) は遠くで止まり、白 (expmap) はターゲットに届く。次に R: ロックから遠いクリップのフレームで、両方がターゲットに届く。ターゲットをドラッグすると、赤はロックに近づいたときだけ遅れる。T で罠に戻る。";
         key_x: "nudge the handle along x", "ハンドルを x 方向に動かす";
         key_y: "nudge the handle along y", "ハンドルを y 方向に動かす";
         key_z: "nudge the handle along z", "ハンドルを z 方向に動かす";
         key_next_handle: "next handle", "次のハンドル";
-        key_trap: "start in the gimbal trap", "ジンバルロックの罠から開始";
-        key_reset: "back to the clip's frame, targets reset", "クリップのフレームに戻し、ターゲットをリセット";
+        key_trap: "back to the gimbal trap (the opening)", "ジンバルロックの罠に戻る (最初の状態)";
+        key_reset: "the clip's frame, far from the lock, targets reset", "ロックから遠いクリップのフレーム、ターゲットをリセット";
         key_blue: "blue: incremental q·exp(δ)", "青: 逐次更新 q·exp(δ)";
         key_violet: "violet: axis-angle, then quaternion", "紫: 軸角で最適化してクォータニオンへ";
         heading: "Jacobian IK", "ヤコビアン IK";
@@ -87,8 +89,10 @@ pub const ENTRY: Entry = Entry {
     kind: Kind::Demo { claim: TEXT.claim },
     notes: TEXT.speaker_notes,
     minutes: 4.0,
+    claims: &[ids::IK_GIMBAL_TRAP],
+    clip: Builtin::Dance,
     keys: KEYS,
-    build: || Box::new(IkDemo::new()),
+    build: || Box::new(IkDemo::opening()),
     strings: || TEXT.entries(),
 };
 
@@ -260,6 +264,15 @@ impl IkDemo {
         let mut demo = Self::with_motion(procedural::dance(), None);
         demo.set_frame(300);
         demo.reset_targets();
+        demo
+    }
+
+    /// What the talk opens with: [`IkDemo::new`] in the gimbal trap, where the claim shows at
+    /// once (red stuck far off, white on the target); R goes to the clip frame far from the
+    /// lock, where both reach their targets.
+    pub fn opening() -> Self {
+        let mut demo = Self::new();
+        demo.set_start(Start::Trap);
         demo
     }
 

@@ -14,6 +14,8 @@
 
 use super::demo::{Demo, Entry, Kind, Shared};
 use super::scene::{CENTRE, NOSE_IN_MODEL};
+use crate::claims::ids;
+use crate::mocap::procedural::Builtin;
 use crate::render::{DrawData, Ray};
 use crate::rotation::interpolate::{
     angular_speeds, euler_keys, lerp_euler, lerp_expmap, max_distance_to_arc,
@@ -64,6 +66,8 @@ pub const ENTRY: Entry = Entry {
     kind: Kind::Demo { claim: TEXT.claim },
     notes: TEXT.speaker_notes,
     minutes: 3.0,
+    claims: &[ids::SLERP_CONSTANT_SPEED, ids::EULER_LEAVES_ARC],
+    clip: Builtin::Dance,
     keys: &[],
     build: || Box::new(Interpolation::new()),
     strings: || TEXT.entries(),

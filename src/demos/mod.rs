@@ -24,6 +24,7 @@ pub mod rigid_body;
 pub mod scene;
 pub mod screens;
 pub mod smoothing;
+pub mod talk;
 
 pub use demo::{Demo, DemoKey, Entry, Kind, Shared, Talk};
 pub use registry::REGISTRY;

@@ -4,6 +4,7 @@
 
 use super::demo::{Demo, Entry, Kind, Shared};
 use crate::anim::fk;
+use crate::mocap::procedural::Builtin;
 use crate::mocap::{Motion, Wrap, procedural};
 use crate::render::{DrawData, Ray};
 use crate::rotation::{Axis, EulerConvention};
@@ -42,6 +43,8 @@ pub const ENTRY: Entry = Entry {
     kind: Kind::Demo { claim: TEXT.claim },
     notes: TEXT.speaker_notes,
     minutes: 1.0,
+    claims: &[],
+    clip: Builtin::Dance,
     keys: &[],
     build: || Box::new(MotionViewer::new()),
     strings: || TEXT.entries(),

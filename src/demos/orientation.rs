@@ -12,6 +12,8 @@
 
 use super::demo::{Demo, DemoKey, Entry, Kind, Shared};
 use super::scene::CENTRE;
+use crate::claims::ids;
+use crate::mocap::procedural::Builtin;
 use crate::render::DrawData;
 use crate::rotation::quat::{angle_between, canonical, unwrap_hemispheres};
 use crate::rotation::{Axis, EulerConvention};
@@ -65,6 +67,8 @@ pub const ENTRY: Entry = Entry {
     kind: Kind::Demo { claim: TEXT.claim },
     notes: TEXT.speaker_notes,
     minutes: 3.0,
+    claims: &[ids::GIMBAL_LOCK],
+    clip: Builtin::Dance,
     keys: KEYS,
     build: || Box::new(OrientationDemo::new()),
     strings: || TEXT.entries(),

@@ -12,6 +12,7 @@
 
 use super::demo::{Demo, DemoKey, Entry, Kind, Shared};
 use super::scene::CENTRE;
+use crate::mocap::procedural::Builtin;
 use crate::render::DrawData;
 use crate::rotation::{Axis, EulerConvention};
 use crate::text::Tr;
@@ -60,6 +61,8 @@ pub const ENTRY: Entry = Entry {
     kind: Kind::Demo { claim: TEXT.claim },
     notes: TEXT.speaker_notes,
     minutes: 3.0,
+    claims: &[],
+    clip: Builtin::Dance,
     keys: KEYS,
     build: || Box::new(Quiz::new()),
     strings: || TEXT.entries(),

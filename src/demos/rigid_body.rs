@@ -13,7 +13,9 @@
 //! times), so a presenter can scrub to the flip.
 
 use super::demo::{Demo, DemoKey, Entry, Kind, Shared};
+use crate::claims::ids;
 use crate::mesh::MeshData;
+use crate::mocap::procedural::Builtin;
 use crate::physics::mass::{MassError, MassProperties};
 use crate::physics::rigid_body::{
     DENSITY_KG_PER_M3, DT_SECS, Integrator, RigidBody, SpinPreset, orientation_error,
@@ -97,6 +99,8 @@ pub const ENTRY: Entry = Entry {
     kind: Kind::Demo { claim: TEXT.claim },
     notes: TEXT.speaker_notes,
     minutes: 3.0,
+    claims: &[ids::RIGID_BODY_MOMENTUM],
+    clip: Builtin::Dance,
     keys: KEYS,
     build: || Box::new(RigidBodyDemo::new()),
     strings: || TEXT.entries(),

@@ -7,6 +7,8 @@
 use super::demo::{Demo, Entry, Kind, Shared};
 use super::scene::CENTRE;
 use crate::anim::fk;
+use crate::claims::ids;
+use crate::mocap::procedural::Builtin;
 use crate::mocap::{Motion, Wrap, procedural};
 use crate::render::DrawData;
 use crate::text::Tr;
@@ -44,9 +46,10 @@ crate::text::table! {
         euler: "Euler angles", "オイラー角";
         euler_use: "numeric UI: the numbers a person reads and types", "数値 UI: 人が読み、入力する数値";
         quaternion: "quaternion", "クォータニオン (四元数)";
-        quaternion_use: "the pose at run time: slerp, composition, FK", "実行時の姿勢: slerp、合成、FK";
+        quaternion_use: "the pose at run time: slerp, composition, half a matrix's bytes per pose", "実行時の姿勢: slerp、合成、回転行列の半分のバイト数";
         matrix: "rotation matrix", "回転行列";
-        matrix_use: "rotating many vectors, composing on hardware", "多数のベクトルの回転、ハードウェアでの合成";
+        matrix_use: "rotating many vectors, composing on hardware; for FK speed, time your own memory layout", "多数のベクトルの回転、ハードウェアでの合成。FK の速度は自分のメモリ配置で計測する";
+        rests_on: "rests on", "根拠";
         axis_angle: "axis-angle", "軸角";
         axis_angle_use: "optimisation, then convert to a quaternion", "最適化してからクォータニオンに変換";
         expmap: "expmap (rotation vector)", "expmap (回転ベクトル)";
@@ -84,6 +87,7 @@ const fn screen(
     title: Tr,
     notes: Tr,
     minutes: f32,
+    claims: &'static [&'static str],
     build: fn() -> Box<dyn Demo>,
 ) -> Entry {
     Entry {
@@ -92,6 +96,8 @@ const fn screen(
         kind: Kind::Screen,
         notes,
         minutes,
+        claims,
+        clip: Builtin::Dance,
         keys: &[],
         build,
         strings: || TEXT.entries(),
@@ -99,15 +105,15 @@ const fn screen(
 }
 
 /// The title screen.
-pub const TITLE: Entry = screen("title", TEXT.title, TEXT.notes_title, 1.0, || {
+pub const TITLE: Entry = screen("title", TEXT.title, TEXT.notes_title, 1.0, &[], || {
     Box::new(Title::new())
 });
 /// Part 1's opener.
-pub const PART1: Entry = screen("part1", TEXT.part1, TEXT.notes_part1, 0.5, || {
+pub const PART1: Entry = screen("part1", TEXT.part1, TEXT.notes_part1, 0.5, &[], || {
     Box::new(Section::new(Part::One))
 });
 /// Part 2's opener.
-pub const PART2: Entry = screen("part2", TEXT.part2, TEXT.notes_part2, 0.5, || {
+pub const PART2: Entry = screen("part2", TEXT.part2, TEXT.notes_part2, 0.5, &[], || {
     Box::new(Section::new(Part::Two))
 });
 /// The conclusion.
@@ -116,6 +122,7 @@ pub const CONCLUSION: Entry = screen(
     TEXT.conclusion,
     TEXT.notes_conclusion,
     2.0,
+    &CONCLUSION_CLAIMS,
     || Box::new(Conclusion),
 );
 /// The references.
@@ -124,6 +131,7 @@ pub const REFERENCES: Entry = screen(
     TEXT.references,
     TEXT.notes_references,
     1.0,
+    &[],
     || Box::new(References),
 );
 
@@ -323,35 +331,67 @@ impl Demo for Section {
     }
 }
 
-/// One row of the suggested-use table: the representation, what to use it for, and the
-/// registry ids of the demos that measure it.
-struct Use {
-    name: Tr,
-    use_for: Tr,
-    shown_in: &'static [&'static str],
+/// One row of the suggested-use table: the representation, what to use it for, the registry
+/// ids of the demos that measure it and the claims its advice rests on (their verdicts are
+/// shown under it).
+pub struct Use {
+    /// The representation.
+    pub name: Tr,
+    /// What to use it for.
+    pub use_for: Tr,
+    /// The demos that show it.
+    pub shown_in: &'static [&'static str],
+    /// The claims the advice rests on ([`crate::claims::ids`]).
+    pub rests_on: &'static [&'static str],
 }
 
+/// The claims the conclusion's rows rest on, each once, in the rows' order (the conclusion
+/// entry's [`Entry::claims`]; a test checks it is the union of [`SUGGESTED`]'s).
+pub const CONCLUSION_CLAIMS: [&str; 13] = [
+    ids::GIMBAL_LOCK,
+    ids::EULER_LEAVES_ARC,
+    ids::SLERP_CONSTANT_SPEED,
+    ids::COMPOSITION_ORDER,
+    ids::FK_POSE_BYTES,
+    ids::IK_GIMBAL_TRAP,
+    ids::BLEND_VS_MATRIX_SUM,
+    ids::BLEND_VS_QUATERNION_SUM,
+    ids::BLEND_VS_EXPMAP_SUM,
+    ids::BLEND_RAW_EULER,
+    ids::SMOOTHING_WRAPS,
+    ids::PCA_EXPMAP_VS_EULER,
+    ids::RIGID_BODY_MOMENTUM,
+];
+
 /// The talk's suggested use, one row per representation.
-const SUGGESTED: [Use; 5] = [
+pub const SUGGESTED: [Use; 5] = [
     Use {
         name: TEXT.euler,
         use_for: TEXT.euler_use,
         shown_in: &["quiz", "playground"],
+        rests_on: &[ids::GIMBAL_LOCK, ids::EULER_LEAVES_ARC],
     },
     Use {
         name: TEXT.quaternion,
         use_for: TEXT.quaternion_use,
         shown_in: &["interpolation", "composition", "fk-speed"],
+        rests_on: &[
+            ids::SLERP_CONSTANT_SPEED,
+            ids::COMPOSITION_ORDER,
+            ids::FK_POSE_BYTES,
+        ],
     },
     Use {
         name: TEXT.matrix,
         use_for: TEXT.matrix_use,
         shown_in: &["playground", "fk-speed"],
+        rests_on: &[ids::COMPOSITION_ORDER],
     },
     Use {
         name: TEXT.axis_angle,
         use_for: TEXT.axis_angle_use,
         shown_in: &["ik"],
+        rests_on: &[ids::IK_GIMBAL_TRAP],
     },
     Use {
         name: TEXT.expmap,
@@ -362,6 +402,16 @@ const SUGGESTED: [Use; 5] = [
             "smoothing",
             "compression",
             "rigid-body",
+        ],
+        rests_on: &[
+            ids::IK_GIMBAL_TRAP,
+            ids::BLEND_VS_MATRIX_SUM,
+            ids::BLEND_VS_QUATERNION_SUM,
+            ids::BLEND_VS_EXPMAP_SUM,
+            ids::BLEND_RAW_EULER,
+            ids::SMOOTHING_WRAPS,
+            ids::PCA_EXPMAP_VS_EULER,
+            ids::RIGID_BODY_MOMENTUM,
         ],
     },
 ];
@@ -429,6 +479,21 @@ impl Demo for Conclusion {
                     (&shown, egui::Color32::LIGHT_GRAY),
                 ],
             );
+            // The verdicts the row rests on, measured on the conclusion's clip.
+            ui.horizontal_wrapped(|ui| {
+                let tiny = small * 0.75;
+                ui.label(
+                    egui::RichText::new(TEXT.rests_on.get())
+                        .size(tiny)
+                        .color(grey),
+                );
+                for id in use_row.rests_on {
+                    let claim = super::talk::ClaimShown::of(id, CONCLUSION.clip, &shared.claims);
+                    let colour = claim.verdict.map_or(grey, super::claims::verdict_color);
+                    let text = format!("{} {}", id, claim.verdict_text(crate::text::lang()));
+                    ui.label(egui::RichText::new(text).size(tiny).color(colour));
+                }
+            });
         }
     }
 
@@ -464,6 +529,24 @@ impl Demo for References {
 mod tests {
     use super::*;
     use crate::demos::REGISTRY;
+
+    /// The conclusion entry names exactly the claims its rows rest on.
+    #[test]
+    fn the_conclusion_lists_the_claims_its_rows_rest_on() {
+        let mut union: Vec<&str> = Vec::new();
+        for row in &SUGGESTED {
+            for id in row.rests_on {
+                if !union.contains(id) {
+                    union.push(id);
+                }
+            }
+        }
+        assert_eq!(union, CONCLUSION_CLAIMS.to_vec());
+        assert_eq!(CONCLUSION.claims, &CONCLUSION_CLAIMS[..]);
+        for id in union {
+            assert!(crate::claims::ids::ALL.contains(&id), "{id}");
+        }
+    }
 
     #[test]
     fn the_sections_list_the_demos_up_to_the_next_screen() {

@@ -20,7 +20,9 @@ use crate::anim::curves::{Space, joint_rotations};
 use crate::anim::smoothing::{
     DEMO_FILTER, DEMO_NOISE_DEG, DEMO_SEED, Filter, Kernel, Smoothed, SmoothingSession,
 };
+use crate::claims::ids;
 use crate::mocap::Motion;
+use crate::mocap::procedural::Builtin;
 use crate::render::{DrawData, Ray};
 use crate::ui::palette::egui_color;
 use crate::ui::palette::{EULER_RED, EXPMAP_FILTERED_BLUE, NOISY_AMBER, ORIGINAL_GREY, QUAT_GREEN};
@@ -84,6 +86,8 @@ pub const ENTRY: Entry = Entry {
     kind: Kind::Demo { claim: TEXT.claim },
     notes: TEXT.speaker_notes,
     minutes: 3.0,
+    claims: &[ids::SMOOTHING_WRAPS],
+    clip: Builtin::Dance,
     keys: &[],
     build: || Box::new(SmoothingDemo::new()),
     strings: || TEXT.entries(),

@@ -212,6 +212,40 @@ fn leg(f: &mut Frame, side_left: bool, hip: f32, knee: f32, pitch: f32) -> f32 {
     ankle_y + toe_base.min(toe_tip).min(0.0)
 }
 
+/// A built-in motion by name: what `--builtin` picks and what a demo of the talk opens with.
+#[derive(Clone, Copy, Debug, PartialEq, Eq, Hash)]
+pub enum Builtin {
+    /// [`dance`].
+    Dance,
+    /// [`walk`] at 1.4 m/s, turning 20°/s.
+    Walk,
+    /// [`jump`].
+    Jump,
+}
+
+impl Builtin {
+    /// Every built-in motion.
+    pub const ALL: [Builtin; 3] = [Builtin::Dance, Builtin::Walk, Builtin::Jump];
+
+    /// `dance`, `walk` or `jump`, as `--builtin` takes it.
+    pub fn id(self) -> &'static str {
+        match self {
+            Builtin::Dance => "dance",
+            Builtin::Walk => "walk",
+            Builtin::Jump => "jump",
+        }
+    }
+
+    /// The motion.
+    pub fn motion(self) -> Motion {
+        match self {
+            Builtin::Dance => dance(),
+            Builtin::Walk => walk(1.4, 20.0),
+            Builtin::Jump => jump(),
+        }
+    }
+}
+
 /// Hips height that puts the lower of two legs (heights from [`leg`]) on the floor.
 fn grounded(left: f32, right: f32) -> f32 {
     -left.min(right)

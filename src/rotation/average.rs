@@ -206,6 +206,15 @@ pub fn karcher_mean(qs: &[DQuat], weights: &[f64]) -> Result<KarcherMean, Averag
     })
 }
 
+/// Indexes of [`PRESETS`] by name.
+pub const PRESET_CENTRAL: usize = 0;
+/// The widely spread preset.
+pub const PRESET_SPREAD: usize = 1;
+/// The moderate preset.
+pub const PRESET_MODERATE: usize = 2;
+/// The close preset.
+pub const PRESET_CLOSE: usize = 3;
+
 /// A named set of key orientations with weights: the averaging demo's presets, which
 /// `kaiten claims` also measures.
 #[derive(Clone, Copy, Debug)]
@@ -232,9 +241,31 @@ impl KeySet {
     }
 }
 
-/// The averaging demo's presets; the first is what it opens with, the last is spread widely
-/// enough that the cheap methods visibly drift.
-pub const PRESETS: [KeySet; 3] = [
+/// The averaging demo's presets, in the order its P key steps through them: first what it
+/// opens with, key 1 central among the others (near their Karcher mean, where one log-space
+/// step about it is close to exact and the talk's form wins), then the widely spread one (key 1
+/// far from the mean: the cheap methods visibly drift and the weighted sum comes closer), then
+/// the moderate and the close ones (key 1, the identity, at a corner).
+pub const PRESETS: [KeySet; 4] = [
+    KeySet {
+        name: "key 1 central (4 keys)",
+        keys_xyz_deg: &[
+            ([40.0, 30.0, -10.0], 1.0),
+            ([0.0, 80.0, -30.0], 1.0),
+            ([100.0, 0.0, 30.0], 1.0),
+            ([-30.0, 60.0, 10.0], 1.0),
+        ],
+    },
+    KeySet {
+        name: "widely spread (5 keys)",
+        keys_xyz_deg: &[
+            ([0.0, 0.0, 0.0], 1.0),
+            ([150.0, 10.0, 0.0], 1.0),
+            ([20.0, 80.0, 100.0], 0.6),
+            ([-90.0, -40.0, 160.0], 0.8),
+            ([40.0, -70.0, -120.0], 0.5),
+        ],
+    },
     KeySet {
         name: "moderate (3 keys)",
         keys_xyz_deg: &[
@@ -249,16 +280,6 @@ pub const PRESETS: [KeySet; 3] = [
             ([0.0, 0.0, 0.0], 1.0),
             ([15.0, 5.0, 0.0], 1.0),
             ([5.0, 15.0, 10.0], 1.0),
-        ],
-    },
-    KeySet {
-        name: "widely spread (5 keys)",
-        keys_xyz_deg: &[
-            ([0.0, 0.0, 0.0], 1.0),
-            ([150.0, 10.0, 0.0], 1.0),
-            ([20.0, 80.0, 100.0], 0.6),
-            ([-90.0, -40.0, 160.0], 0.8),
-            ([40.0, -70.0, -120.0], 0.5),
         ],
     },
 ];

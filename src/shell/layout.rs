@@ -27,6 +27,8 @@ const HELP_MAX_WIDTH: f32 = 720.0;
 const HELP_NAME_SHARE: f32 = 0.4;
 /// Size in points of a title card's claim (the stage zoom scales it with the window).
 const CARD_PT: f32 = 34.0;
+/// Size in points of the verdicts under a title card's sentence.
+const CARD_VERDICT_PT: f32 = 20.0;
 
 impl Viewer {
     /// The egui layout of one frame.
@@ -222,6 +224,8 @@ impl Viewer {
                         .wrap(),
                     );
                     ui.add_space(12.0);
+                    self.card_verdicts_ui(ui, &REGISTRY[entry]);
+                    ui.add_space(12.0);
                     let secs = format!("{:.0}", secs_left.ceil());
                     ui.label(
                         egui::RichText::new(T.card_hint.fill(&[("secs", &secs)]))
@@ -230,6 +234,33 @@ impl Viewer {
                     );
                 });
             });
+    }
+
+    /// Under a title card's sentence: each of its claims' verdict measured on the clip the demo
+    /// opens with ("measuring…" until it is in) and, where it does not simply hold, the claims
+    /// engine's line on when it does.
+    fn card_verdicts_ui(&self, ui: &mut egui::Ui, entry: &crate::demos::Entry) {
+        let lang = crate::text::lang();
+        for claim in crate::demos::talk::shown(entry, &self.shared.claims) {
+            let colour = claim
+                .verdict
+                .map_or(egui::Color32::GRAY, crate::demos::claims::verdict_color);
+            ui.label(
+                egui::RichText::new(format!("{} · {}", claim.verdict_text(lang), claim.id))
+                    .size(CARD_VERDICT_PT)
+                    .color(colour),
+            );
+            if let Some(condition) = claim.condition(lang) {
+                ui.add(
+                    egui::Label::new(
+                        egui::RichText::new(condition)
+                            .size(CARD_VERDICT_PT * 0.85)
+                            .color(egui::Color32::LIGHT_GRAY),
+                    )
+                    .wrap(),
+                );
+            }
+        }
     }
 
     /// Esc: every screen of the talk in a grid, the current one marked; a click (or the arrows

@@ -258,6 +258,19 @@ fn draw(ui: &mut egui::Ui, viewer: &Viewer, scene: Option<egui::TextureId>) {
                     egui::Label::new(egui::RichText::new(claim.get()).size(body).italics()).wrap(),
                 );
             }
+            // The verdicts that do not simply hold come first, from the claims rows, in amber:
+            // what to say before the demo's own point.
+            let lang = crate::text::lang();
+            for warning in crate::demos::talk::warnings(entry, viewer.claims(), lang) {
+                right.add(
+                    egui::Label::new(
+                        egui::RichText::new(warning)
+                            .size(body)
+                            .color(crate::ui::palette::WARNING_AMBER),
+                    )
+                    .wrap(),
+                );
+            }
             right.add(
                 egui::Label::new(egui::RichText::new(entry.notes.get()).size(big * 0.9)).wrap(),
             );

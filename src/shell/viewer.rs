@@ -94,6 +94,21 @@ pub struct Viewer {
     /// What the keys asked of the host since the last frame (F11, S), from this window or the
     /// presenter's; the next frame hands it over.
     pub(super) keys_out: FrameOutput,
+    /// The talk's claims being measured in the background ([`Shared::claims`] has the result).
+    pub(super) measuring: Measuring,
+}
+
+/// The claims check the title cards, the notes and the conclusion read, run in the background:
+/// first without the timing (every verdict but the timed ones at once), then with it (the FK
+/// timing: "measuring…" on the card until then). A deterministic viewer measures once, untimed,
+/// on its first frame.
+#[derive(Default)]
+pub(super) struct Measuring {
+    worker: crate::ui::worker::Worker<crate::demos::talk::Measured>,
+    /// The untimed check was asked for.
+    started: bool,
+    /// The timed check was asked for.
+    timed: bool,
 }
 
 /// The GPU and egui plumbing of a [`Viewer`].
@@ -357,6 +372,7 @@ impl Viewer {
             files: Files::default(),
             report: Report::default(),
             keys_out: FrameOutput::default(),
+            measuring: Measuring::default(),
         }
     }
 
@@ -520,9 +536,47 @@ impl Viewer {
         REGISTRY[self.talk.current].id
     }
 
-    /// True while the current demo waits for background work ([`Demo::busy`]).
+    /// True while the current demo waits for background work ([`Demo::busy`]), or while the
+    /// claims its title card or screen shows are still being measured.
     pub fn busy(&self) -> bool {
-        self.demos[self.talk.current].busy()
+        let entry = &REGISTRY[self.talk.current];
+        let shows_claims = !entry.claims.is_empty();
+        self.demos[self.talk.current].busy() || (shows_claims && self.shared.claims.is_empty())
+    }
+
+    /// Starts the claims check on first use and takes its result when it is in: the untimed
+    /// rows, then (unless deterministic) the timed ones.
+    pub(super) fn measure_claims(&mut self) {
+        use crate::demos::talk::Measured;
+        let deterministic = self.shared.deterministic;
+        let m = &mut self.measuring;
+        if !m.started {
+            m.started = true;
+            if deterministic {
+                // Shots and recordings draw the same cards every time: measured here, at once,
+                // untimed.
+                self.shared.claims = std::sync::Arc::new(Measured::measure(REGISTRY, false));
+                return;
+            }
+            m.worker.request("claims", move |_| {
+                Measured::measure(REGISTRY, false).timing_pending()
+            });
+        }
+        if let Some(done) = m.worker.poll() {
+            let pending = done.timing() == crate::demos::talk::Timing::Pending;
+            self.shared.claims = std::sync::Arc::new(done);
+            if pending && !m.timed {
+                m.timed = true;
+                m.worker
+                    .request("claims", |_| Measured::measure(REGISTRY, true));
+            }
+        }
+    }
+
+    /// The talk's claims as measured so far (the title cards', the notes' and the
+    /// conclusion's verdicts).
+    pub fn claims(&self) -> &crate::demos::talk::Measured {
+        &self.shared.claims
     }
 
     /// Hides wall-clock figures ([`Shared::deterministic`]): the snapshot tests' mode.
@@ -548,6 +602,7 @@ impl Viewer {
     /// Steps the current demo's simulation and the clocks of the title card and the talk (no
     /// UI, no GPU): `kaiten shot --time`, `kaiten record`.
     pub fn step(&mut self, dt_secs: f32) {
+        self.measure_claims();
         self.pace_cards(dt_secs);
         self.demos[self.talk.current].update(dt_secs);
     }
@@ -707,6 +762,7 @@ impl Viewer {
         self.apply_scale(&input.raw, input.size_px);
         // A stall (window dragged, machine busy) must not make the demos jump far ahead.
         let dt = input.dt_secs.clamp(0.0, 0.25);
+        self.measure_claims();
         self.pace_cards(dt);
         self.demos[self.talk.current].update(dt);
         let ctx = self.gfx.ctx.clone();

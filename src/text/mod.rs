@@ -179,6 +179,7 @@ pub struct Message {
 enum Arg {
     Verbatim(String),
     Phrase(Message),
+    List(Vec<Message>),
 }
 
 impl Message {
@@ -194,6 +195,18 @@ impl Message {
         self
     }
 
+    /// A message that says nothing: the value of a placeholder with nothing to add.
+    pub fn empty() -> Self {
+        Tr::new("", "").msg()
+    }
+
+    /// `{name}` shows `phrases` in the message's language, one after another, separated as
+    /// the language separates a list ("a, b" in English, "a、b" in Japanese).
+    pub fn with_list(mut self, name: &'static str, phrases: Vec<Message>) -> Self {
+        self.args.push((name, Arg::List(phrases)));
+        self
+    }
+
     /// The message in `lang`.
     pub fn of(&self, lang: Lang) -> String {
         let mut out = self.text.of(lang).to_string();
@@ -201,6 +214,13 @@ impl Message {
             let value = match value {
                 Arg::Verbatim(s) => s.clone(),
                 Arg::Phrase(m) => m.of(lang),
+                Arg::List(items) => {
+                    let parts: Vec<String> = items.iter().map(|m| m.of(lang)).collect();
+                    parts.join(match lang {
+                        Lang::En => ", ",
+                        Lang::Ja => "、",
+                    })
+                }
             };
             out = out.replace(&format!("{{{name}}}"), &value);
         }
