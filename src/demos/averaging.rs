@@ -446,8 +446,9 @@ mod tests {
 
     #[test]
     fn close_keys_agree_and_spread_keys_drift() {
+        use crate::rotation::average::{PRESET_CLOSE, PRESET_SPREAD};
         let mut d = Averaging::new();
-        d.load(1);
+        d.load(PRESET_CLOSE);
         for m in [
             "weighted-sum-off-karcher",
             "log-space-off-karcher",
@@ -459,7 +460,7 @@ mod tests {
             crate::ui::readouts::find(&d.readouts(), "karcher-converged").map(|r| &r.value),
             Some(crate::ui::Value::Flag(true))
         ));
-        d.load(2);
+        d.load(PRESET_SPREAD);
         // Spread keys: every cheap method is off, by degrees (Markley and log space by > 10°).
         assert!(d.number("weighted-sum-off-karcher").unwrap() > 1.0);
         assert!(d.number("log-space-off-karcher").unwrap() > 10.0);
@@ -467,9 +468,25 @@ mod tests {
         assert!(d.number("karcher-iterations").unwrap() > 3.0);
     }
 
+    /// It opens where the talk's form wins (key 1 central) and P goes to where it does not
+    /// (widely spread): the claim, then its edge.
+    #[test]
+    fn it_opens_where_the_talks_form_wins_and_p_shows_where_it_does_not() {
+        let mut d = Averaging::new();
+        let off = |d: &Averaging, m: &str| d.number(m).unwrap();
+        let talk = off(&d, "log-space-off-karcher");
+        assert!(talk < 0.1, "{talk}");
+        assert!(off(&d, "weighted-sum-off-karcher") > 10.0 * talk);
+        assert!(off(&d, "markley-off-karcher") > 10.0 * talk);
+        assert!(d.key(egui::Key::P));
+        assert_eq!(d.preset, crate::rotation::average::PRESET_SPREAD);
+        assert!(off(&d, "weighted-sum-off-karcher") < off(&d, "log-space-off-karcher"));
+    }
+
     #[test]
     fn one_weight_gives_that_key_for_every_method() {
         let mut d = Averaging::new();
+        d.load(crate::rotation::average::PRESET_MODERATE);
         d.set_weights(&[0.0, 1.0, 0.0]);
         for m in [
             "weighted-sum-off-karcher",

@@ -145,10 +145,7 @@ fn a_claim_that_does_not_simply_hold_has_its_condition_on_the_card_in_both_langu
             );
             assert_eq!(en, want.why.of(Lang::En), "{}: the engine's line", shown.id);
             assert_eq!(ja, want.why.of(Lang::Ja), "{}: the engine's line", shown.id);
-            assert!(
-                en.is_ascii() || en.contains('×') || en.contains('°'),
-                "{en}"
-            );
+            assert_ne!(en, ja, "{}: the same line in both languages", shown.id);
             assert!(
                 ja.chars().any(|c| ('\u{3040}'..='\u{30ff}').contains(&c)),
                 "{}: the Japanese condition has no kana: {ja}",
@@ -186,7 +183,8 @@ fn the_figures_a_card_quotes_are_the_claims_rows() {
                     .figures
                     .iter()
                     .filter(|f| {
-                        condition.contains(&f.display().replace(&format!(" {}", f.unit), ""))
+                        condition.contains(&kaiten::ui::readouts::format_number(f.value))
+                            || condition.contains(&f.display())
                     })
                     .count();
                 assert!(
@@ -318,5 +316,101 @@ fn kaiten_talk_json_says_what_kaiten_claims_says() {
                 weakest.is_none_or(|v| v == "holds")
             );
         }
+    }
+}
+
+/// The demo `id` as the talk opens it (its entry's constructor), with one update.
+fn opening(id: &str) -> Box<dyn kaiten::demos::Demo> {
+    let entry = REGISTRY.iter().find(|e| e.id == id).expect("in the talk");
+    let mut demo = (entry.build)();
+    demo.update(1.0 / 60.0);
+    demo
+}
+
+/// `readout` of `demo` equals `figure` of claim `id`'s row on the dance.
+fn same_figure(demo: &dyn kaiten::demos::Demo, readout: &str, id: &str, figure: &str) -> f64 {
+    let want = row(Builtin::Dance, id).figure(figure).expect("figure");
+    let got = demo.number(readout).expect("readout");
+    assert!(
+        (want - got).abs() <= 1e-9 * want.abs().max(got.abs()).max(1e-12),
+        "{id}.{figure} = {want} but the opening's {readout} = {got}"
+    );
+    got
+}
+
+#[test]
+fn ik_opens_where_its_claim_shows_and_r_is_the_far_from_lock_edge() {
+    let mut ik = opening("ik");
+    let euler = same_figure(
+        &*ik,
+        "euler-residual",
+        claims::ids::IK_GIMBAL_TRAP,
+        "euler-residual",
+    );
+    let expmap = same_figure(
+        &*ik,
+        "expmap-residual",
+        claims::ids::IK_GIMBAL_TRAP,
+        "expmap-residual",
+    );
+    // The claim at once: red stuck far off, white on the target (1 mm: the row's threshold).
+    let reached = row(Builtin::Dance, claims::ids::IK_GIMBAL_TRAP).threshold(0);
+    assert!(
+        euler > 100.0 * reached && expmap <= reached,
+        "{euler} / {expmap}"
+    );
+    // R, the key the card names: the clip's frame far from the lock, both reach their targets.
+    assert!(ik.key(egui::Key::R));
+    ik.update(1.0 / 60.0);
+    assert!(ik.number("euler-residual").unwrap() <= reached);
+    assert!(ik.number("expmap-residual").unwrap() <= reached);
+    assert!(
+        kaiten::demos::ik::ENTRY.claim().unwrap().en.contains("(R)"),
+        "the card names the key"
+    );
+}
+
+#[test]
+fn averaging_opens_where_the_talks_form_wins_and_p_is_the_spread_edge() {
+    let mut a = opening("averaging");
+    let talk = same_figure(
+        &*a,
+        "log-space-off-karcher",
+        claims::ids::BLEND_VS_QUATERNION_SUM,
+        "talk-central",
+    );
+    let sum = same_figure(
+        &*a,
+        "weighted-sum-off-karcher",
+        claims::ids::BLEND_VS_QUATERNION_SUM,
+        "rough-central",
+    );
+    same_figure(
+        &*a,
+        "markley-off-karcher",
+        claims::ids::BLEND_VS_MATRIX_SUM,
+        "rough-central",
+    );
+    assert!(
+        talk < sum,
+        "the talk's form wins at the opening: {talk} vs {sum}"
+    );
+    assert!(a.key(egui::Key::P));
+    let talk = same_figure(
+        &*a,
+        "log-space-off-karcher",
+        claims::ids::BLEND_VS_QUATERNION_SUM,
+        "talk-spread",
+    );
+    let sum = same_figure(
+        &*a,
+        "weighted-sum-off-karcher",
+        claims::ids::BLEND_VS_QUATERNION_SUM,
+        "rough-spread",
+    );
+    assert!(sum < talk, "P: the weighted sum wins: {sum} vs {talk}");
+    for lang in [Lang::En, Lang::Ja] {
+        let notes = kaiten::demos::averaging::ENTRY.notes.of(lang);
+        assert!(notes.contains('P'), "the notes name the key: {notes}");
     }
 }
