@@ -7,7 +7,7 @@
 use super::demo::{Demo, Entry, Kind, Shared};
 use super::scene::CENTRE;
 use crate::anim::fk;
-use crate::claims::ids;
+use crate::claims::{Verdict, ids};
 use crate::mocap::procedural::Builtin;
 use crate::mocap::{Motion, Wrap, procedural};
 use crate::render::DrawData;
@@ -49,7 +49,7 @@ crate::text::table! {
         quaternion_use: "the pose at run time: slerp, composition, half a matrix's bytes per pose", "実行時の姿勢: slerp、合成、回転行列の半分のバイト数";
         matrix: "rotation matrix", "回転行列";
         matrix_use: "rotating many vectors, composing on hardware; for FK speed, time your own memory layout", "多数のベクトルの回転、ハードウェアでの合成。FK の速度は自分のメモリ配置で計測する";
-        rests_on: "rests on", "根拠";
+        rests_on: "verdicts it rests on", "根拠の判定";
         axis_angle: "axis-angle", "軸角";
         axis_angle_use: "optimisation, then convert to a quaternion", "最適化してからクォータニオンに変換";
         expmap: "expmap (rotation vector)", "expmap (回転ベクトル)";
@@ -74,8 +74,8 @@ crate::text::table! {
             "第1部は回転の表現: 姿勢と回転の違い、そして各表現の得失。この後 6 つのデモ。";
         notes_part2: "Part 2 applies it to characters: FK speed, IK, blending, smoothing, compression, rigid bodies. The dance in the background is the clip most demos use.",
             "第2部はキャラクターへの応用: FK の速度、IK、ブレンド、平滑化、圧縮、剛体。背景のダンスは多くのデモで使うクリップ。";
-        notes_conclusion: "Read the three points, then the table row by row; the last column names the demo that measured it. Caveat: the numbers are this clip's, not universal.",
-            "3 つの要点を読み、表を 1 行ずつ。最後の列はそれを計測したデモ。注意: 数値はこのクリップのもので、普遍ではない。";
+        notes_conclusion: "Read the three points, then the table row by row; the third column names the demos that measured it, the last counts the verdicts of the claims it rests on (the lines above name those that do not simply hold). Caveat: the numbers are this clip's, not universal.",
+            "3 つの要点を読み、表を 1 行ずつ。3 列目はそれを計測したデモ、最後の列は根拠となる主張の判定の数 (単に成り立つのではない主張は上の行に名前がある)。注意: 数値はこのクリップのもので、普遍ではない。";
         notes_references: "Thank the audience. The CMU data and the bunny are free to use; the references are where the maths comes from.",
             "聴衆に感謝。CMU のデータとバニーは自由に使える。数学の出典は参考文献に。";
     }
@@ -441,27 +441,39 @@ impl Demo for Conclusion {
         let small = BODY_PT * 0.8;
         // Fixed shares of the slide's width, so the columns line up and the middle one wraps.
         let width = ui.available_width();
-        let widths = [width * 0.3, width * 0.55, width * 0.15 - small];
-        let row = |ui: &mut egui::Ui, cells: [(&str, egui::Color32); 3]| {
+        let widths = [
+            width * 0.22,
+            width * 0.46,
+            width * 0.12,
+            width * 0.2 - small,
+        ];
+        // A row: each cell its lines (text, colour, size), top-aligned.
+        let row = |ui: &mut egui::Ui, cells: [Vec<(String, egui::Color32, f32)>; 4]| {
             ui.horizontal_top(|ui| {
-                for ((text, colour), w) in cells.into_iter().zip(widths) {
+                for (lines, w) in cells.into_iter().zip(widths) {
                     ui.allocate_ui(egui::vec2(w.max(1.0), 0.0), |ui| {
                         ui.set_width(w.max(1.0));
-                        let text = egui::RichText::new(text).size(small).color(colour);
-                        ui.add(egui::Label::new(text).wrap());
+                        ui.spacing_mut().item_spacing.y = 0.0;
+                        for (text, colour, size) in lines {
+                            let text = egui::RichText::new(text).size(size).color(colour);
+                            ui.add(egui::Label::new(text).wrap());
+                        }
                     });
                 }
             });
         };
         let grey = egui::Color32::GRAY;
+        let cell = |text: &str, colour| vec![(text.to_string(), colour, small)];
         row(
             ui,
             [
-                (TEXT.col_representation.get(), grey),
-                (TEXT.col_use.get(), grey),
-                (TEXT.col_shown.get(), grey),
+                cell(TEXT.col_representation.get(), grey),
+                cell(TEXT.col_use.get(), grey),
+                cell(TEXT.col_shown.get(), grey),
+                cell(TEXT.rests_on.get(), grey),
             ],
         );
+        let lang = crate::text::lang();
         for use_row in &SUGGESTED {
             ui.separator();
             let shown = use_row
@@ -471,29 +483,39 @@ impl Demo for Conclusion {
                 .map(|n| n.to_string())
                 .collect::<Vec<_>>()
                 .join(", ");
+            // The verdicts of the claims the row rests on, measured on the conclusion's clip,
+            // counted per verdict (the notes and `kaiten talk --json` name them).
+            let claims: Vec<_> = use_row
+                .rests_on
+                .iter()
+                .map(|id| super::talk::ClaimShown::of(id, CONCLUSION.clip, &shared.claims))
+                .collect();
+            let mut verdicts: Vec<(String, egui::Color32, f32)> = Vec::new();
+            for verdict in [
+                Some(Verdict::Holds),
+                Some(Verdict::Conditional),
+                Some(Verdict::DoesNotHold),
+                None,
+            ] {
+                let n = claims.iter().filter(|c| c.verdict == verdict).count();
+                if let Some(first) = claims.iter().find(|c| c.verdict == verdict) {
+                    let colour = verdict.map_or(grey, super::claims::verdict_color);
+                    verdicts.push((
+                        format!("{n} {}", first.verdict_text(lang)),
+                        colour,
+                        small * 0.8,
+                    ));
+                }
+            }
             row(
                 ui,
                 [
-                    (use_row.name.get(), egui::Color32::WHITE),
-                    (use_row.use_for.get(), egui::Color32::LIGHT_GRAY),
-                    (&shown, egui::Color32::LIGHT_GRAY),
+                    cell(use_row.name.get(), egui::Color32::WHITE),
+                    cell(use_row.use_for.get(), egui::Color32::LIGHT_GRAY),
+                    cell(&shown, egui::Color32::LIGHT_GRAY),
+                    verdicts,
                 ],
             );
-            // The verdicts the row rests on, measured on the conclusion's clip.
-            ui.horizontal_wrapped(|ui| {
-                let tiny = small * 0.75;
-                ui.label(
-                    egui::RichText::new(TEXT.rests_on.get())
-                        .size(tiny)
-                        .color(grey),
-                );
-                for id in use_row.rests_on {
-                    let claim = super::talk::ClaimShown::of(id, CONCLUSION.clip, &shared.claims);
-                    let colour = claim.verdict.map_or(grey, super::claims::verdict_color);
-                    let text = format!("{} {}", id, claim.verdict_text(crate::text::lang()));
-                    ui.label(egui::RichText::new(text).size(tiny).color(colour));
-                }
-            });
         }
     }
 
