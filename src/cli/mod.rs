@@ -12,6 +12,7 @@ pub mod record;
 pub mod shot;
 pub mod skin;
 pub mod smooth;
+pub mod talk;
 
 use kaiten::settings::Settings;
 use kaiten::shell::Intended;

@@ -14,6 +14,8 @@
 
 use super::demo::{Demo, DemoKey, Entry, Kind, Shared};
 use super::scene::{CENTRE, NOSE_IN_MODEL};
+use crate::claims::ids;
+use crate::mocap::procedural::Builtin;
 use crate::readout::Readout;
 use crate::render::{DrawData, MeshKind};
 use crate::rotation::average::{
@@ -35,11 +37,12 @@ crate::text::table! {
         title: "Blending N orientations", "N 個の姿勢のブレンド";
         claim: "An exact blend of N orientations is practically impossible; averaging in log space around a reference beats the weighted sum.",
             "N 個の姿勢の正確なブレンドは事実上不可能: 基準のまわりの対数空間での平均は加重和より正確。";
-        speaker_notes: "Point at the two headline errors against the Karcher mean. Drag the weights to show where the weighted sum goes wrong. Caveat: both are approximations.",
-            "カーチャー平均に対する見出しの 2 つの誤差を示す。重みをドラッグして加重和が外れる場所を見せる。注意: どちらも近似。";
+        speaker_notes: "It opens with key 1 central among the keys: the talk's form (log space about key 1) is nearly on the Karcher mean, the weighted sum visibly off; point at the two headline errors. Then P: the widely spread preset, key 1 far from the mean, where one log-space step about it falls short and the weighted sum comes closer. The talk's form is exact only when its reference is the mean. Caveat: both are approximations.",
+            "キー 1 が他のキーの中心にある例から始まる: 講演の式 (キー 1 まわりの対数空間) はカーチャー平均にほぼ一致し、加重和は目に見えてずれる。見出しの 2 つの誤差を示す。次に P: 大きく散らばる例、キー 1 が平均から遠く、その まわりの 1 ステップでは足りず、加重和の方が近い。講演の式が正確なのは基準が平均のときだけ。注意: どちらも近似。";
         // Short: the key list does not wrap, and must fit the narrowest controls panel.
         key_next_preset: "next preset", "次の例";
         heading: "Blending N orientations", "N 個の姿勢のブレンド";
+        preset_central: "key 1 central (4 keys)", "キー 1 が中心 (キー 4 個)";
         preset_moderate: "moderate (3 keys)", "中程度 (キー 3 個)";
         preset_close: "close (3 keys)", "近い (キー 3 個)";
         preset_spread: "widely spread (5 keys)", "大きく散らばる (キー 5 個)";
@@ -69,6 +72,12 @@ pub const ENTRY: Entry = Entry {
     kind: Kind::Demo { claim: TEXT.claim },
     notes: TEXT.speaker_notes,
     minutes: 2.5,
+    claims: &[
+        ids::BLEND_VS_MATRIX_SUM,
+        ids::BLEND_VS_QUATERNION_SUM,
+        ids::BLEND_VS_EXPMAP_SUM,
+    ],
+    clip: Builtin::Dance,
     keys: KEYS,
     build: || Box::new(Averaging::new()),
     strings: || TEXT.entries(),
@@ -94,7 +103,12 @@ const MAX_KEYS: usize = 5;
 const GHOST_MIN_ANGLE_DEG: f64 = 1.0;
 
 /// The presets' names on screen, in the order of [`PRESETS`] (whose English names they are).
-const PRESET_NAMES: [Tr; 3] = [TEXT.preset_moderate, TEXT.preset_close, TEXT.preset_spread];
+const PRESET_NAMES: [Tr; 4] = [
+    TEXT.preset_central,
+    TEXT.preset_spread,
+    TEXT.preset_moderate,
+    TEXT.preset_close,
+];
 /// The four blends of the current keys.
 #[derive(Clone, Copy, Debug, PartialEq)]
 struct Blends {
@@ -433,8 +447,9 @@ mod tests {
 
     #[test]
     fn close_keys_agree_and_spread_keys_drift() {
+        use crate::rotation::average::{PRESET_CLOSE, PRESET_SPREAD};
         let mut d = Averaging::new();
-        d.load(1);
+        d.load(PRESET_CLOSE);
         for m in [
             "weighted-sum-off-karcher",
             "log-space-off-karcher",
@@ -446,7 +461,7 @@ mod tests {
             crate::readout::find(&d.readouts(), "karcher-converged").map(|r| &r.value),
             Some(crate::readout::Value::Flag(true))
         ));
-        d.load(2);
+        d.load(PRESET_SPREAD);
         // Spread keys: every cheap method is off, by degrees (Markley and log space by > 10°).
         assert!(d.number("weighted-sum-off-karcher").unwrap() > 1.0);
         assert!(d.number("log-space-off-karcher").unwrap() > 10.0);
@@ -454,9 +469,25 @@ mod tests {
         assert!(d.number("karcher-iterations").unwrap() > 3.0);
     }
 
+    /// It opens where the talk's form wins (key 1 central) and P goes to where it does not
+    /// (widely spread): the claim, then its edge.
+    #[test]
+    fn it_opens_where_the_talks_form_wins_and_p_shows_where_it_does_not() {
+        let mut d = Averaging::new();
+        let off = |d: &Averaging, m: &str| d.number(m).unwrap();
+        let talk = off(&d, "log-space-off-karcher");
+        assert!(talk < 0.1, "{talk}");
+        assert!(off(&d, "weighted-sum-off-karcher") > 10.0 * talk);
+        assert!(off(&d, "markley-off-karcher") > 10.0 * talk);
+        assert!(d.key(egui::Key::P));
+        assert_eq!(d.preset, crate::rotation::average::PRESET_SPREAD);
+        assert!(off(&d, "weighted-sum-off-karcher") < off(&d, "log-space-off-karcher"));
+    }
+
     #[test]
     fn one_weight_gives_that_key_for_every_method() {
         let mut d = Averaging::new();
+        d.load(crate::rotation::average::PRESET_MODERATE);
         d.set_weights(&[0.0, 1.0, 0.0]);
         for m in [
             "weighted-sum-off-karcher",

@@ -14,6 +14,8 @@
 
 use super::demo::{Demo, Entry, Kind, Shared};
 use super::scene::{CENTRE, NOSE_IN_MODEL};
+use crate::claims::ids;
+use crate::mocap::procedural::Builtin;
 use crate::readout::Readout;
 use crate::readout::slug;
 use crate::render::{DrawData, Ray};
@@ -65,6 +67,8 @@ pub const ENTRY: Entry = Entry {
     kind: Kind::Demo { claim: TEXT.claim },
     notes: TEXT.speaker_notes,
     minutes: 3.0,
+    claims: &[ids::SLERP_CONSTANT_SPEED, ids::EULER_LEAVES_ARC],
+    clip: Builtin::Dance,
     keys: &[],
     build: || Box::new(Interpolation::new()),
     strings: || TEXT.entries(),

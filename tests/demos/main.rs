@@ -11,3 +11,4 @@ mod ik;
 mod keys;
 mod rigid_body;
 mod smoothing;
+mod talk;
