@@ -61,8 +61,23 @@ impl Headless {
     }
 
     /// [`Headless::new`] with the 3D view multisampled as `msaa` asks (`kaiten shot --msaa`).
+    /// A size whose frames would take more than [`MAX_FRAME_BYTES`] ([`frame_bytes`]) is
+    /// refused before anything is allocated.
     pub fn with_msaa(size: [u32; 2], msaa: Msaa) -> Result<Self, HeadlessError> {
-        Ok(Self::on(Gpu::headless()?, size, msaa))
+        let samples = match msaa {
+            Msaa::X1 => 1,
+            Msaa::Auto | Msaa::X4 => 4,
+        };
+        check_frame_bytes(size, samples).or_else(|e| match msaa {
+            // Auto is 1 sample on a software renderer: ask the adapter before refusing.
+            Msaa::Auto => check_frame_bytes(size, 1),
+            _ => Err(e),
+        })?;
+        let gpu = Gpu::headless()?;
+        if msaa == Msaa::Auto && !gpu.is_cpu() {
+            check_frame_bytes(size, samples)?;
+        }
+        Ok(Self::on(gpu, size, msaa))
     }
 
     /// [`Headless::new`] on `backends` only ([`Gpu::headless_on`]: the snapshot tests, on GL).
@@ -324,8 +339,37 @@ impl Headless {
     }
 }
 
+/// Most memory the frames of one headless window may take (1 GiB): [`frame_bytes`].
+pub const MAX_FRAME_BYTES: u64 = 1 << 30;
+
+/// The memory a headless window of `size` takes for its frames at `samples` samples a pixel,
+/// as a model: per pixel 10 bytes (the RGBA8 target, its read-back copy and the row of the
+/// encoder) and per sample 8 bytes (colour and depth). `kaiten shot --size 8192x8192` peaked
+/// at 1.17 GB with one sample (17.4 bytes a pixel; the model says 18).
+pub fn frame_bytes(size: [u32; 2], samples: u64) -> u64 {
+    u64::from(size[0]) * u64::from(size[1]) * (10 + 8 * samples)
+}
+
+/// Refuses a size whose frames would take more than [`MAX_FRAME_BYTES`].
+fn check_frame_bytes(size: [u32; 2], samples: u64) -> Result<(), HeadlessError> {
+    let bytes = frame_bytes(size, samples);
+    if bytes > MAX_FRAME_BYTES {
+        return Err(HeadlessError::Input(format!(
+            "{}x{} pixels at {samples} sample(s) a pixel need about {bytes} bytes of frames \
+             (pixels x (10 + 8 x samples)), more than the limit of {MAX_FRAME_BYTES} bytes \
+             (1 GiB); use a smaller --size{}",
+            size[0],
+            size[1],
+            if samples > 1 { " or --msaa 1" } else { "" }
+        )));
+    }
+    Ok(())
+}
+
 /// Writes RGBA8 rows as a PNG, compressed hard (screenshots are committed to docs/ and
-/// tests/snapshots/; a shot's render time dwarfs the extra compression time).
+/// tests/snapshots/; a shot's render time dwarfs the extra compression time). The file is
+/// written whole or not at all ([`crate::files::Replace`]): a failed write, a full disk among
+/// them, is an error and leaves what was at `path` before.
 pub fn save_png(path: &Path, size: [u32; 2], rgba: &[u8]) -> Result<(), HeadlessError> {
     use image::ImageEncoder;
     use image::codecs::png::{CompressionType, FilterType, PngEncoder};
@@ -333,12 +377,12 @@ pub fn save_png(path: &Path, size: [u32; 2], rgba: &[u8]) -> Result<(), Headless
         path: path.display().to_string(),
         source,
     };
-    let file = std::fs::File::create(path).map_err(|e| png_error(image::ImageError::IoError(e)))?;
-    PngEncoder::new_with_quality(
-        std::io::BufWriter::new(file),
-        CompressionType::Best,
-        FilterType::Adaptive,
-    )
-    .write_image(rgba, size[0], size[1], image::ExtendedColorType::Rgba8)
-    .map_err(png_error)
+    let io_error = |e| png_error(image::ImageError::IoError(e));
+    let file = crate::files::Replace::create(path).map_err(io_error)?;
+    let mut writer = std::io::BufWriter::new(file);
+    PngEncoder::new_with_quality(&mut writer, CompressionType::Best, FilterType::Adaptive)
+        .write_image(rgba, size[0], size[1], image::ExtendedColorType::Rgba8)
+        .map_err(png_error)?;
+    let file = writer.into_inner().map_err(|e| io_error(e.into_error()))?;
+    file.commit().map_err(io_error)
 }

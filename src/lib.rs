@@ -8,6 +8,7 @@ pub mod anim;
 pub mod app;
 pub mod claims;
 pub mod demos;
+pub mod files;
 pub mod headless;
 pub mod mesh;
 pub mod mocap;

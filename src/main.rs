@@ -53,6 +53,17 @@ enum Command {
 
 fn main() -> ExitCode {
     let cli = Cli::parse();
+    // SIGINT (Ctrl+C), SIGTERM and SIGHUP end every command at once; the temporary files of
+    // unfinished outputs go with it, so what was there before stays and nothing partial is
+    // left. 130 is the shell's status for a command ended by SIGINT.
+    if let Err(e) = ctrlc::set_handler(|| {
+        kaiten::files::remove_pending();
+        std::process::exit(130);
+    }) {
+        eprintln!(
+            "kaiten: cannot handle Ctrl+C ({e}); an interrupted run may leave temporary files"
+        );
+    }
     let result = match cli.command {
         Some(Command::Convert(args)) => cli::convert::run(args),
         Some(Command::Fk(args)) => cli::fk::run(args),
@@ -67,8 +78,18 @@ fn main() -> ExitCode {
     };
     match result {
         Ok(code) => code,
+        // Standard output closed by its reader (`kaiten fk FILE | head`): a quiet end.
+        Err(err) if cli::out::is_broken_pipe(&err) => ExitCode::SUCCESS,
         Err(err) => {
-            eprintln!("kaiten: {err:#}");
+            // Names from files reach the message as they are; their control characters (an
+            // ANSI escape sequence) are shown escaped, not sent to the terminal.
+            let text = format!("{err:#}");
+            let shown: String = text
+                .split('\n')
+                .map(|line| cli::out::shown(line).into_owned())
+                .collect::<Vec<_>>()
+                .join("\n");
+            eprintln!("kaiten: {shown}");
             ExitCode::FAILURE
         }
     }

@@ -70,15 +70,16 @@ impl Settings {
                 )),
             )
         };
-        let text = match std::fs::metadata(path) {
+        // A regular file of at most MAX_BYTES read, whatever size it reports: a FIFO or a
+        // symlink to a device is refused before it is read (it could block or never end).
+        let text = match crate::mocap::read_limited(path, MAX_BYTES) {
             Err(e) if e.kind() == std::io::ErrorKind::NotFound => {
                 return (Settings::default(), None);
             }
             Err(e) => return warn(e.to_string()),
-            Ok(m) if m.len() > MAX_BYTES => return warn(format!("{} bytes", m.len())),
-            Ok(_) => match std::fs::read_to_string(path) {
+            Ok(bytes) => match String::from_utf8(bytes) {
                 Ok(text) => text,
-                Err(e) => return warn(e.to_string()),
+                Err(_) => return warn("not UTF-8 text".to_string()),
             },
         };
         // A byte-order mark (an editor's) is not part of the JSON.
@@ -97,10 +98,8 @@ impl Settings {
         if let Some(dir) = path.parent() {
             std::fs::create_dir_all(dir)?;
         }
-        let tmp = path.with_extension("json.tmp");
         let json = serde_json::to_string_pretty(self).map_err(std::io::Error::other)?;
-        std::fs::write(&tmp, json + "\n")?;
-        std::fs::rename(&tmp, path)
+        crate::files::write_whole(path, (json + "\n").as_bytes())
     }
 
     /// Puts `file` first in the recent files (once), keeping [`MAX_RECENT`], and remembers

@@ -3,6 +3,7 @@
 use super::motion::{MotionArgs, describe};
 use kaiten::anim::fk::{Isa, Workload};
 use kaiten::anim::fk_bench::{DEFAULT_FRAMES, DEFAULT_SAMPLES, FMA_UNITS, bench_layouts};
+use std::io::Write;
 use std::process::ExitCode;
 
 /// Benchmarks that print the talk's tables.
@@ -47,6 +48,38 @@ pub struct FkArgs {
     json: bool,
 }
 
+/// Bytes `kaiten bench fk` holds per joint and frame of a pass: the locals and results of its
+/// three layouts (Mat4 64 + 64 bytes, Vec3+Quat and SoA about 32 + 32 each), with room for the
+/// SoA padding and the clip.
+const BENCH_BYTES_PER_JOINT_FRAME: u64 = 320;
+
+/// Most memory `kaiten bench fk` may take (1 GiB).
+const MAX_BENCH_BYTES: u64 = 1 << 30;
+
+/// Most joint-frames × samples one run may time: three layouts at a few ns a joint-frame make
+/// this about a minute on a 2-core x86_64 VM.
+const MAX_BENCH_WORK: u64 = 4_000_000_000;
+
+/// Refuses a run whose buffers or whose timing loop would pass its budget, before either.
+fn check_budget(joints: usize, frames: u32, samples: u32) -> anyhow::Result<()> {
+    let joint_frames = joints as u64 * u64::from(frames);
+    let bytes = joint_frames * BENCH_BYTES_PER_JOINT_FRAME;
+    anyhow::ensure!(
+        bytes <= MAX_BENCH_BYTES,
+        "--frames {frames} of {joints} joints: {joint_frames} joint-frames x \
+         {BENCH_BYTES_PER_JOINT_FRAME} bytes = {bytes} bytes, more than the limit of \
+         {MAX_BENCH_BYTES} bytes (1 GiB); use fewer --frames"
+    );
+    let work = joint_frames * u64::from(samples);
+    anyhow::ensure!(
+        work <= MAX_BENCH_WORK,
+        "--frames {frames} x {joints} joints x --samples {samples} = {work} joint-frames to \
+         time, more than the limit of {MAX_BENCH_WORK} (about a minute); use fewer --frames \
+         or --samples"
+    );
+    Ok(())
+}
+
 /// Runs a benchmark subcommand.
 pub fn run(cmd: BenchCommand) -> anyhow::Result<ExitCode> {
     let BenchCommand::Fk(args) = cmd;
@@ -72,21 +105,25 @@ pub fn run(cmd: BenchCommand) -> anyhow::Result<ExitCode> {
             isa
         }
     };
+    check_budget(motion.skeleton.joint_count(), args.frames, args.samples)?;
     let work = Workload::with_isa(&motion.skeleton, &motion.clip, 0, args.frames as usize, isa);
     let report = bench_layouts(&work, args.samples as usize);
+    let mut out = super::out::stdout();
     if args.json {
-        println!("{}", serde_json::to_string_pretty(&report)?);
+        writeln!(out, "{}", serde_json::to_string_pretty(&report)?)?;
+        out.finish()?;
         return Ok(ExitCode::SUCCESS);
     }
-    println!(
+    writeln!(
+        out,
         "FK of {} ({} joints), {} frames per pass, median of {} samples x {} passes",
         describe(args.source.file.as_deref()),
         report.joints,
         report.frames,
         report.samples,
         report.runs_per_sample
-    );
-    println!("CPU: {}   build: {}", report.cpu, report.profile);
+    )?;
+    writeln!(out, "CPU: {}   build: {}", report.cpu, report.profile)?;
     let peak = match (
         report.clock_mhz,
         report.soa_peak_gflops,
@@ -98,16 +135,21 @@ pub fn run(cmd: BenchCommand) -> anyhow::Result<ExitCode> {
         ),
         _ => "peak unknown (no clock in cpufreq or /proc/cpuinfo)".to_string(),
     };
-    println!(
+    writeln!(
+        out,
         "SoA: {} ({} lanes; this CPU runs {}); {peak}",
         report.soa_isa,
         work.isa().lanes(),
         report.isas_available.join(", ")
-    );
+    )?;
     if report.profile == "debug" {
-        println!("WARNING: debug build; these numbers mean nothing. Use cargo run --release.");
+        writeln!(
+            out,
+            "WARNING: debug build; these numbers mean nothing. Use cargo run --release."
+        )?;
     }
-    println!(
+    writeln!(
+        out,
         "{:<10} {:>12} {:>19} {:>16} {:>9} {:>9} {:>9} {:>9} {:>7} {:>11}",
         "layout",
         format!("us/{}fr", report.frames),
@@ -119,9 +161,10 @@ pub fn run(cmd: BenchCommand) -> anyhow::Result<ExitCode> {
         "of peak",
         "floats",
         "bytes/pose"
-    );
+    )?;
     for l in &report.layouts {
-        println!(
+        writeln!(
+            out,
             "{:<10} {:>12.3} {:>19} {:>16.2} {:>8.2}x {:>9.2} {:>9} {:>9} {:>7} {:>11}",
             l.layout,
             l.median_us,
@@ -134,7 +177,8 @@ pub fn run(cmd: BenchCommand) -> anyhow::Result<ExitCode> {
                 .map_or("-".to_string(), |s| format!("{:.1} %", s * 100.0)),
             l.floats_per_joint,
             l.bytes_per_pose
-        );
+        )?;
     }
+    out.finish()?;
     Ok(ExitCode::SUCCESS)
 }

@@ -4,6 +4,7 @@
 use super::smooth::ClipArgs;
 use kaiten::claims::{self, ClaimRow, FigureKind, Options};
 use kaiten::ui::Value;
+use std::io::Write;
 use std::process::ExitCode;
 
 /// Arguments of `kaiten claims`.
@@ -33,41 +34,45 @@ pub struct Args {
 /// Runs `kaiten claims`.
 pub fn run(args: Args) -> anyhow::Result<ExitCode> {
     let (motion, info) = args.clip.load()?;
+    super::budget::claims(motion.clip.frame_count(), motion.skeleton.joint_count())?;
     let options = Options {
         cm_per_unit: args.clip.cm_per_unit,
         timings: !args.no_timing,
     };
     let rows = claims::check(&motion, &options);
+    let mut out = super::out::stdout();
     if args.json {
         let doc = serde_json::json!({
             "source": info.source,
             "cm_per_unit": info.cm_per_unit,
             "claims": rows.iter().map(ClaimRow::to_json).collect::<Vec<_>>(),
         });
-        println!("{}", serde_json::to_string_pretty(&doc)?);
+        writeln!(out, "{}", serde_json::to_string_pretty(&doc)?)?;
+        out.finish()?;
         return Ok(ExitCode::SUCCESS);
     }
-    println!("{}", info.headline());
+    writeln!(out, "{}", info.headline())?;
     for row in &rows {
-        print_row(row);
+        print_row(&mut out, row)?;
     }
+    out.finish()?;
     Ok(ExitCode::SUCCESS)
 }
 
 /// One row as a block of text.
-fn print_row(row: &ClaimRow) {
+fn print_row(out: &mut impl Write, row: &ClaimRow) -> std::io::Result<()> {
     let shown = |value: f64, unit: &'static str| Value::Quantity { value, unit }.display();
-    println!();
-    println!("{}  [{}]", row.id, row.verdict.id());
-    println!("  {}", row.claim.get());
-    println!("  on: {}", row.input);
+    writeln!(out)?;
+    writeln!(out, "{}  [{}]", row.id, row.verdict.id())?;
+    writeln!(out, "  {}", row.claim.get())?;
+    writeln!(out, "  on: {}", row.input)?;
     for f in &row.figures {
         let note = match f.kind {
             FigureKind::Quantity => "",
             FigureKind::ChannelOrder => "  (channel order)",
             FigureKind::Timing => "  (timing)",
         };
-        println!("    {:<72} {:>12}{note}", f.name.get(), f.display());
+        writeln!(out, "    {:<72} {:>12}{note}", f.name.get(), f.display())?;
     }
     let thresholds: Vec<String> = row
         .thresholds
@@ -75,12 +80,12 @@ fn print_row(row: &ClaimRow) {
         .map(|t| format!("{} {}", t.name.get(), shown(t.value, t.unit)))
         .collect();
     if !thresholds.is_empty() {
-        println!("  thresholds: {}", thresholds.join("; "));
+        writeln!(out, "  thresholds: {}", thresholds.join("; "))?;
     }
     if let Some(s) = &row.sweep
         && let Some(x) = s.crossover
     {
-        println!("  crossover: {} {}", s.x.get(), shown(x, s.x_unit));
+        writeln!(out, "  crossover: {} {}", s.x.get(), shown(x, s.x_unit))?;
     }
-    println!("  {}: {}", row.verdict.text().get(), row.why);
+    writeln!(out, "  {}: {}", row.verdict.text().get(), row.why)
 }

@@ -6,6 +6,7 @@ use anyhow::bail;
 use kaiten::anim::compression::{ACL_CMU, CompressionReport, Pca, sweep_components};
 use kaiten::anim::curves::Space;
 use serde::Serialize;
+use std::io::Write;
 use std::process::ExitCode;
 
 /// A compression space on the command line.
@@ -81,6 +82,12 @@ pub fn run(args: Args) -> anyhow::Result<ExitCode> {
     } else {
         args.space.iter().map(|s| s.space()).collect()
     };
+    super::budget::pca(
+        "kaiten compress",
+        motion.clip.frame_count(),
+        motion.skeleton.joint_count(),
+        spaces.len(),
+    )?;
     let mut results = Vec::new();
     for &space in &spaces {
         let pca = Pca::fit(&motion.skeleton, &motion.clip, space, args.clip.cm_per_unit)?;
@@ -95,30 +102,35 @@ pub fn run(args: Args) -> anyhow::Result<ExitCode> {
         };
         results.extend(pca.sweep(&ks, args.bits)?);
     }
+    let mut out = super::out::stdout();
     if args.json {
         let doc = JsonOut {
             clip: &info,
             results,
             reference: ACL_CMU,
         };
-        println!("{}", serde_json::to_string_pretty(&doc)?);
+        writeln!(out, "{}", serde_json::to_string_pretty(&doc)?)?;
+        out.finish()?;
         return Ok(ExitCode::SUCCESS);
     }
-    println!("{}", info.headline());
+    writeln!(out, "{}", info.headline())?;
     if let Some(r) = results.first() {
-        println!(
+        writeln!(
+            out,
             "raw rotations {} bytes (f32); translations kept apart: {} bytes; coefficients: {}",
             r.raw_bytes,
             r.translation_bytes,
             args.bits.map_or("f32".to_string(), |b| format!("{b} bits"))
-        );
+        )?;
     }
-    println!(
+    writeln!(
+        out,
         "{:<16} {:>4} {:>9} {:>12} {:>12} {:>12} {:>12}",
         "space", "K", "ratio", "vtx max cm", "vtx p99 cm", "joint max cm", "residual"
-    );
+    )?;
     for r in &results {
-        println!(
+        writeln!(
+            out,
             "{:<16} {:>4} {:>8.2}:1 {:>12.4} {:>12.4} {:>12.4} {:>12.3e}",
             r.space.name(),
             r.components,
@@ -127,15 +139,17 @@ pub fn run(args: Args) -> anyhow::Result<ExitCode> {
             r.vertex_error.p99_cm,
             r.joint_error.max_cm,
             r.residual_rms
-        );
+        )?;
     }
-    println!(
+    writeln!(
+        out,
         "for context, {}: {:.2}:1 at {:.4} cm max error (p99 {:.4} cm), vertices {} cm",
         ACL_CMU.label,
         ACL_CMU.ratio,
         ACL_CMU.max_error_cm,
         ACL_CMU.p99_error_cm,
         ACL_CMU.virtual_vertex_cm
-    );
+    )?;
+    out.finish()?;
     Ok(ExitCode::SUCCESS)
 }

@@ -4,9 +4,9 @@
 //! form. The tool converts *orientations*: turns beyond half a turn in a rotation vector or
 //! axis-angle input are not kept (use the library's unwrapping for curves).
 
-use anyhow::Context;
+use anyhow::{Context, bail};
 use kaiten::rotation::format::{Format, ParseFormatError};
-use std::io::{BufRead, BufWriter, Write};
+use std::io::{BufRead, Read, Write};
 use std::path::PathBuf;
 use std::process::ExitCode;
 use std::str::FromStr;
@@ -134,29 +134,73 @@ fn convert_line(
     }))
 }
 
+/// Longest input line, in bytes: a line holds one rotation (at most 9 numbers), so anything
+/// longer is not one, and reading it must not take unbounded memory.
+const MAX_LINE_BYTES: u64 = 64 * 1024;
+
+/// Standard input, streamed line by line; one in UTF-16 (its byte-order mark says so) is read
+/// whole, at most the readers' file limit, and decoded as the readers do.
+fn stdin_input() -> anyhow::Result<Box<dyn BufRead>> {
+    let mut stdin = std::io::stdin().lock();
+    let head = stdin.fill_buf().context("cannot read <stdin>")?;
+    if !(head.starts_with(&[0xFF, 0xFE]) || head.starts_with(&[0xFE, 0xFF])) {
+        return Ok(Box::new(stdin));
+    }
+    let max = kaiten::mocap::limits::MAX_FILE_BYTES;
+    let mut bytes = Vec::new();
+    stdin
+        .take(max + 1)
+        .read_to_end(&mut bytes)
+        .context("cannot read <stdin>")?;
+    if bytes.len() as u64 > max {
+        bail!("<stdin>: expected UTF-16 text of at most {max} bytes (the read limit), found more");
+    }
+    decoded("<stdin>", &bytes)
+}
+
+/// A whole input decoded as the mocap readers decode theirs (a byte-order mark dropped, UTF-16
+/// made UTF-8, CR and CRLF line endings made LF), as lines to read.
+fn decoded(name: &str, bytes: &[u8]) -> anyhow::Result<Box<dyn BufRead>> {
+    let text = kaiten::mocap::decode_text(bytes)
+        .map_err(|(line, message)| anyhow::anyhow!("{name}:{line}: error: {message}"))?;
+    Ok(Box::new(std::io::Cursor::new(text.into_owned())))
+}
+
 /// Runs `kaiten convert`.
 pub fn run(args: Args) -> anyhow::Result<ExitCode> {
     let (name, mut input): (String, Box<dyn BufRead>) = match &args.file {
         Some(path) => {
-            let file = std::fs::File::open(path)
-                .with_context(|| format!("cannot open {}", path.display()))?;
-            (
-                path.display().to_string(),
-                Box::new(std::io::BufReader::new(file)),
-            )
+            // A regular file only (a FIFO or a device is refused before it is read), at
+            // most the readers' file limit.
+            let bytes = kaiten::mocap::read_limited(path, kaiten::mocap::limits::MAX_FILE_BYTES)
+                .with_context(|| format!("cannot read {}", path.display()))?;
+            let name = path.display().to_string();
+            let input = decoded(&name, &bytes)?;
+            (name, input)
         }
-        None => ("<stdin>".to_string(), Box::new(std::io::stdin().lock())),
+        None => ("<stdin>".to_string(), stdin_input()?),
     };
-    let mut out = BufWriter::new(std::io::stdout().lock());
+    let mut out = super::out::stdout();
     let mut bad_lines = 0usize;
     let mut buf = Vec::new();
     for number in 1.. {
         buf.clear();
-        let read = input
+        let read = (&mut input)
+            .take(MAX_LINE_BYTES + 1)
             .read_until(b'\n', &mut buf)
             .with_context(|| format!("cannot read {name}"))?;
         if read == 0 {
             break;
+        }
+        if read as u64 > MAX_LINE_BYTES {
+            bail!(
+                "{name}:{number}: error: expected a line of at most {MAX_LINE_BYTES} bytes \
+                 (one rotation), found a longer one"
+            );
+        }
+        // A UTF-8 byte-order mark on the first line of standard input is not text.
+        if number == 1 && buf.starts_with(&[0xEF, 0xBB, 0xBF]) {
+            buf.drain(..3);
         }
         let mut warnings = Vec::new();
         let result = std::str::from_utf8(&buf)
@@ -174,7 +218,7 @@ pub fn run(args: Args) -> anyhow::Result<ExitCode> {
             }
         }
     }
-    out.flush()?;
+    out.finish()?;
     if bad_lines > 0 {
         eprintln!("kaiten convert: {bad_lines} line(s) of {name} could not be converted");
         return Ok(ExitCode::FAILURE);

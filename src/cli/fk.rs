@@ -1,11 +1,11 @@
 //! `kaiten fk`: world position of every joint and End Site per frame, as CSV or JSON.
 
 use super::motion::{MotionArgs, parse_frames};
-use anyhow::Context;
+use super::out::csv_field;
 use kaiten::anim::fk::world_positions;
 use kaiten::mocap::Motion;
 use serde::Serialize;
-use std::io::{BufWriter, ErrorKind, Write};
+use std::io::Write;
 use std::process::ExitCode;
 
 /// Arguments of `kaiten fk`.
@@ -55,13 +55,8 @@ struct JsonFrame {
 pub fn run(args: Args) -> anyhow::Result<ExitCode> {
     let motion = args.source.load()?;
     let range = parse_frames(args.frames.as_deref(), motion.clip.frame_count())?;
-    match write_output(&motion, range, args.format) {
-        Err(e) if e.kind() == ErrorKind::BrokenPipe => Ok(ExitCode::SUCCESS),
-        r => {
-            r.context("writing to stdout")?;
-            Ok(ExitCode::SUCCESS)
-        }
-    }
+    write_output(&motion, range, args.format)?;
+    Ok(ExitCode::SUCCESS)
 }
 
 fn write_output(
@@ -70,13 +65,15 @@ fn write_output(
     format: Format,
 ) -> std::io::Result<()> {
     let names = motion.skeleton.point_names();
-    let mut out = BufWriter::new(std::io::stdout().lock());
+    let mut out = super::out::stdout();
     match format {
         Format::Csv => {
+            // Fields per RFC 4180: a name holding a comma or a quote is quoted.
+            let fields: Vec<_> = names.iter().map(|n| csv_field(n)).collect();
             writeln!(out, "frame,joint,x,y,z")?;
             for f in range {
                 let pos = world_positions(&motion.skeleton, motion.clip.frame(f));
-                for (name, p) in names.iter().zip(pos) {
+                for (name, p) in fields.iter().zip(pos) {
                     // `+ 0.0` turns -0 into 0 so the text does not vary with the sign of zero.
                     let p = p + 0.0;
                     writeln!(out, "{f},{name},{},{},{}", p.x, p.y, p.z)?;
@@ -98,9 +95,9 @@ fn write_output(
                 frame_time_secs: motion.clip.frame_time_secs(),
                 frames,
             };
-            serde_json::to_writer(&mut out, &doc)?;
+            serde_json::to_writer(&mut out, &doc).map_err(std::io::Error::from)?;
             writeln!(out)?;
         }
     }
-    out.flush()
+    out.finish()
 }

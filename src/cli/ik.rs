@@ -13,7 +13,7 @@ use kaiten::anim::ik::{
 };
 use kaiten::mocap::{Pose, Skeleton};
 use serde::Serialize;
-use std::io::{BufWriter, ErrorKind, Write};
+use std::io::Write;
 use std::process::ExitCode;
 
 /// Arguments of `kaiten ik`.
@@ -213,15 +213,11 @@ pub fn run(args: Args) -> anyhow::Result<ExitCode> {
         };
     let effectors: Vec<Effector> = named.iter().map(|(_, e)| *e).collect();
     let active = chain.active_joints().len();
+    super::budget::ik(settings.max_iterations, effectors.len(), active)?;
     let solver = Solver::new(skel, chain, settings)?;
     let sol = solver.solve(pose_ref(&start), &effectors)?;
-    match write_report(skel, &args, &settings, active, &named, &sol, note) {
-        Err(e) if e.kind() == ErrorKind::BrokenPipe => Ok(ExitCode::SUCCESS),
-        r => {
-            r.context("writing to stdout")?;
-            Ok(ExitCode::SUCCESS)
-        }
-    }
+    write_report(skel, &args, &settings, active, &named, &sol, note)?;
+    Ok(ExitCode::SUCCESS)
 }
 
 fn write_report(
@@ -256,7 +252,7 @@ fn write_report(
         Method::Sdls => ("sdls", None),
     };
     let time_us = sol.elapsed_secs * 1e6;
-    let mut out = BufWriter::new(std::io::stdout().lock());
+    let mut out = super::out::stdout();
     if args.json {
         let doc = JsonOut {
             param: args.param.name(),
@@ -272,9 +268,9 @@ fn write_report(
             points: skel.point_names(),
             positions: positions.iter().map(|p| p.to_array()).collect(),
         };
-        serde_json::to_writer(&mut out, &doc)?;
+        serde_json::to_writer(&mut out, &doc).map_err(std::io::Error::from)?;
         writeln!(out)?;
-        return out.flush();
+        return out.finish();
     }
     if let Some(note) = note {
         writeln!(out, "gimbal trap: {note}")?;
@@ -302,7 +298,14 @@ fn write_report(
     writeln!(out, "residual per iteration: {}", history.join(" "))?;
     writeln!(out, "joint,x,y,z")?;
     for (name, p) in skel.point_names().iter().zip(&positions) {
-        writeln!(out, "{name},{},{},{}", p.x, p.y, p.z)?;
+        writeln!(
+            out,
+            "{},{},{},{}",
+            super::out::csv_field(name),
+            p.x,
+            p.y,
+            p.z
+        )?;
     }
-    out.flush()
+    out.finish()
 }

@@ -1,12 +1,14 @@
 //! Subcommands of the `kaiten` binary; each file owns one subcommand's arguments and `run`.
 
 pub mod bench;
+pub mod budget;
 pub mod claims;
 pub mod compress;
 pub mod convert;
 pub mod fk;
 pub mod ik;
 pub mod motion;
+pub mod out;
 pub mod record;
 pub mod shot;
 pub mod smooth;
@@ -44,7 +46,7 @@ pub struct ViewerArgs {
     #[arg(long)]
     pub stage: bool,
     /// UI scale outside stage mode, 0.5 to 4 (Ctrl+= and Ctrl+- change it in the window).
-    #[arg(long, value_name = "FACTOR", value_parser = parse_scale)]
+    #[arg(long, value_name = "FACTOR", allow_negative_numbers = true, value_parser = parse_scale)]
     pub scale: Option<f32>,
 }
 

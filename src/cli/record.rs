@@ -12,6 +12,7 @@ use super::ViewerArgs;
 use anyhow::{Context, bail};
 use indicatif::{ProgressBar, ProgressDrawTarget, ProgressStyle};
 use kaiten::demos::{self, REGISTRY};
+use kaiten::files::Replace;
 use kaiten::headless::Headless;
 use std::fs::File;
 use std::io::{BufWriter, IsTerminal};
@@ -80,14 +81,14 @@ pub struct Args {
     format: Option<Format>,
     /// Length in seconds of demo time, more than 0 and at most 120; the recording has
     /// round(SECONDS x FPS) frames, at least one.
-    #[arg(long, default_value_t = 10.0, value_parser = parse_seconds)]
+    #[arg(long, default_value_t = 10.0, allow_negative_numbers = true, value_parser = parse_seconds)]
     seconds: f32,
     /// Frames per second, 1 to 60 (50 for a GIF): each frame advances the demo 1/FPS s.
     #[arg(long, default_value_t = 30, allow_negative_numbers = true,
           value_parser = super::whole_number(1, MAX_FPS, "frames per second"))]
     fps: usize,
     /// Window size in pixels, WxH, at most 3840x2160 pixels in all.
-    #[arg(long, default_value = "1280x720", value_parser = parse_record_size)]
+    #[arg(long, default_value = "1280x720", allow_hyphen_values = true, value_parser = parse_record_size)]
     size: [u32; 2],
     /// Presenter keys to press before the first frame, comma-separated egui key names (e.g.
     /// V,E), as in kaiten shot.
@@ -213,16 +214,11 @@ pub fn run(args: Args) -> anyhow::Result<ExitCode> {
     for (id, out) in &jobs {
         bar.set_message(*id);
         let start = Instant::now();
-        let written = record(&args, id, out, frames, &bar, &settings);
-        if written.is_err()
-            && let Output::File(path, _) = out
-        {
-            // No half-written recording left behind to be mistaken for a backup.
-            let _ = std::fs::remove_file(path);
-        }
-        let written = written?;
+        // A recording is written beside its target and renamed over it when whole: a failed
+        // run leaves the previous backup as it was, never half a file.
+        let written = record(&args, id, out, frames, &bar, &settings)?;
         bar.suspend(|| {
-            println!("{written}");
+            super::out::line(format_args!("{written}"))?;
             eprintln!(
                 "kaiten record: {id}: {frames} frames ({} s at {fps} fps, {}x{}) in {:.1} s",
                 args.seconds,
@@ -230,7 +226,8 @@ pub fn run(args: Args) -> anyhow::Result<ExitCode> {
                 args.size[1],
                 start.elapsed().as_secs_f64()
             );
-        });
+            std::io::Result::Ok(())
+        })?;
     }
     bar.finish_and_clear();
     Ok(ExitCode::SUCCESS)
@@ -297,11 +294,13 @@ fn record(
 enum Sink {
     Gif {
         encoder: gif::Encoder<BufWriter<File>>,
+        file: Replace,
         path: PathBuf,
         previous: Vec<u8>,
     },
     Apng {
         writer: png::Writer<BufWriter<File>>,
+        file: Replace,
         path: PathBuf,
         previous: Vec<u8>,
     },
@@ -330,27 +329,32 @@ impl Recording {
         frames: usize,
     ) -> anyhow::Result<Recording> {
         let create = |path: &Path| {
-            File::create(path)
-                .map(BufWriter::new)
-                .with_context(|| format!("{}: cannot create", path.display()))
+            let file = Replace::create(path)
+                .with_context(|| format!("{}: cannot create", path.display()))?;
+            let handle = file
+                .handle()
+                .with_context(|| format!("{}: cannot create", path.display()))?;
+            anyhow::Ok((file, BufWriter::new(handle)))
         };
         let sink = match out {
             Output::File(path, Format::Gif) => {
-                let mut encoder =
-                    gif::Encoder::new(create(path)?, size[0] as u16, size[1] as u16, &[])
-                        .with_context(|| format!("{}: cannot write GIF", path.display()))?;
+                let (file, writer) = create(path)?;
+                let mut encoder = gif::Encoder::new(writer, size[0] as u16, size[1] as u16, &[])
+                    .with_context(|| format!("{}: cannot write GIF", path.display()))?;
                 encoder
                     .set_repeat(gif::Repeat::Infinite)
                     .with_context(|| format!("{}: cannot write GIF", path.display()))?;
                 Sink::Gif {
                     encoder,
+                    file,
                     path: path.clone(),
                     previous: Vec::new(),
                 }
             }
             Output::File(path, _) => {
                 let png_error = |e| anyhow::anyhow!("{}: cannot write PNG: {e}", path.display());
-                let mut encoder = png_encoder(create(path)?, size);
+                let (file, writer) = create(path)?;
+                let mut encoder = png_encoder(writer, size);
                 encoder.set_animated(frames as u32, 0).map_err(png_error)?;
                 encoder.set_frame_delay(1, fps as u16).map_err(png_error)?;
                 encoder
@@ -361,6 +365,7 @@ impl Recording {
                     .map_err(png_error)?;
                 Sink::Apng {
                     writer: encoder.write_header().map_err(png_error)?,
+                    file,
                     path: path.clone(),
                     previous: Vec::new(),
                 }
@@ -401,6 +406,7 @@ impl Recording {
                 encoder,
                 path,
                 previous,
+                ..
             } => {
                 // Delays are whole hundredths: frame i starts at round(100 i / fps) cs, so
                 // they add up to the demo's time with no drift.
@@ -430,6 +436,7 @@ impl Recording {
                 writer,
                 path,
                 previous,
+                ..
             } => {
                 let png_error = |e| anyhow::anyhow!("{}: cannot write PNG: {e}", path.display());
                 let rect = changed(previous, rgba, width, height);
@@ -450,13 +457,19 @@ impl Recording {
             Sink::Frames { dir, id } => {
                 let path = dir.join(format!("{id}-{:04}.png", index + 1));
                 let png_error = |e| anyhow::anyhow!("{}: cannot write PNG: {e}", path.display());
-                let file = File::create(&path)
+                let file = Replace::create(&path)
                     .with_context(|| format!("{}: cannot create", path.display()))?;
-                let mut writer = png_encoder(BufWriter::new(file), self.size)
+                let mut buffered = BufWriter::new(file);
+                let mut writer = png_encoder(&mut buffered, self.size)
                     .write_header()
                     .map_err(png_error)?;
                 writer.write_image_data(rgba).map_err(png_error)?;
                 writer.finish().map_err(png_error)?;
+                buffered
+                    .into_inner()
+                    .map_err(|e| e.into_error())
+                    .and_then(Replace::commit)
+                    .with_context(|| format!("{}: cannot write PNG", path.display()))?;
             }
         }
         Ok(())
@@ -465,18 +478,28 @@ impl Recording {
     /// Ends the file; returns what was written.
     fn finish(self) -> anyhow::Result<String> {
         match self.sink {
-            Sink::Gif { encoder, path, .. } => {
+            Sink::Gif {
+                encoder,
+                file,
+                path,
+                ..
+            } => {
                 use std::io::Write;
-                encoder
-                    .into_inner()
-                    .and_then(|mut w| w.flush().map_err(Into::into))
-                    .with_context(|| format!("{}: cannot write GIF", path.display()))?;
+                let cannot = || format!("{}: cannot write GIF", path.display());
+                let mut w = encoder.into_inner().with_context(cannot)?;
+                w.flush()
+                    .and_then(|()| file.commit())
+                    .with_context(cannot)?;
                 Ok(path.display().to_string())
             }
-            Sink::Apng { writer, path, .. } => {
+            Sink::Apng {
+                writer, file, path, ..
+            } => {
                 writer
                     .finish()
                     .map_err(|e| anyhow::anyhow!("{}: cannot write PNG: {e}", path.display()))?;
+                file.commit()
+                    .with_context(|| format!("{}: cannot write PNG", path.display()))?;
                 Ok(path.display().to_string())
             }
             Sink::Frames { dir, id } => Ok(format!(

@@ -21,7 +21,7 @@ pub struct Args {
     #[arg(long, default_value_t = 1.0, allow_negative_numbers = true, value_parser = parse_time)]
     time: f32,
     /// Window size in pixels, WxH.
-    #[arg(long, default_value = "1280x720", value_parser = super::parse_size)]
+    #[arg(long, default_value = "1280x720", allow_hyphen_values = true, value_parser = super::parse_size)]
     size: [u32; 2],
     /// Output PNG (with --demo).
     #[arg(long)]
@@ -81,6 +81,15 @@ fn parse_time(s: &str) -> Result<f32, String> {
 
 /// Runs `kaiten shot`.
 pub fn run(args: Args) -> anyhow::Result<ExitCode> {
+    if let Some(out) = &args.out
+        && let Some(ext) = out.extension()
+        && !ext.eq_ignore_ascii_case("png")
+    {
+        bail!(
+            "--out {}: kaiten shot writes PNG only; name the file .png",
+            out.display()
+        );
+    }
     let jobs: Vec<(&str, PathBuf)> = match (&args.demo, &args.all, &args.out) {
         (Some(id), None, Some(out)) => vec![(id.as_str(), out.clone())],
         (Some(id), None, None) if args.timing || args.readouts => {
@@ -114,7 +123,7 @@ pub fn run(args: Args) -> anyhow::Result<ExitCode> {
         }
         if args.frames > 0 {
             headless.viewer().set_profile_passes(args.passes);
-            time_frames(&mut headless, id, args.frames, args.timing);
+            time_frames(&mut headless, id, args.frames, args.timing)?;
             headless.viewer().set_profile_passes(false);
         }
         if out.as_os_str().is_empty() && !args.readouts {
@@ -129,7 +138,7 @@ pub fn run(args: Args) -> anyhow::Result<ExitCode> {
             if args.readouts {
                 eprintln!("{}", out.display());
             } else {
-                println!("{}", out.display());
+                super::out::line(format_args!("{}", out.display()))?;
             }
         }
         if args.readouts {
@@ -141,7 +150,7 @@ pub fn run(args: Args) -> anyhow::Result<ExitCode> {
             (false, Some(one)) => one,
             (_, last) => serde_json::Value::Array(documents.into_iter().chain(last).collect()),
         };
-        println!("{}", serde_json::to_string_pretty(&doc)?);
+        super::out::line(format_args!("{}", serde_json::to_string_pretty(&doc)?))?;
     }
     Ok(ExitCode::SUCCESS)
 }
@@ -167,7 +176,12 @@ fn readouts_json(headless: &mut Headless, id: &str, time_secs: f32) -> serde_jso
 }
 
 /// Renders `frames` frames of demo `id` and, with `print`, reports CPU frame times.
-fn time_frames(headless: &mut Headless, id: &str, frames: usize, print: bool) {
+fn time_frames(
+    headless: &mut Headless,
+    id: &str,
+    frames: usize,
+    print: bool,
+) -> std::io::Result<()> {
     // (CPU ms, CPU + GPU wait ms) of each frame, and its passes when profiled.
     let mut passes: Vec<[f64; 2]> = Vec::new();
     let (mut cpu_ms, mut total_ms): (Vec<f64>, Vec<f64>) = (0..frames)
@@ -181,28 +195,29 @@ fn time_frames(headless: &mut Headless, id: &str, frames: usize, print: bool) {
         })
         .unzip();
     if !print {
-        return;
+        return Ok(());
     }
     let pick = |v: &mut Vec<f64>, q: f64| {
         v.sort_by(f64::total_cmp);
         v[((v.len() - 1) as f64 * q).round() as usize]
     };
     let [w, h] = headless.size();
-    println!(
+    super::out::line(format_args!(
         "{id}: {frames} frames at {w}x{h}: CPU frame time median {:.3} ms, p95 {:.3} ms; \
          with the GPU wait median {:.3} ms ({})",
         pick(&mut cpu_ms, 0.5),
         pick(&mut cpu_ms, 0.95),
         pick(&mut total_ms, 0.5),
         headless.gpu().label()
-    );
+    ))?;
     if !passes.is_empty() {
         let (mut scene, mut egui): (Vec<f64>, Vec<f64>) =
             passes.iter().map(|&[s, e]| (s, e)).unzip();
-        println!(
+        super::out::line(format_args!(
             "{id}: passes, each waited for: 3D median {:.3} ms, egui median {:.3} ms",
             pick(&mut scene, 0.5),
             pick(&mut egui, 0.5)
-        );
+        ))?;
     }
+    Ok(())
 }

@@ -8,6 +8,7 @@ use kaiten::anim::measure::CM_PER_CMU_UNIT;
 use kaiten::anim::smoothing::{Filter, Kernel, SmoothingSession};
 use kaiten::mocap::Motion;
 use serde::Serialize;
+use std::io::Write;
 use std::process::ExitCode;
 
 /// The clip part of the smoothing and compression tools: where it comes from, which frames,
@@ -24,6 +25,10 @@ pub struct ClipArgs {
     #[arg(long, value_name = "CM", default_value_t = CM_PER_CMU_UNIT, allow_negative_numbers = true)]
     pub cm_per_unit: f64,
 }
+
+/// Largest `--cm-per-unit`: 10 km a unit, far past any mocap file, small enough that squared
+/// distances in cm stay finite.
+pub const MAX_CM_PER_UNIT: f64 = 1e6;
 
 /// What the smoothing and compression tools say about their clip, first in the table and in JSON.
 #[derive(Serialize)]
@@ -48,9 +53,13 @@ impl ClipInfo {
 impl ClipArgs {
     /// The motion with its clip cut to `--frames`, and what to say about it.
     pub fn load(&self) -> anyhow::Result<(Motion, ClipInfo)> {
-        if !(self.cm_per_unit.is_finite() && self.cm_per_unit > 0.0) {
+        // At most 1e6 cm (10 km) a unit, so that every figure in cm stays finite.
+        if !(self.cm_per_unit.is_finite()
+            && self.cm_per_unit > 0.0
+            && self.cm_per_unit <= MAX_CM_PER_UNIT)
+        {
             bail!(
-                "--cm-per-unit {}: expected a positive number",
+                "--cm-per-unit {}: expected a positive number of at most {MAX_CM_PER_UNIT:e}",
                 self.cm_per_unit
             );
         }
@@ -180,6 +189,17 @@ pub fn run(args: Args) -> anyhow::Result<ExitCode> {
         bail!("--noise {}: expected 0 to 180 degrees", args.noise);
     }
     let (motion, info) = args.clip.load()?;
+    let space_count = if args.space.is_empty() {
+        Space::ALL.len()
+    } else {
+        args.space.len()
+    };
+    super::budget::smooth(
+        motion.clip.frame_count(),
+        motion.skeleton.joint_count(),
+        args.sigma,
+        space_count,
+    )?;
     let session = SmoothingSession::new(
         &motion.skeleton,
         &motion.clip,
@@ -203,6 +223,7 @@ pub fn run(args: Args) -> anyhow::Result<ExitCode> {
         .iter()
         .map(|&s| session.run(s, filter).readout)
         .collect();
+    let mut out = super::out::stdout();
     if args.json {
         let doc = JsonOut {
             clip: &info,
@@ -210,39 +231,45 @@ pub fn run(args: Args) -> anyhow::Result<ExitCode> {
             seed: args.seed,
             results,
         };
-        println!("{}", serde_json::to_string_pretty(&doc)?);
+        writeln!(out, "{}", serde_json::to_string_pretty(&doc)?)?;
+        out.finish()?;
         return Ok(ExitCode::SUCCESS);
     }
-    println!("{}", info.headline());
-    println!(
+    writeln!(out, "{}", info.headline())?;
+    writeln!(
+        out,
         "noise {} deg (seed {}), {:?} kernel sigma {} frames ({:.1} ms)",
         args.noise,
         args.seed,
         filter.kernel,
         args.sigma,
         args.sigma * f64::from(motion.clip.frame_time_secs()) * 1000.0
-    );
+    )?;
     if let Some(r) = results.first() {
-        println!(
+        writeln!(
+            out,
             "noisy clip: position error RMS {:.3} cm, max {:.3} cm; jitter clean {:.0}, noisy {:.0} deg/s^2",
             r.noisy_error.rms_cm,
             r.noisy_error.max_cm,
             r.clean_jitter_deg_per_sec2,
             r.noisy_jitter_deg_per_sec2
-        );
+        )?;
     }
-    println!(
+    writeln!(
+        out,
         "{:<16} {:>12} {:>12} {:>16}",
         "space", "RMS cm", "max cm", "jitter deg/s^2"
-    );
+    )?;
     for r in &results {
-        println!(
+        writeln!(
+            out,
             "{:<16} {:>12.3} {:>12.3} {:>16.0}",
             r.space.name(),
             r.error.rms_cm,
             r.error.max_cm,
             r.jitter_deg_per_sec2
-        );
+        )?;
     }
+    out.finish()?;
     Ok(ExitCode::SUCCESS)
 }
