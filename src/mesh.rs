@@ -13,6 +13,10 @@ crate::text::table! {
     pub TEXT: Strings {
         read: "{path}: cannot read: {message}", "{path}: 読み込めません: {message}";
         at_line: "{path}:{line}: {message}", "{path} の {line} 行目: {message}";
+        at_file: "{path}: {message}", "{path}: {message}";
+        triangle_limit: "expected at most {max} triangles (the triangle limit; polygons count as their fans), found more by this line",
+            "三角形は {max} 個まで (三角形数の上限。多角形は扇形に分けた数) ですが、この行で超えました";
+        vertex_w: "a finite vertex weight w", "有限の頂点の重み w";
         empty: "{path}: no triangles (an OBJ needs `v` and `f` lines)",
             "{path}: 三角形がありません (OBJ には `v` と `f` の行が必要です)";
         not_text: "expected UTF-8 or UTF-16 text, found bytes that are neither",
@@ -57,7 +61,8 @@ pub enum MeshError {
     Parse {
         /// The file.
         path: String,
-        /// 1-based line of the first offending record (0 when tobj's error cannot be located).
+        /// 1-based line of the first offending record; 0 when no line can be blamed, and then
+        /// the message names the file alone.
         line: usize,
         /// What is wrong.
         message: Message,
@@ -75,6 +80,15 @@ impl MeshError {
         match self {
             MeshError::Read { path, message } => TEXT
                 .read
+                .msg()
+                .with("path", path)
+                .with_msg("message", message.clone()),
+            MeshError::Parse {
+                path,
+                line: 0,
+                message,
+            } => TEXT
+                .at_file
                 .msg()
                 .with("path", path)
                 .with_msg("message", message.clone()),
@@ -198,11 +212,38 @@ fn bad_coordinate(text: &str) -> Option<(usize, String, crate::text::Tr)> {
             Some("vn") => (f32::MAX, TEXT.finite_normal),
             _ => continue,
         };
-        for w in words.take(3) {
+        // A `v` line may carry a weight w after x, y and z; it must be finite too.
+        for (k, w) in words.take(4).enumerate() {
+            let (limit, what) = if k == 3 {
+                (f32::MAX, TEXT.vertex_w)
+            } else {
+                (limit, what)
+            };
             if w.parse::<f32>()
                 .is_ok_and(|x| !x.is_finite() || x.abs() > limit)
             {
                 return Some((i + 1, w.chars().take(40).collect(), what));
+            }
+        }
+    }
+    None
+}
+
+/// Most triangles an OBJ may hold once its polygons are split into fans (1,000,000; the bunny
+/// has 69,451): the reader keeps about 200 bytes a triangle while it builds the mesh, and
+/// every frame draws each one.
+pub const MAX_TRIANGLES: usize = 1_000_000;
+
+/// The first line at which the triangles of `text`'s faces (a polygon of n corners is n − 2)
+/// pass [`MAX_TRIANGLES`]; counted before any is built.
+fn too_many_triangles(text: &str) -> Option<usize> {
+    let mut triangles = 0usize;
+    for (i, line) in text.lines().enumerate() {
+        let mut words = line.split_whitespace();
+        if words.next() == Some("f") {
+            triangles += words.count().saturating_sub(2);
+            if triangles > MAX_TRIANGLES {
+                return Some(i + 1);
             }
         }
     }
@@ -223,6 +264,13 @@ pub fn parse_obj(text: &str, name: &str) -> Result<MeshData, MeshError> {
     } else {
         text
     };
+    if let Some(line) = too_many_triangles(text) {
+        return Err(MeshError::Parse {
+            path: name.to_string(),
+            line,
+            message: TEXT.triangle_limit.msg().with("max", MAX_TRIANGLES),
+        });
+    }
     if let Some((line, message)) = bad_face_index(text) {
         return Err(MeshError::Parse {
             path: name.to_string(),

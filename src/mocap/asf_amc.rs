@@ -575,7 +575,18 @@ pub fn parse_amc(asf: &Asf, bytes: &[u8], path: &Path) -> Result<Motion, MocapEr
             continue;
         }
         if let Some(kw) = text.strip_prefix(':') {
-            match kw.trim().to_ascii_uppercase().as_str() {
+            let kw = kw.trim().to_ascii_uppercase();
+            if matches!(kw.as_str(), "DEGREES" | "RADIANS")
+                && let Some(frame) = frame_number
+            {
+                let message = T
+                    .units_after_frames
+                    .msg()
+                    .with("keyword", &kw)
+                    .with("frame", frame);
+                return Err(lines.err(n, message));
+            }
+            match kw.as_str() {
                 "DEGREES" => degrees = true,
                 "RADIANS" => degrees = false,
                 _ => {}
@@ -610,6 +621,13 @@ pub fn parse_amc(asf: &Asf, bytes: &[u8], path: &Path) -> Result<Motion, MocapEr
             }
             if frames as u64 >= MAX_FRAMES {
                 return Err(lines.err(n, T.amc_frame_limit.msg().with("max", MAX_FRAMES)));
+            }
+            // The values are held as f64 (8 bytes) until the clip is built.
+            let bytes = super::limits::clip_bytes(frames as u64 + 1, skel.joint_count(), width, 8);
+            if bytes > super::limits::MAX_CLIP_BYTES {
+                let message =
+                    super::clip_limit_message(frames as u64 + 1, skel.joint_count(), width, bytes);
+                return Err(lines.err(n, message));
             }
             if (frames + 1).saturating_mul(width) > MAX_VALUES {
                 return Err(lines.err(

@@ -207,6 +207,7 @@ impl<'a> Parser<'a, '_> {
         self.keyword("HIERARCHY")?;
         let mut joints: Vec<Joint> = Vec::new();
         let mut end_sites = Vec::new();
+        let mut end_counts: std::collections::HashMap<usize, usize> = Default::default();
         let mut stack: Vec<Open> = Vec::new();
         loop {
             let (tok, line) = self.token(if stack.is_empty() {
@@ -239,8 +240,17 @@ impl<'a> Parser<'a, '_> {
                     self.keyword("{")?;
                     let (offset, offset_line) = self.offset()?;
                     self.lines.end_offset.push(offset_line);
+                    // A second End Site of one joint is PARENT_end2, a third PARENT_end3:
+                    // every point keeps a name of its own.
+                    let count = end_counts.entry(parent).or_insert(0usize);
+                    *count += 1;
+                    let suffix = if *count == 1 {
+                        String::new()
+                    } else {
+                        count.to_string()
+                    };
                     end_sites.push(EndSite {
-                        name: format!("{}_end", joints[parent].name),
+                        name: format!("{}_end{suffix}", joints[parent].name),
                         parent,
                         offset,
                     });
@@ -308,6 +318,13 @@ impl<'a> Parser<'a, '_> {
                     .with("max", MAX_VALUES)
                     .with("declared", declared)
                     .with("width", width),
+            ));
+        }
+        let bytes = super::limits::clip_bytes(declared, skeleton.joint_count(), width, 0);
+        if bytes > super::limits::MAX_CLIP_BYTES {
+            return Err(self.err(
+                line,
+                super::clip_limit_message(declared, skeleton.joint_count(), width, bytes),
             ));
         }
         self.keyword("Frame")?;

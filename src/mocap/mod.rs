@@ -187,6 +187,48 @@ pub mod limits {
     pub const MIN_FRAME_TIME_SECS: f64 = 1e-6;
     /// Longest BVH `Frame Time:` accepted, in seconds (one hour).
     pub const MAX_FRAME_TIME_SECS: f64 = 3600.0;
+    /// Longest joint or End Site name, in bytes (CMU names are under 20). Every name is
+    /// written once per frame by `kaiten fk`, so a long one multiplies the output.
+    pub const MAX_NAME_BYTES: usize = 256;
+    /// Most bytes a clip may take in memory: [`clip_bytes`] (256 MiB). The product of
+    /// frames and joints is bounded, not each alone: joints without channels cost memory
+    /// per frame too. The tools that work on a clip need a few times this at most.
+    pub const MAX_CLIP_BYTES: u64 = 256 << 20;
+    /// Bytes a clip keeps per joint and frame: a local translation (3 × f32) and rotation
+    /// (4 × f32).
+    pub const JOINT_FRAME_BYTES: u64 = 28;
+    /// Bytes a clip keeps per channel and frame: the raw value as f32.
+    pub const CHANNEL_FRAME_BYTES: u64 = 4;
+
+    /// The bytes a clip of `frames` frames of `joints` joints and `channels` channels takes
+    /// in memory, plus `parse_channel_bytes` per channel and frame a reader holds while it
+    /// parses (the AMC reader keeps its values as f64 before the clip is built).
+    pub fn clip_bytes(
+        frames: u64,
+        joints: usize,
+        channels: usize,
+        parse_channel_bytes: u64,
+    ) -> u64 {
+        let per_frame = JOINT_FRAME_BYTES * joints as u64
+            + (CHANNEL_FRAME_BYTES + parse_channel_bytes) * channels as u64;
+        frames.saturating_mul(per_frame)
+    }
+}
+
+/// The message of a clip over [`limits::MAX_CLIP_BYTES`].
+pub(crate) fn clip_limit_message(
+    frames: u64,
+    joints: usize,
+    channels: usize,
+    bytes: u64,
+) -> Message {
+    T.clip_limit
+        .msg()
+        .with("max", limits::MAX_CLIP_BYTES)
+        .with("frames", frames)
+        .with("joints", joints)
+        .with("channels", channels)
+        .with("bytes", bytes)
 }
 
 /// What the OS (or [`read_limited`]) said about a failed read, in both languages: the
@@ -214,15 +256,22 @@ pub(crate) fn read_file(path: &Path) -> Result<Vec<u8>, MocapError> {
     })
 }
 
-/// Reads at most `max_bytes` of a regular file: the one read function of the mocap and OBJ
-/// readers. Anything that is not a regular file (a FIFO, which would block forever; `/dev/zero`
-/// or `/dev/urandom`, which never end; a directory) is refused before reading, and a file longer
-/// than `max_bytes` is refused, both with an `io::Error` saying why; the read goes through
-/// [`std::io::Read::take`], so a file that grows while read cannot make it read more.
+/// Reads at most `max_bytes` of a regular file: the one read function of the mocap, OBJ and
+/// settings readers and of `kaiten convert`. Anything that is not a regular file (a FIFO, which
+/// would block forever; `/dev/zero` or `/dev/urandom`, which never end; a directory; a symlink
+/// to any of them) is refused before reading, and a file longer than `max_bytes` is refused,
+/// both with an `io::Error` saying why. The check is on the opened file (`fstat`), so a path
+/// swapped between a check and the open cannot slip a device in; the open is non-blocking, so
+/// a FIFO does not wait for a writer. The read goes through [`std::io::Read::take`], so the
+/// bytes actually read are capped whatever size the file reports or grows to.
 pub fn read_limited(path: &Path, max_bytes: u64) -> std::io::Result<Vec<u8>> {
     use std::io::Read as _;
-    // Stat before opening: opening a FIFO for reading blocks until a writer comes.
-    let meta = std::fs::metadata(path)?;
+    use std::os::unix::fs::OpenOptionsExt as _;
+    let file = std::fs::OpenOptions::new()
+        .read(true)
+        .custom_flags(libc::O_NONBLOCK | libc::O_NOCTTY)
+        .open(path)?;
+    let meta = file.metadata()?;
     if !meta.is_file() {
         let kind = file_kind(&meta.file_type());
         return Err(std::io::Error::new(
@@ -239,8 +288,8 @@ pub fn read_limited(path: &Path, max_bytes: u64) -> std::io::Result<Vec<u8>> {
     if meta.len() > max_bytes {
         return Err(too_big());
     }
-    let file = std::fs::File::open(path)?;
-    let mut bytes = Vec::with_capacity(meta.len() as usize);
+    // The reported size is a hint for the first allocation only, never more than the cap.
+    let mut bytes = Vec::with_capacity(meta.len().min(max_bytes) as usize);
     file.take(max_bytes.saturating_add(1))
         .read_to_end(&mut bytes)?;
     if bytes.len() as u64 > max_bytes {
@@ -377,6 +426,29 @@ pub(crate) fn check_skeleton(
                     .with("joint", &joint.name),
             ));
         }
+    }
+    let long = |name: &str| name.len() > limits::MAX_NAME_BYTES;
+    let name_limit = |name: &str| {
+        let start: String = name.chars().take(32).collect();
+        T.name_limit
+            .msg()
+            .with("max", limits::MAX_NAME_BYTES)
+            .with("n", name.len())
+            .with("start", start)
+    };
+    if let Some(j) = skel.joints.iter().position(|j| long(&j.name)) {
+        return Err(MocapError::parse(
+            path,
+            jl(j),
+            name_limit(&skel.joints[j].name),
+        ));
+    }
+    if let Some(e) = skel.end_sites.iter().position(|e| long(&e.name)) {
+        return Err(MocapError::parse(
+            path,
+            el(e),
+            name_limit(&skel.end_sites[e].name),
+        ));
     }
     let mut first: std::collections::HashMap<&str, usize> = std::collections::HashMap::new();
     for (j, joint) in skel.joints.iter().enumerate() {

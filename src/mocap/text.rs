@@ -44,6 +44,12 @@ crate::text::table! {
         end_site_name: "expected End Site names unlike joint names, found End Site `{name}` and a joint of that name (line {line})",
             "End Site の名前は関節名と別でなければなりませんが、End Site `{name}` と同じ名前の関節があります ({line} 行目)";
         joint_named: "joint `{name}`", "関節 `{name}`";
+        name_limit: "expected a name of at most {max} bytes (the name limit), found one of {n} bytes starting `{start}`",
+            "名前は {max} バイトまで (名前の長さの上限) ですが、`{start}` で始まる {n} バイトの名前がありました";
+        clip_limit: "expected a clip of at most {max} bytes in memory (the clip limit: frames × (28 bytes a joint + 4 a channel)), found {frames} frames × {joints} joints and {channels} channels: {bytes} bytes",
+            "クリップはメモリ上で {max} バイトまで (クリップの上限: フレーム数 × (関節ごとに 28 バイト + チャンネルごとに 4 バイト)) ですが、{frames} フレーム × {joints} 関節と {channels} チャンネルで {bytes} バイトでした";
+        units_after_frames: "expected `:{keyword}` before the first frame (it would reinterpret every frame read), found it after frame {frame}",
+            "`:{keyword}` は最初のフレームより前に必要ですが (読んだすべてのフレームの解釈が変わります)、フレーム {frame} の後にありました";
         end_site_named: "End Site `{name}`", "End Site `{name}`";
         rest_not_finite: "expected offsets whose sum stays finite in f32, found {point} at {at} in the rest pose",
             "オフセットの和が f32 で有限である必要がありますが、レストポーズの {point} が {at} でした";

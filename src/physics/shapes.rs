@@ -128,8 +128,12 @@ impl TriangleMesh {
                 }
             }
         }
+        // Each vertex's outgoing boundary edges in reverse order, so that the first unused
+        // one is at the end: used edges are popped as they are passed, and each is passed
+        // once, which keeps the walk linear in the boundary's length even where thousands of
+        // loops meet at one vertex.
         let mut outgoing: HashMap<u32, Vec<usize>> = HashMap::new();
-        for (i, &(a, _)) in boundary.iter().enumerate() {
+        for (i, &(a, _)) in boundary.iter().enumerate().rev() {
             outgoing.entry(a).or_default().push(i);
         }
         let mut used = vec![false; boundary.len()];
@@ -148,10 +152,13 @@ impl TriangleMesh {
                 if b == boundary[start].0 {
                     break true;
                 }
-                match outgoing
-                    .get(&b)
-                    .and_then(|next| next.iter().copied().find(|&i| !used[i]))
-                {
+                let first_unused = outgoing.get_mut(&b).and_then(|next| {
+                    while next.last().is_some_and(|&i| used[i]) {
+                        next.pop();
+                    }
+                    next.last().copied()
+                });
+                match first_unused {
                     Some(next) => edge = next,
                     None => break false,
                 }
