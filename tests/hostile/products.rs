@@ -1,0 +1,262 @@
+//! Each limit holds alone and so does their product: frames × joints (channels or none),
+//! names × rows, triangles, pixels × samples, joint-frames × samples, each refused up front
+//! with the limit and the product named.
+
+use super::*;
+use kaiten::mocap::asf_amc::{parse_amc, parse_asf};
+use std::fmt::Write as _;
+
+#[test]
+fn channelless_joints_times_frames_are_refused_naming_the_clip_limit() {
+    // 10,000 joints without channels × 100,000 frames: about 1 MB of text and 28 GB of poses.
+    let text = channelless_bvh(9_999, 100_000);
+    assert!(text.len() < 2 << 20, "{} bytes", text.len());
+    let err = kaiten::mocap::bvh::parse(text.as_bytes(), Path::new("wide.bvh"))
+        .expect_err("over the clip limit");
+    let msg = err.to_string();
+    assert!(msg.contains("clip limit"), "{msg}");
+    assert!(
+        msg.contains("100000 frames") && msg.contains("10000 joints"),
+        "{msg}"
+    );
+    // The line of `Frames:`.
+    assert_eq!(err.line(), Some(5 + 9_999 * 5 + 3), "{msg}");
+    // Within the limit it loads: 100 frames.
+    let small = channelless_bvh(9_999, 100);
+    kaiten::mocap::bvh::parse(small.as_bytes(), Path::new("small.bvh")).expect("loads");
+}
+
+#[test]
+fn asf_bones_without_dof_times_amc_frames_are_refused() {
+    let mut bonedata = String::new();
+    let mut hierarchy = String::from("    root");
+    for b in 0..9_999 {
+        let _ = write!(
+            bonedata,
+            "  begin\n    name b{b}\n    direction 0 1 0\n    length 1\n    axis 0 0 0 XYZ\n  end\n"
+        );
+        let _ = write!(hierarchy, " b{b}");
+    }
+    let asf = format!(
+        ":version 1.10\n:units\n  angle deg\n:root\n   order TX TY TZ RX RY RZ\n   axis XYZ\n   \
+         position 0 0 0\n   orientation 0 0 0\n:bonedata\n{bonedata}:hierarchy\n  begin\n\
+         {hierarchy}\n  end\n"
+    );
+    let asf = parse_asf(asf.as_bytes(), Path::new("wide.asf")).expect("the skeleton reads");
+    let mut amc = String::from(":FULLY-SPECIFIED\n:DEGREES\n");
+    for f in 1..=10_000 {
+        let _ = write!(amc, "{f}\nroot 0 0 0 0 0 0\n");
+    }
+    let err = parse_amc(&asf, amc.as_bytes(), Path::new("wide.amc")).expect_err("too big");
+    let msg = err.to_string();
+    assert!(
+        msg.contains("clip limit") && msg.contains("10000 joints"),
+        "{msg}"
+    );
+    assert!(msg.starts_with("wide.amc:"), "{msg}");
+}
+
+#[test]
+fn a_joint_name_past_the_name_limit_is_refused_at_its_line() {
+    let long = "N".repeat(100_000);
+    let text = format!(
+        "HIERARCHY\nROOT Hips\n{{\nOFFSET 0 0 0\nCHANNELS 3 Zrotation Xrotation Yrotation\n\
+         JOINT {long}\n{{\nOFFSET 0 1 0\n}}\n}}\nMOTION\nFrames: 1\nFrame Time: 0.01\n0 0 0\n"
+    );
+    let err = kaiten::mocap::bvh::parse(text.as_bytes(), Path::new("long.bvh")).expect_err("long");
+    assert_eq!(err.line(), Some(6), "{err}");
+    let msg = err.to_string();
+    assert!(
+        msg.contains("name limit") && msg.contains("100000 bytes"),
+        "{msg}"
+    );
+    assert!(
+        msg.len() < 1_000,
+        "the message quotes the start only: {} bytes",
+        msg.len()
+    );
+}
+
+#[test]
+fn two_end_sites_of_one_joint_get_names_of_their_own() {
+    let text = "HIERARCHY\nROOT Hips\n{\nOFFSET 0 0 0\nCHANNELS 3 Zrotation Xrotation Yrotation\n\
+        End Site\n{\nOFFSET 0 1 0\n}\nEnd Site\n{\nOFFSET 0 -1 0\n}\n}\n\
+        MOTION\nFrames: 1\nFrame Time: 0.01\n0 0 0\n";
+    let motion = kaiten::mocap::bvh::parse(text.as_bytes(), Path::new("ends.bvh")).expect("reads");
+    assert_eq!(
+        motion.skeleton.point_names(),
+        ["Hips", "Hips_end", "Hips_end2"]
+    );
+}
+
+#[test]
+fn an_amc_unit_keyword_after_a_frame_is_refused_at_its_line() {
+    let asf = ":version 1.10\n:units\n  angle deg\n:root\n   order TX TY TZ RX RY RZ\n   axis XYZ\n   \
+               position 0 0 0\n   orientation 0 0 0\n:bonedata\n:hierarchy\n  begin\n  end\n";
+    let asf = parse_asf(asf.as_bytes(), Path::new("t.asf")).expect("reads");
+    let amc = ":FULLY-SPECIFIED\n:DEGREES\n1\nroot 0 0 0 90 0 0\n2\nroot 0 0 0 90 0 0\n:RADIANS\n";
+    let err = parse_amc(&asf, amc.as_bytes(), Path::new("t.amc")).expect_err("late :RADIANS");
+    assert_eq!(err.line(), Some(7), "{err}");
+    assert!(err.to_string().contains("before the first frame"), "{err}");
+    // Before the frames it is the unit of every frame.
+    let amc = ":FULLY-SPECIFIED\n:RADIANS\n1\nroot 0 0 0 0 0 0\n";
+    parse_amc(&asf, amc.as_bytes(), Path::new("t.amc")).expect("reads");
+}
+
+#[test]
+fn obj_weights_and_triangle_counts_are_checked_before_the_mesh_is_built() {
+    for w in ["nan", "inf", "-inf"] {
+        let text = format!("v 0 0 0\nv 1 0 0 {w}\nv 0 1 0\nf 1 2 3\n");
+        let err = kaiten::mesh::parse_obj(&text, "w.obj").expect_err("a weight that is not finite");
+        let msg = err.to_string();
+        assert!(
+            msg.starts_with("w.obj:2:") && msg.contains("weight"),
+            "{w}: {msg}"
+        );
+    }
+    let mut text = String::from("v 0 0 0\nv 1 0 0\nv 0 1 0\nv 1 1 0\n");
+    // Quads: two triangles a line, so the limit passes on line 4 + MAX/2 + 1.
+    let quads = kaiten::mesh::MAX_TRIANGLES / 2 + 1;
+    text.push_str(&"f 1 2 4 3\n".repeat(quads));
+    let err = kaiten::mesh::parse_obj(&text, "many.obj").expect_err("over the triangle limit");
+    let msg = err.to_string();
+    assert!(msg.contains("triangle limit"), "{msg}");
+    assert!(
+        msg.starts_with(&format!("many.obj:{}:", 4 + quads)),
+        "{msg}"
+    );
+}
+
+#[test]
+fn an_obj_error_never_names_line_0() {
+    // tobj refuses a face of one corner; where no line can be blamed the file is named alone.
+    for text in ["v 0 0 0\nv 1 0 0\nv 0 1 0\nf 1\n", "v 0 0 0\nf 1 1\n"] {
+        if let Err(err) = kaiten::mesh::parse_obj(text, "bad.obj") {
+            let msg = err.to_string();
+            assert!(!msg.starts_with("bad.obj:0:"), "{msg}");
+        }
+    }
+}
+
+#[test]
+fn closing_the_holes_of_many_loops_through_one_vertex_is_linear() {
+    // 200,000 separate triangles sharing vertex 0, each a hole loop that passes through it.
+    let n = 200_000u32;
+    let mut positions = vec![glam::DVec3::ZERO];
+    let mut triangles = Vec::new();
+    for k in 0..n {
+        let a = positions.len() as u32;
+        let t = f64::from(k);
+        positions.push(glam::DVec3::new(t.cos(), t.sin(), 1.0));
+        positions.push(glam::DVec3::new(t.cos(), t.sin(), 2.0));
+        triangles.push([a, a + 1, 0]);
+    }
+    let holes = within(Duration::from_secs(120), move || {
+        let mut mesh = kaiten::physics::shapes::TriangleMesh {
+            positions,
+            triangles,
+        };
+        mesh.close_holes()
+    });
+    assert_eq!(holes, n as usize);
+}
+
+#[test]
+fn bench_fk_frames_times_joints_is_refused_up_front() {
+    let dir = scratch("bench-wide");
+    let wide = dir.join("wide.bvh");
+    let mut text = String::from(
+        "HIERARCHY\nROOT Hips\n{\nOFFSET 0 0 0\nCHANNELS 3 Zrotation Xrotation Yrotation\n",
+    );
+    for j in 0..999 {
+        let _ = writeln!(text, "JOINT J{j}\n{{\nOFFSET 0 1 0\nCHANNELS 0\n}}");
+    }
+    text.push_str("}\nMOTION\nFrames: 1\nFrame Time: 0.01\n0 0 0\n");
+    std::fs::write(&wide, text).expect("writes");
+    let out = kaiten_capped(&["bench", "fk", arg(&wide), "--frames", "100000"]);
+    assert_eq!(
+        out.status.code(),
+        Some(1),
+        "{:?} {}",
+        out.status,
+        stderr(&out)
+    );
+    let err = stderr(&out);
+    assert!(
+        err.contains("1 GiB") && err.contains("100000000 joint-frames"),
+        "{err}"
+    );
+}
+
+#[test]
+fn shot_pixels_times_samples_are_refused_before_any_frame() {
+    for (size, msaa, hint) in [
+        ("8192x8192", "1", "smaller --size"),
+        ("6000x6000", "4", "--msaa 1"),
+    ] {
+        let out = kaiten(&[
+            "shot",
+            "--demo",
+            "title",
+            "--size",
+            size,
+            "--msaa",
+            msaa,
+            "--out",
+            "/dev/null",
+        ]);
+        assert_eq!(out.status.code(), Some(1), "{size}: {}", stderr(&out));
+        let err = stderr(&out);
+        assert!(err.contains("1 GiB") && err.contains(hint), "{size}: {err}");
+    }
+}
+
+#[test]
+fn a_length_unit_whose_figures_overflow_is_refused() {
+    let out = kaiten_capped(&["smooth", "--builtin", "jump", "--cm-per-unit", "1e308"]);
+    assert_eq!(out.status.code(), Some(1));
+    assert!(stderr(&out).contains("at most 1e6"), "{}", stderr(&out));
+}
+
+#[test]
+fn claims_and_smooth_are_refused_by_their_work_before_it_starts() {
+    let dir = scratch("work-budget");
+    let claims_file = dir.join("claims.bvh");
+    std::fs::write(&claims_file, channelless_bvh(999, 3_000)).expect("writes");
+    let smooth_file = dir.join("smooth.bvh");
+    std::fs::write(&smooth_file, channelless_bvh(9_999, 100)).expect("writes");
+    let cases: Vec<(Vec<String>, &str)> = vec![
+        (
+            vec!["claims".into(), arg(&claims_file).into(), "--no-timing".into()],
+            "3000 frames x 1000 joints = 3000000",
+        ),
+        (
+            vec![
+                "smooth".into(),
+                arg(&smooth_file).into(),
+                "--sigma".into(),
+                "1000".into(),
+            ],
+            "100 frames x 10000 joints x 6001 kernel taps x 4 space(s)",
+        ),
+        (
+            vec![
+                "compress".into(),
+                arg(&smooth_file).into(),
+                "--components".into(),
+                "4".into(),
+            ],
+            "PCA",
+        ),
+    ];
+    for (args, product) in cases {
+        let shown = format!("{args:?}");
+        let out = within(Duration::from_secs(120), move || {
+            let args: Vec<&str> = args.iter().map(String::as_str).collect();
+            kaiten_capped(&args)
+        });
+        assert_eq!(out.status.code(), Some(1), "{shown}: {:?}", out.status);
+        let err = stderr(&out);
+        assert!(err.contains(product) && err.contains("limit"), "{shown}: {err}");
+    }
+}

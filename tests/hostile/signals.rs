@@ -1,0 +1,59 @@
+//! SIGTERM and SIGINT end a command at once and leave no partial output.
+
+use super::*;
+
+#[test]
+fn sigterm_ends_a_recording_and_leaves_no_partial_file() {
+    for signal in [libc::SIGTERM, libc::SIGINT] {
+        let dir = scratch(&format!("signal-{signal}"));
+        let gif = dir.join("long.gif");
+        std::fs::write(&gif, "keep").expect("writes");
+        let mut child = Command::new(env!("CARGO_BIN_EXE_kaiten"))
+            .args([
+                "record",
+                "--demo",
+                "title",
+                "--size",
+                "64x64",
+                "--seconds",
+                "120",
+                "--fps",
+                "30",
+                "--out",
+                arg(&gif),
+            ])
+            .stdout(Stdio::null())
+            .stderr(Stdio::null())
+            .spawn()
+            .expect("kaiten runs");
+        // Wait for the temporary file: the recording has begun.
+        let start = Instant::now();
+        while std::fs::read_dir(&dir).expect("lists").count() < 2 {
+            assert!(
+                start.elapsed() < Duration::from_secs(120),
+                "the recording never began"
+            );
+            std::thread::sleep(Duration::from_millis(50));
+        }
+        // SAFETY: a signal to our own child.
+        assert_eq!(unsafe { libc::kill(child.id() as i32, signal) }, 0);
+        let stopped = Instant::now();
+        let status = loop {
+            if let Some(status) = child.try_wait().expect("waits") {
+                break status;
+            }
+            assert!(
+                stopped.elapsed() < Duration::from_secs(30),
+                "still running after the signal"
+            );
+            std::thread::sleep(Duration::from_millis(20));
+        };
+        assert_eq!(status.code(), Some(130), "signal {signal}");
+        let left: Vec<_> = std::fs::read_dir(&dir)
+            .expect("lists")
+            .map(|e| e.expect("entry").file_name())
+            .collect();
+        assert_eq!(left, ["long.gif"], "signal {signal}");
+        assert_eq!(std::fs::read_to_string(&gif).expect("reads"), "keep");
+    }
+}
