@@ -33,12 +33,14 @@ pub enum HeadlessError {
     #[error("reading the frame back from the GPU failed")]
     Readback,
     /// The PNG could not be written.
-    #[error("{path}: cannot write PNG: {source}")]
+    // The reason is in the message and not a chained source, so that a printed chain
+    // (`{:#}`) says it once.
+    #[error("{path}: cannot write PNG: {reason}")]
     Png {
         /// The file.
         path: String,
         /// What went wrong.
-        source: image::ImageError,
+        reason: image::ImageError,
     },
 }
 
@@ -373,9 +375,9 @@ fn check_frame_bytes(size: [u32; 2], samples: u64) -> Result<(), HeadlessError> 
 pub fn save_png(path: &Path, size: [u32; 2], rgba: &[u8]) -> Result<(), HeadlessError> {
     use image::ImageEncoder;
     use image::codecs::png::{CompressionType, FilterType, PngEncoder};
-    let png_error = |source| HeadlessError::Png {
+    let png_error = |reason| HeadlessError::Png {
         path: path.display().to_string(),
-        source,
+        reason,
     };
     let io_error = |e| png_error(image::ImageError::IoError(e));
     let file = crate::files::Replace::create(path).map_err(io_error)?;

@@ -18,8 +18,9 @@ pub const MAX_CLAIMS_JOINT_FRAMES: u64 = 1_000_000;
 /// build here (σ 3 to 30 on 100 joints × 1,200 frames added 1.0 s for 7.8e7 taps).
 pub const MAX_SMOOTH_TAPS: u64 = 5_000_000_000;
 
-/// Most multiply-adds one PCA fit may take (frames × D × min(frames, D), D the frame vector's
-/// length): a few GFLOP/s in nalgebra's dense kernels makes this well under a minute.
+/// Most multiply-adds the PCA fits of one run may take: per space, frames × D × m for the Gram
+/// matrix and m³ for its eigenvectors, D the frame vector's length and m = min(frames, D); a
+/// few GFLOP/s in nalgebra's dense kernels makes this well under a minute.
 pub const MAX_PCA_FLOPS: u64 = 60_000_000_000;
 
 /// Most iterations × targets × joints one IK solve may take (a Jacobian of 3 rows a target and
@@ -61,10 +62,17 @@ pub fn pca(tool: &str, frames: usize, joints: usize, spaces: usize) -> anyhow::R
         MAX_BYTES,
         "pick fewer frames with --frames A:B (the limit is 1 GiB)",
     )?;
-    let flops = (spaces as u64).saturating_mul(f.saturating_mul(d).saturating_mul(f.min(d)));
+    let m = f.min(d);
+    let per_space = f
+        .saturating_mul(d)
+        .saturating_mul(m)
+        .saturating_add(m.saturating_mul(m).saturating_mul(m));
+    let flops = (spaces as u64).saturating_mul(per_space);
     refuse(
         tool,
-        format!("PCA work {spaces} space(s) x {f} frames x {d} dims x min(frames, dims)"),
+        format!(
+            "PCA work {spaces} space(s) x ({f} frames x {d} dims x {m} + {m}^3), m = min(frames, dims)"
+        ),
         flops,
         MAX_PCA_FLOPS,
         "pick fewer frames with --frames A:B, or one --space",

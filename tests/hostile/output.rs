@@ -104,7 +104,10 @@ fn a_shot_to_a_full_disk_fails_and_a_jpeg_name_is_refused() {
         "/dev/full",
     ]);
     assert_eq!(out.status.code(), Some(1), "{}", stderr(&out));
-    assert!(stderr(&out).contains("/dev/full"), "{}", stderr(&out));
+    let err = stderr(&out);
+    assert!(err.contains("/dev/full"), "{err}");
+    // The reason once, not again as a chained source.
+    assert_eq!(err.matches("No space left on device").count(), 1, "{err}");
     assert!(
         out.stdout.is_empty(),
         "no path printed for a file not written"

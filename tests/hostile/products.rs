@@ -227,7 +227,11 @@ fn claims_and_smooth_are_refused_by_their_work_before_it_starts() {
     std::fs::write(&smooth_file, channelless_bvh(9_999, 100)).expect("writes");
     let cases: Vec<(Vec<String>, &str)> = vec![
         (
-            vec!["claims".into(), arg(&claims_file).into(), "--no-timing".into()],
+            vec![
+                "claims".into(),
+                arg(&claims_file).into(),
+                "--no-timing".into(),
+            ],
             "3000 frames x 1000 joints = 3000000",
         ),
         (
@@ -242,11 +246,11 @@ fn claims_and_smooth_are_refused_by_their_work_before_it_starts() {
         (
             vec![
                 "compress".into(),
-                arg(&smooth_file).into(),
+                arg(&claims_file).into(),
                 "--components".into(),
                 "4".into(),
             ],
-            "PCA",
+            "PCA work 3 space(s) x (3000 frames x 4000 dims x 3000 + 3000^3)",
         ),
     ];
     for (args, product) in cases {
@@ -257,6 +261,9 @@ fn claims_and_smooth_are_refused_by_their_work_before_it_starts() {
         });
         assert_eq!(out.status.code(), Some(1), "{shown}: {:?}", out.status);
         let err = stderr(&out);
-        assert!(err.contains(product) && err.contains("limit"), "{shown}: {err}");
+        assert!(
+            err.contains(product) && err.contains("limit"),
+            "{shown}: {err}"
+        );
     }
 }
