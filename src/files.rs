@@ -164,6 +164,8 @@ pub fn write_whole(target: &Path, bytes: &[u8]) -> io::Result<()> {
     file.commit()
 }
 
+// [`remove_pending`] removes every pending write of the process, so it is tested where it is
+// used, in a process of its own: tests/hostile/signals.rs.
 #[cfg(test)]
 mod tests {
     use super::*;
@@ -189,16 +191,6 @@ mod tests {
         write_whole(&target, b"new").expect("commits");
         assert_eq!(std::fs::read_to_string(&target).expect("reads"), "new");
         assert_eq!(std::fs::read_dir(&d).expect("lists").count(), 1);
-    }
-
-    #[test]
-    fn remove_pending_removes_the_temporary_files_of_open_writes() {
-        let d = dir("pending");
-        let w = Replace::create(&d.join("a.bin")).expect("creates");
-        assert_eq!(std::fs::read_dir(&d).expect("lists").count(), 1);
-        remove_pending();
-        assert_eq!(std::fs::read_dir(&d).expect("lists").count(), 0);
-        drop(w);
     }
 
     #[test]

@@ -123,7 +123,14 @@ mod tests {
         let err = claims(3_000, 1_000).expect_err("too long").to_string();
         assert!(err.contains("3000 frames x 1000 joints = 3000000"), "{err}");
         assert!(smooth(1_000, 10_000, 1000.0, 4).is_err());
-        assert!(pca("compress", 1_000, 10_000, 1).is_err());
+        let err = pca("compress", 2_000, 10_000, 1)
+            .expect_err("too big")
+            .to_string();
+        assert!(err.contains("PCA memory"), "{err}");
+        let err = pca("compress", 3_000, 1_000, 3)
+            .expect_err("too long")
+            .to_string();
+        assert!(err.contains("PCA work"), "{err}");
         assert!(ik(10_000, 256, 10_000).is_err());
     }
 }
