@@ -10,6 +10,7 @@ pub mod catalogue;
 pub mod claims;
 pub mod codec;
 pub mod demos;
+pub mod files;
 pub mod headless;
 pub mod mesh;
 pub mod mocap;

@@ -1,6 +1,7 @@
 //! Subcommands of the `kaiten` binary; each file owns one subcommand's arguments and `run`.
 
 pub mod bench;
+pub mod budget;
 pub mod claims;
 pub mod codec;
 pub mod compress;
@@ -8,6 +9,7 @@ pub mod convert;
 pub mod fk;
 pub mod ik;
 pub mod motion;
+pub mod out;
 pub mod record;
 pub mod shot;
 pub mod skin;
@@ -47,7 +49,7 @@ pub struct ViewerArgs {
     #[arg(long)]
     pub stage: bool,
     /// UI scale outside stage mode, 0.5 to 4 (Ctrl+= and Ctrl+- change it in the window).
-    #[arg(long, value_name = "FACTOR", value_parser = parse_scale)]
+    #[arg(long, value_name = "FACTOR", allow_negative_numbers = true, value_parser = parse_scale)]
     pub scale: Option<f32>,
 }
 
