@@ -5,6 +5,7 @@ use crate::render::offscreen::{OFFSCREEN_FORMAT, Offscreen};
 use crate::render::{Gpu, Msaa, RenderError};
 use crate::shell::presenter::Presenter;
 use crate::shell::{FrameInput, FrameOutput, Viewer};
+use crate::ui::placed;
 use std::path::Path;
 
 /// Longest a shot waits for a demo's background work ([`Viewer::busy`]).
@@ -318,10 +319,113 @@ impl Headless {
             .map_err(|_| HeadlessError::Readback)
     }
 
+    /// What the last frame laid out ([`Layout`]; `kaiten shot --layout`), with demo `id` on
+    /// show. The texts and plots are there once [`Viewer::set_record_layout`] was on for that
+    /// frame; the subject once a frame was rendered ([`Headless::shot`]).
+    pub fn layout(&mut self, id: &str) -> Layout {
+        let size = self.size();
+        let viewer = &self.viewer;
+        let ppp = viewer.egui_ctx().pixels_per_point();
+        let px =
+            |r: egui::Rect| [r.min.x, r.min.y, r.width(), r.height()].map(|v| (v * ppp).round());
+        let texts = viewer.texts();
+        Layout {
+            demo: id.to_string(),
+            size,
+            texts: texts
+                .iter()
+                .map(|t| LaidOutText {
+                    text: t.text.clone(),
+                    lines: t.lines.clone(),
+                })
+                .collect(),
+            plots: viewer
+                .plots()
+                .iter()
+                .map(|p| {
+                    let [x_ticks, y_ticks] = placed::ticks(p.frame, texts);
+                    LaidOutPlot {
+                        id: p.id.clone(),
+                        title: p.title.clone(),
+                        title_shown: placed::title_shown(&p.title, texts),
+                        x_ticks,
+                        y_ticks,
+                    }
+                })
+                .collect(),
+            status_line: StatusLine {
+                visible: viewer.status_line_shown(),
+            },
+            view: ViewBoxes {
+                rect: px(viewer.view_rect()),
+                subject: viewer.subject_rect().map(px),
+            },
+        }
+    }
+
     /// Width and height of the offscreen window.
     pub fn size(&self) -> [u32; 2] {
         self.target.size()
     }
+}
+
+/// What a frame laid out, as `kaiten shot --layout` prints it: the texts with their rows, the
+/// plots with their tick labels, the status line, the 3D view and its subject.
+#[derive(Clone, Debug, serde::Serialize, serde::Deserialize)]
+pub struct Layout {
+    /// The demo on show.
+    pub demo: String,
+    /// The window's size in pixels.
+    pub size: [u32; 2],
+    /// Every text drawn, in paint order.
+    pub texts: Vec<LaidOutText>,
+    /// Every plot drawn.
+    pub plots: Vec<LaidOutPlot>,
+    /// The developer's status line.
+    pub status_line: StatusLine,
+    /// The 3D view.
+    pub view: ViewBoxes,
+}
+
+/// A text and the rows egui laid it out in.
+#[derive(Clone, Debug, serde::Serialize, serde::Deserialize)]
+pub struct LaidOutText {
+    /// The text.
+    pub text: String,
+    /// Its rows exactly as laid out (line feeds between them left out).
+    pub lines: Vec<String>,
+}
+
+/// A plot: its title and the tick labels drawn on its axes.
+#[derive(Clone, Debug, serde::Serialize, serde::Deserialize)]
+pub struct LaidOutPlot {
+    /// The plot's id.
+    pub id: String,
+    /// Its title (empty where its caption is a panel header).
+    pub title: String,
+    /// The title was drawn in full: some text of the frame is it, not cut.
+    pub title_shown: bool,
+    /// The labels under the plot, left to right as drawn.
+    pub x_ticks: Vec<String>,
+    /// The labels left of the plot.
+    pub y_ticks: Vec<String>,
+}
+
+/// Whether the status line was on show.
+#[derive(Clone, Debug, serde::Serialize, serde::Deserialize)]
+pub struct StatusLine {
+    /// It was laid out.
+    pub visible: bool,
+}
+
+/// The 3D view's rectangle and its subject's, as [x, y, w, h] in pixels.
+#[derive(Clone, Debug, serde::Serialize, serde::Deserialize)]
+pub struct ViewBoxes {
+    /// The view.
+    pub rect: [f32; 4],
+    /// The screen box of what the view drew (the skeleton or mesh it frames); `None` where
+    /// it drew nothing.
+    pub subject: Option<[f32; 4]>,
 }
 
 /// Writes RGBA8 rows as a PNG, compressed hard (screenshots are committed to docs/ and

@@ -83,17 +83,23 @@ fn shares(placed: &[Placed], case: &str) -> Vec<String> {
         matches!(e.kind, kaiten::demos::Kind::Screen) && case.starts_with(&format!("{} at", e.id))
     });
     let list = find("panel: demos");
-    let (Some(view), Some(status), true) = (
-        find("panel: 3D view"),
-        find("panel: status"),
-        list.is_some() != slide,
-    ) else {
+    let status = find("panel: status");
+    let (Some(view), true) = (find("panel: 3D view"), list.is_some() != slide) else {
         return vec![format!(
             "{case}: a panel is missing (or a slide has the demo list) in {placed:?}"
         )];
     };
-    let screen = list.map_or(view, |l| l.union(view)).union(status);
     let mut out = Vec::new();
+    // The developer's status line shows out of stage mode only (F12 brings it on stage).
+    let stage = case.contains(" stage ");
+    if status.is_some() == stage {
+        out.push(format!(
+            "{case}: the status line is {}",
+            if stage { "on show on stage" } else { "missing" }
+        ));
+    }
+    let screen = list.map_or(view, |l| l.union(view));
+    let screen = status.map_or(screen, |s| screen.union(s));
     if slide {
         if view.width() < screen.width() * 0.99 || view.height() < screen.height() * 0.8 {
             out.push(format!(

@@ -43,6 +43,13 @@ pub struct Args {
     /// stderr; --out may be left out.
     #[arg(long)]
     readouts: bool,
+    /// After the shot, print what the frame laid out as JSON on stdout: `{demo, size, texts:
+    /// [{text, lines}], plots: [{id, title, title_shown, x_ticks, y_ticks}], status_line:
+    /// {visible}, view: {rect, subject}}` (rectangles as [x, y, w, h] in pixels; `subject` is
+    /// the screen box of what the 3D view draws, or null). An object with --demo, an array with
+    /// --all; the PNG paths then go to stderr, and --out may be left out.
+    #[arg(long, conflicts_with = "readouts")]
+    layout: bool,
     /// Presenter keys to press first (before --frames and the shot), comma-separated egui key
     /// names (e.g. V,E).
     #[arg(long, value_delimiter = ',', value_parser = super::parse_key)]
@@ -83,7 +90,7 @@ fn parse_time(s: &str) -> Result<f32, String> {
 pub fn run(args: Args) -> anyhow::Result<ExitCode> {
     let jobs: Vec<(&str, PathBuf)> = match (&args.demo, &args.all, &args.out) {
         (Some(id), None, Some(out)) => vec![(id.as_str(), out.clone())],
-        (Some(id), None, None) if args.timing || args.readouts => {
+        (Some(id), None, None) if args.timing || args.readouts || args.layout => {
             vec![(id.as_str(), PathBuf::new())]
         }
         (None, Some(dir), _) => {
@@ -95,13 +102,15 @@ pub fn run(args: Args) -> anyhow::Result<ExitCode> {
                 .collect()
         }
         _ => bail!(
-            "kaiten shot needs --demo ID --out FILE.png, --demo ID --frames N --timing, --demo ID --readouts, or --all DIR"
+            "kaiten shot needs --demo ID --out FILE.png, --demo ID --frames N --timing, --demo ID --readouts, --demo ID --layout, or --all DIR"
         ),
     };
     let mut headless = Headless::with_msaa(args.size, args.viewer.msaa.unwrap_or_default())?;
     headless
         .viewer()
         .set_look(args.viewer.look(&kaiten::settings::Settings::default()));
+    let json = args.readouts || args.layout;
+    headless.viewer().set_record_layout(args.layout);
     let files = args.viewer.files();
     if !files.is_empty() {
         headless.open_as(&files)?;
@@ -117,7 +126,7 @@ pub fn run(args: Args) -> anyhow::Result<ExitCode> {
             time_frames(&mut headless, id, args.frames, args.timing);
             headless.viewer().set_profile_passes(false);
         }
-        if out.as_os_str().is_empty() && !args.readouts {
+        if out.as_os_str().is_empty() && !json {
             continue;
         }
         let mut rgba = headless.shot(id, args.time)?;
@@ -126,7 +135,7 @@ pub fn run(args: Args) -> anyhow::Result<ExitCode> {
         }
         if !out.as_os_str().is_empty() {
             save_png(&out, headless.size(), &rgba)?;
-            if args.readouts {
+            if json {
                 eprintln!("{}", out.display());
             } else {
                 println!("{}", out.display());
@@ -135,8 +144,11 @@ pub fn run(args: Args) -> anyhow::Result<ExitCode> {
         if args.readouts {
             documents.push(readouts_json(&mut headless, id, args.time));
         }
+        if args.layout {
+            documents.push(serde_json::to_value(headless.layout(id))?);
+        }
     }
-    if args.readouts {
+    if json {
         let doc = match (args.all.is_some(), documents.pop()) {
             (false, Some(one)) => one,
             (_, last) => serde_json::Value::Array(documents.into_iter().chain(last).collect()),

@@ -254,7 +254,7 @@ impl Demo for Averaging {
     fn update(&mut self, _dt_secs: f32) {}
 
     fn ui(&mut self, ui: &mut egui::Ui, _shared: &Shared) {
-        ui.heading(TEXT.heading.get());
+        crate::ui::wrap::heading(ui, TEXT.heading.get());
         ui.horizontal_wrapped(|ui| {
             for (i, name) in PRESET_NAMES.iter().enumerate() {
                 if ui.selectable_label(self.preset == i, name.get()).clicked() {
@@ -264,7 +264,7 @@ impl Demo for Averaging {
         });
         let mut changed = false;
         ui.horizontal_wrapped(|ui| {
-            ui.label(TEXT.keys_count.fill(&[("n", &self.keys.len())]));
+            crate::ui::wrap::rich(ui, TEXT.keys_count.fill(&[("n", &self.keys.len())]));
             if ui
                 .small_button("−")
                 .on_hover_text(TEXT.fewer_keys.get())
@@ -292,7 +292,7 @@ impl Demo for Averaging {
         });
         for k in 0..self.keys.len() {
             ui.horizontal_wrapped(|ui| {
-                ui.label(key_name(k));
+                crate::ui::wrap::rich(ui, key_name(k));
                 let slider = egui::Slider::new(&mut self.weights[k], 0.0..=1.0);
                 changed |= fitted_slider(ui, slider, TEXT.weight.get(), "0.000").changed();
             });
@@ -300,13 +300,13 @@ impl Demo for Averaging {
         }
         if self.keys.len() == 3 {
             placed::scope(ui, "plot: weights triangle", |ui| {
-                ui.label(TEXT.triangle.get());
+                crate::ui::wrap::rich(ui, TEXT.triangle.get());
                 self.triangle_ui(ui);
             });
         }
         // The label over the box, not beside it: the two do not fit side by side in a narrow
         // panel.
-        ui.label(TEXT.reference.get());
+        crate::ui::wrap::rich(ui, TEXT.reference.get());
         egui::ComboBox::from_id_salt("log-space reference")
             .width(ui.spacing().combo_width.min(ui.available_width()))
             .selected_text(key_name(self.reference))
@@ -327,10 +327,10 @@ impl Demo for Averaging {
             (TEXT.legend_log_space, LOG_COLOR),
             (TEXT.legend_markley, MARKLEY_COLOR),
         ] {
-            ui.colored_label(egui_color(color), name.get());
+            crate::ui::wrap::colored(ui, egui_color(color), name.get());
         }
         if let Err(e) = &self.blends {
-            ui.colored_label(palette::ERROR_RED, error_text(e));
+            crate::ui::wrap::colored(ui, palette::ERROR_RED, error_text(e));
         }
     }
 

@@ -62,7 +62,7 @@ crate::text::table! {
         pose_blend: "pose blend", "姿勢のブレンド";
         fcurves_of: "F-curves of", "F カーブの関節";
         short_nlerp: "nlerp", "nlerp";
-        short_log_space: "quat+expmap", "四元数+expmap";
+        short_log_space: "quat+expmap", "クォータニオン+expmap";
         short_karcher: "Karcher", "Karcher";
         short_naive: "naive Euler", "オイラー角 (単純)";
         animate: "move the blend point along a path (P)", "ブレンド点を経路に沿って動かす (P)";
@@ -575,9 +575,9 @@ impl Demo for BlendSpaceDemo {
     }
 
     fn ui(&mut self, ui: &mut egui::Ui, shared: &Shared) {
-        ui.heading(TEXT.heading.get());
+        crate::ui::wrap::heading(ui, TEXT.heading.get());
         placed::scope(ui, "plot: blend plane", |ui| self.plane_ui(ui));
-        ui.label(TEXT.hint.get());
+        crate::ui::wrap::rich(ui, TEXT.hint.get());
         ui.horizontal_wrapped(|ui| {
             for preset in [Preset::BuiltIn, Preset::TurningPair] {
                 if ui
@@ -653,19 +653,22 @@ impl Demo for BlendSpaceDemo {
         } else {
             TEXT.naive_hidden
         };
-        ui.label(TEXT.white_and_red.fill(&[
-            ("method", &method_label(self.method)),
-            ("naive", &naive.get()),
-        ]));
+        crate::ui::wrap::rich(
+            ui,
+            TEXT.white_and_red.fill(&[
+                ("method", &method_label(self.method)),
+                ("naive", &naive.get()),
+            ]),
+        );
         ui.checkbox(&mut self.naive_overlaid, TEXT.overlaid.get());
         let alignment = if self.space.aligned_by_contacts() {
             TEXT.by_contacts
         } else {
             TEXT.by_time
         };
-        ui.label(TEXT.alignment.fill(&[("alignment", &alignment.get())]));
+        crate::ui::wrap::rich(ui, TEXT.alignment.fill(&[("alignment", &alignment.get())]));
         if let Some(e) = &self.error {
-            ui.colored_label(palette::ERROR_RED, e.get());
+            crate::ui::wrap::colored(ui, palette::ERROR_RED, e.get());
         }
     }
 
@@ -850,7 +853,7 @@ fn labelled_combo(
     // panel, and at most twice egui's usual width.
     let full = ui.available_width();
     ui.horizontal_wrapped(|ui| {
-        ui.label(label);
+        crate::ui::wrap::rich(ui, label);
         let (rest, least) = (ui.available_width(), ui.spacing().combo_width);
         let width = if rest >= least { rest } else { full }.min(least * 2.0);
         egui::ComboBox::from_id_salt(id)

@@ -98,14 +98,15 @@ impl ClaimsDemo {
     }
 
     fn row_ui(ui: &mut egui::Ui, row: &ClaimRow) {
-        ui.colored_label(
+        crate::ui::wrap::colored(
+            ui,
             verdict_color(row.verdict),
             egui::RichText::new(row.verdict.text().get()).strong(),
         );
         // A kebab-case id has no space to wrap at: broken anywhere where the panel is narrow.
-        ui.add(egui::Label::new(egui::RichText::new(row.id).monospace()).wrap());
-        ui.label(row.claim.get());
-        ui.small(&row.input);
+        crate::ui::wrap::wrapped(ui, egui::RichText::new(row.id).monospace());
+        crate::ui::wrap::rich(ui, row.claim.get());
+        crate::ui::wrap::small(ui, &row.input);
         let thresholds: Vec<String> = row
             .thresholds
             .iter()
@@ -118,13 +119,12 @@ impl ClaimsDemo {
             })
             .collect();
         if !thresholds.is_empty() {
-            ui.small(format!(
-                "{}: {}",
-                TEXT.thresholds.get(),
-                thresholds.join("; ")
-            ));
+            crate::ui::wrap::small(
+                ui,
+                format!("{}: {}", TEXT.thresholds.get(), thresholds.join("; ")),
+            );
         }
-        ui.label(egui::RichText::new(&row.why).italics());
+        crate::ui::wrap::rich(ui, egui::RichText::new(&row.why).italics());
     }
 }
 
@@ -154,8 +154,8 @@ impl Demo for ClaimsDemo {
     }
 
     fn ui(&mut self, ui: &mut egui::Ui, _shared: &Shared) {
-        ui.heading(TEXT.screen_title.get());
-        ui.label(TEXT.screen_intro.get());
+        crate::ui::wrap::heading(ui, TEXT.screen_title.get());
+        crate::ui::wrap::rich(ui, TEXT.screen_intro.get());
         if self.source.ui(ui) {
             self.pose_first_frame();
         }

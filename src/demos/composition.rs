@@ -15,6 +15,7 @@ use crate::render::DrawData;
 use crate::rotation::AxisAngle;
 use crate::rotation::interpolate::{expmap_add, expmap_add_error};
 use crate::rotation::quat::angle_between;
+use crate::ui::fcurves::ShowRecorded;
 use crate::ui::palette::{self, EULER_RED, EXPMAP_WHITE};
 use crate::ui::palette::{BUNNY, egui_color};
 use crate::ui::widgets::fitted_slider;
@@ -153,7 +154,10 @@ impl Composition {
 
     fn rotation_editor(ui: &mut egui::Ui, r: &mut Rotation, name: &str, color: [f32; 4]) {
         ui.horizontal_wrapped(|ui| {
-            ui.label(egui::RichText::new(name).strong().color(egui_color(color)));
+            crate::ui::wrap::rich(
+                ui,
+                egui::RichText::new(name).strong().color(egui_color(color)),
+            );
             for (axis, label) in [(DVec3::X, "X"), (DVec3::Y, "Y"), (DVec3::Z, "Z")] {
                 if ui
                     .selectable_label(r.axis.normalize_or_zero() == axis, label)
@@ -164,7 +168,7 @@ impl Composition {
             }
         });
         ui.horizontal_wrapped(|ui| {
-            ui.label(TEXT.axis.get());
+            crate::ui::wrap::rich(ui, TEXT.axis.get());
             for k in 0..3 {
                 ui.add(
                     egui::DragValue::new(&mut r.axis[k])
@@ -198,7 +202,7 @@ impl Composition {
             .include_x(0.0)
             .include_x(180.0)
             .allow_scroll(false)
-            .show(ui, |plot| {
+            .show_as(ui, "composition error", "", |plot| {
                 if largest <= 0.0 {
                     return;
                 }
@@ -231,14 +235,14 @@ impl Demo for Composition {
     fn update(&mut self, _dt_secs: f32) {}
 
     fn ui(&mut self, ui: &mut egui::Ui, _shared: &Shared) {
-        ui.heading(TEXT.heading.get());
-        ui.label(TEXT.intro.get());
+        crate::ui::wrap::heading(ui, TEXT.heading.get());
+        crate::ui::wrap::rich(ui, TEXT.intro.get());
         let [r0, r1] = &mut self.rotations;
         Self::rotation_editor(ui, r0, "q0", ROTATION_COLORS[0]);
         Self::rotation_editor(ui, r1, "q1", ROTATION_COLORS[1]);
         ui.separator();
         placed::scope(ui, "plot: composition error", |ui| {
-            ui.strong(TEXT.plot_title.get());
+            crate::ui::wrap::strong(ui, TEXT.plot_title.get());
             self.plot_ui(ui);
         });
     }

@@ -23,6 +23,7 @@ use crate::anim::curves::{Space, joint_rotations};
 use crate::mocap::Motion;
 use crate::render::{DrawData, Ray};
 use crate::text::{Message, Tr};
+use crate::ui::fcurves::ShowRecorded;
 use crate::ui::palette::egui_color;
 use crate::ui::palette::{self, ORIGINAL_GREY};
 use crate::ui::placed;
@@ -424,7 +425,7 @@ impl CompressionDemo {
     fn legend_ui(&mut self, ui: &mut egui::Ui) {
         ui.horizontal_wrapped(|ui| {
             swatch(ui, ORIGINAL_GREY);
-            ui.label(lineup::TEXT.original.get());
+            crate::ui::wrap::rich(ui, lineup::TEXT.original.get());
         });
         let joints = self.source.motion.skeleton.joint_count();
         for space in SPACES {
@@ -446,7 +447,7 @@ impl CompressionDemo {
                 if space == Space::Quat {
                     ui.checkbox(&mut self.settings.quat, text);
                 } else {
-                    ui.label(text);
+                    crate::ui::wrap::rich(ui, text);
                 }
             });
         }
@@ -538,7 +539,7 @@ impl CompressionDemo {
             } else {
                 plot
             };
-            plot.show(ui, |plot| {
+            plot.show_as(ui, "rate-distortion", title, |plot| {
                 for &space in &SPACES {
                     let Some(curve) = self.sweep(space) else {
                         continue;
@@ -607,7 +608,7 @@ impl Demo for CompressionDemo {
     }
 
     fn ui(&mut self, ui: &mut egui::Ui, _shared: &Shared) {
-        ui.heading(TEXT.heading.get());
+        crate::ui::wrap::heading(ui, TEXT.heading.get());
         if self.source.ui(ui) {
             self.on_new_clip();
         }
@@ -621,19 +622,23 @@ impl Demo for CompressionDemo {
         self.recon_worker.status_ui(ui);
         self.sweep_worker.status_ui(ui);
         if let Some(Err(e)) = self.fits.as_ref().map(|f| &f.pcas) {
-            ui.colored_label(palette::ERROR_RED, e.get());
+            crate::ui::wrap::colored(ui, palette::ERROR_RED, e.get());
         }
         let raw = self.shown_result(Space::Expmap).map(|c| c.report);
         if let Some(r) = raw {
-            ui.small(
+            crate::ui::wrap::small(
+                ui,
                 TEXT.ratio_note
                     .fill(&[("raw", &r.raw_bytes), ("translation", &r.translation_bytes)]),
             );
         }
-        ui.small(TEXT.errors_note.fill(&[
-            ("cm", &format!("{:.4}", self.source.cm_per_unit)),
-            ("vv", &crate::anim::measure::VIRTUAL_VERTEX_CM),
-        ]));
+        crate::ui::wrap::small(
+            ui,
+            TEXT.errors_note.fill(&[
+                ("cm", &format!("{:.4}", self.source.cm_per_unit)),
+                ("vv", &crate::anim::measure::VIRTUAL_VERTEX_CM),
+            ]),
+        );
     }
 
     fn bottom_ui(&mut self, ui: &mut egui::Ui, shared: &Shared) {

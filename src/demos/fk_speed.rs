@@ -25,6 +25,7 @@ use crate::anim::fk::{self, Layout, Workload};
 use crate::anim::fk_bench::{DEFAULT_FRAMES, DEFAULT_SAMPLES, FkBenchReport, bench_layouts};
 use crate::mocap::{Motion, procedural};
 use crate::render::{DrawData, LineBatch};
+use crate::ui::fcurves::ShowRecorded;
 use crate::ui::fcurves::{caption, plot_cell};
 use crate::ui::palette::egui_color;
 use crate::ui::placed;
@@ -69,7 +70,7 @@ crate::text::table! {
         characters: "characters ([ ])", "キャラクター数 ([ ])";
         layout_pick: "layout (L):", "データ配置 (L):";
         threads_check: "threads (T)", "スレッド (T)";
-        rayon: "rayon", "rayon";
+        rayon: "rayon threads", "スレッド";
         runs_on: "FK runs on {threads}", "FK の実行: {threads}";
         one_thread: "1 thread", "1 スレッド";
         n_threads: "{n} threads", "{n} スレッド";
@@ -407,7 +408,7 @@ impl FkSpeed {
 
     fn benchmark_chart(&self, ui: &mut egui::Ui) {
         let Some((report, _)) = &self.report else {
-            ui.label(TEXT.no_figures.get());
+            crate::ui::wrap::rich(ui, TEXT.no_figures.get());
             return;
         };
         let bars: Vec<Bar> = report
@@ -424,7 +425,8 @@ impl FkSpeed {
         let names: Vec<&'static str> = report.layouts.iter().map(|l| l.layout).collect();
         placed::scope(ui, "plot: fk-speed bars", |ui| {
             let cell = plot_cell(ui, 1, 1);
-            caption(ui, &TEXT.chart_title.fill(&[("frames", &report.frames)]));
+            let chart_title = TEXT.chart_title.fill(&[("frames", &report.frames)]);
+            caption(ui, &chart_title);
             Plot::new("fk-speed bars")
                 .width(cell.x)
                 .height(cell.y)
@@ -457,7 +459,7 @@ impl FkSpeed {
                         String::new()
                     }
                 })
-                .show(ui, |plot| {
+                .show_as(ui, "fk-speed bars", &chart_title, |plot| {
                     plot.bar_chart(BarChart::new(TEXT.median.get(), bars));
                     // Error bars: the interquartile range of the samples, with caps.
                     for (i, l) in report.layouts.iter().enumerate() {
@@ -480,27 +482,32 @@ impl FkSpeed {
 
     fn benchmark_table(&self, ui: &mut egui::Ui) {
         let Some((report, clip)) = &self.report else {
-            ui.label(
+            crate::ui::wrap::rich(
+                ui,
                 TEXT.table_intro
                     .fill(&[("frames", &DEFAULT_FRAMES), ("samples", &DEFAULT_SAMPLES)]),
             );
             return;
         };
         if report.profile == "debug" {
-            ui.colored_label(crate::ui::palette::ERROR_RED, TEXT.debug_numbers.get());
+            crate::ui::wrap::colored(ui, crate::ui::palette::ERROR_RED, TEXT.debug_numbers.get());
         }
-        ui.label(TEXT.report_info.fill(&[
-            ("clip", &clip_name(clip.as_deref())),
-            ("joints", &report.joints),
-            ("frames", &report.frames),
-            ("samples", &report.samples),
-            ("runs", &report.runs_per_sample),
-        ]));
-        ui.label(
+        crate::ui::wrap::rich(
+            ui,
+            TEXT.report_info.fill(&[
+                ("clip", &clip_name(clip.as_deref())),
+                ("joints", &report.joints),
+                ("frames", &report.frames),
+                ("samples", &report.samples),
+                ("runs", &report.runs_per_sample),
+            ]),
+        );
+        crate::ui::wrap::rich(
+            ui,
             TEXT.report_machine
                 .fill(&[("cpu", &report.cpu), ("profile", &report.profile)]),
         );
-        ui.label(soa_isa_line(report));
+        crate::ui::wrap::rich(ui, soa_isa_line(report));
         // Wider than its column at a large UI scale: it scrolls sideways on its own.
         egui::ScrollArea::horizontal()
             .id_salt("fk-speed table sideways")
@@ -519,11 +526,15 @@ impl FkSpeed {
                                     TEXT.col_ns.get().to_string(),
                                     TEXT.col_vs.get().to_string(),
                                 ] {
-                                    ui.strong(h);
+                                    crate::ui::wrap::strong(ui, h);
                                 }
                                 ui.end_row();
                                 for (i, l) in report.layouts.iter().enumerate() {
-                                    ui.colored_label(egui_color(LAYOUT_COLORS[i]), l.layout);
+                                    crate::ui::wrap::colored(
+                                        ui,
+                                        egui_color(LAYOUT_COLORS[i]),
+                                        l.layout,
+                                    );
                                     ui.monospace(format!("{:>5}", l.floats_per_joint));
                                     ui.monospace(format!("{:>6}", l.bytes_per_pose));
                                     ui.monospace(format!(
@@ -542,27 +553,30 @@ impl FkSpeed {
 
     fn crowd_plot(&self, ui: &mut egui::Ui) {
         if !self.crowd_on {
-            ui.label(TEXT.crowd_off.get());
+            crate::ui::wrap::rich(ui, TEXT.crowd_off.get());
             return;
         }
-        ui.label(TEXT.crowd_info.fill(&[
-            ("n", &self.characters),
-            ("joints", &self.motion.skeleton.joint_count()),
-            ("layout", &self.layout.name()),
-            ("threads", &self.threads_text()),
-            ("fk", &format!("{:.2}", self.recent_ms(|t| t.pose.fk_secs))),
-            (
-                "gather",
-                &format!("{:.2}", self.recent_ms(|t| t.pose.gather_secs)),
-            ),
-            (
-                "prep",
-                &format!("{:.2}", self.recent_ms(|t| t.draw_prep_secs)),
-            ),
-            ("frames", &READOUT_FRAMES),
-        ]));
+        crate::ui::wrap::rich(
+            ui,
+            TEXT.crowd_info.fill(&[
+                ("n", &self.characters),
+                ("joints", &self.motion.skeleton.joint_count()),
+                ("layout", &self.layout.name()),
+                ("threads", &self.threads_text()),
+                ("fk", &format!("{:.2}", self.recent_ms(|t| t.pose.fk_secs))),
+                (
+                    "gather",
+                    &format!("{:.2}", self.recent_ms(|t| t.pose.gather_secs)),
+                ),
+                (
+                    "prep",
+                    &format!("{:.2}", self.recent_ms(|t| t.draw_prep_secs)),
+                ),
+                ("frames", &READOUT_FRAMES),
+            ]),
+        );
         if cfg!(debug_assertions) {
-            ui.colored_label(crate::ui::palette::ERROR_RED, TEXT.debug_times.get());
+            crate::ui::wrap::colored(ui, crate::ui::palette::ERROR_RED, TEXT.debug_times.get());
         }
         let series = |pick: fn(&CrowdFrameTiming) -> f64| -> PlotPoints<'static> {
             self.history
@@ -583,7 +597,7 @@ impl FkSpeed {
                 .include_x(HISTORY as f64)
                 .y_axis_label("ms")
                 .legend(egui_plot::Legend::default())
-                .show(ui, |plot| {
+                .show_as(ui, "fk-speed crowd", TEXT.crowd_title.get(), |plot| {
                     plot.line(
                         Line::new(TEXT.series_fk.get(), series(|t| t.pose.fk_secs))
                             .color(egui_color(LAYOUT_COLORS[layout_index(self.layout)]))
@@ -672,16 +686,19 @@ impl Demo for FkSpeed {
     }
 
     fn ui(&mut self, ui: &mut egui::Ui, _shared: &Shared) {
-        ui.heading(TEXT.heading.get());
-        ui.label(TEXT.clip_info.fill(&[
-            ("name", &clip_name(self.name.as_deref())),
-            ("joints", &self.motion.skeleton.joint_count()),
-            ("frames", &self.motion.clip.frame_count()),
-        ]));
+        crate::ui::wrap::heading(ui, TEXT.heading.get());
+        crate::ui::wrap::rich(
+            ui,
+            TEXT.clip_info.fill(&[
+                ("name", &clip_name(self.name.as_deref())),
+                ("joints", &self.motion.skeleton.joint_count()),
+                ("frames", &self.motion.clip.frame_count()),
+            ]),
+        );
         if ui.small_button(TEXT.built_in_button.get()).clicked() {
             self.show(procedural::dance(), None);
         }
-        ui.label(TEXT.open_hint.get());
+        crate::ui::wrap::rich(ui, TEXT.open_hint.get());
         ui.separator();
         ui.horizontal_wrapped(|ui| {
             let run = ui
@@ -693,14 +710,16 @@ impl Demo for FkSpeed {
             self.bench.status_ui(ui);
         });
         if let Some((n, error)) = &self.problem {
-            ui.colored_label(
+            crate::ui::wrap::colored(
+                ui,
                 crate::ui::palette::ERROR_RED,
                 TEXT.no_threads.fill(&[("n", n), ("error", error)]),
             );
         }
-        ui.label(TEXT.overlay.get());
+        crate::ui::wrap::rich(ui, TEXT.overlay.get());
         for (i, layout) in Layout::ALL.iter().enumerate() {
-            ui.colored_label(
+            crate::ui::wrap::colored(
+                ui,
                 egui_color(LAYOUT_COLORS[i]),
                 TEXT.layout_size.fill(&[
                     ("layout", &layout.name()),
@@ -725,7 +744,7 @@ impl Demo for FkSpeed {
                 self.set_crowd(true, n, self.layout);
             }
             ui.horizontal_wrapped(|ui| {
-                ui.label(TEXT.layout_pick.get());
+                crate::ui::wrap::rich(ui, TEXT.layout_pick.get());
                 for layout in Layout::ALL {
                     ui.radio_value(&mut self.layout, layout, layout.name());
                 }
@@ -746,7 +765,7 @@ impl Demo for FkSpeed {
             if toggled || resized {
                 self.set_threads(threaded.then_some(n));
             }
-            ui.label(TEXT.runs_on.fill(&[("threads", &self.threads_text())]));
+            crate::ui::wrap::rich(ui, TEXT.runs_on.fill(&[("threads", &self.threads_text())]));
         });
     }
 

@@ -22,6 +22,7 @@ use crate::render::draw::MeshKind;
 use crate::render::{DrawData, Ray};
 use crate::text::Message;
 use crate::text::Tr;
+use crate::ui::fcurves::ShowRecorded;
 use crate::ui::fcurves::{Channels, ParamTrack, caption, track_plots};
 use crate::ui::palette::{
     self, AXIS_ANGLE_VIOLET, EULER_RED, EXPMAP_WHITE, HANDLE_GREEN, INCREMENTAL_BLUE, SELECTED,
@@ -50,7 +51,7 @@ crate::text::table! {
         key_violet: "violet: axis-angle, then quaternion", "紫: 軸角で最適化してクォータニオンへ";
         heading: "Jacobian IK", "ヤコビアン IK";
         formula: "small pose change = J^-1 × small effector move", "姿勢の微小変化 = J^-1 × エフェクタの微小移動";
-        builtin_dance: "dance (built-in)", "ダンス (組み込み)";
+        builtin_dance: "dance (built-in)", "ダンス (内蔵)";
         start: "start:", "開始姿勢:";
         start_clip: "clip frame {frame}", "クリップのフレーム {frame}";
         start_rest: "rest pose", "レストポーズ";
@@ -534,7 +535,7 @@ impl IkDemo {
                 .legend(egui_plot::Legend::default())
                 .allow_scroll(false)
                 .allow_drag(false)
-                .show(ui, |plot| {
+                .show_as(ui, "ik residuals", TEXT.residual_plot.get(), |plot| {
                     for lane in self.lanes.iter().filter(|l| self.visible(l.param)) {
                         let Some(sol) = &lane.solution else { continue };
                         let points: Vec<[f64; 2]> = sol
@@ -571,12 +572,12 @@ impl Demo for IkDemo {
     }
 
     fn ui(&mut self, ui: &mut egui::Ui, _shared: &Shared) {
-        ui.heading(TEXT.heading.get());
-        ui.label(TEXT.formula.get());
+        crate::ui::wrap::heading(ui, TEXT.heading.get());
+        crate::ui::wrap::rich(ui, TEXT.formula.get());
         let source = self.name.as_deref().unwrap_or(TEXT.builtin_dance.get());
-        ui.label(format!("{source} · {}", TEXT.skeletons.get()));
+        crate::ui::wrap::rich(ui, format!("{source} · {}", TEXT.skeletons.get()));
         ui.horizontal_wrapped(|ui| {
-            ui.label(TEXT.start.get());
+            crate::ui::wrap::rich(ui, TEXT.start.get());
             let frame = self.frame_index();
             for (start, label) in [
                 (Start::ClipFrame, TEXT.start_clip.fill(&[("frame", &frame)])),
@@ -589,15 +590,16 @@ impl Demo for IkDemo {
             }
         });
         if self.start == Start::Trap && self.trap.is_some() {
-            ui.colored_label(palette::WARNING_AMBER, TEXT.trap_explanation.get());
+            crate::ui::wrap::colored(ui, palette::WARNING_AMBER, TEXT.trap_explanation.get());
         }
         ui.checkbox(&mut self.show_blue, TEXT.show_blue.get());
         ui.checkbox(&mut self.show_violet, TEXT.show_violet.get());
         if let Some(e) = &self.error {
-            ui.colored_label(palette::ERROR_RED, e.text());
+            crate::ui::wrap::colored(ui, palette::ERROR_RED, e.text());
         }
         let skel = &self.motion.skeleton;
-        ui.label(
+        crate::ui::wrap::rich(
+            ui,
             TEXT.units
                 .fill(&[("mm", &format!("{:.1}", 1.0 / millimetre(skel)))]),
         );
@@ -606,7 +608,7 @@ impl Demo for IkDemo {
         // panel, and at most twice egui's usual width.
         let full = ui.available_width();
         ui.horizontal_wrapped(|ui| {
-            ui.label(TEXT.fcurve_joint.get());
+            crate::ui::wrap::rich(ui, TEXT.fcurve_joint.get());
             let (rest, least) = (ui.available_width(), ui.spacing().combo_width);
             let width = if rest >= least { rest } else { full }.min(least * 2.0);
             egui::ComboBox::from_id_salt("ik fcurve joint")

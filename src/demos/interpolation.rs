@@ -21,6 +21,7 @@ use crate::rotation::interpolate::{
 use crate::rotation::quat::{angle_between, nlerp, slerp};
 use crate::rotation::{Axis, EulerConvention};
 use crate::text::Tr;
+use crate::ui::fcurves::ShowRecorded;
 use crate::ui::fcurves::{caption, plot_cell};
 use crate::ui::palette::{self, EULER_RED, EXPMAP_WHITE, SELECTED};
 use crate::ui::palette::{BUNNY, egui_color};
@@ -170,7 +171,7 @@ impl Interpolation {
                 .include_x(0.0)
                 .include_x(1.0)
                 .allow_scroll(false)
-                .show(ui, |plot| {
+                .show_as(ui, "interpolation speed", TEXT.speed_plot.get(), |plot| {
                     for m in Method::ALL {
                         plot.line(
                             Line::new(m.label().get(), PlotPoints::from(self.speeds_deg(m)))
@@ -288,8 +289,8 @@ impl Demo for Interpolation {
     }
 
     fn ui(&mut self, ui: &mut egui::Ui, shared: &Shared) {
-        ui.heading(TEXT.heading.get());
-        ui.label(TEXT.intro.get());
+        crate::ui::wrap::heading(ui, TEXT.heading.get());
+        crate::ui::wrap::rich(ui, TEXT.intro.get());
         crate::ui::widgets::convention_picker(ui, "interpolation convention", &mut self.convention);
         for (k, name) in [TEXT.key_a, TEXT.key_b].into_iter().enumerate() {
             crate::ui::widgets::euler_deg_editor(
@@ -311,15 +312,18 @@ impl Demo for Interpolation {
             } else {
                 m.label().get().to_string()
             };
-            ui.colored_label(egui_color(m.color()), text);
+            crate::ui::wrap::colored(ui, egui_color(m.color()), text);
         }
-        ui.label(TEXT.keys_apart.fill(&[(
-            "deg",
-            &format!(
-                "{:.1}",
-                angle_between(self.keys[0], self.keys[1]).to_degrees()
-            ),
-        )]));
+        crate::ui::wrap::rich(
+            ui,
+            TEXT.keys_apart.fill(&[(
+                "deg",
+                &format!(
+                    "{:.1}",
+                    angle_between(self.keys[0], self.keys[1]).to_degrees()
+                ),
+            )]),
+        );
     }
 
     fn bottom_ui(&mut self, ui: &mut egui::Ui, _shared: &Shared) {

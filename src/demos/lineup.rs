@@ -84,12 +84,15 @@ impl WorkingClip {
     pub fn ui(&mut self, ui: &mut egui::Ui) -> bool {
         let generation = self.generation;
         let clip = &self.motion.clip;
-        ui.label(TEXT.clip_info.fill(&[
-            ("name", &self.display_name()),
-            ("joints", &self.motion.skeleton.joint_count()),
-            ("frames", &clip.frame_count()),
-            ("hz", &format!("{:.0}", 1.0 / clip.frame_time_secs())),
-        ]));
+        crate::ui::wrap::rich(
+            ui,
+            TEXT.clip_info.fill(&[
+                ("name", &self.display_name()),
+                ("joints", &self.motion.skeleton.joint_count()),
+                ("frames", &clip.frame_count()),
+                ("hz", &format!("{:.0}", 1.0 / clip.frame_time_secs())),
+            ]),
+        );
         ui.horizontal_wrapped(|ui| {
             if ui.small_button(TEXT.builtin_dance.get()).clicked() {
                 let builtin = WorkingClip::builtin();
@@ -97,10 +100,10 @@ impl WorkingClip {
                 self.name = None;
                 self.generation += 1;
             }
-            ui.label(TEXT.or_drop.get());
+            crate::ui::wrap::rich(ui, TEXT.or_drop.get());
         });
         ui.horizontal_wrapped(|ui| {
-            ui.label(TEXT.cm_per_unit.get());
+            crate::ui::wrap::rich(ui, TEXT.cm_per_unit.get());
             ui.add(
                 egui::DragValue::new(&mut self.cm_per_unit)
                     .range(1e-3..=1e4)
@@ -328,7 +331,7 @@ pub fn slider_row(
     slider: impl FnOnce(&mut egui::Ui) -> egui::Response,
 ) -> egui::Response {
     ui.horizontal_wrapped(|ui| {
-        ui.label(label);
+        crate::ui::wrap::rich(ui, label);
         let spacing = ui.spacing().item_spacing.x;
         let track = |available: f32| available - value_width - 2.0 * spacing;
         // What is left of this row (a wrapping layout's available width is a whole row's).

@@ -169,16 +169,19 @@ impl Demo for MotionViewer {
     }
 
     fn ui(&mut self, ui: &mut egui::Ui, _shared: &Shared) {
-        ui.heading(TEXT.heading.get());
-        ui.label(self.name.get());
-        ui.label(TEXT.info.fill(&[
-            ("joints", &self.motion.skeleton.joint_count()),
-            ("frames", &self.motion.clip.frame_count()),
-            (
-                "hz",
-                &format!("{:.0}", 1.0 / self.motion.clip.frame_time_secs()),
-            ),
-        ]));
+        crate::ui::wrap::heading(ui, TEXT.heading.get());
+        crate::ui::wrap::rich(ui, self.name.get());
+        crate::ui::wrap::rich(
+            ui,
+            TEXT.info.fill(&[
+                ("joints", &self.motion.skeleton.joint_count()),
+                ("frames", &self.motion.clip.frame_count()),
+                (
+                    "hz",
+                    &format!("{:.0}", 1.0 / self.motion.clip.frame_time_secs()),
+                ),
+            ]),
+        );
         ui.horizontal_wrapped(|ui| {
             for (name, build) in BUILT_IN {
                 if ui.small_button(name.get()).clicked() {
@@ -186,9 +189,9 @@ impl Demo for MotionViewer {
                 }
             }
         });
-        ui.label(TEXT.open_hint.get());
+        crate::ui::wrap::rich(ui, TEXT.open_hint.get());
         ui.separator();
-        ui.label(TEXT.joint_pick.get());
+        crate::ui::wrap::rich(ui, TEXT.joint_pick.get());
         let mut clicked = None;
         egui::ScrollArea::vertical()
             .max_height(ui.available_height() * 0.6)

@@ -16,6 +16,7 @@ use crate::render::DrawData;
 use crate::rotation::quat::{angle_between, canonical, unwrap_hemispheres};
 use crate::rotation::{Axis, EulerConvention};
 use crate::text::Tr;
+use crate::ui::fcurves::ShowRecorded;
 use crate::ui::fcurves::{Curves, Series, draw_series};
 use crate::ui::palette::{self, CURVE_COLORS, PAIR_CYAN, PAIR_ORANGE, SELECTED};
 use crate::ui::palette::{BUNNY, egui_color};
@@ -314,7 +315,7 @@ impl OrientationDemo {
 
     fn quaternion_plot(&mut self, ui: &mut egui::Ui) {
         ui.horizontal_wrapped(|ui| {
-            ui.strong(TEXT.quaternion.get());
+            crate::ui::wrap::strong(ui, TEXT.quaternion.get());
             ui.checkbox(&mut self.continuous, TEXT.continuity.get())
                 .on_hover_text(TEXT.continuity_hover.get());
         });
@@ -352,7 +353,12 @@ impl OrientationDemo {
         plot.include_y(-1.0)
             .include_y(1.0)
             .allow_scroll(false)
-            .show(ui, |plot| draw_series(plot, &series, 1.5, Some(playhead)));
+            .show_as(
+                ui,
+                "orientation quaternion",
+                TEXT.quaternion.get(),
+                |plot| draw_series(plot, &series, 1.5, Some(playhead)),
+            );
     }
 }
 
@@ -365,8 +371,8 @@ impl Demo for OrientationDemo {
     }
 
     fn ui(&mut self, ui: &mut egui::Ui, _shared: &Shared) {
-        ui.heading(TEXT.heading.get());
-        ui.label(TEXT.intro.get());
+        crate::ui::wrap::heading(ui, TEXT.heading.get());
+        crate::ui::wrap::rich(ui, TEXT.intro.get());
         for (name, a, b) in PRESETS {
             if ui
                 .selectable_label(self.a_deg == a && self.b_deg == b, name.get())
@@ -384,7 +390,7 @@ impl Demo for OrientationDemo {
             );
         }
         placed::scope(ui, "figure: circle", |ui| self.circle_ui(ui));
-        ui.label(TEXT.middle_bunny.get());
+        crate::ui::wrap::rich(ui, TEXT.middle_bunny.get());
     }
 
     fn bottom_ui(&mut self, ui: &mut egui::Ui, shared: &Shared) {

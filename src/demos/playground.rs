@@ -46,7 +46,7 @@ crate::text::table! {
         axis_angle: "Axis-angle", "軸角";
         angle: "angle", "角度";
         rotation_vector: "Rotation vector (axis × angle)", "回転ベクトル (軸 × 角度)";
-        half_angle_log: "Half-angle log (the talk's expmap)", "半角の対数 (講演の expmap)";
+        half_angle_log: "Quaternion log: half the rotation vector", "クォータニオンの対数 (回転ベクトルの半分)";
         matrix: "Matrix (rows)", "回転行列 (行ごと)";
         matrix_note: "An edited matrix is re-orthonormalised (nearest rotation).",
             "編集した行列は再び正規直交化されます (最も近い回転)。";
@@ -395,7 +395,7 @@ impl Playground {
         ui.horizontal_wrapped(|ui| {
             for (k, name) in ["x", "y", "z"].iter().enumerate() {
                 let mut value = v[k] * scale;
-                ui.label(*name);
+                crate::ui::wrap::rich(ui, *name);
                 let r = ui.add(
                     egui::DragValue::new(&mut value)
                         .speed(0.01 * scale.max(1.0))
@@ -441,12 +441,12 @@ impl Playground {
             self.set(self.conv.to_quat(self.euler), Edited::Euler);
         }
 
-        ui.strong(TEXT.quaternion.get());
+        crate::ui::wrap::strong(ui, TEXT.quaternion.get());
         let mut quat = self.quat.to_array();
         let mut changed = false;
         ui.horizontal_wrapped(|ui| {
             for (k, name) in ["x", "y", "z", "w"].iter().enumerate() {
-                ui.label(*name);
+                crate::ui::wrap::rich(ui, *name);
                 changed |= ui
                     .add(
                         egui::DragValue::new(&mut quat[k])
@@ -460,12 +460,13 @@ impl Playground {
             self.quat = DQuat::from_array(quat);
             self.set(self.quat.normalize(), Edited::Quat);
         }
-        ui.label(
+        crate::ui::wrap::rich(
+            ui,
             TEXT.quat_length
                 .fill(&[("n", &format!("{:.4}", self.quat.length()))]),
         );
 
-        ui.strong(TEXT.axis_angle.get());
+        crate::ui::wrap::strong(ui, TEXT.axis_angle.get());
         let mut axis_changed = Self::vec3_editor(ui, &mut self.axis, 1.0, "");
         let mut angle = self.angle * scale;
         let full_turn = std::f64::consts::TAU * scale;
@@ -481,16 +482,16 @@ impl Playground {
             self.set(aa.to_quat(), Edited::AxisAngle);
         }
 
-        ui.strong(TEXT.rotation_vector.get());
+        crate::ui::wrap::strong(ui, TEXT.rotation_vector.get());
         if Self::vec3_editor(ui, &mut self.rotvec, scale, suffix) {
             self.set(RotVec(self.rotvec).to_quat(), Edited::RotVec);
         }
-        ui.strong(TEXT.half_angle_log.get());
+        crate::ui::wrap::strong(ui, TEXT.half_angle_log.get());
         if Self::vec3_editor(ui, &mut self.log, scale, suffix) {
             self.set(LogQuat(self.log).to_quat(), Edited::Log);
         }
 
-        ui.strong(TEXT.matrix.get());
+        crate::ui::wrap::strong(ui, TEXT.matrix.get());
         let mut changed = false;
         for row in 0..3 {
             ui.horizontal_wrapped(|ui| {
@@ -513,7 +514,7 @@ impl Playground {
         if changed {
             self.set(nearest_rotation(self.matrix), Edited::Matrix);
         }
-        ui.label(TEXT.matrix_note.get());
+        crate::ui::wrap::rich(ui, TEXT.matrix_note.get());
     }
 
     fn table_ui(&self, ui: &mut egui::Ui) {
@@ -525,22 +526,26 @@ impl Playground {
                     placed::scope(ui, "table: trade-offs", |ui| self.table_grid(ui));
                 });
             });
-        ui.label(TEXT.table_note.fill(&[
-            ("arch", &std::env::consts::ARCH),
-            (
-                "profile",
-                &if cfg!(debug_assertions) {
-                    "debug"
-                } else {
-                    "release"
-                },
-            ),
-            ("rounds", &TIMING_ROUNDS),
-            ("inputs", &TIMING_INPUTS),
-            ("ms", &format!("{:.1}", self.measured.total_ms)),
-        ]));
+        crate::ui::wrap::rich(
+            ui,
+            TEXT.table_note.fill(&[
+                ("arch", &std::env::consts::ARCH),
+                (
+                    "profile",
+                    &if cfg!(debug_assertions) {
+                        "debug"
+                    } else {
+                        "release"
+                    },
+                ),
+                ("rounds", &TIMING_ROUNDS),
+                ("inputs", &TIMING_INPUTS),
+                ("ms", &format!("{:.1}", self.measured.total_ms)),
+            ]),
+        );
         for (name, how) in ROW_NAMES.iter().zip(ROW_INTERPOLATION) {
-            ui.label(
+            crate::ui::wrap::rich(
+                ui,
                 TEXT.interpolation_line
                     .fill(&[("name", &name.get()), ("how", &how.get())]),
             );
@@ -562,22 +567,23 @@ impl Playground {
                     "ns",
                 ];
                 for h in headers {
-                    ui.strong(h);
+                    crate::ui::wrap::strong(ui, h);
                 }
                 ui.end_row();
                 for (k, row) in TABLE.iter().enumerate() {
-                    ui.label(ROW_NAMES[k].get());
-                    ui.label(
+                    crate::ui::wrap::rich(ui, ROW_NAMES[k].get());
+                    crate::ui::wrap::rich(
+                        ui,
                         match row.describes {
                             Describes::Orientation => TEXT.orientation,
                             Describes::Rotation => TEXT.rotation,
                         }
                         .get(),
                     );
-                    ui.label(row.floats.to_string());
-                    ui.label(cost_text(row.compose));
+                    crate::ui::wrap::rich(ui, row.floats.to_string());
+                    crate::ui::wrap::rich(ui, cost_text(row.compose));
                     ui.monospace(format!("{:.1}", self.measured.compose_ns[k]));
-                    ui.label(cost_text(row.rotate_vector));
+                    crate::ui::wrap::rich(ui, cost_text(row.rotate_vector));
                     ui.monospace(format!("{:.1}", self.measured.rotate_ns[k]));
                     ui.end_row();
                 }
@@ -603,8 +609,8 @@ impl Demo for Playground {
     }
 
     fn ui(&mut self, ui: &mut egui::Ui, _shared: &Shared) {
-        ui.heading(TEXT.heading.get());
-        ui.label(TEXT.intro.get());
+        crate::ui::wrap::heading(ui, TEXT.heading.get());
+        crate::ui::wrap::rich(ui, TEXT.intro.get());
         self.editors_ui(ui);
         ui.separator();
         let locked = self.slider_axes_angle_deg() < LOCK_WARN_DEG;
@@ -613,7 +619,7 @@ impl Demo for Playground {
         } else {
             (palette::QUIET_TEXT, TEXT.not_locked)
         };
-        ui.colored_label(color, egui::RichText::new(text.get()).strong());
+        crate::ui::wrap::colored(ui, color, egui::RichText::new(text.get()).strong());
         ui.horizontal_wrapped(|ui| {
             if ui
                 .add(egui::Button::new(TEXT.to_lock.get()).wrap())
@@ -625,11 +631,14 @@ impl Demo for Playground {
         });
         if self.wiggle {
             let (k, _) = self.wiggle_offset();
-            ui.label(TEXT.wiggling.fill(&[
-                ("k", &(k + 1)),
-                ("axis", &self.conv.axes[k].letter()),
-                ("deg", &WIGGLE_DEG),
-            ]));
+            crate::ui::wrap::rich(
+                ui,
+                TEXT.wiggling.fill(&[
+                    ("k", &(k + 1)),
+                    ("axis", &self.conv.axes[k].letter()),
+                    ("deg", &WIGGLE_DEG),
+                ]),
+            );
         }
         ui.separator();
         ui.checkbox(&mut self.show_table, TEXT.show_table.get());

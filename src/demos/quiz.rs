@@ -174,8 +174,8 @@ impl Demo for Quiz {
     }
 
     fn ui(&mut self, ui: &mut egui::Ui, _shared: &Shared) {
-        ui.heading(TEXT.heading.get());
-        ui.label(TEXT.intro.get());
+        crate::ui::wrap::heading(ui, TEXT.heading.get());
+        crate::ui::wrap::rich(ui, TEXT.intro.get());
         ui.add_space(6.0);
         for (i, m) in MOTIONS.iter().enumerate() {
             if ui
@@ -196,7 +196,7 @@ impl Demo for Quiz {
         }
         if self.revealed {
             ui.add_space(6.0);
-            ui.label(MOTIONS[self.motion].answer.get());
+            crate::ui::wrap::rich(ui, MOTIONS[self.motion].answer.get());
         }
     }
 

@@ -22,6 +22,7 @@ use crate::physics::rigid_body::{
 use crate::physics::shapes::{T_HANDLE_BOXES, TriangleMesh};
 use crate::render::{DrawData, MeshKind, Ray};
 use crate::text::Tr;
+use crate::ui::fcurves::ShowRecorded;
 use crate::ui::palette;
 use crate::ui::readouts::slug;
 use crate::ui::{Readout, Timeline};
@@ -51,7 +52,7 @@ crate::text::table! {
         explicit_euler: "explicit Euler", "陽的オイラー法";
         implicit_gyroscopic: "implicit gyroscopic", "陰的ジャイロ法";
         rk4: "RK4", "RK4";
-        lie_splitting: "Lie splitting", "リー分解法";
+        lie_splitting: "Lie splitting", "リー分割法";
         euler_angle_rates: "Euler-angle rates", "オイラー角の変化率";
         omega_hover: "plot this body's ω", "この剛体の ω をプロット";
         holes_one: "closed {n} hole of the mesh (a fan around each boundary loop's centroid) before the mass properties",
@@ -405,8 +406,8 @@ impl Demo for RigidBodyDemo {
     }
 
     fn ui(&mut self, ui: &mut egui::Ui, _shared: &Shared) {
-        ui.heading(TEXT.heading.get());
-        ui.label(TEXT.intro.get());
+        crate::ui::wrap::heading(ui, TEXT.heading.get());
+        crate::ui::wrap::rich(ui, TEXT.intro.get());
         ui.add_space(4.0);
         ui.horizontal_wrapped(|ui| {
             let mut subject = self.subject;
@@ -447,21 +448,25 @@ impl Demo for RigidBodyDemo {
             } else {
                 TEXT.holes_many
             };
-            ui.label(text.fill(&[("n", &self.holes_closed)]));
+            crate::ui::wrap::rich(ui, text.fill(&[("n", &self.holes_closed)]));
         }
         match &self.mass {
             Ok(m) => {
                 ui.add_space(4.0);
-                ui.label(TEXT.density.fill(&[("density", &DENSITY_KG_PER_M3)]));
+                crate::ui::wrap::rich(ui, TEXT.density.fill(&[("density", &DENSITY_KG_PER_M3)]));
                 let moment = |v: f64| format!("{v:.2}");
-                ui.label(TEXT.moments.fill(&[
-                    ("a", &moment(m.principal_moments.x)),
-                    ("b", &moment(m.principal_moments.y)),
-                    ("c", &moment(m.principal_moments.z)),
-                ]));
+                crate::ui::wrap::rich(
+                    ui,
+                    TEXT.moments.fill(&[
+                        ("a", &moment(m.principal_moments.x)),
+                        ("b", &moment(m.principal_moments.y)),
+                        ("c", &moment(m.principal_moments.z)),
+                    ]),
+                );
             }
             Err(e) => {
-                ui.colored_label(
+                crate::ui::wrap::colored(
+                    ui,
                     palette::ERROR_RED,
                     TEXT.no_mass.fill(&[("error", &e.message().get())]),
                 );
@@ -766,7 +771,7 @@ impl RigidBodyDemo {
                         .height(cell.y)
                         .min_size(egui::Vec2::splat(16.0))
                         .allow_scroll(false)
-                        .show(ui, |plot| {
+                        .show_as(ui, id, title, |plot| {
                             for (k, integrator) in Integrator::ALL.iter().enumerate() {
                                 if !self.shown[k] {
                                     continue;
@@ -825,7 +830,7 @@ impl RigidBodyDemo {
                     } else {
                         plot
                     };
-                    plot.show(ui, |plot| {
+                    plot.show_as(ui, id, &title, |plot| {
                         for (k, name) in names.iter().enumerate() {
                             let points: Vec<[f64; 2]> = self
                                 .samples

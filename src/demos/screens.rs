@@ -22,7 +22,7 @@ crate::text::table! {
         subtitle_ja: "1歩進んだキャラクターアニメーションプログラミング", "1歩進んだキャラクターアニメーションプログラミング";
         title_en: "Mastering 3D rotation: character-animation programming, one step further",
             "Mastering 3D rotation: character-animation programming, one step further";
-        author: "Tomohiko Mukai · Square Enix", "向井 智彦 · スクウェア・エニックス";
+        author: "Tomohiko Mukai · Square Enix", "スクウェア・エニックス 向井 智彦";
         live: "kaiten 回転: the talk's demos, live · → to begin", "kaiten 回転: 講演のデモをライブで · → で開始";
         part1: "Part 1: representations", "第1部: 回転の表現";
         part1_lead: "Orientation and rotation, and what each representation is good at.",
@@ -43,7 +43,7 @@ crate::text::table! {
         col_shown: "shown in", "デモ";
         euler: "Euler angles", "オイラー角";
         euler_use: "numeric UI: the numbers a person reads and types", "数値 UI: 人が読み、入力する数値";
-        quaternion: "quaternion", "クォータニオン (四元数)";
+        quaternion: "quaternion", "クォータニオン";
         quaternion_use: "the pose at run time: slerp, composition, FK", "実行時の姿勢: slerp、合成、FK";
         matrix: "rotation matrix", "回転行列";
         matrix_use: "rotating many vectors, composing on hardware", "多数のベクトルの回転、ハードウェアでの合成";
@@ -134,7 +134,7 @@ const BODY_PT: f32 = 22.0;
 
 /// A line of slide text of `size` points in `colour`, wrapped to the slide.
 fn line(ui: &mut egui::Ui, text: &str, size: f32, colour: egui::Color32) {
-    ui.add(egui::Label::new(egui::RichText::new(text).size(size).color(colour)).wrap());
+    crate::ui::wrap::wrapped(ui, egui::RichText::new(text).size(size).color(colour));
 }
 
 /// The bunny turning slowly about the vertical (a tilted spin, so it reads as 3D), at `at`.
@@ -398,7 +398,7 @@ impl Demo for Conclusion {
                     ui.allocate_ui(egui::vec2(w.max(1.0), 0.0), |ui| {
                         ui.set_width(w.max(1.0));
                         let text = egui::RichText::new(text).size(small).color(colour);
-                        ui.add(egui::Label::new(text).wrap());
+                        crate::ui::wrap::wrapped(ui, text);
                     });
                 }
             });

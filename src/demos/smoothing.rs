@@ -312,10 +312,10 @@ impl SmoothingDemo {
             .on_hover_text(TEXT.noise_hover.get())
         });
         ui.horizontal_wrapped(|ui| {
-            ui.label(TEXT.seed.get());
+            crate::ui::wrap::rich(ui, TEXT.seed.get());
             ui.add(egui::DragValue::new(&mut s.seed).range(0..=9999));
             ui.separator();
-            ui.label(TEXT.filter.get());
+            crate::ui::wrap::rich(ui, TEXT.filter.get());
             ui.selectable_value(&mut s.filter.kernel, Kernel::Gaussian, TEXT.gaussian.get());
             ui.selectable_value(&mut s.filter.kernel, Kernel::Box, TEXT.box_kernel.get());
         });
@@ -324,14 +324,17 @@ impl SmoothingDemo {
             ui.add(egui::Slider::new(&mut s.filter.sigma_frames, 0.0..=20.0).step_by(0.25))
                 .on_hover_text(TEXT.width_hover.get())
         });
-        ui.label(TEXT.taps.fill(&[
-            ("ms", &format!("{ms:.1}")),
-            ("n", &s.filter.weights().len()),
-        ]));
+        crate::ui::wrap::rich(
+            ui,
+            TEXT.taps.fill(&[
+                ("ms", &format!("{ms:.1}")),
+                ("n", &s.filter.weights().len()),
+            ]),
+        );
         ui.separator();
         ui.horizontal_wrapped(|ui| {
             swatch(ui, ORIGINAL_GREY);
-            ui.label(TEXT.original_clean.get());
+            crate::ui::wrap::rich(ui, TEXT.original_clean.get());
         });
         ui.horizontal_wrapped(|ui| {
             swatch(ui, EULER_RED);
@@ -346,7 +349,7 @@ impl SmoothingDemo {
         });
         ui.horizontal_wrapped(|ui| {
             swatch(ui, EXPMAP_FILTERED_BLUE);
-            ui.label(TEXT.expmap_lee_shin.get())
+            crate::ui::wrap::rich(ui, TEXT.expmap_lee_shin.get())
                 .on_hover_text(TEXT.expmap_hover.get());
         });
         ui.horizontal_wrapped(|ui| {
@@ -371,7 +374,7 @@ impl Demo for SmoothingDemo {
     }
 
     fn ui(&mut self, ui: &mut egui::Ui, _shared: &Shared) {
-        ui.heading(TEXT.heading.get());
+        crate::ui::wrap::heading(ui, TEXT.heading.get());
         if self.source.ui(ui) {
             self.on_new_clip();
         }
@@ -379,7 +382,8 @@ impl Demo for SmoothingDemo {
         self.controls_ui(ui);
         self.lineup.ui(ui, &self.source.motion.skeleton);
         self.worker.status_ui(ui);
-        ui.small(
+        crate::ui::wrap::small(
+            ui,
             TEXT.notes
                 .fill(&[("cm", &format!("{:.4}", self.source.cm_per_unit))]),
         );

@@ -24,6 +24,7 @@ pub const KEYS: &[(Tr, Tr)] = &[
     (Tr::new("F3", "F3"), T.key_stage),
     (Tr::new("F4", "F4"), T.key_claims),
     (Tr::new("F11", "F11"), T.key_fullscreen),
+    (Tr::new("F12", "F12"), T.key_status),
     (T.name_scale, T.key_scale),
     (Tr::new("S", "S"), T.key_save),
     (T.name_help, T.key_help),
@@ -50,6 +51,7 @@ pub const SHELL_KEYS: &[Key] = &[
     Key::F3,
     Key::F4,
     Key::F11,
+    Key::F12,
     Key::Escape,
     Key::S,
 ];
@@ -157,6 +159,7 @@ impl Viewer {
             Key::Escape if self.overlay.help => self.overlay.help = false,
             Key::Escape => self.talk.overview = !self.talk.overview,
             Key::F11 => self.keys_out.toggle_fullscreen = true,
+            Key::F12 => self.overlay.status_on_stage = !self.overlay.status_on_stage,
             Key::S => self.keys_out.save_png = true,
             _ => {
                 if let Some(index) = digit(key).and_then(demo_index) {

@@ -35,7 +35,9 @@ impl Viewer {
         let screen = ui.max_rect();
         let slide = matches!(REGISTRY[self.talk.current].kind, Kind::Screen);
         let panel = unfilled(egui::Frame::side_top_panel(ui.style()));
-        if !self.overlay.panels_hidden {
+        // The status line is for the developer: on stage it shows only when asked for (F12).
+        let status_line = !self.look.stage || self.overlay.status_on_stage;
+        if !self.overlay.panels_hidden && status_line {
             let status = egui::Panel::bottom("status").frame(panel).show(ui, |ui| {
                 ui.horizontal_wrapped(|ui| {
                     // Until half a second of frames has passed (always, headless) there is
@@ -49,11 +51,11 @@ impl Viewer {
                         T.fps_not_measured.get().to_string()
                     };
                     ui.monospace(format!("{rates} · {}", self.gfx.adapter));
-                    ui.label(T.language.fill(&[("name", &self.look.lang.name())]));
+                    crate::ui::wrap::rich(ui, T.language.fill(&[("name", &self.look.lang.name())]));
                     if self.look.stage {
-                        ui.label(T.stage_on.get());
+                        crate::ui::wrap::rich(ui, T.stage_on.get());
                     }
-                    ui.label(T.help_hint.get());
+                    crate::ui::wrap::rich(ui, T.help_hint.get());
                 });
             });
             placed::record(ui, "panel: status", status.response.rect);
@@ -103,8 +105,8 @@ impl Viewer {
                                     ui.separator();
                                     egui::Grid::new("demo keys").num_columns(2).show(ui, |ui| {
                                         for k in keys {
-                                            ui.strong(k.names());
-                                            ui.add(egui::Label::new(k.does.get()).wrap());
+                                            crate::ui::wrap::strong(ui, k.names());
+                                            crate::ui::wrap::wrapped(ui, k.does.get());
                                             ui.end_row();
                                         }
                                     });
@@ -207,23 +209,23 @@ impl Viewer {
                 ui.vertical_centered(|ui| {
                     let number = REGISTRY.demo_number(REGISTRY[entry].id).unwrap_or(0);
                     let title = format!("{number}  {}", REGISTRY[entry].title.get());
-                    ui.label(
+                    crate::ui::wrap::rich(
+                        ui,
                         egui::RichText::new(title)
                             .size(22.0)
                             .color(egui::Color32::GRAY),
                     );
                     ui.add_space(12.0);
-                    ui.add(
-                        egui::Label::new(
-                            egui::RichText::new(claim.get())
-                                .size(CARD_PT)
-                                .color(egui::Color32::WHITE),
-                        )
-                        .wrap(),
+                    crate::ui::wrap::wrapped(
+                        ui,
+                        egui::RichText::new(claim.get())
+                            .size(CARD_PT)
+                            .color(egui::Color32::WHITE),
                     );
                     ui.add_space(12.0);
                     let secs = format!("{:.0}", secs_left.ceil());
-                    ui.label(
+                    crate::ui::wrap::rich(
+                        ui,
                         egui::RichText::new(T.card_hint.fill(&[("secs", &secs)]))
                             .size(14.0)
                             .color(egui::Color32::GRAY),
@@ -250,7 +252,7 @@ impl Viewer {
             .order(egui::Order::Tooltip)
             .fixed_pos(screen.min + egui::vec2(gap, gap))
             .show(ctx, |ui| {
-                ui.label(egui::RichText::new(T.overview_title.get()).strong());
+                crate::ui::wrap::rich(ui, egui::RichText::new(T.overview_title.get()).strong());
                 egui::Grid::new("overview cells")
                     .num_columns(columns)
                     .spacing([gap, gap])
@@ -326,11 +328,9 @@ impl Viewer {
                     .corner_radius(4.0)
                     .show(ui, |ui| {
                         ui.set_max_width(self.views.view_rect.width() - 32.0);
-                        ui.add(
-                            egui::Label::new(
-                                egui::RichText::new(message).color(egui::Color32::WHITE),
-                            )
-                            .wrap(),
+                        crate::ui::wrap::wrapped(
+                            ui,
+                            egui::RichText::new(message).color(egui::Color32::WHITE),
                         );
                     });
             });
@@ -338,7 +338,7 @@ impl Viewer {
 
     /// The left panel: the title, the demos, the curve and language switches.
     fn demo_list(&mut self, ui: &mut egui::Ui) {
-        ui.heading(T.app_name.get());
+        crate::ui::wrap::heading(ui, T.app_name.get());
         ui.separator();
         for (i, entry) in REGISTRY.iter().enumerate() {
             // Demos by their number (the digit keys), the talk's screens by name alone.
@@ -346,7 +346,10 @@ impl Viewer {
                 Some(n) => format!("{n}  {}", entry.title.get()),
                 None => entry.title.get().to_string(),
             };
-            let item = egui::Button::selectable(self.talk.current == i, label).wrap();
+            // Wrapped at phrases: the button's padding comes off the width its label has.
+            let width = ui.available_width() - 2.0 * ui.spacing().button_padding.x;
+            let label = crate::ui::wrap::job(ui, label, width);
+            let item = egui::Button::selectable(self.talk.current == i, label);
             let response = ui.add(item);
             placed::record(ui, format!("demo: {}", entry.id), response.rect);
             if response.clicked() {
@@ -356,12 +359,10 @@ impl Viewer {
         ui.separator();
         self.recent_ui(ui);
         ui.separator();
-        ui.add(
-            egui::Label::new(
-                T.curves
-                    .fill(&[("representation", &self.shared.representation.label())]),
-            )
-            .wrap(),
+        crate::ui::wrap::wrapped(
+            ui,
+            T.curves
+                .fill(&[("representation", &self.shared.representation.label())]),
         );
     }
 
@@ -415,10 +416,10 @@ impl Viewer {
                     egui::Layout::top_down(egui::Align::Min),
                     |ui| {
                         ui.set_width(name_width);
-                        ui.add(egui::Label::new(egui::RichText::new(name).strong()).wrap());
+                        crate::ui::wrap::wrapped(ui, egui::RichText::new(name).strong());
                     },
                 );
-                ui.add(egui::Label::new(what).wrap());
+                crate::ui::wrap::wrapped(ui, what);
             });
         };
         for (key, what) in KEYS {
@@ -427,11 +428,9 @@ impl Viewer {
         let keys = REGISTRY[self.talk.current].keys;
         if !keys.is_empty() {
             ui.add_space(ui.spacing().interact_size.y / 2.0);
-            ui.add(
-                egui::Label::new(
-                    egui::RichText::new(REGISTRY[self.talk.current].title.get()).strong(),
-                )
-                .wrap(),
+            crate::ui::wrap::wrapped(
+                ui,
+                egui::RichText::new(REGISTRY[self.talk.current].title.get()).strong(),
             );
             for k in keys {
                 row(ui, &k.names(), k.does.get());

@@ -187,7 +187,7 @@ impl Viewer {
         if self.files.settings.recent.is_empty() {
             return;
         }
-        ui.label(super::TEXT.recent.get());
+        crate::ui::wrap::rich(ui, super::TEXT.recent.get());
         for path in &self.files.settings.recent {
             let name = path.file_name().unwrap_or_default().to_string_lossy();
             let button = egui::Button::new(egui::RichText::new(name.as_ref()).small()).wrap();

@@ -176,14 +176,14 @@ fn draw(ui: &mut egui::Ui, viewer: &Viewer, scene: Option<egui::TextureId>) {
         } else {
             jiff::ZonedDateTime::now().strftime("%H:%M:%S").to_string()
         };
-        ui.label(egui::RichText::new(clock).size(big).strong());
+        crate::ui::wrap::rich(ui, egui::RichText::new(clock).size(big).strong());
         ui.add_space(big);
         let talk = viewer.talk_secs();
         let elapsed = TEXT.elapsed.fill(&[
             ("elapsed", &mm_ss(talk.unwrap_or(0.0))),
             ("planned", &mm_ss(planned_secs())),
         ]);
-        ui.label(egui::RichText::new(elapsed).size(big));
+        crate::ui::wrap::rich(ui, egui::RichText::new(elapsed).size(big));
         ui.add_space(big);
         let (text, colour) = match pace(current, talk) {
             Pace::NotStarted => (TEXT.not_started.get().to_string(), egui::Color32::GRAY),
@@ -197,15 +197,16 @@ fn draw(ui: &mut egui::Ui, viewer: &Viewer, scene: Option<egui::TextureId>) {
                 egui::Color32::from_rgb(240, 70, 60),
             ),
         };
-        ui.label(egui::RichText::new(text).size(big).color(colour));
+        crate::ui::wrap::rich(ui, egui::RichText::new(text).size(big).color(colour));
     });
     let on_screen = TEXT.on_screen.fill(&[
         ("secs", &mm_ss(viewer.screen_secs())),
         ("planned", &mm_ss(f64::from(entry.minutes) * 60.0)),
     ]);
-    ui.label(egui::RichText::new(on_screen).size(body));
+    crate::ui::wrap::rich(ui, egui::RichText::new(on_screen).size(body));
     if viewer.blacked_out() {
-        ui.label(
+        crate::ui::wrap::rich(
+            ui,
             egui::RichText::new(TEXT.blackout.get())
                 .size(body)
                 .color(egui::Color32::from_rgb(240, 70, 60)),
@@ -222,8 +223,8 @@ fn draw(ui: &mut egui::Ui, viewer: &Viewer, scene: Option<egui::TextureId>) {
         };
         let top_down = egui::Layout::top_down(egui::Align::Min);
         left.with_layout(top_down, |left| {
-            left.label(egui::RichText::new(TEXT.now.get()).size(body).weak());
-            left.label(egui::RichText::new(title(entry)).size(big).strong());
+            crate::ui::wrap::rich(left, egui::RichText::new(TEXT.now.get()).size(body).weak());
+            crate::ui::wrap::rich(left, egui::RichText::new(title(entry)).size(big).strong());
             if let Some(texture) = scene {
                 let aspect = viewer.view_rect().aspect_ratio().max(0.1);
                 let width = left.available_width();
@@ -231,35 +232,50 @@ fn draw(ui: &mut egui::Ui, viewer: &Viewer, scene: Option<egui::TextureId>) {
                 left.add(egui::Image::new((texture, size)).fit_to_exact_size(size));
             }
             if viewer.title_card().is_some() {
-                left.label(egui::RichText::new(TEXT.card.get()).size(body).weak());
+                crate::ui::wrap::rich(left, egui::RichText::new(TEXT.card.get()).size(body).weak());
             }
             let readouts = viewer.readouts();
             crate::ui::readouts::show_headlines(left, &readouts, viewer.deterministic());
         });
         right.with_layout(top_down, |right| {
-            right.label(egui::RichText::new(TEXT.next.get()).size(body).weak());
+            crate::ui::wrap::rich(
+                right,
+                egui::RichText::new(TEXT.next.get()).size(body).weak(),
+            );
             match REGISTRY.get(current + 1) {
                 Some(next) => {
-                    right.label(egui::RichText::new(title(next)).size(big).strong());
+                    crate::ui::wrap::rich(
+                        right,
+                        egui::RichText::new(title(next)).size(big).strong(),
+                    );
                     if let Some(claim) = next.claim() {
-                        right.add(
-                            egui::Label::new(egui::RichText::new(claim.get()).size(body)).wrap(),
+                        crate::ui::wrap::wrapped(
+                            right,
+                            egui::RichText::new(claim.get()).size(body),
                         );
                     }
                 }
                 None => {
-                    right.label(egui::RichText::new(TEXT.end.get()).size(big).weak());
+                    crate::ui::wrap::rich(
+                        right,
+                        egui::RichText::new(TEXT.end.get()).size(big).weak(),
+                    );
                 }
             }
             right.separator();
-            right.label(egui::RichText::new(TEXT.notes.get()).size(body).weak());
+            crate::ui::wrap::rich(
+                right,
+                egui::RichText::new(TEXT.notes.get()).size(body).weak(),
+            );
             if let Some(claim) = entry.claim() {
-                right.add(
-                    egui::Label::new(egui::RichText::new(claim.get()).size(body).italics()).wrap(),
+                crate::ui::wrap::wrapped(
+                    right,
+                    egui::RichText::new(claim.get()).size(body).italics(),
                 );
             }
-            right.add(
-                egui::Label::new(egui::RichText::new(entry.notes.get()).size(big * 0.9)).wrap(),
+            crate::ui::wrap::wrapped(
+                right,
+                egui::RichText::new(entry.notes.get()).size(big * 0.9),
             );
         });
     });

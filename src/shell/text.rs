@@ -43,6 +43,7 @@ crate::text::table! {
         key_hide: "hide panels (clean 3D view)", "パネルを隠す (3D ビューのみ)";
         key_frame: "frame the subject", "被写体に合わせる";
         key_fullscreen: "fullscreen", "全画面";
+        key_status: "status line (frame rate, GPU) in stage mode", "ステージモードでのステータス行 (フレームレート、GPU)";
         key_language: "language: 日本語 / English", "言語: 日本語 / English";
         key_stage: "stage mode (large text for a hall)", "ステージモード (会場向けの大きな文字)";
         key_claims: "the claims, checked", "講演の主張の検証";

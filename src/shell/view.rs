@@ -107,7 +107,7 @@ impl Viewer {
                     .corner_radius(4.0)
                     .show(ui, |ui| {
                         ui.horizontal_wrapped(|ui| {
-                            ui.colored_label(egui::Color32::WHITE, banner_text);
+                            crate::ui::wrap::colored(ui, egui::Color32::WHITE, banner_text);
                             dismissed = ui.button(super::TEXT.dismiss.get()).clicked();
                         });
                     });

@@ -167,6 +167,9 @@ pub(super) struct Overlay {
     pub(super) panels_hidden: bool,
     /// The F1 help is on show.
     pub(super) help: bool,
+    /// The status line (frame rate, adapter) is on show in stage mode too (F12); out of stage
+    /// mode it always is.
+    pub(super) status_on_stage: bool,
     /// A file that failed to open: the banner over the 3D view, in the language on show.
     pub(super) error: Option<crate::text::Message>,
     /// A message shown for a few seconds over the 3D view (where S saved), and its time left.
@@ -182,6 +185,14 @@ pub(super) struct Report {
     pub(super) placed: Vec<Placed>,
     /// The status line's figures.
     pub(super) stats: Stats,
+    /// Record the texts and plots of each frame ([`Viewer::set_record_layout`]).
+    pub(super) record_layout: bool,
+    /// The last frame's texts as laid out, when recorded.
+    pub(super) texts: Vec<crate::ui::placed::LaidText>,
+    /// The last frame's plots, when recorded.
+    pub(super) plots: Vec<crate::ui::placed::PlacedPlot>,
+    /// The screen box (points) of what the 3D view drew in the last frame.
+    pub(super) subject: Option<egui::Rect>,
 }
 
 /// The talk's demos, each built the first time it is needed. Building all nineteen at start-up
@@ -472,6 +483,33 @@ impl Viewer {
         &self.report.visibility
     }
 
+    /// Records, from the next frame on, each frame's texts and plots ([`Viewer::texts`],
+    /// [`Viewer::plots`]; `kaiten shot --layout`). Off by default: it walks every shape.
+    pub fn set_record_layout(&mut self, on: bool) {
+        self.report.record_layout = on;
+    }
+
+    /// The last frame's texts as egui laid them out (with [`Viewer::set_record_layout`]).
+    pub fn texts(&self) -> &[crate::ui::placed::LaidText] {
+        &self.report.texts
+    }
+
+    /// The last frame's plots (with [`Viewer::set_record_layout`]).
+    pub fn plots(&self) -> &[crate::ui::placed::PlacedPlot] {
+        &self.report.plots
+    }
+
+    /// The screen box (points) of what the 3D view drew in the last frame rendered (the
+    /// skeleton or mesh it frames); `None` when it drew nothing.
+    pub fn subject_rect(&self) -> Option<egui::Rect> {
+        self.report.subject
+    }
+
+    /// Whether the last frame showed the status line.
+    pub fn status_line_shown(&self) -> bool {
+        self.report.placed.iter().any(|p| p.what == "panel: status")
+    }
+
     /// Where the last frame laid out its panels, plots, tables and headline readouts
     /// ([`placed::problems`] finds overlaps in them).
     pub fn placed(&self) -> &[Placed] {
@@ -590,6 +628,7 @@ impl Viewer {
             self.views.needs_framing[self.talk.current] = true;
         }
         let camera = self.camera_for_frame();
+        self.report.subject = subject_rect(&draw, &camera, self.views.view_rect);
 
         let ppp = full.pixels_per_point;
         let mut encoder = gpu
@@ -713,9 +752,15 @@ impl Viewer {
         let full = ctx.run_ui(input.raw, |ui| {
             // A pass egui discards and reruns must not leave its records behind.
             placed::take(ui.ctx());
+            placed::take_plots(ui.ctx());
             self.ui(ui);
         });
         self.report.placed = placed::take(&ctx);
+        let plots = placed::take_plots(&ctx);
+        if self.report.record_layout {
+            self.report.plots = plots;
+            self.report.texts = placed::texts(&full.shapes);
+        }
         full
     }
 
@@ -826,3 +871,46 @@ impl Viewer {
 /// count each mesh as the sphere of its largest axis (a bone as a sphere of its length), far
 /// beyond what is drawn, so fitting all of them left the subject small.
 pub(super) const BOUNDS_SHARE: f32 = 0.8 / crate::render::camera::FRAME_MARGIN;
+
+/// The screen box (points) of what `draw` holds, seen by `camera` in the view at `rect`: every
+/// line end, crowd point and mesh box corner projected; `None` when nothing is in front of it.
+fn subject_rect(draw: &DrawData, camera: &OrbitCamera, rect: egui::Rect) -> Option<egui::Rect> {
+    let clip = camera.clip_from_world(rect.width() / rect.height().max(1.0));
+    let mut out = egui::Rect::NOTHING;
+    let mut add = |p: glam::Vec3| {
+        let c = clip * p.extend(1.0);
+        if c.w > 1e-6 {
+            let ndc = c.truncate() / c.w;
+            out.extend_with(egui::pos2(
+                rect.min.x + (ndc.x + 1.0) * 0.5 * rect.width(),
+                rect.min.y + (1.0 - ndc.y) * 0.5 * rect.height(),
+            ));
+        }
+    };
+    for m in &draw.meshes {
+        let c = m.transform.w_axis.truncate();
+        let r = m
+            .transform
+            .x_axis
+            .truncate()
+            .length()
+            .max(m.transform.y_axis.truncate().length())
+            .max(m.transform.z_axis.truncate().length());
+        for k in 0..8 {
+            let s = glam::Vec3::new(
+                if k & 1 == 0 { -r } else { r },
+                if k & 2 == 0 { -r } else { r },
+                if k & 4 == 0 { -r } else { r },
+            );
+            add(c + s);
+        }
+    }
+    for l in &draw.lines {
+        add(l.a);
+        add(l.b);
+    }
+    for &p in draw.line_batch.iter().flat_map(|b| b.points.iter()) {
+        add(p);
+    }
+    out.is_positive().then_some(out)
+}

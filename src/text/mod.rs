@@ -16,6 +16,9 @@
 //! The language is per thread ([`set_lang`]): the viewer sets it at the start of every frame
 //! from its own state, so parallel tests in one process can each draw in their own language.
 
+pub mod breaks;
+pub mod glossary;
+
 use std::cell::Cell;
 use std::fmt::Display;
 

@@ -277,6 +277,33 @@ pub fn plot_cell_ui<R>(
     .inner
 }
 
+/// A plot shown and recorded for the layout checks ([`super::placed::plot`]).
+pub trait ShowRecorded<'a> {
+    /// Shows the plot as `Plot::show` does and records its plotting area as `id`, titled
+    /// `title` (the caption the caller drew above it; empty where it has none).
+    fn show_as<R>(
+        self,
+        ui: &mut egui::Ui,
+        id: &str,
+        title: &str,
+        add: impl FnOnce(&mut PlotUi<'a>) -> R + 'a,
+    ) -> egui_plot::PlotResponse<R>;
+}
+
+impl<'a> ShowRecorded<'a> for Plot<'a> {
+    fn show_as<R>(
+        self,
+        ui: &mut egui::Ui,
+        id: &str,
+        title: &str,
+        add: impl FnOnce(&mut PlotUi<'a>) -> R + 'a,
+    ) -> egui_plot::PlotResponse<R> {
+        let response = self.show(ui, add);
+        super::placed::plot(ui, id, title, response.response.rect);
+        response
+    }
+}
+
 /// A plot's one-line caption: cut with an ellipsis where the cell is narrower than the text,
 /// which shows in full on hover.
 pub fn caption(ui: &mut egui::Ui, text: &str) {
@@ -314,7 +341,9 @@ pub fn track_plots(ui: &mut egui::Ui, tracks: &[ParamTrack], playhead_secs: Opti
                     .min_size(egui::Vec2::splat(16.0))
                     .legend(egui_plot::Legend::default())
                     .allow_scroll(false)
-                    .show(ui, |plot| draw_series(plot, &series, 1.5, playhead_secs));
+                    .show_as(ui, &track.title, &track.title, |plot| {
+                        draw_series(plot, &series, 1.5, playhead_secs)
+                    });
             });
         }
     });
@@ -375,12 +404,13 @@ impl FCurvePanel {
         playhead_secs: f64,
     ) {
         ui.horizontal_wrapped(|ui| {
-            ui.strong(title);
+            crate::ui::wrap::strong(ui, title);
             ui.separator();
             super::widgets::convention_picker(ui, "euler convention", &mut self.convention);
             ui.checkbox(&mut self.unwrap, TEXT.unwrapped.get())
                 .on_hover_text(TEXT.unwrapped_hover.get());
-            ui.label(
+            crate::ui::wrap::rich(
+                ui,
                 TEXT.showing
                     .fill(&[("representation", &representation.label())]),
             );
@@ -388,7 +418,8 @@ impl FCurvePanel {
         let convention = self.convention;
         let curves = self.curves(key, dt_secs, rotations);
         if curves.gimbal_lock_samples > 0 && representation.shows_euler() {
-            ui.colored_label(
+            crate::ui::wrap::colored(
+                ui,
                 palette::WARNING_AMBER,
                 TEXT.gimbal_lock_samples
                     .fill(&[("n", &curves.gimbal_lock_samples)]),
@@ -398,7 +429,8 @@ impl FCurvePanel {
             curves.expmap_breaks_secs.first(),
             representation.shows_expmap(),
         ) {
-            ui.colored_label(
+            crate::ui::wrap::colored(
+                ui,
                 palette::WARNING_AMBER,
                 TEXT.expmap_break.fill(&[
                     ("t", &format!("{t:.2}")),

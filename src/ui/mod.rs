@@ -12,6 +12,7 @@ pub mod timeline;
 pub mod tracks;
 pub mod widgets;
 pub mod worker;
+pub mod wrap;
 
 pub use fcurves::{FCurvePanel, Representation};
 pub use readouts::{Readout, Value};

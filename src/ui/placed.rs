@@ -90,6 +90,121 @@ pub fn take(ctx: &egui::Context) -> Vec<Placed> {
     ctx.data_mut(|d| std::mem::take(d.get_temp_mut_or_default::<Vec<Placed>>(records_id())))
 }
 
+/// A plot as it was laid out: its id, its title and the rectangle of its plotting area (axes
+/// outside it).
+#[derive(Clone, Debug, PartialEq)]
+pub struct PlacedPlot {
+    /// The plot's id (what its `egui_plot::Plot` was made with).
+    pub id: String,
+    /// Its title, as the string table gives it.
+    pub title: String,
+    /// The plotting area (points); tick labels lie just outside it.
+    pub frame: Rect,
+}
+
+fn plots_id() -> Id {
+    Id::unique("kaiten placed plots")
+}
+
+/// Records a plot whose plotting area is `frame` (the `response.rect` of
+/// `egui_plot::Plot::show`), titled `title`.
+pub fn plot(ui: &Ui, id: impl Into<String>, title: &str, frame: Rect) {
+    let placed = PlacedPlot {
+        id: id.into(),
+        title: title.to_string(),
+        frame,
+    };
+    ui.ctx().data_mut(|d| {
+        d.get_temp_mut_or_default::<Vec<PlacedPlot>>(plots_id())
+            .push(placed)
+    });
+}
+
+/// Takes this pass's plot records (as [`take`] does its other records).
+pub fn take_plots(ctx: &egui::Context) -> Vec<PlacedPlot> {
+    ctx.data_mut(|d| std::mem::take(d.get_temp_mut_or_default::<Vec<PlacedPlot>>(plots_id())))
+}
+
+/// A text as egui laid it out: the whole text, its rows exactly as laid out, and where.
+#[derive(Clone, Debug, PartialEq)]
+pub struct LaidText {
+    /// The text as given to egui.
+    pub text: String,
+    /// The rows it was laid out in (without the line feeds between them).
+    pub lines: Vec<String>,
+    /// Where it was drawn (points).
+    pub rect: Rect,
+    /// It was cut with an ellipsis (egui's truncation).
+    pub elided: bool,
+    /// Drawn upright (not turned, as a vertical axis's title is).
+    pub upright: bool,
+}
+
+/// Every text among `shapes` (the shapes of a frame's output), in paint order.
+pub fn texts(shapes: &[egui::epaint::ClippedShape]) -> Vec<LaidText> {
+    fn walk(shape: &egui::Shape, out: &mut Vec<LaidText>) {
+        match shape {
+            egui::Shape::Vec(shapes) => shapes.iter().for_each(|s| walk(s, out)),
+            egui::Shape::Text(t) if !t.galley.is_empty() => out.push(LaidText {
+                text: t.galley.text().to_string(),
+                lines: t.galley.rows.iter().map(|r| r.row.text()).collect(),
+                rect: t.visual_bounding_rect(),
+                elided: t.galley.elided,
+                upright: t.angle == 0.0,
+            }),
+            _ => {}
+        }
+    }
+    let mut out = Vec::new();
+    for s in shapes {
+        walk(&s.shape, &mut out);
+    }
+    out
+}
+
+/// Whether `title` was shown whole among a frame's `texts`: some text is exactly it, not cut
+/// with an ellipsis, its rows giving all of it. An empty title counts as shown.
+pub fn title_shown(title: &str, texts: &[LaidText]) -> bool {
+    title.is_empty()
+        || texts
+            .iter()
+            .any(|t| t.text == title && !t.elided && t.lines.concat() == title.replace('\n', ""))
+}
+
+/// The tick labels of a plot whose plotting area is `frame` among a frame's `texts`: the
+/// upright one-row texts with a digit that egui_plot set just under the area (x) and just left
+/// of it (y), in the order drawn.
+pub fn ticks(frame: Rect, texts: &[LaidText]) -> [Vec<String>; 2] {
+    let tick = |t: &&LaidText| {
+        t.upright
+            && t.lines.len() == 1
+            && t.text.chars().count() <= 12
+            && t.text.contains(|c: char| c.is_ascii_digit())
+    };
+    let x = texts
+        .iter()
+        .filter(tick)
+        .filter(|t| {
+            let c = t.rect.center();
+            (frame.min.x - 2.0..=frame.max.x + 2.0).contains(&c.x)
+                && (frame.max.y - 2.0..=frame.max.y + 2.0 * t.rect.height() + 2.0)
+                    .contains(&t.rect.min.y)
+        })
+        .map(|t| t.text.clone())
+        .collect();
+    let y = texts
+        .iter()
+        .filter(tick)
+        .filter(|t| {
+            let c = t.rect.center();
+            (frame.min.y - 2.0..=frame.max.y + 2.0).contains(&c.y)
+                && (frame.min.x - 8.0..=frame.min.x + 8.0).contains(&t.rect.max.x)
+        })
+        .map(|t| t.text.clone())
+        .collect();
+    [x, y]
+}
+
 /// Slack in points: egui rounds rectangles to pixels and separators overhang by a fraction.
 const SLACK: f32 = 1.5;
 

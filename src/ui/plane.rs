@@ -256,7 +256,7 @@ impl<'a> Plane<'a> {
                 let text = egui::RichText::new(axis.label)
                     .font(font.clone())
                     .color(palette::PLANE_TEXT);
-                ui.add(egui::Label::new(text).wrap());
+                crate::ui::wrap::wrapped(ui, text);
             }
         };
         title(ui, &self.y_axis);

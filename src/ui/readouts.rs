@@ -330,7 +330,7 @@ pub fn show(ui: &mut egui::Ui, readouts: &[Readout], deterministic: bool) -> Vec
                 .striped(true)
                 .show(ui, |ui| {
                     for (r, value) in &rows {
-                        let label = ui.label(&r.label).rect;
+                        let label = crate::ui::wrap::rich(ui, &r.label).rect;
                         let value = ui.monospace(value).rect;
                         visible.push(Shown::new(ui, &r.id, label.union(value)));
                         ui.end_row();
@@ -340,8 +340,8 @@ pub fn show(ui: &mut egui::Ui, readouts: &[Readout], deterministic: bool) -> Vec
             for (r, value) in &rows {
                 let rect = ui
                     .vertical(|ui| {
-                        ui.add(egui::Label::new(&r.label).wrap());
-                        ui.add(egui::Label::new(egui::RichText::new(value).monospace()).wrap());
+                        crate::ui::wrap::wrapped(ui, &r.label);
+                        crate::ui::wrap::wrapped(ui, egui::RichText::new(value).monospace());
                     })
                     .response
                     .rect;
@@ -360,14 +360,12 @@ pub fn show_headlines(ui: &mut egui::Ui, readouts: &[Readout], deterministic: bo
         let Some(color) = r.headline else { continue };
         let rect = ui
             .vertical(|ui| {
-                ui.add(egui::Label::new(&r.label).wrap());
-                ui.add(
-                    egui::Label::new(
-                        egui::RichText::new(shown_value(r, deterministic))
-                            .text_style(crate::ui::fonts::headline())
-                            .color(crate::ui::palette::egui_color(color)),
-                    )
-                    .wrap(),
+                crate::ui::wrap::wrapped(ui, &r.label);
+                crate::ui::wrap::wrapped(
+                    ui,
+                    egui::RichText::new(shown_value(r, deterministic))
+                        .text_style(crate::ui::fonts::headline())
+                        .color(crate::ui::palette::egui_color(color)),
                 );
             })
             .response

@@ -63,7 +63,7 @@ impl Timeline {
                     .suffix(" s")
                     .fixed_decimals(2),
             );
-            ui.label(text.speed.get());
+            crate::ui::wrap::rich(ui, text.speed.get());
             ui.add(
                 egui::DragValue::new(&mut self.speed)
                     .range(-4.0..=4.0)

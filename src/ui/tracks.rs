@@ -13,6 +13,7 @@ use super::fcurves::Representation;
 use super::fcurves::{Curves, Series, draw_series};
 use super::widgets::TEXT;
 use crate::rotation::EulerConvention;
+use crate::ui::fcurves::ShowRecorded;
 use egui_plot::{Plot, PlotPoint};
 use glam::{DQuat, DVec3};
 
@@ -86,13 +87,13 @@ impl TrackComparison {
             return;
         };
         ui.horizontal_wrapped(|ui| {
-            ui.strong(title);
+            crate::ui::wrap::strong(ui, title);
             ui.checkbox(&mut self.unwrap, TEXT.unwrapped.get())
                 .on_hover_text(TEXT.unwrapped_hover.get());
             for p in prepared {
-                ui.colored_label(p.color, &p.label);
+                crate::ui::wrap::colored(ui, p.color, &p.label);
             }
-            ui.label(format!("· {} (E)", representation.label()));
+            crate::ui::wrap::rich(ui, format!("· {} (E)", representation.label()));
         });
         let [a, b, c] = convention.axes;
         let rows: Vec<(bool, [String; 3])> = [
@@ -133,7 +134,7 @@ impl TrackComparison {
                             .link_axis(group, [true, false])
                             .link_cursor(group, [true, false])
                             .allow_scroll(false)
-                            .show(ui, |plot| {
+                            .show_as(ui, &format!("tracks {euler} {k}"), name, |plot| {
                                 let series: Vec<Series> = prepared
                                     .iter()
                                     .map(|p| Series {

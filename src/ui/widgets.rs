@@ -69,9 +69,9 @@ pub fn euler_deg_editor(
     let mut changed = false;
     // Wrapped: three value boxes do not fit beside each other in a narrow panel.
     ui.horizontal_wrapped(|ui| {
-        ui.label(label);
+        crate::ui::wrap::rich(ui, label);
         for (i, axis) in conv.axes.iter().enumerate() {
-            ui.label(axis.letter().to_string());
+            crate::ui::wrap::rich(ui, axis.letter().to_string());
             changed |= ui
                 .add(
                     egui::DragValue::new(&mut deg[i])
@@ -129,7 +129,7 @@ pub fn fitted_slider(
     }
     let inline = text.is_empty() || room(ui) - text_width >= MIN_TRACK;
     if !inline {
-        ui.label(text);
+        crate::ui::wrap::rich(ui, text);
         if wrapping {
             ui.end_row();
         }

@@ -130,12 +130,14 @@ impl<T: Send + 'static> Worker<T> {
             ui.horizontal(|ui| {
                 ui.spinner();
                 match progress.get() {
-                    (done, total) if total > 1 => ui.label(format!("{label}… {done}/{total}")),
-                    _ => ui.label(format!("{label}…")),
+                    (done, total) if total > 1 => {
+                        crate::ui::wrap::rich(ui, format!("{label}… {done}/{total}"))
+                    }
+                    _ => crate::ui::wrap::rich(ui, format!("{label}…")),
                 };
             });
         } else if let Some(error) = &self.error {
-            ui.colored_label(palette::ERROR_RED, error);
+            crate::ui::wrap::colored(ui, palette::ERROR_RED, error);
         }
     }
 }
