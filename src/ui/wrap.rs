@@ -8,8 +8,8 @@ use egui::text::LayoutJob;
 use egui::{Color32, FontSelection, Response, RichText, Ui, WidgetText};
 
 /// The rows of `text` in `width`, where `measure` gives a string's width: as many pieces
-/// between break points on a row as fit (trailing spaces hang past the edge, as in a
-/// browser), line feeds always ending a row. A piece wider than `width` on its own is cut
+/// between break points on a row as fit (a row's trailing space included), line feeds always
+/// ending a row. A piece wider than `width` on its own is cut
 /// between characters, still keeping kinsoku.
 pub fn rows(text: &str, width: f32, mut measure: impl FnMut(&str) -> f32) -> Vec<String> {
     let mut out = Vec::new();
@@ -25,14 +25,16 @@ pub fn rows(text: &str, width: f32, mut measure: impl FnMut(&str) -> f32) -> Vec
         let mut row = String::new();
         for piece in pieces {
             let candidate = format!("{row}{piece}");
-            if row.is_empty() || measure(candidate.trim_end()) <= width {
+            // The space a row breaks at stays on it and counts: a row wider than `width`
+            // would push its panel wider.
+            if row.is_empty() || measure(&candidate) <= width {
                 row = candidate;
             } else {
                 out.push(std::mem::take(&mut row));
                 row = piece.to_string();
             }
             // One piece too wide for any row: cut it between characters.
-            while measure(row.trim_end()) > width && row.chars().count() > 1 {
+            while measure(&row) > width && row.chars().count() > 1 {
                 let cut = widest_fit(&row, width, &mut measure);
                 out.push(row[..cut].to_string());
                 row = row[cut..].to_string();
@@ -162,7 +164,7 @@ mod tests {
         let text = "the quick brown fox jumps over the lazy dog";
         let r = rows(text, 10.0, count);
         assert_eq!(r.concat(), text);
-        assert!(r.iter().all(|row| count(row.trim_end()) <= 10.0), "{r:?}");
+        assert!(r.iter().all(|row| count(row) <= 10.0), "{r:?}");
         assert_eq!(r[0], "the quick ");
     }
 

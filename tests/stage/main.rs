@@ -41,8 +41,8 @@ fn layouts(look: Look, size: [u32; 2]) -> Vec<Layout> {
 
 /// Where a row of `lines` ends inside a Japanese phrase: each boundary between two rows must
 /// be a break point of their text ([`break_points`]: a BudouX phrase boundary with kinsoku, or
-/// after a space), unless the row before holds part of one phrase only (a phrase wider than
-/// the row, which can only be cut).
+/// after a space), unless the row before holds part of one
+/// phrase only (a phrase wider than the row, which can only be cut).
 fn bad_breaks(lines: &[String]) -> Vec<String> {
     let full = lines.concat();
     let points = break_points(&full);
