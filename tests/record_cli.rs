@@ -325,7 +325,8 @@ fn a_recording_opens_with_the_title_card_for_its_seconds_then_the_demo() {
     let (card, plain) = (dir.join("card/"), dir.join("plain/"));
     let args = |extra: &'static [&'static str]| {
         let mut args = vec!["--demo", "rigid-body", "--seconds", "5", "--fps", "2"];
-        args.extend_from_slice(&["--size", "320x180"]);
+        // Standing still: the script would start at different times with and without the card.
+        args.extend_from_slice(&["--size", "320x180", "--no-script"]);
         args.extend_from_slice(extra);
         args
     };
@@ -354,6 +355,8 @@ fn all_records_every_screen_of_the_talk_in_order() {
         "record",
         "--all",
         path(&dir),
+        "--format",
+        "gif",
         "--seconds",
         "0.1",
         "--fps",
@@ -368,7 +371,12 @@ fn all_records_every_screen_of_the_talk_in_order() {
     );
     let expected: Vec<String> = kaiten::demos::REGISTRY
         .iter()
-        .map(|e| dir.join(format!("{}.gif", e.id)).display().to_string())
+        .enumerate()
+        .map(|(i, e)| {
+            dir.join(format!("{:02}-{}.gif", i + 1, e.id))
+                .display()
+                .to_string()
+        })
         .collect();
     let printed: Vec<String> = String::from_utf8_lossy(&out.stdout)
         .lines()
@@ -388,7 +396,7 @@ fn bad_arguments_are_refused_with_a_clear_error() {
     let dir = scratch("bad");
     let gif = dir.join("x.gif");
     let gif = path(&gif);
-    let mp4 = dir.join("x.mp4");
+    let webm = dir.join("x.webm");
     let cases: &[(&[&str], &str)] = &[
         (
             &["--demo", "nope", "--out", gif],
@@ -427,8 +435,8 @@ fn bad_arguments_are_refused_with_a_clear_error() {
             "expected WxH",
         ),
         (
-            &["--demo", "quiz", "--out", path(&mp4)],
-            &format!("--out {}: expected FILE.gif", mp4.display()),
+            &["--demo", "quiz", "--out", path(&webm)],
+            &format!("--out {}: expected FILE.mp4", webm.display()),
         ),
         (
             &["--demo", "quiz", "--out", gif, "--keys", "Nope"],

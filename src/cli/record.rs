@@ -1,5 +1,6 @@
 //! `kaiten record`: backup recordings of the live demos, the window's frames rendered offscreen
-//! to an animated GIF, an animated PNG (APNG) or numbered PNGs.
+//! to an H.264 MP4 (what presentation software plays), an animated GIF, an animated PNG (APNG)
+//! or numbered PNGs.
 //!
 //! Frames are paced by the demo's clock, never by wall time: frame 0 is `kaiten shot --time 0`
 //! (keys pressed first), and each later frame advances the demo 1/FPS s
@@ -11,7 +12,7 @@
 use super::ViewerArgs;
 use anyhow::{Context, bail};
 use indicatif::{ProgressBar, ProgressDrawTarget, ProgressStyle};
-use kaiten::demos::REGISTRY;
+use kaiten::demos::{Entry, REGISTRY};
 use kaiten::headless::Headless;
 use std::fs::File;
 use std::io::{BufWriter, IsTerminal};
@@ -32,6 +33,8 @@ pub const MAX_PIXELS: u64 = 3840 * 2160;
 /// What a recording is written as.
 #[derive(Clone, Copy, Debug, PartialEq, Eq, clap::ValueEnum)]
 pub enum Format {
+    /// H.264 in MP4 (FILE.mp4): plays in PowerPoint, Keynote, browsers and VLC.
+    Mp4,
     /// Animated GIF (FILE.gif): 256 colours per frame, plays everywhere.
     Gif,
     /// Animated PNG (FILE.png, APNG): every colour kept.
@@ -43,18 +46,25 @@ pub enum Format {
 /// Arguments of `kaiten record`.
 #[derive(clap::Args)]
 #[command(after_help = "\
---out FILE.gif writes an animated GIF, FILE.png an animated PNG (APNG), and a directory (DIR/,
-made if missing) numbered PNGs DIR/ID-0001.png, DIR/ID-0002.png, ... Frames are paced by the
-demo's clock, not wall time: frame i shows the demo at i/FPS seconds (keys pressed first, as
-in kaiten shot), and wall-clock figures are hidden, so the same arguments give the same bytes
-on any machine. A progress bar is drawn on stderr when it is a terminal.
+A recording performs the demo: its title card (its claim, in --lang), then its script, the
+presenter's actions as the demo declares them (keys, drags of handles, slider sweeps), for the
+card's 4 s and the script's length unless --seconds says otherwise. --no-script records the
+demo standing still; --no-title-card starts on the demo itself.
+
+--out FILE.mp4 writes H.264 video in MP4 (PowerPoint, Keynote, browsers, VLC), FILE.gif an
+animated GIF, FILE.png an animated PNG (APNG), and a directory (DIR/, made if missing) numbered
+PNGs DIR/ID-0001.png, DIR/ID-0002.png, ... --all DIR writes the whole talk's backup set, one
+file per screen named in talk order: DIR/01-title.mp4, DIR/02-part1.mp4, ... Frames are paced
+by the demo's clock, not wall time: frame i shows the demo at i/FPS seconds (keys pressed
+first, as in kaiten shot), and wall-clock figures are hidden, so the same arguments give the
+same bytes on any machine. A progress bar is drawn on stderr when it is a terminal.
 
 Examples:
-  kaiten record --demo quiz --out quiz.gif                        # 10 s at 30 fps, 1280x720
-  kaiten record --demo rigid-body --keys P --seconds 20 --out rigid-body.png
+  kaiten record --demo ik --out ik.mp4                            # card + script, 1280x720, 30 fps
+  kaiten record --all backup/                                     # the backup set, MP4
+  kaiten record --demo rigid-body --keys P --no-script --seconds 20 --out rigid-body.png
   kaiten record --demo motion --fps 60 --size 1920x1080 --lang ja --out frames/
-  kaiten record --all backup/                                     # backup/ID.gif for every screen
-  kaiten record --all backup/ --format png --seconds 5")]
+  kaiten record --all backup/ --format gif --seconds 5")]
 pub struct Args {
     /// Demo to record, by id (see --all for every one).
     #[arg(
@@ -64,24 +74,25 @@ pub struct Args {
         required_unless_present = "all"
     )]
     demo: Option<String>,
-    /// Record every screen of the talk (every demo, in the talk's order) into DIR, one
-    /// recording each: DIR/ID.gif, DIR/ID.png or DIR/ID-0001.png ... as --format says.
+    /// Record every screen of the talk into DIR, one recording each, named in the talk's
+    /// order: DIR/01-title.mp4 ... (or .gif, .png, or NN-ID-0001.png ... as --format says).
     #[arg(long, value_name = "DIR", conflicts_with = "out")]
     all: Option<PathBuf>,
-    /// With --demo: FILE.gif (animated GIF), FILE.png (animated PNG) or DIR/ (numbered PNGs).
+    /// With --demo: FILE.mp4 (H.264), FILE.gif (animated GIF), FILE.png (animated PNG) or
+    /// DIR/ (numbered PNGs).
     #[arg(
         long,
-        value_name = "FILE.gif|FILE.png|DIR/",
+        value_name = "FILE.mp4|FILE.gif|FILE.png|DIR/",
         required_unless_present = "all"
     )]
     out: Option<PathBuf>,
-    /// With --all: gif, png (APNG) or frames (numbered PNGs) [default: gif].
+    /// With --all: mp4, gif, png (APNG) or frames (numbered PNGs) [default: mp4].
     #[arg(long, value_enum)]
     format: Option<Format>,
     /// Length in seconds of demo time, more than 0 and at most 120; the recording has
-    /// round(SECONDS x FPS) frames, at least one.
-    #[arg(long, default_value_t = 10.0, value_parser = parse_seconds)]
-    seconds: f32,
+    /// round(SECONDS x FPS) frames, at least one [default: the title card's and the script's].
+    #[arg(long, value_parser = parse_seconds)]
+    seconds: Option<f32>,
     /// Frames per second, 1 to 60 (50 for a GIF): each frame advances the demo 1/FPS s.
     #[arg(long, default_value_t = 30, allow_negative_numbers = true,
           value_parser = super::whole_number(1, MAX_FPS, "frames per second"))]
@@ -97,6 +108,10 @@ pub struct Args {
     /// window): the recording starts on the demo itself.
     #[arg(long)]
     no_title_card: bool,
+    /// Record the demo standing still (the keys of --keys pressed, nothing else done) rather
+    /// than playing its script.
+    #[arg(long)]
+    no_script: bool,
     #[command(flatten)]
     viewer: ViewerArgs,
 }
@@ -145,9 +160,10 @@ fn output_of(out: &Path) -> anyhow::Result<Output> {
     match ext.as_deref() {
         Some("gif") => Ok(Output::File(out.to_path_buf(), Format::Gif)),
         Some("png") => Ok(Output::File(out.to_path_buf(), Format::Png)),
+        Some("mp4") => Ok(Output::File(out.to_path_buf(), Format::Mp4)),
         _ => bail!(
-            "--out {}: expected FILE.gif (animated GIF), FILE.png (animated PNG) or a \
-             directory DIR/ (numbered PNGs)",
+            "--out {}: expected FILE.mp4 (H.264 video), FILE.gif (animated GIF), FILE.png \
+             (animated PNG) or a directory DIR/ (numbered PNGs)",
             out.display()
         ),
     }
@@ -157,38 +173,50 @@ fn output_of(out: &Path) -> anyhow::Result<Output> {
 pub fn run(args: Args) -> anyhow::Result<ExitCode> {
     if args.format.is_some() && args.all.is_none() {
         bail!(
-            "--format is for --all; with --demo, --out says the format (FILE.gif, FILE.png or DIR/)"
+            "--format is for --all; with --demo, --out says the format (FILE.mp4, FILE.gif, \
+             FILE.png or DIR/)"
         );
     }
-    let jobs: Vec<(&'static str, Output)> = match (&args.demo, &args.all, &args.out) {
+    // Each job: the entry, the name its frames take (`--all`: its place in the talk first),
+    // where it goes.
+    let jobs: Vec<(&'static Entry, String, Output)> = match (&args.demo, &args.all, &args.out) {
         (Some(id), None, Some(out)) => {
             let Some(index) = REGISTRY.index_of(id) else {
                 bail!("unknown demo {id:?}; demos: {}", REGISTRY.ids());
             };
-            vec![(REGISTRY[index].id, output_of(out)?)]
+            let entry = &REGISTRY[index];
+            vec![(entry, entry.id.to_string(), output_of(out)?)]
         }
         (None, Some(dir), None) => {
-            let format = args.format.unwrap_or(Format::Gif);
+            let format = args.format.unwrap_or(Format::Mp4);
             REGISTRY
                 .iter()
-                .map(|e| {
+                .enumerate()
+                .map(|(i, e)| {
+                    let name = format!("{:02}-{}", i + 1, e.id);
                     let out = match format {
                         Format::Frames => Output::Frames(dir.clone()),
                         _ => {
-                            let ext = if format == Format::Gif { "gif" } else { "png" };
-                            Output::File(dir.join(format!("{}.{ext}", e.id)), format)
+                            let ext = match format {
+                                Format::Mp4 => "mp4",
+                                Format::Gif => "gif",
+                                _ => "png",
+                            };
+                            Output::File(dir.join(format!("{name}.{ext}")), format)
                         }
                     };
-                    (e.id, out)
+                    (e, name, out)
                 })
                 .collect()
         }
-        _ => bail!("kaiten record needs --demo ID --out FILE.gif|FILE.png|DIR/, or --all DIR"),
+        _ => bail!(
+            "kaiten record needs --demo ID --out FILE.mp4|FILE.gif|FILE.png|DIR/, or --all DIR"
+        ),
     };
     let fps = args.fps as u32;
     let gif = jobs
         .iter()
-        .any(|(_, out)| matches!(out, Output::File(_, Format::Gif)));
+        .any(|(_, _, out)| matches!(out, Output::File(_, Format::Gif)));
     if gif && fps > MAX_GIF_FPS {
         bail!(
             "--fps {fps} is too high for a GIF: its frame delays are whole hundredths of a \
@@ -196,11 +224,32 @@ pub fn run(args: Args) -> anyhow::Result<ExitCode> {
              or an animated PNG (FILE.png, --format png)"
         );
     }
-    let frames = ((args.seconds * fps as f32).round() as usize).max(1);
+    let mp4 = jobs
+        .iter()
+        .any(|(_, _, out)| matches!(out, Output::File(_, Format::Mp4)));
+    if mp4 && (args.size[0] % 2 == 1 || args.size[1] % 2 == 1) {
+        bail!(
+            "--size {}x{} cannot be an MP4: H.264 stores colour at half resolution, so the \
+             width and height must be even",
+            args.size[0],
+            args.size[1]
+        );
+    }
+    let seconds = |entry: &Entry| {
+        args.seconds.unwrap_or_else(|| {
+            let card = if !args.no_title_card && entry.claim().is_some() {
+                kaiten::shell::CARD_SECS
+            } else {
+                0.0
+            };
+            card + entry.script.secs
+        })
+    };
+    let frames = |entry: &Entry| ((seconds(entry) * fps as f32).round() as usize).max(1);
     for dir in args
         .all
         .iter()
-        .chain(jobs.iter().filter_map(|(_, out)| match out {
+        .chain(jobs.iter().filter_map(|(_, _, out)| match out {
             Output::Frames(dir) => Some(dir),
             Output::File(..) => None,
         }))
@@ -208,12 +257,14 @@ pub fn run(args: Args) -> anyhow::Result<ExitCode> {
         std::fs::create_dir_all(dir)
             .with_context(|| format!("{}: cannot create the directory", dir.display()))?;
     }
-    let bar = progress_bar((frames * jobs.len()) as u64);
+    let total: usize = jobs.iter().map(|(entry, _, _)| frames(entry)).sum();
+    let bar = progress_bar(total as u64);
     let settings = kaiten::settings::Settings::default();
-    for (id, out) in &jobs {
-        bar.set_message(*id);
+    for (entry, name, out) in &jobs {
+        let (id, frames) = (entry.id, frames(entry));
+        bar.set_message(id);
         let start = Instant::now();
-        let written = record(&args, id, out, frames, &bar, &settings);
+        let written = record(&args, id, name, out, frames, &bar, &settings);
         if written.is_err()
             && let Output::File(path, _) = out
         {
@@ -225,7 +276,7 @@ pub fn run(args: Args) -> anyhow::Result<ExitCode> {
             println!("{written}");
             eprintln!(
                 "kaiten record: {id}: {frames} frames ({} s at {fps} fps, {}x{}) in {:.1} s",
-                args.seconds,
+                seconds(entry),
                 args.size[0],
                 args.size[1],
                 start.elapsed().as_secs_f64()
@@ -257,6 +308,7 @@ fn progress_bar(total: u64) -> ProgressBar {
 fn record(
     args: &Args,
     id: &str,
+    name: &str,
     out: &Output,
     frames: usize,
     bar: &ProgressBar,
@@ -275,7 +327,16 @@ fn record(
     for &key in &args.keys {
         headless.press(key);
     }
-    let mut sink = Recording::create(out, id, args.size, args.fps as u32, frames)?;
+    if !args.keys.is_empty() {
+        // The keys act in a frame of their own before the clock runs (as kaiten shot does),
+        // before the script starts: a presenter's key would hand a playing script back.
+        headless.frame(0.0);
+    }
+    if !args.no_script {
+        // It waits for the title card, then plays on the demo clock as the frames advance it.
+        headless.viewer().play_script();
+    }
+    let mut sink = Recording::create(out, name, args.size, args.fps as u32, frames)?;
     let dt = 1.0 / args.fps as f32;
     for i in 0..frames {
         let mut rgba = if i == 0 {
@@ -309,6 +370,7 @@ enum Sink {
         dir: PathBuf,
         id: String,
     },
+    Mp4(Box<Mp4Sink>),
 }
 
 /// The state every sink shares: size, rate and the frame count so far.
@@ -347,6 +409,9 @@ impl Recording {
                     path: path.clone(),
                     previous: Vec::new(),
                 }
+            }
+            Output::File(path, Format::Mp4) => {
+                Sink::Mp4(Box::new(Mp4Sink::create(create(path)?, path, size, fps)?))
             }
             Output::File(path, _) => {
                 let png_error = |e| anyhow::anyhow!("{}: cannot write PNG: {e}", path.display());
@@ -447,6 +512,7 @@ impl Recording {
                 writer.write_image_data(&self.scratch).map_err(png_error)?;
                 keep(previous, rgba);
             }
+            Sink::Mp4(sink) => sink.frame(rgba)?,
             Sink::Frames { dir, id } => {
                 let path = dir.join(format!("{id}-{:04}.png", index + 1));
                 let png_error = |e| anyhow::anyhow!("{}: cannot write PNG: {e}", path.display());
@@ -479,6 +545,7 @@ impl Recording {
                     .map_err(|e| anyhow::anyhow!("{}: cannot write PNG: {e}", path.display()))?;
                 Ok(path.display().to_string())
             }
+            Sink::Mp4(sink) => sink.finish(),
             Sink::Frames { dir, id } => Ok(format!(
                 "{} .. {id}-{:04}.png",
                 dir.join(format!("{id}-0001.png")).display(),
@@ -486,6 +553,201 @@ impl Recording {
             )),
         }
     }
+}
+
+/// Seconds between key frames of an MP4, where a player can seek to.
+const MP4_KEY_FRAME_SECS: u32 = 2;
+
+/// An H.264 encoder (OpenH264, built from source) feeding an MP4 muxer. Every input to both is
+/// fixed by the recording: timestamps are frame numbers at the frame rate (the MP4's
+/// timescale), one encoder thread, no creation date (the muxer writes 0), so the same frames
+/// give the same bytes. Each encoded frame is held until the next one arrives, so a frame the
+/// encoder drops lengthens the one before it.
+struct Mp4Sink {
+    encoder: openh264::encoder::Encoder,
+    muxer: Option<mp4::Mp4Writer<BufWriter<File>>>,
+    /// The writer until the first frame gives the stream's SPS and PPS the track needs.
+    file: Option<BufWriter<File>>,
+    path: PathBuf,
+    size: [u32; 2],
+    fps: u32,
+    index: u64,
+    /// The last frame's sample, written when its length is known.
+    pending: Option<mp4::Mp4Sample>,
+}
+
+impl Mp4Sink {
+    /// An encoder for frames of `size` at `fps`, writing into `file` (at `path`).
+    fn create(
+        file: BufWriter<File>,
+        path: &Path,
+        size: [u32; 2],
+        fps: u32,
+    ) -> anyhow::Result<Mp4Sink> {
+        use openh264::encoder::{
+            EncoderConfig, FrameRate, IntraFramePeriod, RateControlMode, UsageType, VuiConfig,
+        };
+        // No rate control: every frame at the encoder's fixed quantiser (26), none dropped. The
+        // slides and panels are flat colour and sharp text, which it keeps legible in a few
+        // megabytes a demo; a rate controller would only add a dependence on its history.
+        let config = EncoderConfig::new()
+            .usage_type(UsageType::ScreenContentRealTime)
+            .rate_control_mode(RateControlMode::Off)
+            .max_frame_rate(FrameRate::from_hz(fps as f32))
+            .skip_frames(false)
+            // Neither is supported for screen content (the encoder would say so and turn them
+            // off).
+            .adaptive_quantization(false)
+            .background_detection(false)
+            .num_threads(1)
+            .intra_frame_period(IntraFramePeriod::from_num_frames(MP4_KEY_FRAME_SECS * fps))
+            // The encoder's own RGB to YUV conversion below is BT.601's, limited range.
+            .vui(VuiConfig::bt601());
+        let encoder = openh264::encoder::Encoder::with_api_config(
+            openh264::OpenH264API::from_source(),
+            config,
+        )
+        .map_err(|e| anyhow::anyhow!("{}: cannot start the H.264 encoder: {e}", path.display()))?;
+        Ok(Mp4Sink {
+            encoder,
+            muxer: None,
+            file: Some(file),
+            path: path.to_path_buf(),
+            size,
+            fps,
+            index: 0,
+            pending: None,
+        })
+    }
+
+    fn error(&self, what: impl std::fmt::Display) -> anyhow::Error {
+        anyhow::anyhow!("{}: cannot write MP4: {what}", self.path.display())
+    }
+
+    /// Encodes one RGBA8 frame.
+    fn frame(&mut self, rgba: &[u8]) -> anyhow::Result<()> {
+        let [w, h] = self.size;
+        let rgb = openh264::formats::RgbaSliceU8::new(rgba, (w as usize, h as usize));
+        // The scalar conversion (not the SIMD one), so the frame's YUV is the same on any CPU.
+        let yuv = openh264::formats::YUVBuffer::from_rgb_source(rgb);
+        let millis = self.index * 1000 / u64::from(self.fps);
+        let stream = self
+            .encoder
+            .encode_at(&yuv, openh264::Timestamp::from_millis(millis))
+            .map_err(|e| anyhow::anyhow!("{}: H.264 encoder: {e}", self.path.display()))?;
+        let sync = matches!(
+            stream.frame_type(),
+            openh264::encoder::FrameType::IDR | openh264::encoder::FrameType::I
+        );
+        // Annex B NAL units (start codes) to MP4's length-prefixed ones; SPS and PPS go in the
+        // track's header.
+        let (mut sample, mut sps, mut pps) = (Vec::new(), None, None);
+        for l in 0..stream.num_layers() {
+            let Some(layer) = stream.layer(l) else {
+                continue;
+            };
+            for n in 0..layer.nal_count() {
+                let Some(nal) = layer.nal_unit(n) else {
+                    continue;
+                };
+                let nal = strip_start_code(nal);
+                match nal.first().map(|b| b & 0x1f) {
+                    None => {}
+                    Some(7) => sps = Some(nal.to_vec()),
+                    Some(8) => pps = Some(nal.to_vec()),
+                    Some(_) => {
+                        sample.extend_from_slice(&(nal.len() as u32).to_be_bytes());
+                        sample.extend_from_slice(nal);
+                    }
+                }
+            }
+        }
+        if self.muxer.is_none() {
+            let (Some(sps), Some(pps)) = (sps, pps) else {
+                return Err(self.error("the encoder's first frame has no SPS and PPS"));
+            };
+            self.start(sps, pps)?;
+        }
+        let index = self.index;
+        self.index += 1;
+        if sample.is_empty() {
+            // A dropped frame: the last one stays on screen for it.
+            if let Some(p) = &mut self.pending {
+                p.duration += 1;
+            }
+            return Ok(());
+        }
+        self.flush_pending()?;
+        self.pending = Some(mp4::Mp4Sample {
+            start_time: index,
+            duration: 1,
+            rendering_offset: 0,
+            is_sync: sync,
+            bytes: bytes::Bytes::from(sample),
+        });
+        Ok(())
+    }
+
+    /// Starts the MP4 with its one video track, its timescale the frame rate.
+    fn start(&mut self, sps: Vec<u8>, pps: Vec<u8>) -> anyhow::Result<()> {
+        let brand = |s: &str| s.parse::<mp4::FourCC>();
+        let config = mp4::Mp4Config {
+            major_brand: brand("isom").map_err(|e| self.error(e))?,
+            minor_version: 512,
+            compatible_brands: ["isom", "iso2", "avc1", "mp41"]
+                .iter()
+                .map(|&b| brand(b))
+                .collect::<Result<_, _>>()
+                .map_err(|e| self.error(e))?,
+            timescale: 1000,
+        };
+        let file = self
+            .file
+            .take()
+            .ok_or_else(|| self.error("started twice"))?;
+        let mut muxer = mp4::Mp4Writer::write_start(file, &config).map_err(|e| self.error(e))?;
+        let track = mp4::TrackConfig {
+            track_type: mp4::TrackType::Video,
+            timescale: self.fps,
+            language: "und".to_string(),
+            media_conf: mp4::MediaConfig::AvcConfig(mp4::AvcConfig {
+                width: self.size[0] as u16,
+                height: self.size[1] as u16,
+                seq_param_set: sps,
+                pic_param_set: pps,
+            }),
+        };
+        muxer.add_track(&track).map_err(|e| self.error(e))?;
+        self.muxer = Some(muxer);
+        Ok(())
+    }
+
+    /// Writes the held sample.
+    fn flush_pending(&mut self) -> anyhow::Result<()> {
+        if let (Some(sample), Some(muxer)) = (self.pending.take(), self.muxer.as_mut()) {
+            muxer
+                .write_sample(1, &sample)
+                .map_err(|e| anyhow::anyhow!("{}: cannot write MP4: {e}", self.path.display()))?;
+        }
+        Ok(())
+    }
+
+    /// Writes the last sample and the MP4's index; returns the path.
+    fn finish(mut self) -> anyhow::Result<String> {
+        use std::io::Write;
+        self.flush_pending()?;
+        let mut muxer = self.muxer.take().ok_or_else(|| self.error("no frame"))?;
+        muxer.write_end().map_err(|e| self.error(e))?;
+        muxer.into_writer().flush().map_err(|e| self.error(e))?;
+        Ok(self.path.display().to_string())
+    }
+}
+
+/// A NAL unit without its Annex B start code (`00 00 01` or `00 00 00 01`).
+fn strip_start_code(nal: &[u8]) -> &[u8] {
+    nal.strip_prefix(&[0, 0, 0, 1])
+        .or_else(|| nal.strip_prefix(&[0, 0, 1]))
+        .unwrap_or(nal)
 }
 
 /// The rectangle `[x, y, w, h]` of `rgba` to encode after `previous`: all of it for the first
@@ -661,8 +923,14 @@ mod tests {
             output_of(Path::new("dir/")),
             Ok(Output::Frames(_))
         ));
-        let err = output_of(Path::new("a.mp4")).err().expect("refused");
-        assert!(err.to_string().contains("--out a.mp4"), "{err}");
+        assert!(matches!(
+            output_of(Path::new("a.mp4")),
+            Ok(Output::File(_, Format::Mp4))
+        ));
+        let err = output_of(Path::new("a.webm")).err().expect("refused");
+        assert!(err.to_string().contains("--out a.webm"), "{err}");
+        assert_eq!(strip_start_code(&[0, 0, 0, 1, 0x65, 9]), [0x65, 9]);
+        assert_eq!(strip_start_code(&[0, 0, 1, 0x41]), [0x41]);
     }
 
     #[test]

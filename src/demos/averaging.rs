@@ -14,6 +14,7 @@
 
 use super::demo::{Demo, DemoKey, Entry, Kind, Shared};
 use super::scene::{CENTRE, NOSE_IN_MODEL};
+use super::script::{Act, Script, at};
 use crate::render::{DrawData, MeshKind};
 use crate::rotation::average::{
     AverageError, PRESETS, karcher_mean, log_space_mean, markley_mean, weighted_nlerp,
@@ -69,8 +70,19 @@ pub const ENTRY: Entry = Entry {
     notes: TEXT.speaker_notes,
     minutes: 2.5,
     keys: KEYS,
+    script: SCRIPT,
     build: || Box::new(Averaging::new()),
     strings: || TEXT.entries(),
+};
+/// The performance: from the central preset (every method agrees) through to the spread one
+/// (the cheap ones drift off).
+const SCRIPT: Script = Script {
+    secs: 14.0,
+    steps: &[
+        at(3.0, Act::Key(egui::Key::P)),
+        at(7.0, Act::Key(egui::Key::P)),
+        at(11.0, Act::Key(egui::Key::P)),
+    ],
 };
 
 /// The keys this demo takes.

@@ -19,6 +19,7 @@
 //! weights changed, at most every [`ANALYSIS_INTERVAL_SECS`].
 
 use super::demo::{Demo, DemoKey, Entry, Kind, Shared};
+use super::script::{Act, Script, at};
 use crate::anim::blend_space::{
     BlendSpace, CYCLE_SAMPLES, Features, FootSliding, MethodDeviation, Playback, PoseBlend,
     WeightScheme, turning_pair,
@@ -93,8 +94,18 @@ pub const ENTRY: Entry = Entry {
     notes: TEXT.speaker_notes,
     minutes: 3.0,
     keys: KEYS,
+    script: SCRIPT,
     build: || Box::new(BlendSpaceDemo::new()),
     strings: || TEXT.entries(),
+};
+/// The performance: T loads the turning pair, P moves the blend point along its path through
+/// it.
+const SCRIPT: Script = Script {
+    secs: 14.0,
+    steps: &[
+        at(1.0, Act::Key(egui::Key::T)),
+        at(2.5, Act::Key(egui::Key::P)),
+    ],
 };
 
 /// The keys this demo takes.

@@ -11,6 +11,7 @@
 
 use super::demo::{Demo, Entry, Kind, Shared};
 use super::lineup::WorkingClip;
+use super::script::Script;
 use crate::anim::fk;
 use crate::claims::text::TEXT;
 use crate::claims::{self, ClaimRow, FigureKind, Options, Verdict};
@@ -55,9 +56,12 @@ pub const ENTRY: Entry = Entry {
     notes: TEXT.speaker_notes,
     minutes: 2.0,
     keys: &[],
+    script: SCRIPT,
     build: || Box::new(ClaimsDemo::new()),
     strings: || TEXT.entries(),
 };
+/// The performance: the claims computed and checked on screen.
+const SCRIPT: Script = Script::still(10.0);
 
 /// A verdict's colour in the table.
 fn verdict_color(v: Verdict) -> egui::Color32 {

@@ -11,6 +11,7 @@
 
 use super::demo::{Demo, Entry, Kind, Shared};
 use super::scene::CENTRE;
+use super::script::{Act, Script, at};
 use crate::render::DrawData;
 use crate::rotation::AxisAngle;
 use crate::rotation::interpolate::{expmap_add, expmap_add_error};
@@ -60,8 +61,23 @@ pub const ENTRY: Entry = Entry {
     notes: TEXT.speaker_notes,
     minutes: 2.5,
     keys: &[],
+    script: SCRIPT,
     build: || Box::new(Composition::new()),
     strings: || TEXT.entries(),
+};
+/// The performance: q1's angle swept from small (the expmap sum matches the product) to large
+/// (it does not).
+const SCRIPT: Script = Script {
+    secs: 12.0,
+    steps: &[at(
+        1.0,
+        Act::Sweep {
+            control: "angle1",
+            from: 10.0,
+            to: 170.0,
+            secs: 9.0,
+        },
+    )],
 };
 
 /// Horizontal distance between the three bunnies.
@@ -321,6 +337,16 @@ impl Demo for Composition {
                 "°",
             ),
         ]
+    }
+
+    fn set_control(&mut self, id: &str, value: f64) -> bool {
+        let slot = match id {
+            "angle0" => 0,
+            "angle1" => 1,
+            _ => return false,
+        };
+        self.rotations[slot].angle_deg = value.clamp(-180.0, 180.0);
+        true
     }
 }
 

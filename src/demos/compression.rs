@@ -15,6 +15,7 @@
 
 use super::demo::{Demo, Entry, Kind, Shared};
 use super::lineup::{self, Lineup, WorkingClip, slider_row, space_color};
+use super::script::{Act, Script, at};
 use crate::anim::compression::{
     ACL_CMU, Compressed, CompressionError, CompressionReport, DEMO_COMPONENTS, Pca,
     sweep_components,
@@ -90,8 +91,22 @@ pub const ENTRY: Entry = Entry {
     notes: TEXT.speaker_notes,
     minutes: 3.0,
     keys: &[],
+    script: SCRIPT,
     build: || Box::new(CompressionDemo::new()),
     strings: || TEXT.entries(),
+};
+/// The performance: k swept from 1 to 24 components.
+const SCRIPT: Script = Script {
+    secs: 15.0,
+    steps: &[at(
+        1.0,
+        Act::Sweep {
+            control: "k",
+            from: 1.0,
+            to: 24.0,
+            secs: 11.5,
+        },
+    )],
 };
 
 /// The compression spaces, in slot order after the original: raw Euler (what the slide means by
@@ -733,6 +748,14 @@ impl Demo for CompressionDemo {
     fn open_motion(&mut self, motion: &Motion, name: &str) -> bool {
         self.source.replace(motion, name);
         self.on_new_clip();
+        true
+    }
+
+    fn set_control(&mut self, id: &str, value: f64) -> bool {
+        if id != "k" {
+            return false;
+        }
+        self.settings.components = value.round().max(0.0) as usize;
         true
     }
 }

@@ -5,6 +5,7 @@
 //! list of entries is [`super::registry::REGISTRY`]. This file imports no demo, so the demos
 //! import it without a circle.
 
+pub use super::script::Script;
 use crate::mesh::MeshData;
 use crate::mocap::Motion;
 use crate::render::{DrawData, Ray};
@@ -136,6 +137,18 @@ pub trait Demo {
     fn take_reframe(&mut self) -> bool {
         false
     }
+
+    /// Where the demo's draggable handles are now (targets, keys, bodies), for the drags of
+    /// its [`Entry::script`]; a press on one of these points picks it. Default: none.
+    fn handles(&self) -> Vec<Vec3> {
+        Vec::new()
+    }
+
+    /// Sets control `id` to `value`, as its slider would, for the sweeps of its
+    /// [`Entry::script`]; returns false for an id it does not have. Default: none.
+    fn set_control(&mut self, _id: &str, _value: f64) -> bool {
+        false
+    }
 }
 
 /// What a registry entry is.
@@ -171,6 +184,9 @@ pub struct Entry {
     /// The keys the demo takes: the F1 overlay, the key list under its readouts and README's
     /// key tables come from it; [`Demo::key`] takes exactly these.
     pub keys: &'static [DemoKey],
+    /// The demo's performance: what the presenter does to make its point, in demo-clock time
+    /// (`kaiten record` plays it after the card, F5 in the window plays it live).
+    pub script: Script,
     /// Builds the demo.
     pub build: fn() -> Box<dyn Demo>,
     /// The entry's own string table (its title, claim, notes, keys and everything it shows),

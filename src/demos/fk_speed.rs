@@ -20,6 +20,7 @@
 //!   of drawing) is timed and plotted beside FK and gather.
 
 use super::demo::{Demo, DemoKey, Entry, Kind, Shared};
+use super::script::{Act, Script, at};
 use crate::anim::crowd::{Crowd, CrowdTiming};
 use crate::anim::fk::{self, Layout, Workload};
 use crate::anim::fk_bench::{DEFAULT_FRAMES, DEFAULT_SAMPLES, FkBenchReport, bench_layouts};
@@ -126,8 +127,17 @@ pub const ENTRY: Entry = Entry {
     notes: TEXT.speaker_notes,
     minutes: 3.0,
     keys: KEYS,
+    script: SCRIPT,
     build: || Box::new(FkSpeed::new()),
     strings: || TEXT.entries(),
+};
+/// The performance: R runs the layouts' benchmark, then C shows the crowd.
+const SCRIPT: Script = Script {
+    secs: 16.0,
+    steps: &[
+        at(1.0, Act::Key(egui::Key::R)),
+        at(8.0, Act::Key(egui::Key::C)),
+    ],
 };
 
 /// The keys this demo takes.

@@ -13,6 +13,7 @@
 //! ([`IkDemo::cli_args`] spells that command out; a test runs it).
 
 use super::demo::{Demo, DemoKey, Entry, Kind, Shared};
+use super::script::{Act, Script, at};
 use crate::anim::fk;
 use crate::anim::ik::{
     self, Chain, Effector, GimbalTrap, Param, Settings, Solution, Solver, millimetre, pose_ref,
@@ -88,8 +89,43 @@ pub const ENTRY: Entry = Entry {
     notes: TEXT.speaker_notes,
     minutes: 4.0,
     keys: KEYS,
+    script: SCRIPT,
     build: || Box::new(IkDemo::new()),
     strings: || TEXT.entries(),
+};
+/// An arc in the view's plane, a fifth of a turn: the hand target swept up and across.
+fn sweep(u: f32) -> Vec3 {
+    super::script::arc(u, 0.45, 0.2)
+}
+
+/// A small circle, a full turn: the target stirred within the trap.
+fn stir(u: f32) -> Vec3 {
+    super::script::arc(u, 0.12, 1.0)
+}
+
+/// The performance: the hand target dragged along an arc (white follows, red lags), then T
+/// starts at the trap and the target is stirred within it.
+const SCRIPT: Script = Script {
+    secs: 17.0,
+    steps: &[
+        at(
+            1.5,
+            Act::Drag {
+                handle: 0,
+                secs: 6.0,
+                path: sweep,
+            },
+        ),
+        at(9.0, Act::Key(egui::Key::T)),
+        at(
+            10.5,
+            Act::Drag {
+                handle: 0,
+                secs: 5.0,
+                path: stir,
+            },
+        ),
+    ],
 };
 
 /// The keys this demo takes.
@@ -791,6 +827,10 @@ impl Demo for IkDemo {
     fn open_motion(&mut self, motion: &Motion, name: &str) -> bool {
         *self = Self::with_motion(motion.clone(), Some(name.to_string()));
         true
+    }
+
+    fn handles(&self) -> Vec<Vec3> {
+        self.effectors.iter().map(|e| e.target.as_vec3()).collect()
     }
 }
 

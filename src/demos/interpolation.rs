@@ -14,6 +14,7 @@
 
 use super::demo::{Demo, Entry, Kind, Shared};
 use super::scene::{CENTRE, NOSE_IN_MODEL};
+use super::script::{Act, Script, at};
 use crate::render::{DrawData, Ray};
 use crate::rotation::interpolate::{
     angular_speeds, euler_keys, lerp_euler, lerp_expmap, max_distance_to_arc,
@@ -65,8 +66,37 @@ pub const ENTRY: Entry = Entry {
     notes: TEXT.speaker_notes,
     minutes: 3.0,
     keys: &[],
+    script: SCRIPT,
     build: || Box::new(Interpolation::new()),
     strings: || TEXT.entries(),
+};
+/// An arc a quarter of the view wide, half a turn: a key dragged across the sphere.
+fn across(u: f32) -> Vec3 {
+    super::script::arc(u, 0.35, 0.5)
+}
+
+/// The performance: the paths play, then the second key is dragged across the sphere (the
+/// paths part ways as the keys move apart), then the first.
+const SCRIPT: Script = Script {
+    secs: 16.0,
+    steps: &[
+        at(
+            2.0,
+            Act::Drag {
+                handle: 1,
+                secs: 5.0,
+                path: across,
+            },
+        ),
+        at(
+            9.0,
+            Act::Drag {
+                handle: 0,
+                secs: 4.0,
+                path: across,
+            },
+        ),
+    ],
 };
 
 /// Length of one pass from key A to key B.
@@ -425,6 +455,10 @@ impl Demo for Interpolation {
         let turn = DQuat::from_rotation_arc(from.as_dvec3(), to.as_dvec3());
         self.keys[k] = (turn * self.keys[k]).normalize();
         self.refresh();
+    }
+
+    fn handles(&self) -> Vec<Vec3> {
+        self.keys.map(Self::nose).to_vec()
     }
 }
 

@@ -23,6 +23,7 @@ pub mod registry;
 pub mod rigid_body;
 pub mod scene;
 pub mod screens;
+pub mod script;
 pub mod smoothing;
 
 pub use demo::{Demo, DemoKey, Entry, Kind, Shared, Talk};

@@ -3,6 +3,7 @@
 //! joint (click a joint in 3D or pick it from the list).
 
 use super::demo::{Demo, Entry, Kind, Shared};
+use super::script::Script;
 use crate::anim::fk;
 use crate::mocap::{Motion, Wrap, procedural};
 use crate::render::{DrawData, Ray};
@@ -43,9 +44,12 @@ pub const ENTRY: Entry = Entry {
     notes: TEXT.speaker_notes,
     minutes: 1.0,
     keys: &[],
+    script: SCRIPT,
     build: || Box::new(MotionViewer::new()),
     strings: || TEXT.entries(),
 };
+/// The performance: the clip plays on its own.
+const SCRIPT: Script = Script::still(10.0);
 
 /// A built-in clip: its name and constructor.
 type BuiltIn = (crate::text::Tr, fn() -> Motion);

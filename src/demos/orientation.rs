@@ -12,6 +12,7 @@
 
 use super::demo::{Demo, DemoKey, Entry, Kind, Shared};
 use super::scene::CENTRE;
+use super::script::{Act, Script, at};
 use crate::render::DrawData;
 use crate::rotation::quat::{angle_between, canonical, unwrap_hemispheres};
 use crate::rotation::{Axis, EulerConvention};
@@ -66,8 +67,19 @@ pub const ENTRY: Entry = Entry {
     notes: TEXT.speaker_notes,
     minutes: 3.0,
     keys: KEYS,
+    script: SCRIPT,
     build: || Box::new(OrientationDemo::new()),
     strings: || TEXT.entries(),
+};
+/// The performance: one pair after another, the last the pair whose orientations match and
+/// whose rotations do not.
+const SCRIPT: Script = Script {
+    secs: 14.0,
+    steps: &[
+        at(3.0, Act::Key(egui::Key::P)),
+        at(7.0, Act::Key(egui::Key::P)),
+        at(11.0, Act::Key(egui::Key::P)),
+    ],
 };
 
 /// The keys this demo takes.

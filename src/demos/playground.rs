@@ -12,6 +12,7 @@
 
 use super::demo::{Demo, DemoKey, Entry, Kind, Shared};
 use super::scene::CENTRE;
+use super::script::{Act, Script, at};
 use crate::render::DrawData;
 use crate::rotation::euler::LOCK_WARN_DEG;
 use crate::rotation::tradeoffs::{Cost, Describes, TABLE};
@@ -92,8 +93,19 @@ pub const ENTRY: Entry = Entry {
     notes: TEXT.speaker_notes,
     minutes: 3.0,
     keys: KEYS,
+    script: SCRIPT,
     build: || Box::new(Playground::new()),
     strings: || TEXT.entries(),
+};
+/// The performance: the wiggle first (every representation agrees), then the gimbal lock
+/// (Euler's edge), then the trade-off table.
+const SCRIPT: Script = Script {
+    secs: 14.0,
+    steps: &[
+        at(0.5, Act::Key(egui::Key::W)),
+        at(5.0, Act::Key(egui::Key::G)),
+        at(10.0, Act::Key(egui::Key::T)),
+    ],
 };
 
 /// The keys this demo takes.

@@ -12,6 +12,7 @@
 
 use super::demo::{Demo, DemoKey, Entry, Kind, Shared};
 use super::scene::CENTRE;
+use super::script::{Act, Script, at};
 use crate::render::DrawData;
 use crate::rotation::{Axis, EulerConvention};
 use crate::text::Tr;
@@ -61,8 +62,19 @@ pub const ENTRY: Entry = Entry {
     notes: TEXT.speaker_notes,
     minutes: 3.0,
     keys: KEYS,
+    script: SCRIPT,
     build: || Box::new(Quiz::new()),
     strings: || TEXT.entries(),
+};
+/// The performance: the audience guesses for a few seconds, V reveals the answer, U unwraps
+/// the curves, M moves on to the next motion.
+const SCRIPT: Script = Script {
+    secs: 14.0,
+    steps: &[
+        at(3.0, Act::Key(egui::Key::V)),
+        at(7.0, Act::Key(egui::Key::U)),
+        at(10.5, Act::Key(egui::Key::M)),
+    ],
 };
 
 /// The keys this demo takes.

@@ -13,6 +13,7 @@
 //! times), so a presenter can scrub to the flip.
 
 use super::demo::{Demo, DemoKey, Entry, Kind, Shared};
+use super::script::{Act, Script, at};
 use crate::mesh::MeshData;
 use crate::physics::mass::{MassError, MassProperties};
 use crate::physics::rigid_body::{
@@ -98,8 +99,30 @@ pub const ENTRY: Entry = Entry {
     notes: TEXT.speaker_notes,
     minutes: 3.0,
     keys: KEYS,
+    script: SCRIPT,
     build: || Box::new(RigidBodyDemo::new()),
     strings: || TEXT.entries(),
+};
+/// A flick: a short stroke sideways across the body.
+fn flick(u: f32) -> Vec3 {
+    Vec3::new(0.25 * u, 0.05 * u, 0.0)
+}
+
+/// The performance: the bunny given a flick, and left to tumble; then T shows the T-handle,
+/// whose flip the same physics makes.
+const SCRIPT: Script = Script {
+    secs: 16.0,
+    steps: &[
+        at(
+            1.0,
+            Act::Drag {
+                handle: 0,
+                secs: 0.3,
+                path: flick,
+            },
+        ),
+        at(8.0, Act::Key(egui::Key::T)),
+    ],
 };
 
 /// The keys this demo takes.
@@ -732,6 +755,13 @@ impl Demo for RigidBodyDemo {
         if self.subject == Subject::Mesh {
             self.rebuild();
         }
+    }
+
+    fn handles(&self) -> Vec<Vec3> {
+        (0..5)
+            .filter(|&k| self.shown[k])
+            .map(|k| Self::centre(k) + Vec3::new(0.0, self.radius * 0.5, 0.0))
+            .collect()
     }
 }
 

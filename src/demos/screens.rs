@@ -78,6 +78,9 @@ crate::text::table! {
     }
 }
 
+/// Length of a screen's recording, in seconds.
+pub const SCREEN_SECS: f32 = 4.0;
+
 /// A screen's registry entry: no claim, no keys, the screens' one string table.
 const fn screen(
     id: &'static str,
@@ -93,6 +96,8 @@ const fn screen(
         notes,
         minutes,
         keys: &[],
+        // The screens need no hands: a few seconds of the slide, its 3D view live behind it.
+        script: super::script::Script::still(SCREEN_SECS),
         build,
         strings: || TEXT.entries(),
     }

@@ -16,6 +16,7 @@
 
 use super::demo::{Demo, Entry, Kind, Shared};
 use super::lineup::{self, Lineup, WorkingClip, slider_row, space_color};
+use super::script::{Act, Script, at};
 use crate::anim::curves::{Space, joint_rotations};
 use crate::anim::smoothing::{
     DEMO_FILTER, DEMO_NOISE_DEG, DEMO_SEED, Filter, Kernel, Smoothed, SmoothingSession,
@@ -85,8 +86,22 @@ pub const ENTRY: Entry = Entry {
     notes: TEXT.speaker_notes,
     minutes: 3.0,
     keys: &[],
+    script: SCRIPT,
     build: || Box::new(SmoothingDemo::new()),
     strings: || TEXT.entries(),
+};
+/// The performance: the noise raised from none to the slider's end.
+const SCRIPT: Script = Script {
+    secs: 13.0,
+    steps: &[at(
+        1.0,
+        Act::Sweep {
+            control: "noise",
+            from: 0.0,
+            to: 10.0,
+            secs: 9.0,
+        },
+    )],
 };
 
 /// What the presenter sets.
@@ -503,6 +518,15 @@ impl Demo for SmoothingDemo {
     fn open_motion(&mut self, motion: &Motion, name: &str) -> bool {
         self.source.replace(motion, name);
         self.on_new_clip();
+        true
+    }
+
+    fn set_control(&mut self, id: &str, value: f64) -> bool {
+        if id != "noise" {
+            return false;
+        }
+        // The slider's steps of 0.1°.
+        self.settings.noise_deg = (value.clamp(0.0, 10.0) * 10.0).round() / 10.0;
         true
     }
 }

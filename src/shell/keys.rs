@@ -23,6 +23,7 @@ pub const KEYS: &[(Tr, Tr)] = &[
     (Tr::new("F2", "F2"), T.key_language),
     (Tr::new("F3", "F3"), T.key_stage),
     (Tr::new("F4", "F4"), T.key_claims),
+    (Tr::new("F5", "F5"), T.key_autoplay),
     (Tr::new("F11", "F11"), T.key_fullscreen),
     (T.name_scale, T.key_scale),
     (Tr::new("S", "S"), T.key_save),
@@ -49,6 +50,7 @@ pub const SHELL_KEYS: &[Key] = &[
     Key::F2,
     Key::F3,
     Key::F4,
+    Key::F5,
     Key::F11,
     Key::Escape,
     Key::S,
@@ -116,6 +118,15 @@ impl Viewer {
     }
 
     fn key(&mut self, key: Key) {
+        if key == Key::F5 {
+            self.toggle_script();
+            return;
+        }
+        self.route_key(key);
+    }
+
+    /// A key as the shell routes it (the presenter's, or a script's).
+    pub(super) fn route_key(&mut self, key: Key) {
         // A title card leaves on a demo's key or Space, which do nothing else then; the
         // shell's keys act as ever (moving on shows the next screen's card).
         if self.talk.card.is_some() && (!is_shell_key(key) || key == Key::Space) {

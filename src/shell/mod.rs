@@ -7,8 +7,8 @@
 //!
 //! By job: `viewer` is the frame plumbing (the one frame function, the viewer's state as a few
 //! parts); `keys` routes keys, `layout` lays out the panels, `view` is the 3D view and its
-//! mouse, `files` and `open` open files, `presenter` is the presenter's window. Each of
-//! `keys`, `layout`, `view` and `open` adds the methods of its job to [`Viewer`]; the viewer
+//! mouse, `files` and `open` open files, `presenter` is the presenter's window, `autoplay` plays a
+//! demo's script. Each of `keys`, `layout`, `view`, `open` and `autoplay` adds the methods of its job to [`Viewer`]; the viewer
 //! imports none of them, so the arrows point one way.
 //!
 //! Deviation from the original layout (docs/architecture.md): the shell was not planned. The
@@ -16,6 +16,7 @@
 //! headless call it, so it lives between them (`app/headless → shell → demos`) rather than
 //! inside either.
 
+mod autoplay;
 mod files;
 mod keys;
 mod layout;

@@ -46,6 +46,7 @@ crate::text::table! {
         key_language: "language: 日本語 / English", "言語: 日本語 / English";
         key_stage: "stage mode (large text for a hall)", "ステージモード (会場向けの大きな文字)";
         key_claims: "the claims, checked", "講演の主張の検証";
+        key_autoplay: "play the demo by itself (any key or the mouse takes over)", "デモの自動実演 (他のキーやマウスで手動に戻る)";
         key_scale: "UI scale", "UI の拡大縮小";
         key_save: "save a PNG of the window", "ウィンドウを PNG で保存";
         key_help: "this help", "このヘルプ";

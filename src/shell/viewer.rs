@@ -138,6 +138,8 @@ pub(super) struct Pacing {
     pub(super) talk_secs: Option<f64>,
     /// Seconds on the current entry.
     pub(super) screen_secs: f64,
+    /// The current entry's script being played (F5, `kaiten record`): the entry and the player.
+    pub(super) autoplay: Option<(usize, crate::demos::script::Player)>,
 }
 
 /// The 3D views: cameras, the view's rectangle and mouse, the overview's thumbnails.
@@ -341,6 +343,7 @@ impl Viewer {
                 overview: false,
                 talk_secs: None,
                 screen_secs: 0.0,
+                autoplay: None,
             },
             look: Look::default(),
             views: Views {
@@ -549,6 +552,7 @@ impl Viewer {
     /// UI, no GPU): `kaiten shot --time`, `kaiten record`.
     pub fn step(&mut self, dt_secs: f32) {
         self.pace_cards(dt_secs);
+        self.run_script(dt_secs);
         self.demos[self.talk.current].update(dt_secs);
     }
 
@@ -702,12 +706,14 @@ impl Viewer {
 
     /// The first half of a frame: keys, the demo's update and egui's layout.
     pub(super) fn lay_out(&mut self, input: FrameInput) -> egui::FullOutput {
+        self.take_over_on_input(&input.raw.events);
         self.handle_keys(&input.raw.events);
         crate::text::set_lang(self.look.lang);
         self.apply_scale(&input.raw, input.size_px);
         // A stall (window dragged, machine busy) must not make the demos jump far ahead.
         let dt = input.dt_secs.clamp(0.0, 0.25);
         self.pace_cards(dt);
+        self.run_script(dt);
         self.demos[self.talk.current].update(dt);
         let ctx = self.gfx.ctx.clone();
         let full = ctx.run_ui(input.raw, |ui| {
