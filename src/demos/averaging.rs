@@ -74,14 +74,13 @@ pub const ENTRY: Entry = Entry {
     build: || Box::new(Averaging::new()),
     strings: || TEXT.entries(),
 };
-/// The performance: from the central preset (every method agrees) through to the spread one
-/// (the cheap ones drift off).
+/// The performance: from the moderate preset (every method agrees) through to the spread one
+/// (the cheap ones drift off), the last of the three.
 const SCRIPT: Script = Script {
     secs: 14.0,
     steps: &[
-        at(3.0, Act::Key(egui::Key::P)),
-        at(7.0, Act::Key(egui::Key::P)),
-        at(11.0, Act::Key(egui::Key::P)),
+        at(4.0, Act::Key(egui::Key::P)),
+        at(8.0, Act::Key(egui::Key::P)),
     ],
 };
 

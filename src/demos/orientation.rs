@@ -71,15 +71,10 @@ pub const ENTRY: Entry = Entry {
     build: || Box::new(OrientationDemo::new()),
     strings: || TEXT.entries(),
 };
-/// The performance: one pair after another, the last the pair whose orientations match and
-/// whose rotations do not.
+/// The performance: the first pair, then P for the second (the two presets).
 const SCRIPT: Script = Script {
     secs: 14.0,
-    steps: &[
-        at(3.0, Act::Key(egui::Key::P)),
-        at(7.0, Act::Key(egui::Key::P)),
-        at(11.0, Act::Key(egui::Key::P)),
-    ],
+    steps: &[at(6.0, Act::Key(egui::Key::P))],
 };
 
 /// The keys this demo takes.
