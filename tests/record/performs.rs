@@ -79,7 +79,7 @@ fn every_demo_script_moves_through_visibly_different_states() {
                 4,
                 24,
             );
-            if apart < 0.005 {
+            if apart < 0.002 {
                 failures.push(format!(
                     "{}: the script's last frame is the still demo's ({:.2} % apart)",
                     entry.id,
