@@ -243,7 +243,9 @@ mod tests {
     #[test]
     fn an_arc_starts_on_the_handle_and_a_full_turn_comes_back() {
         assert!(arc(0.0, 0.3, 0.5).length() < 1e-6);
-        assert!((arc(0.5, 0.3, 0.5) - Vec3::new(-0.6, 0.0, 0.0)).length() < 1e-5);
+        // Half a turn: a quarter of the way round at u = 0.5, across the circle at its end.
+        assert!((arc(0.5, 0.3, 0.5) - Vec3::new(-0.3, 0.3, 0.0)).length() < 1e-5);
+        assert!((arc(1.0, 0.3, 0.5) - Vec3::new(-0.6, 0.0, 0.0)).length() < 1e-5);
         assert!(arc(1.0, 0.3, 1.0).length() < 1e-5);
     }
 }
