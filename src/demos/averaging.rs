@@ -14,6 +14,7 @@
 
 use super::demo::{Demo, DemoKey, Entry, Kind, Shared};
 use super::scene::{CENTRE, NOSE_IN_MODEL};
+use super::script::{Act, Script, at};
 use crate::claims::ids;
 use crate::mocap::procedural::Builtin;
 use crate::readout::Readout;
@@ -79,8 +80,18 @@ pub const ENTRY: Entry = Entry {
     ],
     clip: Builtin::Dance,
     keys: KEYS,
+    script: SCRIPT,
     build: || Box::new(Averaging::new()),
     strings: || TEXT.entries(),
+};
+/// The performance: from the moderate preset (every method agrees) through to the spread one
+/// (the cheap ones drift off), the last of the three.
+const SCRIPT: Script = Script {
+    secs: 14.0,
+    steps: &[
+        at(4.0, Act::Key(egui::Key::P)),
+        at(8.0, Act::Key(egui::Key::P)),
+    ],
 };
 
 /// The keys this demo takes.

@@ -3,6 +3,7 @@
 //! joint (click a joint in 3D or pick it from the list).
 
 use super::demo::{Demo, Entry, Kind, Shared};
+use super::script::Script;
 use crate::anim::fk;
 use crate::mocap::procedural::Builtin;
 use crate::mocap::{Motion, Wrap, procedural};
@@ -47,9 +48,12 @@ pub const ENTRY: Entry = Entry {
     claims: &[],
     clip: Builtin::Dance,
     keys: &[],
+    script: SCRIPT,
     build: || Box::new(MotionViewer::new()),
     strings: || TEXT.entries(),
 };
+/// The performance: the clip plays on its own.
+const SCRIPT: Script = Script::still(10.0);
 
 /// A built-in clip: its name and constructor.
 type BuiltIn = (crate::text::Tr, fn() -> Motion);

@@ -12,6 +12,7 @@
 
 use super::demo::{Demo, DemoKey, Entry, Kind, Shared};
 use super::scene::CENTRE;
+use super::script::{Act, Script, at};
 use crate::claims::ids;
 use crate::mocap::procedural::Builtin;
 use crate::readout::Readout;
@@ -72,8 +73,14 @@ pub const ENTRY: Entry = Entry {
     claims: &[ids::GIMBAL_LOCK],
     clip: Builtin::Dance,
     keys: KEYS,
+    script: SCRIPT,
     build: || Box::new(OrientationDemo::new()),
     strings: || TEXT.entries(),
+};
+/// The performance: the first pair, then P for the second (the two presets).
+const SCRIPT: Script = Script {
+    secs: 14.0,
+    steps: &[at(6.0, Act::Key(egui::Key::P))],
 };
 
 /// The keys this demo takes.

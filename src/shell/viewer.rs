@@ -153,6 +153,8 @@ pub(super) struct Pacing {
     pub(super) talk_secs: Option<f64>,
     /// Seconds on the current entry.
     pub(super) screen_secs: f64,
+    /// The current entry's script being played (F5, `kaiten record`): the entry and the player.
+    pub(super) autoplay: Option<(usize, crate::demos::script::Player)>,
 }
 
 /// The 3D views: cameras, the view's rectangle and mouse, the overview's thumbnails.
@@ -367,6 +369,7 @@ impl Viewer {
                 overview: false,
                 talk_secs: None,
                 screen_secs: 0.0,
+                autoplay: None,
             },
             look: Look::default(),
             views: Views {
@@ -642,6 +645,7 @@ impl Viewer {
     pub fn step(&mut self, dt_secs: f32) {
         self.measure_claims();
         self.pace_cards(dt_secs);
+        self.run_script(dt_secs);
         self.demos[self.talk.current].update(dt_secs);
     }
 
@@ -796,6 +800,7 @@ impl Viewer {
 
     /// The first half of a frame: keys, the demo's update and egui's layout.
     pub(super) fn lay_out(&mut self, input: FrameInput) -> egui::FullOutput {
+        self.take_over_on_input(&input.raw.events);
         self.handle_keys(&input.raw.events);
         crate::text::set_lang(self.look.lang);
         self.apply_scale(&input.raw, input.size_px);
@@ -803,6 +808,7 @@ impl Viewer {
         let dt = input.dt_secs.clamp(0.0, 0.25);
         self.measure_claims();
         self.pace_cards(dt);
+        self.run_script(dt);
         self.demos[self.talk.current].update(dt);
         let ctx = self.gfx.ctx.clone();
         let full = ctx.run_ui(input.raw, |ui| {

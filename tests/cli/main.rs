@@ -10,5 +10,6 @@ mod convert;
 mod fk;
 mod ik;
 mod record;
+mod recording;
 mod shot;
 mod smooth;
