@@ -556,7 +556,7 @@ pub struct Workspace {
 /// (3 per effector, 3 per orientation goal) and n columns (parameters), Jᵀ(JJᵀ + λ²I)⁻¹e
 /// (m × m) when m ≤ n, else (JᵀJ + λ²I)⁻¹Jᵀe (n × n). They agree because
 /// Jᵀ(JJᵀ + λ²I) = (JᵀJ + λ²I)Jᵀ. So the cost of the factorisation is min(m, n)³, not m³: many
-/// targets on a skeleton no longer cost the cube of their number. `None` if the Cholesky
+/// targets on a skeleton do not cost the cube of their number. `None` if the Cholesky
 /// factorisation fails (it cannot for finite J and λ > 0, but a non-finite J must not become a
 /// panic).
 fn dls_step(jac_t: &DMatrix<f64>, err: &DVector<f64>, lambda: f64) -> Option<DVector<f64>> {

@@ -1,7 +1,7 @@
 //! Algorithms on poses: forward kinematics, Jacobian IK, 2D blend spaces, motion smoothing,
 //! PCA compression and skinning. Depends on [`crate::rotation`] and [`crate::mocap`].
 //!
-//! Deviations from the original layout (docs/architecture.md):
+//! How the files divide the work (docs/architecture.md):
 //! - the FK timing routine lives in its own file, [`fk_bench`], in the library rather than in
 //!   the CLI, so that `kaiten bench fk` and the FK-speed demo show numbers from the same code;
 //! - [`curves`] and [`measure`] hold what [`smoothing`] and [`compression`] share (a joint's

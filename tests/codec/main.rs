@@ -69,8 +69,8 @@ pub fn round_trip(m: &Motion, space: CodecSpace, cm_per_unit: f64) -> (usize, f6
     (enc.bytes.len(), err)
 }
 
-/// The budget a space meets: 0.01 cm; quaternions with w dropped are allowed the issue's
-/// measured bound of 0.02 cm, because where a joint turns near 180° (w near 0) rebuilding w from
+/// The budget a space meets: 0.01 cm; quaternions with w dropped are allowed a measured
+/// bound of 0.02 cm, because where a joint turns near 180° (w near 0) rebuilding w from
 /// f32 x, y, z loses more than the budget whatever the bit rate (the encoder reports it).
 fn allowed_cm(space: CodecSpace) -> f64 {
     if space == CodecSpace::Quat {
