@@ -22,6 +22,7 @@
 //! in [`text`], with their Japanese, so that the string table can take them over.
 
 mod animation;
+pub mod measured;
 mod representations;
 pub mod text;
 

@@ -4,7 +4,7 @@
 //! `kaiten record` show).
 
 use kaiten::demos::REGISTRY;
-use kaiten::demos::talk::{self, Measured};
+use kaiten::demos::talk;
 use kaiten::text::Lang;
 use std::process::ExitCode;
 
@@ -42,7 +42,7 @@ fn parse_lang(s: &str) -> Result<Lang, String> {
 
 /// Runs `kaiten talk`.
 pub fn run(args: Args) -> anyhow::Result<ExitCode> {
-    let measured = Measured::measure(REGISTRY, !args.no_timing);
+    let measured = talk::measure(REGISTRY, !args.no_timing);
     let doc = talk::to_json(REGISTRY, &measured, args.lang);
     println!("{}", serde_json::to_string_pretty(&doc)?);
     Ok(ExitCode::SUCCESS)

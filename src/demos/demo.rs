@@ -55,7 +55,7 @@ pub struct Shared {
     pub deterministic: bool,
     /// The talk's claims measured on the clips its entries open with (empty until measured):
     /// what the title cards, the notes and the conclusion's verdicts read.
-    pub claims: std::sync::Arc<super::talk::Measured>,
+    pub claims: std::sync::Arc<crate::claims::measured::Measured>,
 }
 
 /// One demo. The shell calls, per frame: [`Demo::update`] (unless paused by the demo's own

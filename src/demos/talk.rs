@@ -10,8 +10,8 @@
 //! exist once, in the claims rows.
 
 use super::demo::{Entry, Kind, Talk};
-use crate::anim::measure::CM_PER_CMU_UNIT;
-use crate::claims::{self, ClaimRow, Figure, Options, Verdict};
+use crate::claims::measured::Measured;
+use crate::claims::{Figure, Verdict};
 use crate::mocap::procedural::Builtin;
 use crate::text::{Lang, Message, Tr};
 use serde_json::json;
@@ -24,86 +24,20 @@ crate::text::table! {
     }
 }
 
-/// Whether the claims that rest on a timing ([`claims::needs_timing`]) were timed.
-#[derive(Clone, Copy, Debug, Default, PartialEq, Eq)]
-pub enum Timing {
-    /// Not timed, and not going to be: their rows say so (`kaiten claims --no-timing`, the
-    /// deterministic mode of the snapshots).
-    #[default]
-    Off,
-    /// Being timed: a screen shows them as still being measured.
-    Pending,
-    /// Timed.
-    Done,
+/// The built-in clips the entries of `talk` that name claims open with, each once.
+pub fn clips(talk: Talk) -> Vec<Builtin> {
+    let mut clips = Vec::new();
+    for entry in talk.iter().filter(|e| !e.claims.is_empty()) {
+        if !clips.contains(&entry.clip) {
+            clips.push(entry.clip);
+        }
+    }
+    clips
 }
 
-/// The claims rows of the talk, measured on the built-in clips its entries open with. Empty
-/// until measured: every claim then shows as being measured.
-#[derive(Clone, Debug, Default)]
-pub struct Measured {
-    clips: Vec<(Builtin, Vec<ClaimRow>)>,
-    timing: Timing,
-}
-
-impl Measured {
-    /// The built-in clips the entries of `talk` that name claims open with, each once.
-    pub fn clips(talk: Talk) -> Vec<Builtin> {
-        let mut clips = Vec::new();
-        for entry in talk.iter().filter(|e| !e.claims.is_empty()) {
-            if !clips.contains(&entry.clip) {
-                clips.push(entry.clip);
-            }
-        }
-        clips
-    }
-
-    /// Every claim measured on every clip of [`Measured::clips`]; `timings` runs the FK timing
-    /// (a release build's seconds), otherwise the timed rows say they were not timed.
-    pub fn measure(talk: Talk, timings: bool) -> Self {
-        let options = Options {
-            cm_per_unit: CM_PER_CMU_UNIT,
-            timings,
-        };
-        let clips = Self::clips(talk)
-            .into_iter()
-            .map(|clip| (clip, claims::check(&clip.motion(), &options)))
-            .collect();
-        Self {
-            clips,
-            timing: if timings { Timing::Done } else { Timing::Off },
-        }
-    }
-
-    /// These rows, with their timed claims marked as still being timed (the window shows the
-    /// untimed rows at once and the timed ones when they come).
-    pub fn timing_pending(self) -> Self {
-        Self {
-            timing: Timing::Pending,
-            ..self
-        }
-    }
-
-    /// True until the rows are in.
-    pub fn is_empty(&self) -> bool {
-        self.clips.is_empty()
-    }
-
-    /// Whether the timed claims were timed.
-    pub fn timing(&self) -> Timing {
-        self.timing
-    }
-
-    /// The row of claim `id` measured on `clip`, if it was measured (and, for a timed claim
-    /// while the timing runs, `None`).
-    pub fn row(&self, clip: Builtin, id: &str) -> Option<&ClaimRow> {
-        if self.timing == Timing::Pending && claims::needs_timing(id) {
-            return None;
-        }
-        self.clips
-            .iter()
-            .find(|(c, _)| *c == clip)
-            .and_then(|(_, rows)| rows.iter().find(|r| r.id == id))
-    }
+/// Every claim measured on every clip of [`clips`]; `timings` runs the FK timing.
+pub fn measure(talk: Talk, timings: bool) -> Measured {
+    Measured::measure(&clips(talk), timings)
 }
 
 /// What a title card or a conclusion row says about one claim.

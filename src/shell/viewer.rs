@@ -104,7 +104,7 @@ pub struct Viewer {
 /// on its first frame.
 #[derive(Default)]
 pub(super) struct Measuring {
-    worker: crate::ui::worker::Worker<crate::demos::talk::Measured>,
+    worker: crate::ui::worker::Worker<crate::claims::measured::Measured>,
     /// The untimed check was asked for.
     started: bool,
     /// The timed check was asked for.
@@ -588,7 +588,6 @@ impl Viewer {
     /// Starts the claims check on first use and takes its result when it is in: the untimed
     /// rows, then (unless deterministic) the timed ones.
     pub(super) fn measure_claims(&mut self) {
-        use crate::demos::talk::Measured;
         let deterministic = self.shared.deterministic;
         let m = &mut self.measuring;
         if !m.started {
@@ -596,27 +595,28 @@ impl Viewer {
             if deterministic {
                 // Shots and recordings draw the same cards every time: measured here, at once,
                 // untimed.
-                self.shared.claims = std::sync::Arc::new(Measured::measure(REGISTRY, false));
+                self.shared.claims =
+                    std::sync::Arc::new(crate::demos::talk::measure(REGISTRY, false));
                 return;
             }
             m.worker.request("claims", move |_| {
-                Measured::measure(REGISTRY, false).timing_pending()
+                crate::demos::talk::measure(REGISTRY, false).timing_pending()
             });
         }
         if let Some(done) = m.worker.poll() {
-            let pending = done.timing() == crate::demos::talk::Timing::Pending;
+            let pending = done.timing() == crate::claims::measured::Timing::Pending;
             self.shared.claims = std::sync::Arc::new(done);
             if pending && !m.timed {
                 m.timed = true;
                 m.worker
-                    .request("claims", |_| Measured::measure(REGISTRY, true));
+                    .request("claims", |_| crate::demos::talk::measure(REGISTRY, true));
             }
         }
     }
 
     /// The talk's claims as measured so far (the title cards', the notes' and the
     /// conclusion's verdicts).
-    pub fn claims(&self) -> &crate::demos::talk::Measured {
+    pub fn claims(&self) -> &crate::claims::measured::Measured {
         &self.shared.claims
     }
 

@@ -5,8 +5,9 @@
 //! `kaiten claims --builtin CLIP`.
 
 use kaiten::anim::measure::CM_PER_CMU_UNIT;
+use kaiten::claims::measured::Measured;
 use kaiten::claims::{self, ClaimRow, Options, Verdict};
-use kaiten::demos::talk::{self, Card, Measured};
+use kaiten::demos::talk::{self, Card};
 use kaiten::demos::{Kind, REGISTRY};
 use kaiten::mocap::procedural::Builtin;
 use kaiten::text::Lang;
@@ -23,14 +24,14 @@ const OPTIONS: Options = Options {
 /// The talk's claims, measured once for every test of this crate (untimed: deterministic).
 fn measured() -> &'static Measured {
     static M: OnceLock<Measured> = OnceLock::new();
-    M.get_or_init(|| Measured::measure(REGISTRY, false))
+    M.get_or_init(|| talk::measure(REGISTRY, false))
 }
 
 /// The engine's rows on `clip`, checked here directly rather than through the talk's data.
 fn engine(clip: Builtin) -> &'static [ClaimRow] {
     static ROWS: OnceLock<HashMap<&'static str, Vec<ClaimRow>>> = OnceLock::new();
     let rows = ROWS.get_or_init(|| {
-        Measured::clips(REGISTRY)
+        talk::clips(REGISTRY)
             .into_iter()
             .map(|c| (c.id(), claims::check(&c.motion(), &OPTIONS)))
             .collect()
