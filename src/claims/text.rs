@@ -315,7 +315,7 @@ crate::text::table! {
         skin_claim: "Blending joint rotations as matrices loses volume; blending them as rotations keeps it.",
             "関節の回転を行列として混ぜると体積が失われ、回転として混ぜると保たれる。";
         skin_input: "the twist rig: a cylinder of radius 1 and length 4 ({vertices} vertices) on two joints, bone 1 twisted 0–180° and bent 90°; volume against the rest pose",
-            "ツイストリグ: 半径 1、長さ 4 の円柱（頂点 {vertices} 個）を 2 つのジョイントで変形し、ボーン 1 を 0° から 180° までねじり、90° 曲げる。体積はレストポーズとの比";
+            "ツイストリグ: 半径 1、長さ 4 の円柱（頂点 {vertices} 個）を 2 つの関節で変形し、ボーン 1 を 0° から 180° までねじり、90° 曲げる。体積はレストポーズとの比";
         skin_lbs_volume_180: "matrix blend (LBS): volume at 180° of twist",
             "行列ブレンド（LBS）: 180° ねじったときの体積";
         skin_lbs_section_180: "matrix blend (LBS): smallest section at 180° of twist",

@@ -202,13 +202,13 @@ crate::text::table! {
     /// Why a skin cannot be used, in both languages.
     pub TEXT: Strings {
         joint: "vertex {vertex} follows joint {joint}, but the skeleton has {joints} joints",
-            "頂点 {vertex} がジョイント {joint} に従っていますが、スケルトンのジョイントは {joints} 個です";
+            "頂点 {vertex} が関節 {joint} に従っていますが、スケルトンの関節は {joints} 個です";
         weights: "vertex {vertex}: weights must be finite, non-negative and not all zero",
             "頂点 {vertex}: 重みは有限で負でなく、すべてが 0 であってはいけません";
         lengths: "{positions} vertices but {influences} weight sets",
             "頂点が {positions} 個なのに重みの組が {influences} 個です";
         pose: "joint {joint}'s transform is not finite or its rotation is zero",
-            "ジョイント {joint} の変換が有限でないか、回転がゼロです";
+            "関節 {joint} の変換が有限でないか、回転がゼロです";
     }
 }
 
