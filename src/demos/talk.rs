@@ -4,7 +4,7 @@
 //! engine's own line on when it does) and its speaker notes (those verdicts first, then the
 //! presenter's hand-written guidance).
 //!
-//! One function builds it ([`entries`]); the window's title cards, the presenter's window, the
+//! These functions build it ([`Card::of`], [`warnings`], [`notes`], [`to_json`]); the window's title cards, the presenter's window, the
 //! conclusion's table, `kaiten shot`, `kaiten record` and `kaiten talk --json` all read it, so
 //! no screen can say what the measurements deny: the words of a verdict and of its condition
 //! exist once, in the claims rows.

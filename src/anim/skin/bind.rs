@@ -2,7 +2,7 @@
 //! smoothly with distance, and the bunny's small procedural skeleton.
 //!
 //! A bone is a segment from its joint to the next joint (or its tip). A vertex at distance dⱼ
-//! from bone j gets the weight exp(−dⱼ/σ) / Σₖ exp(−dₖ/σ) over the [`MAX_INFLUENCES`] nearest
+//! from bone j gets the weight exp(−dⱼ/σ) / Σₖ exp(−dₖ/σ) over the `MAX_INFLUENCES` nearest
 //! bones: a softmax of the negated distances. The weights are continuous in the vertex position
 //! and change by at most 1/(2σ) per unit of distance: a distance to a segment is 1-Lipschitz,
 //! and ∇wⱼ = wⱼ·Σₖ wₖ·(∇dₖ − ∇dⱼ)/σ has length at most wⱼ(1 − wⱼ)·2/σ ≤ 1/(2σ). So

@@ -300,14 +300,14 @@ pub fn check_influences(influences: &[Influences], joints: usize) -> Result<(), 
 
 /// The principal logarithm of a rigid transform p ↦ R·p + t, in se(3): the rotation vector ω of
 /// R with |ω| ≤ π (the canonical quaternion's, [`RotVec::from_quat`]) and v = V(ω)⁻¹·t, so that
-/// the 4×4 matrix log is [[ω]× v; 0 0]. At |ω| = π the other logarithm of R is −ω (with its
+/// the 4×4 matrix log is `[[ω]× v; 0 0]`. At |ω| = π the other logarithm of R is −ω (with its
 /// own v); the canonical quaternion picks one.
 pub fn rigid_log(rotation: DQuat, translation: DVec3) -> (DVec3, DVec3) {
     let omega = RotVec::from_quat(rotation).0;
     (omega, v_inverse(omega, translation))
 }
 
-/// The exponential of (ω, v) in se(3): the rigid transform (R, t) = (exp [ω]×, V(ω)·v).
+/// The exponential of (ω, v) in se(3): the rigid transform (R, t) = (`exp [ω]×`, V(ω)·v).
 pub fn rigid_exp(omega: DVec3, v: DVec3) -> (DQuat, DVec3) {
     (RotVec(omega).to_quat(), v_times(omega, v))
 }
