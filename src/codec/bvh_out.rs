@@ -5,7 +5,7 @@
 //! shortest text that reads back to the same f32.
 
 use crate::mocap::bvh::{self, WriteError};
-use crate::mocap::{Channel, ChannelOrder, Motion, Skeleton};
+use crate::mocap::{Channel, ChannelOrder, Motion};
 use crate::rotation::unwrap_sequence;
 use glam::DVec3;
 use std::fmt::Write as _;
@@ -22,46 +22,14 @@ pub fn write_bvh(motion: &Motion) -> Result<String, WriteError> {
     }
     let clip = &motion.clip;
     let (frames, joints) = (clip.frame_count(), skel.joint_count());
-    let mut out = String::from("HIERARCHY\n");
-    let mut depth_of = vec![0usize; joints];
-    let mut open: Vec<usize> = Vec::new();
-    let close_to = |out: &mut String, open: &mut Vec<usize>, depth: usize, skel: &Skeleton| {
-        while open.len() > depth {
-            let Some(j) = open.pop() else { break };
-            let ind = "\t".repeat(open.len() + 1);
-            for e in skel.end_sites.iter().filter(|e| e.parent == j) {
-                let _ = write!(
-                    out,
-                    "{ind}End Site\n{ind}{{\n{ind}\tOFFSET {} {} {}\n{ind}}}\n",
-                    e.offset.x, e.offset.y, e.offset.z
-                );
-            }
-            let _ = writeln!(out, "{}}}", "\t".repeat(open.len()));
-        }
-    };
-    for (i, j) in skel.joints.iter().enumerate() {
-        let depth = j.parent.map_or(0, |p| depth_of[p] + 1);
-        depth_of[i] = depth;
-        close_to(&mut out, &mut open, depth, skel);
-        if open.last().copied() != j.parent {
-            return Err(WriteError::NotDepthFirst(j.name.clone()));
-        }
-        let ind = "\t".repeat(depth);
-        let kw = if j.parent.is_none() { "ROOT" } else { "JOINT" };
-        let names: Vec<&str> = j.channels.iter().map(|c| c.bvh_name()).collect();
-        let _ = write!(
-            out,
-            "{ind}{kw} {}\n{ind}{{\n{ind}\tOFFSET {} {} {}\n{ind}\tCHANNELS {} {}\n",
-            j.name,
-            j.offset.x,
-            j.offset.y,
-            j.offset.z,
-            names.len(),
-            names.join(" ")
-        );
-        open.push(i);
-    }
-    close_to(&mut out, &mut open, 0, skel);
+    let mut out = bvh::hierarchy(skel, |i| {
+        let names: Vec<&str> = skel.joints[i]
+            .channels
+            .iter()
+            .map(|c| c.bvh_name())
+            .collect();
+        format!("{} {}", names.len(), names.join(" "))
+    })?;
     let _ = write!(
         out,
         "MOTION\nFrames: {}\nFrame Time: {}\n",

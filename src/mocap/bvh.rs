@@ -405,6 +405,55 @@ impl<'a> Parser<'a, '_> {
     }
 }
 
+/// The HIERARCHY section of `skel` (End Sites included), each joint's CHANNELS line after the
+/// keyword from `channels(joint)` ("3 Zrotation Xrotation Yrotation"). Joints must be
+/// depth-first: BVH nests children inside their parent, so subtrees must be contiguous.
+pub fn hierarchy(
+    skel: &Skeleton,
+    channels: impl Fn(usize) -> String,
+) -> Result<String, WriteError> {
+    let mut out = String::from("HIERARCHY\n");
+    let mut depth_of = vec![0usize; skel.joint_count()];
+    // Joints are parents-first but a subtree's end is where the next joint's depth drops.
+    let mut open: Vec<usize> = Vec::new();
+    let close_to = |out: &mut String, open: &mut Vec<usize>, depth: usize| {
+        while open.len() > depth {
+            let Some(j) = open.pop() else { break };
+            let ind = "\t".repeat(open.len() + 1);
+            for e in skel.end_sites.iter().filter(|e| e.parent == j) {
+                let _ = write!(
+                    out,
+                    "{ind}End Site\n{ind}{{\n{ind}\tOFFSET {} {} {}\n{ind}}}\n",
+                    e.offset.x, e.offset.y, e.offset.z
+                );
+            }
+            let _ = writeln!(out, "{}}}", "\t".repeat(open.len()));
+        }
+    };
+    for (i, j) in skel.joints.iter().enumerate() {
+        let depth = j.parent.map_or(0, |p| depth_of[p] + 1);
+        depth_of[i] = depth;
+        close_to(&mut out, &mut open, depth);
+        if open.last().copied() != j.parent {
+            return Err(WriteError::NotDepthFirst(j.name.clone()));
+        }
+        let ind = "\t".repeat(depth);
+        let kw = if j.parent.is_none() { "ROOT" } else { "JOINT" };
+        let _ = write!(
+            out,
+            "{ind}{kw} {}\n{ind}{{\n{ind}\tOFFSET {} {} {}\n{ind}\tCHANNELS {}\n",
+            j.name,
+            j.offset.x,
+            j.offset.y,
+            j.offset.z,
+            channels(i)
+        );
+        open.push(i);
+    }
+    close_to(&mut out, &mut open, 0);
+    Ok(out)
+}
+
 /// Writes a motion as BVH text, every joint's rotation in `order` (an intrinsic convention,
 /// e.g. `"ZYX".parse()`; extrinsic ones are rejected because BVH channels compose intrinsically).
 ///
@@ -429,51 +478,14 @@ pub fn write(motion: &Motion, order: EulerConvention) -> Result<String, WriteErr
         .iter()
         .map(|&a| Channel::Rotation(a).bvh_name())
         .collect();
-    let mut out = String::from("HIERARCHY\n");
-    let mut depth_of = vec![0usize; skel.joint_count()];
-    // Joints are parents-first but a subtree's end is where the next joint's depth drops.
-    let mut open: Vec<usize> = Vec::new();
-    let close_to = |out: &mut String, open: &mut Vec<usize>, depth: usize, skel: &Skeleton| {
-        while open.len() > depth {
-            let j = open.pop().unwrap_or_default();
-            let ind = "\t".repeat(open.len() + 1);
-            for e in skel.end_sites.iter().filter(|e| e.parent == j) {
-                let _ = write!(
-                    out,
-                    "{ind}End Site\n{ind}{{\n{ind}\tOFFSET {} {} {}\n{ind}}}\n",
-                    e.offset.x, e.offset.y, e.offset.z
-                );
-            }
-            let _ = writeln!(out, "{}}}", "\t".repeat(open.len()));
-        }
-    };
-    for (i, j) in skel.joints.iter().enumerate() {
-        let depth = j.parent.map_or(0, |p| depth_of[p] + 1);
-        depth_of[i] = depth;
-        close_to(&mut out, &mut open, depth, skel);
-        if open.last().copied() != j.parent {
-            // BVH nests children inside their parent, so subtrees must be contiguous.
-            return Err(WriteError::NotDepthFirst(j.name.clone()));
-        }
-        let ind = "\t".repeat(depth);
-        let kw = if j.parent.is_none() { "ROOT" } else { "JOINT" };
+    let mut out = hierarchy(skel, |i| {
         let pos = if has_pos[i] {
             "6 Xposition Yposition Zposition "
         } else {
             "3 "
         };
-        let _ = write!(
-            out,
-            "{ind}{kw} {}\n{ind}{{\n{ind}\tOFFSET {} {} {}\n{ind}\tCHANNELS {pos}{}\n",
-            j.name,
-            j.offset.x,
-            j.offset.y,
-            j.offset.z,
-            rot_names.join(" ")
-        );
-        open.push(i);
-    }
-    close_to(&mut out, &mut open, 0, skel);
+        format!("{pos}{}", rot_names.join(" "))
+    })?;
     let _ = write!(
         out,
         "MOTION\nFrames: {}\nFrame Time: {}\n",
