@@ -1,6 +1,6 @@
 //! A decoded clip written back as BVH in its file's own channel layout: each joint keeps the
 //! CHANNELS it was read with (order and position channels), rotations are written as that
-//! joint's Euler angles ([`Skeleton::joint_convention`]) unwrapped over time, degrees with 6
+//! joint's Euler angles ([`crate::mocap::Skeleton::joint_convention`]) unwrapped over time, degrees with 6
 //! decimals computed in f64 (under 1e-8 rad of rounding an angle), translations with the
 //! shortest text that reads back to the same f32.
 
