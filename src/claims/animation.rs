@@ -9,7 +9,7 @@ use super::{
 };
 use crate::anim::blend_space::{BlendSpace, CYCLE_SAMPLES, PoseBlend, WeightScheme, turning_pair};
 use crate::anim::compression::{DEMO_COMPONENTS, Pca, sweep_components};
-use crate::anim::curves::Space;
+use crate::anim::curves::{Space, encode, joint_rotations};
 use crate::anim::fk::{Layout, Workload};
 use crate::anim::fk_bench::{DEFAULT_FRAMES, DEFAULT_SAMPLES, bench_layouts};
 use crate::anim::ik::{Param, Settings, Solver, gimbal_trap, millimetre, pose_ref};
@@ -24,6 +24,7 @@ use crate::physics::rigid_body::{
 };
 use crate::physics::shapes::TriangleMesh;
 use crate::text::Tr;
+use std::f64::consts::PI;
 
 /// Vector3 + quaternion is "smaller" when its bytes per pose are below this share of the
 /// matrix's.
@@ -525,13 +526,14 @@ fn smoothing(motion: &Motion, options: &Options) -> ClaimRow {
 
 fn pca(motion: &Motion, options: &Options) -> ClaimRow {
     let fit = |space| Pca::fit(&motion.skeleton, &motion.clip, space, options.cm_per_unit);
-    let (euler, expmap, quat) = match (
+    let (raw, unwrapped, expmap, quat) = match (
+        fit(Space::Euler),
         fit(Space::EulerUnwrapped),
         fit(Space::Expmap),
         fit(Space::Quat),
     ) {
-        (Ok(e), Ok(x), Ok(q)) => (e, x, q),
-        (Err(e), _, _) | (_, Err(e), _) | (_, _, Err(e)) => {
+        (Ok(r), Ok(u), Ok(x), Ok(q)) => (r, u, x, q),
+        (Err(e), ..) | (_, Err(e), ..) | (_, _, Err(e), _) | (.., Err(e)) => {
             let input = fill(
                 TEXT.pca_input,
                 &[("dims", "?".into()), ("k", DEMO_COMPONENTS.to_string())],
@@ -544,7 +546,7 @@ fn pca(motion: &Motion, options: &Options) -> ClaimRow {
             );
         }
     };
-    let dims = euler.dims();
+    let dims = raw.dims();
     let ks = sweep_components(dims);
     let curve = |pca: &Pca, ks: &[usize]| -> Vec<[f64; 2]> {
         pca.sweep(ks, None)
@@ -553,28 +555,41 @@ fn pca(motion: &Motion, options: &Options) -> ClaimRow {
             .map(|r| [r.components as f64, r.joint_error.rms_cm])
             .collect()
     };
-    let (euler_curve, expmap_curve) = (curve(&euler, &ks), curve(&expmap, &ks));
+    let (raw_curve, unwrapped_curve, expmap_curve) = (
+        curve(&raw, &ks),
+        curve(&unwrapped, &ks),
+        curve(&expmap, &ks),
+    );
     let quat_curve = curve(&quat, &sweep_components(quat.dims()));
-    let compared: Vec<(f64, f64, f64)> = euler_curve
-        .iter()
-        .zip(&expmap_curve)
-        .filter(|(e, x)| e[1].max(x[1]) > PCA_FLOOR_CM)
-        .map(|(e, x)| (e[0], e[1], x[1]))
-        .collect();
-    let euler_ks: Vec<String> = compared
-        .iter()
-        .filter(|(_, e, x)| e < x)
-        .map(|(k, _, _)| (*k as usize).to_string())
-        .collect();
-    let expmap_wins = compared.iter().filter(|(_, e, x)| x < e).count();
-    let verdict = match (euler_ks.is_empty(), expmap_wins > 0) {
-        (true, true) => Verdict::Holds,
-        (false, true) => Verdict::Conditional,
-        (_, false) => Verdict::DoesNotHold,
+    // The values of k (above the floor) where an Euler curve loses less than expmap, and how
+    // many where expmap loses less.
+    let against = |euler: &[[f64; 2]]| -> (Vec<String>, usize) {
+        let compared: Vec<(f64, f64, f64)> = euler
+            .iter()
+            .zip(&expmap_curve)
+            .filter(|(e, x)| e[1].max(x[1]) > PCA_FLOOR_CM)
+            .map(|(e, x)| (e[0], e[1], x[1]))
+            .collect();
+        let euler_ks = compared
+            .iter()
+            .filter(|(_, e, x)| e < x)
+            .map(|(k, _, _)| (*k as usize).to_string())
+            .collect();
+        (euler_ks, compared.iter().filter(|(_, e, x)| x < e).count())
+    };
+    let (raw_ks, expmap_wins) = against(&raw_curve);
+    let (unwrapped_ks, _) = against(&unwrapped_curve);
+    let jumps = stored_euler_jumps(motion);
+    // The slide's Euler is the one files store; unwrapping (Blender's Euler filter) is the
+    // condition under which the claim can fail.
+    let verdict = match (raw_ks.is_empty(), expmap_wins > 0, unwrapped_ks.is_empty()) {
+        (true, true, true) => Verdict::Holds,
+        (_, true, _) => Verdict::Conditional,
+        (_, false, _) => Verdict::DoesNotHold,
     };
     let k = DEMO_COMPONENTS.min(dims);
     let at = |pca: &Pca| pca.report(k, None).ok();
-    let (e_k, x_k) = (at(&euler), at(&expmap));
+    let (r_k, u_k, x_k) = (at(&raw), at(&unwrapped), at(&expmap));
     let pick_stat =
         |r: &Option<crate::anim::compression::CompressionReport>,
          f: fn(&crate::anim::compression::CompressionReport) -> f64| {
@@ -582,18 +597,12 @@ fn pca(motion: &Motion, options: &Options) -> ClaimRow {
         };
     let order = |f| kind(FigureKind::ChannelOrder, f);
     let values = [
-        (
-            "wins",
-            if verdict == Verdict::DoesNotHold {
-                euler_ks.len()
-            } else {
-                expmap_wins
-            }
-            .to_string(),
-        ),
-        ("euler_ks", euler_ks.join(", ")),
+        ("wins", expmap_wins.to_string()),
+        ("raw_ks", raw_ks.join(", ")),
+        ("unwrapped_ks", unwrapped_ks.join(", ")),
+        ("jumps", jumps.to_string()),
     ];
-    let crossover = first_crossing(&expmap_curve, &euler_curve, 0.0);
+    let crossover = first_crossing(&expmap_curve, &raw_curve, 0.0);
     ClaimRow {
         id: ids::PCA_EXPMAP_VS_EULER,
         claim: TEXT.pca_claim,
@@ -605,7 +614,13 @@ fn pca(motion: &Motion, options: &Options) -> ClaimRow {
             order(figure(
                 "euler-vertex-p99",
                 TEXT.pca_euler_p99,
-                pick_stat(&e_k, |r| r.vertex_error.p99_cm),
+                pick_stat(&r_k, |r| r.vertex_error.p99_cm),
+                "cm",
+            )),
+            order(figure(
+                "unwrapped-euler-vertex-p99",
+                TEXT.pca_unwrapped_p99,
+                pick_stat(&u_k, |r| r.vertex_error.p99_cm),
                 "cm",
             )),
             figure(
@@ -617,7 +632,7 @@ fn pca(motion: &Motion, options: &Options) -> ClaimRow {
             order(figure(
                 "euler-joint-rms",
                 TEXT.pca_euler_rms,
-                pick_stat(&e_k, |r| r.joint_error.rms_cm),
+                pick_stat(&r_k, |r| r.joint_error.rms_cm),
                 "cm",
             )),
             figure(
@@ -627,13 +642,22 @@ fn pca(motion: &Motion, options: &Options) -> ClaimRow {
                 "cm",
             ),
             order(count("expmap-wins", TEXT.pca_expmap_wins, expmap_wins)),
-            order(count("euler-wins", TEXT.pca_euler_wins, euler_ks.len())),
+            order(count("euler-wins", TEXT.pca_euler_wins, raw_ks.len())),
+            order(count(
+                "unwrapped-euler-wins",
+                TEXT.pca_unwrapped_wins,
+                unwrapped_ks.len(),
+            )),
+            order(count("euler-jumps", TEXT.pca_euler_jumps, jumps)),
         ],
         thresholds: vec![threshold(TEXT.compared_above, PCA_FLOOR_CM, "cm")],
         verdict,
         why: match verdict {
             Verdict::Holds => say(TEXT.pca_why_holds, &values),
+            Verdict::Conditional if raw_ks.is_empty() => say(TEXT.pca_why_unwrapped, &values),
+            Verdict::Conditional if jumps == 0 => say(TEXT.pca_why_conditional_smooth, &values),
             Verdict::Conditional => say(TEXT.pca_why_conditional, &values),
+            Verdict::DoesNotHold if jumps == 0 => say(TEXT.pca_why_not_smooth, &values),
             Verdict::DoesNotHold => say(TEXT.pca_why_not, &values),
         },
         sweep: Some(Sweep {
@@ -643,7 +667,7 @@ fn pca(motion: &Motion, options: &Options) -> ClaimRow {
             series: vec![
                 Series {
                     name: TEXT.pca_sweep_euler,
-                    points: euler_curve,
+                    points: raw_curve,
                 },
                 Series {
                     name: TEXT.pca_sweep_expmap,
@@ -653,10 +677,33 @@ fn pca(motion: &Motion, options: &Options) -> ClaimRow {
                     name: TEXT.pca_sweep_quat,
                     points: quat_curve,
                 },
+                Series {
+                    name: TEXT.pca_sweep_unwrapped,
+                    points: unwrapped_curve,
+                },
             ],
             crossover,
         }),
     }
+}
+
+/// How many times the stored Euler angles of `motion` jump (a joint's angles in one frame
+/// further than 180° from the last, on any axis): the steps the unwrapped curves remove, and
+/// what PCA of the stored curves spends components on.
+fn stored_euler_jumps(motion: &Motion) -> usize {
+    let skeleton = &motion.skeleton;
+    (0..skeleton.joints.len())
+        .map(|j| {
+            let conv = skeleton.joint_convention(j);
+            let rotations = joint_rotations(&motion.clip, j);
+            let stored = encode(Space::Euler, conv, &rotations);
+            stored
+                .chunks_exact(3)
+                .zip(stored.chunks_exact(3).skip(1))
+                .filter(|(a, b)| a.iter().zip(*b).any(|(x, y)| (y - x).abs() > PI))
+                .count()
+        })
+        .sum()
 }
 
 /// Index in [`Integrator::ALL`] of `integrator`.

@@ -269,7 +269,7 @@ crate::text::table! {
         raw_euler_rms: "raw Euler filter: RMS error",
             "生のオイラー角のフィルタ: RMS 誤差";
         unwrapped_euler_max: "unwrapped Euler filter: max error",
-            "連続化したオイラー角のフィルタ: 最大誤差";
+            "アンラップしたオイラー角のフィルタ: 最大誤差";
         expmap_filter_max: "expmap filter (Lee–Shin): max error",
             "expmap のフィルタ（Lee–Shin）: 最大誤差";
         expmap_filter_rms: "expmap filter (Lee–Shin): RMS error",
@@ -282,36 +282,50 @@ crate::text::table! {
             "チャンネルが折り返す場合に限る。このクリップでは生のオイラー角の RMS 誤差 {raw} cm、expmap は {expmap} cm（{ratio} 倍）で破綻はない。";
         pca_claim: "At equal numbers of principal components, PCA of expmap curves loses less than PCA of Euler curves.",
             "主成分分析 (PCA) では、同じ成分数なら expmap の曲線の方がオイラー角の曲線より誤差が小さい。";
-        pca_input: "this clip, Euler curves in its channel order unwrapped over time; joint RMS error against the original, over k = 1 … {dims}; the demo's k = {k}",
-            "このクリップ、オイラー角はファイルのチャンネル順で時間方向に連続化。元に対する関節の RMS 誤差、k = 1 … {dims}。デモの k = {k}";
-        pca_euler_p99: "Euler at the demo's k: vertex p99 error",
-            "デモの k でのオイラー角: 頂点誤差 p99";
+        pca_input: "this clip, Euler curves in its channel order, raw as files store them (each angle in ±180°) and unwrapped over time; joint RMS error against the original, over k = 1 … {dims}; the demo's k = {k}",
+            "このクリップ。オイラー角はファイルのチャンネル順で、ファイルに格納されたままの生の値（各 ±180°）と、時間方向にアンラップした値。元に対する関節の RMS 誤差、k = 1 … {dims}。デモの k = {k}";
+        pca_euler_p99: "raw Euler at the demo's k: vertex p99 error",
+            "デモの k での生のオイラー角: 頂点誤差 p99";
+        pca_unwrapped_p99: "unwrapped Euler at the demo's k: vertex p99 error",
+            "デモの k でのアンラップしたオイラー角: 頂点誤差 p99";
         pca_expmap_p99: "expmap at the demo's k: vertex p99 error",
             "デモの k での expmap: 頂点誤差 p99";
-        pca_euler_rms: "Euler at the demo's k: joint RMS error",
-            "デモの k でのオイラー角: 関節 RMS 誤差";
+        pca_euler_rms: "raw Euler at the demo's k: joint RMS error",
+            "デモの k での生のオイラー角: 関節 RMS 誤差";
         pca_expmap_rms: "expmap at the demo's k: joint RMS error",
             "デモの k での expmap: 関節 RMS 誤差";
-        pca_expmap_wins: "values of k where expmap loses less",
-            "expmap の方が誤差が小さい k の数";
-        pca_euler_wins: "values of k where Euler loses less",
-            "オイラー角の方が誤差が小さい k の数";
+        pca_expmap_wins: "values of k where expmap loses less than raw Euler",
+            "expmap の方が生のオイラー角より誤差が小さい k の数";
+        pca_euler_wins: "values of k where raw Euler loses less",
+            "生のオイラー角の方が誤差が小さい k の数";
+        pca_unwrapped_wins: "values of k where unwrapped Euler loses less than expmap",
+            "アンラップしたオイラー角の方が expmap より誤差が小さい k の数";
+        pca_euler_jumps: "jumps of the raw Euler angles (over 180° in a frame)",
+            "生のオイラー角の跳び（1 フレームで 180° 超）";
         compared_above: "compared where either error is above",
             "どちらかの誤差がこれを超える k だけ比較";
         pca_sweep_x: "principal components k",
             "主成分の数 k";
-        pca_sweep_euler: "Euler (unwrapped)",
-            "オイラー角（連続化）";
+        pca_sweep_euler: "raw Euler",
+            "生のオイラー角";
+        pca_sweep_unwrapped: "unwrapped Euler",
+            "アンラップしたオイラー角";
         pca_sweep_expmap: "expmap",
             "expmap";
         pca_sweep_quat: "quaternion components",
             "クォータニオン成分";
-        pca_why_holds: "Expmap loses less at every k compared ({wins} values).",
-            "比較したすべての k（{wins} 通り）で expmap の方が誤差が小さい。";
-        pca_why_conditional: "Depends on k: Euler loses less at k = {euler_ks}, expmap at the other {wins}.",
-            "k による。k = {euler_ks} ではオイラー角の方が、残り {wins} 通りでは expmap の方が誤差が小さい。";
-        pca_why_not: "Euler loses less at every k compared ({wins} values).",
-            "比較したすべての k（{wins} 通り）でオイラー角の方が誤差が小さい。";
+        pca_why_holds: "Expmap loses less than Euler at every k compared ({wins} values), raw or unwrapped.",
+            "比較したすべての k（{wins} 通り）で、expmap の方がオイラー角（生でもアンラップしても）より誤差が小さい。";
+        pca_why_unwrapped: "Holds against raw Euler at every k ({wins} values): its angles jump {jumps} times on this clip. Unwrapped Euler loses less at k = {unwrapped_ks}.",
+            "生のオイラー角に対しては全 k（{wins} 通り）で成立。このクリップでは角度が {jumps} 回跳ぶ。アンラップしたオイラー角は k = {unwrapped_ks} で誤差が小さい。";
+        pca_why_conditional: "Depends on k: raw Euler loses less at k = {raw_ks}, expmap at the other {wins}; its angles jump {jumps} times on this clip.",
+            "k による。k = {raw_ks} では生のオイラー角の方が、残り {wins} 通りでは expmap の方が誤差が小さい。このクリップでは角度が {jumps} 回跳ぶ。";
+        pca_why_conditional_smooth: "Depends on k: Euler loses less at k = {raw_ks}, expmap at the other {wins}; its angles never jump on this clip (raw and unwrapped are the same curves).",
+            "k による。k = {raw_ks} ではオイラー角の方が、残り {wins} 通りでは expmap の方が誤差が小さい。このクリップでは角度が跳ばない（生とアンラップは同じ曲線）。";
+        pca_why_not: "Raw Euler loses less at every k compared; its angles jump {jumps} times on this clip.",
+            "比較したすべての k で生のオイラー角の方が誤差が小さい。このクリップでは角度が {jumps} 回跳ぶ。";
+        pca_why_not_smooth: "Euler loses less at every k compared; its angles never jump on this clip (raw and unwrapped are the same curves).",
+            "比較したすべての k でオイラー角の方が誤差が小さい。このクリップでは角度が跳ばない（生とアンラップは同じ曲線）。";
         skin_claim: "Blending joint rotations as matrices loses volume; blending them as rotations keeps it.",
             "関節の回転を行列として混ぜると体積が失われ、回転として混ぜると保たれる。";
         skin_input: "the twist rig: a cylinder of radius 1 and length 4 ({vertices} vertices) on two joints, bone 1 twisted 0–180° and bent 90°; volume against the rest pose",

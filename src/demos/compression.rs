@@ -43,8 +43,8 @@ crate::text::table! {
         title: "PCA compression", "主成分分析 (PCA) による圧縮";
         claim: "The talk: PCA compresses motion better in expmap than in Euler angles; here raw Euler, unwrapped Euler and expmap side by side.",
             "講演の主張: 主成分分析 (PCA) による圧縮は、オイラー角より expmap の方がうまくいく。ここでは生のオイラー角、アンラップしたオイラー角、expmap を並べる。";
-        speaker_notes: "Change k with the keys and point at the vertex errors. Be honest: unwrapped Euler can come out ahead on this clip; raw Euler, as files store it, is what the slide means.",
-            "キーで k を変え、頂点誤差を示す。正直に: このクリップではアンラップしたオイラー角が勝つこともある。スライドが言うオイラー角は、ファイルに格納されたままの生の値。";
+        speaker_notes: "Raw Euler, as files store it, is what the slide means: point at its vertex error against expmap's, the raw angles jump where the dancer spins. Then change k and show unwrapped Euler: it comes out ahead at the k the card names.",
+            "スライドが言うオイラー角は、ファイルに格納されたままの生の値。その頂点誤差を expmap と比べて示す。ダンサーが回るところで生の角度が跳ぶ。次に k を変え、アンラップしたオイラー角を示す。カードが挙げる k ではこちらが勝つ。";
         heading: "PCA compression", "主成分分析 (PCA) による圧縮";
         k_components: "k components", "主成分の数 k";
         k_hover: "principal components kept; 0 keeps the mean pose only",

@@ -58,6 +58,12 @@ pub const GLOSSARY: &[Term] = &[
         not_ja: &["rayon"],
     },
     Term {
+        en: "unwrapped",
+        ja: "アンラップした",
+        not_en: &[],
+        not_ja: &["連続化"],
+    },
+    Term {
         en: "joint",
         ja: "関節",
         not_en: &[],

@@ -137,7 +137,11 @@ fn verdict_from_figures(r: &ClaimRow) -> Verdict {
                 Verdict::Conditional
             }
         }
-        "pca-expmap-vs-euler" => match (f("euler-wins") == 0.0, f("expmap-wins") > 0.0) {
+        // Against raw Euler (the slide's), with unwrapped Euler as the condition.
+        "pca-expmap-vs-euler" => match (
+            f("euler-wins") + f("unwrapped-euler-wins") == 0.0,
+            f("expmap-wins") > 0.0,
+        ) {
             (true, true) => Verdict::Holds,
             (false, true) => Verdict::Conditional,
             (_, false) => Verdict::DoesNotHold,
@@ -251,7 +255,7 @@ fn verdicts_follow_their_figures_on_every_cmu_file() {
 
 #[test]
 fn the_jumps_have_k_where_euler_pca_beats_expmap() {
-    // On the CMU jumps unwrapped Euler loses less than expmap at k = 4
+    // On the CMU jumps raw Euler loses less than expmap at k = 8 and unwrapped Euler at k = 4
     // and 8, so the PCA claim needs a condition there.
     let Some(dir) = common::data::mocap_dir() else {
         return;
@@ -261,22 +265,94 @@ fn the_jumps_have_k_where_euler_pca_beats_expmap() {
     let pca = row(&rows, "pca-expmap-vs-euler");
     assert_eq!(pca.verdict, Verdict::Conditional, "{}", pca.why);
     let sweep = pca.sweep.as_ref().expect("PCA sweep");
-    let at = |series: usize, k: f64| {
-        sweep.series[series]
+    let at = |name: &str, k: f64| {
+        sweep
+            .series
+            .iter()
+            .find(|s| s.name.en == name)
+            .unwrap_or_else(|| panic!("series {name}"))
             .points
             .iter()
             .find(|p| p[0] == k)
             .map(|p| p[1])
             .expect("k in sweep")
     };
-    for k in [4.0, 8.0] {
-        assert!(
-            at(0, k) < at(1, k),
-            "k = {k}: Euler {} vs expmap {}",
-            at(0, k),
-            at(1, k)
-        );
+    for (euler, ks) in [
+        ("raw Euler", &[8.0][..]),
+        ("unwrapped Euler", &[4.0, 8.0][..]),
+    ] {
+        for &k in ks {
+            assert!(
+                at(euler, k) < at("expmap", k),
+                "k = {k}: {euler} {} vs expmap {}",
+                at(euler, k),
+                at("expmap", k)
+            );
+        }
     }
+}
+
+/// The jumps the PCA row counts in the raw Euler curves are the file's own: steps of more than
+/// 180° between frames in a joint's rotation channels, counted here from the BVH text itself
+/// (on files whose middle angles stay within ±90°, where kaiten's per-frame angles are the
+/// file's).
+#[test]
+fn the_raw_euler_jumps_are_the_files_own() {
+    let Some(dir) = common::data::mocap_dir() else {
+        return;
+    };
+    for file in ["cmu_05_06_dance.bvh", "cmu_131_01_walk_3dsmax.bvh"] {
+        let path = dir.join(file);
+        let motion = mocap::load(&path, None).expect("loads");
+        let rows = claims::check(&motion, &OPTIONS);
+        let counted = row(&rows, "pca-expmap-vs-euler")
+            .figure("euler-jumps")
+            .expect("euler-jumps");
+        let text = std::fs::read_to_string(&path).expect("reads");
+        assert_eq!(counted, file_jumps(&text) as f64, "{file}");
+        assert!(counted > 0.0, "{file}: the test needs a clip that jumps");
+    }
+}
+
+/// Steps of more than 180° between consecutive frames in some rotation channel of a joint, per
+/// joint and frame, read from a BVH's text.
+fn file_jumps(text: &str) -> usize {
+    let (header, motion) = text.split_once("MOTION").expect("MOTION");
+    let mut rotation_channels: Vec<Vec<usize>> = Vec::new();
+    let mut next = 0;
+    for line in header.lines() {
+        let words: Vec<&str> = line.split_whitespace().collect();
+        if words.first() == Some(&"CHANNELS") {
+            let rotations: Vec<usize> = words[2..]
+                .iter()
+                .enumerate()
+                .filter(|(_, c)| c.ends_with("rotation"))
+                .map(|(i, _)| next + i)
+                .collect();
+            next += words.len() - 2;
+            rotation_channels.push(rotations);
+        }
+    }
+    let frames: Vec<Vec<f64>> = motion
+        .lines()
+        .skip_while(|l| !l.trim_start().starts_with("Frame Time"))
+        .skip(1)
+        .filter(|l| !l.trim().is_empty())
+        .map(|l| {
+            l.split_whitespace()
+                .map(|v| v.parse().expect("number"))
+                .collect()
+        })
+        .collect();
+    rotation_channels
+        .iter()
+        .map(|channels| {
+            frames
+                .windows(2)
+                .filter(|w| channels.iter().any(|&c| (w[1][c] - w[0][c]).abs() > 180.0))
+                .count()
+        })
+        .sum()
 }
 
 /// `a` and `b` agree to 1e-6 relative, or within `floor` (round-off on figures that are 0).
@@ -528,6 +604,13 @@ fn figures_equal_the_demo_readouts() {
         &rows,
         "pca-expmap-vs-euler",
         "euler-vertex-p99",
+        &k,
+        "euler-vertex-p99",
+    );
+    same(
+        &rows,
+        "pca-expmap-vs-euler",
+        "unwrapped-euler-vertex-p99",
         &k,
         "euler-unwrapped-vertex-p99",
     );

@@ -415,3 +415,39 @@ fn averaging_opens_where_the_talks_form_wins_and_p_is_the_spread_edge() {
         assert!(notes.contains('P'), "the notes name the key: {notes}");
     }
 }
+
+#[test]
+fn compression_says_which_space_wins_on_its_clip_and_why() {
+    let mut c = opening("compression");
+    let start = std::time::Instant::now();
+    while c.busy() {
+        assert!(start.elapsed().as_secs() < 120, "the fits finish");
+        std::thread::sleep(std::time::Duration::from_millis(2));
+        c.update(0.0);
+    }
+    let id = claims::ids::PCA_EXPMAP_VS_EULER;
+    // The slide's Euler is raw Euler, the one the headline names "raw Euler".
+    let raw = same_figure(&*c, "euler-vertex-p99", id, "euler-vertex-p99");
+    let expmap = same_figure(&*c, "expmap-vertex-p99", id, "expmap-vertex-p99");
+    same_figure(
+        &*c,
+        "euler-unwrapped-vertex-p99",
+        id,
+        "unwrapped-euler-vertex-p99",
+    );
+    assert!(expmap < raw, "expmap {expmap} cm vs raw Euler {raw} cm");
+    // Why: the card names how often the raw angles jump, and where unwrapped Euler wins.
+    let pca = row(Builtin::Dance, id);
+    let jumps = pca.figure("euler-jumps").expect("euler-jumps");
+    assert!(jumps > 0.0 && pca.figure("unwrapped-euler-wins").unwrap() > 0.0);
+    let entry = REGISTRY.iter().find(|e| e.id == "compression").unwrap();
+    let card = Card::of(entry, measured()).expect("a demo's card");
+    assert_eq!(card.verdict(), Some(Verdict::Conditional));
+    for lang in [Lang::En, Lang::Ja] {
+        let condition = card.condition(lang).expect("a condition");
+        assert!(
+            condition.contains(&format!("{jumps}")) && condition.contains("k = "),
+            "{lang:?}: {condition}"
+        );
+    }
+}
