@@ -463,11 +463,21 @@ fn blend(motion: &Motion, rough: RoughBlend) -> ClaimRow {
         .iter()
         .filter(|(e, _)| e.0 < e.1 - BLEND_TIE_DEG)
         .count();
-    let mut rough_better: Vec<Message> = presets
+    // Where the rough blend is closer: the presets in one phrase, then the clip's joints.
+    let rough_presets: Vec<Message> = presets
         .iter()
         .filter(|(e, _)| e.1 < e.0 - BLEND_TIE_DEG)
         .map(|(_, name)| name.msg())
         .collect();
+    let mut rough_better: Vec<Message> = Vec::new();
+    if !rough_presets.is_empty() {
+        let phrase = if rough_presets.len() == 1 {
+            TEXT.blend_where_preset
+        } else {
+            TEXT.blend_where_presets
+        };
+        rough_better.push(phrase.msg().with_list("names", rough_presets));
+    }
     if rough_wins > 0 {
         rough_better.push(TEXT.blend_where_joints.msg().with("n", rough_wins));
     }

@@ -150,14 +150,18 @@ crate::text::table! {
             "このクリップの動く関節のうち {talk_wins} 関節と 4 つのプリセットのうち {presets} つで講演のブレンドが近い。簡易ブレンドの方が近いのは: {where}{crossover}。";
         blend_why_not: "Never closer here: {where}.",
             "ここでは一度も近くならない: {where}。";
-        blend_where_central: "on the key-1-central preset",
-            "キー 1 が中心のプリセット";
-        blend_where_spread: "on the widely spread preset",
-            "広く散らばったプリセット";
-        blend_where_moderate: "on the moderate preset",
-            "中程度のプリセット";
-        blend_where_close: "on the close preset",
-            "近いプリセット";
+        blend_where_central: "key-1-central",
+            "キー 1 が中心の";
+        blend_where_spread: "widely spread",
+            "広く散らばった";
+        blend_where_moderate: "moderate",
+            "中程度の";
+        blend_where_close: "close",
+            "近い";
+        blend_where_preset: "on the {names} preset",
+            "{names}プリセット";
+        blend_where_presets: "on the {names} presets",
+            "{names}プリセット";
         blend_where_joints: "on {n} of this clip's joints",
             "このクリップの {n} 関節";
         blend_where_equal: " (their key 1 is the identity, where the two forms are the same)",

@@ -36,8 +36,8 @@ crate::text::table! {
     /// The `averaging` demo's strings (crate::text).
     pub(crate) TEXT: Strings {
         title: "Blending N orientations", "N 個の姿勢のブレンド";
-        claim: "An exact blend of N orientations is practically impossible; averaging in log space around a reference beats the weighted sum.",
-            "N 個の姿勢の正確なブレンドは事実上不可能: 基準のまわりの対数空間での平均は加重和より正確。";
+        claim: "An exact blend of N orientations is practically impossible; averaging in log space around a reference beats the weighted sum when the reference is central; with keys spread around it (P) the sum wins.",
+            "N 個の姿勢の正確なブレンドは事実上不可能: 基準のまわりの対数空間での平均は、基準が中心にあるとき加重和より正確。キーが基準のまわりに広がると (P) 加重和が勝つ。";
         speaker_notes: "It opens with key 1 central among the keys: the talk's form (log space about key 1) is nearly on the Karcher mean, the weighted sum visibly off; point at the two headline errors. Then P: the widely spread preset, key 1 far from the mean, where one log-space step about it falls short and the weighted sum comes closer. The talk's form is exact only when its reference is the mean. Caveat: both are approximations.",
             "キー 1 が他のキーの中心にある例から始まる: 講演の式 (キー 1 まわりの対数空間) はカーチャー平均にほぼ一致し、加重和は目に見えてずれる。見出しの 2 つの誤差を示す。次に P: 大きく散らばる例、キー 1 が平均から遠く、その まわりの 1 ステップでは足りず、加重和の方が近い。講演の式が正確なのは基準が平均のときだけ。注意: どちらも近似。";
         // Short: the key list does not wrap, and must fit the narrowest controls panel.

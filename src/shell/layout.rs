@@ -253,13 +253,11 @@ impl Viewer {
                     .color(colour),
             );
             if let Some(condition) = claim.condition(lang) {
-                ui.add(
-                    egui::Label::new(
-                        egui::RichText::new(condition)
-                            .size(CARD_VERDICT_PT * 0.85)
-                            .color(egui::Color32::LIGHT_GRAY),
-                    )
-                    .wrap(),
+                crate::ui::wrap::wrapped(
+                    ui,
+                    egui::RichText::new(condition)
+                        .size(CARD_VERDICT_PT * 0.85)
+                        .color(egui::Color32::LIGHT_GRAY),
                 );
             }
         }

@@ -413,6 +413,8 @@ fn averaging_opens_where_the_talks_form_wins_and_p_is_the_spread_edge() {
     for lang in [Lang::En, Lang::Ja] {
         let notes = kaiten::demos::averaging::ENTRY.notes.of(lang);
         assert!(notes.contains('P'), "the notes name the key: {notes}");
+        let card = kaiten::demos::averaging::ENTRY.claim().unwrap().of(lang);
+        assert!(card.contains("(P)"), "the card names the key: {card}");
     }
 }
 

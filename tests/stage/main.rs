@@ -140,3 +140,58 @@ fn the_status_line_is_off_the_stage_until_f12_and_on_elsewhere() {
     }
     assert!(headless.layout("title").status_line.visible, "F12 shows it");
 }
+
+/// The title cards with their verdicts in (each claim's condition under the talk's sentence,
+/// the longest Japanese a card shows) break between BudouX phrases at both sizes.
+#[test]
+fn title_cards_with_their_conditions_break_between_phrases() {
+    let (mut problems, mut conditions) = (Vec::new(), 0);
+    for (w, h, stage) in STAGE {
+        // Cards are paced by drawn frames, so these are drawn at the window's size.
+        let mut headless = Headless::new([w, h]).expect("a GPU adapter (llvmpipe is enough)");
+        headless.set_deterministic(true);
+        headless.viewer().set_record_layout(true);
+        headless.viewer().set_title_cards(true);
+        headless.viewer().set_look(Look {
+            lang: Lang::Ja,
+            stage,
+            ui_scale: 1.0,
+        });
+        let demos = REGISTRY
+            .iter()
+            .filter(|e| e.claim().is_some() && !e.claims.is_empty());
+        for entry in demos {
+            headless
+                .viewer()
+                .select(entry.id)
+                .expect("a registered demo");
+            for _ in 0..4 {
+                headless.frame(0.0);
+            }
+            let measured = headless.viewer().claims().clone();
+            let layout = headless.layout(entry.id);
+            for condition in kaiten::demos::talk::shown(entry, &measured)
+                .iter()
+                .filter_map(|c| c.condition(Lang::Ja))
+            {
+                let Some(text) = layout
+                    .texts
+                    .iter()
+                    .find(|t| t.text.replace('\n', "") == condition)
+                else {
+                    problems.push(format!(
+                        "{}: the card does not show {condition:?}",
+                        entry.id
+                    ));
+                    continue;
+                };
+                conditions += 1;
+                for bad in bad_breaks(&text.lines) {
+                    problems.push(format!("{} at {w}x{h}: {bad}", entry.id));
+                }
+            }
+        }
+    }
+    assert!(problems.is_empty(), "{}", problems.join("\n"));
+    assert!(conditions >= 6, "only {conditions} conditions on the cards");
+}
