@@ -24,6 +24,7 @@ pub mod rigid_body;
 pub mod scene;
 pub mod screens;
 pub mod script;
+pub mod skinning;
 pub mod smoothing;
 pub mod talk;
 

@@ -75,11 +75,26 @@ pub struct LineBatch {
     pub color: [f32; 4],
 }
 
+/// A mesh whose vertices the demo moves (a skinned mesh), drawn lit and opaque like a
+/// [`MeshInstance`]. The mesh is shared, so a demo keeps it between frames and makes a new one
+/// only when its pose changes: the renderer uploads it again only when it is another `Arc`.
+#[derive(Clone, Debug, PartialEq)]
+pub struct DeformedMesh {
+    /// The vertices (positions, unit normals) and triangles, in model space.
+    pub mesh: Arc<crate::mesh::MeshData>,
+    /// World from model.
+    pub transform: Mat4,
+    /// Linear RGBA, drawn opaque (give alpha 1).
+    pub color: [f32; 4],
+}
+
 /// Everything one frame of the 3D view shows; rebuilt every frame.
 #[derive(Clone, Debug, Default, PartialEq)]
 pub struct DrawData {
     /// Mesh instances.
     pub meshes: Vec<MeshInstance>,
+    /// Meshes whose vertices the demo moves (skinned meshes).
+    pub deformed: Vec<DeformedMesh>,
     /// Line segments.
     pub lines: Vec<LineSegment>,
     /// A batch of thin lines between shared points (the crowd), if any.
@@ -115,6 +130,20 @@ impl DrawData {
     /// Adds a mesh instance.
     pub fn mesh(&mut self, mesh: MeshKind, transform: Mat4, color: [f32; 4]) {
         self.meshes.push(MeshInstance {
+            mesh,
+            transform,
+            color,
+        });
+    }
+
+    /// Adds a mesh whose vertices the demo moves, placed by `transform`.
+    pub fn deformed(
+        &mut self,
+        mesh: Arc<crate::mesh::MeshData>,
+        transform: Mat4,
+        color: [f32; 4],
+    ) {
+        self.deformed.push(DeformedMesh {
             mesh,
             transform,
             color,
@@ -258,6 +287,13 @@ impl DrawData {
             lo = lo.min(c - Vec3::splat(r));
             hi = hi.max(c + Vec3::splat(r));
         }
+        for d in &self.deformed {
+            for &p in &d.mesh.positions {
+                let p = d.transform.transform_point3(Vec3::from(p));
+                lo = lo.min(p);
+                hi = hi.max(p);
+            }
+        }
         for l in &self.lines {
             lo = lo.min(l.a).min(l.b);
             hi = hi.max(l.a).max(l.b);
@@ -274,6 +310,11 @@ impl DrawData {
         self.meshes
             .iter()
             .all(|m| m.transform.is_finite() && m.color.iter().all(|c| c.is_finite()))
+            && self.deformed.iter().all(|d| {
+                d.transform.is_finite()
+                    && d.mesh.positions.iter().flatten().all(|c| c.is_finite())
+                    && d.mesh.normals.iter().flatten().all(|c| c.is_finite())
+            })
             && self
                 .lines
                 .iter()

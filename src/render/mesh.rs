@@ -1,10 +1,14 @@
 //! The lit mesh renderer: instanced triangle meshes with a transform and a colour (alpha < 1 for
-//! ghost poses) per instance. Shader: shaders/mesh.wgsl.
+//! ghost poses) per instance, and the meshes a demo deforms (skinned meshes), whose vertices
+//! and triangles go in buffers of their own, uploaded when the demo hands over new ones.
+//! Shader: shaders/mesh.wgsl.
 
 use super::{
-    ColorTarget, DynamicBuffer, Gpu, MeshInstance, MeshKind, PipelineSpec, scene_pipeline, shapes,
+    ColorTarget, DeformedMesh, DynamicBuffer, Gpu, MeshInstance, MeshKind, PipelineSpec,
+    scene_pipeline, shapes,
 };
 use crate::mesh::MeshData;
+use std::sync::Arc;
 use wgpu::util::DeviceExt;
 
 /// Keep in sync with `VertexIn` in shaders/mesh.wgsl.
@@ -83,6 +87,16 @@ struct Batch {
     instances: std::ops::Range<u32>,
 }
 
+/// One deformed mesh in the deformed vertex and index buffers.
+struct DeformedRun {
+    /// Its triangles' indices in the index buffer.
+    indices: std::ops::Range<u32>,
+    /// Where its vertices start in the vertex buffer (added to its indices on upload).
+    base_vertex: i32,
+    /// Its instance (transform and colour) in the instance buffer.
+    instance: u32,
+}
+
 /// Owns the two mesh pipelines (opaque, ghost), the meshes and the per-frame instances.
 pub(super) struct MeshRenderer {
     opaque: wgpu::RenderPipeline,
@@ -91,6 +105,11 @@ pub(super) struct MeshRenderer {
     instances: DynamicBuffer,
     opaque_batches: Vec<Batch>,
     transparent_batches: Vec<Batch>,
+    deformed_vertices: DynamicBuffer,
+    deformed_indices: DynamicBuffer,
+    deformed_runs: Vec<DeformedRun>,
+    /// The deformed meshes last uploaded: a frame with the same `Arc`s skips the upload.
+    uploaded: Vec<Arc<MeshData>>,
 }
 
 impl MeshRenderer {
@@ -152,6 +171,14 @@ impl MeshRenderer {
             instances: DynamicBuffer::new(device, "mesh instances"),
             opaque_batches: Vec::new(),
             transparent_batches: Vec::new(),
+            deformed_vertices: DynamicBuffer::new(device, "deformed vertices"),
+            deformed_indices: DynamicBuffer::with_usage(
+                device,
+                "deformed indices",
+                wgpu::BufferUsages::INDEX,
+            ),
+            deformed_runs: Vec::new(),
+            uploaded: Vec::new(),
         }
     }
 
@@ -159,8 +186,14 @@ impl MeshRenderer {
         self.meshes[MeshKind::Subject as usize] = GpuMesh::new(device, subject);
     }
 
-    /// Sorts this frame's instances into opaque and ghost runs per mesh and uploads them.
-    pub(super) fn prepare(&mut self, gpu: &Gpu, instances: &[MeshInstance]) {
+    /// Sorts this frame's instances into opaque and ghost runs per mesh and uploads them, with
+    /// the deformed meshes' instances after them (and their vertices when they are new).
+    pub(super) fn prepare(
+        &mut self,
+        gpu: &Gpu,
+        instances: &[MeshInstance],
+        deformed: &[DeformedMesh],
+    ) {
         self.opaque_batches.clear();
         self.transparent_batches.clear();
         let mut data = Vec::with_capacity(instances.len());
@@ -187,11 +220,66 @@ impl MeshRenderer {
                 }
             }
         }
+        self.deformed_runs.clear();
+        let (mut index, mut vertex) = (0u32, 0i32);
+        for d in deformed {
+            let count = d.mesh.indices.len() as u32;
+            self.deformed_runs.push(DeformedRun {
+                indices: index..index + count,
+                base_vertex: vertex,
+                instance: data.len() as u32,
+            });
+            data.push(MeshInstanceGpu::new(&MeshInstance {
+                mesh: MeshKind::Subject,
+                transform: d.transform,
+                color: d.color,
+            }));
+            index += count;
+            vertex += d.mesh.positions.len() as i32;
+        }
         self.instances.write(gpu, bytemuck::cast_slice(&data));
+        let same = self.uploaded.len() == deformed.len()
+            && self
+                .uploaded
+                .iter()
+                .zip(deformed)
+                .all(|(a, b)| Arc::ptr_eq(a, &b.mesh));
+        if !same {
+            let vertices: Vec<Vertex> = deformed
+                .iter()
+                .flat_map(|d| d.mesh.positions.iter().zip(&d.mesh.normals))
+                .map(|(&pos, &normal)| Vertex { pos, normal })
+                .collect();
+            // Offset by hand rather than by a base vertex, which wgpu's GL backend may lack
+            // (`DownlevelFlags::BASE_VERTEX`).
+            let mut indices = Vec::with_capacity(index as usize);
+            for (d, run) in deformed.iter().zip(&self.deformed_runs) {
+                let base = run.base_vertex as u32;
+                indices.extend(d.mesh.indices.iter().map(|i| i + base));
+            }
+            self.deformed_vertices
+                .write(gpu, bytemuck::cast_slice(&vertices));
+            self.deformed_indices
+                .write(gpu, bytemuck::cast_slice(&indices));
+            self.uploaded = deformed.iter().map(|d| d.mesh.clone()).collect();
+        }
     }
 
     pub(super) fn draw_opaque(&self, pass: &mut wgpu::RenderPass<'_>) {
         self.draw(pass, &self.opaque, &self.opaque_batches);
+        if self.deformed_runs.is_empty() {
+            return;
+        }
+        pass.set_pipeline(&self.opaque);
+        pass.set_vertex_buffer(1, self.instances.buffer.slice(..));
+        pass.set_vertex_buffer(0, self.deformed_vertices.buffer.slice(..));
+        pass.set_index_buffer(
+            self.deformed_indices.buffer.slice(..),
+            wgpu::IndexFormat::Uint32,
+        );
+        for run in &self.deformed_runs {
+            pass.draw_indexed(run.indices.clone(), 0, run.instance..run.instance + 1);
+        }
     }
 
     pub(super) fn draw_transparent(&self, pass: &mut wgpu::RenderPass<'_>) {

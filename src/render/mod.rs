@@ -29,7 +29,7 @@ pub mod offscreen;
 pub mod shapes;
 
 pub use camera::{OrbitCamera, Ray};
-pub use draw::{DrawData, Label, LineBatch, LineSegment, MeshInstance, MeshKind};
+pub use draw::{DeformedMesh, DrawData, Label, LineBatch, LineSegment, MeshInstance, MeshKind};
 
 use crate::mesh::MeshData;
 
@@ -483,7 +483,7 @@ impl Renderers {
         };
         gpu.queue
             .write_buffer(&self.camera_buffer, 0, bytemuck::bytes_of(&uniform));
-        self.meshes.prepare(gpu, &draw.meshes);
+        self.meshes.prepare(gpu, &draw.meshes, &draw.deformed);
         match draw.grid_spacing {
             Some(spacing) => {
                 let mut lines = draw::grid_segments(10, spacing, draw.grid_offset);

@@ -41,6 +41,18 @@ pub const INTEGRATOR_COLORS: [[f32; 4]; 5] = [
     [0.30, 0.55, 1.00, 1.0],
     [0.70, 0.40, 0.90, 1.0],
 ];
+/// The skinning demo's four ways of blending a vertex's joints, in `skin::Method::ALL` order:
+/// the sum of matrices (LBS) orange, a naive blend like the red of Euler's but not Euler;
+/// dual quaternions the quaternions' green; the talk's quaternion + expmap blend the talk's
+/// white; Alexa's log-matrix blend, a blend of rotation vectors, the axis-angle violet.
+pub const SKIN_METHOD_COLORS: [[f32; 4]; 4] = [
+    [0.95, 0.45, 0.12, 1.0],
+    QUAT_GREEN,
+    EXPMAP_WHITE,
+    AXIS_ANGLE_VIOLET,
+];
+/// The stripe drawn along a skinned limb, which shows how far each ring turned.
+pub const SKIN_STRIPE: [f32; 4] = [0.08, 0.08, 0.1, 1.0];
 /// The bunny's own colour.
 pub const BUNNY: [f32; 4] = [0.78, 0.72, 0.62, 1.0];
 

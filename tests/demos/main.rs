@@ -10,5 +10,6 @@ mod fk_speed;
 mod ik;
 mod keys;
 mod rigid_body;
+mod skinning;
 mod smoothing;
 mod talk;

@@ -7,7 +7,7 @@ use kaiten::render::DrawData;
 use kaiten::ui::Representation;
 
 /// The talk's order (docs/viewer.md, "Demos"): its screens and demos, title to references.
-const TALK_ORDER: [&str; 19] = [
+const TALK_ORDER: [&str; 20] = [
     "title",
     "part1",
     "quiz",
@@ -20,6 +20,7 @@ const TALK_ORDER: [&str; 19] = [
     "fk-speed",
     "ik",
     "blend-space",
+    "skinning",
     "smoothing",
     "compression",
     "rigid-body",

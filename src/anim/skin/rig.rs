@@ -41,13 +41,21 @@ pub struct Rig {
 
 /// The twist rig with `segments` vertices around each ring (at least 3).
 pub fn twist_rig(segments: usize) -> Rig {
+    twist_rig_with(segments, RINGS_PER_UNIT)
+}
+
+/// The twist rig's cylinder, joints and weights with `segments` vertices around each ring (at
+/// least 3) and `rings_per_unit` rings per unit of length (at least 2): a coarser copy to draw,
+/// whose ring at y = 2 (w = ½) is still exact when `rings_per_unit` is even.
+pub fn twist_rig_with(segments: usize, rings_per_unit: usize) -> Rig {
     let segments = segments.max(3);
-    let rings = (LENGTH as usize) * RINGS_PER_UNIT + 1;
+    let rings_per_unit = rings_per_unit.max(2);
+    let rings = (LENGTH as usize) * rings_per_unit + 1;
     let mut rest = Vec::with_capacity(rings * segments + 2);
     let mut influences = Vec::with_capacity(rest.capacity());
     for k in 0..rings {
         // k / 100 rather than k·0.01, so that the ring at y = 2 (w = ½) is exact.
-        let y = k as f64 / RINGS_PER_UNIT as f64;
+        let y = k as f64 / rings_per_unit as f64;
         let w = (y - 1.5).clamp(0.0, 1.0);
         for j in 0..segments {
             let phi = std::f64::consts::TAU * j as f64 / segments as f64;

@@ -1,0 +1,714 @@
+//! `skinning`: the talk's lesson where game developers meet it. A mesh carried by its joints
+//! must blend their rotations; blending them as matrices (LBS) collapses a twisted limb into the
+//! "candy wrapper" and pinches a bent one, blending them as rotations (dual quaternions, the
+//! talk's quaternion + expmap, Alexa's log-matrix combination) keeps its volume.
+//!
+//! Four cells, one per method (`skin::Method::ALL`, in `palette::SKIN_METHOD_COLORS`), two by
+//! two: the bunny with its neck twisted and bent, and beside it the twist rig's cylinder (drawn
+//! coarser than it is measured), with a dark stripe that shows how far each ring turned. The figures
+//! are the twist rig's (`skin::rig`, the cylinder `kaiten skin --rig twist` measures: 25,666
+//! vertices): each method's volume against the rest pose and the smallest section at the
+//! twisted joint, in the labels under the cells and as readouts, the LBS pair and the talk's
+//! blend's volume as headlines; the largest move of a ring vertex for ±1° of twist, which
+//! jumps for every rotation blend at the half turn (Alexa's logarithm is not unique there) and
+//! not for LBS; and the volume against the twist from 0 to 180° at the current bend, per
+//! method, with LBS's closed form (11 + cos θ)/12 where the bend is 0. The bunny is not a
+//! closed surface (the scan has holes), so its volume is not measured.
+//!
+//! The measurements run on a [`Worker`]; the drawn meshes are skinned on the UI thread when
+//! the pose changes (about 26,000 vertices for the four methods).
+
+use super::demo::{Demo, DemoKey, Entry, Kind, Shared};
+use super::script::{Act, Script, at};
+use crate::anim::skin::bind;
+use crate::anim::skin::rig::{self, Rig, TwistMeasure};
+use crate::anim::skin::{Influences, JointXform, Method, SkinPose};
+use crate::claims::ids;
+use crate::mesh::MeshData;
+use crate::mocap::procedural::Builtin;
+use crate::readout::Readout;
+use crate::render::DrawData;
+use crate::ui::fcurves::ShowRecorded;
+use crate::ui::palette::{self, SKIN_METHOD_COLORS, egui_color};
+use crate::ui::placed;
+use crate::ui::widgets::fitted_slider;
+use crate::ui::worker::Worker;
+use egui_plot::{Line, LineStyle, Plot, PlotPoints, Points};
+use glam::{DQuat, DVec3, Mat4, Quat, Vec3};
+use std::sync::{Arc, OnceLock};
+
+crate::text::table! {
+    /// The `skinning` demo's strings (crate::text).
+    pub(crate) TEXT: Strings {
+        title: "Skinning", "スキニング";
+        claim: "Blending joint rotations as matrices loses volume; blending them as rotations keeps it.",
+            "関節の回転を行列として混ぜると体積が失われ、回転として混ぜると保たれる。";
+        speaker_notes: "Four cells, one per way of blending a vertex's joints: matrix blend (LBS, orange), dual quaternions (green), the talk's quaternion + expmap blend (white), Alexa's log-matrix blend (violet). Drag the twist to 180° or press C: LBS's neck and cylinder collapse to the axis (the candy wrapper), 83 % of the volume is left, the others keep it. B bends 90° without twist: LBS pinches (96 %). J steps across the half turn (179° / 181°): every rotation blend jumps the other way round, Alexa's because its logarithm is not unique at a half turn; LBS does not jump because its section is already gone.",
+            "頂点の関節の混ぜ方ごとに 1 つずつ: 行列ブレンド (LBS、橙)、デュアルクォータニオン (緑)、講演のクォータニオン＋expmap のブレンド (白)、Alexa の行列対数ブレンド (紫)。ねじれを 180° にする (C キー) と、LBS の首と円柱は軸までつぶれ (キャンディの包み紙)、体積は 83 % になるが、ほかは保たれる。B はねじらずに 90° 曲げる: LBS はくびれる (96 %)。J は半回転をまたぐ (179° と 181°): 回転のブレンドはどれも逆回りに跳ぶ。Alexa の場合は半回転で対数が一意でないため。LBS は断面がすでに消えているので跳ばない。";
+        heading: "Skinning: four ways to blend joints", "スキニング: 関節の 4 つの混ぜ方";
+        intro: "Each vertex follows up to four joints by weight. The bunny's neck and the cylinder's upper joint are twisted and bent, one method each; under each: volume / smallest section, % of the rest pose (measured on the cylinder).",
+            "各頂点は最大 4 つの関節に重みで従う。バニーの首と円柱の上の関節をねじって曲げ、混ぜ方ごとに並べる。下の数字は体積 / 最小断面で、レストポーズに対する % (円柱で測定)。";
+        twist: "twist", "ねじれ";
+        bend: "bend", "曲げ";
+        lbs: "matrix blend (LBS)", "行列ブレンド（LBS）";
+        dqs: "dual quaternions", "デュアルクォータニオン";
+        qexp: "talk's blend (quaternion + expmap)", "講演のブレンド（クォータニオン＋expmap）";
+        alexa: "Alexa's log-matrix blend", "Alexa の行列対数ブレンド";
+        short_lbs: "LBS", "LBS";
+        short_dqs: "DQS", "DQS";
+        short_qexp: "talk's blend", "講演のブレンド";
+        short_alexa: "Alexa", "Alexa";
+        volume: "{method}: volume", "{method}: 体積";
+        section: "{method}: smallest section", "{method}: 最小断面";
+        jump: "{method}: largest move for ±1° of twist", "{method}: ねじれ ±1° での最大移動";
+        figures: "{volume} % / {section} %", "{volume} % / {section} %";
+        plot_title: "volume (% of rest) against twist, at this bend", "ねじれに対する体積 (レストポーズに対する %)、現在の曲げで";
+        x_axis: "twist (°)", "ねじれ (°)";
+        y_axis: "volume (%)", "体積 (%)";
+        closed_form: "LBS closed form (11 + cos θ)/12", "LBS の閉形式 (11 + cos θ)/12";
+        now: "now", "現在";
+        measuring: "measuring the cylinder", "円柱を測定中";
+        sweeping: "volume against twist", "ねじれに対する体積";
+        vertices: "vertices measured (cylinder)", "測定した頂点数 (円柱)";
+        key_candy: "candy wrapper: 180° of twist", "キャンディの包み紙: 180° ねじる";
+        key_jump: "across the half turn: 179° / 181° (Alexa's jump)", "半回転をまたぐ: 179° / 181° (Alexa の跳び)";
+        key_bend: "bent 90°, no twist", "ねじらずに 90° 曲げる";
+    }
+}
+
+/// The skinning demo in the talk's registry.
+pub const ENTRY: Entry = Entry {
+    id: "skinning",
+    title: TEXT.title,
+    kind: Kind::Demo { claim: TEXT.claim },
+    notes: TEXT.speaker_notes,
+    minutes: 3.0,
+    claims: &[ids::SKINNING_VOLUME],
+    clip: Builtin::Dance,
+    keys: KEYS,
+    script: SCRIPT,
+    build: || Box::new(Skinning::new()),
+    strings: || TEXT.entries(),
+};
+
+/// The performance: the twist swept to the candy wrapper, then across the half turn and back,
+/// then the bent elbow.
+const SCRIPT: Script = Script {
+    secs: 16.0,
+    steps: &[
+        at(
+            1.0,
+            Act::Sweep {
+                control: "twist",
+                from: 0.0,
+                to: 180.0,
+                secs: 6.0,
+            },
+        ),
+        at(8.5, Act::Key(egui::Key::J)),
+        at(10.0, Act::Key(egui::Key::J)),
+        at(11.5, Act::Key(egui::Key::J)),
+        at(13.0, Act::Key(egui::Key::B)),
+    ],
+};
+
+/// The keys this demo takes.
+const KEYS: &[DemoKey] = &[
+    DemoKey::new(&[egui::Key::C], TEXT.key_candy),
+    DemoKey::new(&[egui::Key::J], TEXT.key_jump),
+    DemoKey::new(&[egui::Key::B], TEXT.key_bend),
+];
+
+/// The twist slider's range (degrees): past the half turn, where the rotation blends jump.
+const TWIST_MAX_DEG: f64 = 360.0;
+/// The bend slider's range (degrees).
+const BEND_MAX_DEG: f64 = 120.0;
+/// Twist of the opening pose (degrees): well into the candy wrapper.
+const OPENING_TWIST_DEG: f64 = 150.0;
+/// The two sides of the half turn J steps between (degrees).
+const JUMP_SIDES_DEG: [f64; 2] = [179.0, 181.0];
+/// The change of twist (degrees, each way) the jump readouts move the twist by.
+const JUMP_STEP_DEG: f64 = 1.0;
+/// The drawn cylinder: vertices around a ring and rings per unit of length (the measured one
+/// has 64 and 100).
+const DRAWN_SEGMENTS: usize = 48;
+const DRAWN_RINGS_PER_UNIT: usize = 20;
+/// The four cells, two by two (LBS and DQS above, the talk's blend and Alexa's below): the
+/// distance between their centres across and up the view.
+const CELL_ACROSS: f32 = 3.2;
+const CELL_UP: f32 = 2.8;
+/// Within a cell (units of the view, across and up from the cell's base): the bunny's centre
+/// and scale, the cylinder's base and scale, the name above and the figures below.
+const BUNNY_AT: [f32; 2] = [-0.7, 0.85];
+const BUNNY_SCALE: f32 = 0.82;
+const LIMB_AT: [f32; 2] = [0.65, 0.05];
+const LIMB_SCALE: f32 = 0.3;
+const NAME_UP: f32 = 1.85;
+const FIGURES_UP: f32 = -0.3;
+/// The camera's default yaw (`OrbitCamera::default`): the cells are laid out across the view
+/// and turned to face it, so that none hides another.
+const FACING_YAW: f32 = 0.6;
+
+/// A method's name on the panel and the plot, and in the 3D view.
+fn names(m: Method) -> (&'static str, &'static str) {
+    match m {
+        Method::Lbs => (TEXT.lbs.get(), TEXT.short_lbs.get()),
+        Method::Dqs => (TEXT.dqs.get(), TEXT.short_dqs.get()),
+        Method::QExp => (TEXT.qexp.get(), TEXT.short_qexp.get()),
+        Method::Alexa => (TEXT.alexa.get(), TEXT.short_alexa.get()),
+    }
+}
+
+/// The slot of `m` in [`Method::ALL`] (and in the colours).
+fn slot(m: Method) -> usize {
+    Method::ALL.iter().position(|&k| k == m).unwrap_or(0)
+}
+
+/// The twist rig the figures are measured on, and its rest volume (checked closed), built once
+/// by the first measurement that needs it.
+fn measured_rig() -> &'static Result<(Rig, f64), String> {
+    static RIG: OnceLock<Result<(Rig, f64), String>> = OnceLock::new();
+    RIG.get_or_init(|| {
+        let r = rig::twist_rig(rig::SEGMENTS);
+        let volume = rig::volume(&r.rest, &r.triangles).map_err(|e| e.to_string())?;
+        Ok((r, volume))
+    })
+}
+
+/// What each method does to the twist rig in one pose.
+#[derive(Clone, Debug, PartialEq)]
+pub struct Figures {
+    /// The pose measured: twist and bend in degrees.
+    pub pose_deg: (f64, f64),
+    /// Volume and smallest section per method, in [`Method::ALL`] order.
+    pub measures: [TwistMeasure; 4],
+    /// Per method, the largest distance a ring vertex moves between the twist − 1° and + 1°,
+    /// over the rest radius.
+    pub jumps: [f64; 4],
+    /// The measured rig's vertex count.
+    pub vertices: usize,
+}
+
+/// Measures every method on the twist rig at `twist_deg`, `bend_deg`.
+pub fn measure(twist_deg: f64, bend_deg: f64) -> Result<Figures, String> {
+    let (r, rest_volume) = measured_rig().as_ref().map_err(|e| e.clone())?;
+    let (twist, bend) = (twist_deg.to_radians(), bend_deg.to_radians());
+    let step = JUMP_STEP_DEG.to_radians();
+    let mut measures = Vec::with_capacity(4);
+    let mut jumps = [0.0; 4];
+    for (k, m) in Method::ALL.into_iter().enumerate() {
+        measures.push(
+            rig::measure_twist(r, *rest_volume, m, twist, bend).map_err(|e| e.to_string())?,
+        );
+        let skin = |t: f64| {
+            SkinPose::new(&rig::twist_pose(t, bend))
+                .and_then(|p| p.skin(m, &r.rest, &r.influences))
+                .map_err(|e| e.to_string())
+        };
+        let (before, after) = (skin(twist - step)?, skin(twist + step)?);
+        jumps[k] = before[r.ring_vertices.clone()]
+            .iter()
+            .zip(&after[r.ring_vertices.clone()])
+            .map(|(a, b)| a.distance(*b))
+            .fold(0.0, f64::max)
+            / r.radius;
+    }
+    let measures: [TwistMeasure; 4] = measures
+        .try_into()
+        .map_err(|_| "four methods, four measures".to_string())?;
+    Ok(Figures {
+        pose_deg: (twist_deg, bend_deg),
+        measures,
+        jumps,
+        vertices: r.rest.len(),
+    })
+}
+
+/// The volume-against-twist curves at one bend.
+#[derive(Clone, Debug, PartialEq)]
+pub struct Sweep {
+    /// The bend (degrees).
+    pub bend_deg: f64,
+    /// Per method in [`Method::ALL`] order, the measures at each twist of [`rig::SWEEP_DEG`].
+    pub curves: [Vec<TwistMeasure>; 4],
+}
+
+/// [`rig::twist_sweep`] of every method at `bend_deg`.
+pub fn sweep(bend_deg: f64) -> Result<Sweep, String> {
+    let (r, rest_volume) = measured_rig().as_ref().map_err(|e| e.clone())?;
+    let mut curves: [Vec<TwistMeasure>; 4] = Default::default();
+    for (k, m) in Method::ALL.into_iter().enumerate() {
+        curves[k] =
+            rig::twist_sweep(r, *rest_volume, m, bend_deg.to_radians()).map_err(|e| e.to_string())?;
+    }
+    Ok(Sweep { bend_deg, curves })
+}
+
+/// The bunny's joint transforms with its neck twisted about the neck bone by `twist` and then
+/// bent by `bend` (radians) about the bunny's left–right axis (the nose goes down); the head and
+/// ears follow.
+pub fn bunny_pose(twist: f64, bend: f64) -> Vec<JointXform> {
+    let bones = bind::bunny_bones();
+    let axis = (bones[1].tail - bones[1].head).normalize();
+    let side = DVec3::Y.cross(axis).normalize();
+    let neck = DQuat::from_axis_angle(side, bend) * DQuat::from_axis_angle(axis, twist);
+    let local = [DQuat::IDENTITY, neck, DQuat::IDENTITY, DQuat::IDENTITY];
+    bind::chain_pose(&bind::BUNNY_PARENTS, &bones.map(|b| b.head), &local)
+}
+
+/// A mesh with its rest positions and influences, skinned into drawable meshes.
+struct Skinned {
+    rest: Vec<DVec3>,
+    influences: Vec<Influences>,
+    indices: Vec<u32>,
+}
+
+impl Skinned {
+    fn bunny() -> Skinned {
+        let mesh = MeshData::bunny();
+        let rest: Vec<DVec3> = mesh
+            .positions
+            .iter()
+            .map(|p| glam::Vec3::from(*p).as_dvec3())
+            .collect();
+        let influences = bind::bone_weights(&rest, &bind::bunny_bones(), bind::BUNNY_SIGMA);
+        Skinned {
+            rest,
+            influences,
+            indices: mesh.indices,
+        }
+    }
+
+    fn limb(rig: &Rig) -> Skinned {
+        Skinned {
+            rest: rig.rest.clone(),
+            influences: rig.influences.clone(),
+            indices: rig.triangles.iter().flatten().copied().collect(),
+        }
+    }
+
+    /// The mesh skinned by `m` in `pose` (the rest mesh if the pose cannot be used).
+    fn pose(&self, pose: &[JointXform], m: Method) -> (Vec<DVec3>, Arc<MeshData>) {
+        let moved = SkinPose::new(pose)
+            .and_then(|p| p.skin(m, &self.rest, &self.influences))
+            .unwrap_or_else(|_| self.rest.clone());
+        let mut mesh = MeshData {
+            positions: moved.iter().map(|p| p.as_vec3().to_array()).collect(),
+            normals: Vec::new(),
+            indices: self.indices.clone(),
+        };
+        mesh.compute_normals();
+        (moved, Arc::new(mesh))
+    }
+}
+
+/// What is drawn for one pose: per method, the bunny, the cylinder and its stripe.
+struct Drawn {
+    pose_deg: (f64, f64),
+    bunnies: Vec<Arc<MeshData>>,
+    limbs: Vec<Arc<MeshData>>,
+    stripes: Vec<Vec<Vec3>>,
+}
+
+/// The skinning demo.
+pub struct Skinning {
+    twist_deg: f64,
+    bend_deg: f64,
+    bunny: Skinned,
+    limb: Skinned,
+    /// The drawn cylinder's vertices along one line of its surface (segment 0 of each ring).
+    stripe: Vec<usize>,
+    drawn: Drawn,
+    figures: Option<Figures>,
+    sweep: Option<Sweep>,
+    figures_worker: Worker<Result<Figures, String>>,
+    sweep_worker: Worker<Result<Sweep, String>>,
+    /// The pose and the bend last asked of the workers.
+    requested: Option<(f64, f64)>,
+    requested_bend: Option<f64>,
+    error: Option<String>,
+}
+
+impl Default for Skinning {
+    fn default() -> Self {
+        Self::new()
+    }
+}
+
+impl Skinning {
+    /// Twisted 150°, not bent; the figures are measured at the first update.
+    pub fn new() -> Self {
+        let drawn_rig = rig::twist_rig_with(DRAWN_SEGMENTS, DRAWN_RINGS_PER_UNIT);
+        let rings = drawn_rig.ring_vertices.len() / DRAWN_SEGMENTS;
+        let bunny = Skinned::bunny();
+        let limb = Skinned::limb(&drawn_rig);
+        let stripe = (0..rings).map(|k| k * DRAWN_SEGMENTS).collect();
+        let mut demo = Self {
+            twist_deg: OPENING_TWIST_DEG,
+            bend_deg: 0.0,
+            bunny,
+            limb,
+            stripe,
+            drawn: Drawn {
+                pose_deg: (f64::NAN, f64::NAN),
+                bunnies: Vec::new(),
+                limbs: Vec::new(),
+                stripes: Vec::new(),
+            },
+            figures: None,
+            sweep: None,
+            figures_worker: Worker::default(),
+            sweep_worker: Worker::default(),
+            requested: None,
+            requested_bend: None,
+            error: None,
+        };
+        demo.pose_drawn();
+        demo
+    }
+
+    /// Sets the twist and bend (degrees), as the sliders do.
+    pub fn set_pose(&mut self, twist_deg: f64, bend_deg: f64) {
+        self.twist_deg = twist_deg.clamp(0.0, TWIST_MAX_DEG);
+        self.bend_deg = bend_deg.clamp(0.0, BEND_MAX_DEG);
+    }
+
+    /// The figures last measured, if any.
+    pub fn figures(&self) -> Option<&Figures> {
+        self.figures.as_ref()
+    }
+
+    /// The volume-against-twist curves last measured, if any.
+    pub fn sweep(&self) -> Option<&Sweep> {
+        self.sweep.as_ref()
+    }
+
+    /// Skins the drawn meshes again if the pose changed.
+    fn pose_drawn(&mut self) {
+        let pose_deg = (self.twist_deg, self.bend_deg);
+        if self.drawn.pose_deg == pose_deg {
+            return;
+        }
+        let (twist, bend) = (self.twist_deg.to_radians(), self.bend_deg.to_radians());
+        let bunny_pose = bunny_pose(twist, bend);
+        let limb_pose = rig::twist_pose(twist, bend);
+        let mut drawn = Drawn {
+            pose_deg,
+            bunnies: Vec::new(),
+            limbs: Vec::new(),
+            stripes: Vec::new(),
+        };
+        for m in Method::ALL {
+            drawn.bunnies.push(self.bunny.pose(&bunny_pose, m).1);
+            let (moved, mesh) = self.limb.pose(&limb_pose, m);
+            // Just off the surface, along the normal, so that the depth test keeps it on top.
+            let stripe = self
+                .stripe
+                .iter()
+                .map(|&i| moved[i].as_vec3() + Vec3::from(mesh.normals[i]) * 0.04)
+                .collect();
+            drawn.stripes.push(stripe);
+            drawn.limbs.push(mesh);
+        }
+        self.drawn = drawn;
+    }
+
+    /// Asks the workers for what the pose and bend need and takes what they have finished.
+    fn measure_in_background(&mut self) {
+        if let Some(result) = self.figures_worker.poll() {
+            match result {
+                Ok(f) => self.figures = Some(f),
+                Err(e) => self.error = Some(e),
+            }
+        }
+        if let Some(result) = self.sweep_worker.poll() {
+            match result {
+                Ok(s) => self.sweep = Some(s),
+                Err(e) => self.error = Some(e),
+            }
+        }
+        let pose = (self.twist_deg, self.bend_deg);
+        if self.requested != Some(pose) {
+            self.requested = Some(pose);
+            self.figures_worker
+                .request(TEXT.measuring.get(), move |_| measure(pose.0, pose.1));
+        }
+        if self.requested_bend != Some(self.bend_deg) {
+            let bend = self.bend_deg;
+            self.requested_bend = Some(bend);
+            self.sweep_worker
+                .request(TEXT.sweeping.get(), move |_| sweep(bend));
+        }
+    }
+
+    /// The point `[across, up]` of cell `k` (0 and 1 above, 2 and 3 below), from the base of
+    /// the cell, in the scene.
+    fn in_cell(k: usize, [x, y]: [f32; 2]) -> Vec3 {
+        let across = Quat::from_rotation_y(FACING_YAW) * Vec3::X;
+        let column = (k % 2) as f32 - 0.5;
+        let row = (1 - k / 2) as f32;
+        across * (CELL_ACROSS * column + x) + Vec3::Y * (CELL_UP * row + y)
+    }
+
+    fn plot_ui(&self, ui: &mut egui::Ui) {
+        let width = ui.available_width();
+        let now_x = self.twist_deg;
+        Plot::new("skinning volume")
+            .width(width)
+            .height((width * 0.7).clamp(80.0, 360.0))
+            .x_axis_label(TEXT.x_axis.get())
+            .y_axis_label(TEXT.y_axis.get())
+            .include_x(0.0)
+            .include_x(180.0)
+            .include_y(80.0)
+            .include_y(101.0)
+            .allow_scroll(false)
+            .show_as(ui, "skinning volume", "", |plot| {
+                if let Some(s) = &self.sweep {
+                    for (k, m) in Method::ALL.into_iter().enumerate() {
+                        let points: Vec<[f64; 2]> = rig::SWEEP_DEG
+                            .iter()
+                            .zip(&s.curves[k])
+                            .map(|(d, t)| [*d, t.volume_ratio * 100.0])
+                            .collect();
+                        plot.line(
+                            Line::new(names(m).0, PlotPoints::from(points))
+                                .color(egui_color(SKIN_METHOD_COLORS[k]))
+                                .width(if m == Method::Lbs { 2.0 } else { 1.5 }),
+                        );
+                    }
+                    if s.bend_deg == 0.0 {
+                        let closed: Vec<[f64; 2]> = (0..=90)
+                            .map(|i| {
+                                let d = 2.0 * i as f64;
+                                [d, (11.0 + d.to_radians().cos()) / 12.0 * 100.0]
+                            })
+                            .collect();
+                        plot.line(
+                            Line::new(TEXT.closed_form.get(), PlotPoints::from(closed))
+                                .color(palette::egui_color(palette::ORIGINAL_GREY))
+                                .style(LineStyle::dashed_loose())
+                                .width(1.0),
+                        );
+                    }
+                }
+                if let Some(f) = &self.figures {
+                    let marks: Vec<[f64; 2]> = f
+                        .measures
+                        .iter()
+                        .map(|t| [now_x, t.volume_ratio * 100.0])
+                        .collect();
+                    plot.points(
+                        Points::new(TEXT.now.get(), PlotPoints::from(marks))
+                            .radius(4.0)
+                            .color(egui::Color32::WHITE),
+                    );
+                }
+            });
+    }
+}
+
+impl Demo for Skinning {
+    fn update(&mut self, _dt_secs: f32) {
+        self.pose_drawn();
+        self.measure_in_background();
+    }
+
+    fn ui(&mut self, ui: &mut egui::Ui, _shared: &Shared) {
+        crate::ui::wrap::heading(ui, TEXT.heading.get());
+        crate::ui::wrap::rich(ui, TEXT.intro.get());
+        let (mut twist, mut bend) = (self.twist_deg, self.bend_deg);
+        fitted_slider(
+            ui,
+            egui::Slider::new(&mut twist, 0.0..=TWIST_MAX_DEG).suffix("°"),
+            TEXT.twist.get(),
+            "360.0°",
+        );
+        fitted_slider(
+            ui,
+            egui::Slider::new(&mut bend, 0.0..=BEND_MAX_DEG).suffix("°"),
+            TEXT.bend.get(),
+            "120.0°",
+        );
+        self.set_pose(twist, bend);
+        for m in Method::ALL {
+            ui.horizontal_wrapped(|ui| {
+                crate::ui::widgets::swatch(ui, SKIN_METHOD_COLORS[slot(m)]);
+                crate::ui::wrap::rich(ui, names(m).0);
+            });
+        }
+        ui.horizontal_wrapped(|ui| {
+            crate::ui::widgets::swatch(ui, palette::ORIGINAL_GREY);
+            crate::ui::wrap::rich(ui, TEXT.closed_form.get());
+        });
+        self.figures_worker.status_ui(ui);
+        self.sweep_worker.status_ui(ui);
+        if let Some(e) = &self.error {
+            crate::ui::wrap::colored(ui, palette::ERROR_RED, e.as_str());
+        }
+        ui.separator();
+        placed::scope(ui, "plot: skinning volume", |ui| {
+            crate::ui::wrap::strong(ui, TEXT.plot_title.get());
+            self.plot_ui(ui);
+        });
+    }
+
+    fn scene(&self, draw: &mut DrawData, _shared: &Shared) {
+        draw.grid_spacing = Some(0.5);
+        let facing = Quat::from_rotation_y(FACING_YAW);
+        // The cylinder bends toward +Z; a quarter turn more puts the bend across the view.
+        let limb_turn = facing * Quat::from_rotation_y(std::f32::consts::FRAC_PI_2);
+        for (k, m) in Method::ALL.into_iter().enumerate() {
+            let color = SKIN_METHOD_COLORS[k];
+            let bunny_at = Mat4::from_scale_rotation_translation(
+                Vec3::splat(BUNNY_SCALE),
+                facing,
+                Self::in_cell(k, BUNNY_AT),
+            );
+            let limb_at = Mat4::from_scale_rotation_translation(
+                Vec3::splat(LIMB_SCALE),
+                limb_turn,
+                Self::in_cell(k, LIMB_AT),
+            );
+            if let Some(mesh) = self.drawn.bunnies.get(k) {
+                draw.deformed(mesh.clone(), bunny_at, color);
+            }
+            if let Some(mesh) = self.drawn.limbs.get(k) {
+                draw.deformed(mesh.clone(), limb_at, color);
+            }
+            if let Some(stripe) = self.drawn.stripes.get(k) {
+                let points: Vec<Vec3> = stripe
+                    .iter()
+                    .map(|&p| limb_at.transform_point3(p))
+                    .collect();
+                draw.polyline(&points, palette::SKIN_STRIPE, 2.5);
+            }
+            draw.label(Self::in_cell(k, [0.0, NAME_UP]), names(m).1, color);
+            if let Some(f) = &self.figures {
+                let t = &f.measures[k];
+                // Rounding noise of a section that is 0 in exact arithmetic (6e-15 %) shows as 0,
+                // as its readout does.
+                let shown = |x: f64| crate::readout::format_number(if x.abs() < 1e-9 { 0.0 } else { x });
+                let volume = shown(t.volume_ratio * 100.0);
+                let section = shown(t.min_section_ratio * 100.0);
+                let text = TEXT
+                    .figures
+                    .fill(&[("volume", &volume), ("section", &section)]);
+                draw.label(Self::in_cell(k, [0.0, FIGURES_UP]), text, color);
+            }
+        }
+    }
+
+    fn readouts(&self) -> Vec<Readout> {
+        let mut out = Vec::new();
+        let label = |text: crate::text::Tr, m: Method| text.fill(&[("method", &names(m).0)]);
+        if let Some(f) = &self.figures {
+            for (k, m) in Method::ALL.into_iter().enumerate() {
+                let t = &f.measures[k];
+                let volume = Readout::quantity(
+                    format!("{}-volume", m.id()),
+                    label(TEXT.volume, m),
+                    t.volume_ratio * 100.0,
+                    "%",
+                );
+                let section = Readout::quantity(
+                    format!("{}-min-section", m.id()),
+                    label(TEXT.section, m),
+                    t.min_section_ratio * 100.0,
+                    "%",
+                )
+                .resolution(1e-9);
+                // Headlines: what LBS loses, and what the talk's blend keeps.
+                let (volume, section) = match m {
+                    Method::Lbs => (
+                        volume.headline(SKIN_METHOD_COLORS[k]),
+                        section.headline(SKIN_METHOD_COLORS[k]),
+                    ),
+                    Method::QExp => (volume.headline(SKIN_METHOD_COLORS[k]), section),
+                    _ => (volume, section),
+                };
+                out.push(volume);
+                out.push(section);
+            }
+            for (k, m) in Method::ALL.into_iter().enumerate() {
+                out.push(Readout::quantity(
+                    format!("{}-jump", m.id()),
+                    label(TEXT.jump, m),
+                    f.jumps[k] * 100.0,
+                    "%",
+                ));
+            }
+            out.push(Readout::count(
+                "vertices",
+                TEXT.vertices.get(),
+                f.vertices,
+            ));
+        }
+        out.push(Readout::quantity("twist", TEXT.twist.get(), self.twist_deg, "°"));
+        out.push(Readout::quantity("bend", TEXT.bend.get(), self.bend_deg, "°"));
+        out
+    }
+
+    fn key(&mut self, key: egui::Key) -> bool {
+        match key {
+            egui::Key::C => self.set_pose(180.0, 0.0),
+            egui::Key::J => {
+                let next = if self.twist_deg == JUMP_SIDES_DEG[0] {
+                    JUMP_SIDES_DEG[1]
+                } else {
+                    JUMP_SIDES_DEG[0]
+                };
+                self.set_pose(next, 0.0);
+            }
+            egui::Key::B => self.set_pose(0.0, 90.0),
+            _ => return false,
+        }
+        true
+    }
+
+    fn busy(&self) -> bool {
+        self.figures_worker.busy()
+            || self.sweep_worker.busy()
+            || self.requested != Some((self.twist_deg, self.bend_deg))
+            || self.requested_bend != Some(self.bend_deg)
+    }
+
+    fn extent(&self) -> Option<(Vec3, f32)> {
+        // The cells with their labels lie in a plane facing the view: across ±(CELL_ACROSS/2 +
+        // 1.3), up from the lower figures to the upper names. The larger half of the two is
+        // what must fit the view's narrower side.
+        let (lo, hi) = (FIGURES_UP, CELL_UP + NAME_UP);
+        let half_across = CELL_ACROSS * 0.5 + 1.3;
+        let half_up = (hi - lo) * 0.5;
+        Some((Vec3::Y * (lo + hi) * 0.5, half_across.max(half_up)))
+    }
+
+    fn set_control(&mut self, id: &str, value: f64) -> bool {
+        match id {
+            "twist" => self.set_pose(value, self.bend_deg),
+            "bend" => self.set_pose(self.twist_deg, value),
+            _ => return false,
+        }
+        true
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    /// The bunny's neck turns the head and ears with it and leaves the haunches where they are.
+    #[test]
+    fn the_neck_pose_moves_the_head_and_not_the_body() {
+        let pose = bunny_pose(1.0, 0.5);
+        assert_eq!(pose[0].rotation, DQuat::IDENTITY);
+        assert_eq!(pose[0].posed_center, pose[0].rest_center);
+        let bones = bind::bunny_bones();
+        // The head joint sits on the neck bone: it moves with the neck's rotation about the
+        // neck joint, which a twist about that very bone leaves fixed and a bend does not.
+        let twisted = bunny_pose(1.0, 0.0);
+        assert!((twisted[2].posed_center - bones[2].head).length() < 1e-12);
+        assert!((pose[2].posed_center - bones[2].head).length() > 0.05);
+        assert!(pose[3].rotation.dot(pose[1].rotation).abs() > 1.0 - 1e-12);
+    }
+}

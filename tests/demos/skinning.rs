@@ -1,0 +1,156 @@
+//! The `skinning` demo driven as a presenter would (its keys and sliders), checked through its
+//! readouts against the closed forms of the twist rig, and through what it draws. No GPU.
+
+use glam::Vec3;
+use kaiten::anim::skin::rig;
+use kaiten::demos::skinning::Skinning;
+use kaiten::demos::{Demo, Shared};
+use kaiten::render::DrawData;
+use std::time::{Duration, Instant};
+
+/// Steps the demo until its measurements are in.
+fn settle(demo: &mut Skinning) {
+    let start = Instant::now();
+    demo.update(0.0);
+    while demo.busy() {
+        assert!(
+            start.elapsed() < Duration::from_secs(120),
+            "the measurements finish"
+        );
+        std::thread::sleep(Duration::from_millis(2));
+        demo.update(0.0);
+    }
+}
+
+fn n(demo: &Skinning, id: &str) -> f64 {
+    demo.number(id).unwrap_or_else(|e| panic!("{id}: {e}"))
+}
+
+/// LBS's volume ratio under a pure twist θ on the continuous cylinder (docs/skinning.md).
+fn lbs_closed_form(theta_deg: f64) -> f64 {
+    (11.0 + theta_deg.to_radians().cos()) / 12.0
+}
+
+#[test]
+fn the_candy_wrapper_key_collapses_lbs_and_no_rotation_blend() {
+    let mut d = Skinning::new();
+    assert!(d.key(egui::Key::C));
+    settle(&mut d);
+    assert_eq!(n(&d, "twist"), 180.0);
+    let lbs = n(&d, "lbs-volume");
+    assert!(
+        (lbs / 100.0 - lbs_closed_form(180.0)).abs() < 5e-4,
+        "LBS at 180°: {lbs} %"
+    );
+    assert!(n(&d, "lbs-min-section") < 1e-9, "the section at w = ½");
+    for m in ["dqs", "qexp", "alexa"] {
+        let v = n(&d, &format!("{m}-volume"));
+        assert!((v - 100.0).abs() < 1.0, "{m}: {v} %");
+        let s = n(&d, &format!("{m}-min-section"));
+        assert!((s - 100.0).abs() < 1e-6, "{m}: section {s} %");
+    }
+    let headlines: Vec<String> = d
+        .readouts()
+        .into_iter()
+        .filter(|r| r.headline.is_some())
+        .map(|r| r.id)
+        .collect();
+    assert_eq!(headlines, ["lbs-volume", "lbs-min-section", "qexp-volume"]);
+}
+
+#[test]
+fn across_the_half_turn_the_rotation_blends_jump_and_lbs_does_not() {
+    let mut d = Skinning::new();
+    for side in [179.0, 181.0] {
+        assert!(d.key(egui::Key::J));
+        settle(&mut d);
+        assert_eq!(n(&d, "twist"), side);
+        // LBS's section there is |cos(θ/2)| ≈ 0.009 of the radius: its vertices barely move.
+        let lbs = n(&d, "lbs-jump");
+        assert!(lbs < 4.0, "LBS at {side}°: {lbs} %");
+        // The middle ring turns by +89.5° on one side and −89.5° on the other: a vertex there
+        // moves by 2·sin(89.5°) ≈ 2 radii for 2° of twist.
+        for m in ["dqs", "qexp", "alexa"] {
+            let j = n(&d, &format!("{m}-jump"));
+            assert!(j > 190.0, "{m} at {side}°: {j} %");
+        }
+    }
+    // Away from the half turn nothing jumps: 2° of twist move a vertex by about 2° of arc.
+    assert!(d.set_control("twist", 90.0));
+    settle(&mut d);
+    for m in ["lbs", "dqs", "qexp", "alexa"] {
+        let j = n(&d, &format!("{m}-jump"));
+        assert!(j < 4.0, "{m} at 90°: {j} %");
+    }
+}
+
+#[test]
+fn bending_pinches_lbs_and_the_rotation_blends_keep_the_volume() {
+    let mut d = Skinning::new();
+    assert!(d.key(egui::Key::B));
+    settle(&mut d);
+    assert_eq!((n(&d, "twist"), n(&d, "bend")), (0.0, 90.0));
+    let lbs = n(&d, "lbs-volume");
+    assert!(lbs < 97.0, "LBS bent 90°: {lbs} %");
+    for m in ["dqs", "qexp", "alexa"] {
+        let v = n(&d, &format!("{m}-volume"));
+        assert!((v - 100.0).abs() < 0.01, "{m} bent 90°: {v} %");
+    }
+}
+
+#[test]
+fn the_plotted_sweep_follows_the_closed_form_for_lbs_and_stays_flat_for_the_others() {
+    let mut d = Skinning::new();
+    settle(&mut d);
+    let sweep = d.sweep().expect("the sweep is measured");
+    assert_eq!(sweep.bend_deg, 0.0);
+    for (i, deg) in rig::SWEEP_DEG.iter().enumerate() {
+        let lbs = sweep.curves[0][i].volume_ratio;
+        assert!(
+            (lbs - lbs_closed_form(*deg)).abs() < 5e-4,
+            "LBS at {deg}°: {lbs}"
+        );
+        for (k, curve) in sweep.curves.iter().enumerate().skip(1) {
+            let v = curve[i].volume_ratio;
+            assert!((v - 1.0).abs() < 0.01, "method {k} at {deg}°: {v}");
+        }
+    }
+    // The bend slider measures the curves again, at its bend.
+    assert!(d.set_control("bend", 45.0));
+    settle(&mut d);
+    assert_eq!(d.sweep().expect("swept").bend_deg, 45.0);
+}
+
+/// What is drawn is what is measured: four skinned bunnies and four cylinders, one cell per
+/// method, named above; at 180° of twist the drawn LBS cylinder's middle ring lies on its axis
+/// and the dual-quaternion one keeps its radius.
+#[test]
+fn the_cells_draw_each_method_skinned() {
+    let mut d = Skinning::new();
+    assert!(d.key(egui::Key::C));
+    settle(&mut d);
+    let mut draw = DrawData::default();
+    d.scene(&mut draw, &Shared::default());
+    assert_eq!(draw.deformed.len(), 8, "a bunny and a cylinder per method");
+    assert!(draw.is_finite());
+    let names: Vec<&str> = draw
+        .labels
+        .iter()
+        .step_by(2)
+        .map(|l| l.text.as_str())
+        .collect();
+    assert_eq!(names, ["LBS", "DQS", "talk's blend", "Alexa"]);
+    // The cylinders are the second mesh of each cell; the drawn rig has 48 vertices around
+    // a ring and 20 rings per unit, so its ring at y = 2 (w = ½) starts at vertex 40·48.
+    let middle = 40 * 48..41 * 48;
+    let radius = |mesh: &kaiten::mesh::MeshData| {
+        mesh.positions[middle.clone()]
+            .iter()
+            .map(|p| (Vec3::from(*p) - Vec3::new(0.0, 2.0, 0.0)).length())
+            .fold(0.0f32, f32::max)
+    };
+    let lbs = radius(&draw.deformed[1].mesh);
+    let dqs = radius(&draw.deformed[3].mesh);
+    assert!(lbs < 1e-5, "LBS's middle ring: {lbs}");
+    assert!((dqs - 1.0).abs() < 1e-5, "DQS's middle ring: {dqs}");
+}
