@@ -9,9 +9,9 @@
 //! are the twist rig's (`skin::rig`, the cylinder `kaiten skin --rig twist` measures: 25,666
 //! vertices): each method's volume against the rest pose and the smallest section at the
 //! twisted joint, in the labels under the cells and as readouts, the LBS pair and the talk's
-//! blend's volume as headlines; the largest move of a ring vertex for ±1° of twist, which
-//! jumps for every rotation blend at the half turn (Alexa's logarithm is not unique there) and
-//! not for LBS; and the volume against the twist from 0 to 180° at the current bend, per
+//! blend's volume as headlines; the largest move of a ring vertex from 179° to 181° of twist
+//! (at the current bend), about two radii for every rotation blend, which jumps at the half
+//! turn (Alexa's logarithm is not unique there), and 2·sin 1° for LBS, which does not; and the volume against the twist from 0 to 180° at the current bend, per
 //! method, with LBS's closed form (11 + cos θ)/12 where the bend is 0. The bunny is not a
 //! closed surface (the scan has holes), so its volume is not measured.
 //!
@@ -43,8 +43,8 @@ crate::text::table! {
         title: "Skinning", "スキニング";
         claim: "Blending joint rotations as matrices loses volume; blending them as rotations keeps it.",
             "関節の回転を行列として混ぜると体積が失われ、回転として混ぜると保たれる。";
-        speaker_notes: "Four cells, one per way of blending a vertex's joints: matrix blend (LBS, orange), dual quaternions (green), the talk's quaternion + expmap blend (white), Alexa's log-matrix blend (violet). Drag the twist to 180° or press C: LBS's neck and cylinder collapse to the axis (the candy wrapper), 83 % of the volume is left, the others keep it. B bends 90° without twist: LBS pinches (96 %). J steps across the half turn (179° / 181°): every rotation blend jumps the other way round, Alexa's because its logarithm is not unique at a half turn; LBS does not jump because its section is already gone.",
-            "頂点の関節の混ぜ方ごとに 1 つずつ: 行列ブレンド (LBS、橙)、デュアルクォータニオン (緑)、講演のクォータニオン＋expmap のブレンド (白)、Alexa の行列対数ブレンド (紫)。ねじれを 180° にする (C キー) と、LBS の首と円柱は軸までつぶれ (キャンディの包み紙)、体積は 83 % になるが、ほかは保たれる。B はねじらずに 90° 曲げる: LBS はくびれる (96 %)。J は半回転をまたぐ (179° と 181°): 回転のブレンドはどれも逆回りに跳ぶ。Alexa の場合は半回転で対数が一意でないため。LBS は断面がすでに消えているので跳ばない。";
+        speaker_notes: "Four cells, one per way of blending a vertex's joints: matrix blend (LBS, orange), dual quaternions (green), the talk's quaternion + expmap blend (white), Alexa's log-matrix blend (violet). Drag the twist to 180° or press C: LBS's neck and cylinder collapse to the axis (the candy wrapper), 83 % of the volume is left, the others keep it. B bends 90° without twist: LBS pinches (96 %). J steps across the half turn (179° / 181°): every rotation blend's middle jumps the other way round (a vertex moves by 2 radii, the readout), Alexa's because its logarithm is not unique at a half turn, the others by their hemisphere tests; LBS moves by 3.5 % of the radius, because its middle is already gone.",
+            "頂点の関節の混ぜ方ごとに 1 つずつ: 行列ブレンド (LBS、橙)、デュアルクォータニオン (緑)、講演のクォータニオン＋expmap のブレンド (白)、Alexa の行列対数ブレンド (紫)。ねじれを 180° にする (C キー) と、LBS の首と円柱は軸までつぶれ (キャンディの包み紙)、体積は 83 % になるが、ほかは保たれる。B はねじらずに 90° 曲げる: LBS はくびれる (96 %)。J は半回転をまたぐ (179° と 181°): 回転のブレンドはどれも中央が逆回りに跳ぶ (頂点が半径の 2 倍動く。数値を参照)。Alexa の場合は半回転で対数が一意でないため、ほかは半球の判定のため。LBS は中央がすでに消えているので半径の 3.5 % しか動かない。";
         heading: "Skinning: four ways to blend joints", "スキニング: 関節の 4 つの混ぜ方";
         intro: "Each vertex follows up to four joints by weight. The bunny's neck and the cylinder's upper joint are twisted and bent, one method each; under each: volume / smallest section, % of the rest pose (measured on the cylinder).",
             "各頂点は最大 4 つの関節に重みで従う。バニーの首と円柱の上の関節をねじって曲げ、混ぜ方ごとに並べる。下の数字は体積 / 最小断面で、レストポーズに対する % (円柱で測定)。";
@@ -60,7 +60,7 @@ crate::text::table! {
         short_alexa: "Alexa", "Alexa";
         volume: "{method}: volume", "{method}: 体積";
         section: "{method}: smallest section", "{method}: 最小断面";
-        jump: "{method}: largest move for ±1° of twist", "{method}: ねじれ ±1° での最大移動";
+        jump: "{method}: largest move from 179° to 181° of twist", "{method}: ねじれ 179° から 181° での最大移動";
         figures: "{volume} % / {section} %", "{volume} % / {section} %";
         plot_title: "volume (% of rest) against twist, at this bend", "ねじれに対する体積 (レストポーズに対する %)、現在の曲げで";
         x_axis: "twist (°)", "ねじれ (°)";
@@ -127,8 +127,6 @@ const BEND_MAX_DEG: f64 = 120.0;
 const OPENING_TWIST_DEG: f64 = 150.0;
 /// The two sides of the half turn J steps between (degrees).
 const JUMP_SIDES_DEG: [f64; 2] = [179.0, 181.0];
-/// The change of twist (degrees, each way) the jump readouts move the twist by.
-const JUMP_STEP_DEG: f64 = 1.0;
 /// The drawn cylinder: vertices around a ring and rings per unit of length (the measured one
 /// has 64 and 100).
 const DRAWN_SEGMENTS: usize = 48;
@@ -182,9 +180,6 @@ pub struct Figures {
     pub pose_deg: (f64, f64),
     /// Volume and smallest section per method, in [`Method::ALL`] order.
     pub measures: [TwistMeasure; 4],
-    /// Per method, the largest distance a ring vertex moves between the twist − 1° and + 1°,
-    /// over the rest radius.
-    pub jumps: [f64; 4],
     /// The measured rig's vertex count.
     pub vertices: usize,
 }
@@ -193,25 +188,11 @@ pub struct Figures {
 pub fn measure(twist_deg: f64, bend_deg: f64) -> Result<Figures, String> {
     let (r, rest_volume) = measured_rig().as_ref().map_err(|e| e.clone())?;
     let (twist, bend) = (twist_deg.to_radians(), bend_deg.to_radians());
-    let step = JUMP_STEP_DEG.to_radians();
     let mut measures = Vec::with_capacity(4);
-    let mut jumps = [0.0; 4];
-    for (k, m) in Method::ALL.into_iter().enumerate() {
+    for m in Method::ALL {
         measures.push(
             rig::measure_twist(r, *rest_volume, m, twist, bend).map_err(|e| e.to_string())?,
         );
-        let skin = |t: f64| {
-            SkinPose::new(&rig::twist_pose(t, bend))
-                .and_then(|p| p.skin(m, &r.rest, &r.influences))
-                .map_err(|e| e.to_string())
-        };
-        let (before, after) = (skin(twist - step)?, skin(twist + step)?);
-        jumps[k] = before[r.ring_vertices.clone()]
-            .iter()
-            .zip(&after[r.ring_vertices.clone()])
-            .map(|(a, b)| a.distance(*b))
-            .fold(0.0, f64::max)
-            / r.radius;
     }
     let measures: [TwistMeasure; 4] = measures
         .try_into()
@@ -219,29 +200,48 @@ pub fn measure(twist_deg: f64, bend_deg: f64) -> Result<Figures, String> {
     Ok(Figures {
         pose_deg: (twist_deg, bend_deg),
         measures,
-        jumps,
         vertices: r.rest.len(),
     })
 }
 
-/// The volume-against-twist curves at one bend.
+/// What each method does across the twists at one bend.
 #[derive(Clone, Debug, PartialEq)]
 pub struct Sweep {
     /// The bend (degrees).
     pub bend_deg: f64,
     /// Per method in [`Method::ALL`] order, the measures at each twist of [`rig::SWEEP_DEG`].
     pub curves: [Vec<TwistMeasure>; 4],
+    /// Per method, the largest distance a ring vertex moves between the two sides of the half
+    /// turn ([`JUMP_SIDES_DEG`]: 179° and 181° of twist), over the rest radius.
+    pub jumps: [f64; 4],
 }
 
-/// [`rig::twist_sweep`] of every method at `bend_deg`.
+/// [`rig::twist_sweep`] of every method at `bend_deg`, and the jump across the half turn.
 pub fn sweep(bend_deg: f64) -> Result<Sweep, String> {
     let (r, rest_volume) = measured_rig().as_ref().map_err(|e| e.clone())?;
+    let bend = bend_deg.to_radians();
     let mut curves: [Vec<TwistMeasure>; 4] = Default::default();
+    let mut jumps = [0.0; 4];
     for (k, m) in Method::ALL.into_iter().enumerate() {
-        curves[k] =
-            rig::twist_sweep(r, *rest_volume, m, bend_deg.to_radians()).map_err(|e| e.to_string())?;
+        curves[k] = rig::twist_sweep(r, *rest_volume, m, bend).map_err(|e| e.to_string())?;
+        let skin = |deg: f64| {
+            SkinPose::new(&rig::twist_pose(deg.to_radians(), bend))
+                .and_then(|p| p.skin(m, &r.rest, &r.influences))
+                .map_err(|e| e.to_string())
+        };
+        let (before, after) = (skin(JUMP_SIDES_DEG[0])?, skin(JUMP_SIDES_DEG[1])?);
+        jumps[k] = before[r.ring_vertices.clone()]
+            .iter()
+            .zip(&after[r.ring_vertices.clone()])
+            .map(|(a, b)| a.distance(*b))
+            .fold(0.0, f64::max)
+            / r.radius;
     }
-    Ok(Sweep { bend_deg, curves })
+    Ok(Sweep {
+        bend_deg,
+        curves,
+        jumps,
+    })
 }
 
 /// The bunny's joint transforms with its neck twisted about the neck bone by `twist` and then
@@ -630,19 +630,21 @@ impl Demo for Skinning {
                 out.push(volume);
                 out.push(section);
             }
-            for (k, m) in Method::ALL.into_iter().enumerate() {
-                out.push(Readout::quantity(
-                    format!("{}-jump", m.id()),
-                    label(TEXT.jump, m),
-                    f.jumps[k] * 100.0,
-                    "%",
-                ));
-            }
             out.push(Readout::count(
                 "vertices",
                 TEXT.vertices.get(),
                 f.vertices,
             ));
+        }
+        if let Some(sw) = &self.sweep {
+            for (k, m) in Method::ALL.into_iter().enumerate() {
+                out.push(Readout::quantity(
+                    format!("{}-jump", m.id()),
+                    label(TEXT.jump, m),
+                    sw.jumps[k] * 100.0,
+                    "%",
+                ));
+            }
         }
         out.push(Readout::quantity("twist", TEXT.twist.get(), self.twist_deg, "°"));
         out.push(Readout::quantity("bend", TEXT.bend.get(), self.bend_deg, "°"));

@@ -376,7 +376,7 @@ fn same(rows: &[ClaimRow], claim: &str, figure: &str, demo: &dyn Demo, readout: 
 fn figures_equal_the_demo_readouts() {
     use kaiten::demos::{
         averaging, blend_space, composition, compression, ik, interpolation, playground,
-        rigid_body, smoothing,
+        rigid_body, skinning, smoothing,
     };
     let rows = claims::check(&procedural::dance(), &OPTIONS);
 
@@ -555,6 +555,34 @@ fn figures_equal_the_demo_readouts() {
     ] {
         same(&rows, "rigid-body-momentum", id, &r, id);
     }
+
+    // The candy wrapper (C) and the bent elbow (B) are the claim's two poses of the twist rig.
+    let mut k = skinning::Skinning::new();
+    assert!(k.key(egui::Key::C));
+    settle(&mut k);
+    same(
+        &rows,
+        "skinning-volume",
+        "lbs-volume-at-180",
+        &k,
+        "lbs-volume",
+    );
+    same(
+        &rows,
+        "skinning-volume",
+        "lbs-section-at-180",
+        &k,
+        "lbs-min-section",
+    );
+    assert!(k.key(egui::Key::B));
+    settle(&mut k);
+    same(
+        &rows,
+        "skinning-volume",
+        "lbs-volume-bent-90",
+        &k,
+        "lbs-volume",
+    );
 }
 
 #[test]

@@ -65,22 +65,18 @@ fn across_the_half_turn_the_rotation_blends_jump_and_lbs_does_not() {
         assert!(d.key(egui::Key::J));
         settle(&mut d);
         assert_eq!(n(&d, "twist"), side);
-        // LBS's section there is |cos(θ/2)| ≈ 0.009 of the radius: its vertices barely move.
-        let lbs = n(&d, "lbs-jump");
-        assert!(lbs < 4.0, "LBS at {side}°: {lbs} %");
-        // The middle ring turns by +89.5° on one side and −89.5° on the other: a vertex there
-        // moves by 2·sin(89.5°) ≈ 2 radii for 2° of twist.
-        for m in ["dqs", "qexp", "alexa"] {
-            let j = n(&d, &format!("{m}-jump"));
-            assert!(j > 190.0, "{m} at {side}°: {j} %");
-        }
     }
-    // Away from the half turn nothing jumps: 2° of twist move a vertex by about 2° of arc.
-    assert!(d.set_control("twist", 90.0));
-    settle(&mut d);
-    for m in ["lbs", "dqs", "qexp", "alexa"] {
+    // LBS is linear in the joint's matrix: a vertex of weight w moves by w·|R(181°) − R(179°)|,
+    // at most 2·sin 1° of the radius (the rigid top).
+    let lbs = n(&d, "lbs-jump");
+    let rigid = 200.0 * 1f64.to_radians().sin();
+    assert!((lbs - rigid).abs() < 1e-9, "LBS: {lbs} % vs {rigid} %");
+    // Each rotation blend turns the middle ring (w = ½) by +89.5° at 179° and by −89.5° at
+    // 181° (the short way round): a vertex there moves by 2·sin 89.5° radii.
+    let jump = 200.0 * 89.5f64.to_radians().sin();
+    for m in ["dqs", "qexp", "alexa"] {
         let j = n(&d, &format!("{m}-jump"));
-        assert!(j < 4.0, "{m} at 90°: {j} %");
+        assert!((j - jump).abs() < 1e-6, "{m}: {j} % vs {jump} %");
     }
 }
 
