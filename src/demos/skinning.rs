@@ -21,10 +21,14 @@
 use super::demo::{Demo, DemoKey, Entry, Kind, Shared};
 use super::script::{Act, Script, at};
 use crate::anim::skin::bind;
+use crate::anim::skin::body::{self, Body};
+use crate::anim::skin::simd::{PackedSkin, SkinPoseF32};
 use crate::anim::skin::rig::{self, Rig, TwistMeasure};
 use crate::anim::skin::{Influences, JointXform, Method, SkinPose};
 use crate::claims::ids;
 use crate::mesh::MeshData;
+use crate::mocap::Motion;
+use crate::mocap::clip::Wrap;
 use crate::mocap::procedural::Builtin;
 use crate::readout::Readout;
 use crate::render::DrawData;
@@ -73,6 +77,9 @@ crate::text::table! {
         key_candy: "candy wrapper: 180° of twist", "キャンディの包み紙: 180° ねじる";
         key_jump: "across the half turn: 179° / 181° (Alexa's jump)", "半回転をまたぐ: 179° / 181° (Alexa の跳び)";
         key_bend: "bent 90°, no twist", "ねじらずに 90° 曲げる";
+        key_dancer: "the built-in dance, skinned four ways (or the bunny and the cylinder again)", "内蔵のダンスを 4 通りにスキニング (もう一度押すとバニーと円柱に戻る)";
+        dancer: "The built-in dance on a body built round its skeleton (capsules per bone, meshed from their distance field), {vertices} vertices, skinned four ways every frame.",
+            "内蔵のダンスを、スケルトンのボーンごとのカプセルの距離場から作った体 (頂点 {vertices} 個) で、毎フレーム 4 通りにスキニングして再生する。";
     }
 }
 
@@ -117,6 +124,7 @@ const KEYS: &[DemoKey] = &[
     DemoKey::new(&[egui::Key::C], TEXT.key_candy),
     DemoKey::new(&[egui::Key::J], TEXT.key_jump),
     DemoKey::new(&[egui::Key::B], TEXT.key_bend),
+    DemoKey::new(&[egui::Key::D], TEXT.key_dancer),
 ];
 
 /// The twist slider's range (degrees): past the half turn, where the rotation blends jump.
@@ -143,6 +151,8 @@ const LIMB_AT: [f32; 2] = [0.65, 0.05];
 const LIMB_SCALE: f32 = 0.3;
 const NAME_UP: f32 = 1.85;
 const FIGURES_UP: f32 = -0.3;
+/// The dancer's height in the view (units), standing on its cell's base.
+const DANCER_HEIGHT: f32 = 1.7;
 /// The camera's default yaw (`OrbitCamera::default`): the cells are laid out across the view
 /// and turned to face it, so that none hides another.
 const FACING_YAW: f32 = 0.6;
@@ -310,6 +320,65 @@ struct Drawn {
     stripes: Vec<Vec<Vec3>>,
 }
 
+/// The built-in dance on its body, skinned by every method at the demo's clock.
+struct Dancer {
+    motion: Motion,
+    body: Arc<Body>,
+    packed: PackedSkin,
+    rest: Vec<glam::Vec3A>,
+    indices: Vec<u32>,
+    /// Seconds into the clip.
+    time_secs: f32,
+    /// Per method, the body at `time_secs`, moved so its root stands over the origin.
+    meshes: Vec<Arc<MeshData>>,
+}
+
+impl Dancer {
+    fn new() -> Result<Dancer, String> {
+        let motion = crate::mocap::procedural::dance();
+        let body = Body::cached(&motion.skeleton);
+        let packed = PackedSkin::new(&body.influences, motion.skeleton.joint_count())
+            .map_err(|e| e.to_string())?;
+        let mut dancer = Dancer {
+            rest: body.rest.iter().map(|p| p.as_vec3a()).collect(),
+            indices: body.triangles.iter().flatten().copied().collect(),
+            motion,
+            body,
+            packed,
+            time_secs: 0.0,
+            meshes: Vec::new(),
+        };
+        dancer.pose();
+        Ok(dancer)
+    }
+
+    /// Skins the body at `time_secs` by every method (the f32 path).
+    fn pose(&mut self) {
+        let pose = self.motion.clip.sample(self.time_secs, Wrap::Loop);
+        let xforms = body::pose_transforms(&self.motion.skeleton, pose.view());
+        let Ok(reference) = SkinPose::new(&xforms) else {
+            return;
+        };
+        let f32_pose = SkinPoseF32::new(&reference);
+        let root = xforms.first().map_or(DVec3::ZERO, |x| x.posed_center);
+        let shift = glam::Vec3A::new(root.x as f32, 0.0, root.z as f32);
+        let mut out = vec![glam::Vec3A::ZERO; self.rest.len()];
+        self.meshes.clear();
+        for m in Method::ALL {
+            if f32_pose.skin(m, &self.packed, &self.rest, &mut out).is_err() {
+                continue;
+            }
+            let mut mesh = MeshData {
+                positions: out.iter().map(|p| (*p - shift).to_array()).collect(),
+                normals: Vec::new(),
+                indices: self.indices.clone(),
+            };
+            mesh.compute_normals();
+            self.meshes.push(Arc::new(mesh));
+        }
+    }
+}
+
 /// The skinning demo.
 pub struct Skinning {
     twist_deg: f64,
@@ -327,6 +396,8 @@ pub struct Skinning {
     requested: Option<(f64, f64)>,
     requested_bend: Option<f64>,
     error: Option<String>,
+    /// The dancer, while it is on show (D).
+    dancer: Option<Dancer>,
 }
 
 impl Default for Skinning {
@@ -362,6 +433,7 @@ impl Skinning {
             requested: None,
             requested_bend: None,
             error: None,
+            dancer: None,
         };
         demo.pose_drawn();
         demo
@@ -376,6 +448,11 @@ impl Skinning {
     /// The figures last measured, if any.
     pub fn figures(&self) -> Option<&Figures> {
         self.figures.as_ref()
+    }
+
+    /// Whether the dancer is on show, and its body's vertex count.
+    pub fn dancer_vertices(&self) -> Option<usize> {
+        self.dancer.as_ref().map(|d| d.body.rest.len())
     }
 
     /// The volume-against-twist curves last measured, if any.
@@ -509,9 +586,14 @@ impl Skinning {
 }
 
 impl Demo for Skinning {
-    fn update(&mut self, _dt_secs: f32) {
+    fn update(&mut self, dt_secs: f32) {
         self.pose_drawn();
         self.measure_in_background();
+        if let Some(d) = &mut self.dancer {
+            let duration = d.motion.clip.duration_secs().max(1e-3);
+            d.time_secs = (d.time_secs + dt_secs).rem_euclid(duration);
+            d.pose();
+        }
     }
 
     fn ui(&mut self, ui: &mut egui::Ui, _shared: &Shared) {
@@ -541,6 +623,10 @@ impl Demo for Skinning {
             crate::ui::widgets::swatch(ui, palette::ORIGINAL_GREY);
             crate::ui::wrap::rich(ui, TEXT.closed_form.get());
         });
+        if let Some(d) = &self.dancer {
+            let n = d.body.rest.len();
+            crate::ui::wrap::rich(ui, TEXT.dancer.fill(&[("vertices", &n)]));
+        }
         self.figures_worker.status_ui(ui);
         self.sweep_worker.status_ui(ui);
         if let Some(e) = &self.error {
@@ -570,6 +656,19 @@ impl Demo for Skinning {
                 limb_turn,
                 Self::in_cell(k, LIMB_AT),
             );
+            draw.label(Self::in_cell(k, [0.0, NAME_UP]), names(m).1, color);
+            if let Some(d) = &self.dancer {
+                let scale = DANCER_HEIGHT / d.body.height as f32;
+                let at = Mat4::from_scale_rotation_translation(
+                    Vec3::splat(scale),
+                    Quat::IDENTITY,
+                    Self::in_cell(k, [0.0, 0.0]),
+                );
+                if let Some(mesh) = d.meshes.get(k) {
+                    draw.deformed(mesh.clone(), at, color);
+                }
+                continue;
+            }
             if let Some(mesh) = self.drawn.bunnies.get(k) {
                 draw.deformed(mesh.clone(), bunny_at, color);
             }
@@ -583,7 +682,6 @@ impl Demo for Skinning {
                     .collect();
                 draw.polyline(&points, palette::SKIN_STRIPE, 2.5);
             }
-            draw.label(Self::in_cell(k, [0.0, NAME_UP]), names(m).1, color);
             if let Some(f) = &self.figures {
                 let t = &f.measures[k];
                 // Rounding noise of a section that is 0 in exact arithmetic (6e-15 %) shows as 0,
@@ -663,6 +761,18 @@ impl Demo for Skinning {
                 self.set_pose(next, 0.0);
             }
             egui::Key::B => self.set_pose(0.0, 90.0),
+            egui::Key::D => {
+                self.dancer = match self.dancer.take() {
+                    Some(_) => None,
+                    None => match Dancer::new() {
+                        Ok(d) => Some(d),
+                        Err(e) => {
+                            self.error = Some(e);
+                            None
+                        }
+                    },
+                };
+            }
             _ => return false,
         }
         true

@@ -40,6 +40,7 @@
 //! `kaiten skin` and measures volume and the smallest section.
 
 pub mod bind;
+pub mod body;
 pub mod rig;
 pub mod simd;
 

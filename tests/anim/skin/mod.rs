@@ -3,6 +3,7 @@
 //! bad input, and `kaiten skin`.
 
 mod bind;
+mod body;
 mod cli;
 mod methods;
 mod rig;
