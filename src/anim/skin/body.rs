@@ -5,11 +5,14 @@
 //! to a child or an End Site, in the rest pose) is a capsule of radius r = [`RADIUS_PER_HEIGHT`]
 //! of the body height, and the capsules are joined by the polynomial smooth minimum of width
 //! k = [`BLEND_PER_HEIGHT`] of the height (Quílez's `smin`), so that limbs meet in a fillet
-//! rather than a crease. The field is sampled on a grid of cells of [`CELL_PER_HEIGHT`] of the
+//! rather than a crease; it is never above the plain minimum and at most k/4 below it, so the
+//! surface lies between r and r + k/4 from the nearest bone. The field is sampled on a grid of cells of [`CELL_PER_HEIGHT`] of the
 //! height, at least two cells of positive values round the body, and meshed by
 //! `fast-surface-nets` (naive Surface Nets: one vertex per cell the surface crosses, a quad per
 //! grid edge it crosses). With the padding, no quad is dropped at the grid's boundary and the
-//! surface is closed; its triangles are turned outward (positive volume).
+//! surface is closed. Where it pinches within a cell, four triangles meet at one edge; the
+//! grid is then sampled again, a little finer and shifted ([`GRID_ATTEMPTS`]). Its triangles
+//! are turned outward (positive volume).
 //!
 //! A vertex's weights come from its distance to each joint's bones (the nearest of them, for a
 //! joint with several children) by the softmax of [`super::bind`]: exp(−dⱼ/σ)/Σₖ exp(−dₖ/σ) over
@@ -34,6 +37,11 @@ pub const BLEND_PER_HEIGHT: f64 = 0.03;
 pub const CELL_PER_HEIGHT: f64 = 1.0 / 80.0;
 /// Weight falloff σ over the body height.
 pub const SIGMA_PER_HEIGHT: f64 = 0.01;
+/// How many grids [`Body::new`] samples before it keeps the last: where the surface pinches
+/// within a cell (two sheets closer than a cell), a grid face has its four edges crossed and
+/// Surface Nets joins four triangles at one edge; another grid, a little finer and shifted,
+/// resolves the pinch.
+pub const GRID_ATTEMPTS: usize = 8;
 /// Most grid points a body may sample (a skeleton spread far apart in space would otherwise
 /// ask for an unbounded grid): the cell grows until the grid fits.
 pub const MAX_GRID_POINTS: usize = 4_000_000;
@@ -116,42 +124,29 @@ impl Body {
             hi = hi.max(b.head).max(b.tail);
         }
         // The field is below zero only within r of a bone; two cells more of positive values
-        // keep the surface off the grid's boundary.
+        // on each side keep the surface off the grid's boundary.
         let mut cell = CELL_PER_HEIGHT * height;
         let dims = |cell: f64| {
             let span = (hi - lo + DVec3::splat(2.0 * r)) / cell;
-            [span.x, span.y, span.z].map(|s| s.ceil() as u32 + 5)
+            // Two cells of padding below (and up to one of shift), two above.
+            [span.x, span.y, span.z].map(|s| s.ceil() as u32 + 6)
         };
         while dims(cell).iter().map(|&d| d as usize).product::<usize>() > MAX_GRID_POINTS {
             cell *= 1.25;
         }
-        let dims = dims(cell);
-        let origin = lo - DVec3::splat(r + 2.0 * cell);
-        let shape = RuntimeShape::<u32, 3>::new(dims);
-        let mut sdf = vec![1.0f32; shape.usize()];
-        for (i, value) in sdf.iter_mut().enumerate() {
-            let [x, y, z] = shape.delinearize(i as u32);
-            let p = origin + DVec3::new(x as f64, y as f64, z as f64) * cell;
-            *value = (field(p) / cell) as f32;
+        let base = cell;
+        let mut mesh = (Vec::new(), Vec::new());
+        for attempt in 0..GRID_ATTEMPTS {
+            // Each attempt samples a grid a little finer and shifted by a fraction of a cell.
+            let cell = base * (1.0 - 0.03 * attempt as f64);
+            let shift = (DVec3::new(0.37, 0.61, 0.23) * attempt as f64).fract_gl() * cell;
+            let origin = lo - DVec3::splat(r + 2.0 * cell) - shift;
+            mesh = mesh_field(&field, origin, cell, dims(cell));
+            if non_manifold_edges(&mesh.1) == 0 {
+                break;
+            }
         }
-        let mut buffer = SurfaceNetsBuffer::default();
-        surface_nets(
-            &sdf,
-            &shape,
-            [0; 3],
-            [dims[0] - 1, dims[1] - 1, dims[2] - 1],
-            &mut buffer,
-        );
-        let rest: Vec<DVec3> = buffer
-            .positions
-            .iter()
-            .map(|p| origin + DVec3::new(p[0] as f64, p[1] as f64, p[2] as f64) * cell)
-            .collect();
-        let mut triangles: Vec<[u32; 3]> = buffer
-            .indices
-            .chunks_exact(3)
-            .map(|t| [t[0], t[1], t[2]])
-            .collect();
+        let (rest, mut triangles) = mesh;
         if super::rig::posed_volume(&rest, &triangles) < 0.0 {
             for t in &mut triangles {
                 t.swap(1, 2);
@@ -183,6 +178,56 @@ impl Body {
         }
         body
     }
+}
+
+/// The field `field` sampled on a grid of `dims` points of `cell` from `origin` and meshed by
+/// Surface Nets: positions in the field's space and triangles.
+fn mesh_field(
+    field: &impl Fn(DVec3) -> f64,
+    origin: DVec3,
+    cell: f64,
+    dims: [u32; 3],
+) -> (Vec<DVec3>, Vec<[u32; 3]>) {
+    let shape = RuntimeShape::<u32, 3>::new(dims);
+    let mut sdf = vec![1.0f32; shape.usize()];
+    for (i, value) in sdf.iter_mut().enumerate() {
+        let [x, y, z] = shape.delinearize(i as u32);
+        let p = origin + DVec3::new(x as f64, y as f64, z as f64) * cell;
+        *value = (field(p) / cell) as f32;
+    }
+    let mut buffer = SurfaceNetsBuffer::default();
+    surface_nets(
+        &sdf,
+        &shape,
+        [0; 3],
+        [dims[0] - 1, dims[1] - 1, dims[2] - 1],
+        &mut buffer,
+    );
+    let rest = buffer
+        .positions
+        .iter()
+        .map(|p| origin + DVec3::new(p[0] as f64, p[1] as f64, p[2] as f64) * cell)
+        .collect();
+    let triangles = buffer
+        .indices
+        .chunks_exact(3)
+        .map(|t| [t[0], t[1], t[2]])
+        .collect();
+    (rest, triangles)
+}
+
+/// How many edges of `triangles` are not used exactly once in each direction (0 for a closed,
+/// consistently wound, edge-manifold mesh).
+pub fn non_manifold_edges(triangles: &[[u32; 3]]) -> usize {
+    let mut edges: std::collections::HashMap<(u32, u32), [u32; 2]> =
+        std::collections::HashMap::with_capacity(triangles.len() * 3 / 2);
+    for t in triangles {
+        for k in 0..3 {
+            let (a, b) = (t[k], t[(k + 1) % 3]);
+            edges.entry((a.min(b), a.max(b))).or_default()[usize::from(a > b)] += 1;
+        }
+    }
+    edges.values().filter(|c| **c != [1, 1]).count()
 }
 
 /// What tells skeletons apart for the cache: every joint's name, parent and offset, every End
