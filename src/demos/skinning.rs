@@ -22,8 +22,8 @@ use super::demo::{Demo, DemoKey, Entry, Kind, Shared};
 use super::script::{Act, Script, at};
 use crate::anim::skin::bind;
 use crate::anim::skin::body::{self, Body};
-use crate::anim::skin::simd::{PackedSkin, SkinPoseF32};
 use crate::anim::skin::rig::{self, Rig, TwistMeasure};
+use crate::anim::skin::simd::{PackedSkin, SkinPoseF32};
 use crate::anim::skin::{Influences, JointXform, Method, SkinPose};
 use crate::claims::ids;
 use crate::mesh::MeshData;
@@ -152,7 +152,7 @@ const LIMB_SCALE: f32 = 0.3;
 const NAME_UP: f32 = 1.85;
 const FIGURES_UP: f32 = -0.3;
 /// The dancer's height in the view (units), standing on its cell's base.
-const DANCER_HEIGHT: f32 = 1.7;
+const DANCER_HEIGHT: f32 = 1.55;
 /// The camera's default yaw (`OrbitCamera::default`): the cells are laid out across the view
 /// and turned to face it, so that none hides another.
 const FACING_YAW: f32 = 0.6;
@@ -200,9 +200,8 @@ pub fn measure(twist_deg: f64, bend_deg: f64) -> Result<Figures, String> {
     let (twist, bend) = (twist_deg.to_radians(), bend_deg.to_radians());
     let mut measures = Vec::with_capacity(4);
     for m in Method::ALL {
-        measures.push(
-            rig::measure_twist(r, *rest_volume, m, twist, bend).map_err(|e| e.to_string())?,
-        );
+        measures
+            .push(rig::measure_twist(r, *rest_volume, m, twist, bend).map_err(|e| e.to_string())?);
     }
     let measures: [TwistMeasure; 4] = measures
         .try_into()
@@ -365,7 +364,10 @@ impl Dancer {
         let mut out = vec![glam::Vec3A::ZERO; self.rest.len()];
         self.meshes.clear();
         for m in Method::ALL {
-            if f32_pose.skin(m, &self.packed, &self.rest, &mut out).is_err() {
+            if f32_pose
+                .skin(m, &self.packed, &self.rest, &mut out)
+                .is_err()
+            {
                 continue;
             }
             let mut mesh = MeshData {
@@ -686,7 +688,8 @@ impl Demo for Skinning {
                 let t = &f.measures[k];
                 // Rounding noise of a section that is 0 in exact arithmetic (6e-15 %) shows as 0,
                 // as its readout does.
-                let shown = |x: f64| crate::readout::format_number(if x.abs() < 1e-9 { 0.0 } else { x });
+                let shown =
+                    |x: f64| crate::readout::format_number(if x.abs() < 1e-9 { 0.0 } else { x });
                 let volume = shown(t.volume_ratio * 100.0);
                 let section = shown(t.min_section_ratio * 100.0);
                 let text = TEXT
@@ -728,11 +731,7 @@ impl Demo for Skinning {
                 out.push(volume);
                 out.push(section);
             }
-            out.push(Readout::count(
-                "vertices",
-                TEXT.vertices.get(),
-                f.vertices,
-            ));
+            out.push(Readout::count("vertices", TEXT.vertices.get(), f.vertices));
         }
         if let Some(sw) = &self.sweep {
             for (k, m) in Method::ALL.into_iter().enumerate() {
@@ -744,8 +743,18 @@ impl Demo for Skinning {
                 ));
             }
         }
-        out.push(Readout::quantity("twist", TEXT.twist.get(), self.twist_deg, "°"));
-        out.push(Readout::quantity("bend", TEXT.bend.get(), self.bend_deg, "°"));
+        out.push(Readout::quantity(
+            "twist",
+            TEXT.twist.get(),
+            self.twist_deg,
+            "°",
+        ));
+        out.push(Readout::quantity(
+            "bend",
+            TEXT.bend.get(),
+            self.bend_deg,
+            "°",
+        ));
         out
     }
 

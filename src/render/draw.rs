@@ -137,12 +137,7 @@ impl DrawData {
     }
 
     /// Adds a mesh whose vertices the demo moves, placed by `transform`.
-    pub fn deformed(
-        &mut self,
-        mesh: Arc<crate::mesh::MeshData>,
-        transform: Mat4,
-        color: [f32; 4],
-    ) {
+    pub fn deformed(&mut self, mesh: Arc<crate::mesh::MeshData>, transform: Mat4, color: [f32; 4]) {
         self.deformed.push(DeformedMesh {
             mesh,
             transform,

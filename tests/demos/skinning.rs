@@ -150,3 +150,39 @@ fn the_cells_draw_each_method_skinned() {
     assert!(lbs < 1e-5, "LBS's middle ring: {lbs}");
     assert!((dqs - 1.0).abs() < 1e-5, "DQS's middle ring: {dqs}");
 }
+
+/// D puts the built-in dance, on its body, in every cell and plays it; D again brings the
+/// bunny and the cylinder back.
+#[test]
+fn the_dancer_key_plays_the_dance_skinned_four_ways() {
+    let mut d = Skinning::new();
+    assert!(d.key(egui::Key::D));
+    let vertices = d.dancer_vertices().expect("the dancer is on show");
+    assert!(vertices > 1000, "{vertices} vertices");
+    let frame = |d: &Skinning| {
+        let mut draw = DrawData::default();
+        d.scene(&mut draw, &Shared::default());
+        draw
+    };
+    let first = frame(&d);
+    assert_eq!(first.deformed.len(), 4, "one dancer per method");
+    for m in &first.deformed {
+        assert_eq!(m.mesh.positions.len(), vertices);
+    }
+    for _ in 0..30 {
+        d.update(1.0 / 60.0);
+    }
+    let later = frame(&d);
+    assert!(later.is_finite());
+    let moved = first.deformed[0]
+        .mesh
+        .positions
+        .iter()
+        .zip(&later.deformed[0].mesh.positions)
+        .map(|(a, b)| (Vec3::from(*a) - Vec3::from(*b)).length())
+        .fold(0.0f32, f32::max);
+    assert!(moved > 1e-3, "the dance moves the body: {moved}");
+    assert!(d.key(egui::Key::D));
+    assert_eq!(d.dancer_vertices(), None);
+    assert_eq!(frame(&d).deformed.len(), 8);
+}

@@ -30,7 +30,7 @@ use glam::{DQuat, DVec3};
 use std::sync::{Arc, Mutex};
 
 /// Capsule radius over the body height.
-pub const RADIUS_PER_HEIGHT: f64 = 0.035;
+pub const RADIUS_PER_HEIGHT: f64 = 0.045;
 /// Width of the smooth union over the body height.
 pub const BLEND_PER_HEIGHT: f64 = 0.03;
 /// Grid cell over the body height.

@@ -41,7 +41,11 @@ fn assert_closed(name: &str, body: &Body) {
 
 fn check(name: &str, motion: &Motion) {
     let body = Body::new(&motion.skeleton);
-    assert!(body.triangles.len() > 1000, "{name}: {}", body.triangles.len());
+    assert!(
+        body.triangles.len() > 1000,
+        "{name}: {}",
+        body.triangles.len()
+    );
     assert_closed(name, &body);
     // The divergence theorem on a checked-closed mesh (physics::mass).
     let volume = rig::volume(&body.rest, &body.triangles).expect("closed");
@@ -67,7 +71,10 @@ fn check(name: &str, motion: &Motion) {
     let joints = motion.skeleton.joint_count();
     for inf in &body.influences {
         let total: f64 = inf.weights.iter().sum();
-        assert!((total - 1.0).abs() < 1e-12, "{name}: weights sum to {total}");
+        assert!(
+            (total - 1.0).abs() < 1e-12,
+            "{name}: weights sum to {total}"
+        );
         for k in 0..4 {
             assert!(inf.weights[k] >= 0.0);
             if inf.weights[k] > 0.0 {
@@ -101,11 +108,15 @@ fn check(name: &str, motion: &Motion) {
             .map(|p| {
                 segments
                     .iter()
-                    .map(|(a, b)| kaiten::anim::skin::bind::Bone { head: *a, tail: *b }.distance(*p))
+                    .map(|(a, b)| {
+                        kaiten::anim::skin::bind::Bone { head: *a, tail: *b }.distance(*p)
+                    })
                     .fold(f64::INFINITY, f64::min)
             })
             .fold(0.0, f64::max);
-        eprintln!("{name} frame {frame}, {m:?}: farthest vertex {worst} from every bone (radius {r})");
+        eprintln!(
+            "{name} frame {frame}, {m:?}: farthest vertex {worst} from every bone (radius {r})"
+        );
         if m == Method::Alexa {
             assert!(moved.iter().all(|p| p.is_finite()), "{name}: Alexa finite");
         } else {
