@@ -114,6 +114,12 @@ crate::text::error!(MeshError);
 /// [`crate::mocap::limits::MAX_FILE_BYTES`], UTF-8 (a byte-order mark is dropped) or UTF-16 with a
 /// byte-order mark, any line endings ([`crate::mocap::decode_text`]).
 pub fn load_obj(path: &Path) -> Result<MeshData, MeshError> {
+    load_obj_unscaled(path).map(MeshData::normalized)
+}
+
+/// [`load_obj`] in the file's own coordinates, not normalised: for a mesh that must stay where
+/// it was modelled (round a skeleton's rest pose, `kaiten skin --mesh`).
+pub fn load_obj_unscaled(path: &Path) -> Result<MeshData, MeshError> {
     let name = path.display().to_string();
     let bytes =
         crate::mocap::read_limited(path, crate::mocap::limits::MAX_FILE_BYTES).map_err(|e| {
@@ -122,12 +128,17 @@ pub fn load_obj(path: &Path) -> Result<MeshData, MeshError> {
                 message: crate::mocap::io_reason(&e),
             }
         })?;
-    parse_obj_bytes(&bytes, &name)
+    decode_obj(&bytes, &name).and_then(|text| parse_obj_unscaled(&text, &name))
 }
 
 /// Parses the bytes of an OBJ file: UTF-8 (a byte-order mark is dropped) or UTF-16 with a
 /// byte-order mark, any line endings ([`crate::mocap::decode_text`]); then as [`parse_obj`].
 pub fn parse_obj_bytes(bytes: &[u8], name: &str) -> Result<MeshData, MeshError> {
+    decode_obj(bytes, name).and_then(|text| parse_obj(&text, name))
+}
+
+/// The text of an OBJ file's bytes (see [`parse_obj_bytes`]).
+fn decode_obj(bytes: &[u8], name: &str) -> Result<String, MeshError> {
     let parse_err = |line: usize, message: Message| MeshError::Parse {
         path: name.to_string(),
         line,
@@ -141,7 +152,7 @@ pub fn parse_obj_bytes(bytes: &[u8], name: &str) -> Result<MeshData, MeshError> 
             .count();
         parse_err(line, TEXT.not_text.msg())
     })?;
-    parse_obj(text, name)
+    Ok(text.to_string())
 }
 
 /// The first face whose `v/vt/vn` indices cannot refer to a record of the file: 0, a positive
@@ -256,6 +267,11 @@ fn too_many_triangles(text: &str) -> Option<usize> {
 ///
 /// A leading byte-order mark is dropped and CRLF or CR line endings read as LF.
 pub fn parse_obj(text: &str, name: &str) -> Result<MeshData, MeshError> {
+    parse_obj_unscaled(text, name).map(MeshData::normalized)
+}
+
+/// [`parse_obj`] without the normalisation.
+fn parse_obj_unscaled(text: &str, name: &str) -> Result<MeshData, MeshError> {
     let text = text.strip_prefix('\u{feff}').unwrap_or(text);
     let normalised;
     let text = if text.contains('\r') {
@@ -324,7 +340,7 @@ pub fn parse_obj(text: &str, name: &str) -> Result<MeshData, MeshError> {
     if !all_have_normals {
         mesh.compute_normals();
     }
-    Ok(mesh.normalized())
+    Ok(mesh)
 }
 
 /// Finds the 1-based line that made tobj fail (tobj reports only the kind of error), so the

@@ -27,6 +27,7 @@ mod lines;
 mod mesh;
 pub mod offscreen;
 pub mod shapes;
+pub mod skin;
 
 pub use camera::{OrbitCamera, Ray};
 pub use draw::{DeformedMesh, DrawData, Label, LineBatch, LineSegment, MeshInstance, MeshKind};

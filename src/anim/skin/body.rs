@@ -26,7 +26,7 @@ use crate::mocap::Skeleton;
 use crate::mocap::clip::PoseRef;
 use fast_surface_nets::ndshape::{RuntimeShape, Shape};
 use fast_surface_nets::{SurfaceNetsBuffer, surface_nets};
-use glam::{DQuat, DVec3};
+use glam::DVec3;
 use std::sync::{Arc, Mutex};
 
 /// Capsule radius over the body height.
@@ -282,7 +282,7 @@ pub fn pose_transforms(skeleton: &Skeleton, pose: PoseRef<'_>) -> Vec<JointXform
         .iter()
         .zip(&rest)
         .map(|(w, r)| JointXform {
-            rotation: DQuat::from(w.rotation.as_dquat()),
+            rotation: w.rotation.as_dquat(),
             rest_center: r.as_dvec3(),
             posed_center: glam::Vec3::from(w.translation).as_dvec3(),
         })

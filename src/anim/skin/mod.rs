@@ -37,10 +37,12 @@
 //! [`SkinPose`] is the f64 reference; [`simd::SkinPoseF32`] the f32 path on glam's SIMD types
 //! ([`glam::Vec3A`], [`glam::Vec4`], [`glam::Quat`]), which matches it within
 //! [`simd::F32_TOLERANCE`] of the mesh's extent. [`rig`] builds the twist rig of the tests and
-//! `kaiten skin` and measures volume and the smallest section.
+//! `kaiten skin` and measures volume and the smallest section; [`mesh`] measures the same on any
+//! mesh weighted to a mocap skeleton (`kaiten skin --bvh`).
 
 pub mod bind;
 pub mod body;
+pub mod mesh;
 pub mod rig;
 pub mod simd;
 
