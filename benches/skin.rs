@@ -2,6 +2,9 @@
 //! joints a vertex where it bends), as the f64 reference and the f32 path on glam's SIMD types,
 //! and on 25,600 vertices with four joints each out of 32. Throughput is in vertices, so
 //! criterion's elements/s is the rate; time per vertex is the time over 25,666 (or 25,600).
+//! The GPU path (`render::skin`, LBS and DQS in a compute shader) is timed per whole mesh as
+//! one dispatch submitted and waited for, on whatever adapter `Gpu::headless` opens
+//! (`WGPU_BACKEND` picks one; llvmpipe on a machine without a GPU); with no adapter it is left out.
 //! Run: `cargo bench --bench skin`.
 
 use criterion::{Criterion, Throughput, criterion_group, criterion_main};
@@ -9,6 +12,8 @@ use glam::{DQuat, DVec3, Vec3A};
 use kaiten::anim::skin::rig::{twist_pose, twist_rig};
 use kaiten::anim::skin::simd::{PackedSkin, SkinPoseF32};
 use kaiten::anim::skin::{Influences, JointXform, Method, SkinPose};
+use kaiten::render::Gpu;
+use kaiten::render::skin::GpuSkin;
 use std::hint::black_box;
 use std::time::Duration;
 
@@ -66,6 +71,9 @@ fn skin_per_vertex(c: &mut Criterion) {
         },
         four_joint_case(),
     ];
+    let gpu = Gpu::headless()
+        .inspect_err(|e| eprintln!("no GPU timings: {e}"))
+        .ok();
     for case in &cases {
         let pose = SkinPose::new(&case.joints).unwrap();
         let fast = SkinPoseF32::new(&pose);
@@ -92,6 +100,20 @@ fn skin_per_vertex(c: &mut Criterion) {
                         .unwrap()
                 })
             });
+        }
+        if let Some(gpu) = &gpu {
+            let skin = GpuSkin::new(gpu, &rest32, &packed).unwrap();
+            skin.set_pose(gpu, &pose).unwrap();
+            for method in GpuSkin::METHODS {
+                g.bench_function(format!("{}_gpu", method.id()), |b| {
+                    b.iter(|| {
+                        let mut encoder = gpu.device.create_command_encoder(&Default::default());
+                        skin.record(gpu, &mut encoder, method).unwrap();
+                        gpu.queue.submit([encoder.finish()]);
+                        let _ = gpu.device.poll(wgpu::PollType::wait_indefinitely());
+                    })
+                });
+            }
         }
         g.finish();
     }
