@@ -99,9 +99,9 @@ pub const ENTRY: Entry = Entry {
 };
 
 /// The performance: the twist swept to the candy wrapper, then across the half turn and back,
-/// then the bent elbow.
+/// then the bent elbow, then the dancer.
 const SCRIPT: Script = Script {
-    secs: 16.0,
+    secs: 19.0,
     steps: &[
         at(
             1.0,
@@ -116,6 +116,7 @@ const SCRIPT: Script = Script {
         at(10.0, Act::Key(egui::Key::J)),
         at(11.5, Act::Key(egui::Key::J)),
         at(13.0, Act::Key(egui::Key::B)),
+        at(15.0, Act::Key(egui::Key::D)),
     ],
 };
 
