@@ -222,7 +222,7 @@ pub struct Sweep {
     /// Per method in [`Method::ALL`] order, the measures at each twist of [`rig::SWEEP_DEG`].
     pub curves: [Vec<TwistMeasure>; 4],
     /// Per method, the largest distance a ring vertex moves between the two sides of the half
-    /// turn ([`JUMP_SIDES_DEG`]: 179° and 181° of twist), over the rest radius.
+    /// turn (`JUMP_SIDES_DEG`: 179° and 181° of twist), over the rest radius.
     pub jumps: [f64; 4],
 }
 
