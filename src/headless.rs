@@ -304,6 +304,14 @@ impl Headless {
     /// on the machine's speed. The frame statistics see no wall time (the status line's rates
     /// stay "not measured"), so a recording is the same on any machine.
     pub fn advance(&mut self, dt_secs: f32) -> Result<Vec<u8>, HeadlessError> {
+        self.advance_drawn(dt_secs)?;
+        self.read_frame()
+    }
+
+    /// [`Headless::advance`] without the readback: the demo stepped and the frame drawn (its
+    /// commands submitted to the GPU), for [`Headless::read_frame`] to read. `kaiten record
+    /// --timing` times the two halves apart.
+    pub fn advance_drawn(&mut self, dt_secs: f32) -> Result<(), HeadlessError> {
         if !(0.0..=MAX_SHOT_SECS).contains(&dt_secs) {
             return Err(HeadlessError::Input(format!(
                 "frame step {dt_secs} s: expected a number of seconds from 0 to {MAX_SHOT_SECS}"
@@ -331,6 +339,11 @@ impl Headless {
                 self.frame(0.0);
             }
         }
+        Ok(())
+    }
+
+    /// The last frame drawn, read back from the GPU as RGBA8 rows (waiting for it to finish).
+    pub fn read_frame(&mut self) -> Result<Vec<u8>, HeadlessError> {
         self.target
             .read_rgba(&self.gpu)
             .map_err(|_| HeadlessError::Readback)

@@ -20,6 +20,8 @@ crate::text::table! {
             "講演の各主張を表示中のクリップで測定し、判定に使ったしきい値とともに示します（.bvh / .amc をドロップで切り替え）。";
         screen_running: "measuring",
             "測定中";
+        key_rows: "previous / next claim",
+            "前 / 次の主張";
         column_verdict: "verdict",
             "判定";
         thresholds: "thresholds",

@@ -113,6 +113,10 @@ pub struct Args {
     /// than playing its script.
     #[arg(long)]
     no_script: bool,
+    /// Print where each recording's frames spent their time on stderr (median milliseconds a
+    /// frame: drawing, readback, the writer's encoding) and the run's wall and CPU time.
+    #[arg(long)]
+    timing: bool,
     #[command(flatten)]
     viewer: ViewerArgs,
 }
@@ -261,13 +265,14 @@ pub fn run(args: Args) -> anyhow::Result<ExitCode> {
     let total: usize = jobs.iter().map(|(entry, _, _)| frames(entry)).sum();
     let bar = progress_bar(total as u64);
     let settings = kaiten::settings::Settings::default();
+    let run_start = Instant::now();
     for (entry, name, out) in &jobs {
         let (id, frames) = (entry.id, frames(entry));
         bar.set_message(id);
         let start = Instant::now();
         // A recording is written beside its target and renamed over it when whole: a failed
         // run leaves the previous backup as it was, never half a file.
-        let written = record(&args, id, name, out, frames, &bar, &settings)?;
+        let (written, timing) = record(&args, id, name, out, frames, &bar, &settings)?;
         bar.suspend(|| {
             super::out::line(format_args!("{written}"))?;
             eprintln!(
@@ -277,10 +282,21 @@ pub fn run(args: Args) -> anyhow::Result<ExitCode> {
                 args.size[1],
                 start.elapsed().as_secs_f64()
             );
+            if args.timing {
+                eprintln!("kaiten record: {id}: {}", timing.line());
+            }
             std::io::Result::Ok(())
         })?;
     }
     bar.finish_and_clear();
+    if args.timing {
+        eprintln!(
+            "kaiten record: {total} frames in {:.1} s, {:.1} s of CPU time (user + system, \
+             every thread)",
+            run_start.elapsed().as_secs_f64(),
+            cpu_secs()
+        );
+    }
     Ok(ExitCode::SUCCESS)
 }
 
@@ -301,7 +317,8 @@ fn progress_bar(total: u64) -> ProgressBar {
 }
 
 /// Records `frames` frames of demo `id` into `out`, in a viewer of its own (so a recording
-/// made by `--all` is the same as one made alone); returns what was written, for stdout.
+/// made by `--all` is the same as one made alone); returns what was written, for stdout, and
+/// where the frames' time went.
 fn record(
     args: &Args,
     id: &str,
@@ -310,7 +327,7 @@ fn record(
     frames: usize,
     bar: &ProgressBar,
     settings: &kaiten::settings::Settings,
-) -> anyhow::Result<String> {
+) -> anyhow::Result<(String, Timing)> {
     let mut headless = Headless::with_msaa(args.size, args.viewer.msaa.unwrap_or_default())?;
     headless.set_deterministic(true);
     // As the window shows it: a demo opens with its title card.
@@ -333,22 +350,125 @@ fn record(
         // It waits for the title card, then plays on the demo clock as the frames advance it.
         headless.viewer().play_script();
     }
-    let mut sink = Recording::create(out, name, args.size, args.fps as u32, frames)?;
+    let sink = Recording::create(out, name, args.size, args.fps as u32, frames)?;
+    // Two threads: this one steps, draws and reads back frame n + 1 while the writer encodes
+    // frame n. The writer takes the frames in order, so the file is the one a single thread
+    // would write; at most one frame waits between the two.
+    let (to_writer, from_renderer) = std::sync::mpsc::sync_channel::<Vec<u8>>(1);
+    let writer = std::thread::Builder::new()
+        .name("kaiten record: encoder".into())
+        .spawn(move || write_frames(sink, frames, from_renderer))
+        .context("cannot start the encoder's thread")?;
+    let mut timing = Timing::default();
     let dt = 1.0 / args.fps as f32;
-    for i in 0..frames {
-        let mut rgba = if i == 0 {
-            headless.shot(id, 0.0)?
-        } else {
-            headless.advance(dt)?
-        };
+    let rendered = (|| {
+        for i in 0..frames {
+            let start = Instant::now();
+            let rgba = if i == 0 {
+                headless.shot(id, 0.0)?
+            } else {
+                headless.advance_drawn(dt)?;
+                let drawn = Instant::now();
+                let rgba = headless.read_frame()?;
+                timing.draw.push((drawn - start).as_secs_f64());
+                timing.read.push(drawn.elapsed().as_secs_f64());
+                rgba
+            };
+            let sent = Instant::now();
+            if to_writer.send(rgba).is_err() {
+                // The writer stopped on an error, which its join below returns.
+                break;
+            }
+            if i > 0 {
+                timing.wait.push(sent.elapsed().as_secs_f64());
+                timing.frame.push(start.elapsed().as_secs_f64());
+            }
+            bar.inc(1);
+        }
+        anyhow::Ok(())
+    })();
+    drop(to_writer);
+    let written = writer
+        .join()
+        .map_err(|_| anyhow::anyhow!("{name}: the encoder's thread panicked"))?;
+    // A drawing error comes first: the writer then only saw its frames stop.
+    rendered?;
+    let (path, encode) = written?;
+    timing.encode = encode;
+    Ok((path, timing))
+}
+
+/// The writer's thread: every frame of `frames` into `sink`, in order, then the file ended and
+/// renamed over its target; the seconds each frame took to encode. If the frames stop early
+/// (the renderer failed) the file is left unwritten.
+fn write_frames(
+    mut sink: Recording,
+    frames: usize,
+    from_renderer: std::sync::mpsc::Receiver<Vec<u8>>,
+) -> anyhow::Result<(String, Vec<f64>)> {
+    let mut encode = Vec::with_capacity(frames);
+    for mut rgba in from_renderer {
+        let start = Instant::now();
         // The window is opaque: every format stores it so.
         for alpha in rgba.iter_mut().skip(3).step_by(4) {
             *alpha = 255;
         }
         sink.frame(&rgba)?;
-        bar.inc(1);
+        encode.push(start.elapsed().as_secs_f64());
     }
-    sink.finish()
+    if encode.len() < frames {
+        bail!("the recording stopped after {} frames", encode.len());
+    }
+    Ok((sink.finish()?, encode))
+}
+
+/// Where a recording's frames spent their time, in seconds a frame (`--timing`); frame 0 (a
+/// shot, drawn several times to settle the layout) is left out.
+#[derive(Default)]
+struct Timing {
+    /// The demo stepped, the frame laid out and its drawing submitted.
+    draw: Vec<f64>,
+    /// The GPU finishing the frame and its pixels copied back.
+    read: Vec<f64>,
+    /// The renderer waiting for the writer to take the frame.
+    wait: Vec<f64>,
+    /// The renderer's whole frame (the three above).
+    frame: Vec<f64>,
+    /// The writer's colour conversion, encoding and muxing of a frame (its own thread).
+    encode: Vec<f64>,
+}
+
+impl Timing {
+    /// The medians in milliseconds, as one line.
+    fn line(&self) -> String {
+        let median = |v: &[f64]| {
+            let mut v = v.to_vec();
+            v.sort_by(f64::total_cmp);
+            v.get(v.len() / 2).map_or(0.0, |m| m * 1e3)
+        };
+        format!(
+            "median a frame: {:.1} ms (draw {:.1} ms, readback {:.1} ms, waiting for the \
+             writer {:.1} ms); writer: {:.1} ms (colour conversion, H.264 or other encoding, \
+             muxing; its own thread)",
+            median(&self.frame),
+            median(&self.draw),
+            median(&self.read),
+            median(&self.wait),
+            median(&self.encode),
+        )
+    }
+}
+
+/// User and system CPU seconds of this process so far (every thread, the software
+/// rasteriser's included).
+fn cpu_secs() -> f64 {
+    // SAFETY: getrusage only writes the struct it is given.
+    let mut usage: libc::rusage = unsafe { std::mem::zeroed() };
+    if unsafe { libc::getrusage(libc::RUSAGE_SELF, &mut usage) } != 0 {
+        return f64::NAN;
+    }
+    let secs = |t: libc::timeval| t.tv_sec as f64 + t.tv_usec as f64 * 1e-6;
+    secs(usage.ru_utime) + secs(usage.ru_stime)
 }
 
 /// An encoder that takes frames one at a time.
@@ -599,6 +719,8 @@ struct Mp4Sink {
     index: u64,
     /// The last frame's sample, written when its length is known.
     pending: Option<mp4::Mp4Sample>,
+    /// The frame in YUV 4:2:0, the encoder's input (one buffer, reused).
+    yuv: openh264::formats::YUVBuffer,
 }
 
 impl Mp4Sink {
@@ -615,18 +737,21 @@ impl Mp4Sink {
         // No rate control: every frame at the encoder's fixed quantiser (26), none dropped. The
         // slides and panels are flat colour and sharp text, which it keeps legible in a few
         // megabytes a demo; a rate controller would only add a dependence on its history.
+        // Camera usage, not screen content: the screen-content mode's feature-based motion
+        // search took twice the time a frame (OpenH264 built without assembly runs its C
+        // loops) for the same quality (PSNR within 0.3 dB, the file within 5 %;
+        // docs/recording.md).
         let config = EncoderConfig::new()
-            .usage_type(UsageType::ScreenContentRealTime)
+            .usage_type(UsageType::CameraVideoRealTime)
             .rate_control_mode(RateControlMode::Off)
             .max_frame_rate(FrameRate::from_hz(fps as f32))
             .skip_frames(false)
-            // Neither is supported for screen content (the encoder would say so and turn them
-            // off).
+            // One quantiser over the whole picture: text keeps the same sharpness everywhere.
             .adaptive_quantization(false)
             .background_detection(false)
             .num_threads(1)
             .intra_frame_period(IntraFramePeriod::from_num_frames(MP4_KEY_FRAME_SECS * fps))
-            // The encoder's own RGB to YUV conversion below is BT.601's, limited range.
+            // The crate's RGB to YUV conversion below is BT.601's, limited range.
             .vui(VuiConfig::bt601());
         let encoder = openh264::encoder::Encoder::with_api_config(
             openh264::OpenH264API::from_source(),
@@ -643,6 +768,7 @@ impl Mp4Sink {
             fps,
             index: 0,
             pending: None,
+            yuv: openh264::formats::YUVBuffer::new(size[0] as usize, size[1] as usize),
         })
     }
 
@@ -654,12 +780,13 @@ impl Mp4Sink {
     fn frame(&mut self, rgba: &[u8]) -> anyhow::Result<()> {
         let [w, h] = self.size;
         let rgb = openh264::formats::RgbaSliceU8::new(rgba, (w as usize, h as usize));
-        // The scalar conversion (not the SIMD one), so the frame's YUV is the same on any CPU.
-        let yuv = openh264::formats::YUVBuffer::from_rgb_source(rgb);
+        // The crate's integer conversion of contiguous rows: AVX2 where the CPU has it, else
+        // scalar, the same integers either way, so the frame's YUV is the same on any CPU.
+        self.yuv.read_rgba8(rgb);
         let millis = self.index * 1000 / u64::from(self.fps);
         let stream = self
             .encoder
-            .encode_at(&yuv, openh264::Timestamp::from_millis(millis))
+            .encode_at(&self.yuv, openh264::Timestamp::from_millis(millis))
             .map_err(|e| anyhow::anyhow!("{}: H.264 encoder: {e}", self.path.display()))?;
         let sync = matches!(
             stream.frame_type(),
@@ -961,6 +1088,59 @@ mod tests {
         assert!(err.to_string().contains("--out a.webm"), "{err}");
         assert_eq!(strip_start_code(&[0, 0, 0, 1, 0x65, 9]), [0x65, 9]);
         assert_eq!(strip_start_code(&[0, 0, 1, 0x41]), [0x41]);
+    }
+
+    #[test]
+    fn the_colour_conversion_is_bt601_in_integers_whatever_the_cpu() {
+        // The crate's conversion of contiguous rows (AVX2 on this machine, over the tail of a
+        // row too) against BT.601's limited-range integer form written out here: a CPU
+        // without AVX2 runs the crate's scalar path on the same integers, so it writes the
+        // same YUV and the same video.
+        let (w, h) = (104, 6);
+        let mut seed = 0x2545_f491_u32;
+        let rgba: Vec<u8> = (0..w * h * 4)
+            .map(|i| {
+                seed ^= seed << 13;
+                seed ^= seed >> 17;
+                seed ^= seed << 5;
+                // Black and white corners as well as noise.
+                match i / 4 {
+                    0 => 0,
+                    1 => 255,
+                    _ => (seed >> 24) as u8,
+                }
+            })
+            .collect();
+        let mut yuv = openh264::formats::YUVBuffer::new(w, h);
+        yuv.read_rgba8(openh264::formats::RgbaSliceU8::new(&rgba, (w, h)));
+        use openh264::formats::YUVSource;
+        let px = |x: usize, y: usize| {
+            let p = &rgba[(y * w + x) * 4..][..3];
+            [i32::from(p[0]), i32::from(p[1]), i32::from(p[2])]
+        };
+        for y in 0..h {
+            for x in 0..w {
+                let [r, g, b] = px(x, y);
+                let expected = ((66 * r + 129 * g + 25 * b) >> 8) + 16;
+                assert_eq!(i32::from(yuv.y()[y * w + x]), expected, "Y at ({x}, {y})");
+            }
+        }
+        for y in 0..h / 2 {
+            for x in 0..w / 2 {
+                let quad = [
+                    px(2 * x, 2 * y),
+                    px(2 * x + 1, 2 * y),
+                    px(2 * x, 2 * y + 1),
+                    px(2 * x + 1, 2 * y + 1),
+                ];
+                let [r, g, b] =
+                    [0, 1, 2].map(|c| (quad.iter().map(|p| p[c]).sum::<i32>() + 2) / 4);
+                let u = ((-38 * r - 74 * g + 112 * b) >> 8) + 128;
+                let v = ((112 * r - 94 * g - 18 * b) >> 8) + 128;
+                assert_eq!(i32::from(yuv.u()[y * w / 2 + x]), u, "U at ({x}, {y})");
+                assert_eq!(i32::from(yuv.v()[y * w / 2 + x]), v, "V at ({x}, {y})");
+            }
+        }
     }
 
     #[test]

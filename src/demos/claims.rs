@@ -1,7 +1,9 @@
 //! `claims`: the talk's claims checked on the clip on show, the table `kaiten claims` prints
 //! ([`crate::claims::check`]), live. Each row: the verdict, the claim, what was measured, the
 //! thresholds and why; its figures are the readouts below (ids `CLAIM-FIGURE`, and
-//! `CLAIM-verdict`). The 3D view shows the clip's first frame.
+//! `CLAIM-verdict`). The 3D view shows the clip's first frame. ⏷ and ⏶ step through the rows,
+//! the one pointed at framed and scrolled into view, so the presenter (or the screen's script)
+//! can walk the audience down the table.
 //!
 //! A motion opened anywhere becomes the clip measured here, but [`Demo::open_motion`] answers
 //! false, so that the shell takes the file to the motion viewer, the last demo that shows
@@ -9,9 +11,9 @@
 //! for a CMU file in a debug build), in the language on show, and again when it changes. The
 //! FK timing is left out: the screen is deterministic, and the speed row says it was not timed.
 
-use super::demo::{Demo, Entry, Kind, Shared};
+use super::demo::{Demo, DemoKey, Entry, Kind, Shared};
 use super::lineup::WorkingClip;
-use super::script::Script;
+use super::script::{Act, Script, at};
 use crate::anim::fk;
 use crate::claims::text::TEXT;
 use crate::claims::{self, ClaimRow, FigureKind, Options, Verdict};
@@ -41,6 +43,10 @@ pub struct ClaimsDemo {
     /// The clip's first frame, drawn in the 3D view.
     positions: Vec<Vec3>,
     parents: Vec<Option<usize>>,
+    /// The row pointed at (⏷ ⏶), framed; none until a key picks one.
+    selected: Option<usize>,
+    /// The selection moved: the next frame scrolls its row into view.
+    scroll: bool,
 }
 
 impl Default for ClaimsDemo {
@@ -58,13 +64,31 @@ pub const ENTRY: Entry = Entry {
     minutes: 2.0,
     claims: &[],
     clip: Builtin::Dance,
-    keys: &[],
+    keys: KEYS,
     script: SCRIPT,
     build: || Box::new(ClaimsDemo::new()),
     strings: || TEXT.entries(),
 };
-/// The performance: the claims computed and checked on screen.
-const SCRIPT: Script = Script::still(10.0);
+/// The performance: the claims computed, then the table walked down a row at a time, each
+/// one framed and scrolled into view.
+const SCRIPT: Script = Script {
+    secs: 12.0,
+    steps: &[
+        at(1.0, Act::Key(egui::Key::ArrowDown)),
+        at(2.5, Act::Key(egui::Key::ArrowDown)),
+        at(4.0, Act::Key(egui::Key::ArrowDown)),
+        at(5.5, Act::Key(egui::Key::ArrowDown)),
+        at(7.0, Act::Key(egui::Key::ArrowDown)),
+        at(8.5, Act::Key(egui::Key::ArrowDown)),
+        at(10.0, Act::Key(egui::Key::ArrowDown)),
+    ],
+};
+
+/// The keys this screen takes.
+const KEYS: &[DemoKey] = &[DemoKey::new(
+    &[egui::Key::ArrowUp, egui::Key::ArrowDown],
+    TEXT.key_rows,
+)];
 
 /// A verdict's colour in the table (and on the title cards and the conclusion).
 pub fn verdict_color(v: Verdict) -> egui::Color32 {
@@ -85,6 +109,8 @@ impl ClaimsDemo {
             worker: Worker::default(),
             positions: Vec::new(),
             parents: Vec::new(),
+            selected: None,
+            scroll: false,
         };
         demo.pose_first_frame();
         demo
@@ -167,10 +193,25 @@ impl Demo for ClaimsDemo {
             self.pose_first_frame();
         }
         self.worker.status_ui(ui);
+        let scroll = self.rows().is_some() && std::mem::take(&mut self.scroll);
+        let selected = self.selected;
         let Some(rows) = self.rows() else { return };
-        for row in rows {
+        let selected = selected.map(|i| i.min(rows.len().saturating_sub(1)));
+        for (i, row) in rows.iter().enumerate() {
             ui.separator();
-            Self::row_ui(ui, row);
+            if selected != Some(i) {
+                Self::row_ui(ui, row);
+                continue;
+            }
+            let framed = egui::Frame::new()
+                .stroke(egui::Stroke::new(2.0, egui_color(palette::SELECTED)))
+                .inner_margin(6.0)
+                .corner_radius(4.0)
+                .show(ui, |ui| Self::row_ui(ui, row))
+                .response;
+            if scroll {
+                framed.scroll_to_me(Some(egui::Align::Center));
+            }
         }
     }
 
@@ -224,6 +265,18 @@ impl Demo for ClaimsDemo {
 
     fn busy(&self) -> bool {
         self.worker.busy()
+    }
+
+    fn key(&mut self, key: egui::Key) -> bool {
+        let last = self.rows().map_or(0, |rows| rows.len().saturating_sub(1));
+        self.selected = match (key, self.selected) {
+            (egui::Key::ArrowDown, None) => Some(0),
+            (egui::Key::ArrowDown, Some(i)) => Some((i + 1).min(last)),
+            (egui::Key::ArrowUp, i) => Some(i.unwrap_or(0).min(last).saturating_sub(1)),
+            _ => return false,
+        };
+        self.scroll = true;
+        true
     }
 
     fn open_motion(&mut self, motion: &Motion, name: &str) -> bool {

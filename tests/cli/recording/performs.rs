@@ -40,12 +40,6 @@ fn every_demo_script_moves_through_visibly_different_states() {
             continue;
         }
         let secs = entry.script.secs;
-        if entry.id == "claims" {
-            // Its 3D view is the clip's first frame and its table is what the presenter points
-            // at: a still script, and a still picture once the claims are computed.
-            assert!(entry.script.steps.is_empty(), "claims");
-            continue;
-        }
         assert!(
             (10.0..=20.0).contains(&secs),
             "{}: a {secs} s script (10 to 20 s)",
