@@ -1133,8 +1133,7 @@ mod tests {
                     px(2 * x, 2 * y + 1),
                     px(2 * x + 1, 2 * y + 1),
                 ];
-                let [r, g, b] =
-                    [0, 1, 2].map(|c| (quad.iter().map(|p| p[c]).sum::<i32>() + 2) / 4);
+                let [r, g, b] = [0, 1, 2].map(|c| (quad.iter().map(|p| p[c]).sum::<i32>() + 2) / 4);
                 let u = ((-38 * r - 74 * g + 112 * b) >> 8) + 128;
                 let v = ((112 * r - 94 * g - 18 * b) >> 8) + 128;
                 assert_eq!(i32::from(yuv.u()[y * w / 2 + x]), u, "U at ({x}, {y})");
