@@ -110,8 +110,9 @@ fn stir(u: f32) -> Vec3 {
 }
 
 /// The performance: the demo opens in the gimbal trap and the hand target is dragged along an
-/// arc (white follows, red stays caught), then R goes to the clip's frame far from the lock,
-/// where the target is stirred and both follow.
+/// arc (it leaves the arm's reach: both end as near, red after more iterations and with its
+/// F-curves jumping through the lock), then R goes to the clip's frame far from the lock, where
+/// the target is stirred and both follow.
 const SCRIPT: Script = Script {
     secs: 17.0,
     steps: &[
