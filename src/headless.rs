@@ -354,6 +354,7 @@ impl Headless {
                 .map(|t| LaidOutText {
                     text: t.text.clone(),
                     lines: t.lines.clone(),
+                    rect: px(t.rect),
                 })
                 .collect(),
             plots: viewer
@@ -367,6 +368,9 @@ impl Headless {
                         title_shown: placed::title_shown(&p.title, texts),
                         x_ticks,
                         y_ticks,
+                        frame: px(p.frame),
+                        inside: placed::inside(p.frame, texts),
+                        over_ticks: placed::over_ticks(p.frame, texts),
                     }
                 })
                 .collect(),
@@ -438,6 +442,8 @@ pub struct LaidOutText {
     pub text: String,
     /// Its rows exactly as laid out (line feeds between them left out).
     pub lines: Vec<String>,
+    /// Where it was drawn, [x, y, w, h] in pixels.
+    pub rect: [f32; 4],
 }
 
 /// A plot: its title and the tick labels drawn on its axes.
@@ -453,6 +459,12 @@ pub struct LaidOutPlot {
     pub x_ticks: Vec<String>,
     /// The labels left of the plot.
     pub y_ticks: Vec<String>,
+    /// The plotting area, [x, y, w, h] in pixels (the axes outside it).
+    pub frame: [f32; 4],
+    /// The texts drawn over the plotting area (legends, notes): none on a readable plot.
+    pub inside: Vec<String>,
+    /// Texts that overlap a tick label, each as "label / text": none on a readable plot.
+    pub over_ticks: Vec<String>,
 }
 
 /// Whether the status line was on show.

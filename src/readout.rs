@@ -109,10 +109,15 @@ fn trim_zeros(s: &str) -> &str {
 /// Significant digits of a shown quantity.
 const SIGNIFICANT: i32 = 4;
 
-/// `value` with `SIGNIFICANT` (4) significant digits for an audience: fixed notation from 1e-3 to
-/// below 1e6 (379.2, 41.03, 0.05123, 12345), scientific outside it (3e-11, 1.2e7), no trailing
-/// zeros (60, not 60.00; 2.5, not 2.500), "0" for zero and for anything that rounds to it,
-/// never "-0"; "NaN", "∞" and "-∞" as themselves.
+/// Significant digits of a number shown in scientific notation: its power of ten is what a
+/// reader takes in (9.4×10⁻⁵, not 9.353×10⁻⁵).
+const SCIENTIFIC_SIGNIFICANT: usize = 2;
+
+/// `value` with at most `SIGNIFICANT` (4) significant digits for an audience: fixed notation
+/// from 1e-3 to below 1e6 (379.2, 41.03, 0.05123, 12345), scientific outside it with two
+/// significant digits and the power of ten as a superscript (3×10⁻¹¹, 9.4×10⁻⁵, 1.2×10⁷), no
+/// trailing zeros (60, not 60.00; 2.5, not 2.500), "0" for zero and for anything that rounds
+/// to it, never "-0"; "NaN", "∞" and "-∞" as themselves.
 pub fn format_number(value: f64) -> String {
     if value.is_nan() {
         return "NaN".into();
@@ -125,9 +130,10 @@ pub fn format_number(value: f64) -> String {
     }
     let magnitude = value.abs().log10().floor() as i32;
     if !(-3..6).contains(&magnitude) {
-        let s = format!("{:.*e}", (SIGNIFICANT - 1) as usize, value);
+        let s = format!("{:.*e}", SCIENTIFIC_SIGNIFICANT - 1, value);
         let (mantissa, exponent) = s.split_once('e').unwrap_or((&s, "0"));
-        return format!("{}e{exponent}", trim_zeros(mantissa));
+        let exponent: i32 = exponent.parse().unwrap_or(0);
+        return format!("{}×10{}", trim_zeros(mantissa), superscript(exponent));
     }
     let decimals = (SIGNIFICANT - 1 - magnitude).max(0) as usize;
     let s = trim_zeros(&format!("{value:.decimals$}")).to_string();
@@ -140,6 +146,16 @@ pub fn format_number(value: f64) -> String {
     } else {
         s
     }
+}
+
+/// `n` in superscript digits, with a superscript minus where it is negative (⁻⁵, ¹¹).
+pub fn superscript(n: i32) -> String {
+    const DIGITS: [char; 10] = ['⁰', '¹', '²', '³', '⁴', '⁵', '⁶', '⁷', '⁸', '⁹'];
+    let digits = n.unsigned_abs().to_string();
+    let sign = if n < 0 { "⁻" } else { "" };
+    sign.chars()
+        .chain(digits.bytes().map(|b| DIGITS[usize::from(b - b'0')]))
+        .collect()
 }
 
 /// One readout.
@@ -272,21 +288,24 @@ mod tests {
 
     #[test]
     fn numbers_have_four_significant_digits_and_no_negative_zero() {
+        assert_eq!(superscript(-5), "⁻⁵");
+        assert_eq!(superscript(12), "¹²");
         assert_eq!(format_number(379.234), "379.2");
         assert_eq!(format_number(41.0312), "41.03");
         assert_eq!(format_number(0.051234), "0.05123");
         assert_eq!(format_number(12345.6), "12346");
-        assert_eq!(format_number(3.0e-11), "3e-11");
+        assert_eq!(format_number(3.0e-11), "3×10⁻¹¹");
+        assert_eq!(format_number(9.353e-5), "9.4×10⁻⁵");
         assert_eq!(format_number(-0.0), "0");
-        assert_eq!(format_number(-0.00000001), "-1e-8");
-        assert_eq!(format_number(-0.00099999), "-1e-3");
+        assert_eq!(format_number(-0.00000001), "-1×10⁻⁸");
+        assert_eq!(format_number(-0.00099999), "-1×10⁻³");
         assert_eq!(format_number(-0.0012344), "-0.001234");
         assert_eq!(format_number(0.0), "0");
         assert_eq!(format_number(-2.5), "-2.5");
         assert_eq!(format_number(f64::INFINITY), "∞");
         assert_eq!(format_number(60.0), "60");
         assert_eq!(format_number(100.0), "100");
-        assert_eq!(format_number(1.2e7), "1.2e7");
+        assert_eq!(format_number(1.2e7), "1.2×10⁷");
         assert_eq!(format_number(1500.0), "1500");
     }
 

@@ -1,5 +1,6 @@
 #!/usr/bin/env bash
-# Makes assets/NotoSansJP-subset.ttf, the Japanese font compiled into kaiten (src/ui/fonts.rs).
+# Makes assets/NotoSansJP-subset.ttf, the Japanese font compiled into kaiten (src/ui/fonts.rs),
+# and assets/NotoSans-superscripts.ttf (below).
 #
 # Source: Noto Sans JP Regular (SIL Open Font License 1.1) from the npm package
 # @expo-google-fonts/noto-sans-jp, and the Jōyō kanji list from the npm package joyo-kanji (MIT).
@@ -34,3 +35,16 @@ pyftsubset package/400Regular/NotoSansJP_400Regular.ttf \
   --output-file="$root/assets/NotoSansJP-subset.ttf"
 cp package/LICENSE_FONT "$root/assets/NotoSansJP-OFL.txt"
 ls -l "$root/assets/NotoSansJP-subset.ttf"
+
+# assets/NotoSans-superscripts.ttf: the superscripts and subscripts (U+2070-209F) and ¹ ² ³ of
+# Noto Sans Light (SIL Open Font License 1.1, npm package @expo-google-fonts/noto-sans), for
+# the superscript minus of 9.4×10⁻⁵ and J⁻¹: neither egui's Ubuntu-Light nor Noto Sans JP has
+# U+207B. Light, as egui's Ubuntu-Light is.
+npm pack --silent @expo-google-fonts/noto-sans@0.4.2 >/dev/null
+mkdir latin && tar xzf expo-google-fonts-noto-sans-0.4.2.tgz -C latin
+pyftsubset latin/package/300Light/NotoSans_300Light.ttf \
+  --unicodes="U+00B2-00B3,U+00B9,U+2070-209F" \
+  --layout-features='*' --no-hinting --desubroutinize \
+  --output-file="$root/assets/NotoSans-superscripts.ttf"
+cp latin/package/LICENSE_FONT "$root/assets/NotoSans-OFL.txt"
+ls -l "$root/assets/NotoSans-superscripts.ttf"

@@ -108,11 +108,11 @@ crate::text::table! {
             "デモのキーでは {demo}° 外れるが、このクリップでは {clip}° だけ。キーが近ければほぼ大円弧上にある。";
         euler_arc_why_not: "Only {demo}° off on the demo's keys.",
             "デモのキーでのずれは {demo}° だけ。";
-        blend_matrix_claim: "The quaternion + expmap blend q1·exp(Σ a_i log(q1^-1·q_i)) is more accurate than the weighted sum of rotation matrices, normalised.",
-            "クォータニオン＋expmap によるブレンド q1·exp(Σ a_i log(q1^-1·q_i)) は、回転行列の重み付き和の正規化より正確である。";
-        blend_quat_claim: "The quaternion + expmap blend q1·exp(Σ a_i log(q1^-1·q_i)) is more accurate than the weighted sum of quaternions, normalised.",
+        blend_matrix_claim: "The quaternion + expmap blend q1·exp(Σ a_i log(q1⁻¹·q_i)) is more accurate than the weighted sum of rotation matrices, normalised.",
+            "クォータニオン＋expmap によるブレンド q1·exp(Σ a_i log(q1⁻¹·q_i)) は、回転行列の重み付き和の正規化より正確である。";
+        blend_quat_claim: "The quaternion + expmap blend q1·exp(Σ a_i log(q1⁻¹·q_i)) is more accurate than the weighted sum of quaternions, normalised.",
             "クォータニオン＋expmap によるブレンドは、クォータニオンの重み付き和の正規化より正確である。";
-        blend_expmap_claim: "The quaternion + expmap blend q1·exp(Σ a_i log(q1^-1·q_i)) is more accurate than the weighted sum of expmaps taken about the identity.",
+        blend_expmap_claim: "The quaternion + expmap blend q1·exp(Σ a_i log(q1⁻¹·q_i)) is more accurate than the weighted sum of expmaps taken about the identity.",
             "クォータニオン＋expmap によるブレンドは、単位元まわりの expmap の重み付き和より正確である。";
         blend_input: "the averaging demo's presets, and every joint of this clip blending its rotations at frames {frames} (equal weights); error = angle from the Karcher mean",
             "平均化デモのプリセットと、このクリップの全関節でフレーム {frames} の回転をブレンド（等しい重み）。誤差はカルチャー平均からの角度";

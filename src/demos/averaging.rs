@@ -319,7 +319,8 @@ impl Demo for Averaging {
         for k in 0..self.keys.len() {
             ui.horizontal_wrapped(|ui| {
                 crate::ui::wrap::rich(ui, key_name(k));
-                let slider = egui::Slider::new(&mut self.weights[k], 0.0..=1.0);
+                let slider = egui::Slider::new(&mut self.weights[k], 0.0..=1.0)
+                    .custom_formatter(crate::ui::widgets::typeset);
                 changed |= fitted_slider(ui, slider, TEXT.weight.get(), "0.000").changed();
             });
             changed |= crate::ui::widgets::euler_deg_editor(ui, "", XYZ, &mut self.keys[k]);

@@ -19,6 +19,7 @@ use crate::render::DrawData;
 use crate::rotation::AxisAngle;
 use crate::rotation::interpolate::{expmap_add, expmap_add_error};
 use crate::rotation::quat::angle_between;
+use crate::ui::axes::Readable;
 use crate::ui::fcurves::ShowRecorded;
 use crate::ui::palette::{self, EULER_RED, EXPMAP_WHITE};
 use crate::ui::palette::{BUNNY, egui_color};
@@ -43,8 +44,8 @@ crate::text::table! {
         plot_title: "error (°) vs angle, both scaled together", "誤差 (°) と回転角 (2 つの角度を同じ比で拡大)";
         x_axis: "larger angle (°)", "大きい方の回転角 (°)";
         y_axis: "error (°)", "誤差 (°)";
-        legend_sum: "sum vs q0·q1 (= vs q1·q0)", "和 vs q0·q1 (= vs q1·q0)";
-        legend_order: "q0·q1 vs q1·q0", "q0·q1 vs q1·q0";
+        legend_sum: "sum vs q0·q1 (= vs q1·q0)", "和と q0·q1 の差 (q1·q0 との差に等しい)";
+        legend_order: "q0·q1 vs q1·q0", "q0·q1 と q1·q0 の差";
         legend_now: "now", "現在";
         axes_angle: "angle between the axes", "2 つの回転軸のなす角";
         product_order_gap: "q0·q1 vs q1·q0 (order)", "q0·q1 と q1·q0 の差 (順序)";
@@ -193,6 +194,7 @@ impl Composition {
             for k in 0..3 {
                 ui.add(
                     egui::DragValue::new(&mut r.axis[k])
+                        .custom_formatter(crate::ui::widgets::typeset)
                         .speed(0.01)
                         .max_decimals(2),
                 );
@@ -200,7 +202,9 @@ impl Composition {
         });
         fitted_slider(
             ui,
-            egui::Slider::new(&mut r.angle_deg, -180.0..=180.0).suffix("°"),
+            egui::Slider::new(&mut r.angle_deg, -180.0..=180.0)
+                .custom_formatter(crate::ui::widgets::typeset)
+                .suffix("°"),
             TEXT.angle.get(),
             "-180.0°",
         );
@@ -210,12 +214,20 @@ impl Composition {
         let largest = self.largest_angle_deg();
         let names = [TEXT.legend_sum.get(), TEXT.legend_order.get()];
         let width = ui.available_width();
+        // The key above the plot, outside the curves.
+        crate::ui::fcurves::caption_keyed(
+            ui,
+            "",
+            &[
+                (names[0], egui_color(PLOT_COLORS[0])),
+                (names[1], egui_color(PLOT_COLORS[1])),
+                (TEXT.legend_now.get(), egui::Color32::WHITE),
+            ],
+        );
         Plot::new("composition error")
             .width(width)
             .height((width * 0.7).clamp(80.0, 360.0))
-            .x_axis_label(TEXT.x_axis.get())
-            .y_axis_label(TEXT.y_axis.get())
-            .legend(egui_plot::Legend::default().position(egui_plot::Corner::LeftTop))
+            .readable_axes(ui, TEXT.x_axis.get(), TEXT.y_axis.get())
             .include_y(0.0)
             // At least 1°: coaxial rotations commute, and their errors (~1e-14° of rounding)
             // should lie flat on zero, not fill the plot.

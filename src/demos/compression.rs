@@ -34,7 +34,7 @@ use crate::ui::placed;
 use crate::ui::widgets::swatch;
 use crate::ui::worker::Worker;
 use crate::ui::{Timeline, Track, TrackComparison};
-use egui_plot::{HoverPosition, Legend, Line, MarkerShape, Plot, PlotPoints, Points, Text};
+use egui_plot::{HoverPosition, Line, MarkerShape, Plot, PlotPoints, Points};
 use std::sync::Arc;
 
 crate::text::table! {
@@ -77,8 +77,8 @@ crate::text::table! {
         which_p99: "p99", "p99";
         y_axis: "ratio (log)", "圧縮率 (対数)";
         acl_name: "ACL 2.0 (another method)", "ACL 2.0 (別の手法)";
-        acl_note: "   ACL on all of CMU, {ratio}:1:\n   another method, another scale",
-            "   CMU 全体での ACL、{ratio}:1:\n   別の手法、別の規模";
+        acl_note: "◆ ACL on all of CMU, {ratio}:1: another method, another scale",
+            "◆ CMU 全体での ACL、{ratio}:1: 別の手法、別の規模";
         track: "{space} k = {k}", "{space} k = {k}";
         ratio: "{name}: ratio", "{name}: 圧縮率";
         vertex_max: "{name}: vertex max", "{name}: 頂点の最大誤差";
@@ -428,6 +428,7 @@ impl CompressionDemo {
         slider_row(ui, TEXT.k_components.get(), 48.0, |ui| {
             ui.add(
                 egui::Slider::new(&mut s.components, 0..=max_k)
+                    .custom_formatter(crate::ui::widgets::typeset)
                     .clamping(egui::SliderClamping::Always),
             )
             .on_hover_text(TEXT.k_hover.get())
@@ -436,7 +437,10 @@ impl CompressionDemo {
         ui.checkbox(&mut quantise, TEXT.quantise.get());
         let mut bits = s.bits.unwrap_or(12);
         slider_row(ui, TEXT.bits.get(), 48.0, |ui| {
-            ui.add_enabled(quantise, egui::Slider::new(&mut bits, 1..=24))
+            ui.add_enabled(
+                quantise,
+                egui::Slider::new(&mut bits, 1..=24).custom_formatter(crate::ui::widgets::typeset),
+            )
         });
         s.bits = quantise.then_some(bits);
     }
@@ -485,37 +489,28 @@ impl CompressionDemo {
             };
             e.max(PLOT_FLOOR_CM).log10()
         };
-        // Grid lines at every decade, labelled with the plain number.
+        // Grid lines at every decade (and at 2 and 5 where fewer than two decades show),
+        // labelled with the plain number.
         let decades = |input: egui_plot::GridInput| {
-            let (lo, hi) = input.bounds;
-            (lo.floor() as i32..=hi.ceil() as i32)
-                .map(|e| egui_plot::GridMark {
-                    value: f64::from(e),
-                    step_size: 1.0,
-                })
-                .collect()
+            crate::ui::axes::log_marks(input.bounds.0, input.bounds.1)
         };
-        let decade = |mark: egui_plot::GridMark, _: &std::ops::RangeInclusive<f64>| {
-            let v = 10f64.powf(mark.value);
-            if v >= 1.0 {
-                format!("{v:.0}")
-            } else {
-                format!("{v}")
-            }
-        };
+        let decade = crate::ui::axes::log_label;
         let which = if p99 { TEXT.which_p99 } else { TEXT.which_max }.get();
         let title = TEXT.rd_title.get();
         let cell = crate::ui::fcurves::plot_cell(ui, 1, 1);
         placed::scope(ui, "plot: rate-distortion", |ui| {
             ui.set_width(cell.x);
-            crate::ui::fcurves::caption(ui, title);
+            let extra = crate::ui::fcurves::caption(ui, title);
+            // ACL's note goes under the plot, outside the curves: a row less for the plot.
+            let row = ui.text_style_height(&egui::TextStyle::Body);
+            let note = row + ui.spacing().item_spacing.y;
             let plot = Plot::new("rate-distortion")
                 .width(cell.x)
-                .height(cell.y)
+                .height(crate::ui::fcurves::plot_height(ui, cell.y - extra - note))
                 .min_size(egui::Vec2::splat(16.0))
                 .allow_scroll(false)
                 .x_grid_spacer(decades)
-                .y_grid_spacer(decades)
+                .y_grid_spacer(crate::ui::axes::clear_of_ends(decades, row))
                 .custom_x_axes(vec![
                     egui_plot::AxisHints::new_x()
                         // A narrow plot gets the short label: the long one ran past its sides.
@@ -543,16 +538,9 @@ impl CompressionDemo {
                     )),
                     HoverPosition::Elsewhere { .. } => None,
                 });
-            // The legend only where it leaves the curves room (a small plot was all legend);
-            // the panel's swatches name the colours too, and ACL's point is labelled.
-            let plot = if cell.y >= 260.0 && cell.x >= 300.0 {
-                plot.legend(Legend::default().position(egui_plot::Corner::RightBottom))
-            } else {
-                plot
-            };
-            // The y axis's title and ACL's note only where they fit beside the curves: in a
-            // plot a few lines tall (1024x768 at UI scale 2) they ran over the caption and each
-            // other. The caption names both axes; hovering ACL's diamond names it.
+            // The y axis's title only where it fits beside the curves: a plot a few lines tall
+            // (1024x768 at UI scale 2) has no room for it. The caption names both axes;
+            // hovering ACL's diamond names it.
             let roomy = cell.y >= 10.0 * ui.text_style_height(&egui::TextStyle::Body);
             let plot = if roomy {
                 plot.y_axis_label(TEXT.y_axis.get())
@@ -604,19 +592,13 @@ impl CompressionDemo {
                         .color(acl_color)
                         .radius(6.0),
                 );
-                if roomy {
-                    plot.text(
-                        Text::new(
-                            acl_name,
-                            egui_plot::PlotPoint::new(acl[0], acl[1]),
-                            TEXT.acl_note
-                                .fill(&[("ratio", &format!("{:.2}", ACL_CMU.ratio))]),
-                        )
-                        .color(acl_color)
-                        .anchor(egui::Align2::LEFT_CENTER),
-                    );
-                }
             });
+            crate::ui::wrap::colored(
+                ui,
+                palette::REFERENCE_GOLD,
+                TEXT.acl_note
+                    .fill(&[("ratio", &format!("{:.2}", ACL_CMU.ratio))]),
+            );
         });
     }
 }
@@ -655,7 +637,10 @@ impl Demo for CompressionDemo {
         crate::ui::wrap::small(
             ui,
             TEXT.errors_note.fill(&[
-                ("cm", &format!("{:.4}", self.source.cm_per_unit)),
+                (
+                    "cm",
+                    &crate::readout::format_number(self.source.cm_per_unit),
+                ),
                 ("vv", &crate::anim::measure::VIRTUAL_VERTEX_CM),
             ]),
         );

@@ -31,8 +31,9 @@ use crate::readout::Readout;
 use crate::readout::slug;
 use crate::render::{DrawData, LineBatch};
 use crate::ui::Timeline;
+use crate::ui::axes::Readable;
 use crate::ui::fcurves::ShowRecorded;
-use crate::ui::fcurves::{caption, plot_cell};
+use crate::ui::fcurves::{caption, caption_keyed, plot_cell};
 use crate::ui::palette::egui_color;
 use crate::ui::placed;
 use crate::ui::widgets::fitted_slider;
@@ -441,17 +442,17 @@ impl FkSpeed {
         placed::scope(ui, "plot: fk-speed bars", |ui| {
             let cell = plot_cell(ui, 1, 1);
             let chart_title = TEXT.chart_title.fill(&[("frames", &report.frames)]);
-            caption(ui, &chart_title);
+            let extra = caption(ui, &chart_title);
             Plot::new("fk-speed bars")
                 .width(cell.x)
-                .height(cell.y)
+                .height(crate::ui::fcurves::plot_height(ui, cell.y - extra))
                 .allow_scroll(false)
                 .allow_drag(false)
                 .allow_zoom(false)
                 .include_y(0.0)
                 // The unit only: a longer axis title runs past a short plot (the caption says
                 // the rest).
-                .y_axis_label("µs")
+                .readable_y(ui, "µs")
                 .include_x(-0.5)
                 .include_x(report.layouts.len() as f64 - 0.5)
                 // One mark per bar, so that every layout is named under its bar.
@@ -602,16 +603,29 @@ impl FkSpeed {
         };
         placed::scope(ui, "plot: fk-speed crowd", |ui| {
             let cell = plot_cell(ui, 1, 1);
-            caption(ui, TEXT.crowd_title.get());
+            let keys = [
+                (
+                    TEXT.series_fk.get(),
+                    egui_color(LAYOUT_COLORS[layout_index(self.layout)]),
+                ),
+                (
+                    TEXT.series_gather.get(),
+                    crate::ui::palette::SECONDARY_SERIES,
+                ),
+                (
+                    TEXT.series_draw_prep.get(),
+                    crate::ui::palette::TERTIARY_SERIES,
+                ),
+            ];
+            let extra = caption_keyed(ui, TEXT.crowd_title.get(), &keys);
             Plot::new("fk-speed crowd")
                 .width(cell.x)
-                .height(cell.y)
+                .height(crate::ui::fcurves::plot_height(ui, cell.y - extra))
                 .allow_scroll(false)
                 .include_y(0.0)
                 .include_x(0.0)
                 .include_x(HISTORY as f64)
-                .y_axis_label("ms")
-                .legend(egui_plot::Legend::default())
+                .readable_axes(ui, "", "ms")
                 .show_as(ui, "fk-speed crowd", TEXT.crowd_title.get(), |plot| {
                     plot.line(
                         Line::new(TEXT.series_fk.get(), series(|t| t.pose.fk_secs))
@@ -754,7 +768,9 @@ impl Demo for FkSpeed {
         }
         ui.add_enabled_ui(self.crowd_on, |ui| {
             let mut n = self.characters;
-            let slider = egui::Slider::new(&mut n, 1..=MAX_CHARACTERS).logarithmic(true);
+            let slider = egui::Slider::new(&mut n, 1..=MAX_CHARACTERS)
+                .custom_formatter(crate::ui::widgets::typeset)
+                .logarithmic(true);
             if fitted_slider(ui, slider, TEXT.characters.get(), "20000").changed() {
                 self.set_crowd(true, n, self.layout);
             }
@@ -770,7 +786,8 @@ impl Demo for FkSpeed {
                 .checkbox(&mut threaded, TEXT.threads_check.get())
                 .changed();
             let mut n = self.thread_count;
-            let slider = egui::Slider::new(&mut n, 1..=max_threads.max(2));
+            let slider = egui::Slider::new(&mut n, 1..=max_threads.max(2))
+                .custom_formatter(crate::ui::widgets::typeset);
             let resized = ui
                 .add_enabled_ui(threaded, |ui| {
                     fitted_slider(ui, slider, TEXT.rayon.get(), "000")

@@ -26,8 +26,9 @@ use crate::render::draw::MeshKind;
 use crate::render::{DrawData, Ray};
 use crate::text::Message;
 use crate::text::Tr;
+use crate::ui::axes::Readable;
 use crate::ui::fcurves::ShowRecorded;
-use crate::ui::fcurves::{Channels, ParamTrack, caption, track_plots};
+use crate::ui::fcurves::{Channels, ParamTrack, caption_keyed, track_plots};
 use crate::ui::palette::{
     self, AXIS_ANGLE_VIOLET, EULER_RED, EXPMAP_WHITE, HANDLE_GREEN, INCREMENTAL_BLUE, SELECTED,
     egui_color,
@@ -54,7 +55,7 @@ crate::text::table! {
         key_blue: "blue: incremental q·exp(δ)", "青: 逐次更新 q·exp(δ)";
         key_violet: "violet: axis-angle, then quaternion", "紫: 軸角で最適化してクォータニオンへ";
         heading: "Jacobian IK", "ヤコビアン IK";
-        formula: "small pose change = J^-1 × small effector move", "姿勢の微小変化 = J^-1 × エフェクタの微小移動";
+        formula: "small pose change = J⁻¹ × small effector move", "姿勢の微小変化 = J⁻¹ × エフェクタの微小移動";
         builtin_dance: "dance (built-in)", "ダンス (内蔵)";
         start: "start:", "開始姿勢:";
         start_clip: "clip frame {frame}", "クリップのフレーム {frame}";
@@ -267,7 +268,7 @@ impl IkDemo {
     fn curves_ui(&self, ui: &mut egui::Ui, shared: &Shared) {
         let skel = &self.motion.skeleton;
         let joint = self.selected_joint;
-        caption(
+        crate::ui::fcurves::caption(
             ui,
             &TEXT
                 .curves_title
@@ -579,11 +580,17 @@ impl IkDemo {
         let width = ui.available_width();
         let height = (width * 0.55).clamp(60.0, 320.0);
         placed::scope(ui, "plot: ik residuals", |ui| {
-            caption(ui, TEXT.residual_plot.get());
+            let keys: Vec<(&str, egui::Color32)> = self
+                .lanes
+                .iter()
+                .filter(|l| self.visible(l.param))
+                .map(|l| (l.name.get(), egui_color(l.color)))
+                .collect();
+            caption_keyed(ui, TEXT.residual_plot.get(), &keys);
             Plot::new("ik residuals")
                 .width(width)
                 .height(height)
-                .legend(egui_plot::Legend::default())
+                .readable_axes(ui, "", "")
                 .allow_scroll(false)
                 .allow_drag(false)
                 .show_as(ui, "ik residuals", TEXT.residual_plot.get(), |plot| {

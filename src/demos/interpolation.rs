@@ -27,8 +27,9 @@ use crate::rotation::quat::{angle_between, nlerp, slerp};
 use crate::rotation::{Axis, EulerConvention};
 use crate::text::Tr;
 use crate::ui::Timeline;
+use crate::ui::axes::Readable;
 use crate::ui::fcurves::ShowRecorded;
-use crate::ui::fcurves::{caption, plot_cell};
+use crate::ui::fcurves::{caption_keyed, plot_cell};
 use crate::ui::palette::{self, EULER_RED, EXPMAP_WHITE, SELECTED};
 use crate::ui::palette::{BUNNY, egui_color};
 use crate::ui::placed;
@@ -115,9 +116,6 @@ const PATH_SAMPLES: usize = 96;
 const DEVIATION_SAMPLES: usize = 64;
 /// Radius of a key handle.
 const HANDLE_RADIUS: f32 = 0.09;
-/// Plot height, in lines of body text, from which the speed plot has a legend (its four
-/// rows and margins).
-const LEGEND_ROWS: f32 = 7.0;
 /// The convention the Euler path opens in.
 const XYZ: EulerConvention = EulerConvention::intrinsic([Axis::X, Axis::Y, Axis::Z]);
 
@@ -188,20 +186,18 @@ impl Interpolation {
     fn speed_plot_ui(&self, ui: &mut egui::Ui) {
         let t = self.t();
         let cell = plot_cell(ui, 1, 1);
-        // The legend's four rows need room; in a short plot the method list beside the 3D view,
-        // in the same colours, is the legend.
-        let legend = cell.y >= LEGEND_ROWS * ui.text_style_height(&egui::TextStyle::Body);
         placed::scope(ui, "plot: angular speed", |ui| {
-            caption(ui, TEXT.speed_plot.get());
+            // The key of the methods under the title, outside the curves.
+            let keys: Vec<(&str, egui::Color32)> = Method::ALL
+                .iter()
+                .map(|m| (m.label().get(), egui_color(m.color())))
+                .collect();
+            let extra = caption_keyed(ui, TEXT.speed_plot.get(), &keys);
             let plot = Plot::new("interpolation speed")
                 .width(cell.x)
-                .height(cell.y)
-                .min_size(egui::Vec2::splat(16.0));
-            let plot = if legend {
-                plot.legend(egui_plot::Legend::default())
-            } else {
-                plot
-            };
+                .height(crate::ui::fcurves::plot_height(ui, cell.y - extra))
+                .min_size(egui::Vec2::splat(16.0))
+                .readable_axes(ui, "", "");
             plot.include_y(0.0)
                 .include_x(0.0)
                 .include_x(1.0)
@@ -336,7 +332,14 @@ impl Demo for Interpolation {
             );
         }
         let mut t = self.t();
-        if fitted_slider(ui, egui::Slider::new(&mut t, 0.0..=1.0), "t", "0.000").changed() {
+        if fitted_slider(
+            ui,
+            egui::Slider::new(&mut t, 0.0..=1.0).custom_formatter(crate::ui::widgets::typeset),
+            "t",
+            "0.000",
+        )
+        .changed()
+        {
             self.timeline.time_secs = t as f32 * self.timeline.duration_secs;
             self.timeline.playing = false;
         }

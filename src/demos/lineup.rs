@@ -106,6 +106,7 @@ impl WorkingClip {
             crate::ui::wrap::rich(ui, TEXT.cm_per_unit.get());
             ui.add(
                 egui::DragValue::new(&mut self.cm_per_unit)
+                    .custom_formatter(crate::ui::widgets::typeset)
                     .range(1e-3..=1e4)
                     .speed(0.01)
                     .max_decimals(4),

@@ -20,6 +20,7 @@ use crate::render::DrawData;
 use crate::rotation::quat::{angle_between, canonical, unwrap_hemispheres};
 use crate::rotation::{Axis, EulerConvention};
 use crate::text::Tr;
+use crate::ui::axes::Readable;
 use crate::ui::fcurves::ShowRecorded;
 use crate::ui::fcurves::{Curves, Series, draw_series};
 use crate::ui::palette::{self, CURVE_COLORS, PAIR_CYAN, PAIR_ORANGE, SELECTED};
@@ -100,8 +101,6 @@ const B_POS: Vec3 = Vec3::new(2.6, 1.2, 0.0);
 /// Colours of A and B (linear), in 3D and 2D.
 const A_COLOR: [f32; 4] = PAIR_ORANGE;
 const B_COLOR: [f32; 4] = PAIR_CYAN;
-/// Plot height, in lines of body text, from which the quaternion plot has a legend.
-const LEGEND_ROWS: f32 = 7.0;
 /// Below this width (points) the quaternion plot goes under the F-curves, not beside them.
 const SIDE_BY_SIDE_MIN: f32 = 420.0;
 /// The Euler convention the curves open in.
@@ -348,20 +347,16 @@ impl OrientationDemo {
             })
             .collect();
         let playhead = f64::from(self.timeline.time_secs);
-        // The header row above is this plot's caption (it may wrap to two lines).
+        // The header row above is this plot's caption (it may wrap to two lines); under it
+        // the key: x, y, z, w coloured as the axes of the F-curves beside it.
+        let keys: Vec<(&str, egui::Color32)> = series.iter().map(|s| (s.label, s.color)).collect();
+        crate::ui::fcurves::caption_keyed(ui, "", &keys);
         let size = ui.available_size().max(egui::Vec2::splat(16.0));
-        // x, y, z, w are coloured as the axes of the F-curves beside it; the legend only
-        // where the plot has room for its four rows.
-        let legend = size.y >= LEGEND_ROWS * ui.text_style_height(&egui::TextStyle::Body);
         let plot = Plot::new("orientation quaternion")
             .width(size.x)
             .height(size.y)
-            .min_size(egui::Vec2::splat(16.0));
-        let plot = if legend {
-            plot.legend(egui_plot::Legend::default())
-        } else {
-            plot
-        };
+            .min_size(egui::Vec2::splat(16.0))
+            .readable_axes(ui, "", "");
         plot.include_y(-1.0)
             .include_y(1.0)
             .allow_scroll(false)
@@ -396,7 +391,9 @@ impl Demo for OrientationDemo {
         for (name, deg) in [("A", &mut self.a_deg), ("B", &mut self.b_deg)] {
             fitted_slider(
                 ui,
-                egui::Slider::new(deg, -720.0..=720.0).suffix("°"),
+                egui::Slider::new(deg, -720.0..=720.0)
+                    .custom_formatter(crate::ui::widgets::typeset)
+                    .suffix("°"),
                 name,
                 "-720.0°",
             );

@@ -413,6 +413,7 @@ impl Playground {
                 crate::ui::wrap::rich(ui, *name);
                 let r = ui.add(
                     egui::DragValue::new(&mut value)
+                        .custom_formatter(crate::ui::widgets::typeset)
                         .speed(0.01 * scale.max(1.0))
                         .max_decimals(3)
                         .suffix(suffix),
@@ -442,6 +443,7 @@ impl Playground {
             let r = fitted_slider(
                 ui,
                 egui::Slider::new(&mut value, -range..=range)
+                    .custom_formatter(crate::ui::widgets::typeset)
                     .suffix(suffix)
                     .max_decimals(2),
                 &format!("{} ({})", axis.letter(), k + 1),
@@ -465,6 +467,7 @@ impl Playground {
                 changed |= ui
                     .add(
                         egui::DragValue::new(&mut quat[k])
+                            .custom_formatter(crate::ui::widgets::typeset)
                             .speed(0.005)
                             .max_decimals(4),
                     )
@@ -478,7 +481,7 @@ impl Playground {
         crate::ui::wrap::rich(
             ui,
             TEXT.quat_length
-                .fill(&[("n", &format!("{:.4}", self.quat.length()))]),
+                .fill(&[("n", &crate::readout::format_number(self.quat.length()))]),
         );
 
         crate::ui::wrap::strong(ui, TEXT.axis_angle.get());
@@ -487,7 +490,9 @@ impl Playground {
         let full_turn = std::f64::consts::TAU * scale;
         axis_changed |= fitted_slider(
             ui,
-            egui::Slider::new(&mut angle, 0.0..=full_turn).suffix(suffix),
+            egui::Slider::new(&mut angle, 0.0..=full_turn)
+                .custom_formatter(crate::ui::widgets::typeset)
+                .suffix(suffix),
             TEXT.angle.get(),
             &format!("{full_turn:.3}{suffix}"),
         )
@@ -515,6 +520,7 @@ impl Playground {
                     if ui
                         .add(
                             egui::DragValue::new(&mut value)
+                                .custom_formatter(crate::ui::widgets::typeset)
                                 .speed(0.005)
                                 .max_decimals(3),
                         )

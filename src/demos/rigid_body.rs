@@ -28,9 +28,10 @@ use crate::readout::slug;
 use crate::render::{DrawData, MeshKind, Ray};
 use crate::text::Tr;
 use crate::ui::Timeline;
+use crate::ui::axes::Readable;
 use crate::ui::fcurves::ShowRecorded;
 use crate::ui::palette;
-use egui_plot::{Legend, Line, Plot, PlotPoints, VLine};
+use egui_plot::{Line, Plot, PlotPoints, VLine};
 use glam::{DMat3, DQuat, DVec3, Mat4, Quat, Vec3};
 
 crate::text::table! {
@@ -482,7 +483,7 @@ impl Demo for RigidBodyDemo {
             Ok(m) => {
                 ui.add_space(4.0);
                 crate::ui::wrap::rich(ui, TEXT.density.fill(&[("density", &DENSITY_KG_PER_M3)]));
-                let moment = |v: f64| format!("{v:.2}");
+                let moment = crate::readout::format_number;
                 crate::ui::wrap::rich(
                     ui,
                     TEXT.moments.fill(&[
@@ -798,13 +799,17 @@ impl RigidBodyDemo {
             for (id, title, value) in plots {
                 crate::ui::fcurves::plot_cell_ui(ui, cell, format!("plot: {id}"), |ui| {
                     ui.set_width(cell.x);
-                    crate::ui::fcurves::caption(ui, title);
-                    // No legend: five plots share the width, a legend would hide the curves,
-                    // and the panel's swatches beside the integrators' names are the key.
+                    let extra = crate::ui::fcurves::caption(ui, title);
+                    // No key: five plots share the width, and the panel's swatches beside the
+                    // integrators' names are the key.
                     Plot::new(id)
                         .width(cell.x)
-                        .height(cell.y)
+                        .height(crate::ui::fcurves::plot_height(ui, cell.y - extra))
                         .min_size(egui::Vec2::splat(16.0))
+                        .readable_axes(ui, "", "")
+                        // The first second in view from the start: a time axis with ticks.
+                        .include_x(0.0)
+                        .include_x(1.0)
                         .allow_scroll(false)
                         .show_as(ui, id, title, |plot| {
                             for (k, integrator) in Integrator::ALL.iter().enumerate() {
@@ -852,19 +857,22 @@ impl RigidBodyDemo {
                         "integrator",
                         &integrator_name(Integrator::ALL[self.omega_plot]),
                     )]);
-                    crate::ui::fcurves::caption(ui, &title);
+                    // The key under the title; the colours are the principal axes' in the 3D view.
+                    let keys: Vec<(&str, egui::Color32)> = names
+                        .iter()
+                        .enumerate()
+                        .map(|(k, n)| (n.get(), palette::egui_color(palette::AXIS_COLORS[k])))
+                        .collect();
+                    let extra = crate::ui::fcurves::caption_keyed(ui, &title, &keys);
                     let plot = Plot::new(id)
                         .width(cell.x)
-                        .height(cell.y)
+                        .height(crate::ui::fcurves::plot_height(ui, cell.y - extra))
                         .min_size(egui::Vec2::splat(16.0))
+                        .readable_axes(ui, "", "")
+                        // The first second in view from the start: a time axis with ticks.
+                        .include_x(0.0)
+                        .include_x(1.0)
                         .allow_scroll(false);
-                    // The legend only where it fits beside the curves (a narrow window drew it
-                    // over the next plot); the colours are the principal axes' in the 3D view.
-                    let plot = if cell.x >= 160.0 && cell.y >= 90.0 {
-                        plot.legend(Legend::default())
-                    } else {
-                        plot
-                    };
                     plot.show_as(ui, id, &title, |plot| {
                         for (k, name) in names.iter().enumerate() {
                             let points: Vec<[f64; 2]> = self

@@ -326,6 +326,7 @@ impl SmoothingDemo {
         slider_row(ui, TEXT.noise.get(), 48.0, |ui| {
             ui.add(
                 egui::Slider::new(&mut s.noise_deg, 0.0..=10.0)
+                    .custom_formatter(crate::ui::widgets::typeset)
                     .suffix("°")
                     .step_by(0.1),
             )
@@ -333,7 +334,11 @@ impl SmoothingDemo {
         });
         ui.horizontal_wrapped(|ui| {
             crate::ui::wrap::rich(ui, TEXT.seed.get());
-            ui.add(egui::DragValue::new(&mut s.seed).range(0..=9999));
+            ui.add(
+                egui::DragValue::new(&mut s.seed)
+                    .custom_formatter(crate::ui::widgets::typeset)
+                    .range(0..=9999),
+            );
             ui.separator();
             crate::ui::wrap::rich(ui, TEXT.filter.get());
             ui.selectable_value(&mut s.filter.kernel, Kernel::Gaussian, TEXT.gaussian.get());
@@ -341,8 +346,12 @@ impl SmoothingDemo {
         });
         let ms = s.filter.sigma_frames * f64::from(self.source.motion.clip.frame_time_secs()) * 1e3;
         slider_row(ui, TEXT.width_frames.get(), 48.0, |ui| {
-            ui.add(egui::Slider::new(&mut s.filter.sigma_frames, 0.0..=20.0).step_by(0.25))
-                .on_hover_text(TEXT.width_hover.get())
+            ui.add(
+                egui::Slider::new(&mut s.filter.sigma_frames, 0.0..=20.0)
+                    .custom_formatter(crate::ui::widgets::typeset)
+                    .step_by(0.25),
+            )
+            .on_hover_text(TEXT.width_hover.get())
         });
         crate::ui::wrap::rich(
             ui,
@@ -404,8 +413,10 @@ impl Demo for SmoothingDemo {
         self.worker.status_ui(ui);
         crate::ui::wrap::small(
             ui,
-            TEXT.notes
-                .fill(&[("cm", &format!("{:.4}", self.source.cm_per_unit))]),
+            TEXT.notes.fill(&[(
+                "cm",
+                &crate::readout::format_number(self.source.cm_per_unit),
+            )]),
         );
     }
 

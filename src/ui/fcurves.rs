@@ -12,6 +12,7 @@
 //! the curves it extracts from rotations; a demo that has parameters already (the IK solvers')
 //! hands its tracks to it directly.
 
+use super::axes::Readable;
 use super::palette::{self, CURVE_COLORS};
 use super::widgets::TEXT;
 use crate::rotation::quat::angle_between;
@@ -261,6 +262,13 @@ pub fn plot_cell(ui: &egui::Ui, cols: usize, rows: usize) -> egui::Vec2 {
     .max(egui::Vec2::splat(16.0))
 }
 
+/// The height of a plot given `height` (its cell's less its caption's extra rows), at least
+/// the least plot a person can read ([`PLOT_LEAST_ROWS`]): a caption that wraps makes its cell
+/// taller rather than its plot too short for two labelled ticks (the panel scrolls).
+pub fn plot_height(ui: &egui::Ui, height: f32) -> f32 {
+    height.max(PLOT_LEAST_ROWS[1] * ui.text_style_height(&egui::TextStyle::Body))
+}
+
 /// One cell of a row of plots (`horizontal_wrapped`), recorded as `what`: its plot of size
 /// `cell` ([`plot_cell`]) and caption are allocated before `add` draws them, so a cell that
 /// does not fit on the row goes to the next one.
@@ -304,10 +312,35 @@ impl<'a> ShowRecorded<'a> for Plot<'a> {
     }
 }
 
-/// A plot's one-line caption: cut with an ellipsis where the cell is narrower than the text,
-/// which shows in full on hover.
-pub fn caption(ui: &mut egui::Ui, text: &str) {
-    ui.add(egui::Label::new(text).truncate());
+/// A plot's caption: its title wrapped to the width ([`crate::ui::wrap`], never cut). Returns
+/// the height it took beyond one row of text, which the plot under it gives up so that the
+/// cell keeps its size.
+pub fn caption(ui: &mut egui::Ui, text: &str) -> f32 {
+    caption_keyed(ui, text, &[])
+}
+
+/// A plot's caption and, under it, the key of its curves: each name in its curve's colour.
+/// The key sits outside the plotting area, where egui_plot's legend would cover the curves.
+/// Returns the height beyond one row of text, as [`caption`] does; an empty `text` draws the
+/// key alone.
+pub fn caption_keyed(ui: &mut egui::Ui, text: &str, keys: &[(&str, egui::Color32)]) -> f32 {
+    let row = ui.text_style_height(&egui::TextStyle::Body);
+    let rect = ui
+        .vertical(|ui| {
+            if !text.is_empty() {
+                crate::ui::wrap::wrapped(ui, text);
+            }
+            if !keys.is_empty() {
+                ui.horizontal_wrapped(|ui| {
+                    for (name, color) in keys {
+                        crate::ui::wrap::colored(ui, *color, format!("■ {name}"));
+                    }
+                });
+            }
+        })
+        .response
+        .rect;
+    (rect.height() - row).max(0.0)
 }
 
 /// The plots of `tracks` side by side, filling the space left (three curves each, coloured by
@@ -334,12 +367,17 @@ pub fn track_plots(ui: &mut egui::Ui, tracks: &[ParamTrack], playhead_secs: Opti
                 .collect();
             plot_cell_ui(ui, cell, format!("plot: {}", track.title), |ui| {
                 ui.set_width(cell.x);
-                caption(ui, &track.title);
+                let keys: Vec<(&str, egui::Color32)> =
+                    series.iter().map(|s| (s.label, s.color)).collect();
+                let extra = caption_keyed(ui, &track.title, &keys);
                 Plot::new(track.title.as_str())
                     .width(cell.x)
-                    .height(cell.y)
+                    .height(crate::ui::fcurves::plot_height(ui, cell.y - extra))
                     .min_size(egui::Vec2::splat(16.0))
-                    .legend(egui_plot::Legend::default())
+                    .readable_axes(ui, "", "")
+                    // A flat track keeps labelled ticks: a degree either side at least.
+                    .include_y(-1.0)
+                    .include_y(1.0)
                     .allow_scroll(false)
                     .show_as(ui, &track.title, &track.title, |plot| {
                         draw_series(plot, &series, 1.5, playhead_secs)

@@ -15,19 +15,38 @@ pub fn headline() -> TextStyle {
     TextStyle::Name("headline".into())
 }
 
-/// egui's fonts with Noto Sans JP after them in both families: Latin keeps egui's look, and
-/// kana, kanji and full-width punctuation come from Noto.
+/// Noto Sans Light's superscripts and subscripts (U+2070–209F, ¹ ² ³; tools/subset-font.sh):
+/// the superscript minus of 9.4×10⁻⁵ and J⁻¹, which neither Ubuntu-Light nor Noto Sans JP has.
+pub const NOTO_SANS_SUPERSCRIPTS: &[u8] = include_bytes!("../../assets/NotoSans-superscripts.ttf");
+
+/// egui's last-resort fonts (icons and emoji): the text fonts come before them, so that a
+/// character of the text (「？」, ※, ▶) is drawn in the text's font and weight.
+const FALLBACK_FONTS: [&str; 3] = ["egui-icons", "NotoEmoji-Regular", "emoji-icon-font"];
+
+/// egui's fonts with Noto Sans JP and the superscripts after its text fonts, before its
+/// icon and emoji fonts, in both families: Latin keeps egui's look, kana, kanji and
+/// full-width punctuation come from Noto Sans JP, and the superscripts Ubuntu-Light lacks
+/// from Noto Sans.
 pub fn definitions() -> egui::FontDefinitions {
     let mut defs = egui::FontDefinitions::default();
     defs.font_data.insert(
         "NotoSansJP".into(),
         Arc::new(egui::FontData::from_static(NOTO_SANS_JP)),
     );
+    defs.font_data.insert(
+        "NotoSansSuperscripts".into(),
+        Arc::new(egui::FontData::from_static(NOTO_SANS_SUPERSCRIPTS)),
+    );
     for family in [FontFamily::Proportional, FontFamily::Monospace] {
-        defs.families
-            .entry(family)
-            .or_default()
-            .push("NotoSansJP".into());
+        let fonts = defs.families.entry(family).or_default();
+        let at = fonts
+            .iter()
+            .position(|f| FALLBACK_FONTS.contains(&f.as_str()))
+            .unwrap_or(fonts.len());
+        fonts.splice(
+            at..at,
+            ["NotoSansJP".to_string(), "NotoSansSuperscripts".to_string()],
+        );
     }
     defs
 }

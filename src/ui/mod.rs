@@ -2,6 +2,7 @@
 //! canvas, the timeline, readouts, and the palette every colour comes from. No wgpu here; the
 //! 3D view is an egui image the shell places.
 
+pub mod axes;
 pub mod fcurves;
 pub mod fonts;
 pub mod palette;

@@ -162,19 +162,26 @@ pub fn texts(shapes: &[egui::epaint::ClippedShape]) -> Vec<LaidText> {
     out
 }
 
-/// Whether `title` was shown whole among a frame's `texts`: some text is exactly it, not cut
-/// with an ellipsis, its rows giving all of it. An empty title counts as shown.
+/// Whether `title` was shown whole among a frame's `texts`: some text is it (less the line
+/// feeds [`crate::ui::wrap`] put between its rows), not cut with an ellipsis, its rows giving
+/// all of it. An empty title counts as shown.
 pub fn title_shown(title: &str, texts: &[LaidText]) -> bool {
+    let whole = title.replace('\n', "");
     title.is_empty()
         || texts
             .iter()
-            .any(|t| t.text == title && !t.elided && t.lines.concat() == title.replace('\n', ""))
+            .any(|t| t.text.replace('\n', "") == whole && !t.elided && t.lines.concat() == whole)
 }
 
 /// The tick labels of a plot whose plotting area is `frame` among a frame's `texts`: the
 /// upright one-row texts with a digit that egui_plot set just under the area (x) and just left
 /// of it (y), in the order drawn.
 pub fn ticks(frame: Rect, texts: &[LaidText]) -> [Vec<String>; 2] {
+    tick_texts(frame, texts).map(|v| v.iter().map(|t| t.text.clone()).collect())
+}
+
+/// The tick labels of [`ticks`] themselves.
+fn tick_texts(frame: Rect, texts: &[LaidText]) -> [Vec<&LaidText>; 2] {
     let tick = |t: &&LaidText| {
         t.upright
             && t.lines.len() == 1
@@ -190,7 +197,6 @@ pub fn ticks(frame: Rect, texts: &[LaidText]) -> [Vec<String>; 2] {
                 && (frame.max.y - 2.0..=frame.max.y + 2.0 * t.rect.height() + 2.0)
                     .contains(&t.rect.min.y)
         })
-        .map(|t| t.text.clone())
         .collect();
     let y = texts
         .iter()
@@ -200,9 +206,39 @@ pub fn ticks(frame: Rect, texts: &[LaidText]) -> [Vec<String>; 2] {
             (frame.min.y - 2.0..=frame.max.y + 2.0).contains(&c.y)
                 && (frame.min.x - 8.0..=frame.min.x + 8.0).contains(&t.rect.max.x)
         })
-        .map(|t| t.text.clone())
         .collect();
     [x, y]
+}
+
+/// The texts drawn inside a plot's plotting area `frame` among a frame's `texts`, other than
+/// its tick labels ([`ticks`] lie outside it): legends and notes that cover the curves.
+pub fn inside(frame: Rect, texts: &[LaidText]) -> Vec<String> {
+    let area = frame.shrink(SLACK);
+    let [x, y] = tick_texts(frame, texts);
+    texts
+        .iter()
+        .filter(|t| !x.iter().chain(&y).any(|tick| std::ptr::eq(*tick, *t)))
+        .filter(|t| area.intersects(t.rect.shrink(SLACK)))
+        .map(|t| t.text.clone())
+        .collect()
+}
+
+/// The texts among `texts` that overlap a tick label of the plot whose plotting area is
+/// `frame` (a label over the plot's title), each as "label / text".
+pub fn over_ticks(frame: Rect, texts: &[LaidText]) -> Vec<String> {
+    let [x, y] = tick_texts(frame, texts);
+    let mut out = Vec::new();
+    for tick in x.iter().chain(&y) {
+        for t in texts {
+            if std::ptr::eq(*tick, t) {
+                continue;
+            }
+            if tick.rect.shrink(SLACK).intersects(t.rect.shrink(SLACK)) {
+                out.push(format!("{} / {}", tick.text, t.text));
+            }
+        }
+    }
+    out
 }
 
 /// Slack in points: egui rounds rectangles to pixels and separators overhang by a fraction.

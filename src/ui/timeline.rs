@@ -60,12 +60,14 @@ impl Timeline {
             ui.spacing_mut().slider_width = (ui.available_width() - 260.0).max(80.0);
             ui.add(
                 egui::Slider::new(&mut self.time_secs, 0.0..=self.duration_secs)
+                    .custom_formatter(crate::ui::widgets::typeset)
                     .suffix(" s")
                     .fixed_decimals(2),
             );
             crate::ui::wrap::rich(ui, text.speed.get());
             ui.add(
                 egui::DragValue::new(&mut self.speed)
+                    .custom_formatter(crate::ui::widgets::typeset)
                     .range(-4.0..=4.0)
                     .speed(0.01)
                     .suffix("×"),

@@ -13,6 +13,7 @@ use super::fcurves::Representation;
 use super::fcurves::{Curves, Series, draw_series};
 use super::widgets::TEXT;
 use crate::rotation::EulerConvention;
+use crate::ui::axes::Readable;
 use crate::ui::fcurves::ShowRecorded;
 use egui_plot::{Plot, PlotPoint};
 use glam::{DQuat, DVec3};
@@ -126,11 +127,16 @@ impl TrackComparison {
                 for (k, name) in names.iter().enumerate() {
                     super::fcurves::plot_cell_ui(ui, cell, format!("plot: {name}"), |ui| {
                         ui.set_width(cell.x);
-                        super::fcurves::caption(ui, name);
+                        let extra = super::fcurves::caption(ui, name);
                         Plot::new(group.with((euler, k)))
                             .width(cell.x)
-                            .height(cell.y)
+                            .height(crate::ui::fcurves::plot_height(ui, cell.y - extra))
                             .min_size(egui::Vec2::splat(16.0))
+                            .readable_axes(ui, "", "")
+                            // A flat curve (a joint that does not turn about this axis) keeps
+                            // labelled ticks: a degree either side at least.
+                            .include_y(-1.0)
+                            .include_y(1.0)
                             .link_axis(group, [true, false])
                             .link_cursor(group, [true, false])
                             .allow_scroll(false)

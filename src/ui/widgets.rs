@@ -75,6 +75,7 @@ pub fn euler_deg_editor(
             changed |= ui
                 .add(
                     egui::DragValue::new(&mut deg[i])
+                        .custom_formatter(crate::ui::widgets::typeset)
                         .speed(0.5)
                         .suffix("°")
                         .max_decimals(1),
@@ -156,4 +157,10 @@ pub fn swatch(ui: &mut egui::Ui, color: [f32; 4]) {
     let (rect, _) = ui.allocate_exact_size(egui::vec2(14.0, 14.0), egui::Sense::hover());
     ui.painter()
         .rect_filled(rect, 3.0, palette::egui_color(color));
+}
+
+/// The text of a slider's or drag value's number: [`crate::readout::format_number`], the one
+/// formatter (at most four significant digits, never "-0"), for `custom_formatter`.
+pub fn typeset(value: f64, _decimals: std::ops::RangeInclusive<usize>) -> String {
+    crate::readout::format_number(value)
 }

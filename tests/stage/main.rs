@@ -3,14 +3,18 @@
 //! phrases, the developer's status line stays off the stage, and `kaiten shot --layout`
 //! prints that layout as JSON.
 
+mod english;
 mod glossary;
 mod layout_cli;
+mod numbers;
+mod plots;
 
 use kaiten::demos::REGISTRY;
 use kaiten::headless::{Headless, Layout};
 use kaiten::shell::Look;
 use kaiten::text::Lang;
 use kaiten::text::breaks::{break_points, is_japanese};
+use std::sync::OnceLock;
 
 /// The window sizes a talk is given at: a projector and a small one.
 const STAGE: [(u32, u32, bool); 2] = [(1920, 1080, true), (1024, 768, false)];
@@ -39,6 +43,44 @@ fn layouts(look: Look, size: [u32; 2]) -> Vec<Layout> {
         .collect()
 }
 
+/// One look of the talk at one size: its name for messages and every screen's layout.
+pub struct Shown {
+    /// "ja 1920x1080 stage" and the like.
+    pub name: String,
+    /// The language.
+    pub lang: Lang,
+    /// The layout of every screen, in talk order.
+    pub layouts: Vec<Layout>,
+}
+
+/// Every screen laid out in both languages at both [`STAGE`] sizes (stage mode at the large
+/// one), made once for the crate's tests.
+pub fn shown() -> &'static [Shown] {
+    static SHOWN: OnceLock<Vec<Shown>> = OnceLock::new();
+    SHOWN.get_or_init(|| {
+        let mut out = Vec::new();
+        for lang in [Lang::Ja, Lang::En] {
+            for (w, h, stage) in STAGE {
+                let look = Look {
+                    lang,
+                    stage,
+                    ui_scale: 1.0,
+                };
+                out.push(Shown {
+                    name: format!(
+                        "{} {w}x{h}{}",
+                        if lang == Lang::Ja { "ja" } else { "en" },
+                        if stage { " stage" } else { "" }
+                    ),
+                    lang,
+                    layouts: layouts(look, [w, h]),
+                });
+            }
+        }
+        out
+    })
+}
+
 /// Where a row of `lines` ends inside a Japanese phrase: each boundary between two rows must
 /// be a break point of their text ([`break_points`]: a BudouX phrase boundary with kinsoku, or
 /// after a space), unless the row before holds part of one
@@ -65,21 +107,16 @@ fn bad_breaks(lines: &[String]) -> Vec<String> {
 fn japanese_rows_break_between_budoux_phrases_on_every_screen() {
     let mut problems = Vec::new();
     let mut wrapped = 0;
-    for (w, h, stage) in STAGE {
-        let look = Look {
-            lang: Lang::Ja,
-            stage,
-            ui_scale: 1.0,
-        };
-        for layout in layouts(look, [w, h]) {
+    for shown in shown().iter().filter(|s| s.lang == Lang::Ja) {
+        for layout in &shown.layouts {
             for text in &layout.texts {
                 if text.lines.len() > 1 && text.text.chars().any(is_japanese) {
                     wrapped += 1;
                 }
                 for bad in bad_breaks(&text.lines) {
                     problems.push(format!(
-                        "{} at {w}x{h}: {bad} in {:?}",
-                        layout.demo, text.text
+                        "{} at {}: {bad} in {:?}",
+                        layout.demo, shown.name, text.text
                     ));
                 }
             }
