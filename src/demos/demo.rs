@@ -137,6 +137,14 @@ pub trait Demo {
         None
     }
 
+    /// A point the camera follows (a travelling clip's root, on the ground): the view keeps it
+    /// where it was on screen as it moves, so the subject stays framed, not the path it
+    /// travels; the [`Demo::extent`] of such a demo is around the subject where it is now.
+    /// Default `None`: the camera stays.
+    fn follow(&self) -> Option<Vec3> {
+        None
+    }
+
     /// True (once) when the demo's content changed size, e.g. a crowd grew: the shell then
     /// frames the camera on it as on first show. Default: never.
     fn take_reframe(&mut self) -> bool {

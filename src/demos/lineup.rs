@@ -166,8 +166,11 @@ pub struct Lineup {
     /// The joint of the F-curves (highlighted in 3D).
     pub selected: usize,
     figures: Vec<(Vec<Vec3>, [f32; 4])>,
-    /// The box the original stays in over every frame ([`Lineup::extent`]).
+    /// The box the original stays in over every frame in place, its root moved back over the
+    /// origin ([`Lineup::extent`]).
     clip_box: Option<(Vec3, Vec3)>,
+    /// Where the original's root is now, on the ground ([`Lineup::follow`]).
+    root: Vec3,
 }
 
 impl Lineup {
@@ -184,7 +187,8 @@ impl Lineup {
             spacing: height * 0.9,
             layout: Layout::default(),
             figures: Vec::new(),
-            clip_box: fk::clip_box(skeleton, &motion.clip, false),
+            clip_box: fk::clip_box(skeleton, &motion.clip, true),
+            root: Vec3::ZERO,
         }
     }
 
@@ -209,6 +213,11 @@ impl Lineup {
         self.timeline.advance(dt_secs);
         let time_secs = self.timeline.time_secs;
         let n = clips.len();
+        let (layout, spacing) = (self.layout, self.spacing);
+        let slot = move |i: usize| match layout {
+            Layout::SideBySide => Vec3::X * spacing * (i as f32 - (n as f32 - 1.0) / 2.0),
+            Layout::Overlaid => Vec3::ZERO,
+        };
         self.figures = clips
             .iter()
             .enumerate()
@@ -222,12 +231,7 @@ impl Lineup {
                 };
                 let pose = clip.sample(time_secs, Wrap::Loop);
                 let pose = pose.view();
-                let offset = match self.layout {
-                    Layout::SideBySide => {
-                        Vec3::X * self.spacing * (i as f32 - (n as f32 - 1.0) / 2.0)
-                    }
-                    Layout::Overlaid => Vec3::ZERO,
-                };
+                let offset = slot(i);
                 let positions = fk::world_positions(skeleton, pose)
                     .into_iter()
                     .map(|p| p + offset)
@@ -235,6 +239,18 @@ impl Lineup {
                 (positions, color)
             })
             .collect();
+        let root = self
+            .figures
+            .first()
+            .and_then(|(p, _)| p.first())
+            .map_or(Vec3::ZERO, |r| *r - slot(0));
+        self.root = Vec3::new(root.x, 0.0, root.z);
+    }
+
+    /// [`crate::demos::Demo::follow`]: the original's root, on the ground (every figure
+    /// travels with it).
+    pub fn follow(&self) -> Option<Vec3> {
+        self.clip_box.map(|_| self.root)
     }
 
     /// Draws the posed skeletons, the selected joint highlighted, with a ground grid.
@@ -255,8 +271,8 @@ impl Lineup {
         }
     }
 
-    /// [`crate::demos::Demo::extent`]: every skeleton of the line-up over every frame (each
-    /// slot is the original's box shifted to it).
+    /// [`crate::demos::Demo::extent`]: every skeleton of the line-up over every frame in place,
+    /// where the line-up is now (each slot is the original's box shifted to it).
     pub fn extent(&self) -> Option<(Vec3, f32)> {
         let (lo, hi) = self.clip_box?;
         let n = self.figures.len().max(1) as f32;
@@ -265,7 +281,7 @@ impl Lineup {
             Layout::Overlaid => Vec3::ZERO,
         };
         Some(super::scene::sphere_around(
-            (lo - reach, hi + reach),
+            (lo - reach + self.root, hi + reach + self.root),
             self.joint_radius,
         ))
     }

@@ -141,8 +141,10 @@ impl MotionViewer {
         let skeleton = &self.motion.skeleton;
         self.parents = skeleton.point_parents();
         self.joint_radius = skeleton.body_height() * JOINT_RADIUS_FACTOR;
-        self.extent = fk::clip_box(skeleton, &self.motion.clip, false)
-            .map(|b| super::scene::sphere_around(b, self.joint_radius));
+        // The figure over every frame in place (its root moved back over the origin): the
+        // camera follows the root ([`Demo::follow`]), so a clip that travels stays as large.
+        self.extent = fk::clip_box(skeleton, &self.motion.clip, true)
+            .map(|b| super::scene::sphere_within(b, self.joint_radius));
         self.timeline = Timeline::new(self.motion.clip.duration_secs());
         self.select(0);
         self.generation += 1;
@@ -272,7 +274,13 @@ impl Demo for MotionViewer {
     }
 
     fn extent(&self) -> Option<(Vec3, f32)> {
-        self.extent
+        let (centre, radius) = self.extent?;
+        Some((centre + self.follow().unwrap_or(Vec3::ZERO), radius))
+    }
+
+    fn follow(&self) -> Option<Vec3> {
+        let root = self.positions.first()?;
+        Some(Vec3::new(root.x, 0.0, root.z))
     }
 
     fn pointer_pressed(&mut self, ray: Ray) -> bool {

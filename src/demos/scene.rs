@@ -25,6 +25,14 @@ pub fn sphere_around((lo, hi): (Vec3, Vec3), pad: f32) -> (Vec3, f32) {
     ((lo + hi) * 0.5, (hi - lo).length() * 0.5 + pad)
 }
 
+/// The sphere as wide as the largest side of the box `(lo, hi)` grown by `pad`: framed, a
+/// figure's box fills the view's height (the sphere around the box, [`sphere_around`], left a
+/// dancer's in-place box at half of it); a corner of the box (a kick, a reach) may pass the
+/// framing's margin.
+pub fn sphere_within((lo, hi): (Vec3, Vec3), pad: f32) -> (Vec3, f32) {
+    ((lo + hi) * 0.5, (hi - lo).max_element() * 0.5 + pad)
+}
+
 /// The gimbal gizmo of `q` in `conv`. [`DrawData::gimbal`] wants intrinsic axes; an extrinsic
 /// convention is the intrinsic one with axes and angles reversed, so it is converted here.
 pub fn gimbal(draw: &mut DrawData, centre: Vec3, radius: f32, conv: EulerConvention, q: DQuat) {

@@ -530,6 +530,10 @@ impl Demo for SmoothingDemo {
         self.lineup.extent()
     }
 
+    fn follow(&self) -> Option<glam::Vec3> {
+        self.lineup.follow()
+    }
+
     fn pointer_pressed(&mut self, ray: Ray) -> bool {
         self.lineup.select_at(ray);
         false

@@ -163,6 +163,8 @@ pub(super) struct Views {
     pub(super) cameras: Vec<OrbitCamera>,
     /// Per entry: frame the camera on its content at the next frame (first show, F, new file).
     pub(super) needs_framing: Vec<bool>,
+    /// Per entry: where its [`crate::demos::Demo::follow`] point was at the last frame.
+    pub(super) followed: Vec<Option<Vec3>>,
     /// Where the 3D view was laid out (points).
     pub(super) view_rect: egui::Rect,
     /// A drag on the view belongs to the demo (it picked something), not the camera.
@@ -375,6 +377,7 @@ impl Viewer {
             views: Views {
                 cameras: vec![OrbitCamera::default(); REGISTRY.len()],
                 needs_framing: vec![true; REGISTRY.len()],
+                followed: vec![None; REGISTRY.len()],
                 view_rect: egui::Rect::NOTHING,
                 drag_captured: false,
                 bounds: None,
@@ -919,12 +922,17 @@ impl Viewer {
             .views
             .bounds
             .map(|(centre, radius)| (centre, radius * BOUNDS_SHARE)));
+        let follow = self.demos[self.talk.current].follow();
         let camera = &mut self.views.cameras[self.talk.current];
+        let followed = &mut self.views.followed[self.talk.current];
         if std::mem::take(&mut self.views.needs_framing[self.talk.current])
             && let Some((centre, radius)) = sphere
         {
             camera.frame(centre, radius, aspect);
+        } else if let (Some(now), Some(before)) = (follow, *followed) {
+            camera.target += now - before;
         }
+        *followed = follow;
         *camera
     }
 }

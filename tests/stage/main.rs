@@ -3,11 +3,14 @@
 //! phrases, the developer's status line stays off the stage, and `kaiten shot --layout`
 //! prints that layout as JSON.
 
+#[path = "../common/mod.rs"]
+mod common;
 mod english;
 mod glossary;
 mod layout_cli;
 mod numbers;
 mod plots;
+mod subject;
 
 use kaiten::demos::REGISTRY;
 use kaiten::headless::{Headless, Layout};

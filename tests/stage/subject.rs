@@ -1,0 +1,92 @@
+//! The subject large on screen: in every demo with a skeleton, at 1920×1080 on stage, what
+//! the 3D view frames (`kaiten shot --layout`'s `view.subject`) is at least two fifths of the
+//! view's height, for the built-in clips and for a CMU dance loaded from a file, at the start
+//! and after the clip has travelled.
+
+use crate::common::data::mocap_dir;
+use std::process::Command;
+
+/// The demos that show a skeleton.
+const SKELETON_DEMOS: [&str; 6] = [
+    "fk-speed",
+    "ik",
+    "blend-space",
+    "smoothing",
+    "compression",
+    "motion",
+];
+
+/// The least share of the view's height the subject fills.
+const LEAST_SHARE: f64 = 0.4;
+
+/// The layouts `kaiten shot ARGS --layout` printed (one for `--demo`, each for `--all`), on
+/// stage at 1920×1080 in Japanese.
+fn layouts(args: &[&str]) -> Vec<serde_json::Value> {
+    let out = Command::new(env!("CARGO_BIN_EXE_kaiten"))
+        .arg("shot")
+        .args(args)
+        .args(["--layout", "--stage", "--lang", "ja", "--size", "1920x1080"])
+        .output()
+        .expect("kaiten runs");
+    assert!(
+        out.status.success(),
+        "{}",
+        String::from_utf8_lossy(&out.stderr)
+    );
+    match serde_json::from_slice(&out.stdout).expect("JSON on stdout") {
+        serde_json::Value::Array(all) => all,
+        one => vec![one],
+    }
+}
+
+/// The subject's share of the view's height in `layout`, 0 where the view drew nothing.
+fn share(layout: &serde_json::Value) -> f64 {
+    let view = &layout["view"];
+    let height = |r: &serde_json::Value| r[3].as_f64().unwrap_or(0.0);
+    height(&view["subject"]) / height(&view["rect"]).max(1.0)
+}
+
+#[test]
+fn the_subject_fills_two_fifths_of_the_view_height() {
+    let dir = std::env::temp_dir().join(format!("kaiten-stage-subject-{}", std::process::id()));
+    let dir = dir.to_str().expect("a UTF-8 path");
+    let mut problems = Vec::new();
+    let mut checked = 0;
+    for time in ["1", "5"] {
+        for layout in layouts(&["--all", dir, "--time", time]) {
+            let demo = layout["demo"].as_str().unwrap_or("?").to_string();
+            if SKELETON_DEMOS.contains(&demo.as_str()) {
+                checked += 1;
+                if share(&layout) < LEAST_SHARE {
+                    problems.push(format!(
+                        "{demo} at {time} s: {:.0} %",
+                        100.0 * share(&layout)
+                    ));
+                }
+            }
+        }
+    }
+    let _ = std::fs::remove_dir_all(dir);
+    if let Some(mocap) = mocap_dir() {
+        let dance = mocap.join("cmu_05_06_dance.bvh");
+        let dance = dance.to_str().expect("a UTF-8 path");
+        for time in ["1", "5"] {
+            for layout in layouts(&["--demo", "motion", "--bvh", dance, "--time", time]) {
+                checked += 1;
+                if share(&layout) < LEAST_SHARE {
+                    problems.push(format!(
+                        "motion, CMU dance at {time} s: {:.0} %",
+                        100.0 * share(&layout)
+                    ));
+                }
+            }
+        }
+    }
+    assert!(checked >= 2 * SKELETON_DEMOS.len(), "only {checked} views");
+    assert!(
+        problems.is_empty(),
+        "subjects under {:.0} % of the view's height:\n{}",
+        100.0 * LEAST_SHARE,
+        problems.join("\n")
+    );
+}
