@@ -40,7 +40,8 @@ fn mm_ss(secs: f64) -> String {
 }
 
 /// How far the talk is from its plan: where the clock stands against the planned start and end
-/// of the current entry ([`crate::demos::Entry::minutes`], summed in the talk's order).
+/// of the current entry ([`crate::demos::Entry::minutes`], summed in the talk's order from the
+/// entry after the title, when the clock starts).
 #[derive(Clone, Copy, Debug, PartialEq)]
 pub enum Pace {
     /// The clock has not started (still on the title).
@@ -58,11 +59,8 @@ pub fn pace(current: usize, talk_secs: Option<f64>) -> Pace {
     let Some(t) = talk_secs else {
         return Pace::NotStarted;
     };
-    let planned_start: f64 = REGISTRY[..current]
-        .iter()
-        .map(|e| f64::from(e.minutes) * 60.0)
-        .sum();
-    let planned_end = planned_start + f64::from(REGISTRY[current].minutes) * 60.0;
+    let planned_start = planned_until(current);
+    let planned_end = planned_until(current + 1);
     if t < planned_start {
         Pace::Ahead(planned_start - t)
     } else if t > planned_end {
@@ -72,9 +70,19 @@ pub fn pace(current: usize, talk_secs: Option<f64>) -> Pace {
     }
 }
 
-/// The whole talk's planned length in seconds.
+/// The whole talk's planned length in seconds, from leaving the title.
 pub fn planned_secs() -> f64 {
-    REGISTRY.iter().map(|e| f64::from(e.minutes) * 60.0).sum()
+    planned_until(REGISTRY.len())
+}
+
+/// The planned seconds of the entries before `end`, less the title's: the clock starts when
+/// the talk leaves the title, so the plan counts from there too (exactly on plan read
+/// "1:00 ahead" when it counted the title's minute).
+fn planned_until(end: usize) -> f64 {
+    REGISTRY[1.min(end)..end.min(REGISTRY.len())]
+        .iter()
+        .map(|e| f64::from(e.minutes) * 60.0)
+        .sum()
 }
 
 /// The presenter's window: its egui context and renderer, and the audience's 3D view as an
@@ -299,10 +307,13 @@ mod tests {
     #[test]
     fn the_pace_compares_the_clock_with_the_plan_of_the_current_screen() {
         assert_eq!(pace(3, None), Pace::NotStarted);
-        let start: f64 = REGISTRY[..3]
+        // The clock starts on leaving the title: the title's minute is not in the plan.
+        let start: f64 = REGISTRY[1..3]
             .iter()
             .map(|e| f64::from(e.minutes) * 60.0)
             .sum();
+        assert_eq!(pace(1, Some(0.0)), Pace::OnTime);
+        assert_eq!(pace(3, Some(start)), Pace::OnTime);
         let end = start + f64::from(REGISTRY[3].minutes) * 60.0;
         assert_eq!(pace(3, Some(start - 30.0)), Pace::Ahead(30.0));
         assert_eq!(pace(3, Some((start + end) / 2.0)), Pace::OnTime);
