@@ -61,21 +61,27 @@ fn view_aspect(id: &str) -> f32 {
     rect.width() / rect.height()
 }
 
-/// Frames the default camera on `demo`'s extent as the shell does (first show, F, a new file)
-/// and checks that every joint and bone end drawn in every frame of `motion` projects inside
-/// the view of `aspect`, and that the content reaches a fair part of it.
+/// Frames the default camera on `demo`'s extent as the shell does (first show, F, a new file),
+/// moves it with the demo's follow point each frame as the shell does ([`Demo::follow`]), and
+/// checks that every joint and bone end drawn in every frame of `motion` projects inside the
+/// view of `aspect`, and that the content reaches a fair part of it.
 fn assert_every_frame_in_view(demo: &mut dyn Demo, motion: &Motion, aspect: f32, what: &str) {
     // As the shell: the demo updates, then the frame is framed.
     demo.update(0.0);
     let (centre, radius) = demo.extent().expect("a clip demo has an extent");
     let mut camera = OrbitCamera::default();
     camera.frame(centre, radius, aspect);
-    let clip_from_world = camera.clip_from_world(aspect);
+    let mut followed = demo.follow();
     let frame_secs = motion.clip.frame_time_secs();
     let mut reach = 0.0f32;
     for f in 0..motion.clip.frame_count() {
         demo.timeline().expect("plays a clip").time_secs = f as f32 * frame_secs;
         demo.update(0.0);
+        if let (Some(now), Some(before)) = (demo.follow(), followed) {
+            camera.target += now - before;
+        }
+        followed = demo.follow();
+        let clip_from_world = camera.clip_from_world(aspect);
         let mut draw = DrawData::default();
         demo.scene(&mut draw, &Shared::default());
         let points = draw
@@ -95,7 +101,7 @@ fn assert_every_frame_in_view(demo: &mut dyn Demo, motion: &Motion, aspect: f32,
         }
     }
     eprintln!("{what}: largest |ndc| {reach:.3}");
-    // A walk spans its whole path, so its figure is smaller; never lost in the distance.
+    // Never lost in the distance.
     assert!(reach > 0.3, "{what}: framed far too small ({reach})");
 }
 
