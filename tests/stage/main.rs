@@ -13,11 +13,12 @@ mod plots;
 mod subject;
 
 use kaiten::demos::REGISTRY;
-use kaiten::headless::{Headless, Layout};
+use kaiten::headless::{BUSY_TIMEOUT_SECS, Headless, Layout};
 use kaiten::shell::Look;
 use kaiten::text::Lang;
 use kaiten::text::breaks::{break_points, is_japanese};
 use std::sync::OnceLock;
+use std::time::{Duration, Instant};
 
 /// The window sizes a talk is given at: a projector and a small one.
 const STAGE: [(u32, u32, bool); 2] = [(1920, 1080, true), (1024, 768, false)];
@@ -35,6 +36,13 @@ fn layouts(look: Look, size: [u32; 2]) -> Vec<Layout> {
                 .viewer()
                 .select(entry.id)
                 .expect("a registered demo");
+            // Background work (smoothing's filter, the claims a card shows) finishes first,
+            // as a shot waits for it, so the layout does not depend on the machine's speed.
+            let start = Instant::now();
+            while headless.viewer().busy() && start.elapsed().as_secs_f32() < BUSY_TIMEOUT_SECS {
+                std::thread::sleep(Duration::from_millis(20));
+                headless.lay_out(size);
+            }
             // egui sizes panels and fonts in its first passes; the fourth is settled.
             for _ in 0..4 {
                 headless.lay_out(size);
