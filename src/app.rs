@@ -331,7 +331,7 @@ impl State {
                 },
                 Err(_) => t.save_failed.fill(&[("message", &t.readback_failed.get())]),
             };
-            eprintln!("kaiten: {message}");
+            crate::files::stderr_line(format_args!("kaiten: {message}"));
             self.viewer.notify(message);
             return out.close;
         }
@@ -357,11 +357,11 @@ impl State {
             .handle_platform_output(&self.window, out.platform);
         if !self.first_frame_done {
             self.first_frame_done = true;
-            eprintln!(
+            crate::files::stderr_line(format_args!(
                 "kaiten: first frame {:.0} ms after start ({})",
                 start.elapsed().as_secs_f64() * 1e3,
                 self.gpu.label()
-            );
+            ));
         }
         if out.toggle_fullscreen {
             let next = match self.window.fullscreen() {
@@ -382,7 +382,10 @@ impl App {
         if let (Some(state), Some(path)) = (&self.state, &self.options.settings_path)
             && let Err(e) = state.viewer.settings().save(path)
         {
-            eprintln!("kaiten: {}: cannot save the settings: {e}", path.display());
+            crate::files::stderr_line(format_args!(
+                "kaiten: {}: cannot save the settings: {e}",
+                path.display()
+            ));
         }
     }
 }
@@ -403,7 +406,9 @@ impl ApplicationHandler for App {
                             state.presenter = Some(p);
                         }
                         // The talk goes on in the audience window alone.
-                        Err(e) => eprintln!("kaiten: no presenter window: {e}"),
+                        Err(e) => crate::files::stderr_line(format_args!(
+                            "kaiten: no presenter window: {e}"
+                        )),
                     }
                 }
                 state.window.request_redraw();

@@ -111,7 +111,13 @@ impl Replace {
             Some(Sink::Temp(temp)) => {
                 temp.as_file().sync_all()?;
                 let path = temp.path().to_path_buf();
-                let result = temp.persist(&self.target).map(drop).map_err(|e| e.error);
+                let temp = temp.into_temp_path();
+                if let Some(held) = batch().as_mut() {
+                    // Whole and synced, its file closed; renamed when the batch commits.
+                    held.push((temp, std::mem::take(&mut self.target)));
+                    return Ok(());
+                }
+                let result = temp.persist(&self.target).map_err(|e| e.error);
                 unlist(&path);
                 result
             }
@@ -155,6 +161,77 @@ impl Write for Replace {
             None => Ok(()),
         }
     }
+}
+
+/// The writes a [`Batch`] holds: each temporary file, whole and synced, and its target. `None`
+/// while no batch is open.
+type Held = Option<Vec<(tempfile::TempPath, PathBuf)>>;
+static BATCH: Mutex<Held> = Mutex::new(None);
+
+fn batch() -> std::sync::MutexGuard<'static, Held> {
+    BATCH
+        .lock()
+        .unwrap_or_else(|poisoned| poisoned.into_inner())
+}
+
+/// A set of output files that replace their targets together: while a batch is open,
+/// [`Replace::commit`] flushes and syncs its temporary file and closes it, but renames it only
+/// when [`Batch::commit`] is called, after every file of the set is whole. A batch dropped
+/// without a commit (a later file of the set failed) removes the temporary files it holds, so
+/// the set on disk stays as it was: `kaiten record --all` and `kaiten shot --all`. The renames
+/// at the end are one `rename(2)` each; a failure among them (a target made a directory
+/// meanwhile) leaves the files before it replaced and the rest as they were, and is reported.
+/// Files written directly (a target that is a device or a FIFO) are not held.
+pub struct Batch(());
+
+impl Batch {
+    /// Opens a batch; at most one is open at a time, in the thread that writes the set.
+    pub fn begin() -> Batch {
+        *batch() = Some(Vec::new());
+        Batch(())
+    }
+
+    /// Renames every held file over its target, in the order they were committed.
+    pub fn commit(self) -> io::Result<()> {
+        let held = batch().take().unwrap_or_default();
+        let mut held = held.into_iter();
+        for (temp, target) in held.by_ref() {
+            let path = temp.to_path_buf();
+            let result = temp.persist(&target);
+            unlist(&path);
+            if let Err(e) = result {
+                for (rest, _) in held {
+                    unlist(&rest);
+                }
+                return Err(io::Error::new(
+                    e.error.kind(),
+                    format!("{}: {}", target.display(), e.error),
+                ));
+            }
+        }
+        Ok(())
+    }
+}
+
+impl Drop for Batch {
+    fn drop(&mut self) {
+        // Dropping each TempPath removes its file.
+        for (temp, _) in batch().take().unwrap_or_default() {
+            unlist(&temp);
+        }
+    }
+}
+
+/// Writes one line (`format!` arguments) to standard error, ignoring a failure: where a
+/// warning or an error message cannot be shown (standard error a closed pipe or a full disk)
+/// there is nowhere left to say so, and `eprintln!`, which panics then, would turn a clean
+/// exit status into a crash.
+pub fn stderr_line(args: std::fmt::Arguments<'_>) {
+    let mut err = io::stderr().lock();
+    let _ = err
+        .write_fmt(args)
+        .and_then(|()| err.write_all(b"\n"))
+        .and_then(|()| err.flush());
 }
 
 /// Writes `bytes` to `target` through a [`Replace`]: all of them or, on failure, nothing.

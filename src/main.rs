@@ -64,14 +64,18 @@ fn main() -> ExitCode {
     let cli = Cli::parse();
     // SIGINT (Ctrl+C), SIGTERM and SIGHUP end every command at once; the temporary files of
     // unfinished outputs go with it, so what was there before stays and nothing partial is
-    // left. 130 is the shell's status for a command ended by SIGINT.
+    // left. 130 is the shell's status for a command ended by SIGINT. The end is `_exit`, not
+    // `exit`: `exit` runs the C library's exit handlers and static destructors in this thread
+    // while the others go on, the graphics driver's among them, which may wait on a frame
+    // being drawn; `_exit` ends every thread at once.
     if let Err(e) = ctrlc::set_handler(|| {
         kaiten::files::remove_pending();
-        std::process::exit(130);
+        // SAFETY: _exit ends the process at once; nothing of it is used after.
+        unsafe { libc::_exit(130) }
     }) {
-        eprintln!(
+        kaiten::files::stderr_line(format_args!(
             "kaiten: cannot handle Ctrl+C ({e}); an interrupted run may leave temporary files"
-        );
+        ));
     }
     let result = match cli.command {
         Some(Command::Convert(args)) => cli::convert::run(args),
@@ -101,7 +105,7 @@ fn main() -> ExitCode {
                 .map(|line| cli::out::shown(line).into_owned())
                 .collect::<Vec<_>>()
                 .join("\n");
-            eprintln!("kaiten: {shown}");
+            kaiten::files::stderr_line(format_args!("kaiten: {shown}"));
             ExitCode::FAILURE
         }
     }

@@ -27,6 +27,8 @@ crate::text::table! {
         vertex_range: "vertex coordinates within ±1e18", "±1e18 以内の頂点座標";
         finite_normal: "finite normal components", "有限の法線成分";
         tobj: "{tobj}", "OBJ として読めません ({tobj})";
+        overdraw: "its {triangles} triangles cover {area} times the largest face of its bounding box (the overdraw limit is {max}): every frame would shade each pixel it covers that many times",
+            "{triangles} 個の三角形の面積の合計がバウンディングボックスの最大の面の {area} 倍です (重ね描きの上限は {max})。毎フレーム、覆う画素をそれだけの回数描くことになります";
     }
 }
 
@@ -234,6 +236,43 @@ fn bad_coordinate(text: &str) -> Option<(usize, String, crate::text::Tr)> {
 /// every frame draws each one.
 pub const MAX_TRIANGLES: usize = 1_000_000;
 
+/// Most overdraw a mesh may have: the summed area of its triangles over the largest face of its
+/// bounding box ([`MeshData::overdraw`]). Drawn fitted to the view, a mesh costs the
+/// rasteriser about that many fragments for each pixel it covers, every frame: the render
+/// cost is triangles × covered pixels, and this bounds it by the pixels of the view. Closed
+/// scans have about 2 to 3 (the bunny: 2.4); 375,000 copies of one triangle, 187,500, took 41 s
+/// a frame on the software renderer (docs/robustness.md).
+pub const MAX_OVERDRAW: f64 = 64.0;
+
+impl MeshData {
+    /// The summed area of the triangles over the largest face of the bounding box: about how
+    /// many times the rasteriser shades each pixel the mesh covers (each triangle at most once
+    /// where it faces the view, a closed surface about twice). 0 for a mesh without area.
+    pub fn overdraw(&self) -> f64 {
+        let p = |i: u32| {
+            let [x, y, z] = self.positions[i as usize];
+            glam::DVec3::new(f64::from(x), f64::from(y), f64::from(z))
+        };
+        let (mut lo, mut hi) = (glam::DVec3::INFINITY, glam::DVec3::NEG_INFINITY);
+        for &i in &self.indices {
+            lo = lo.min(p(i));
+            hi = hi.max(p(i));
+        }
+        let area: f64 = self
+            .indices
+            .chunks_exact(3)
+            .map(|t| 0.5 * (p(t[1]) - p(t[0])).cross(p(t[2]) - p(t[0])).length())
+            .sum();
+        let e = hi - lo;
+        let face = (e.x * e.y).max(e.y * e.z).max(e.z * e.x);
+        if face > 0.0 && area.is_finite() {
+            area / face
+        } else {
+            0.0
+        }
+    }
+}
+
 /// The first line at which the triangles of `text`'s faces (a polygon of n corners is n − 2)
 /// pass [`MAX_TRIANGLES`]; counted before any is built.
 fn too_many_triangles(text: &str) -> Option<usize> {
@@ -319,6 +358,19 @@ pub fn parse_obj(text: &str, name: &str) -> Result<MeshData, MeshError> {
     if mesh.indices.is_empty() {
         return Err(MeshError::Empty {
             path: name.to_string(),
+        });
+    }
+    let overdraw = mesh.overdraw();
+    if overdraw > MAX_OVERDRAW {
+        return Err(MeshError::Parse {
+            path: name.to_string(),
+            line: 0,
+            message: TEXT
+                .overdraw
+                .msg()
+                .with("triangles", mesh.indices.len() / 3)
+                .with("area", format!("{overdraw:.1}"))
+                .with("max", MAX_OVERDRAW),
         });
     }
     if !all_have_normals {

@@ -72,15 +72,27 @@ impl Settings {
         };
         // A regular file of at most MAX_BYTES read, whatever size it reports: a FIFO or a
         // symlink to a device is refused before it is read (it could block or never end).
-        let text = match crate::mocap::read_limited(path, MAX_BYTES) {
-            Err(e) if e.kind() == std::io::ErrorKind::NotFound => {
-                return (Settings::default(), None);
-            }
-            Err(e) => return warn(e.to_string()),
-            Ok(bytes) => match String::from_utf8(bytes) {
-                Ok(text) => text,
-                Err(_) => return warn("not UTF-8 text".to_string()),
-            },
+        match crate::mocap::read_limited(path, MAX_BYTES) {
+            Err(e) if e.kind() == std::io::ErrorKind::NotFound => (Settings::default(), None),
+            Err(e) => warn(e.to_string()),
+            Ok(bytes) => Settings::from_bytes(&bytes, path),
+        }
+    }
+
+    /// The settings in `bytes`, the content of the settings file `path` (which only labels the
+    /// warning): as [`Settings::load`] once the file is read.
+    pub fn from_bytes(bytes: &[u8], path: &Path) -> (Settings, Option<String>) {
+        let warn = |why: String| {
+            (
+                Settings::default(),
+                Some(format!(
+                    "{}: ignored ({why}); using the default settings",
+                    path.display()
+                )),
+            )
+        };
+        let Ok(text) = std::str::from_utf8(bytes) else {
+            return warn("not UTF-8 text".to_string());
         };
         // A byte-order mark (an editor's) is not part of the JSON.
         match serde_json::from_str::<Settings>(text.trim_start_matches('\u{feff}')) {

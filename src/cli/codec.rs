@@ -8,6 +8,7 @@ use kaiten::anim::measure::Posed;
 use kaiten::codec::{self, AclFigure, Breakdown, CodecSpace, Decoder, Parts, Settings, file};
 use kaiten::mocap::{Clip, Motion, Wrap};
 use serde::Serialize;
+use std::io::Write as _;
 use std::path::PathBuf;
 use std::process::ExitCode;
 use std::time::Instant;
@@ -211,6 +212,7 @@ pub fn run(args: Args) -> anyhow::Result<ExitCode> {
         .and_then(|p| p.file_name())
         .and_then(|n| codec::acl_figure(&n.to_string_lossy()))
         .filter(|a| full_clip && (a.cm_per_unit - args.clip.cm_per_unit).abs() < 1e-3);
+    let mut out = super::out::stdout();
     if args.json {
         let doc = JsonOut {
             clip: &info,
@@ -220,15 +222,18 @@ pub fn run(args: Args) -> anyhow::Result<ExitCode> {
             results: rows,
             acl,
         };
-        println!("{}", serde_json::to_string_pretty(&doc)?);
+        writeln!(out, "{}", serde_json::to_string_pretty(&doc)?)?;
+        out.finish()?;
         return Ok(ExitCode::SUCCESS);
     }
-    println!("{}", info.headline());
-    println!(
+    writeln!(out, "{}", info.headline())?;
+    writeln!(
+        out,
         "budget {} cm at virtual vertices {} cm out; ACL-counted raw size {acl_raw} bytes",
         args.precision_cm, args.shell_cm
-    );
-    println!(
+    )?;
+    writeln!(
+        out,
         "{:<10} {:>9} {:>8} {:>12} {:>12} {:>10} {:>8} {:>10} {:>10}",
         "space",
         "bytes",
@@ -239,9 +244,10 @@ pub fn run(args: Args) -> anyhow::Result<ExitCode> {
         "MB/s",
         "pose us",
         "raw us"
-    );
+    )?;
     for r in &rows {
-        println!(
+        writeln!(
+            out,
             "{:<10} {:>9} {:>7.2}:1 {:>12.5} {:>12.5} {:>10.1} {:>8.1} {:>10.3} {:>10.3}",
             r.space.name(),
             r.bytes,
@@ -252,7 +258,7 @@ pub fn run(args: Args) -> anyhow::Result<ExitCode> {
             r.encode_mb_per_s,
             r.decode_pose_us,
             r.raw_sample_us
-        );
+        )?;
     }
     if let Some(best) = rows.iter().min_by_key(|r| r.bytes) {
         let next = rows
@@ -260,18 +266,20 @@ pub fn run(args: Args) -> anyhow::Result<ExitCode> {
             .filter(|r| r.space != best.space)
             .min_by_key(|r| r.bytes);
         match next {
-            Some(n) => println!(
+            Some(n) => writeln!(
+                out,
                 "smallest: {} ({} bytes; next {} at {} bytes, {:.2}x)",
                 best.space.name(),
                 best.bytes,
                 n.space.name(),
                 n.bytes,
                 n.bytes as f64 / best.bytes as f64
-            ),
-            None => println!("{}: {} bytes", best.space.name(), best.bytes),
+            )?,
+            None => writeln!(out, "{}: {} bytes", best.space.name(), best.bytes)?,
         }
         if let Some(a) = acl {
-            println!(
+            writeln!(
+                out,
                 "ACL 2.1 (measured on this file, its default level): {} bytes at {:.4} cm max \
                  (p99 {:.4} cm); {}: {:.3}x ACL's bytes ({})",
                 a.compressed_bytes,
@@ -284,9 +292,10 @@ pub fn run(args: Args) -> anyhow::Result<ExitCode> {
                 } else {
                     "more"
                 }
-            );
+            )?;
         }
     }
+    out.finish()?;
     Ok(ExitCode::SUCCESS)
 }
 
@@ -325,12 +334,14 @@ fn write_decoded(
     clip: Clip,
 ) -> anyhow::Result<()> {
     let text = codec::bvh_out::write_bvh(&Motion { skeleton, clip })?;
-    std::fs::write(path, text).with_context(|| format!("writing {}", path.display()))
+    kaiten::files::write_whole(path, text.as_bytes())
+        .with_context(|| format!("writing {}", path.display()))
 }
 
 fn run_load(args: &Args, path: &std::path::Path) -> anyhow::Result<ExitCode> {
     let kac = file::load(path)?;
     let d = &kac.decoder;
+    let mut out = super::out::stdout();
     if args.json {
         #[derive(Serialize)]
         struct Loaded {
@@ -349,20 +360,22 @@ fn run_load(args: &Args, path: &std::path::Path) -> anyhow::Result<ExitCode> {
             bytes: d.stream_bytes(),
             file_bytes: std::fs::metadata(path).map(|m| m.len()).unwrap_or(0),
         };
-        println!("{}", serde_json::to_string_pretty(&doc)?);
+        writeln!(out, "{}", serde_json::to_string_pretty(&doc)?)?;
     } else {
-        println!(
+        writeln!(
+            out,
             "{}: {}, {} frames of {} joints, {} bytes of stream",
             path.display(),
             d.space().name(),
             d.frame_count(),
             d.joint_count(),
             d.stream_bytes()
-        );
+        )?;
     }
-    if let Some(out) = &args.out {
+    if let Some(target) = &args.out {
         let clip = d.to_clip(&kac.skeleton)?;
-        write_decoded(out, kac.skeleton.clone(), clip)?;
+        write_decoded(target, kac.skeleton.clone(), clip)?;
     }
+    out.finish()?;
     Ok(ExitCode::SUCCESS)
 }

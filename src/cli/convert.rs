@@ -207,20 +207,22 @@ pub fn run(args: Args) -> anyhow::Result<ExitCode> {
             .map_err(|_| "line is not UTF-8 text".to_string())
             .and_then(|line| convert_line(line, &args, &mut warnings));
         for warning in warnings {
-            eprintln!("{name}:{number}: warning: {warning}");
+            kaiten::files::stderr_line(format_args!("{name}:{number}: warning: {warning}"));
         }
         match result {
             Ok(Some(text)) => writeln!(out, "{text}")?,
             Ok(None) => {}
             Err(message) => {
                 bad_lines += 1;
-                eprintln!("{name}:{number}: error: {message}");
+                kaiten::files::stderr_line(format_args!("{name}:{number}: error: {message}"));
             }
         }
     }
     out.finish()?;
     if bad_lines > 0 {
-        eprintln!("kaiten convert: {bad_lines} line(s) of {name} could not be converted");
+        kaiten::files::stderr_line(format_args!(
+            "kaiten convert: {bad_lines} line(s) of {name} could not be converted"
+        ));
         return Ok(ExitCode::FAILURE);
     }
     Ok(ExitCode::SUCCESS)

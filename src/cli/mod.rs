@@ -153,16 +153,21 @@ pub fn no_subcommand(
     let settings = match &settings_path {
         Some(path) if reset_settings => {
             match std::fs::remove_file(path) {
-                Ok(()) => eprintln!("kaiten: removed {}", path.display()),
+                Ok(()) => {
+                    kaiten::files::stderr_line(format_args!("kaiten: removed {}", path.display()))
+                }
                 Err(e) if e.kind() == std::io::ErrorKind::NotFound => {}
-                Err(e) => eprintln!("kaiten: {}: cannot remove: {e}", path.display()),
+                Err(e) => kaiten::files::stderr_line(format_args!(
+                    "kaiten: {}: cannot remove: {e}",
+                    path.display()
+                )),
             }
             Settings::default()
         }
         Some(path) => {
             let (settings, warning) = Settings::load(path);
             if let Some(warning) = warning {
-                eprintln!("kaiten: {warning}");
+                kaiten::files::stderr_line(format_args!("kaiten: {warning}"));
             }
             settings
         }

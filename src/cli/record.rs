@@ -261,26 +261,34 @@ pub fn run(args: Args) -> anyhow::Result<ExitCode> {
     let total: usize = jobs.iter().map(|(entry, _, _)| frames(entry)).sum();
     let bar = progress_bar(total as u64);
     let settings = kaiten::settings::Settings::default();
+    // A recording is written beside its target and renamed over it when whole: a failed run
+    // leaves the previous backup as it was, never half a file. The --all set is one batch:
+    // its files replace the previous set only once every recording is whole.
+    let batch = args.all.is_some().then(kaiten::files::Batch::begin);
+    let mut written = Vec::new();
     for (entry, name, out) in &jobs {
         let (id, frames) = (entry.id, frames(entry));
         bar.set_message(id);
         let start = Instant::now();
-        // A recording is written beside its target and renamed over it when whole: a failed
-        // run leaves the previous backup as it was, never half a file.
-        let written = record(&args, id, name, out, frames, &bar, &settings)?;
+        let what = record(&args, id, name, out, frames, &bar, &settings)?;
         bar.suspend(|| {
-            super::out::line(format_args!("{written}"))?;
-            eprintln!(
+            kaiten::files::stderr_line(format_args!(
                 "kaiten record: {id}: {frames} frames ({} s at {fps} fps, {}x{}) in {:.1} s",
                 seconds(entry),
                 args.size[0],
                 args.size[1],
                 start.elapsed().as_secs_f64()
-            );
-            std::io::Result::Ok(())
-        })?;
+            ))
+        });
+        written.push(what);
+    }
+    if let Some(batch) = batch {
+        batch.commit().context("cannot replace the recordings")?;
     }
     bar.finish_and_clear();
+    for what in written {
+        super::out::line(format_args!("{what}"))?;
+    }
     Ok(ExitCode::SUCCESS)
 }
 

@@ -125,6 +125,10 @@ pub fn run(args: Args) -> anyhow::Result<ExitCode> {
         headless.open_as(&files)?;
     }
     let mut documents = Vec::new();
+    // The --all set is one batch: its PNGs replace the previous set only once every one is
+    // whole, and their paths are printed then.
+    let batch = args.all.is_some().then(kaiten::files::Batch::begin);
+    let mut written = Vec::new();
     for (id, out) in jobs {
         headless.viewer().select(id).map_err(anyhow::Error::msg)?;
         for &key in &args.keys {
@@ -144,17 +148,23 @@ pub fn run(args: Args) -> anyhow::Result<ExitCode> {
         }
         if !out.as_os_str().is_empty() {
             save_png(&out, headless.size(), &rgba)?;
-            if json {
-                eprintln!("{}", out.display());
-            } else {
-                super::out::line(format_args!("{}", out.display()))?;
-            }
+            written.push(out);
         }
         if args.readouts {
             documents.push(readouts_json(&mut headless, id, args.time));
         }
         if args.layout {
             documents.push(serde_json::to_value(headless.layout(id))?);
+        }
+    }
+    if let Some(batch) = batch {
+        batch.commit().context("cannot replace the PNGs")?;
+    }
+    for out in written {
+        if json {
+            kaiten::files::stderr_line(format_args!("{}", out.display()));
+        } else {
+            super::out::line(format_args!("{}", out.display()))?;
         }
     }
     if json {

@@ -6,6 +6,7 @@
 use kaiten::demos::REGISTRY;
 use kaiten::demos::talk;
 use kaiten::text::Lang;
+use std::io::Write as _;
 use std::process::ExitCode;
 
 /// Arguments of `kaiten talk`.
@@ -44,6 +45,8 @@ fn parse_lang(s: &str) -> Result<Lang, String> {
 pub fn run(args: Args) -> anyhow::Result<ExitCode> {
     let measured = talk::measure(REGISTRY, !args.no_timing);
     let doc = talk::to_json(REGISTRY, &measured, args.lang);
-    println!("{}", serde_json::to_string_pretty(&doc)?);
+    let mut out = super::out::stdout();
+    writeln!(out, "{}", serde_json::to_string_pretty(&doc)?)?;
+    out.finish()?;
     Ok(ExitCode::SUCCESS)
 }

@@ -175,7 +175,7 @@ pub fn from_bytes(bytes: &[u8]) -> Result<Kac, FormatError> {
 
 /// Writes a `.kac` file.
 pub fn save(path: &Path, skeleton: &Skeleton, stream: &[u8]) -> Result<(), KacError> {
-    std::fs::write(path, to_bytes(skeleton, stream)).map_err(|e| KacError {
+    crate::files::write_whole(path, &to_bytes(skeleton, stream)).map_err(|e| KacError {
         path: path.to_path_buf(),
         reason: e.to_string(),
     })

@@ -9,7 +9,7 @@
 //! allocates from a declared count (`Frames:`, `CHANNELS n`) before seeing the data, and refuses
 //! what goes past [`super::limits`].
 
-use super::clip::Clip;
+use super::clip::{ChannelFrames, Clip};
 use super::limits::{
     MAX_CHANNELS, MAX_DEPTH, MAX_FRAME_TIME_SECS, MAX_FRAMES, MAX_JOINTS, MAX_VALUES,
     MIN_FRAME_TIME_SECS,
@@ -345,7 +345,11 @@ impl<'a> Parser<'a, '_> {
         if !rest.iter().all(u8::is_ascii_whitespace) {
             return Err(self.err(line, expected_token(T.frame_time_end, rest.trim_ascii())));
         }
-        let mut values: Vec<f64> = Vec::new();
+        // Each frame's values are turned into its poses as soon as its line is read; the
+        // whole clip is never held as f64.
+        let mut clip = ChannelFrames::new(skeleton, declared as usize)
+            .map_err(|e| self.err(line, e.message()))?;
+        let mut values: Vec<f64> = Vec::with_capacity(width);
         let mut frame_lines: Vec<usize> = Vec::new();
         let mut frames: u64 = 0;
         while frames < declared {
@@ -360,21 +364,22 @@ impl<'a> Parser<'a, '_> {
             }
             let line = self.lex.line();
             let text = self.lex.rest_of_line();
-            let before = values.len();
+            values.clear();
             for tok in text
                 .split(u8::is_ascii_whitespace)
                 .filter(|t| !t.is_empty())
             {
-                if values.len() - before == width {
+                if values.len() == width {
                     return Err(self.err(line, T.values_more.msg().with("width", width)));
                 }
                 let v = parse_number(tok)
                     .ok_or_else(|| self.err(line, expected_token(T.frame_number, tok)))?;
                 values.push(v);
             }
-            match values.len() - before {
+            match values.len() {
                 0 => continue,
                 n if n == width => {
+                    clip.push(&values);
                     frames += 1;
                     frame_lines.push(line);
                 }
@@ -390,7 +395,8 @@ impl<'a> Parser<'a, '_> {
             let what = T.after_frames.msg().with("declared", declared);
             return Err(self.err(line, expected_token(what, tok)));
         }
-        let clip = Clip::from_channels(skeleton, frame_time, &values)
+        let clip = clip
+            .finish(frame_time)
             .map_err(|e| self.err(self.lex.line(), e.message()))?;
         if let Some((f, point)) = first_non_finite(skeleton, &clip) {
             return Err(self.err(

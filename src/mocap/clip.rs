@@ -136,30 +136,18 @@ impl Clip {
         frame_time_secs: f32,
         channels: &[f64],
     ) -> Result<Clip, ClipError> {
-        if skeleton.channel_order != ChannelOrder::Intrinsic {
-            return Err(ClipError::Shape(T.intrinsic_channels));
-        }
         let width = skeleton.channel_count();
-        let joints = skeleton.joint_count();
         if width == 0 {
             return Err(ClipError::Shape(T.no_channel));
         }
         if !channels.len().is_multiple_of(width) {
             return Err(ClipError::Shape(T.channels_shape));
         }
-        let frames = channels.len() / width;
-        let mut translations = Vec::with_capacity(frames * joints);
-        let mut rotations = Vec::with_capacity(frames * joints);
+        let mut builder = ChannelFrames::new(skeleton, channels.len() / width)?;
         for frame in channels.chunks_exact(width) {
-            let mut values = frame.iter();
-            for joint in &skeleton.joints {
-                let (t, q) = local_from_channels(joint.offset, &joint.channels, &mut values);
-                translations.push(t);
-                rotations.push(q);
-            }
+            builder.push(frame);
         }
-        let channels = channels.iter().map(|&v| v as f32).collect();
-        Clip::from_parts(skeleton, frame_time_secs, translations, rotations, channels)
+        builder.finish(frame_time_secs)
     }
 
     /// Seconds between frames.
@@ -253,6 +241,63 @@ impl Clip {
                 .map(|(x, y)| x.slerp(*y, w))
                 .collect(),
         }
+    }
+}
+
+/// A clip built one frame of raw channel values at a time, as a reader parses them: each
+/// frame's local poses are built from its f64 values at once and the values kept as f32, so
+/// no copy of the whole clip in f64 is held. [`Clip::from_channels`] in steps.
+pub(crate) struct ChannelFrames<'s> {
+    skeleton: &'s Skeleton,
+    translations: Vec<Vec3>,
+    rotations: Vec<Quat>,
+    channels: Vec<f32>,
+}
+
+impl<'s> ChannelFrames<'s> {
+    /// A builder for a clip of `skeleton` with room for `frames` frames (a hint: the reader's
+    /// declared count, which its limits have bounded).
+    pub(crate) fn new(skeleton: &'s Skeleton, frames: usize) -> Result<Self, ClipError> {
+        if skeleton.channel_order != ChannelOrder::Intrinsic {
+            return Err(ClipError::Shape(T.intrinsic_channels));
+        }
+        let joints = skeleton.joint_count();
+        Ok(ChannelFrames {
+            skeleton,
+            translations: Vec::with_capacity(frames * joints),
+            rotations: Vec::with_capacity(frames * joints),
+            channels: Vec::with_capacity(frames * skeleton.channel_count()),
+        })
+    }
+
+    /// Adds one frame: its values, one per channel in the skeleton's order (missing ones read
+    /// as 0, extra ones are ignored).
+    pub(crate) fn push(&mut self, frame: &[f64]) {
+        let mut values = frame.iter();
+        for joint in &self.skeleton.joints {
+            let (t, q) = local_from_channels(joint.offset, &joint.channels, &mut values);
+            self.translations.push(t);
+            self.rotations.push(q);
+        }
+        let width = self.skeleton.channel_count();
+        self.channels.extend(
+            frame
+                .iter()
+                .map(|&v| v as f32)
+                .chain(std::iter::repeat(0.0))
+                .take(width),
+        );
+    }
+
+    /// The clip of the frames added.
+    pub(crate) fn finish(self, frame_time_secs: f32) -> Result<Clip, ClipError> {
+        Clip::from_parts(
+            self.skeleton,
+            frame_time_secs,
+            self.translations,
+            self.rotations,
+            self.channels,
+        )
     }
 }
 

@@ -7,6 +7,8 @@
 #![cfg(target_os = "linux")]
 
 mod args;
+mod fuzz_checks;
+mod fuzz_crashes;
 mod names;
 mod output;
 mod products;

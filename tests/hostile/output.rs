@@ -28,6 +28,26 @@ const PRINTERS: &[&[&str]] = &[
         "3",
         "--json",
     ],
+    &["talk", "--json", "--no-timing"],
+    &[
+        "codec",
+        "--builtin",
+        "walk",
+        "--frames",
+        "0:20",
+        "--space",
+        "quat",
+    ],
+    &[
+        "codec",
+        "--builtin",
+        "walk",
+        "--frames",
+        "0:20",
+        "--space",
+        "quat",
+        "--json",
+    ],
 ];
 
 #[test]
@@ -127,4 +147,112 @@ fn a_shot_to_a_full_disk_fails_and_a_jpeg_name_is_refused() {
     assert_eq!(out.status.code(), Some(1));
     assert!(stderr(&out).contains("PNG only"), "{}", stderr(&out));
     assert!(!jpg.exists(), "nothing written under a JPEG name");
+}
+
+/// `kaiten ARGS` with its standard error `err`.
+fn kaiten_stderr_to(args: &[&str], err: Stdio) -> Output {
+    Command::new(env!("CARGO_BIN_EXE_kaiten"))
+        .args(args)
+        .env("KAITEN_CONFIG_DIR", scratch("config-unused"))
+        .stdout(Stdio::null())
+        .stderr(err)
+        .output()
+        .expect("kaiten runs")
+}
+
+#[test]
+fn an_error_that_cannot_be_shown_still_ends_with_status_1() {
+    use std::os::fd::FromRawFd as _;
+    let failing: &[&str] = &["fk", "/nonexistent/walk.bvh"];
+    let full = std::fs::OpenOptions::new()
+        .write(true)
+        .open("/dev/full")
+        .expect("/dev/full");
+    let out = kaiten_stderr_to(failing, Stdio::from(full));
+    assert_eq!(
+        out.status.code(),
+        Some(1),
+        "stderr on /dev/full: {:?}",
+        out.status
+    );
+
+    let mut fds = [0; 2];
+    // SAFETY: pipe fills two new descriptors, each owned below exactly once.
+    let (read, write) = unsafe {
+        assert_eq!(libc::pipe(fds.as_mut_ptr()), 0, "pipe");
+        (
+            std::os::fd::OwnedFd::from_raw_fd(fds[0]),
+            std::os::fd::OwnedFd::from_raw_fd(fds[1]),
+        )
+    };
+    drop(read);
+    let out = kaiten_stderr_to(failing, Stdio::from(write));
+    assert_eq!(
+        out.status.code(),
+        Some(1),
+        "stderr a closed pipe: {:?}",
+        out.status
+    );
+}
+
+/// Runs `kaiten ARGS` (an `--all` run into `dir`) twice: once to make the set, then, with every
+/// file of the set replaced by "keep" and the third one's name taken by a directory, again,
+/// which fails at that file. The second run must leave every file of the set as it was.
+fn a_failed_set_leaves_the_set(dir: &Path, args: &[&str]) {
+    let out = kaiten(args);
+    assert!(out.status.success(), "{args:?}: {}", stderr(&out));
+    let mut set: Vec<PathBuf> = std::fs::read_dir(dir)
+        .expect("lists")
+        .map(|e| e.expect("an entry").path())
+        .collect();
+    set.sort();
+    assert!(set.len() > 3, "a set of {} files", set.len());
+    for file in &set {
+        std::fs::write(file, "keep").expect("writes");
+    }
+    std::fs::remove_file(&set[2]).expect("removes");
+    std::fs::create_dir(&set[2]).expect("a directory in its place");
+    let out = kaiten(args);
+    assert_eq!(out.status.code(), Some(1), "{args:?}: {}", stderr(&out));
+    assert!(
+        stderr(&out).contains(&*set[2].to_string_lossy()),
+        "{}",
+        stderr(&out)
+    );
+    for file in set.iter().filter(|f| **f != set[2]) {
+        assert_eq!(
+            std::fs::read_to_string(file).expect("still there"),
+            "keep",
+            "{file:?} replaced by a run that failed"
+        );
+    }
+    let left = std::fs::read_dir(dir).expect("lists").count();
+    assert_eq!(left, set.len(), "no temporary file left");
+}
+
+#[test]
+fn a_failed_record_all_leaves_the_previous_set() {
+    let dir = scratch("record-all-set");
+    let d = arg(&dir).to_string();
+    a_failed_set_leaves_the_set(
+        &dir,
+        &[
+            "record",
+            "--all",
+            &d,
+            "--format",
+            "gif",
+            "--size",
+            "32x32",
+            "--seconds",
+            "0.1",
+        ],
+    );
+}
+
+#[test]
+fn a_failed_shot_all_leaves_the_previous_set() {
+    let dir = scratch("shot-all-set");
+    let d = arg(&dir).to_string();
+    a_failed_set_leaves_the_set(&dir, &["shot", "--all", &d, "--size", "32x32"]);
 }

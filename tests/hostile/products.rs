@@ -267,3 +267,52 @@ fn claims_and_smooth_are_refused_by_their_work_before_it_starts() {
         );
     }
 }
+
+#[test]
+fn a_mesh_whose_overdraw_is_past_the_limit_is_refused_before_any_frame() {
+    // 375,000 copies of one triangle (a 3 MB OBJ): each covers half the mesh's box, so every
+    // frame would shade each pixel it covers 187,500 times.
+    let dir = scratch("overdraw");
+    let obj = dir.join("stack.obj");
+    let mut text = String::from("v 0 0 0\nv 1 0 0\nv 0 1 0\nv 1 1 0\n");
+    text.push_str(&"f 1 2 3\n".repeat(375_000));
+    std::fs::write(&obj, text).expect("writes");
+    let out = within(Duration::from_secs(120), {
+        let obj = arg(&obj).to_string();
+        move || {
+            kaiten(&[
+                "shot",
+                "--demo",
+                "title",
+                "--mesh",
+                &obj,
+                "--size",
+                "64x64",
+                "--out",
+                "/dev/null",
+            ])
+        }
+    });
+    assert_eq!(out.status.code(), Some(1), "{}", stderr(&out));
+    let err = stderr(&out);
+    assert!(
+        err.contains("stack.obj") && err.contains("overdraw limit is 64") && err.contains("187500"),
+        "{err}"
+    );
+}
+
+#[test]
+fn closed_scans_are_far_inside_the_overdraw_limit() {
+    let bunny = kaiten::mesh::parse_obj(kaiten::mesh::BUNNY_OBJ, "bunny.obj").expect("the bunny");
+    let d = bunny.overdraw();
+    // A closed surface seen along any axis is covered about twice (front and back); the
+    // largest face of the box is at least the largest silhouette, so the figure is a few.
+    assert!((1.5..4.0).contains(&d), "bunny overdraw {d}");
+    let square = kaiten::mesh::parse_obj("v 0 0 0\nv 1 0 0\nv 1 1 0\nv 0 1 0\nf 1 2 3 4\n", "sq")
+        .expect("a square");
+    assert!(
+        (square.overdraw() - 1.0).abs() < 1e-6,
+        "{}",
+        square.overdraw()
+    );
+}

@@ -1,0 +1,7 @@
+//! libFuzzer target: [`checks::kac`] on each input (tests/hostile/fuzz_checks.rs).
+#![no_main]
+
+#[path = "../../tests/hostile/fuzz_checks.rs"]
+mod checks;
+
+libfuzzer_sys::fuzz_target!(|data: &[u8]| checks::kac(data));
