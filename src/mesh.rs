@@ -240,9 +240,9 @@ pub const MAX_TRIANGLES: usize = 1_000_000;
 /// bounding box ([`MeshData::overdraw`]). Drawn fitted to the view, a mesh costs the
 /// rasteriser about that many fragments for each pixel it covers, every frame: the render
 /// cost is triangles × covered pixels, and this bounds it by the pixels of the view. Closed
-/// scans have about 2 to 3 (the bunny: 2.4); 375,000 copies of one triangle, 187,500, took 41 s
-/// a frame on the software renderer (docs/robustness.md).
-pub const MAX_OVERDRAW: f64 = 64.0;
+/// scans have about 2 (the shipped bunny 2.29, the full Stanford scan 2.38); 375,000 copies of
+/// one triangle, 187,500, took 41 s a frame on the software renderer (docs/robustness.md).
+pub const MAX_OVERDRAW: f64 = 32.0;
 
 impl MeshData {
     /// The summed area of the triangles over the largest face of the bounding box: about how

@@ -1,5 +1,5 @@
 #!/usr/bin/env bash
-# Runs one coverage-guided fuzz target (libFuzzer, through cargo-fuzz) for SECONDS:
+# Builds (cargo-fuzz) and runs one coverage-guided fuzz target (libFuzzer) for SECONDS:
 #
 #   tools/fuzz.sh TARGET SECONDS        TARGET: bvh, asf_amc, obj, settings or kac
 #
@@ -95,7 +95,8 @@ seed() {
     kac)
         local cut
         cut="$(mktemp -d)"
-        cargo build --quiet --manifest-path "$root/Cargo.toml" --bin kaiten
+        [ -x "$root/target/debug/kaiten" ] ||
+            cargo build --quiet --manifest-path "$root/Cargo.toml" --bin kaiten
         for f in "$data"/mocap/cmu_05_06_dance.bvh "$data"/mocap/bandai_dataset-1_walk_normal_001.bvh; do
             cut_bvh "$f" 6 >"$cut/clip.bvh"
             for space in expmap quat euler euler-raw; do
@@ -113,10 +114,16 @@ if [ -z "$(ls -A "$corpus" 2>/dev/null)" ]; then
 fi
 mkdir -p "$artifacts"
 cd "$root/fuzz"
+# FUZZ_NO_BUILD=1 runs the target as last built (a batch of runs while the tree changes).
+sanitizer="${FUZZ_SANITIZER:-none}"
+if [ -z "${FUZZ_NO_BUILD:-}" ]; then
+    cargo fuzz build --sanitizer "$sanitizer" "$target"
+fi
+triple="$(rustc -vV | sed -n 's/^host: //p')"
 # -timeout: seconds one input may take; -rss_limit_mb: the readers' work budget (1 GiB) plus
 # the fuzzer's own; -max_len: inputs stay a few frames or faces long, where mutations are fast.
 status=0
-cargo fuzz run --sanitizer "${FUZZ_SANITIZER:-none}" "$target" "$corpus" -- \
+"$root/fuzz/target/$triple/release/$target" "$corpus" \
     -max_total_time="$seconds" -timeout=10 -rss_limit_mb=2560 -max_len=16384 \
     -print_final_stats=1 -artifact_prefix="$artifacts/" || status=$?
 found=$(find "$artifacts" -type f \( -name 'crash-*' -o -name 'oom-*' -o -name 'timeout-*' \) | wc -l)

@@ -4,7 +4,7 @@
 #   tools/readers-vs-bvh-anim.sh [RUNS]       (default 5 runs of each, medians printed)
 #
 # Makes in /tmp (never in the repo) a 57 MB BVH of 59,295 frames: the shared CMU dance
-# (cmu_05_06_dance.bvh, 2,141 frames) with its frames repeated, the Frames: line made to match;
+# (cmu_05_06_dance.bvh, 885 frames) with its frames repeated, the Frames: line made to match;
 # and a tiny throwaway cargo project that reads a BVH with bvh_anim::from_reader and prints
 # its frame count. Then times, with /usr/bin/time -v (CPU = user + system, and peak resident
 # memory), each of:
@@ -24,11 +24,10 @@ kaiten="$root/target/release/kaiten"
 [ -x "$kaiten" ] || { echo "build kaiten first: cargo build --release" >&2; exit 2; }
 mkdir -p "$work"
 
-big="$work/dance-x28.bvh"
+big="$work/dance-x67.bvh"
 if [ ! -f "$big" ]; then
     src="$data/mocap/cmu_05_06_dance.bvh"
-    awk -v copies=28 '
-        header { print; next }
+    awk -v copies=67 '
         /^[[:space:]]*Frames:/ { frames_line = NR; next }
         /^[[:space:]]*Frame Time:/ { time_line = $0; in_frames = 1; next }
         in_frames { frame[n++] = $0; next }

@@ -6,8 +6,11 @@
 use super::fuzz_checks;
 use super::*;
 
+/// What a target does with one input.
+type Check = fn(&[u8]);
+
 /// The targets and their checks, by the name of their folder.
-const TARGETS: [(&str, fn(&[u8])); 5] = [
+const TARGETS: [(&str, Check); 5] = [
     ("bvh", fuzz_checks::bvh),
     ("asf_amc", fuzz_checks::asf_amc),
     ("obj", fuzz_checks::obj),

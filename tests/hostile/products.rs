@@ -296,7 +296,7 @@ fn a_mesh_whose_overdraw_is_past_the_limit_is_refused_before_any_frame() {
     assert_eq!(out.status.code(), Some(1), "{}", stderr(&out));
     let err = stderr(&out);
     assert!(
-        err.contains("stack.obj") && err.contains("overdraw limit is 64") && err.contains("187500"),
+        err.contains("stack.obj") && err.contains("overdraw limit is 32") && err.contains("187500"),
         "{err}"
     );
 }
