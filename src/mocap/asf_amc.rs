@@ -32,8 +32,8 @@ pub const AMC_FRAME_TIME_SECS: f32 = 1.0 / 120.0;
 
 /// Reads an ASF skeleton and an AMC motion on it.
 pub fn load(asf_path: &Path, amc_path: &Path) -> Result<Motion, MocapError> {
-    let asf = parse_asf(&read_file(asf_path)?, asf_path)?;
-    parse_amc(&asf, &read_file(amc_path)?, amc_path)
+    let asf = parse_asf(read_file(asf_path)?, asf_path)?;
+    parse_amc(&asf, read_file(amc_path)?, amc_path)
 }
 
 /// A parsed ASF: the skeleton plus what AMC frames need to become rotations.
@@ -154,7 +154,10 @@ struct Bone {
 
 /// Parses an ASF file's bytes; `path` labels errors. Encodings and line endings as for BVH
 /// ([`super::decode_text`]); limits as in [`super::limits`].
-pub fn parse_asf(bytes: &[u8], path: &Path) -> Result<Asf, MocapError> {
+pub fn parse_asf<'b>(
+    bytes: impl Into<std::borrow::Cow<'b, [u8]>>,
+    path: &Path,
+) -> Result<Asf, MocapError> {
     let text = decode(bytes, path)?;
     let mut lines = Lines::new(&text, path);
     let mut degrees = true;
@@ -549,7 +552,11 @@ fn check_frame_complete(
 }
 
 /// Parses AMC bytes on a parsed ASF; `path` labels errors.
-pub fn parse_amc(asf: &Asf, bytes: &[u8], path: &Path) -> Result<Motion, MocapError> {
+pub fn parse_amc<'b>(
+    asf: &Asf,
+    bytes: impl Into<std::borrow::Cow<'b, [u8]>>,
+    path: &Path,
+) -> Result<Motion, MocapError> {
     let skel = &asf.skeleton;
     let text = decode(bytes, path)?;
     let mut lines = Lines::new(&text, path);

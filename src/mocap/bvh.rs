@@ -31,13 +31,17 @@ const MAX_CHANNELS_PER_JOINT: usize = 6;
 
 /// Reads a BVH file.
 pub fn load(path: &Path) -> Result<Motion, MocapError> {
-    parse(&read_file(path)?, path)
+    parse(read_file(path)?, path)
 }
 
 /// Parses BVH bytes; `path` only labels errors. The bytes may be UTF-8 (with or without a
 /// byte-order mark) or UTF-16 with one, with LF, CRLF or CR line endings
-/// ([`super::decode_text`]); the file must stay within [`super::limits`].
-pub fn parse(bytes: &[u8], path: &Path) -> Result<Motion, MocapError> {
+/// ([`super::decode_text`]: owned bytes are decoded in place); the file must stay within
+/// [`super::limits`].
+pub fn parse<'b>(
+    bytes: impl Into<std::borrow::Cow<'b, [u8]>>,
+    path: &Path,
+) -> Result<Motion, MocapError> {
     let text = decode(bytes, path)?;
     let mut p = Parser {
         lex: Lexer::new(&text),

@@ -321,11 +321,15 @@ fn file_kind(t: &std::fs::FileType) -> crate::text::Tr {
 
 /// Text bytes as the readers parse them, decoded once: a UTF-8 byte-order mark is dropped,
 /// UTF-16 with a byte-order mark (LE or BE) becomes UTF-8, and CRLF and lone CR (old Mac tools)
-/// line endings become LF, so line numbers count lines as any editor shows them. Bytes that need
-/// none of this are borrowed. Fails only on UTF-16 that does not decode (an odd byte count or an
-/// unpaired surrogate), with the 1-based line of the fault.
-pub fn decode_text(bytes: &[u8]) -> Result<std::borrow::Cow<'_, [u8]>, (usize, Message)> {
+/// line endings become LF, so line numbers count lines as any editor shows them. Borrowed bytes
+/// that need none of this stay borrowed; owned bytes (a file read whole) are decoded in place, so
+/// a CRLF file is never held twice. Fails only on UTF-16 that does not decode (an odd byte count
+/// or an unpaired surrogate), with the 1-based line of the fault.
+pub fn decode_text<'a>(
+    bytes: impl Into<std::borrow::Cow<'a, [u8]>>,
+) -> Result<std::borrow::Cow<'a, [u8]>, (usize, Message)> {
     use std::borrow::Cow;
+    let bytes = bytes.into();
     let utf16 = |be: bool| -> Result<Vec<u8>, (usize, Message)> {
         let body = &bytes[2..];
         let units = body.chunks(2).map(|c| match c {
@@ -359,33 +363,45 @@ pub fn decode_text(bytes: &[u8]) -> Result<std::borrow::Cow<'_, [u8]>, (usize, M
         }
         Ok(out.into_bytes())
     };
-    let text: Cow<[u8]> = match bytes {
-        [0xEF, 0xBB, 0xBF, rest @ ..] => Cow::Borrowed(rest),
+    let mut text: Cow<[u8]> = match &*bytes {
         [0xFF, 0xFE, ..] => Cow::Owned(utf16(false)?),
         [0xFE, 0xFF, ..] => Cow::Owned(utf16(true)?),
-        _ => Cow::Borrowed(bytes),
+        [0xEF, 0xBB, 0xBF, ..] => match bytes {
+            Cow::Borrowed(b) => Cow::Borrowed(&b[3..]),
+            Cow::Owned(mut v) => {
+                v.drain(..3);
+                Cow::Owned(v)
+            }
+        },
+        _ => bytes,
     };
     if !text.contains(&b'\r') {
         return Ok(text);
     }
-    let mut out = Vec::with_capacity(text.len());
-    let mut it = text.iter().copied().peekable();
-    while let Some(b) = it.next() {
+    // CRLF and lone CR to LF in place: the text only shrinks, so the write index never passes
+    // the read index.
+    let buf = text.to_mut();
+    let (mut read, mut write) = (0, 0);
+    while read < buf.len() {
+        let b = buf[read];
+        read += 1;
         if b == b'\r' {
-            out.push(b'\n');
-            if it.peek() == Some(&b'\n') {
-                it.next();
+            buf[write] = b'\n';
+            if buf.get(read) == Some(&b'\n') {
+                read += 1;
             }
         } else {
-            out.push(b);
+            buf[write] = b;
         }
+        write += 1;
     }
-    Ok(Cow::Owned(out))
+    buf.truncate(write);
+    Ok(text)
 }
 
 /// [`decode_text`] for a mocap reader: a failure is a [`MocapError::Parse`] of `path`.
 pub(crate) fn decode<'a>(
-    bytes: &'a [u8],
+    bytes: impl Into<std::borrow::Cow<'a, [u8]>>,
     path: &Path,
 ) -> Result<std::borrow::Cow<'a, [u8]>, MocapError> {
     decode_text(bytes).map_err(|(line, message)| MocapError::parse(path, line, message))

@@ -772,19 +772,28 @@ fn encodings_and_line_endings_read_alike_and_keep_line_numbers() {
         .unwrap_or_else(|e| panic!("{e}"));
     let amc = asf_amc::parse_amc(&asf, GOOD_AMC.as_bytes(), Path::new("a.amc"))
         .unwrap_or_else(|e| panic!("{e}"));
+    // Borrowed bytes and owned ones (a file read whole, decoded in place) alike.
     for (how, bytes) in encodings(GOOD_BVH) {
         let got = bvh::parse(&bytes, Path::new("a.bvh")).unwrap_or_else(|e| panic!("{how}: {e}"));
         assert_eq!(got, want, "{how}");
+        let owned = bvh::parse(bytes, Path::new("a.bvh")).unwrap_or_else(|e| panic!("{how}: {e}"));
+        assert_eq!(owned, want, "{how}, owned");
     }
     for (how, bytes) in encodings(GOOD_ASF) {
         let got =
             asf_amc::parse_asf(&bytes, Path::new("a.asf")).unwrap_or_else(|e| panic!("{how}: {e}"));
         assert_eq!(got, asf, "{how}");
+        let owned =
+            asf_amc::parse_asf(bytes, Path::new("a.asf")).unwrap_or_else(|e| panic!("{how}: {e}"));
+        assert_eq!(owned, asf, "{how}, owned");
     }
     for (how, bytes) in encodings(GOOD_AMC) {
         let got = asf_amc::parse_amc(&asf, &bytes, Path::new("a.amc"))
             .unwrap_or_else(|e| panic!("{how}: {e}"));
         assert_eq!(got, amc, "{how}");
+        let owned = asf_amc::parse_amc(&asf, bytes, Path::new("a.amc"))
+            .unwrap_or_else(|e| panic!("{how}: {e}"));
+        assert_eq!(owned, amc, "{how}, owned");
     }
     // Errors keep their line under every encoding.
     let bad_bvh = edit(GOOD_BVH, 20, Some("1 10 0 10 x 30 5 5 5"));
@@ -792,6 +801,13 @@ fn encodings_and_line_endings_read_alike_and_keep_line_numbers() {
         check(
             how,
             bvh::parse(&bytes, Path::new("e.bvh")),
+            "e.bvh",
+            20,
+            "found `x`",
+        );
+        check(
+            how,
+            bvh::parse(bytes, Path::new("e.bvh")),
             "e.bvh",
             20,
             "found `x`",
