@@ -1,7 +1,9 @@
 //! Every input with which a fuzz target (tools/fuzz.sh) found a fault, replayed through the same
 //! check ([`super::fuzz_checks`]): tests/fixtures/fuzz/TARGET/ holds them, one file each, as
-//! libFuzzer wrote them (`crash-…`, `oom-…`, `timeout-…`). Each must now run to its end: no
-//! panic, within a time many times what the readers take on it.
+//! libFuzzer wrote them (`crash-…`, `oom-…`, `timeout-…`), beside eight inputs of the corpus
+//! each target grew in its 10-minute run (`corpus-…`, spread by size), so that the paths the
+//! fuzzer reached stay replayed where it found no fault. Each must run to its end: no panic,
+//! within a time many times what the readers take on it.
 
 use super::fuzz_checks;
 use super::*;
