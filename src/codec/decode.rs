@@ -4,12 +4,13 @@
 
 use super::bits::{BitReader, read_bits_at};
 use super::settings::{CodecError, CodecSpace};
-use super::space::coords_to_quat;
+use super::space::{LANES, coords_to_quat, coords_to_quats};
 use super::stream::{
     MAX_BITS, MAX_STRIDE_CODE, TrackKind, component_bits, dequantize_params, key_count, key_span,
     lerp3, segment_range,
 };
 use crate::anim::curves::clip_with_rotations;
+use crate::mocap::clip::{frame_span, interpolate_rotation, interpolate_translation};
 use crate::mocap::{Clip, Pose, Skeleton, Wrap};
 use crate::rotation::EulerConvention;
 use glam::{DQuat, Quat, Vec3};
@@ -51,6 +52,16 @@ struct FrameAt {
     last: bool,
 }
 
+/// Up to [`LANES`] rotation tracks that the pose path converts together.
+#[derive(Clone, Debug)]
+struct RotationChunk {
+    /// (track index, joint) per lane; lanes past `used` repeat the first and are unused.
+    lanes: [(usize, usize); LANES],
+    used: usize,
+    /// The lanes' joints' Euler conventions.
+    convs: [EulerConvention; LANES],
+}
+
 /// A compressed clip ready for random access.
 #[derive(Clone, Debug)]
 pub struct Decoder {
@@ -63,6 +74,10 @@ pub struct Decoder {
     fixed_t: Vec<Vec3>,
     fixed_q: Vec<Quat>,
     tracks: Vec<(usize, bool)>,
+    /// The rotation tracks in chunks of [`LANES`].
+    rotation_chunks: Vec<RotationChunk>,
+    /// The translation tracks: (track index, joint).
+    translation_tracks: Vec<(usize, usize)>,
     index: Vec<SegTrack>,
     data: Vec<u8>,
     stream_len: usize,
@@ -202,7 +217,33 @@ impl Decoder {
         }
         let mut data = stream.to_vec();
         data.extend_from_slice(&[0u8; 8]);
+        let rotations: Vec<(usize, usize)> = tracks
+            .iter()
+            .enumerate()
+            .filter(|(_, t)| t.1)
+            .map(|(ti, t)| (ti, t.0))
+            .collect();
+        let translation_tracks = tracks
+            .iter()
+            .enumerate()
+            .filter(|(_, t)| !t.1)
+            .map(|(ti, t)| (ti, t.0))
+            .collect();
+        let rotation_chunks = rotations
+            .chunks(LANES)
+            .map(|chunk| {
+                let mut lanes = [chunk[0]; LANES];
+                lanes[..chunk.len()].copy_from_slice(chunk);
+                RotationChunk {
+                    lanes,
+                    used: chunk.len(),
+                    convs: lanes.map(|(_, j)| convs[j]),
+                }
+            })
+            .collect();
         Ok(Decoder {
+            rotation_chunks,
+            translation_tracks,
             space,
             convs,
             frames,
@@ -243,13 +284,33 @@ impl Decoder {
         self.stream_len
     }
 
-    #[inline]
+    /// Key `k` of a track's segment, dequantised. A key within one 64-bit word of its first
+    /// byte (keys of up to 57 bits always are) is read with one load and split by shifts.
+    #[inline(always)]
     fn key(&self, st: &SegTrack, k: usize) -> [f32; 3] {
         let [b0, b1, b2] = st.bits;
         let at = st.offset + k * st.key_bits as usize;
-        let q0 = read_bits_at(&self.data, at, b0);
-        let q1 = read_bits_at(&self.data, at + b0 as usize, b1);
-        let q2 = read_bits_at(&self.data, at + (b0 + b1) as usize, b2);
+        let word = self
+            .data
+            .get(at >> 3..(at >> 3) + 8)
+            .filter(|_| (at & 7) as u32 + st.key_bits <= 64)
+            .map(|b| u64::from_le_bytes([b[0], b[1], b[2], b[3], b[4], b[5], b[6], b[7]]));
+        let (q0, q1, q2) = match word {
+            Some(w) => {
+                let w = w >> (at & 7);
+                let mask = |b: u32| (1u64 << b) - 1;
+                (
+                    (w & mask(b0)) as u32,
+                    ((w >> b0) & mask(b1)) as u32,
+                    ((w >> (b0 + b1)) & mask(b2)) as u32,
+                )
+            }
+            None => (
+                read_bits_at(&self.data, at, b0),
+                read_bits_at(&self.data, at + b0 as usize, b1),
+                read_bits_at(&self.data, at + (b0 + b1) as usize, b2),
+            ),
+        };
         [
             st.base[0] + q0 as f32 * st.step[0],
             st.base[1] + q1 as f32 * st.step[1],
@@ -271,7 +332,7 @@ impl Decoder {
     }
 
     /// Track `ti`'s 3 numbers at a frame.
-    #[inline]
+    #[inline(always)]
     fn coords(&self, at: FrameAt, ti: usize) -> [f32; 3] {
         let st = &self.index[at.row + ti];
         let (k, span) = key_span(at.i, st.shift, at.m, at.last);
@@ -318,43 +379,36 @@ impl Decoder {
     /// [`Decoder::sample`] into `out`, which must hold one translation and one rotation per
     /// joint. Both frames of each track are read in one pass.
     pub fn sample_into(&self, t_secs: f32, wrap: Wrap, out: &mut Pose) {
-        let n = self.frames;
-        let f = if t_secs.is_finite() {
-            t_secs / self.frame_time
-        } else {
-            0.0
-        };
-        let (a, b, w) = match wrap {
-            Wrap::Clamp => {
-                let f = f.clamp(0.0, (n - 1) as f32);
-                let a = (f.floor() as usize).min(n - 1);
-                (a, (a + 1).min(n - 1), f - a as f32)
-            }
-            Wrap::Loop => {
-                let f = f.rem_euclid(n as f32);
-                let a = (f.floor() as usize).min(n - 1);
-                (a, (a + 1) % n, f - a as f32)
-            }
-        };
+        let (a, b, w) = frame_span(t_secs, self.frame_time, self.frames, wrap);
         if w == 0.0 {
             self.decode_frame(a, &mut out.translations, &mut out.rotations);
             return;
         }
         // Fixed translations lerped with themselves, as the raw clip's sampling does.
         for (o, t) in out.translations.iter_mut().zip(&self.fixed_t) {
-            *o = t.lerp(*t, w);
+            *o = interpolate_translation(*t, *t, w);
         }
         out.rotations.copy_from_slice(&self.fixed_q);
         let (at_a, at_b) = (self.frame_at(a), self.frame_at(b));
-        for (ti, &(j, rot)) in self.tracks.iter().enumerate() {
+        for &(ti, j) in &self.translation_tracks {
             let (ca, cb) = (self.coords(at_a, ti), self.coords(at_b, ti));
-            if rot {
-                let conv = self.convs[j];
-                let qa = coords_to_quat(self.space, conv, ca);
-                let qb = coords_to_quat(self.space, conv, cb);
-                out.rotations[j] = qa.slerp(qb, w);
-            } else {
-                out.translations[j] = Vec3::from_array(ca).lerp(Vec3::from_array(cb), w);
+            out.translations[j] =
+                interpolate_translation(Vec3::from_array(ca), Vec3::from_array(cb), w);
+        }
+        // Rotations LANES tracks at a time: both frames' keys read, converted together (SIMD
+        // lanes, the same bits as one at a time), then slerped as the raw clip is.
+        for chunk in &self.rotation_chunks {
+            let lanes = &chunk.lanes[..chunk.used];
+            let mut ca = [[0.0f32; 3]; LANES];
+            let mut cb = [[0.0f32; 3]; LANES];
+            for (i, &(ti, _)) in lanes.iter().enumerate() {
+                ca[i] = self.coords(at_a, ti);
+                cb[i] = self.coords(at_b, ti);
+            }
+            let qa = coords_to_quats(self.space, &chunk.convs, &ca);
+            let qb = coords_to_quats(self.space, &chunk.convs, &cb);
+            for (i, &(_, j)) in lanes.iter().enumerate() {
+                out.rotations[j] = interpolate_rotation(qa[i], qb[i], w);
             }
         }
     }

@@ -6,7 +6,7 @@
 
 use super::bits::BitWriter;
 use super::settings::{CodecError, CodecSpace, Settings};
-use super::space::{coords_to_quat, rotation_coords};
+use super::space::{LANES, coords_to_quat, coords_to_quats, rotation_coords};
 use super::stream::{
     MAX_BITS, MAX_STRIDE_CODE, SEGMENT_HEADER_BITS, SEGMENT_RANGE_BITS, TrackKind, component_bits,
     dequantize, key_count, key_positions, key_span, lerp3, quantize, segment_range,
@@ -504,16 +504,6 @@ struct Context<'a> {
 }
 
 impl Context<'_> {
-    /// The local value (quaternion, or translation with w = 0) of 3 stored numbers.
-    #[inline]
-    fn local(&self, t: &Track, c: [f32; 3]) -> [f32; 4] {
-        if t.rot {
-            coords_to_quat(self.space, self.convs[t.joint], c).to_array()
-        } else {
-            [c[0], c[1], c[2], 0.0]
-        }
-    }
-
     /// Decoded locals of a segment from its decoded keys, and their largest error.
     fn decode_keys(
         &self,
@@ -525,14 +515,27 @@ impl Context<'_> {
     ) -> f32 {
         vals.clear();
         let mut err = 0.0f32;
-        for i in 0..m {
+        let coords = |i: usize| {
             let (k, span) = key_span(i, s.trailing_zeros(), m, last);
-            let c = match span {
+            match span {
                 None => keys[k],
                 Some((w, true)) => lerp3(keys[k], next0, w),
                 Some((w, false)) => lerp3(keys[k], keys[k + 1], w),
-            };
-            let v = self.local(t, c);
+            }
+        };
+        // Rotations LANES frames at a time, as the decoder converts them (the same bits).
+        let convs = [self.convs[t.joint]; LANES];
+        for chunk in (0..m).step_by(LANES) {
+            let n = LANES.min(m - chunk);
+            let c: [[f32; 3]; LANES] = std::array::from_fn(|i| coords(chunk + i.min(n - 1)));
+            if t.rot {
+                let q = coords_to_quats(self.space, &convs, &c);
+                vals.extend(q[..n].iter().map(|q| q.to_array()));
+            } else {
+                vals.extend(c[..n].iter().map(|c| [c[0], c[1], c[2], 0.0]));
+            }
+        }
+        for (i, &v) in vals.iter().enumerate() {
             let r = t.raw[a + i];
             let e = if t.rot {
                 angle_gap(Quat::from_array(v), Quat::from_array(r))
@@ -540,7 +543,6 @@ impl Context<'_> {
                 Vec3::new(v[0] - r[0], v[1] - r[1], v[2] - r[2]).length()
             };
             err = err.max(e);
-            vals.push(v);
         }
         err
     }

@@ -1,6 +1,12 @@
 //! The numbers a rotation track stores in each space, and the f32 conversion back to a
 //! quaternion that the encoder's search and the decoder share (so the error the encoder
 //! measures is the error of what the decoder produces, bit for bit).
+//!
+//! The conversion has two forms with the same arithmetic: one rotation at a time
+//! ([`coords_to_quat`], the encoder's) and [`LANES`] at a time ([`coords_to_quats`], the
+//! decoder's pose path), written without branches so that the compiler runs the square roots,
+//! sines and cosines of several joints in SIMD lanes. Their sine and cosine is [`sin_cos`], not
+//! the platform's libm, so the bits are the same on every platform as well.
 
 use super::settings::CodecSpace;
 use crate::anim::curves::{self, Space};
@@ -80,7 +86,7 @@ fn expmap_to_quat(v: Vec3) -> Quat {
         Quat::from_xyzw(v.x * k, v.y * k, v.z * k, 1.0 - t2 / 8.0)
     } else {
         let t = t2.sqrt();
-        let (s, c) = (0.5 * t).sin_cos();
+        let (s, c) = sin_cos(0.5 * t);
         let k = s / t;
         Quat::from_xyzw(v.x * k, v.y * k, v.z * k, c)
     }
@@ -88,10 +94,131 @@ fn expmap_to_quat(v: Vec3) -> Quat {
 
 #[inline]
 fn axis_quat(axis: Axis, angle: f32) -> Quat {
-    let (s, c) = (0.5 * angle).sin_cos();
+    axis_quat_sc(axis, sin_cos(0.5 * angle))
+}
+
+/// The rotation by an angle about `axis`, from the sine and cosine of half the angle.
+#[inline]
+fn axis_quat_sc(axis: Axis, (s, c): (f32, f32)) -> Quat {
     match axis {
         Axis::X => Quat::from_xyzw(s, 0.0, 0.0, c),
         Axis::Y => Quat::from_xyzw(0.0, s, 0.0, c),
         Axis::Z => Quat::from_xyzw(0.0, 0.0, s, c),
     }
+}
+
+/// Rotations converted together by [`coords_to_quats`].
+pub const LANES: usize = 16;
+
+/// [`coords_to_quat`] of `LANES` stored triples (of tracks with conventions `convs`), bit for
+/// bit: the rotation vectors' and the Euler angles' square roots, sines and cosines are
+/// computed lane by lane without branches (both sides of the small-angle form computed and one
+/// chosen), which the compiler vectorises, 8 lanes wide where the CPU has AVX2 (chosen at run
+/// time; without FMA, so every operation rounds as in the scalar form).
+pub fn coords_to_quats(
+    space: CodecSpace,
+    convs: &[EulerConvention; LANES],
+    c: &[[f32; 3]; LANES],
+) -> [Quat; LANES] {
+    #[cfg(target_arch = "x86_64")]
+    if std::arch::is_x86_feature_detected!("avx2") {
+        // SAFETY: the CPU has AVX2, checked just above.
+        return unsafe { coords_to_quats_avx2(space, convs, c) };
+    }
+    coords_to_quats_lanes(space, convs, c)
+}
+
+/// [`coords_to_quats_lanes`] compiled for AVX2.
+#[cfg(target_arch = "x86_64")]
+#[target_feature(enable = "avx2")]
+unsafe fn coords_to_quats_avx2(
+    space: CodecSpace,
+    convs: &[EulerConvention; LANES],
+    c: &[[f32; 3]; LANES],
+) -> [Quat; LANES] {
+    coords_to_quats_lanes(space, convs, c)
+}
+
+/// The lane-by-lane body of [`coords_to_quats`].
+#[inline(always)]
+fn coords_to_quats_lanes(
+    space: CodecSpace,
+    convs: &[EulerConvention; LANES],
+    c: &[[f32; 3]; LANES],
+) -> [Quat; LANES] {
+    match space {
+        CodecSpace::Expmap => {
+            let mut t2 = [0.0f32; LANES];
+            let mut sc = [(0.0f32, 0.0f32); LANES];
+            let mut k = [0.0f32; LANES];
+            let mut w = [0.0f32; LANES];
+            for i in 0..LANES {
+                let [x, y, z] = c[i];
+                // Vec3::length_squared's order of operations.
+                t2[i] = x * x + y * y + z * z;
+            }
+            for i in 0..LANES {
+                let t = t2[i].sqrt();
+                sc[i] = sin_cos(0.5 * t);
+                let small = t2[i] < 1e-8;
+                k[i] = if small {
+                    0.5 - t2[i] / 48.0
+                } else {
+                    sc[i].0 / t
+                };
+                w[i] = if small { 1.0 - t2[i] / 8.0 } else { sc[i].1 };
+            }
+            std::array::from_fn(|i| {
+                let [x, y, z] = c[i];
+                Quat::from_xyzw(x * k[i], y * k[i], z * k[i], w[i])
+            })
+        }
+        CodecSpace::Quat => std::array::from_fn(|i| coords_to_quat(space, convs[i], c[i])),
+        CodecSpace::Euler | CodecSpace::EulerRaw => {
+            let mut sc = [[(0.0f32, 0.0f32); 3]; LANES];
+            for i in 0..LANES {
+                for a in 0..3 {
+                    sc[i][a] = sin_cos(0.5 * c[i][a]);
+                }
+            }
+            std::array::from_fn(|i| {
+                let conv = convs[i];
+                let q = |a: usize| axis_quat_sc(conv.axes[a], sc[i][a]);
+                if conv.intrinsic {
+                    q(0) * q(1) * q(2)
+                } else {
+                    q(2) * q(1) * q(0)
+                }
+            })
+        }
+    }
+}
+
+/// sin and cos of `x` in f32, by Cephes' `sinf`/`cosf`: `x` reduced to [−π/4, π/4] by a
+/// multiple of π/2 subtracted in three parts (exact products), then minimax polynomials of
+/// degree 7 and 8; the quadrant's swap and signs are selects, not branches, so that a loop of
+/// these runs in SIMD lanes. Within 1e-7 of the true values for |x| < 8192 (tested against f64).
+/// A magnitude above 10⁶ radians (no encoder's, only a corrupt stream's) is taken as 10⁶, so
+/// the result stays finite.
+#[inline(always)]
+pub fn sin_cos(x: f32) -> (f32, f32) {
+    const FOUR_OVER_PI: f32 = 1.273_239_5;
+    const DP1: f32 = 0.785_156_25;
+    const DP2: f32 = 2.418_756_5e-4;
+    const DP3: f32 = 3.774_895e-8;
+    let ax = x.abs().min(1.0e6);
+    // The even octant nearest |x| / (π/4), so that z lies in [−π/4, π/4].
+    let j = ((ax * FOUR_OVER_PI) as i32 + 1) & !1;
+    let y = j as f32;
+    let z = ((ax - y * DP1) - y * DP2) - y * DP3;
+    let zz = z * z;
+    let ps = z + z * zz * ((-1.951_529_6e-4 * zz + 8.332_161e-3) * zz - 1.666_665_5e-1);
+    let pc =
+        1.0 - 0.5 * zz + zz * zz * ((2.443_315_7e-5 * zz - 1.388_731_6e-3) * zz + 4.166_664_6e-2);
+    // Quadrant q = j / 2 mod 4: sin is (ps, pc, −ps, −pc), cos is (pc, −ps, −pc, ps).
+    let swap = j & 2 != 0;
+    let (s, c) = if swap { (pc, ps) } else { (ps, pc) };
+    let s = if (j & 4 != 0) != (x < 0.0) { -s } else { s };
+    let c = if (j + 2) & 4 != 0 { -c } else { c };
+    (s, c)
 }

@@ -16,6 +16,48 @@ pub enum Wrap {
     Loop,
 }
 
+/// Where time `t_secs` falls in a clip of `frames` frames (at least one) `frame_time` seconds
+/// apart: the frame before it, the frame after it and the weight of the second (0 exactly on a
+/// frame, or clamped past an end). A non-finite time reads as 0. [`Clip::sample`] and the
+/// codec's decoder both sample through it, [`interpolate_translation`] and
+/// [`interpolate_rotation`], so a decoded clip is sampled
+/// exactly as the raw one.
+#[inline]
+pub fn frame_span(t_secs: f32, frame_time: f32, frames: usize, wrap: Wrap) -> (usize, usize, f32) {
+    let n = frames;
+    let f = if t_secs.is_finite() {
+        t_secs / frame_time
+    } else {
+        0.0
+    };
+    match wrap {
+        Wrap::Clamp => {
+            let f = f.clamp(0.0, (n - 1) as f32);
+            let a = (f.floor() as usize).min(n - 1);
+            (a, (a + 1).min(n - 1), f - a as f32)
+        }
+        Wrap::Loop => {
+            let f = f.rem_euclid(n as f32);
+            let a = (f.floor() as usize).min(n - 1);
+            (a, (a + 1) % n, f - a as f32)
+        }
+    }
+}
+
+/// A joint's local translation between two frames, `w` the weight of the second: lerped, as
+/// [`Clip::sample`] interpolates.
+#[inline]
+pub fn interpolate_translation(a: Vec3, b: Vec3, w: f32) -> Vec3 {
+    a.lerp(b, w)
+}
+
+/// A joint's local rotation between two frames, `w` the weight of the second: slerped, as
+/// [`Clip::sample`] interpolates.
+#[inline]
+pub fn interpolate_rotation(a: Quat, b: Quat, w: f32) -> Quat {
+    a.slerp(b, w)
+}
+
 /// One pose of a skeleton in local terms: per joint, the translation from its parent and the
 /// rotation relative to its parent (both in the parent's frame).
 #[derive(Clone, Debug, PartialEq, Default)]
@@ -216,24 +258,7 @@ impl Clip {
     /// (shortest arc) between the two nearest frames. On a frame time, or clamped past an end, it
     /// is that stored frame exactly. A non-finite `t_secs` gives frame 0.
     pub fn sample(&self, t_secs: f32, wrap: Wrap) -> Pose {
-        let n = self.frame_count();
-        let f = if t_secs.is_finite() {
-            t_secs / self.frame_time_secs
-        } else {
-            0.0
-        };
-        let (a, b, w) = match wrap {
-            Wrap::Clamp => {
-                let f = f.clamp(0.0, (n - 1) as f32);
-                let a = (f.floor() as usize).min(n - 1);
-                (a, (a + 1).min(n - 1), f - a as f32)
-            }
-            Wrap::Loop => {
-                let f = f.rem_euclid(n as f32);
-                let a = (f.floor() as usize).min(n - 1);
-                (a, (a + 1) % n, f - a as f32)
-            }
-        };
+        let (a, b, w) = frame_span(t_secs, self.frame_time_secs, self.frame_count(), wrap);
         let (pa, pb) = (self.frame(a), self.frame(b));
         if w == 0.0 {
             // Exactly on a frame (or clamped past an end): the stored frame, bit for bit.
@@ -244,13 +269,13 @@ impl Clip {
                 .translations
                 .iter()
                 .zip(pb.translations)
-                .map(|(x, y)| x.lerp(*y, w))
+                .map(|(x, y)| interpolate_translation(*x, *y, w))
                 .collect(),
             rotations: pa
                 .rotations
                 .iter()
                 .zip(pb.rotations)
-                .map(|(x, y)| x.slerp(*y, w))
+                .map(|(x, y)| interpolate_rotation(*x, *y, w))
                 .collect(),
         }
     }

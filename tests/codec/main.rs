@@ -310,3 +310,71 @@ fn the_decoded_bvh_reads_back_within_a_ten_thousandth_of_a_cm() {
         assert!(err < 1e-4, "{name}: writing moved a vertex {err} cm");
     }
 }
+
+#[test]
+fn the_codecs_sine_and_cosine_are_within_1e_7_of_f64() {
+    // The rotation conversions of encoder and decoder share this sin_cos; the oracle is f64's.
+    let mut worst = 0.0f64;
+    let xs = (-400_000..=400_000)
+        .map(|k| k as f32 * 1.9e-4) // −76 … 76 rad: every octant, many turns
+        .chain([
+            0.0,
+            -0.0,
+            1e-30,
+            f32::MIN_POSITIVE,
+            std::f32::consts::PI,
+            -std::f32::consts::FRAC_PI_2,
+            1000.0,
+        ]);
+    for x in xs {
+        let (s, c) = kaiten::codec::space::sin_cos(x);
+        let (ts, tc) = f64::from(x).sin_cos();
+        worst = worst
+            .max((f64::from(s) - ts).abs())
+            .max((f64::from(c) - tc).abs());
+    }
+    assert!(worst <= 1e-7, "worst {worst:e}");
+}
+
+#[test]
+fn rotations_converted_in_lanes_are_those_converted_one_at_a_time_bit_for_bit() {
+    use kaiten::codec::space::{LANES, coords_to_quat, coords_to_quats};
+    use kaiten::rotation::EulerConvention;
+    let conventions: Vec<EulerConvention> = ["XYZ", "zyx", "ZXY", "yxz", "XZY", "zyz"]
+        .iter()
+        .map(|n| n.parse().expect("a convention"))
+        .collect();
+    let mut seed = 0x9e37_79b9_u32;
+    let mut next = || {
+        seed ^= seed << 13;
+        seed ^= seed >> 17;
+        seed ^= seed << 5;
+        seed as f32 / u32::MAX as f32
+    };
+    for space in CodecSpace::ALL {
+        for round in 0..200 {
+            // Small, ordinary and large rotations (the small-angle form, every quadrant).
+            let scale = [1e-5f32, 1.0, 9.0][round % 3];
+            let coords: [[f32; 3]; LANES] = std::array::from_fn(|_| {
+                let mut c = [0.0; 3].map(|_: f32| (next() * 2.0 - 1.0) * scale);
+                if space == CodecSpace::Quat {
+                    c = c.map(|v| v / 9.0 * 0.57);
+                }
+                c
+            });
+            let convs: [EulerConvention; LANES] =
+                std::array::from_fn(|i| conventions[(i + round) % conventions.len()]);
+            let lanes = coords_to_quats(space, &convs, &coords);
+            for i in 0..LANES {
+                let one = coords_to_quat(space, convs[i], coords[i]);
+                assert_eq!(
+                    lanes[i].to_array().map(f32::to_bits),
+                    one.to_array().map(f32::to_bits),
+                    "{} {:?}",
+                    space.name(),
+                    coords[i]
+                );
+            }
+        }
+    }
+}
