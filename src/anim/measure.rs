@@ -83,7 +83,9 @@ impl Posed {
         })
     }
 
-    fn from_locals(
+    /// FK of any locals given per frame and joint (`local(frame, joint)`: translation and unit
+    /// rotation), for measuring a result that is not a [`Clip`] (a codec's decoded frames).
+    pub fn from_locals(
         skeleton: &Skeleton,
         frames: usize,
         local: impl Fn(usize, usize) -> (Vec3, Quat),

@@ -1,5 +1,5 @@
 //! The claims of the talk's second part (character animation): FK layouts, Jacobian IK,
-//! blending sequences, skinning, smoothing, PCA compression, rigid-body dynamics.
+//! blending sequences, skinning, smoothing, PCA compression, the codec, rigid-body dynamics.
 
 use super::ids;
 use super::text::TEXT;
@@ -13,9 +13,11 @@ use crate::anim::curves::Space;
 use crate::anim::fk::{Layout, Workload};
 use crate::anim::fk_bench::{DEFAULT_FRAMES, DEFAULT_SAMPLES, bench_layouts};
 use crate::anim::ik::{Param, Settings, Solver, gimbal_trap, millimetre, pose_ref};
+use crate::anim::measure::{Posed, VIRTUAL_VERTEX_CM};
 use crate::anim::skin::Method;
 use crate::anim::skin::rig::{self, TwistMeasure};
 use crate::anim::smoothing::{DEMO_FILTER, DEMO_NOISE_DEG, DEMO_SEED, SmoothingSession};
+use crate::codec::{CodecSpace, Settings as CodecSettings, measure::COMPARED_PRECISION_CM};
 use crate::mocap::{Motion, procedural};
 use crate::physics::mass::MassProperties;
 use crate::physics::rigid_body::{
@@ -44,6 +46,10 @@ const ARTEFACT_MIN_RATIO: f64 = 5.0;
 /// PCA errors are compared only where one of them is above this (cm): below it both are exact
 /// (the compression demo's plot floor).
 const PCA_FLOOR_CM: f64 = 1e-3;
+/// The codec's spaces are even when expmap's lead over the smallest other space is within this
+/// share of that space's bytes (%): on the CMU files the four spaces come within 0.4–3 % of
+/// each other at 0.01 cm, the size of a change in the encoder's own choices.
+const CODEC_EVEN_PCT: f64 = 5.0;
 /// Skinning: the matrix blend "loses" volume when its loss at 180° of twist is above this, and
 /// a rotation blend "keeps" it when its largest change over the sweep is at most the second
 /// figure (%).
@@ -64,6 +70,7 @@ pub fn rows(motion: &Motion, options: &Options) -> Vec<ClaimRow> {
         skinning(),
         smoothing(motion, options),
         pca(motion, options),
+        codec(motion, options),
         rigid_body(),
     ]
 }
@@ -656,6 +663,129 @@ fn pca(motion: &Motion, options: &Options) -> ClaimRow {
             ],
             crossover,
         }),
+    }
+}
+
+/// The name of a codec space in a row's `why`, in both languages.
+fn codec_space_name(space: CodecSpace) -> Tr {
+    match space {
+        CodecSpace::Expmap => TEXT.codec_space_expmap,
+        CodecSpace::Quat => TEXT.codec_space_quat,
+        CodecSpace::Euler => TEXT.codec_space_euler,
+        CodecSpace::EulerRaw => TEXT.codec_space_euler_raw,
+    }
+}
+
+fn codec(motion: &Motion, options: &Options) -> ClaimRow {
+    let input = fill(
+        TEXT.codec_input,
+        &[
+            ("cm", shown(COMPARED_PRECISION_CM)),
+            ("vv", shown(VIRTUAL_VERTEX_CM)),
+        ],
+    );
+    let (skeleton, clip) = (&motion.skeleton, &motion.clip);
+    let raw = Posed::new(skeleton, clip);
+    let points: Result<Vec<_>, _> = CodecSpace::ALL
+        .iter()
+        .map(|&space| {
+            let settings = CodecSettings {
+                precision_cm: COMPARED_PRECISION_CM,
+                ..CodecSettings::new(space, options.cm_per_unit)
+            };
+            crate::codec::measure(skeleton, clip, &raw, &settings)
+        })
+        .collect();
+    let points = match points {
+        Ok(p) => p,
+        Err(e) => {
+            return unmeasured(
+                ids::CODEC_EXPMAP_VS_EULER,
+                TEXT.codec_claim,
+                input,
+                e.to_string(),
+            );
+        }
+    };
+    let bytes = |space: CodecSpace| {
+        points
+            .iter()
+            .find(|p| p.space == space)
+            .map_or(0, |p| p.bytes)
+    };
+    let error = |space: CodecSpace| {
+        points
+            .iter()
+            .find(|p| p.space == space)
+            .map_or(f64::NAN, |p| p.max_error_cm)
+    };
+    let expmap = bytes(CodecSpace::Expmap);
+    let others = [CodecSpace::Quat, CodecSpace::Euler, CodecSpace::EulerRaw];
+    let next = others
+        .into_iter()
+        .min_by_key(|&s| bytes(s))
+        .unwrap_or(CodecSpace::Quat);
+    let (smallest, largest) = (
+        points.iter().map(|p| p.bytes).min().unwrap_or(0),
+        points.iter().map(|p| p.bytes).max().unwrap_or(0),
+    );
+    let lead = 100.0 * (bytes(next) as f64 - expmap as f64) / bytes(next).max(1) as f64;
+    let behind = 100.0 * (expmap as f64 - bytes(next) as f64) / bytes(next).max(1) as f64;
+    let spread = 100.0 * (largest as f64 / smallest.max(1) as f64 - 1.0);
+    let verdict = if lead >= CODEC_EVEN_PCT {
+        Verdict::Holds
+    } else if lead <= -CODEC_EVEN_PCT {
+        Verdict::DoesNotHold
+    } else {
+        Verdict::Conditional
+    };
+    let values = [
+        ("expmap", expmap.to_string()),
+        ("next_bytes", bytes(next).to_string()),
+        ("smallest_bytes", bytes(next).to_string()),
+        ("lead", shown(lead)),
+        ("behind", shown(behind)),
+        ("spread", shown(spread)),
+        ("cm", shown(COMPARED_PRECISION_CM)),
+    ];
+    let name = codec_space_name(next).msg();
+    let why = match verdict {
+        Verdict::Holds => say(TEXT.codec_why_holds, &values).with_msg("next", name),
+        Verdict::Conditional if lead > 0.0 => say(TEXT.codec_why_ahead, &values),
+        Verdict::Conditional => say(TEXT.codec_why_behind, &values).with_msg("smallest", name),
+        Verdict::DoesNotHold => say(TEXT.codec_why_not, &values).with_msg("smallest", name),
+    };
+    let order = |f| kind(FigureKind::ChannelOrder, f);
+    let b = |id, name, space| count(id, name, bytes(space));
+    let e = |id, name, space| figure(id, name, error(space), "cm");
+    ClaimRow {
+        id: ids::CODEC_EXPMAP_VS_EULER,
+        claim: TEXT.codec_claim,
+        input,
+        figures: vec![
+            b("expmap-bytes", TEXT.codec_expmap_bytes, CodecSpace::Expmap),
+            b("quat-bytes", TEXT.codec_quat_bytes, CodecSpace::Quat),
+            order(b("euler-bytes", TEXT.codec_euler_bytes, CodecSpace::Euler)),
+            order(b(
+                "euler-raw-bytes",
+                TEXT.codec_euler_raw_bytes,
+                CodecSpace::EulerRaw,
+            )),
+            e("expmap-max", TEXT.codec_expmap_max, CodecSpace::Expmap),
+            e("quat-max", TEXT.codec_quat_max, CodecSpace::Quat),
+            order(e("euler-max", TEXT.codec_euler_max, CodecSpace::Euler)),
+            order(e(
+                "euler-raw-max",
+                TEXT.codec_euler_raw_max,
+                CodecSpace::EulerRaw,
+            )),
+            order(figure("expmap-lead", TEXT.codec_lead, lead, "%")),
+            order(figure("spread", TEXT.codec_spread, spread, "%")),
+        ],
+        thresholds: vec![threshold(TEXT.codec_even_within, CODEC_EVEN_PCT, "%")],
+        verdict,
+        why,
+        sweep: None,
     }
 }
 

@@ -6,7 +6,7 @@
 //!
 //! Every figure comes from the library function the matching demo calls (composition error,
 //! slerp and the other interpolations, the averages of [`crate::rotation::average`], the FK
-//! layouts, the IK solver, the blend space, the smoothing session, PCA, the rigid-body
+//! layouts, the IK solver, the blend space, the smoothing session, PCA, the codec, the rigid-body
 //! integrators); nothing is computed a second way here. Rows about the talk's fixed examples
 //! measure the demos' own inputs (the composition pair, the interpolation keys, the averaging
 //! presets, the turning pair, the gimbal trap, the spin presets); rows about animation data
@@ -66,10 +66,13 @@ pub mod ids {
     pub const SMOOTHING_WRAPS: &str = "smoothing-wraps";
     /// PCA of expmap curves loses less than PCA of Euler curves.
     pub const PCA_EXPMAP_VS_EULER: &str = "pca-expmap-vs-euler";
+    /// In an engine codec, expmap compresses better than Euler angles and quaternions at equal
+    /// error.
+    pub const CODEC_EXPMAP_VS_EULER: &str = "codec-expmap-vs-euler";
     /// The quaternion + exp step keeps the rigid body's angular momentum.
     pub const RIGID_BODY_MOMENTUM: &str = "rigid-body-momentum";
     /// Every id, in the talk's order (the order of [`super::check`]).
-    pub const ALL: [&str; 16] = [
+    pub const ALL: [&str; 17] = [
         COMPOSITION_ORDER,
         EXPMAP_ADDITION_ERROR,
         SLERP_CONSTANT_SPEED,
@@ -85,6 +88,7 @@ pub mod ids {
         SKINNING_VOLUME,
         SMOOTHING_WRAPS,
         PCA_EXPMAP_VS_EULER,
+        CODEC_EXPMAP_VS_EULER,
         RIGID_BODY_MOMENTUM,
     ];
 }

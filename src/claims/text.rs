@@ -312,6 +312,48 @@ crate::text::table! {
             "k による。k = {euler_ks} ではオイラー角の方が、残り {wins} 通りでは expmap の方が誤差が小さい。";
         pca_why_not: "Euler loses less at every k compared ({wins} values).",
             "比較したすべての k（{wins} 通り）でオイラー角の方が誤差が小さい。";
+        codec_claim: "At equal error, expmap compresses better than Euler angles and quaternions.",
+            "同じ誤差なら、expmap の方がオイラー角やクォータニオンよりよく圧縮できる。";
+        codec_input: "this clip encoded by kaiten's codec (an engine codec of ACL's kind) in each space at {cm} cm asked, virtual vertices {vv} cm out (ACL's defaults); bytes of the whole stream, errors measured by FK of the decoded clip",
+            "このクリップを kaiten のコーデック（ACL と同じ種類のエンジン用コーデック）で空間ごとに符号化。要求精度 {cm} cm、仮想頂点は {vv} cm 先（ACL の既定値）。バイト数はストリーム全体、誤差は復号したクリップの FK で測定";
+        codec_expmap_bytes: "expmap: bytes",
+            "expmap: バイト数";
+        codec_quat_bytes: "quaternion (w dropped): bytes",
+            "クォータニオン（w を省略）: バイト数";
+        codec_euler_bytes: "Euler angles (unwrapped): bytes",
+            "オイラー角（連続化）: バイト数";
+        codec_euler_raw_bytes: "Euler angles as stored: bytes",
+            "格納されたままのオイラー角: バイト数";
+        codec_expmap_max: "expmap: max vertex error",
+            "expmap: 頂点誤差の最大";
+        codec_quat_max: "quaternion (w dropped): max vertex error",
+            "クォータニオン（w を省略）: 頂点誤差の最大";
+        codec_euler_max: "Euler angles (unwrapped): max vertex error",
+            "オイラー角（連続化）: 頂点誤差の最大";
+        codec_euler_raw_max: "Euler angles as stored: max vertex error",
+            "格納されたままのオイラー角: 頂点誤差の最大";
+        codec_lead: "expmap's lead: bytes fewer than the smallest other space",
+            "expmap の差: ほかで最も小さい空間よりバイト数が少ない割合";
+        codec_spread: "spread: the largest space over the smallest, minus 1",
+            "ばらつき: 最大の空間と最小の空間の比 − 1";
+        codec_even_within: "even: the lead within ±",
+            "互角: 差がこの範囲内";
+        codec_space_expmap: "expmap",
+            "expmap";
+        codec_space_quat: "quaternions",
+            "クォータニオン";
+        codec_space_euler: "unwrapped Euler angles",
+            "連続化したオイラー角";
+        codec_space_euler_raw: "Euler angles as stored",
+            "格納されたままのオイラー角";
+        codec_why_holds: "Expmap takes {expmap} B, {lead} % fewer than the next space ({next}, {next_bytes} B), every space at {cm} cm asked.",
+            "expmap は {expmap} B で、次に小さい空間（{next}、{next_bytes} B）より {lead} % 少ない。どの空間も要求精度 {cm} cm。";
+        codec_why_ahead: "Only by {lead} %: expmap is the smallest ({expmap} B), but at {cm} cm the four spaces are within {spread} % of each other; with per-segment ranges the space barely matters.",
+            "差はわずか {lead} %: expmap が最小（{expmap} B）だが、{cm} cm では 4 つの空間の差は {spread} % 以内。区間ごとの範囲縮小があると空間の違いはほとんど効かない。";
+        codec_why_behind: "Within a few %: at {cm} cm the four spaces are within {spread} % of each other; {smallest} is the smallest ({smallest_bytes} B), expmap {behind} % larger; with per-segment ranges the space barely matters.",
+            "差は数 % 以内: {cm} cm では 4 つの空間の差は {spread} % 以内。最小は{smallest}（{smallest_bytes} B）で、expmap は {behind} % 大きい。区間ごとの範囲縮小があると空間の違いはほとんど効かない。";
+        codec_why_not: "{smallest} takes {smallest_bytes} B, {behind} % fewer than expmap's {expmap} B at {cm} cm asked.",
+            "要求精度 {cm} cm で、{smallest}は {smallest_bytes} B と expmap の {expmap} B より {behind} % 少ない。";
         skin_claim: "Blending joint rotations as matrices loses volume; blending them as rotations keeps it.",
             "関節の回転を行列として混ぜると体積が失われ、回転として混ぜると保たれる。";
         skin_input: "the twist rig: a cylinder of radius 1 and length 4 ({vertices} vertices) on two joints, bone 1 twisted 0–180° and bent 90°; volume against the rest pose",

@@ -29,6 +29,7 @@ pub mod bvh_out;
 mod decode;
 mod encode;
 pub mod file;
+pub mod measure;
 pub mod space;
 pub mod stream;
 
@@ -36,6 +37,7 @@ mod settings;
 
 pub use decode::Decoder;
 pub use encode::{Breakdown, Encoded, encode};
+pub use measure::{CodecPoint, measure, sweep};
 pub use settings::{
     ACL_21, AclFigure, CodecError, CodecSpace, Parts, Settings, acl_figure, acl_raw_bytes,
 };

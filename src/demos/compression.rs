@@ -6,12 +6,17 @@
 //! the original: grey original, red raw Euler (what the slide means by Euler), pink unwrapped
 //! Euler, blue expmap, green quaternion (optional). Readouts: ratio, ACL-style virtual-vertex
 //! error (max, p99) and joint error in cm, the max vertex errors of raw Euler, unwrapped Euler
-//! and expmap as headlines, whichever comes out ahead; a rate–distortion plot of every space
-//! with ACL's published CMU figure as a labelled point of another method on another scale.
+//! and expmap as headlines, whichever comes out ahead; a rate–distortion plot, bytes against
+//! the max vertex error (log–log), of every space by PCA and by kaiten's engine codec
+//! ([`crate::codec`], the kind of codec ACL is) encoding the clip at 0.005–1 cm, with ACL 2.1's
+//! own result when the clip is one of the three files it was measured on (else ACL's published
+//! CMU-wide figure, another method on another scale), and each space's codec bytes at 0.01 cm
+//! as readouts.
 //!
 //! The numbers are [`Pca::compress`] / [`Pca::report`]'s, the calls `kaiten compress` makes,
-//! so window and CLI agree (tested). Fits (four spaces), reconstructions and the sweep each run
-//! on a [`Worker`] thread with a progress line.
+//! and [`codec::sweep`]'s, the measurement the claims row makes, so window, CLI and claims
+//! agree (tested). Fits (four spaces), reconstructions, the PCA sweep and the codec sweep each
+//! run on a [`Worker`] thread with a progress line.
 
 use super::demo::{Demo, Entry, Kind, Shared};
 use super::lineup::{self, Lineup, WorkingClip, slider_row, space_color};
@@ -22,6 +27,7 @@ use crate::anim::compression::{
 };
 use crate::anim::curves::{Space, joint_rotations};
 use crate::claims::ids;
+use crate::codec::{self, CodecPoint, CodecSpace, measure::COMPARED_PRECISION_CM};
 use crate::mocap::Motion;
 use crate::mocap::procedural::Builtin;
 use crate::readout::Readout;
@@ -75,10 +81,22 @@ crate::text::table! {
         x_axis_short: "error, {which} (cm, log)", "誤差、{which} (cm、対数)";
         which_max: "max", "最大";
         which_p99: "p99", "p99";
-        y_axis: "ratio (log)", "圧縮率 (対数)";
+        y_axis: "bytes (log)", "バイト数 (対数)";
         acl_name: "ACL 2.0 (another method)", "ACL 2.0 (別の手法)";
-        acl_note: "   ACL on all of CMU, {ratio}:1:\n   another method, another scale",
-            "   CMU 全体での ACL、{ratio}:1:\n   別の手法、別の規模";
+        acl_note: "   ACL on all of CMU, {ratio}:1 of this clip:\n   another method, another scale",
+            "   CMU 全体での ACL、このクリップの {ratio}:1:\n   別の手法、別の規模";
+        acl_measured_name: "ACL 2.1, measured on this file", "ACL 2.1、このファイルで測定";
+        acl_measured_note: "   ACL 2.1, measured on this file:\n   {bytes} B at {cm} cm",
+            "   ACL 2.1、このファイルで測定:\n   {cm} cm で {bytes} B";
+        pca_curve: "PCA: {space}", "PCA: {space}";
+        codec_curve: "codec: {space}, {bytes} B at {cm} cm", "コーデック: {space}、{cm} cm で {bytes} B";
+        codec_curve_short: "codec: {space}", "コーデック: {space}";
+        codec_encoding: "codec: encoding at 0.005–1 cm", "コーデック: 0.005–1 cm で符号化中";
+        codec_failed: "codec: {error}", "コーデック: {error}";
+        bytes_note: "Plot: bytes stored against the max vertex error. PCA: basis + mean + coefficients + the root translation as f32. Codec (dashed, squares): kaiten's engine codec, the kind ACL is, its whole stream at 0.005–1 cm asked.",
+            "グラフ: 格納するバイト数と頂点誤差の最大。PCA: 基底 + 平均 + 係数 + f32 のルートの移動。コーデック (破線、四角): kaiten のエンジン用コーデック (ACL と同じ種類)、要求精度 0.005–1 cm でのストリーム全体。";
+        codec_bytes: "codec {name}: bytes at {cm} cm", "コーデック {name}: {cm} cm でのバイト数";
+        codec_max: "codec {name}: max error at {cm} cm", "コーデック {name}: {cm} cm での最大誤差";
         track: "{space} k = {k}", "{space} k = {k}";
         ratio: "{name}: ratio", "{name}: 圧縮率";
         vertex_max: "{name}: vertex max", "{name}: 頂点の最大誤差";
@@ -94,7 +112,7 @@ pub const ENTRY: Entry = Entry {
     kind: Kind::Demo { claim: TEXT.claim },
     notes: TEXT.speaker_notes,
     minutes: 3.0,
-    claims: &[ids::PCA_EXPMAP_VS_EULER],
+    claims: &[ids::PCA_EXPMAP_VS_EULER, ids::CODEC_EXPMAP_VS_EULER],
     clip: Builtin::Dance,
     keys: &[],
     script: SCRIPT,
@@ -179,6 +197,22 @@ struct Sweep {
     curves: Result<Vec<Vec<CompressionReport>>, CompressionError>,
 }
 
+/// The codec's rate–distortion curves of one clip, one per space of [`CodecSpace::ALL`].
+struct CodecCurves {
+    key: FitKey,
+    curves: Result<Vec<Vec<CodecPoint>>, Message>,
+}
+
+/// The PCA space whose colour and name a codec space takes: the same coordinates.
+fn pca_space(space: CodecSpace) -> Space {
+    match space {
+        CodecSpace::Expmap => Space::Expmap,
+        CodecSpace::Quat => Space::Quat,
+        CodecSpace::Euler => Space::EulerUnwrapped,
+        CodecSpace::EulerRaw => Space::Euler,
+    }
+}
+
 /// The compression demo.
 pub struct CompressionDemo {
     source: WorkingClip,
@@ -193,6 +227,9 @@ pub struct CompressionDemo {
     sweep: Option<Sweep>,
     sweep_requested: Option<(FitKey, Option<u32>)>,
     sweep_worker: Worker<Sweep>,
+    codec: Option<CodecCurves>,
+    codec_requested: Option<FitKey>,
+    codec_worker: Worker<CodecCurves>,
     /// Plot the p99 instead of the max vertex error.
     plot_p99: bool,
     lineup: Lineup,
@@ -264,6 +301,9 @@ impl CompressionDemo {
             sweep: None,
             sweep_requested: None,
             sweep_worker: Worker::default(),
+            codec: None,
+            codec_requested: None,
+            codec_worker: Worker::default(),
             plot_p99: false,
             curves: TrackComparison::new(true),
         }
@@ -302,6 +342,43 @@ impl CompressionDemo {
             .map(Vec::as_slice)
     }
 
+    /// The codec's curve of `space` on show (bytes and measured error at each precision of
+    /// [`codec::measure::SWEEP_PRECISIONS_CM`]), if encoded for the current clip.
+    pub fn codec_curve(&self, space: CodecSpace) -> Option<&[CodecPoint]> {
+        let curves = self
+            .codec
+            .as_ref()
+            .filter(|c| c.key == self.fit_key())?
+            .curves
+            .as_ref()
+            .ok()?;
+        curves
+            .iter()
+            .find(|c| c.first().is_some_and(|p| p.space == space))
+            .map(Vec::as_slice)
+    }
+
+    /// The codec's point of `space` at the compared precision (0.01 cm), if encoded.
+    fn codec_at_compared(&self, space: CodecSpace) -> Option<CodecPoint> {
+        self.codec_curve(space)?
+            .iter()
+            .find(|p| p.precision_cm == COMPARED_PRECISION_CM)
+            .copied()
+    }
+
+    /// ACL 2.1's measured figure when the clip on show is one of the files it was measured on
+    /// (same file name, frame count and unit).
+    fn acl_measured(&self) -> Option<&'static codec::AclFigure> {
+        let name = self.source.name.as_deref()?;
+        let file = std::path::Path::new(name).file_name()?.to_str()?;
+        let clip = &self.source.motion.clip;
+        codec::acl_figure(file).filter(|a| {
+            a.frames == clip.frame_count()
+                && a.joints == clip.joint_count()
+                && (a.cm_per_unit - self.source.cm_per_unit).abs() < 1e-3
+        })
+    }
+
     fn fit_key(&self) -> FitKey {
         FitKey {
             generation: self.source.generation,
@@ -332,6 +409,36 @@ impl CompressionDemo {
         }
         if let Some(s) = self.sweep_worker.poll() {
             self.sweep = Some(s);
+        }
+        if let Some(c) = self.codec_worker.poll() {
+            self.codec = Some(c);
+        }
+        if self.codec_requested != Some(key) {
+            self.codec_requested = Some(key);
+            let motion = self.source.motion.clone();
+            self.codec_worker
+                .request(TEXT.codec_encoding.get(), move |progress| {
+                    let precisions = codec::measure::SWEEP_PRECISIONS_CM;
+                    progress.set_total(CodecSpace::ALL.len() * precisions.len());
+                    let (skeleton, clip) = (&motion.skeleton, &motion.clip);
+                    let raw = crate::anim::measure::Posed::new(skeleton, clip);
+                    let curves = CodecSpace::ALL
+                        .iter()
+                        .map(|&space| {
+                            codec::sweep(
+                                skeleton,
+                                clip,
+                                &raw,
+                                space,
+                                key.cm_per_unit,
+                                &precisions,
+                                || progress.step(),
+                            )
+                        })
+                        .collect::<Result<Vec<_>, _>>()
+                        .map_err(|e| TEXT.codec_failed.msg().with("error", e.to_string()));
+                    CodecCurves { key, curves }
+                });
         }
         if self.fit_requested != Some(key) {
             self.fit_requested = Some(key);
@@ -473,18 +580,28 @@ impl CompressionDemo {
         }
     }
 
-    /// The rate–distortion plot: ratio against vertex error, log–log, every space swept, the
-    /// current k marked, and ACL's figure as a labelled point.
+    /// The rate–distortion plot: bytes stored against the vertex error, log–log; every space by
+    /// PCA (k swept, the current k marked) and by the codec (precisions swept, dashed, squares),
+    /// and ACL as a labelled point: its own result on this file when it is one of the three it
+    /// was measured on, else its CMU-wide ratio applied to this clip (another method, another
+    /// scale). The legend sits in the lower left, where no curve goes (few bytes and a small
+    /// error at once is what no method reaches), and only where it leaves the curves room.
     fn plot_ui(&self, ui: &mut egui::Ui) {
         let p99 = self.plot_p99;
+        let log_error = |e: f64| e.max(PLOT_FLOOR_CM).log10();
         let error = |r: &CompressionReport| {
-            let e = if p99 {
+            log_error(if p99 {
                 r.vertex_error.p99_cm
             } else {
                 r.vertex_error.max_cm
-            };
-            e.max(PLOT_FLOOR_CM).log10()
+            })
         };
+        let codec_error =
+            |p: &CodecPoint| log_error(if p99 { p.p99_error_cm } else { p.max_error_cm });
+        // PCA's bytes are what it stores: the rotations' basis, mean and coefficients, and the
+        // root translation it keeps as f32 (the codec's stream holds the translation too).
+        let pca_bytes =
+            |r: &CompressionReport| ((r.compressed_bytes + r.translation_bytes) as f64).log10();
         // Grid lines at every decade, labelled with the plain number.
         let decades = |input: egui_plot::GridInput| {
             let (lo, hi) = input.bounds;
@@ -506,6 +623,7 @@ impl CompressionDemo {
         let which = if p99 { TEXT.which_p99 } else { TEXT.which_max }.get();
         let title = TEXT.rd_title.get();
         let cell = crate::ui::fcurves::plot_cell(ui, 1, 1);
+        let cm = crate::readout::format_number(COMPARED_PRECISION_CM);
         placed::scope(ui, "plot: rate-distortion", |ui| {
             ui.set_width(cell.x);
             crate::ui::fcurves::caption(ui, title);
@@ -537,7 +655,7 @@ impl CompressionDemo {
                         position,
                         ..
                     } => Some(format!(
-                        "{plot_name}\n{:.4} cm, {:.2}:1",
+                        "{plot_name}\n{:.4} cm, {:.0} B",
                         10f64.powf(position.x),
                         10f64.powf(position.y)
                     )),
@@ -545,8 +663,9 @@ impl CompressionDemo {
                 });
             // The legend only where it leaves the curves room (a small plot was all legend);
             // the panel's swatches name the colours too, and ACL's point is labelled.
-            let plot = if cell.y >= 260.0 && cell.x >= 300.0 {
-                plot.legend(Legend::default().position(egui_plot::Corner::RightBottom))
+            let with_legend = cell.y >= 260.0 && cell.x >= 300.0;
+            let plot = if with_legend {
+                plot.legend(Legend::default().position(egui_plot::Corner::LeftBottom))
             } else {
                 plot
             };
@@ -565,23 +684,24 @@ impl CompressionDemo {
                         continue;
                     };
                     let color = egui_color(space_color(space));
+                    let name = TEXT.pca_curve.fill(&[("space", &space_label(space))]);
                     let points: Vec<[f64; 2]> =
-                        curve.iter().map(|r| [error(r), r.ratio.log10()]).collect();
+                        curve.iter().map(|r| [error(r), pca_bytes(r)]).collect();
                     plot.line(
-                        Line::new(space_label(space), PlotPoints::from(points.clone()))
+                        Line::new(name.as_str(), PlotPoints::from(points.clone()))
                             .color(color)
                             .width(1.5),
                     );
                     plot.points(
-                        Points::new(space_label(space), PlotPoints::from(points))
+                        Points::new(name.as_str(), PlotPoints::from(points))
                             .color(color)
                             .radius(2.5),
                     );
                     if let Some(r) = self.report(space) {
                         plot.points(
                             Points::new(
-                                space_label(space),
-                                PlotPoints::from([error(&r), r.ratio.log10()]),
+                                name.as_str(),
+                                PlotPoints::from([error(&r), pca_bytes(&r)]),
                             )
                             .shape(MarkerShape::Circle)
                             .filled(false)
@@ -590,30 +710,92 @@ impl CompressionDemo {
                         );
                     }
                 }
-                let acl_error = if p99 {
-                    ACL_CMU.p99_error_cm
-                } else {
-                    ACL_CMU.max_error_cm
-                };
-                let acl = [acl_error.log10(), ACL_CMU.ratio.log10()];
+                for space in CodecSpace::ALL {
+                    let Some(curve) = self.codec_curve(space) else {
+                        continue;
+                    };
+                    let label = space_label(pca_space(space));
+                    let name = match self.codec_at_compared(space) {
+                        Some(p) if with_legend => TEXT.codec_curve.fill(&[
+                            ("space", &label),
+                            ("bytes", &p.bytes),
+                            ("cm", &cm),
+                        ]),
+                        _ => TEXT.codec_curve_short.fill(&[("space", &label)]),
+                    };
+                    let color = egui_color(space_color(pca_space(space)));
+                    let points: Vec<[f64; 2]> = curve
+                        .iter()
+                        .map(|p| [codec_error(p), (p.bytes as f64).log10()])
+                        .collect();
+                    plot.line(
+                        Line::new(name.as_str(), PlotPoints::from(points.clone()))
+                            .color(color)
+                            .width(2.0)
+                            .style(egui_plot::LineStyle::dashed_loose()),
+                    );
+                    plot.points(
+                        Points::new(name.as_str(), PlotPoints::from(points))
+                            .shape(MarkerShape::Square)
+                            .color(color)
+                            .radius(3.5),
+                    );
+                }
                 let acl_color = palette::REFERENCE_GOLD;
-                let acl_name = TEXT.acl_name.get();
+                let (acl, acl_name, acl_note) = match self.acl_measured() {
+                    Some(a) => (
+                        [
+                            log_error(if p99 { a.p99_error_cm } else { a.max_error_cm }),
+                            (a.compressed_bytes as f64).log10(),
+                        ],
+                        TEXT.acl_measured_name.get(),
+                        TEXT.acl_measured_note.fill(&[
+                            ("bytes", &a.compressed_bytes),
+                            (
+                                "cm",
+                                &crate::readout::format_number(if p99 {
+                                    a.p99_error_cm
+                                } else {
+                                    a.max_error_cm
+                                }),
+                            ),
+                        ]),
+                    ),
+                    None => {
+                        let clip = &self.source.motion.clip;
+                        let raw = codec::acl_raw_bytes(clip.frame_count(), clip.joint_count());
+                        (
+                            [
+                                log_error(if p99 {
+                                    ACL_CMU.p99_error_cm
+                                } else {
+                                    ACL_CMU.max_error_cm
+                                }),
+                                (raw as f64 / ACL_CMU.ratio).log10(),
+                            ],
+                            TEXT.acl_name.get(),
+                            TEXT.acl_note
+                                .fill(&[("ratio", &format!("{:.2}", ACL_CMU.ratio))]),
+                        )
+                    }
+                };
                 plot.points(
                     Points::new(acl_name, PlotPoints::from(acl))
                         .shape(MarkerShape::Diamond)
                         .color(acl_color)
                         .radius(6.0),
                 );
+                // Above and to the right of the point: more bytes at a larger error than any
+                // curve takes there.
                 if roomy {
                     plot.text(
                         Text::new(
                             acl_name,
                             egui_plot::PlotPoint::new(acl[0], acl[1]),
-                            TEXT.acl_note
-                                .fill(&[("ratio", &format!("{:.2}", ACL_CMU.ratio))]),
+                            acl_note,
                         )
                         .color(acl_color)
-                        .anchor(egui::Align2::LEFT_CENTER),
+                        .anchor(egui::Align2::LEFT_BOTTOM),
                     );
                 }
             });
@@ -641,7 +823,11 @@ impl Demo for CompressionDemo {
         self.fit_worker.status_ui(ui);
         self.recon_worker.status_ui(ui);
         self.sweep_worker.status_ui(ui);
+        self.codec_worker.status_ui(ui);
         if let Some(Err(e)) = self.fits.as_ref().map(|f| &f.pcas) {
+            crate::ui::wrap::colored(ui, palette::ERROR_RED, e.get());
+        }
+        if let Some(Err(e)) = self.codec.as_ref().map(|c| &c.curves) {
             crate::ui::wrap::colored(ui, palette::ERROR_RED, e.get());
         }
         let raw = self.shown_result(Space::Expmap).map(|c| c.report);
@@ -659,6 +845,7 @@ impl Demo for CompressionDemo {
                 ("vv", &crate::anim::measure::VIRTUAL_VERTEX_CM),
             ]),
         );
+        crate::ui::wrap::small(ui, TEXT.bytes_note.get());
     }
 
     fn bottom_ui(&mut self, ui: &mut egui::Ui, shared: &Shared) {
@@ -733,6 +920,26 @@ impl Demo for CompressionDemo {
                 "cm",
             ));
         }
+        // The codec's bytes at 0.01 cm per space, and the error it measured there.
+        let cm = crate::readout::format_number(COMPARED_PRECISION_CM);
+        for space in CodecSpace::ALL {
+            let Some(p) = self.codec_at_compared(space) else {
+                continue;
+            };
+            let name = space_label(pca_space(space));
+            let id = space.name();
+            out.push(Readout::count(
+                format!("codec-{id}-bytes"),
+                TEXT.codec_bytes.fill(&[("name", &name), ("cm", &cm)]),
+                p.bytes,
+            ));
+            out.push(Readout::quantity(
+                format!("codec-{id}-max"),
+                TEXT.codec_max.fill(&[("name", &name), ("cm", &cm)]),
+                p.max_error_cm,
+                "cm",
+            ));
+        }
         // Headlines first (a stable sort keeps the rest in their order).
         out.sort_by_key(|r| r.headline.is_none());
         out
@@ -743,7 +950,10 @@ impl Demo for CompressionDemo {
     }
 
     fn busy(&self) -> bool {
-        self.fit_worker.busy() || self.recon_worker.busy() || self.sweep_worker.busy()
+        self.fit_worker.busy()
+            || self.recon_worker.busy()
+            || self.sweep_worker.busy()
+            || self.codec_worker.busy()
     }
 
     fn extent(&self) -> Option<(glam::Vec3, f32)> {

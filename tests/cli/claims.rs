@@ -142,6 +142,27 @@ fn verdict_from_figures(r: &ClaimRow) -> Verdict {
             (false, true) => Verdict::Conditional,
             (_, false) => Verdict::DoesNotHold,
         },
+        "codec-expmap-vs-euler" => {
+            // The lead restated from the four byte counts.
+            let expmap = f("expmap-bytes");
+            let next = ["quat-bytes", "euler-bytes", "euler-raw-bytes"]
+                .map(f)
+                .into_iter()
+                .fold(f64::INFINITY, f64::min);
+            let lead = 100.0 * (next - expmap) / next;
+            assert!(
+                (lead - f("expmap-lead")).abs() <= 1e-9,
+                "lead {lead} vs {}",
+                f("expmap-lead")
+            );
+            if lead >= t(0) {
+                Verdict::Holds
+            } else if lead <= -t(0) {
+                Verdict::DoesNotHold
+            } else {
+                Verdict::Conditional
+            }
+        }
         "skinning-volume" => holds(
             100.0 - f("lbs-volume-at-180") > t(0)
                 && f("dqs-largest-change") <= t(1)
@@ -279,10 +300,15 @@ fn the_jumps_have_k_where_euler_pca_beats_expmap() {
     }
 }
 
-/// `a` and `b` agree to 1e-6 relative, or within `floor` (round-off on figures that are 0).
-fn close(a: f64, b: f64, floor: f64) -> bool {
-    (a - b).abs() <= 1e-6 * a.abs().max(b.abs()) + floor
+/// `a` and `b` agree to `relative`, or within `floor` (round-off on figures that are 0).
+fn close_to(a: f64, b: f64, relative: f64, floor: f64) -> bool {
+    (a - b).abs() <= relative * a.abs().max(b.abs()) + floor
 }
+
+/// How far the codec row's figures may move when the clip is rewritten in another channel
+/// order (relative): a search's result moves with its input (measured on the walk: 13 bytes of
+/// 77,954, 1.7e-4; the max errors by 2.2e-5 at most).
+const CODEC_REWRITE_RELATIVE: f64 = 1e-3;
 
 /// The motion written by kaiten's BVH writer in `order` and read back.
 fn rewritten(motion: &Motion, order: &str) -> Motion {
@@ -335,8 +361,15 @@ fn another_channel_order_gives_the_same_figures_and_verdicts() {
                     continue;
                 }
                 // Angles are written with 6 decimals of a degree: 1e-6° is the resolution.
+                // The codec's figures are a search's result: a rotation moved by 1e-8 rad can
+                // move one segment's bit rate, a few bytes of the stream and the error there.
+                let (relative, floor) = if ra.id == "codec-expmap-vs-euler" {
+                    (CODEC_REWRITE_RELATIVE, 0.0)
+                } else {
+                    (1e-6, 1e-6)
+                };
                 assert!(
-                    close(fa.value, fb.value, 1e-6),
+                    close_to(fa.value, fb.value, relative, floor),
                     "{name} in {order}: {}.{}: {} vs {}",
                     ra.id,
                     fa.id,
@@ -538,6 +571,22 @@ fn figures_equal_the_demo_readouts() {
         &k,
         "expmap-vertex-p99",
     );
+    for space in ["expmap", "quat", "euler", "euler-raw"] {
+        same(
+            &rows,
+            "codec-expmap-vs-euler",
+            &format!("{space}-bytes"),
+            &k,
+            &format!("codec-{space}-bytes"),
+        );
+        same(
+            &rows,
+            "codec-expmap-vs-euler",
+            &format!("{space}-max"),
+            &k,
+            &format!("codec-{space}-max"),
+        );
+    }
 
     let mut r = rigid_body::RigidBodyDemo::new();
     assert!(

@@ -312,6 +312,72 @@ fn the_decoded_bvh_reads_back_within_a_ten_thousandth_of_a_cm() {
 }
 
 #[test]
+fn the_sweep_measures_what_an_f64_fk_of_the_decoded_clip_measures() {
+    // The points the compression demo plots and the claims row compares: their bytes are the
+    // encoder's, their max error agrees with this file's own f64 FK of the decoded clip (to
+    // f32 rounding), and every space meets its budget at every precision swept.
+    use kaiten::anim::measure::Posed;
+    use kaiten::codec::measure::SWEEP_PRECISIONS_CM;
+    let m = procedural::jump();
+    let raw = Posed::new(&m.skeleton, &m.clip);
+    for space in CodecSpace::ALL {
+        let mut steps = 0;
+        let points = kaiten::codec::sweep(
+            &m.skeleton,
+            &m.clip,
+            &raw,
+            space,
+            CM_PER_CMU_UNIT,
+            &SWEEP_PRECISIONS_CM,
+            || steps += 1,
+        )
+        .expect("sweeps");
+        assert_eq!(steps, SWEEP_PRECISIONS_CM.len());
+        assert_eq!(points.len(), SWEEP_PRECISIONS_CM.len());
+        for p in &points {
+            let settings = Settings {
+                precision_cm: p.precision_cm,
+                ..Settings::new(space, CM_PER_CMU_UNIT)
+            };
+            let enc = encode(&m.skeleton, &m.clip, &settings).expect("encodes");
+            assert_eq!(
+                p.bytes,
+                enc.bytes.len(),
+                "{} {}",
+                space.name(),
+                p.precision_cm
+            );
+            let clip = Decoder::new(&enc.bytes, &m.skeleton)
+                .and_then(|d| d.to_clip(&m.skeleton))
+                .expect("decodes");
+            let ours = max_vertex_error_cm(&m.skeleton, &m.clip, &clip, 3.0, CM_PER_CMU_UNIT);
+            assert!(
+                (p.max_error_cm - ours).abs() <= 1e-4,
+                "{} at {} cm: sweep {} cm, f64 FK {ours} cm",
+                space.name(),
+                p.precision_cm,
+                p.max_error_cm
+            );
+            let allowed = p.precision_cm * allowed_cm(space) / 0.01;
+            assert!(
+                ours <= allowed,
+                "{} at {} cm asked: {ours} cm",
+                space.name(),
+                p.precision_cm
+            );
+            assert!(p.p99_error_cm <= p.max_error_cm);
+        }
+        // A looser budget never costs more bytes across the sweep's ends.
+        assert!(
+            points[0].bytes > points[points.len() - 1].bytes,
+            "{}: {:?}",
+            space.name(),
+            points
+        );
+    }
+}
+
+#[test]
 fn the_codecs_sine_and_cosine_are_within_1e_7_of_f64() {
     // The rotation conversions of encoder and decoder share this sin_cos; the oracle is f64's.
     let mut worst = 0.0f64;
@@ -376,5 +442,33 @@ fn rotations_converted_in_lanes_are_those_converted_one_at_a_time_bit_for_bit() 
                 );
             }
         }
+    }
+}
+
+#[test]
+fn the_acl_table_in_the_code_is_the_csv_in_the_data_folder() {
+    // The demo, the CLI and the claims read ACL's three measured points from codec::ACL_21 (so
+    // they work without the data folder); this checks the copy against its source.
+    let Some(dir) = common::data::mocap_dir() else {
+        return;
+    };
+    let csv = dir.join("../compression/acl-2.1-on-these-clips.csv");
+    let text = std::fs::read_to_string(&csv).expect("the ACL CSV");
+    let rows: Vec<Vec<&str>> = text
+        .lines()
+        .filter(|l| !l.starts_with('#') && !l.starts_with("file,") && !l.trim().is_empty())
+        .map(|l| l.split(',').collect())
+        .collect();
+    assert_eq!(rows.len(), kaiten::codec::ACL_21.len());
+    for r in rows {
+        let a = kaiten::codec::acl_figure(r[0]).unwrap_or_else(|| panic!("{} in ACL_21", r[0]));
+        let num = |i: usize| r[i].parse::<f64>().expect("a number");
+        assert_eq!(a.cm_per_unit, num(1), "{}", r[0]);
+        assert_eq!(a.frames as f64, num(2), "{}", r[0]);
+        assert_eq!(a.joints as f64, num(3), "{}", r[0]);
+        assert_eq!(a.acl_raw_bytes as f64, num(5), "{}", r[0]);
+        assert_eq!(a.compressed_bytes as f64, num(6), "{}", r[0]);
+        assert_eq!(a.max_error_cm, num(8), "{}", r[0]);
+        assert_eq!(a.p99_error_cm, num(9), "{}", r[0]);
     }
 }
