@@ -153,25 +153,25 @@ pub fn run(args: Args) -> anyhow::Result<ExitCode> {
                 min_section_ratio: r.min_section_ratio,
             })
             .collect();
-        println!("{}", serde_json::json!({ "results": rows }));
+        super::out::line(format_args!("{}", serde_json::json!({ "results": rows })))?;
     } else {
-        println!(
+        super::out::line(format_args!(
             "twist rig: twist {} deg, bend {} deg, {} vertices",
             args.twist,
             args.bend,
             twist_rig.rest.len()
-        );
-        println!(
+        ))?;
+        super::out::line(format_args!(
             "{:<8} {:>14} {:>18}",
             "method", "volume_ratio", "min_section_ratio"
-        );
+        ))?;
         for r in &results {
-            println!(
+            super::out::line(format_args!(
                 "{:<8} {:>14.6} {:>18.6}",
                 r.method.id(),
                 r.volume_ratio,
                 r.min_section_ratio
-            );
+            ))?;
         }
     }
     Ok(ExitCode::SUCCESS)
@@ -226,13 +226,16 @@ fn run_mocap(args: &Args, bvh: &Path, methods: &[Method]) -> anyhow::Result<Exit
         }
     }
     if let (Some(path), Err(e)) = (&args.mesh, &on.rest_volume) {
-        eprintln!("{}: no volume ({e}); volume_ratio is null", path.display());
+        kaiten::files::stderr_line(format_args!(
+            "{}: no volume ({e}); volume_ratio is null",
+            path.display()
+        ));
     }
     if args.json {
-        println!("{}", serde_json::json!({ "results": rows }));
+        super::out::line(format_args!("{}", serde_json::json!({ "results": rows })))?;
         return Ok(ExitCode::SUCCESS);
     }
-    println!(
+    super::out::line(format_args!(
         "{} on {}: frames {}..{}, {} vertices",
         args.mesh
             .as_ref()
@@ -241,20 +244,20 @@ fn run_mocap(args: &Args, bvh: &Path, methods: &[Method]) -> anyhow::Result<Exit
         frames.start,
         frames.end,
         on.rest.len()
-    );
-    println!(
+    ))?;
+    super::out::line(format_args!(
         "{:<8} {:>14} {:>7} {:>18} {:>7}",
         "method", "volume_ratio", "frame", "min_section_ratio", "frame"
-    );
+    ))?;
     for r in &rows {
         let (v, vf) = match (r.volume_ratio, r.volume_frame) {
             (Some(v), Some(f)) => (format!("{v:.6}"), f.to_string()),
             _ => ("-".to_string(), "-".to_string()),
         };
-        println!(
+        super::out::line(format_args!(
             "{:<8} {:>14} {:>7} {:>18.6} {:>7}",
             r.method, v, vf, r.min_section_ratio, r.section_frame
-        );
+        ))?;
     }
     Ok(ExitCode::SUCCESS)
 }
