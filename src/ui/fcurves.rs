@@ -263,7 +263,7 @@ pub fn plot_cell(ui: &egui::Ui, cols: usize, rows: usize) -> egui::Vec2 {
 }
 
 /// The height of a plot given `height` (its cell's less its caption's extra rows), at least
-/// the least plot a person can read ([`PLOT_LEAST_ROWS`]): a caption that wraps makes its cell
+/// the least plot a person can read (`PLOT_LEAST_ROWS`): a caption that wraps makes its cell
 /// taller rather than its plot too short for two labelled ticks (the panel scrolls).
 pub fn plot_height(ui: &egui::Ui, height: f32) -> f32 {
     height.max(PLOT_LEAST_ROWS[1] * ui.text_style_height(&egui::TextStyle::Body))
