@@ -125,6 +125,6 @@ mod tests {
         assert_eq!(shown_value(&r, false), "0°");
         assert_eq!(r.value.number(), Some(1.403e-14));
         let r = Readout::quantity("apart", "apart", 2e-9, "°").resolution(1e-9);
-        assert_eq!(shown_value(&r, false), "2e-9°");
+        assert_eq!(shown_value(&r, false), "2×10⁻⁹°");
     }
 }
