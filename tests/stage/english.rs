@@ -12,15 +12,15 @@ use kaiten::text::Lang;
 const BILINGUAL_SCREENS: [&str; 2] = ["title", "references"];
 
 /// Names a Japanese screen writes in Latin letters: kaiten itself, representations and
-/// methods named by their letters (expmap, slerp, nlerp, exp, log), types (float, Mat4,
-/// Vec3, Quat, SoA), people (Karcher, Markley, Delaunay, Lee, Shin), units, file formats, the
-/// Ctrl key, BVH's "End Site" and what the developer's status line names (fps, bits, the
-/// renderer and its backend).
-const NAMES: [&str; 38] = [
-    "kaiten", "expmap", "slerp", "nlerp", "exp", "log", "dt", "float", "Mat4", "Vec3", "Quat",
-    "SoA", "Karcher", "Markley", "Delaunay", "Lee", "Shin", "cm", "mm", "kg", "ms", "rad", "Hz",
-    "ppm", "bvh", "amc", "asf", "obj", "Ctrl", "End", "Site", "fps", "bits", "llvmpipe", "vulkan",
-    "gl", "metal", "dx12",
+/// methods named by their letters (expmap, slerp, nlerp, exp, log, cos), types (float, Mat4,
+/// Vec3, Quat, SoA), people (Karcher, Markley, Delaunay, Lee, Shin, Alexa), units, file
+/// formats, the Ctrl key, BVH's "End Site" and what the developer's status line names (fps,
+/// bits, the renderer and its backend).
+const NAMES: [&str; 40] = [
+    "kaiten", "expmap", "slerp", "nlerp", "exp", "log", "cos", "dt", "float", "Mat4", "Vec3",
+    "Quat", "SoA", "Karcher", "Markley", "Delaunay", "Lee", "Shin", "Alexa", "cm", "mm", "kg",
+    "ms", "rad", "Hz", "ppm", "bvh", "amc", "asf", "obj", "Ctrl", "End", "Site", "fps", "bits",
+    "llvmpipe", "vulkan", "gl", "metal", "dx12",
 ];
 
 /// The words of `text` in Latin letters (two letters or more, digits allowed after the
