@@ -124,10 +124,12 @@ impl<T: Send + 'static> Worker<T> {
         self.error.as_deref()
     }
 
-    /// A spinner and "label… done/total" while a job runs, or the last error.
+    /// A spinner and "label… done/total" while a job runs, or the last error; the line wraps
+    /// in a narrow panel (a long label in a row of its own would widen the panel past the
+    /// window while the job runs).
     pub fn status_ui(&self, ui: &mut egui::Ui) {
         if let Some((_, progress, label)) = &self.running {
-            ui.horizontal(|ui| {
+            ui.horizontal_wrapped(|ui| {
                 ui.spinner();
                 match progress.get() {
                     (done, total) if total > 1 => {
