@@ -162,14 +162,17 @@ fn inner(lo: f64, hi: f64, margin: f64) -> (f64, f64) {
     }
 }
 
+/// The axis's points per unit, and its range less half a label row (`row_h` high) at each end
+/// ([`inner`]).
+fn clear_of_labels(input: &GridInput, row_h: f32) -> (f64, (f64, f64)) {
+    let px_per_unit = f64::from(GRID_MIN) / input.base_step_size;
+    let margin = f64::from(0.5 * row_h) / px_per_unit;
+    (px_per_unit, inner(input.bounds.0, input.bounds.1, margin))
+}
+
 fn y_spacer(row_h: f32) -> impl Fn(GridInput) -> Vec<GridMark> {
     move |input: GridInput| {
-        let px_per_unit = f64::from(GRID_MIN) / input.base_step_size;
-        let (lo, hi) = inner(
-            input.bounds.0,
-            input.bounds.1,
-            f64::from(0.5 * row_h) / px_per_unit,
-        );
+        let (px_per_unit, (lo, hi)) = clear_of_labels(&input, row_h);
         // Clear of the ends where there is room; in a plot too short for two labels so, the
         // whole range (a label at an end sticks out by less than half a row).
         let fit = f64::from(row_h.max(LABEL_SPACING.min + 0.5));
@@ -218,12 +221,7 @@ pub fn clear_of_ends<'a>(
     row_h: f32,
 ) -> impl Fn(GridInput) -> Vec<GridMark> + 'a {
     move |input: GridInput| {
-        let px_per_unit = f64::from(GRID_MIN) / input.base_step_size;
-        let (lo, hi) = inner(
-            input.bounds.0,
-            input.bounds.1,
-            f64::from(0.5 * row_h) / px_per_unit,
-        );
+        let (_, (lo, hi)) = clear_of_labels(&input, row_h);
         spacer(input)
             .into_iter()
             .filter(|m| (lo..=hi).contains(&m.value))
