@@ -111,10 +111,10 @@ fn axis_quat_sc(axis: Axis, (s, c): (f32, f32)) -> Quat {
 pub const LANES: usize = 16;
 
 /// [`coords_to_quat`] of `LANES` stored triples (of tracks with conventions `convs`), bit for
-/// bit: the rotation vectors' and the Euler angles' square roots, sines and cosines are
-/// computed lane by lane without branches (both sides of the small-angle form computed and one
-/// chosen), which the compiler vectorises, 8 lanes wide where the CPU has AVX2 (chosen at run
-/// time; without FMA, so every operation rounds as in the scalar form).
+/// bit: the rotation vectors' and the Euler angles' square roots, sines and cosines, and the
+/// quaternions' w, are computed lane by lane without branches (both sides of a choice computed
+/// and one taken), which the compiler vectorises, 8 f32 or 4 f64 lanes wide where the CPU has
+/// AVX2 (chosen at run time; without FMA, so every operation rounds as in the scalar form).
 pub fn coords_to_quats(
     space: CodecSpace,
     convs: &[EulerConvention; LANES],
@@ -173,7 +173,29 @@ fn coords_to_quats_lanes(
                 Quat::from_xyzw(x * k[i], y * k[i], z * k[i], w[i])
             })
         }
-        CodecSpace::Quat => std::array::from_fn(|i| coords_to_quat(space, convs[i], c[i])),
+        CodecSpace::Quat => {
+            // coords_to_quat's f64 arithmetic with both of its sides computed and one chosen
+            // (4 lanes of f64 per AVX2 register); the side not chosen may be NaN.
+            let mut d = [0.0f64; LANES];
+            for i in 0..LANES {
+                let [x, y, z] = c[i].map(f64::from);
+                d[i] = x * x + y * y + z * z;
+            }
+            let mut inv = [[0.0f32; 3]; LANES];
+            let mut w = [0.0f32; LANES];
+            for i in 0..LANES {
+                let n = d[i].sqrt();
+                inv[i] = c[i].map(|v| (f64::from(v) / n) as f32);
+                w[i] = (1.0 - d[i]).sqrt() as f32;
+            }
+            std::array::from_fn(|i| {
+                if d[i] >= 1.0 {
+                    Quat::from_xyzw(inv[i][0], inv[i][1], inv[i][2], 0.0)
+                } else {
+                    Quat::from_xyzw(c[i][0], c[i][1], c[i][2], w[i])
+                }
+            })
+        }
         CodecSpace::Euler | CodecSpace::EulerRaw => {
             let mut sc = [[(0.0f32, 0.0f32); 3]; LANES];
             for i in 0..LANES {

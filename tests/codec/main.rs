@@ -424,7 +424,9 @@ fn rotations_converted_in_lanes_are_those_converted_one_at_a_time_bit_for_bit() 
             let coords: [[f32; 3]; LANES] = std::array::from_fn(|_| {
                 let mut c = [0.0; 3].map(|_: f32| (next() * 2.0 - 1.0) * scale);
                 if space == CodecSpace::Quat {
-                    c = c.map(|v| v / 9.0 * 0.57);
+                    // Inside the unit ball but for the largest round, which crosses |xyz| = 1
+                    // (a corrupt stream's or a rounded half turn's: w = 0, xyz normalised).
+                    c = c.map(|v| v / 9.0 * 0.7);
                 }
                 c
             });
