@@ -146,10 +146,12 @@ fn coords_to_quats_lanes(
     convs: &[EulerConvention; LANES],
     c: &[[f32; 3]; LANES],
 ) -> [Quat; LANES] {
+    // Plain loops into `out`, not `array::from_fn`, whose closures the compiler left as calls
+    // outside this AVX2 body (perf: a fifth of an Euler pose decode).
+    let mut out = [Quat::IDENTITY; LANES];
     match space {
         CodecSpace::Expmap => {
             let mut t2 = [0.0f32; LANES];
-            let mut sc = [(0.0f32, 0.0f32); LANES];
             let mut k = [0.0f32; LANES];
             let mut w = [0.0f32; LANES];
             for i in 0..LANES {
@@ -159,19 +161,15 @@ fn coords_to_quats_lanes(
             }
             for i in 0..LANES {
                 let t = t2[i].sqrt();
-                sc[i] = sin_cos(0.5 * t);
+                let (s, co) = sin_cos(0.5 * t);
                 let small = t2[i] < 1e-8;
-                k[i] = if small {
-                    0.5 - t2[i] / 48.0
-                } else {
-                    sc[i].0 / t
-                };
-                w[i] = if small { 1.0 - t2[i] / 8.0 } else { sc[i].1 };
+                k[i] = if small { 0.5 - t2[i] / 48.0 } else { s / t };
+                w[i] = if small { 1.0 - t2[i] / 8.0 } else { co };
             }
-            std::array::from_fn(|i| {
+            for i in 0..LANES {
                 let [x, y, z] = c[i];
-                Quat::from_xyzw(x * k[i], y * k[i], z * k[i], w[i])
-            })
+                out[i] = Quat::from_xyzw(x * k[i], y * k[i], z * k[i], w[i]);
+            }
         }
         CodecSpace::Quat => {
             // coords_to_quat's f64 arithmetic with both of its sides computed and one chosen
@@ -185,16 +183,18 @@ fn coords_to_quats_lanes(
             let mut w = [0.0f32; LANES];
             for i in 0..LANES {
                 let n = d[i].sqrt();
-                inv[i] = c[i].map(|v| (f64::from(v) / n) as f32);
+                for a in 0..3 {
+                    inv[i][a] = (f64::from(c[i][a]) / n) as f32;
+                }
                 w[i] = (1.0 - d[i]).sqrt() as f32;
             }
-            std::array::from_fn(|i| {
-                if d[i] >= 1.0 {
+            for i in 0..LANES {
+                out[i] = if d[i] >= 1.0 {
                     Quat::from_xyzw(inv[i][0], inv[i][1], inv[i][2], 0.0)
                 } else {
                     Quat::from_xyzw(c[i][0], c[i][1], c[i][2], w[i])
-                }
-            })
+                };
+            }
         }
         CodecSpace::Euler | CodecSpace::EulerRaw => {
             let mut sc = [[(0.0f32, 0.0f32); 3]; LANES];
@@ -203,17 +203,18 @@ fn coords_to_quats_lanes(
                     sc[i][a] = sin_cos(0.5 * c[i][a]);
                 }
             }
-            std::array::from_fn(|i| {
+            for i in 0..LANES {
                 let conv = convs[i];
                 let q = |a: usize| axis_quat_sc(conv.axes[a], sc[i][a]);
-                if conv.intrinsic {
+                out[i] = if conv.intrinsic {
                     q(0) * q(1) * q(2)
                 } else {
                     q(2) * q(1) * q(0)
-                }
-            })
+                };
+            }
         }
     }
+    out
 }
 
 /// sin and cos of `x` in f32, by Cephes' `sinf`/`cosf`: `x` reduced to [−π/4, π/4] by a

@@ -132,9 +132,9 @@ fn shared_clips() -> Vec<(&'static str, Motion, f64)> {
 }
 
 #[test]
-fn every_shared_clip_round_trips_within_budget_in_expmap_and_euler() {
+fn every_shared_clip_round_trips_within_budget_in_every_space() {
     for (name, m, cm) in shared_clips() {
-        for space in [CodecSpace::Expmap, CodecSpace::Euler] {
+        for space in CodecSpace::ALL {
             let (bytes, err) = round_trip(&m, space, cm);
             eprintln!("{name} {}: {bytes} bytes, max {err:.5} cm", space.name());
             assert!(
