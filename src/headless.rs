@@ -8,6 +8,35 @@ use crate::shell::{FrameInput, FrameOutput, Viewer};
 use crate::ui::placed;
 use std::path::Path;
 
+/// A frame's input for a window of `size` pixels at UI scale `zoom`, at `time_secs`.
+fn input_at(
+    gpu: &Gpu,
+    size: [u32; 2],
+    time_secs: f64,
+    zoom: f32,
+    dt_secs: f32,
+    events: Vec<egui::Event>,
+) -> FrameInput {
+    let [w, h] = size;
+    let raw = egui::RawInput {
+        screen_rect: Some(egui::Rect::from_min_size(
+            egui::Pos2::ZERO,
+            egui::vec2(w as f32, h as f32) / zoom,
+        )),
+        time: Some(time_secs),
+        predicted_dt: dt_secs,
+        focused: true,
+        max_texture_side: Some(gpu.device.limits().max_texture_dimension_2d as usize),
+        events,
+        ..Default::default()
+    };
+    FrameInput {
+        raw,
+        dt_secs,
+        size_px: size,
+    }
+}
+
 /// Longest a shot waits for a demo's background work ([`Viewer::busy`]).
 pub const BUSY_TIMEOUT_SECS: f32 = 120.0;
 
@@ -52,7 +81,9 @@ pub struct Headless {
     target: Offscreen,
     time_secs: f64,
     pending: Vec<egui::Event>,
-    /// The presenter's window and its target, once [`Headless::presenter_shot`] asked for it.
+    /// The presenter's window and its target, once [`Headless::open_presenter`] opened it:
+    /// every frame then draws it after the audience window's, as the window with
+    /// `--presenter` does.
     presenter: Option<(Presenter, Offscreen)>,
 }
 
@@ -166,10 +197,43 @@ impl Headless {
         self.pending.push(button(false));
     }
 
-    /// Renders one frame, advancing the demo by `dt_secs`.
+    /// Renders one frame, advancing the demo by `dt_secs`: the audience window's, then the
+    /// presenter's if it is open ([`Headless::open_presenter`]).
     pub fn frame(&mut self, dt_secs: f32) -> FrameOutput {
         let input = self.input(self.target.size(), dt_secs);
-        self.viewer.frame(&self.gpu, input, self.target.view())
+        let out = self.viewer.frame(&self.gpu, input, self.target.view());
+        if let Some((presenter, target)) = &mut self.presenter {
+            // The presenter's window is at UI scale 1, with no events of its own.
+            let input = input_at(
+                &self.gpu,
+                target.size(),
+                self.time_secs,
+                1.0,
+                0.0,
+                Vec::new(),
+            );
+            presenter.frame(&self.gpu, &mut self.viewer, input, target.view());
+        }
+        out
+    }
+
+    /// Opens the presenter's window at `size` pixels (again: at a new size): from the next
+    /// frame on, every frame draws it too, as the window with `--presenter` does.
+    pub fn open_presenter(&mut self, size: [u32; 2]) {
+        self.viewer.share_scene(true);
+        let presenter = match self.presenter.take() {
+            Some((presenter, target)) if target.size() == size => (presenter, target),
+            kept => (
+                kept.map_or_else(|| Presenter::new(&self.gpu, OFFSCREEN_FORMAT), |(p, _)| p),
+                Offscreen::new(&self.gpu, size, OFFSCREEN_FORMAT),
+            ),
+        };
+        self.presenter = Some(presenter);
+    }
+
+    /// The presenter window's size in pixels, if it is open.
+    pub fn presenter_size(&self) -> Option<[u32; 2]> {
+        self.presenter.as_ref().map(|(_, target)| target.size())
     }
 
     /// Lays out one frame for a window of `size` pixels (any size: nothing is rendered) and
@@ -188,35 +252,7 @@ impl Headless {
         // it itself in the frame where the scale changes).
         let zoom = self.viewer.egui_ctx().zoom_factor();
         let events = std::mem::take(&mut self.pending);
-        self.input_at(size, zoom, dt_secs, events)
-    }
-
-    /// A frame's input for a window of `size` pixels at UI scale `zoom`, at the clock's time.
-    fn input_at(
-        &self,
-        size: [u32; 2],
-        zoom: f32,
-        dt_secs: f32,
-        events: Vec<egui::Event>,
-    ) -> FrameInput {
-        let [w, h] = size;
-        let raw = egui::RawInput {
-            screen_rect: Some(egui::Rect::from_min_size(
-                egui::Pos2::ZERO,
-                egui::vec2(w as f32, h as f32) / zoom,
-            )),
-            time: Some(self.time_secs),
-            predicted_dt: dt_secs,
-            focused: true,
-            max_texture_side: Some(self.gpu.device.limits().max_texture_dimension_2d as usize),
-            events,
-            ..Default::default()
-        };
-        FrameInput {
-            raw,
-            dt_secs,
-            size_px: size,
-        }
+        input_at(&self.gpu, size, self.time_secs, zoom, dt_secs, events)
     }
 
     /// Draws frames until the current demo's background work ([`Viewer::busy`]) is done, for
@@ -271,28 +307,20 @@ impl Headless {
     }
 
     /// The presenter's window ([`Presenter`]) as it is now, beside the audience window of the
-    /// last frame (take a [`Headless::shot`] first), at the same size, as RGBA8 rows. The
-    /// audience window draws one more frame, with no time passing, to give its 3D view a
-    /// texture the presenter can show ([`Viewer::share_scene`]); three presenter frames are
-    /// drawn so egui's layout has settled.
+    /// last frame (take a [`Headless::shot`] first), as RGBA8 rows, at the size it was opened
+    /// at ([`Headless::open_presenter`]; opened at the audience window's size if it was not).
+    /// Three frames are drawn, with no time passing, so egui's layout has settled.
     pub fn presenter_shot(&mut self) -> Result<Vec<u8>, HeadlessError> {
-        let size = self.target.size();
-        self.viewer.share_scene(true);
-        self.frame(0.0);
-        let (mut presenter, target) = self.presenter.take().unwrap_or_else(|| {
-            (
-                Presenter::new(&self.gpu, OFFSCREEN_FORMAT),
-                Offscreen::new(&self.gpu, size, OFFSCREEN_FORMAT),
-            )
-        });
-        for _ in 0..3 {
-            // The presenter's window is at UI scale 1, with no events of its own.
-            let input = self.input_at(size, 1.0, 0.0, Vec::new());
-            presenter.frame(&self.gpu, &mut self.viewer, input, target.view());
+        if self.presenter.is_none() {
+            self.open_presenter(self.target.size());
         }
-        let rgba = target.read_rgba(&self.gpu);
-        self.presenter = Some((presenter, target));
-        rgba.map_err(|_| HeadlessError::Readback)
+        for _ in 0..3 {
+            self.frame(0.0);
+        }
+        let (_, target) = self.presenter.as_ref().expect("opened above");
+        target
+            .read_rgba(&self.gpu)
+            .map_err(|_| HeadlessError::Readback)
     }
 
     /// The next frame of a recording (`kaiten record`), after [`Headless::shot`] at 0 gave the

@@ -56,8 +56,13 @@ pub struct Args {
     keys: Vec<egui::Key>,
     /// Which window to render: the audience's (the default) or the presenter's (current and
     /// next screen, notes, clocks; `kaiten --presenter`).
+    /// With --timing, the presenter's window is open beside the audience window and every
+    /// timed frame draws both.
     #[arg(long, value_enum, default_value_t = View::Audience)]
     view: View,
+    /// The presenter window's size in pixels, WxH (with --view presenter; default: --size).
+    #[arg(long, allow_hyphen_values = true, value_parser = super::parse_size)]
+    presenter_size: Option<[u32; 2]>,
     #[command(flatten)]
     viewer: ViewerArgs,
 }
@@ -124,6 +129,9 @@ pub fn run(args: Args) -> anyhow::Result<ExitCode> {
     if !files.is_empty() {
         headless.open_as(&files)?;
     }
+    if args.view == View::Presenter {
+        headless.open_presenter(args.presenter_size.unwrap_or(args.size));
+    }
     let mut documents = Vec::new();
     // The --all set is one batch: its PNGs replace the previous set only once every one is
     // whole, and their paths are printed then.
@@ -147,7 +155,8 @@ pub fn run(args: Args) -> anyhow::Result<ExitCode> {
             rgba = headless.presenter_shot()?;
         }
         if !out.as_os_str().is_empty() {
-            save_png(&out, headless.size(), &rgba)?;
+            let size = headless.presenter_size().unwrap_or(headless.size());
+            save_png(&out, size, &rgba)?;
             written.push(out);
         }
         if args.readouts {
@@ -224,8 +233,12 @@ fn time_frames(
         v[((v.len() - 1) as f64 * q).round() as usize]
     };
     let [w, h] = headless.size();
+    let presenter = match headless.presenter_size() {
+        Some([pw, ph]) => format!(" and the presenter's at {pw}x{ph}"),
+        None => String::new(),
+    };
     super::out::line(format_args!(
-        "{id}: {frames} frames at {w}x{h}: CPU frame time median {:.3} ms, p95 {:.3} ms; \
+        "{id}: {frames} frames at {w}x{h}{presenter}: CPU frame time median {:.3} ms, p95 {:.3} ms; \
          with the GPU wait median {:.3} ms ({})",
         pick(&mut cpu_ms, 0.5),
         pick(&mut cpu_ms, 0.95),
