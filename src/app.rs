@@ -6,8 +6,8 @@
 
 use crate::headless::save_png;
 use crate::render::Gpu;
-use crate::render::offscreen::Offscreen;
-use crate::shell::presenter::Presenter;
+use crate::render::offscreen::{Blit, Offscreen};
+use crate::shell::presenter::{Presenter, PxRect, placement};
 use crate::shell::{FrameInput, Viewer};
 use std::path::PathBuf;
 use std::sync::Arc;
@@ -98,6 +98,9 @@ struct State {
     dropped: Vec<PathBuf>,
     /// The presenter's window (`--presenter`).
     presenter: Option<PresenterWindow>,
+    /// While the presenter's window is open: the audience frame, drawn offscreen for it to
+    /// show, and the pass that copies it onto this window's surface.
+    mirror: Option<(Offscreen, Blit)>,
 }
 
 /// The presenter's window: its own surface and egui state, drawn after the audience window.
@@ -109,22 +112,16 @@ struct PresenterWindow {
     egui_state: egui_winit::State,
 }
 
-/// A window of `title` and `size` (logical pixels) with a surface configured for `gpu`, in a
-/// non-sRGB format (egui blends in gamma space).
+/// A window of `attributes` with a surface for `instance`.
 fn window_with_surface(
     event_loop: &ActiveEventLoop,
     instance: &wgpu::Instance,
-    title: &str,
-    size: [f64; 2],
+    attributes: winit::window::WindowAttributes,
 ) -> Result<(Arc<Window>, wgpu::Surface<'static>), AppError> {
     let setup = |e: &dyn std::fmt::Display| AppError::Setup(e.to_string());
     let window = Arc::new(
         event_loop
-            .create_window(
-                Window::default_attributes()
-                    .with_title(title)
-                    .with_inner_size(winit::dpi::LogicalSize::new(size[0], size[1])),
-            )
+            .create_window(attributes)
             .map_err(|e| setup(&e))?,
     );
     let surface = instance
@@ -175,14 +172,45 @@ fn egui_state(ctx: &egui::Context, window: &Window, gpu: &Gpu) -> egui_winit::St
 }
 
 impl PresenterWindow {
+    /// The presenter's window, placed off the audience window ([`placement`]): on another
+    /// monitor where there is one, else beside it. Where the platform does not say where
+    /// windows are (Wayland), the compositor places it.
     fn new(
         event_loop: &ActiveEventLoop,
         gpu: &Gpu,
         lang: crate::text::Lang,
+        audience: &Window,
     ) -> Result<Self, AppError> {
         let title = crate::text::Tr::of(crate::shell::presenter::TEXT.window_title, lang);
-        let (window, surface) =
-            window_with_surface(event_loop, &gpu.instance, title, [1280.0, 800.0])?;
+        let scale = audience.scale_factor();
+        let want = winit::dpi::LogicalSize::new(1280.0, 800.0).to_physical::<u32>(scale);
+        let mut attributes = Window::default_attributes()
+            .with_title(title)
+            .with_inner_size(want);
+        if let Ok(at) = audience.outer_position() {
+            let size = audience.outer_size();
+            let rect =
+                |p: winit::dpi::PhysicalPosition<i32>, s: winit::dpi::PhysicalSize<u32>| PxRect {
+                    x: p.x,
+                    y: p.y,
+                    w: s.width,
+                    h: s.height,
+                };
+            let monitors: Vec<PxRect> = event_loop
+                .available_monitors()
+                .map(|m| rect(m.position(), m.size()))
+                .collect();
+            let place = placement(&monitors, rect(at, size), [want.width, want.height]);
+            let p = place.presenter;
+            attributes = attributes
+                .with_position(winit::dpi::PhysicalPosition::new(p.x, p.y))
+                .with_inner_size(winit::dpi::PhysicalSize::new(p.w, p.h));
+            if let Some(a) = place.audience {
+                audience.set_outer_position(winit::dpi::PhysicalPosition::new(a.x, a.y));
+                let _ = audience.request_inner_size(winit::dpi::PhysicalSize::new(a.w, a.h));
+            }
+        }
+        let (window, surface) = window_with_surface(event_loop, &gpu.instance, attributes)?;
         let config = configure(gpu, &surface, &window)?;
         let presenter = Presenter::new(gpu, config.format);
         let egui_state = egui_state(presenter.egui_ctx(), &window, gpu);
@@ -203,8 +231,9 @@ impl PresenterWindow {
         }
     }
 
-    /// One frame of the presenter's window; its keys go to `viewer`.
-    fn redraw(&mut self, gpu: &Gpu, viewer: &mut Viewer) {
+    /// One frame of the presenter's window, showing `audience` (the audience window's last
+    /// frame); its keys go to `viewer`.
+    fn redraw(&mut self, gpu: &Gpu, viewer: &mut Viewer, audience: &Offscreen) {
         let size = self.window.inner_size();
         if size.width == 0 || size.height == 0 {
             return;
@@ -226,7 +255,7 @@ impl PresenterWindow {
         let view = frame
             .texture
             .create_view(&wgpu::TextureViewDescriptor::default());
-        let platform = self.presenter.frame(gpu, viewer, input, &view);
+        let platform = self.presenter.frame(gpu, viewer, input, &view, audience);
         self.window.pre_present_notify();
         gpu.queue.present(frame);
         self.egui_state
@@ -242,7 +271,10 @@ impl State {
                 Box::new(event_loop.owned_display_handle()),
             ));
         let title = crate::text::Tr::of(crate::shell::TEXT.app_title, options.look.lang);
-        let (window, surface) = window_with_surface(event_loop, &instance, title, [1600.0, 900.0])?;
+        let attributes = Window::default_attributes()
+            .with_title(title)
+            .with_inner_size(winit::dpi::LogicalSize::new(1600.0, 900.0));
+        let (window, surface) = window_with_surface(event_loop, &instance, attributes)?;
         let gpu = Gpu::new(instance, Some(&surface)).map_err(|e| setup(&e))?;
         let config = configure(&gpu, &surface, &window)?;
         let format = config.format;
@@ -269,6 +301,7 @@ impl State {
             save_next: false,
             dropped: Vec::new(),
             presenter: None,
+            mirror: None,
         })
     }
 
@@ -350,7 +383,25 @@ impl State {
         let view = frame
             .texture
             .create_view(&wgpu::TextureViewDescriptor::default());
-        let out = self.viewer.frame(&self.gpu, input, &view);
+        let out = match &mut self.mirror {
+            // The presenter's window shows this frame: drawn offscreen, then copied here.
+            Some((mirror, blit)) => {
+                if mirror.size() != input.size_px {
+                    *mirror = Offscreen::new(&self.gpu, input.size_px, self.config.format);
+                }
+                let out = self.viewer.frame(&self.gpu, input, mirror.view());
+                let mut encoder =
+                    self.gpu
+                        .device
+                        .create_command_encoder(&wgpu::CommandEncoderDescriptor {
+                            label: Some("mirror"),
+                        });
+                blit.record(&self.gpu, &mut encoder, mirror, &view);
+                self.gpu.queue.submit([encoder.finish()]);
+                out
+            }
+            None => self.viewer.frame(&self.gpu, input, &view),
+        };
         self.window.pre_present_notify();
         self.gpu.queue.present(frame);
         self.egui_state
@@ -398,11 +449,20 @@ impl ApplicationHandler for App {
         match State::new(event_loop, &self.options) {
             Ok(mut state) => {
                 if self.options.presenter {
-                    match PresenterWindow::new(event_loop, &state.gpu, self.options.look.lang) {
+                    match PresenterWindow::new(
+                        event_loop,
+                        &state.gpu,
+                        self.options.look.lang,
+                        &state.window,
+                    ) {
                         Ok(p) => {
                             p.window.request_redraw();
-                            // The presenter's window shows the audience's 3D view.
-                            state.viewer.share_scene(true);
+                            // The presenter's window shows the audience window's frame.
+                            let size = [state.config.width, state.config.height];
+                            state.mirror = Some((
+                                Offscreen::new(&state.gpu, size, state.config.format),
+                                Blit::new(&state.gpu, state.config.format),
+                            ));
                             state.presenter = Some(p);
                         }
                         // The talk goes on in the audience window alone.
@@ -431,11 +491,13 @@ impl ApplicationHandler for App {
                 // Closing the presenter's window leaves the talk running.
                 WindowEvent::CloseRequested => {
                     state.presenter = None;
-                    state.viewer.share_scene(false);
+                    state.mirror = None;
                 }
                 WindowEvent::Resized(size) => p.resize(&state.gpu, size),
                 WindowEvent::RedrawRequested => {
-                    p.redraw(&state.gpu, &mut state.viewer);
+                    if let Some((mirror, _)) = &state.mirror {
+                        p.redraw(&state.gpu, &mut state.viewer, mirror);
+                    }
                     p.window.request_redraw();
                 }
                 _ if response.repaint => p.window.request_redraw(),

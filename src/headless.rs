@@ -212,7 +212,13 @@ impl Headless {
                 0.0,
                 Vec::new(),
             );
-            presenter.frame(&self.gpu, &mut self.viewer, input, target.view());
+            presenter.frame(
+                &self.gpu,
+                &mut self.viewer,
+                input,
+                target.view(),
+                &self.target,
+            );
         }
         out
     }
@@ -220,7 +226,6 @@ impl Headless {
     /// Opens the presenter's window at `size` pixels (again: at a new size): from the next
     /// frame on, every frame draws it too, as the window with `--presenter` does.
     pub fn open_presenter(&mut self, size: [u32; 2]) {
-        self.viewer.share_scene(true);
         let presenter = match self.presenter.take() {
             Some((presenter, target)) if target.size() == size => (presenter, target),
             kept => (

@@ -13,8 +13,7 @@
 //!
 //! Where the 3D view goes: straight into the window's target inside the view's rectangle
 //! ([`Renderers::render_direct`], before egui draws over the rest), or into a texture of its
-//! own ([`SceneTarget`]) that egui shows as an image: the presenter's copy of the view and the
-//! overview's thumbnails. Drawing it straight saves a software rasteriser a textured pass over
+//! own ([`SceneTarget`]) that egui shows as an image: the overview's thumbnails. Drawing it straight saves a software rasteriser a textured pass over
 //! every pixel of the view (docs/frame-time.md); the target is cleared to the panels' colour
 //! there (egui's panels have no fill of their own) and the view filled with its background.
 //! Both are in the window's format, so both look the same: the shaders' values are stored as
@@ -282,8 +281,6 @@ pub struct Renderers {
     line_batch: lines::LineBatchRenderer,
     /// The view's background where it is drawn straight into a window (shaders/background.wgsl).
     background: wgpu::RenderPipeline,
-    /// The 3D view's own texture, when it is drawn into one ([`Renderers::render_scene`]).
-    scene: Option<SceneTarget>,
     /// The buffers of [`Renderers::render_direct`].
     direct: Option<Attachments>,
 }
@@ -352,7 +349,6 @@ impl Renderers {
             meshes: mesh::MeshRenderer::new(device, &layout, target, subject),
             lines: lines::LineRenderer::new(device, &layout, target),
             line_batch: lines::LineBatchRenderer::new(device, &layout, target),
-            scene: None,
             direct: None,
         }
     }
@@ -362,36 +358,9 @@ impl Renderers {
         self.target.samples
     }
 
-    /// The 3D view's own texture as last rendered ([`Renderers::render_scene`]), if one has been.
-    pub fn scene_view(&self) -> Option<&wgpu::TextureView> {
-        self.scene.as_ref().map(|t| &t.resolved)
-    }
-
     /// Replaces the subject mesh (the bunny) for every later frame.
     pub fn set_subject(&mut self, gpu: &Gpu, subject: &MeshData) {
         self.meshes.set_subject(&gpu.device, subject);
-    }
-
-    /// Records the 3D view of `draw` seen by `camera` at `size` pixels; returns the resolved
-    /// texture view and whether it is new this frame (then egui must be told).
-    pub fn render_scene(
-        &mut self,
-        gpu: &Gpu,
-        encoder: &mut wgpu::CommandEncoder,
-        size: [u32; 2],
-        camera: &OrbitCamera,
-        draw: &DrawData,
-    ) -> (&wgpu::TextureView, bool) {
-        let size = [size[0].max(1), size[1].max(1)];
-        let target = match self.scene.take() {
-            Some(t) if t.buffers.size == size => Ok(t),
-            _ => Err(SceneTarget::new(&gpu.device, size, self.target)),
-        };
-        let recreated = target.is_err();
-        let target = target.unwrap_or_else(|t| t);
-        self.render_into(gpu, encoder, &target, camera, draw);
-        let target = self.scene.insert(target);
-        (&target.resolved, recreated)
     }
 
     /// Records the 3D view of `draw` seen by `camera` straight into `target` (a window's target

@@ -170,7 +170,7 @@ impl Viewer {
             // Escape closes the help first; otherwise it opens and closes the overview (as
             // reveal.js does).
             Key::Escape if self.overlay.help => self.overlay.help = false,
-            Key::Escape => self.talk.overview = !self.talk.overview,
+            Key::Escape => self.toggle_overview(),
             Key::F11 => self.keys_out.toggle_fullscreen = true,
             Key::F12 => self.overlay.status_on_stage = !self.overlay.status_on_stage,
             Key::S => self.keys_out.save_png = true,
@@ -189,16 +189,37 @@ impl Viewer {
         self.talk.current = self.talk.current.saturating_add_signed(by).min(last);
     }
 
-    /// The overview's own keys: the arrows move the highlight, Enter (or Space) jumps to it and
+    /// Esc: opens the overview with the current screen highlighted (a title card on show
+    /// goes: it would cover the grid), or closes it on the screen behind it, which has not
+    /// changed.
+    fn toggle_overview(&mut self) {
+        self.talk.overview = !self.talk.overview;
+        if self.talk.overview {
+            self.talk.highlight = self.talk.current;
+            self.talk.card = None;
+        }
+    }
+
+    /// The overview's own keys: the arrows move the highlight only (the screen behind stays,
+    /// and with it the audience's picture), Enter (or Space) opens the highlighted screen and
     /// closes the overview. Returns true if the key was the overview's.
     fn overview_key(&mut self, key: Key) -> bool {
         let row = OVERVIEW_COLUMNS as isize;
+        let last = self.demos.len() - 1;
+        let mut by = |n: isize| {
+            self.talk.highlight = self.talk.highlight.saturating_add_signed(n).min(last);
+        };
         match key {
-            Key::ArrowLeft | Key::PageUp => self.go(-1),
-            Key::ArrowRight | Key::PageDown => self.go(1),
-            Key::ArrowUp => self.go(-row),
-            Key::ArrowDown => self.go(row),
-            Key::Enter | Key::Space => self.talk.overview = false,
+            Key::ArrowLeft | Key::PageUp => by(-1),
+            Key::ArrowRight | Key::PageDown => by(1),
+            Key::ArrowUp => by(-row),
+            Key::ArrowDown => by(row),
+            Key::Home => by(-(last as isize)),
+            Key::End => by(last as isize),
+            Key::Enter | Key::Space => {
+                self.talk.current = self.talk.highlight;
+                self.talk.overview = false;
+            }
             _ => return false,
         }
         true

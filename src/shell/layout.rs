@@ -153,7 +153,8 @@ impl Viewer {
         if self.talk.overview {
             self.overview_ui(ui.ctx(), screen);
         }
-        if let Some(card) = self.talk.card {
+        // The overview is the presenter's: no title card over its grid.
+        if let Some(card) = self.talk.card.filter(|_| !self.talk.overview) {
             self.card_ui(ui.ctx(), screen, card.entry, card.secs_left);
         }
         if self.overlay.help {
@@ -263,8 +264,8 @@ impl Viewer {
         }
     }
 
-    /// Esc: every screen of the talk in a grid, the current one marked; a click (or the arrows
-    /// and Enter) opens one.
+    /// Esc: every screen of the talk in a grid, the highlighted one and the one on show
+    /// marked; a click (or the arrows and Enter) opens one.
     fn overview_ui(&mut self, ctx: &egui::Context, screen: egui::Rect) {
         let layer = egui::LayerId::new(egui::Order::Foreground, egui::Id::unique("overview"));
         ctx.layer_painter(layer)
@@ -318,8 +319,12 @@ impl Viewer {
                                 egui::Color32::from_black_alpha(180),
                             );
                             painter.galley(text_at, galley, egui::Color32::WHITE);
-                            let stroke = if i == self.talk.current {
+                            // The highlight (which Enter opens) in amber; the screen on show
+                            // behind the overview in white.
+                            let stroke = if i == self.talk.highlight {
                                 egui::Stroke::new(3.0, egui::Color32::from_rgb(255, 190, 30))
+                            } else if i == self.talk.current {
+                                egui::Stroke::new(2.0, egui::Color32::WHITE)
                             } else {
                                 egui::Stroke::new(1.0, egui::Color32::from_gray(60))
                             };

@@ -1,16 +1,19 @@
 //! The presenter's window (`kaiten --presenter`, `kaiten shot --view presenter`): for the
 //! laptop screen while the audience window is on the projector. It shows the current screen
-//! (its live 3D view and headline figures), the next one, the current entry's speaker notes,
+//! (the audience window's picture and its headline figures), the next one, the current entry's speaker notes,
 //! a clock, the elapsed time and a pacing timer against the talk's plan
 //! ([`crate::demos::Entry::minutes`]), and it takes the same keys as the audience window.
 //!
 //! It has an egui context and renderer of its own and reads the [`Viewer`]; the audience
-//! window's frame runs first, so the 3D view it shows is the one the audience sees.
+//! window's frame runs first, into an offscreen texture ([`Offscreen`]) that this window shows
+//! scaled and the audience window's surface gets a copy of, so the picture is the one the
+//! audience sees: slides, panels, title cards and all.
 
 use super::viewer::{FrameInput, Viewer, as_if_filled, panel_colour, unfilled};
 use crate::demos::REGISTRY;
 use crate::painter::UiRenderer;
 use crate::render::Gpu;
+use crate::render::offscreen::Offscreen;
 use crate::ui::palette::{HANDLE_GREEN, egui_color};
 
 crate::text::table! {
@@ -85,14 +88,140 @@ fn planned_until(end: usize) -> f64 {
         .sum()
 }
 
-/// The presenter's window: its egui context and renderer, and the audience's 3D view as an
-/// egui texture.
+/// A window's or a monitor's rectangle on the desktop, in physical pixels.
+#[derive(Clone, Copy, Debug, PartialEq, Eq)]
+pub struct PxRect {
+    /// The left edge.
+    pub x: i32,
+    /// The top edge.
+    pub y: i32,
+    /// The width.
+    pub w: u32,
+    /// The height.
+    pub h: u32,
+}
+
+impl PxRect {
+    fn right(self) -> i64 {
+        i64::from(self.x) + i64::from(self.w)
+    }
+
+    fn bottom(self) -> i64 {
+        i64::from(self.y) + i64::from(self.h)
+    }
+
+    /// True if the two share any pixel.
+    pub fn overlaps(self, other: PxRect) -> bool {
+        i64::from(self.x) < other.right()
+            && i64::from(other.x) < self.right()
+            && i64::from(self.y) < other.bottom()
+            && i64::from(other.y) < self.bottom()
+    }
+
+    fn contains(self, [x, y]: [i64; 2]) -> bool {
+        (i64::from(self.x)..self.right()).contains(&x)
+            && (i64::from(self.y)..self.bottom()).contains(&y)
+    }
+
+    fn centre(self) -> [i64; 2] {
+        [
+            i64::from(self.x) + i64::from(self.w / 2),
+            i64::from(self.y) + i64::from(self.h / 2),
+        ]
+    }
+}
+
+/// Where the two windows go ([`placement`]).
+#[derive(Clone, Copy, Debug, PartialEq, Eq)]
+pub struct Placement {
+    /// The presenter's window.
+    pub presenter: PxRect,
+    /// The audience window's new rectangle, where it must move or narrow to make room.
+    pub audience: Option<PxRect>,
+}
+
+/// The least share of a lone monitor's width the presenter's window gets when it has to make
+/// room beside the audience window.
+const LONE_MONITOR_SHARE: f32 = 0.4;
+
+/// Where the presenter's window of `want` pixels goes, given the `monitors` and the audience
+/// window at `audience`: centred on another monitor where there is one (the laptop's screen
+/// beside the projector), else beside the audience window on its monitor, on the side with
+/// more room; where neither side has room, the audience window moves to the monitor's left
+/// edge and narrows to leave the presenter's window at least [`LONE_MONITOR_SHARE`] of the
+/// width. The two never overlap; with no monitors known it goes to the audience window's
+/// right.
+pub fn placement(monitors: &[PxRect], audience: PxRect, want: [u32; 2]) -> Placement {
+    let home = monitors
+        .iter()
+        .copied()
+        .find(|m| m.contains(audience.centre()))
+        .or_else(|| monitors.iter().copied().find(|m| m.overlaps(audience)));
+    let other = monitors
+        .iter()
+        .copied()
+        .filter(|&m| Some(m) != home && !m.overlaps(audience))
+        .max_by_key(|m| u64::from(m.w) * u64::from(m.h));
+    let at = |x: i64, y: i64, w: u32, h: u32| PxRect {
+        x: x as i32,
+        y: y as i32,
+        w,
+        h,
+    };
+    if let Some(m) = other {
+        let [w, h] = [want[0].min(m.w), want[1].min(m.h)];
+        let x = i64::from(m.x) + i64::from((m.w - w) / 2);
+        let y = i64::from(m.y) + i64::from((m.h - h) / 2);
+        return Placement {
+            presenter: at(x, y, w, h),
+            audience: None,
+        };
+    }
+    let Some(m) = home else {
+        return Placement {
+            presenter: at(audience.right(), i64::from(audience.y), want[0], want[1]),
+            audience: None,
+        };
+    };
+    let h = want[1].min(m.h);
+    // The top clamped so the window stays on the monitor.
+    let y = i64::from(audience.y).clamp(i64::from(m.y), m.bottom() - i64::from(h));
+    let right = (m.right() - audience.right()).max(0);
+    let left = (i64::from(audience.x) - i64::from(m.x)).max(0);
+    let w = i64::from(want[0]);
+    if right >= w || left >= w {
+        let x = if right >= left {
+            audience.right()
+        } else {
+            i64::from(audience.x) - w
+        };
+        return Placement {
+            presenter: at(x, y, want[0], h),
+            audience: None,
+        };
+    }
+    // No room either side: the audience window to the left edge, narrowed where it must be.
+    let least = ((m.w as f32 * LONE_MONITOR_SHARE) as u32).min(want[0]);
+    let audience_w = audience.w.min(m.w - least);
+    let presenter_w = want[0].min(m.w - audience_w);
+    Placement {
+        presenter: at(i64::from(m.x) + i64::from(audience_w), y, presenter_w, h),
+        audience: Some(PxRect {
+            x: m.x,
+            w: audience_w,
+            ..audience
+        }),
+    }
+}
+
+/// The presenter's window: its egui context and renderer, and the audience window's frame as
+/// an egui texture.
 pub struct Presenter {
     ctx: egui::Context,
     renderer: UiRenderer,
-    /// The audience view's texture in this renderer, and the viewer's scene generation it was
-    /// registered at (a resize makes a new one).
-    scene: Option<(egui::TextureId, u64)>,
+    /// The audience window's frame in this renderer, and the texture it was registered for (a
+    /// resize makes a new one).
+    audience: Option<(egui::TextureId, wgpu::Texture)>,
 }
 
 impl Presenter {
@@ -105,7 +234,7 @@ impl Presenter {
         Self {
             ctx,
             renderer,
-            scene: None,
+            audience: None,
         }
     }
 
@@ -115,24 +244,27 @@ impl Presenter {
     }
 
     /// One frame of the presenter window into `target`: its keys go to `viewer` (as the
-    /// audience window's would), then it draws what `viewer` shows now. Run it after the
-    /// audience window's frame.
+    /// audience window's would), then it draws what `viewer` shows now, with `audience` (the
+    /// audience window's frame, drawn before this one) as the current screen's picture.
     pub fn frame(
         &mut self,
         gpu: &Gpu,
         viewer: &mut Viewer,
         input: FrameInput,
         target: &wgpu::TextureView,
+        audience: &Offscreen,
     ) -> egui::PlatformOutput {
         viewer.press_keys(&input.raw.events);
         crate::text::set_lang(viewer.look().lang);
-        self.sync_scene(gpu, viewer);
-        let scene = self.scene.map(|(id, _)| id);
+        let picture = Picture {
+            texture: self.sync_audience(gpu, audience),
+            size: audience.size(),
+        };
         let mut full = self.ctx.run_ui(input.raw, |ui| {
             let frame = unfilled(egui::Frame::central_panel(ui.style()));
             egui::CentralPanel::default()
                 .frame(frame)
-                .show(ui, |ui| as_if_filled(ui, |ui| draw(ui, viewer, scene)));
+                .show(ui, |ui| as_if_filled(ui, |ui| draw(ui, viewer, picture)));
         });
         let encoder = gpu
             .device
@@ -152,28 +284,46 @@ impl Presenter {
         full.platform_output
     }
 
-    /// Registers (again, after a resize) the audience's 3D view with this renderer.
-    fn sync_scene(&mut self, gpu: &Gpu, viewer: &Viewer) {
-        let Some((view, generation)) = viewer.scene_view() else {
-            return;
-        };
-        match self.scene {
-            Some((_, g)) if g == generation => {}
-            Some((id, _)) => {
-                self.renderer.replace_view(&gpu.device, id, view);
-                self.scene = Some((id, generation));
+    /// The audience window's frame as this renderer's texture, registered again when it is a
+    /// new texture (after a resize).
+    fn sync_audience(&mut self, gpu: &Gpu, audience: &Offscreen) -> egui::TextureId {
+        match &mut self.audience {
+            Some((id, texture)) if texture == audience.texture() => *id,
+            Some((id, texture)) => {
+                self.renderer
+                    .replace_view(&gpu.device, *id, audience.view());
+                *texture = audience.texture().clone();
+                *id
             }
             None => {
-                let id = self.renderer.register_view(&gpu.device, view);
-                self.scene = Some((id, generation));
+                let id = self.renderer.register_view(&gpu.device, audience.view());
+                self.audience = Some((id, audience.texture().clone()));
+                id
             }
         }
     }
 }
 
-/// The presenter's layout: the clocks along the top; the current screen (3D view and headline
-/// figures) on the left; the next screen and the notes on the right.
-fn draw(ui: &mut egui::Ui, viewer: &Viewer, scene: Option<egui::TextureId>) {
+/// A picture of a screen: a texture and its size in pixels.
+#[derive(Clone, Copy)]
+struct Picture {
+    texture: egui::TextureId,
+    size: [u32; 2],
+}
+
+impl Picture {
+    /// The picture as large as fits `width` and `height` points, its aspect kept.
+    fn show(self, ui: &mut egui::Ui, width: f32, height: f32) {
+        let [w, h] = self.size.map(|v| v.max(1) as f32);
+        let scale = (width / w).min(height / h).max(0.0);
+        let size = egui::vec2(w, h) * scale;
+        ui.add(egui::Image::new((self.texture, size)).fit_to_exact_size(size));
+    }
+}
+
+/// The presenter's layout: the clocks along the top; the current screen (the audience's
+/// picture and its headline figures) on the left; the next screen and the notes on the right.
+fn draw(ui: &mut egui::Ui, viewer: &Viewer, audience: Picture) {
     let current = viewer.current_index();
     let entry = &REGISTRY[current];
     let big = 28.0;
@@ -233,12 +383,8 @@ fn draw(ui: &mut egui::Ui, viewer: &Viewer, scene: Option<egui::TextureId>) {
         left.with_layout(top_down, |left| {
             crate::ui::wrap::rich(left, egui::RichText::new(TEXT.now.get()).size(body).weak());
             crate::ui::wrap::rich(left, egui::RichText::new(title(entry)).size(big).strong());
-            if let Some(texture) = scene {
-                let aspect = viewer.view_rect().aspect_ratio().max(0.1);
-                let width = left.available_width();
-                let size = egui::vec2(width, (width / aspect).min(left.available_height() * 0.6));
-                left.add(egui::Image::new((texture, size)).fit_to_exact_size(size));
-            }
+            let width = left.available_width();
+            audience.show(left, width, left.available_height() * 0.6);
             if viewer.title_card().is_some() {
                 crate::ui::wrap::rich(left, egui::RichText::new(TEXT.card.get()).size(body).weak());
             }

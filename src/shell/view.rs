@@ -33,12 +33,7 @@ impl Viewer {
                 egui::Color32::from_gray(140),
             );
         } else {
-            // The 3D view itself is drawn straight into the window before egui, unless it has
-            // a texture of its own ([`Viewer::share_scene`]).
-            if let Some(texture) = self.gfx.scene_texture.filter(|_| self.gfx.share_scene) {
-                let uv = egui::Rect::from_min_max(egui::pos2(0.0, 0.0), egui::pos2(1.0, 1.0));
-                ui.painter().image(texture, rect, uv, egui::Color32::WHITE);
-            }
+            // The 3D view itself is drawn straight into the window before egui.
             paint_labels(
                 ui,
                 rect,

@@ -118,14 +118,6 @@ pub(super) struct Gfx {
     pub(super) renderers: Renderers,
     /// The adapter and MSAA, for the status line.
     pub(super) adapter: String,
-    pub(super) scene_texture: Option<egui::TextureId>,
-    /// The 3D view is drawn into a texture of its own, shown as an egui image, rather than
-    /// straight into the window's target: for the presenter's window, which shows that texture
-    /// ([`Viewer::share_scene`]). Straight is the default: it saves a software rasteriser a
-    /// textured pass over every pixel of the view.
-    pub(super) share_scene: bool,
-    /// Bumped whenever the 3D view's texture is made anew (the presenter registers it again).
-    pub(super) scene_generation: u64,
     /// Each frame submits its 3D pass alone and waits for it, then the egui pass
     /// ([`FrameOutput::pass_ms`]): `kaiten shot --timing --passes`.
     pub(super) profile_passes: bool,
@@ -148,6 +140,9 @@ pub(super) struct Pacing {
     pub(super) blackout: bool,
     /// The overview of every screen (Esc).
     pub(super) overview: bool,
+    /// The overview's highlighted cell (registry index): the arrows move it, Enter opens it;
+    /// the screen behind stays as it is until then.
+    pub(super) highlight: usize,
     /// Seconds of the talk since it left the title screen (`None` before): the presenter's
     /// elapsed time and pacing, on the demo clock.
     pub(super) talk_secs: Option<f64>,
@@ -351,9 +346,6 @@ impl Viewer {
                 painter,
                 renderers,
                 adapter,
-                scene_texture: None,
-                share_scene: false,
-                scene_generation: 0,
                 profile_passes: false,
                 was_stage: false,
             },
@@ -369,6 +361,7 @@ impl Viewer {
                 card: None,
                 blackout: false,
                 overview: false,
+                highlight: 0,
                 talk_secs: None,
                 screen_secs: 0.0,
                 autoplay: None,
@@ -419,21 +412,6 @@ impl Viewer {
         self.talk.screen_secs
     }
 
-    /// From the next frame on, draws the 3D view into a texture of its own as well as showing
-    /// it ([`Viewer::scene_view`]): a presenter's window is showing it.
-    pub fn share_scene(&mut self, on: bool) {
-        self.gfx.share_scene = on;
-    }
-
-    /// The 3D view's texture as last rendered, and its generation (a new one after a resize):
-    /// there is one once [`Viewer::share_scene`] is on.
-    pub fn scene_view(&self) -> Option<(&wgpu::TextureView, u64)> {
-        self.gfx
-            .renderers
-            .scene_view()
-            .map(|view| (view, self.gfx.scene_generation))
-    }
-
     /// Whether entering a demo shows its title card (on by default; `kaiten shot` and the
     /// snapshot tests turn it off to show the demo itself).
     pub fn set_title_cards(&mut self, on: bool) {
@@ -456,6 +434,11 @@ impl Viewer {
     /// True while the overview of every screen is on show (Esc).
     pub fn overview_open(&self) -> bool {
         self.talk.overview
+    }
+
+    /// The overview's highlighted screen (registry index), which Enter opens.
+    pub fn overview_highlight(&self) -> usize {
+        self.talk.highlight
     }
 
     /// Shows `message` over the 3D view for a few seconds (e.g. where S saved the window).
@@ -710,10 +693,8 @@ impl Viewer {
         ];
         let hidden = self.demos[self.talk.current].view_hidden() || self.talk.blackout;
         let drawn = view_px[0] > 0 && view_px[1] > 0 && !hidden;
-        // Straight into the target, unless the presenter's window needs the view as a texture.
-        let direct = drawn && !self.gfx.share_scene;
         let surround = panel_colour(&ctx);
-        if direct {
+        if drawn {
             let view = [x, y, view_px[0], view_px[1]];
             self.gfx.renderers.render_direct(
                 gpu,
@@ -725,21 +706,6 @@ impl Viewer {
                 &camera,
                 &draw,
             );
-        } else if drawn {
-            let (view, recreated) =
-                self.gfx
-                    .renderers
-                    .render_scene(gpu, &mut encoder, view_px, &camera, &draw);
-            if recreated {
-                self.gfx.scene_generation += 1;
-                match self.gfx.scene_texture {
-                    Some(id) => self.gfx.painter.replace_view(&gpu.device, id, view),
-                    None => {
-                        self.gfx.scene_texture =
-                            Some(self.gfx.painter.register_view(&gpu.device, view));
-                    }
-                }
-            }
         }
         // Profiling: the 3D pass alone on the GPU, waited for, its wait kept out of the CPU time.
         let mut waited = std::time::Duration::ZERO;
@@ -761,7 +727,7 @@ impl Viewer {
 
         // egui draws over the 3D view drawn straight into the target (and the panels' colour
         // around it), or clears the target to the panels' colour.
-        let clear = (!direct).then_some(surround);
+        let clear = (!drawn).then_some(surround);
         let buffer = self
             .gfx
             .painter

@@ -131,13 +131,59 @@ fn the_overview_shows_every_screen_and_enter_opens_the_chosen_one() {
     h.press(Key::ArrowRight);
     h.frame(0.0);
     let columns = kaiten::shell::OVERVIEW_COLUMNS;
-    assert_eq!(h.viewer().current_id(), REGISTRY[columns + 1].id);
+    assert_eq!(h.viewer().overview_highlight(), columns + 1);
     assert!(h.viewer().overview_open(), "moving does not close it");
+    assert_eq!(h.viewer().current_id(), "title", "the screen behind stays");
     h.press(Key::Enter);
     h.frame(0.0);
     assert!(!h.viewer().overview_open());
-
     assert_eq!(h.viewer().current_id(), REGISTRY[columns + 1].id);
+}
+
+#[test]
+fn in_the_overview_the_arrows_move_the_highlight_only_and_no_title_card_covers_the_grid() {
+    let mut h = headless();
+    h.viewer().set_title_cards(true);
+    h.viewer().select("ik").expect("ik");
+    h.frame(0.0);
+    assert!(h.viewer().title_card().is_some(), "ik opens on its card");
+    // Esc over the card: the overview, with the card gone.
+    h.press(Key::Escape);
+    h.frame(0.0);
+    assert!(h.viewer().overview_open());
+    assert_eq!(h.viewer().title_card(), None, "no card over the grid");
+    let ik = REGISTRY.index_of("ik").expect("ik");
+    assert_eq!(
+        h.viewer().overview_highlight(),
+        ik,
+        "opens on the screen on show"
+    );
+    let grid = h.shot("ik", 0.0).expect("shot");
+    for key in [Key::ArrowRight, Key::ArrowRight, Key::ArrowLeft] {
+        h.press(key);
+        h.frame(0.0);
+        assert_eq!(h.viewer().current_id(), "ik", "the demo behind stays");
+        assert_eq!(h.viewer().title_card(), None, "{key:?}: no card");
+    }
+    assert_eq!(h.viewer().overview_highlight(), ik + 1);
+    // Only the highlight moved: the grid is the same but for its frames.
+    let moved = h.shot("ik", 0.0).expect("shot");
+    assert_ne!(moved, grid, "the highlight is drawn where it went");
+    // Esc closes it on the screen behind, unchanged; Enter would have opened the highlight.
+    h.press(Key::Escape);
+    h.frame(0.0);
+    assert!(!h.viewer().overview_open());
+    assert_eq!(h.viewer().current_id(), "ik");
+    h.press(Key::Escape);
+    h.press(Key::ArrowRight);
+    h.press(Key::Enter);
+    h.frame(0.0);
+    assert_eq!(h.viewer().current_id(), REGISTRY[ik + 1].id);
+    assert_eq!(
+        h.viewer().title_card(),
+        REGISTRY[ik + 1].claim(),
+        "the chosen screen opens on its card, once the grid has gone"
+    );
 }
 
 #[test]
@@ -241,4 +287,60 @@ fn shot_renders_the_presenter_view_from_the_command_line() {
     assert!(status.success());
     let image = image::open(&out).expect("a PNG");
     assert_eq!((image.width(), image.height()), (640, 360));
+}
+
+#[test]
+fn the_presenter_window_goes_on_another_monitor_else_beside_the_audience_window_never_over_it() {
+    use kaiten::shell::presenter::{PxRect, placement};
+    let r = |x, y, w, h| PxRect { x, y, w, h };
+    let want = [1280, 800];
+    // A laptop (left) and a projector (right): the audience window on the projector, the
+    // presenter's centred on the laptop.
+    let laptop = r(0, 0, 1920, 1200);
+    let projector = r(1920, 0, 1920, 1080);
+    let audience = r(1920, 0, 1600, 900);
+    let place = placement(&[laptop, projector], audience, want);
+    assert_eq!(place.presenter, r(320, 200, 1280, 800));
+    assert_eq!(place.audience, None);
+    // Both opened at (0, 0) on the laptop: the presenter's goes to the projector, clamped to it.
+    let place = placement(&[laptop, r(1920, 0, 1024, 768)], r(0, 0, 1600, 900), want);
+    assert_eq!(place.presenter, r(1920, 0, 1024, 768));
+    // One wide monitor: beside the audience window, on the side with room.
+    let wide = r(0, 0, 3840, 2160);
+    let place = placement(&[wide], r(0, 0, 1600, 900), want);
+    assert_eq!(place.presenter, r(1600, 0, 1280, 800));
+    let place = placement(&[wide], r(2400, 100, 1440, 900), want);
+    assert_eq!(place.presenter, r(1120, 100, 1280, 800));
+    // One 1920x1080 monitor, the audience window 1600 wide at (0, 0): no room either side, so
+    // the audience window narrows and the presenter's takes the right.
+    let lone = r(0, 0, 1920, 1080);
+    let place = placement(&[lone], r(0, 0, 1600, 900), want);
+    let audience = place.audience.expect("the audience window makes room");
+    assert!(!audience.overlaps(place.presenter), "{place:?}");
+    assert_eq!(audience.x, 0);
+    assert_eq!(
+        i64::from(place.presenter.x) + i64::from(place.presenter.w),
+        1920,
+        "the presenter's reaches the monitor's right edge: {place:?}"
+    );
+    assert!(
+        place.presenter.w >= 768,
+        "at least 40 % of the width: {place:?}"
+    );
+    // Every case: never over the audience window (as it is after the move), on a monitor.
+    for (monitors, audience) in [
+        (vec![lone], r(0, 0, 1920, 1080)),
+        (vec![lone], r(300, 50, 1000, 700)),
+        (vec![lone], r(-50, -20, 2000, 1200)),
+        (vec![r(0, 0, 1280, 800)], r(0, 0, 1280, 800)),
+        (vec![], r(0, 0, 1600, 900)),
+    ] {
+        let place = placement(&monitors, audience, want);
+        let audience = place.audience.unwrap_or(audience);
+        assert!(
+            !audience.overlaps(place.presenter),
+            "{monitors:?} {audience:?}: {place:?}"
+        );
+        assert!(place.presenter.w > 0 && place.presenter.h > 0, "{place:?}");
+    }
 }
