@@ -59,6 +59,11 @@ impl Offscreen {
         self.size
     }
 
+    /// The texture's format.
+    pub fn format(&self) -> wgpu::TextureFormat {
+        self.format
+    }
+
     /// The texture (a presenter's window registers it as an egui image, once per texture).
     pub fn texture(&self) -> &wgpu::Texture {
         &self.texture

@@ -219,6 +219,9 @@ pub fn placement(monitors: &[PxRect], audience: PxRect, want: [u32; 2]) -> Place
 pub struct Presenter {
     ctx: egui::Context,
     renderer: UiRenderer,
+    format: wgpu::TextureFormat,
+    /// The next screen's picture, made when the screen on show changes.
+    next: Option<NextScreen>,
     /// The audience window's frame in this renderer, and the texture it was registered for (a
     /// resize makes a new one).
     audience: Option<(egui::TextureId, wgpu::Texture)>,
@@ -234,6 +237,8 @@ impl Presenter {
         Self {
             ctx,
             renderer,
+            format,
+            next: None,
             audience: None,
         }
     }
@@ -260,11 +265,12 @@ impl Presenter {
             texture: self.sync_audience(gpu, audience),
             size: audience.size(),
         };
+        let next = self.next_picture(gpu, viewer, audience.size());
         let mut full = self.ctx.run_ui(input.raw, |ui| {
             let frame = unfilled(egui::Frame::central_panel(ui.style()));
-            egui::CentralPanel::default()
-                .frame(frame)
-                .show(ui, |ui| as_if_filled(ui, |ui| draw(ui, viewer, picture)));
+            egui::CentralPanel::default().frame(frame).show(ui, |ui| {
+                as_if_filled(ui, |ui| draw(ui, viewer, picture, next))
+            });
         });
         let encoder = gpu
             .device
@@ -284,6 +290,35 @@ impl Presenter {
         full.platform_output
     }
 
+    /// The picture of the screen after the one `viewer` shows, as the audience window of
+    /// `size` pixels will show it; `None` on the last screen. It is drawn again only when
+    /// what it shows changes (the screen on show, the language, stage mode, the size).
+    fn next_picture(&mut self, gpu: &Gpu, viewer: &Viewer, size: [u32; 2]) -> Option<Picture> {
+        let entry = viewer.current_index() + 1;
+        if entry >= REGISTRY.len() {
+            return None;
+        }
+        let look = viewer.look();
+        let shows = (entry, look.lang, look.stage, size);
+        let next = match &mut self.next {
+            Some(next) => next,
+            None => {
+                let next = NextScreen::new(gpu, self.format, viewer);
+                let id = self.renderer.register_view(&gpu.device, next.target.view());
+                self.next.insert(NextScreen { id, ..next })
+            }
+        };
+        if next.shows != Some(shows) {
+            next.draw(gpu, viewer, shows);
+            self.renderer
+                .replace_view(&gpu.device, next.id, next.target.view());
+        }
+        Some(Picture {
+            texture: next.id,
+            size: next.target.size(),
+        })
+    }
+
     /// The audience window's frame as this renderer's texture, registered again when it is a
     /// new texture (after a resize).
     fn sync_audience(&mut self, gpu: &Gpu, audience: &Offscreen) -> egui::TextureId {
@@ -300,6 +335,78 @@ impl Presenter {
                 self.audience = Some((id, audience.texture().clone()));
                 id
             }
+        }
+    }
+}
+
+/// The scale of the next screen's picture against the audience window: half its pixels each
+/// way, laid out as at full size (egui at half a pixel per point), so the picture is sharp at
+/// the size the presenter's window shows it and costs a quarter of a frame.
+const NEXT_SCALE: f32 = 0.5;
+
+/// The next screen's picture: a viewer of its own (its demos in their opening state, no title
+/// cards, the audience viewer's measured claims) drawn into a texture.
+struct NextScreen {
+    viewer: Viewer,
+    target: Offscreen,
+    id: egui::TextureId,
+    /// What the picture shows: (entry, language, stage mode, audience size in pixels).
+    shows: Option<(usize, crate::text::Lang, bool, [u32; 2])>,
+}
+
+impl NextScreen {
+    fn new(gpu: &Gpu, format: wgpu::TextureFormat, audience: &Viewer) -> Self {
+        let mut viewer = Viewer::new(gpu, format, crate::render::Msaa::Auto);
+        viewer.set_title_cards(false);
+        viewer.set_deterministic(audience.deterministic());
+        Self {
+            viewer,
+            target: Offscreen::new(gpu, [1, 1], format),
+            id: egui::TextureId::default(),
+            shows: None,
+        }
+    }
+
+    /// Draws `shows` (its entry, in the audience's language and stage mode, laid out for the
+    /// audience's size) into the target.
+    fn draw(
+        &mut self,
+        gpu: &Gpu,
+        audience: &Viewer,
+        shows: (usize, crate::text::Lang, bool, [u32; 2]),
+    ) {
+        let (entry, lang, stage, size) = shows;
+        self.shows = Some(shows);
+        let px = size.map(|v| ((v as f32 * NEXT_SCALE).round() as u32).max(1));
+        if self.target.size() != px {
+            self.target = Offscreen::new(gpu, px, self.target.format());
+        }
+        self.viewer.use_claims(audience);
+        self.viewer.set_look(super::Look {
+            lang,
+            stage,
+            ..audience.look()
+        });
+        self.viewer.talk.current = entry;
+        // Three frames, so egui's layout has settled (its first pass sizes panels and fonts).
+        for _ in 0..3 {
+            let mut raw = egui::RawInput {
+                screen_rect: Some(egui::Rect::from_min_size(
+                    egui::Pos2::ZERO,
+                    egui::vec2(size[0] as f32, size[1] as f32) / self.viewer.gfx.ctx.zoom_factor(),
+                )),
+                ..Default::default()
+            };
+            raw.viewports
+                .entry(egui::ViewportId::ROOT)
+                .or_default()
+                .native_pixels_per_point = Some(NEXT_SCALE);
+            let input = FrameInput {
+                raw,
+                dt_secs: 0.0,
+                size_px: px,
+            };
+            self.viewer.frame(gpu, input, self.target.view());
         }
     }
 }
@@ -323,7 +430,7 @@ impl Picture {
 
 /// The presenter's layout: the clocks along the top; the current screen (the audience's
 /// picture and its headline figures) on the left; the next screen and the notes on the right.
-fn draw(ui: &mut egui::Ui, viewer: &Viewer, audience: Picture) {
+fn draw(ui: &mut egui::Ui, viewer: &Viewer, audience: Picture, next_picture: Option<Picture>) {
     let current = viewer.current_index();
     let entry = &REGISTRY[current];
     let big = 28.0;
@@ -402,6 +509,10 @@ fn draw(ui: &mut egui::Ui, viewer: &Viewer, audience: Picture) {
                         right,
                         egui::RichText::new(title(next)).size(big).strong(),
                     );
+                    if let Some(picture) = next_picture {
+                        let width = right.available_width() * 0.75;
+                        picture.show(right, width, right.available_height() * 0.35);
+                    }
                     if let Some(claim) = next.claim() {
                         crate::ui::wrap::wrapped(
                             right,

@@ -606,6 +606,14 @@ impl Viewer {
         &self.shared.claims
     }
 
+    /// Shows the claims `other` has measured, and measures none of its own (the presenter's
+    /// picture of the next screen: no second measurement in the background).
+    pub(super) fn use_claims(&mut self, other: &Viewer) {
+        self.shared.claims = other.shared.claims.clone();
+        self.measuring.started = true;
+        self.measuring.timed = true;
+    }
+
     /// Hides wall-clock figures ([`Shared::deterministic`]): the snapshot tests' mode.
     pub fn set_deterministic(&mut self, on: bool) {
         self.shared.deterministic = on;
