@@ -236,6 +236,13 @@ impl Headless {
         self.presenter = Some(presenter);
     }
 
+    /// Where the presenter window's last frame put its pictures ([`Presenter::placed`]).
+    pub fn presenter_placed(&self) -> Vec<placed::Placed> {
+        self.presenter
+            .as_ref()
+            .map_or_else(Vec::new, |(p, _)| p.placed().to_vec())
+    }
+
     /// The presenter window's size in pixels, if it is open.
     pub fn presenter_size(&self) -> Option<[u32; 2]> {
         self.presenter.as_ref().map(|(_, target)| target.size())

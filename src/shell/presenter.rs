@@ -225,6 +225,8 @@ pub struct Presenter {
     /// The audience window's frame in this renderer, and the texture it was registered for (a
     /// resize makes a new one).
     audience: Option<(egui::TextureId, wgpu::Texture)>,
+    /// Where the last frame put the pictures of the current and the next screen (points).
+    placed: Vec<crate::ui::placed::Placed>,
 }
 
 impl Presenter {
@@ -240,7 +242,14 @@ impl Presenter {
             format,
             next: None,
             audience: None,
+            placed: Vec::new(),
         }
+    }
+
+    /// Where the last frame put the pictures of the current and the next screen ("presenter:
+    /// now", "presenter: next"), in points (the window is at UI scale 1).
+    pub fn placed(&self) -> &[crate::ui::placed::Placed] {
+        &self.placed
     }
 
     /// The egui context (the presenter window's egui-winit state feeds it).
@@ -272,6 +281,7 @@ impl Presenter {
                 as_if_filled(ui, |ui| draw(ui, viewer, picture, next))
             });
         });
+        self.placed = crate::ui::placed::take(&self.ctx);
         let encoder = gpu
             .device
             .create_command_encoder(&wgpu::CommandEncoderDescriptor {
@@ -419,12 +429,14 @@ struct Picture {
 }
 
 impl Picture {
-    /// The picture as large as fits `width` and `height` points, its aspect kept.
-    fn show(self, ui: &mut egui::Ui, width: f32, height: f32) {
+    /// The picture as large as fits `width` and `height` points, its aspect kept, recorded
+    /// as `what` ([`Presenter::placed`]).
+    fn show(self, ui: &mut egui::Ui, what: &str, width: f32, height: f32) {
         let [w, h] = self.size.map(|v| v.max(1) as f32);
         let scale = (width / w).min(height / h).max(0.0);
         let size = egui::vec2(w, h) * scale;
-        ui.add(egui::Image::new((self.texture, size)).fit_to_exact_size(size));
+        let response = ui.add(egui::Image::new((self.texture, size)).fit_to_exact_size(size));
+        crate::ui::placed::record(ui, what, response.rect);
     }
 }
 
@@ -491,7 +503,7 @@ fn draw(ui: &mut egui::Ui, viewer: &Viewer, audience: Picture, next_picture: Opt
             crate::ui::wrap::rich(left, egui::RichText::new(TEXT.now.get()).size(body).weak());
             crate::ui::wrap::rich(left, egui::RichText::new(title(entry)).size(big).strong());
             let width = left.available_width();
-            audience.show(left, width, left.available_height() * 0.6);
+            audience.show(left, "presenter: now", width, left.available_height() * 0.6);
             if viewer.title_card().is_some() {
                 crate::ui::wrap::rich(left, egui::RichText::new(TEXT.card.get()).size(body).weak());
             }
@@ -511,7 +523,12 @@ fn draw(ui: &mut egui::Ui, viewer: &Viewer, audience: Picture, next_picture: Opt
                     );
                     if let Some(picture) = next_picture {
                         let width = right.available_width() * 0.75;
-                        picture.show(right, width, right.available_height() * 0.35);
+                        picture.show(
+                            right,
+                            "presenter: next",
+                            width,
+                            right.available_height() * 0.35,
+                        );
                     }
                     if let Some(claim) = next.claim() {
                         crate::ui::wrap::wrapped(

@@ -344,3 +344,86 @@ fn the_presenter_window_goes_on_another_monitor_else_beside_the_audience_window_
         assert!(place.presenter.w > 0 && place.presenter.h > 0, "{place:?}");
     }
 }
+
+/// `rgba` (`size` pixels) cut to `rect` (pixels) and averaged into a `cells`×`cells` grid of
+/// RGB means: pictures drawn at different sizes compare cell by cell.
+fn cells(rgba: &[u8], size: [u32; 2], rect: egui::Rect, cells: usize) -> Vec<[f32; 3]> {
+    let mut sums = vec![([0.0f32; 3], 0u32); cells * cells];
+    let (x0, y0) = (rect.left().ceil() as u32, rect.top().ceil() as u32);
+    let (x1, y1) = (rect.right().floor() as u32, rect.bottom().floor() as u32);
+    for y in y0..y1.min(size[1]) {
+        for x in x0..x1.min(size[0]) {
+            let cx = ((x - x0) as usize * cells) / (x1 - x0) as usize;
+            let cy = ((y - y0) as usize * cells) / (y1 - y0) as usize;
+            let i = ((y * size[0] + x) * 4) as usize;
+            let (sum, n) = &mut sums[cy * cells + cx];
+            for c in 0..3 {
+                sum[c] += f32::from(rgba[i + c]);
+            }
+            *n += 1;
+        }
+    }
+    sums.into_iter()
+        .map(|(sum, n)| sum.map(|v| v / n.max(1) as f32))
+        .collect()
+}
+
+/// The largest difference of one colour channel of one cell between two [`cells`] grids.
+fn worst_cell(a: &[[f32; 3]], b: &[[f32; 3]]) -> f32 {
+    a.iter()
+        .zip(b)
+        .flat_map(|(a, b)| (0..3).map(move |c| (a[c] - b[c]).abs()))
+        .fold(0.0, f32::max)
+}
+
+#[test]
+fn the_presenter_window_shows_the_audience_picture_and_the_next_screen_as_pictures() {
+    let mut h = headless();
+    let whole = egui::Rect::from_min_size(egui::Pos2::ZERO, egui::vec2(640.0, 360.0));
+    // The next screen as the audience will see it (title cards off, as the picture has them).
+    let part1 = h.shot("part1", 0.0).expect("shot");
+    // The title slide: text over a live bunny, the whole window (no 3D view box alone).
+    let title = h.shot("title", 0.0).expect("shot");
+    h.open_presenter([1280, 800]);
+    let presenter = h.presenter_shot().expect("presenter shot");
+    let placed = h.presenter_placed();
+    let rect = |what: &str| {
+        placed
+            .iter()
+            .find(|p| p.what == what)
+            .unwrap_or_else(|| panic!("no {what} in {placed:?}"))
+            .rect
+    };
+    let (now, next) = (rect("presenter: now"), rect("presenter: next"));
+    for r in [now, next] {
+        assert!(
+            (r.aspect_ratio() - 16.0 / 9.0).abs() < 0.02,
+            "the audience window's shape: {r:?}"
+        );
+    }
+    let grid = 12;
+    let title_cells = cells(&title, SIZE, whole, grid);
+    let shown = cells(&presenter, [1280, 800], now, grid);
+    let off = worst_cell(&title_cells, &shown);
+    assert!(
+        off < 24.0,
+        "the current picture is the audience's frame: {off}"
+    );
+    let next_cells = cells(&presenter, [1280, 800], next, grid);
+    let off = worst_cell(&cells(&part1, SIZE, whole, grid), &next_cells);
+    assert!(off < 24.0, "the next picture is the next screen: {off}");
+    // And they are pictures of two different screens (the check can fail).
+    assert!(worst_cell(&title_cells, &next_cells) > 40.0);
+    // The current picture follows the audience window: blacked out, it is black.
+    h.press(Key::Period);
+    let presenter = h.presenter_shot().expect("presenter shot");
+    // Its red line above the picture moved the picture down.
+    let placed = h.presenter_placed();
+    let now = placed
+        .iter()
+        .find(|p| p.what == "presenter: now")
+        .expect("now")
+        .rect;
+    let black = cells(&presenter, [1280, 800], now, grid);
+    assert!(black.iter().flatten().all(|&v| v < 2.0), "{black:?}");
+}
