@@ -131,13 +131,59 @@ fn the_overview_shows_every_screen_and_enter_opens_the_chosen_one() {
     h.press(Key::ArrowRight);
     h.frame(0.0);
     let columns = kaiten::shell::OVERVIEW_COLUMNS;
-    assert_eq!(h.viewer().current_id(), REGISTRY[columns + 1].id);
+    assert_eq!(h.viewer().overview_highlight(), columns + 1);
     assert!(h.viewer().overview_open(), "moving does not close it");
+    assert_eq!(h.viewer().current_id(), "title", "the screen behind stays");
     h.press(Key::Enter);
     h.frame(0.0);
     assert!(!h.viewer().overview_open());
-
     assert_eq!(h.viewer().current_id(), REGISTRY[columns + 1].id);
+}
+
+#[test]
+fn in_the_overview_the_arrows_move_the_highlight_only_and_no_title_card_covers_the_grid() {
+    let mut h = headless();
+    h.viewer().set_title_cards(true);
+    h.viewer().select("ik").expect("ik");
+    h.frame(0.0);
+    assert!(h.viewer().title_card().is_some(), "ik opens on its card");
+    // Esc over the card: the overview, with the card gone.
+    h.press(Key::Escape);
+    h.frame(0.0);
+    assert!(h.viewer().overview_open());
+    assert_eq!(h.viewer().title_card(), None, "no card over the grid");
+    let ik = REGISTRY.index_of("ik").expect("ik");
+    assert_eq!(
+        h.viewer().overview_highlight(),
+        ik,
+        "opens on the screen on show"
+    );
+    let grid = h.shot("ik", 0.0).expect("shot");
+    for key in [Key::ArrowRight, Key::ArrowRight, Key::ArrowLeft] {
+        h.press(key);
+        h.frame(0.0);
+        assert_eq!(h.viewer().current_id(), "ik", "the demo behind stays");
+        assert_eq!(h.viewer().title_card(), None, "{key:?}: no card");
+    }
+    assert_eq!(h.viewer().overview_highlight(), ik + 1);
+    // Only the highlight moved: the grid is the same but for its frames.
+    let moved = h.shot("ik", 0.0).expect("shot");
+    assert_ne!(moved, grid, "the highlight is drawn where it went");
+    // Esc closes it on the screen behind, unchanged; Enter would have opened the highlight.
+    h.press(Key::Escape);
+    h.frame(0.0);
+    assert!(!h.viewer().overview_open());
+    assert_eq!(h.viewer().current_id(), "ik");
+    h.press(Key::Escape);
+    h.press(Key::ArrowRight);
+    h.press(Key::Enter);
+    h.frame(0.0);
+    assert_eq!(h.viewer().current_id(), REGISTRY[ik + 1].id);
+    assert_eq!(
+        h.viewer().title_card(),
+        REGISTRY[ik + 1].claim(),
+        "the chosen screen opens on its card, once the grid has gone"
+    );
 }
 
 #[test]
@@ -241,4 +287,143 @@ fn shot_renders_the_presenter_view_from_the_command_line() {
     assert!(status.success());
     let image = image::open(&out).expect("a PNG");
     assert_eq!((image.width(), image.height()), (640, 360));
+}
+
+#[test]
+fn the_presenter_window_goes_on_another_monitor_else_beside_the_audience_window_never_over_it() {
+    use kaiten::shell::presenter::{PxRect, placement};
+    let r = |x, y, w, h| PxRect { x, y, w, h };
+    let want = [1280, 800];
+    // A laptop (left) and a projector (right): the audience window on the projector, the
+    // presenter's centred on the laptop.
+    let laptop = r(0, 0, 1920, 1200);
+    let projector = r(1920, 0, 1920, 1080);
+    let audience = r(1920, 0, 1600, 900);
+    let place = placement(&[laptop, projector], audience, want);
+    assert_eq!(place.presenter, r(320, 200, 1280, 800));
+    assert_eq!(place.audience, None);
+    // Both opened at (0, 0) on the laptop: the presenter's goes to the projector, clamped to it.
+    let place = placement(&[laptop, r(1920, 0, 1024, 768)], r(0, 0, 1600, 900), want);
+    assert_eq!(place.presenter, r(1920, 0, 1024, 768));
+    // One wide monitor: beside the audience window, on the side with room.
+    let wide = r(0, 0, 3840, 2160);
+    let place = placement(&[wide], r(0, 0, 1600, 900), want);
+    assert_eq!(place.presenter, r(1600, 0, 1280, 800));
+    let place = placement(&[wide], r(2400, 100, 1440, 900), want);
+    assert_eq!(place.presenter, r(1120, 100, 1280, 800));
+    // One 1920x1080 monitor, the audience window 1600 wide at (0, 0): no room either side, so
+    // the audience window narrows and the presenter's takes the right.
+    let lone = r(0, 0, 1920, 1080);
+    let place = placement(&[lone], r(0, 0, 1600, 900), want);
+    let audience = place.audience.expect("the audience window makes room");
+    assert!(!audience.overlaps(place.presenter), "{place:?}");
+    assert_eq!(audience.x, 0);
+    assert_eq!(
+        i64::from(place.presenter.x) + i64::from(place.presenter.w),
+        1920,
+        "the presenter's reaches the monitor's right edge: {place:?}"
+    );
+    assert!(
+        place.presenter.w >= 768,
+        "at least 40 % of the width: {place:?}"
+    );
+    // Every case: never over the audience window (as it is after the move), on a monitor.
+    for (monitors, audience) in [
+        (vec![lone], r(0, 0, 1920, 1080)),
+        (vec![lone], r(300, 50, 1000, 700)),
+        (vec![lone], r(-50, -20, 2000, 1200)),
+        (vec![r(0, 0, 1280, 800)], r(0, 0, 1280, 800)),
+        (vec![], r(0, 0, 1600, 900)),
+    ] {
+        let place = placement(&monitors, audience, want);
+        let audience = place.audience.unwrap_or(audience);
+        assert!(
+            !audience.overlaps(place.presenter),
+            "{monitors:?} {audience:?}: {place:?}"
+        );
+        assert!(place.presenter.w > 0 && place.presenter.h > 0, "{place:?}");
+    }
+}
+
+/// `rgba` (`size` pixels) cut to `rect` (pixels) and averaged into a `cells`×`cells` grid of
+/// RGB means: pictures drawn at different sizes compare cell by cell.
+fn cells(rgba: &[u8], size: [u32; 2], rect: egui::Rect, cells: usize) -> Vec<[f32; 3]> {
+    let mut sums = vec![([0.0f32; 3], 0u32); cells * cells];
+    let (x0, y0) = (rect.left().ceil() as u32, rect.top().ceil() as u32);
+    let (x1, y1) = (rect.right().floor() as u32, rect.bottom().floor() as u32);
+    for y in y0..y1.min(size[1]) {
+        for x in x0..x1.min(size[0]) {
+            let cx = ((x - x0) as usize * cells) / (x1 - x0) as usize;
+            let cy = ((y - y0) as usize * cells) / (y1 - y0) as usize;
+            let i = ((y * size[0] + x) * 4) as usize;
+            let (sum, n) = &mut sums[cy * cells + cx];
+            for c in 0..3 {
+                sum[c] += f32::from(rgba[i + c]);
+            }
+            *n += 1;
+        }
+    }
+    sums.into_iter()
+        .map(|(sum, n)| sum.map(|v| v / n.max(1) as f32))
+        .collect()
+}
+
+/// The largest difference of one colour channel of one cell between two [`cells`] grids.
+fn worst_cell(a: &[[f32; 3]], b: &[[f32; 3]]) -> f32 {
+    a.iter()
+        .zip(b)
+        .flat_map(|(a, b)| (0..3).map(move |c| (a[c] - b[c]).abs()))
+        .fold(0.0, f32::max)
+}
+
+#[test]
+fn the_presenter_window_shows_the_audience_picture_and_the_next_screen_as_pictures() {
+    let mut h = headless();
+    let whole = egui::Rect::from_min_size(egui::Pos2::ZERO, egui::vec2(640.0, 360.0));
+    // The next screen as the audience will see it (title cards off, as the picture has them).
+    let part1 = h.shot("part1", 0.0).expect("shot");
+    // The title slide: text over a live bunny, the whole window (no 3D view box alone).
+    let title = h.shot("title", 0.0).expect("shot");
+    h.open_presenter([1280, 800]);
+    let presenter = h.presenter_shot().expect("presenter shot");
+    let placed = h.presenter_placed();
+    let rect = |what: &str| {
+        placed
+            .iter()
+            .find(|p| p.what == what)
+            .unwrap_or_else(|| panic!("no {what} in {placed:?}"))
+            .rect
+    };
+    let (now, next) = (rect("presenter: now"), rect("presenter: next"));
+    for r in [now, next] {
+        assert!(
+            (r.aspect_ratio() - 16.0 / 9.0).abs() < 0.02,
+            "the audience window's shape: {r:?}"
+        );
+    }
+    let grid = 12;
+    let title_cells = cells(&title, SIZE, whole, grid);
+    let shown = cells(&presenter, [1280, 800], now, grid);
+    let off = worst_cell(&title_cells, &shown);
+    assert!(
+        off < 24.0,
+        "the current picture is the audience's frame: {off}"
+    );
+    let next_cells = cells(&presenter, [1280, 800], next, grid);
+    let off = worst_cell(&cells(&part1, SIZE, whole, grid), &next_cells);
+    assert!(off < 24.0, "the next picture is the next screen: {off}");
+    // And they are pictures of two different screens (the check can fail).
+    assert!(worst_cell(&title_cells, &next_cells) > 40.0);
+    // The current picture follows the audience window: blacked out, it is black.
+    h.press(Key::Period);
+    let presenter = h.presenter_shot().expect("presenter shot");
+    // Its red line above the picture moved the picture down.
+    let placed = h.presenter_placed();
+    let now = placed
+        .iter()
+        .find(|p| p.what == "presenter: now")
+        .expect("now")
+        .rect;
+    let black = cells(&presenter, [1280, 800], now, grid);
+    assert!(black.iter().flatten().all(|&v| v < 2.0), "{black:?}");
 }
