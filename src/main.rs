@@ -62,6 +62,15 @@ enum Command {
 
 fn main() -> ExitCode {
     let cli = Cli::parse();
+    if matches!(cli.command, Some(Command::Shot(_) | Command::Record(_)))
+        && std::env::var_os("NODEVICE_SELECT").is_none()
+    {
+        // Headless, no display to pick a GPU for: Mesa's Vulkan device-selection layer would
+        // still connect to Wayland and print "XDG_RUNTIME_DIR is invalid" twice per run. Its
+        // switch off is this variable; the adapter and the pixels stay the same.
+        // SAFETY: no other thread runs yet (the Ctrl+C handler's starts below).
+        unsafe { std::env::set_var("NODEVICE_SELECT", "1") };
+    }
     // SIGINT (Ctrl+C), SIGTERM and SIGHUP end every command at once; the temporary files of
     // unfinished outputs go with it, so what was there before stays and nothing partial is
     // left. 130 is the shell's status for a command ended by SIGINT. The end is `_exit`, not

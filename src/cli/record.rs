@@ -849,7 +849,9 @@ impl Mp4Sink {
         Ok(())
     }
 
-    /// Starts the MP4 with its one video track, its timescale the frame rate.
+    /// Starts the MP4 with its one video track. The movie's timescale is the frame rate too:
+    /// the muxer adds each sample's duration to the track header in the movie's units, rounded
+    /// down: at 1000 a frame of a 30 fps movie would count 33 ms, and 600 frames 19.8 s.
     fn start(&mut self, sps: Vec<u8>, pps: Vec<u8>) -> anyhow::Result<()> {
         let brand = |s: &str| s.parse::<mp4::FourCC>();
         let config = mp4::Mp4Config {
@@ -860,7 +862,7 @@ impl Mp4Sink {
                 .map(|&b| brand(b))
                 .collect::<Result<_, _>>()
                 .map_err(|e| self.error(e))?,
-            timescale: 1000,
+            timescale: self.fps,
         };
         let file = self
             .file

@@ -23,8 +23,8 @@ use crate::physics::rigid_body::{
     step_side_by_side, torque_free_period, zyx_angles,
 };
 use crate::physics::shapes::{T_HANDLE_BOXES, TriangleMesh};
-use crate::readout::Readout;
 use crate::readout::slug;
+use crate::readout::{Readout, Value};
 use crate::render::{DrawData, MeshKind, Ray};
 use crate::text::Tr;
 use crate::ui::Timeline;
@@ -59,6 +59,7 @@ crate::text::table! {
         rk4: "RK4", "RK4";
         lie_splitting: "Lie splitting", "リー分割法";
         euler_angle_rates: "Euler-angle rates", "オイラー角の変化率";
+        diverged: "diverged", "発散";
         omega_hover: "plot this body's ω", "この剛体の ω をプロット";
         holes_one: "closed {n} hole of the mesh (a fan around each boundary loop's centroid) before the mass properties",
             "質量特性の前に、メッシュの穴 {n} 個を閉じた (境界ループの重心を中心とする扇形で)";
@@ -676,6 +677,13 @@ impl Demo for RigidBodyDemo {
                 l,
                 "%",
             ));
+        }
+        // An integrator that gains energy (explicit Euler, flicked) overflows ω and then its
+        // pose: what it shows is that it diverged, not NaN.
+        for r in &mut out {
+            if !r.value.is_finite() {
+                r.value = Value::Text(TEXT.diverged.get().to_string());
+            }
         }
         // Headlines first, Euler-angle rates before RK4 (a stable sort keeps the rest in
         // their order).

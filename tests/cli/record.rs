@@ -464,3 +464,34 @@ fn bad_arguments_are_refused_with_a_clear_error() {
         "a refused recording wrote nothing"
     );
 }
+
+/// A recording and a shot print only their own lines: no graphics driver's complaint about a
+/// missing Wayland session (the machine of a presenter, or CI, may have none).
+#[test]
+fn a_recording_and_a_shot_print_no_driver_noise_without_a_session() {
+    let dir = scratch("quiet");
+    let out = dir.join("t.png");
+    for args in [
+        &[
+            "record",
+            "--demo",
+            "title",
+            "--seconds",
+            "0.2",
+            "--fps",
+            "10",
+        ][..],
+        &["shot", "--demo", "title"][..],
+    ] {
+        let run = Command::new(env!("CARGO_BIN_EXE_kaiten"))
+            .args(args)
+            .args(["--size", "64x36", "--out", path(&out)])
+            .env_remove("XDG_RUNTIME_DIR")
+            .env_remove("NODEVICE_SELECT")
+            .output()
+            .expect("kaiten runs");
+        let err = String::from_utf8_lossy(&run.stderr);
+        assert!(run.status.success(), "{args:?}: {err}");
+        assert!(!err.contains("XDG_RUNTIME_DIR"), "{args:?} printed: {err}");
+    }
+}

@@ -83,7 +83,7 @@ fn png_rgba(file: &Path) -> Vec<u8> {
 #[test]
 fn the_mp4_decodes_to_the_png_frames_of_the_same_recording_within_the_codec_error() {
     let dir = scratch("mp4-vs-png");
-    // The ik script's drag begins at 1.5 s: the second half of these 3 s moves.
+    // The ik script's walk begins at 1.5 s: the second half of these 3 s moves.
     let args = [
         "--demo",
         "ik",
@@ -117,6 +117,48 @@ fn the_mp4_decodes_to_the_png_frames_of_the_same_recording_within_the_codec_erro
     let last = png_rgba(&frames.join("ik-0030.png"));
     assert!(first != last, "the drag moved nothing");
     eprintln!("worst frame {worst:.1} dB");
+}
+
+/// Seconds of an MP4 as its movie header, its track header and its media header say (players
+/// show the first; ffprobe's format duration is it).
+fn durations(file: &Path) -> [f64; 3] {
+    let bytes = std::fs::read(file).expect("the MP4");
+    let size = bytes.len() as u64;
+    let reader =
+        mp4::Mp4Reader::read_header(std::io::Cursor::new(bytes), size).expect("an MP4 header");
+    let mvhd = &reader.moov.mvhd;
+    let movie = f64::from(mvhd.timescale);
+    let track = reader.tracks().values().next().expect("a track");
+    let mdhd = &track.trak.mdia.mdhd;
+    [
+        mvhd.duration as f64 / movie,
+        track.trak.tkhd.duration as f64 / movie,
+        mdhd.duration as f64 / f64::from(mdhd.timescale),
+    ]
+}
+
+#[test]
+fn an_mp4_lasts_its_frames_at_its_frame_rate_in_every_header() {
+    let dir = scratch("mp4-duration");
+    // 30 fps: a frame is no whole number of milliseconds.
+    let mp4 = dir.join("title.mp4");
+    record(&[
+        "--demo",
+        "title",
+        "--no-title-card",
+        "--seconds",
+        "2",
+        "--fps",
+        "30",
+        "--size",
+        "64x36",
+        "--out",
+        arg(&mp4),
+    ]);
+    let [movie, track, media] = durations(&mp4);
+    for (what, secs) in [("movie", movie), ("track", track), ("media", media)] {
+        assert!((secs - 2.0).abs() < 1e-9, "{what} header: {secs} s of 2");
+    }
 }
 
 #[test]
