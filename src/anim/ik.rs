@@ -1283,6 +1283,91 @@ pub fn gimbal_trap(skeleton: &Skeleton) -> Option<GimbalTrap> {
     })
 }
 
+/// Where an effector can get to when every joint of its chain turns freely: any point whose
+/// distance from the chain's top pivot (the highest active joint above the effector, which stays
+/// put) lies between `near` and `far`. The stretches between consecutive active pivots, and
+/// from the last to the effector's point, are rigid: `far` is their sum, `near` what the
+/// longest leaves when the others fold back along it. With one active joint the two are
+/// equal, a sphere's surface (the gimbal trap's shoulder turns a rigid arm).
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub struct Reach {
+    /// The top pivot (world, skeleton units).
+    pub centre: DVec3,
+    /// Least distance from it.
+    pub near: f64,
+    /// Greatest distance from it.
+    pub far: f64,
+}
+
+impl Reach {
+    /// The reach of `effector` from pose `start` with `chain`'s joints free; `None` when no
+    /// joint above it may move (or its joint is not in the skeleton).
+    pub fn of(
+        skeleton: &Skeleton,
+        chain: &Chain,
+        start: PoseRef<'_>,
+        effector: &Effector,
+    ) -> Option<Reach> {
+        // The solver's forward pass, in f64: a target on the reach stays on it to rounding.
+        let n = skeleton.joint_count().min(start.rotations.len());
+        let (mut q, mut p) = (vec![DQuat::IDENTITY; n], vec![DVec3::ZERO; n]);
+        for j in 0..n {
+            let (t, r) = (
+                start.translations[j].as_dvec3(),
+                start.rotations[j].as_dquat(),
+            );
+            (p[j], q[j]) = match skeleton.joints[j].parent {
+                Some(parent) => (p[parent] + q[parent] * t, q[parent] * r),
+                None => (t, r),
+            };
+        }
+        let at = |j: usize, point: DVec3| p[j] + q[j] * point;
+        if effector.joint >= n {
+            return None;
+        }
+        let mut point = at(effector.joint, effector.point);
+        let (mut sum, mut longest, mut centre) = (0.0f64, 0.0f64, None);
+        let mut j = Some(effector.joint);
+        while let Some(k) = j {
+            if chain.active.get(k).copied().unwrap_or(false) {
+                let pivot = at(k, DVec3::ZERO);
+                let d = (point - pivot).length();
+                sum += d;
+                longest = longest.max(d);
+                point = pivot;
+                centre = Some(pivot);
+            }
+            j = skeleton.joints[k].parent;
+        }
+        Some(Reach {
+            centre: centre?,
+            near: (2.0 * longest - sum).max(0.0),
+            far: sum,
+        })
+    }
+
+    /// The reachable point nearest `target`, on the line from the centre through it: the
+    /// target itself within reach (to a hundred-thousandth of `far`: an f32 pose's rounding),
+    /// else at `near`, or a thousandth inside
+    /// `far`, where the chain is not quite straight and a solve still converges.
+    pub fn nearest(&self, target: DVec3) -> DVec3 {
+        let offset = target - self.centre;
+        let d = offset.length();
+        if (d - d.clamp(self.near, self.far)).abs() <= 1e-5 * self.far {
+            return target;
+        }
+        let aim = if d > self.far {
+            (self.far * (1.0 - 1e-3)).max(self.near)
+        } else {
+            self.near
+        };
+        match offset.try_normalize() {
+            Some(dir) => self.centre + dir * aim,
+            None => target,
+        }
+    }
+}
+
 /// The rest pose: every joint at its offset, every rotation the identity (the root too). The
 /// trap preset's start; a neutral start for the demo when no clip is loaded.
 pub fn rest_pose(skeleton: &Skeleton) -> Pose {

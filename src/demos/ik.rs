@@ -16,7 +16,8 @@ use super::demo::{Demo, DemoKey, Entry, Kind, Shared};
 use super::script::{Act, Script, at};
 use crate::anim::fk;
 use crate::anim::ik::{
-    self, Chain, Effector, GimbalTrap, Param, Settings, Solution, Solver, millimetre, pose_ref,
+    self, Chain, Effector, GimbalTrap, Param, Reach, Settings, Solution, Solver, millimetre,
+    pose_ref,
 };
 use crate::claims::ids;
 use crate::mocap::procedural::Builtin;
@@ -31,7 +32,7 @@ use crate::ui::fcurves::ShowRecorded;
 use crate::ui::fcurves::{Channels, ParamTrack, caption_keyed, track_plots};
 use crate::ui::palette::{
     self, AXIS_ANGLE_VIOLET, EULER_RED, EXPMAP_WHITE, HANDLE_GREEN, INCREMENTAL_BLUE, SELECTED,
-    egui_color,
+    UNREACHABLE_RED, egui_color,
 };
 use crate::ui::{Timeline, placed};
 use egui_plot::{Line, Plot, PlotPoints, Points};
@@ -83,6 +84,9 @@ crate::text::table! {
         residual: "{solver} residual", "残差 ({solver})";
         iterations: "{solver} iterations", "反復回数 ({solver})";
         solve_time: "{solver} solve", "求解時間 ({solver})";
+        out_of_reach: "target beyond reach by", "ターゲットが届く範囲の外 (差)";
+        unreachable: "The target (red) is out of the chain's reach (red circles): the solvers aim at the nearest point it can reach.",
+            "ターゲット (赤) はチェーンの届く範囲 (赤い円) の外: ソルバーは届く範囲で最も近い点を目指す。";
     }
 }
 
@@ -100,34 +104,45 @@ pub const ENTRY: Entry = Entry {
     build: || Box::new(IkDemo::opening()),
     strings: || TEXT.entries(),
 };
-/// An arc in the view's plane, a fifth of a turn: the hand target swept up and across.
-fn sweep(u: f32) -> Vec3 {
-    super::script::arc(u, 0.45, 0.2)
-}
+/// The trap part, in nudges (I/K ±y, O/U ±z, 2 cm each of a 1.7 m person): the hand target
+/// walked along the circle the lost axis turns it on (the built-in dance's trap: the lost
+/// axis is −x), 60° on from the trap's target, back to 20° short of it and home, never more
+/// than 15 mm off the arm's reach. The point the solvers aim at stays on that circle, where
+/// no Euler angle moves the hand: red stays stuck while white follows. Keys, not a drag: the
+/// stall needs the target in the plane of that circle to the last bit (a target a ten-
+/// millionth off, a drag's rounding, lets Euler slide off the lock in 10 iterations), and a
+/// nudge along y or z leaves its x as it was.
+const TRAP_WALK: &[egui::Key] = {
+    use egui::Key::{I, K, O, U};
+    &[
+        K, O, K, O, K, O, O, K, O, K, O, K, O, O, K, O, O, K, O, O, O, K, O, O, O, O, O, K, O, O,
+        O, O, O, O, O, O, U, U, U, U, U, U, U, U, U, U, I, U, U, U, U, I, U, U, I, U, U, I, U, U,
+        I, U, I, U, U, I, U, I, U, I, U, I, I, U, I, U, I, I, U, I, I, U, I, I, U, K, O, K, K, O,
+        K, K, O, K, O, K, O, K,
+    ]
+};
 
 /// A small circle, a full turn: the target stirred on the clip's frame, far from the lock.
 fn stir(u: f32) -> Vec3 {
     super::script::arc(u, 0.12, 1.0)
 }
 
-/// The performance: the demo opens in the gimbal trap and the hand target is dragged along an
-/// arc (it leaves the arm's reach: both end as near, red after more iterations and with its
-/// F-curves jumping through the lock), then R goes to the clip's frame far from the lock, where
-/// the target is stirred and both follow.
+/// The performance: the demo opens in the gimbal trap and the hand target is walked through it
+/// ([`TRAP_WALK`]: white follows, red stays stuck), then R goes to the clip's frame far from
+/// the lock, where the target is stirred and both follow.
 const SCRIPT: Script = Script {
-    secs: 17.0,
+    secs: 18.0,
     steps: &[
         at(
             1.5,
-            Act::Drag {
-                handle: 0,
-                secs: 6.0,
-                path: sweep,
+            Act::Keys {
+                keys: TRAP_WALK,
+                secs: 7.0,
             },
         ),
-        at(9.0, Act::Key(egui::Key::R)),
+        at(10.0, Act::Key(egui::Key::R)),
         at(
-            10.5,
+            11.5,
             Act::Drag {
                 handle: 0,
                 secs: 5.0,
@@ -243,9 +258,15 @@ pub struct IkDemo {
     start: Start,
     trap: Option<GimbalTrap>,
     chain_root: usize,
+    /// The joints the solvers may rotate.
+    chain: Chain,
     /// Joints the solvers may rotate (the F-curve joint list).
     active_joints: Vec<usize>,
     effectors: Vec<Effector>,
+    /// Each effector's reach from this frame's start pose.
+    reaches: Vec<Option<Reach>>,
+    /// The effectors as solved for: each target moved to the nearest point of its reach.
+    aimed: Vec<Effector>,
     active_handle: usize,
     drag: Option<Drag>,
     lanes: Vec<Lane>,
@@ -320,6 +341,7 @@ impl IkDemo {
     fn with_motion(motion: Motion, name: Option<String>) -> Self {
         let mut timeline = Timeline::new(motion.clip.duration_secs());
         timeline.playing = false;
+        let chain = Chain::whole_body(&motion.skeleton, &[]);
         let mut demo = Self {
             motion,
             name,
@@ -329,8 +351,11 @@ impl IkDemo {
             start: Start::ClipFrame,
             trap: None,
             chain_root: 0,
+            chain,
             active_joints: Vec::new(),
             effectors: Vec::new(),
+            reaches: Vec::new(),
+            aimed: Vec::new(),
             active_handle: 0,
             drag: None,
             lanes: Vec::new(),
@@ -389,6 +414,7 @@ impl IkDemo {
         }
         .unwrap_or_else(|_| Chain::whole_body(skel, &[]));
         self.active_joints = chain.active_joints();
+        self.chain = chain.clone();
         self.lanes = LANES
             .iter()
             .filter_map(|&(param, id, name, color)| {
@@ -494,7 +520,13 @@ impl IkDemo {
                     "--root".into(),
                     self.motion.skeleton.joints[self.chain_root].name.clone(),
                 ]);
-                for (name, t) in self.targets() {
+                // The targets as solved for (moved into reach).
+                let skel = &self.motion.skeleton;
+                for (name, t) in self
+                    .aimed
+                    .iter()
+                    .map(|e| (&skel.joints[e.joint].name, e.target))
+                {
                     // `{:?}` prints the shortest text that parses back to the same f64.
                     args.extend([
                         "--target".into(),
@@ -504,6 +536,14 @@ impl IkDemo {
             }
         }
         Some(args)
+    }
+
+    /// The last solve of the solver for `param`, if it has one.
+    pub fn solution(&self, param: Param) -> Option<&Solution> {
+        self.lanes
+            .iter()
+            .find(|l| l.param == param)
+            .and_then(|l| l.solution.as_ref())
     }
 
     /// The F-curve samples of the solver for `param`: (sample time, the selected joint's
@@ -516,13 +556,29 @@ impl IkDemo {
             .unwrap_or_default()
     }
 
-    /// Runs every solver from this frame's start pose toward the targets.
+    /// Runs every solver from this frame's start pose toward the targets, each moved to the
+    /// nearest point of its reach: a target out of reach is shown as such, not chased with a
+    /// contorted chain.
     fn solve(&mut self) {
         let skel = &self.motion.skeleton;
         let start = self.start_pose();
         let selected = self.selected_joint;
+        self.reaches = self
+            .effectors
+            .iter()
+            .map(|e| Reach::of(skel, &self.chain, pose_ref(&start), e))
+            .collect();
+        self.aimed = self
+            .effectors
+            .iter()
+            .zip(&self.reaches)
+            .map(|(e, r)| Effector {
+                target: r.map_or(e.target, |r| r.nearest(e.target)),
+                ..*e
+            })
+            .collect();
         for lane in &mut self.lanes {
-            let solution = match lane.solver.solve(pose_ref(&start), &self.effectors) {
+            let solution = match lane.solver.solve(pose_ref(&start), &self.aimed) {
                 Ok(s) => s,
                 Err(e) => {
                     self.error = Some(IkError::Solve(e.message()));
@@ -532,7 +588,7 @@ impl IkDemo {
             let world = fk::world_transforms(skel, pose_ref(&solution.pose));
             lane.positions = fk::world_positions(skel, pose_ref(&solution.pose));
             lane.reached = self
-                .effectors
+                .aimed
                 .iter()
                 .map(|e| world[e.joint].transform_point(e.point.as_vec3()))
                 .collect();
@@ -559,6 +615,30 @@ impl IkDemo {
 
     fn handle_radius(&self) -> f32 {
         self.joint_radius * 1.8
+    }
+
+    /// How far handle `i`'s target lies outside its reach (0 within it), skeleton units.
+    fn beyond_reach(&self, i: usize) -> f64 {
+        match (self.effectors.get(i), self.aimed.get(i)) {
+            (Some(e), Some(a)) => (e.target - a.target).length(),
+            _ => 0.0,
+        }
+    }
+
+    /// Whether handle `i`'s target is out of reach: the handle, drawn around it, no longer
+    /// touches the reach.
+    pub fn out_of_reach(&self, i: usize) -> bool {
+        self.beyond_reach(i) > f64::from(self.handle_radius())
+    }
+
+    /// Whether the trap shows, and the panel says why: in the trap start, Euler short of the
+    /// target by more than 1 mm while expmap is on it.
+    pub fn trapped(&self) -> bool {
+        let mm = millimetre(&self.motion.skeleton);
+        let residual = |param: Param| self.solution(param).map(Solution::max_residual);
+        self.start == Start::Trap
+            && residual(Param::Euler).is_some_and(|r| r > mm)
+            && residual(Param::ExpMap).is_some_and(|r| r <= mm)
     }
 
     fn nudge(&mut self, axis: usize, sign: f64) {
@@ -621,6 +701,37 @@ impl IkDemo {
     }
 }
 
+/// A reach drawn as three circles of its far sphere (about x, y and z), and of its near one
+/// where that is a distinct, smaller sphere.
+fn draw_reach(draw: &mut DrawData, reach: &Reach) {
+    const SEGMENTS: usize = 64;
+    let centre = reach.centre.as_vec3();
+    let radii = [reach.far, reach.near];
+    for &r in radii
+        .iter()
+        .take(if reach.near > 0.0 && reach.near < reach.far {
+            2
+        } else {
+            1
+        })
+    {
+        let r = r as f32;
+        for axis in 0..3 {
+            let point = |k: usize| {
+                let a = k as f32 / SEGMENTS as f32 * std::f32::consts::TAU;
+                let (sin, cos) = a.sin_cos();
+                let mut p = [0.0; 3];
+                p[(axis + 1) % 3] = r * cos;
+                p[(axis + 2) % 3] = r * sin;
+                centre + Vec3::from(p)
+            };
+            for k in 0..SEGMENTS {
+                draw.line(point(k), point(k + 1), UNREACHABLE_RED, 1.5);
+            }
+        }
+    }
+}
+
 impl Demo for IkDemo {
     fn update(&mut self, dt_secs: f32) {
         self.timeline.advance(dt_secs);
@@ -648,8 +759,11 @@ impl Demo for IkDemo {
                 }
             }
         });
-        if self.start == Start::Trap && self.trap.is_some() {
+        if self.trapped() {
             crate::ui::wrap::colored(ui, palette::WARNING_AMBER, TEXT.trap_explanation.get());
+        }
+        if (0..self.effectors.len()).any(|i| self.out_of_reach(i)) {
+            crate::ui::wrap::colored(ui, palette::ERROR_RED, TEXT.unreachable.get());
         }
         ui.checkbox(&mut self.show_blue, TEXT.show_blue.get());
         ui.checkbox(&mut self.show_violet, TEXT.show_violet.get());
@@ -697,13 +811,25 @@ impl Demo for IkDemo {
                 self.joint_radius,
                 selected,
             );
-            // The gap each effector has left to its target.
-            for (reached, e) in lane.reached.iter().zip(&self.effectors) {
+            // The gap each effector has left to the point it aimed at.
+            for (reached, e) in lane.reached.iter().zip(&self.aimed) {
                 draw.line(*reached, e.target.as_vec3(), lane.color, 2.0);
             }
         }
         for (i, e) in self.effectors.iter().enumerate() {
-            let color = if i == self.active_handle {
+            let color = if self.out_of_reach(i) {
+                // Red, with the reach and the point the solvers aim at instead.
+                if let (Some(reach), Some(aim)) = (self.reaches[i], self.aimed.get(i)) {
+                    draw_reach(draw, &reach);
+                    draw.line(
+                        e.target.as_vec3(),
+                        aim.target.as_vec3(),
+                        UNREACHABLE_RED,
+                        2.0,
+                    );
+                }
+                UNREACHABLE_RED
+            } else if i == self.active_handle {
                 SELECTED
             } else {
                 HANDLE_GREEN
@@ -750,6 +876,18 @@ impl Demo for IkDemo {
         out.extend(expmap.map(|l| residual(l).headline(EXPMAP_WHITE)));
         out.extend(euler.map(|l| residual(l).headline(EULER_RED)));
         out.extend(expmap.map(|l| iterations(l).headline(EXPMAP_WHITE)));
+        if let Some(gap) = (0..self.effectors.len())
+            .filter(|&i| self.out_of_reach(i))
+            .map(|i| self.beyond_reach(i))
+            .reduce(f64::max)
+        {
+            out.push(Readout::quantity(
+                "out-of-reach",
+                TEXT.out_of_reach.get(),
+                gap / mm,
+                "mm",
+            ));
+        }
         if self.start == Start::ClipFrame {
             out.push(Readout::count(
                 "start-frame",

@@ -12,9 +12,18 @@ use glam::Vec3;
 pub enum Act {
     /// Presses a key, as typed.
     Key(egui::Key),
+    /// Presses `keys` in turn, evenly over `secs` (the first at once): a walk of nudges.
+    Keys {
+        /// The keys, in order.
+        keys: &'static [egui::Key],
+        /// How long pressing them all takes.
+        secs: f32,
+    },
     /// Drags handle `handle` (an index into `Demo::handles`) over `secs` along `path`: at
     /// `u` in 0..=1 the pointer is over the point `path(u)` away from where the handle was when
-    /// the drag began, in units of the radius the view frames (so a path fits any demo's scale).
+    /// the drag began, in the plane through it facing the eye as the drag began (x right, y
+    /// up, z toward the eye), in units of the radius the view framed then (so a path fits any
+    /// demo's scale, and a handle dragged in that plane lands on the path's points).
     Drag {
         /// The handle.
         handle: usize,
@@ -81,14 +90,55 @@ pub enum Cue {
     Set(&'static str, f64),
 }
 
+/// Where the view stands for a script: the camera's eye and the radius the view frames.
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub struct View {
+    /// The camera's position.
+    pub eye: Vec3,
+    /// The radius the view frames (a path's unit).
+    pub scale: f32,
+}
+
+/// A drag's frame, fixed as it begins: where the handle was and the path's axes, scaled.
+#[derive(Clone, Copy, Debug)]
+struct DragFrame {
+    start: Vec3,
+    axes: [Vec3; 3],
+}
+
+impl DragFrame {
+    /// The plane through `start` facing `view`'s eye: x right (level), y up, z toward the eye.
+    fn new(start: Vec3, view: View) -> Self {
+        let forward = (start - view.eye).normalize_or(Vec3::NEG_Z);
+        let right = forward.cross(Vec3::Y).normalize_or(Vec3::X);
+        let up = right.cross(forward);
+        Self {
+            start,
+            axes: [right, up, -forward].map(|a| a * view.scale),
+        }
+    }
+
+    fn at(&self, p: Vec3) -> Vec3 {
+        self.start + self.axes[0] * p.x + self.axes[1] * p.y + self.axes[2] * p.z
+    }
+}
+
 /// A script being played: its clock and the next step to start.
 #[derive(Clone, Debug)]
 pub struct Player {
     script: Script,
     secs: f32,
     next: usize,
-    /// Drags and sweeps under way: the step, and where a drag's handle started.
-    running: Vec<(Step, Vec3)>,
+    /// Drags, sweeps and key walks under way.
+    running: Vec<Running>,
+}
+
+/// A step under way: a drag's frame, or how many of a walk's keys are pressed.
+#[derive(Clone, Copy, Debug)]
+struct Running {
+    step: Step,
+    frame: Option<DragFrame>,
+    pressed: usize,
 }
 
 impl Player {
@@ -114,9 +164,10 @@ impl Player {
 
     /// Advances the script's clock by `dt` and returns what to do now: the keys and presses of
     /// steps that start within it, and where drags and sweeps under way have got to (their
-    /// end exactly, in the step where they end). `scale` is the radius the view frames;
-    /// `handles` are the demo's handles now (`Demo::handles`), where a drag starts.
-    pub fn advance(&mut self, dt: f32, handles: &[Vec3], scale: f32) -> Vec<Cue> {
+    /// end exactly, in the step where they end). `handles` are the demo's handles now
+    /// (`Demo::handles`), where a drag starts; `view` is the view now, which a drag keeps
+    /// from its start.
+    pub fn advance(&mut self, dt: f32, handles: &[Vec3], view: View) -> Vec<Cue> {
         let mut cues = Vec::new();
         self.secs += dt.max(0.0);
         while let Some(step) = self.script.steps.get(self.next).copied() {
@@ -124,50 +175,81 @@ impl Player {
                 break;
             }
             self.next += 1;
+            let running = |frame| Running {
+                step,
+                frame,
+                pressed: 0,
+            };
             match step.act {
                 Act::Key(key) => cues.push(Cue::Key(key)),
+                Act::Keys { .. } => self.running.push(running(None)),
                 Act::Drag { handle, .. } => {
                     let Some(&start) = handles.get(handle) else {
                         continue;
                     };
                     cues.push(Cue::Press(start));
-                    self.running.push((step, start));
+                    self.running
+                        .push(running(Some(DragFrame::new(start, view))));
                 }
                 Act::Sweep { control, from, .. } => {
                     cues.push(Cue::Set(control, from));
-                    self.running.push((step, Vec3::ZERO));
+                    self.running.push(running(None));
                 }
             }
         }
         let secs = self.secs;
-        self.running.retain(|(step, start)| {
-            let (length, done) = match step.act {
-                Act::Drag { secs: s, .. } | Act::Sweep { secs: s, .. } => {
-                    let u = if s > 0.0 {
-                        ((secs - step.at) / s).clamp(0.0, 1.0)
-                    } else {
-                        1.0
-                    };
-                    (u, u >= 1.0)
+        self.running.retain_mut(
+            |Running {
+                 step,
+                 frame,
+                 pressed,
+             }| {
+                let (length, done) = match step.act {
+                    Act::Drag { secs: s, .. }
+                    | Act::Sweep { secs: s, .. }
+                    | Act::Keys { secs: s, .. } => {
+                        let u = if s > 0.0 {
+                            ((secs - step.at) / s).clamp(0.0, 1.0)
+                        } else {
+                            1.0
+                        };
+                        (u, u >= 1.0)
+                    }
+                    Act::Key(_) => (1.0, true),
+                };
+                match step.act {
+                    Act::Drag { path, .. } => {
+                        if let Some(frame) = frame {
+                            cues.push(Cue::Move(frame.at(path(length))));
+                        }
+                    }
+                    Act::Sweep {
+                        control, from, to, ..
+                    } => {
+                        cues.push(Cue::Set(control, from + (to - from) * f64::from(length)));
+                    }
+                    Act::Keys { keys, .. } => {
+                        // Key i is due at i / n of the way; all of them by the end.
+                        let due = if done {
+                            keys.len()
+                        } else {
+                            ((length * keys.len() as f32).floor() as usize + 1).min(keys.len())
+                        };
+                        while *pressed < due {
+                            cues.push(Cue::Key(keys[*pressed]));
+                            *pressed += 1;
+                        }
+                    }
+                    Act::Key(_) => {}
                 }
-                Act::Key(_) => (1.0, true),
-            };
-            match step.act {
-                Act::Drag { path, .. } => cues.push(Cue::Move(*start + path(length) * scale)),
-                Act::Sweep {
-                    control, from, to, ..
-                } => {
-                    cues.push(Cue::Set(control, from + (to - from) * f64::from(length)));
-                }
-                Act::Key(_) => {}
-            }
-            !done
-        });
+                !done
+            },
+        );
         cues
     }
 }
 
-/// A path for [`Act::Drag`]: an arc in the view's plane (x right, y up), from the handle around
+/// A path for [`Act::Drag`]: an arc in the drag's plane (x right, y up), from the handle around
 /// a centre `radius` to its left, through `turn` of a full circle.
 pub fn arc(u: f32, radius: f32, turn: f32) -> Vec3 {
     let a = u * turn * std::f32::consts::TAU;
@@ -210,9 +292,14 @@ mod tests {
             steps: STEPS,
         });
         let d = [Vec3::new(1.0, 2.0, 3.0)];
-        assert_eq!(p.advance(0.25, &d[..], 2.0), [Cue::Key(egui::Key::T)]);
+        // Looking down -z at the handle: the drag's plane is the world's x and y.
+        let view = View {
+            eye: Vec3::new(1.0, 2.0, 13.0),
+            scale: 2.0,
+        };
+        assert_eq!(p.advance(0.25, &d[..], view), [Cue::Key(egui::Key::T)]);
         assert_eq!(
-            p.advance(0.25, &d[..], 2.0),
+            p.advance(0.25, &d[..], view),
             [
                 Cue::Press(Vec3::new(1.0, 2.0, 3.0)),
                 Cue::Move(Vec3::new(1.0, 2.0, 3.0)),
@@ -221,7 +308,7 @@ mod tests {
         // Half way through the drag (scale 2: one unit of path is two of the world); the
         // sweep begins at its first value.
         assert_eq!(
-            p.advance(0.5, &d[..], 2.0),
+            p.advance(0.5, &d[..], view),
             [
                 Cue::Set("k", 1.0),
                 Cue::Move(Vec3::new(2.0, 2.0, 3.0)),
@@ -229,15 +316,91 @@ mod tests {
             ]
         );
         assert_eq!(
-            p.advance(0.5, &d[..], 2.0),
+            p.advance(0.5, &d[..], view),
             [Cue::Move(Vec3::new(3.0, 2.0, 3.0)), Cue::Set("k", 2.0),]
         );
         assert!(!p.done());
-        assert_eq!(p.advance(0.75, &d[..], 2.0), [Cue::Set("k", 3.0)]);
-        assert!(p.advance(0.5, &d[..], 2.0).is_empty());
+        assert_eq!(p.advance(0.75, &d[..], view), [Cue::Set("k", 3.0)]);
+        assert!(p.advance(0.5, &d[..], view).is_empty());
         assert!(!p.done(), "2.75 s of 3");
-        p.advance(0.25, &d[..], 2.0);
+        p.advance(0.25, &d[..], view);
         assert!(p.done());
+    }
+
+    /// Seen from a yawed, raised eye, a drag's points lie in the plane through the handle
+    /// facing the eye as the drag began (wherever the eye goes after), its x level.
+    #[test]
+    fn a_drag_moves_in_the_plane_facing_the_eye_as_it_began() {
+        fn quarter(u: f32) -> Vec3 {
+            arc(u, 0.5, 0.25)
+        }
+        const STEPS: &[Step] = &[at(
+            0.0,
+            Act::Drag {
+                handle: 0,
+                secs: 1.0,
+                path: quarter,
+            },
+        )];
+        let mut p = Player::new(Script {
+            secs: 1.0,
+            steps: STEPS,
+        });
+        let start = Vec3::new(1.0, 2.0, 3.0);
+        let view = View {
+            eye: Vec3::new(-4.0, 6.0, 9.0),
+            scale: 3.0,
+        };
+        let later = View {
+            eye: Vec3::new(7.0, -1.0, 2.0),
+            scale: 5.0,
+        };
+        let mut moves = Vec::new();
+        for k in 0..4 {
+            let v = if k == 0 { view } else { later };
+            for cue in p.advance(0.25, &[start], v) {
+                if let Cue::Move(at) = cue {
+                    moves.push(at);
+                }
+            }
+        }
+        assert_eq!(moves.len(), 4, "{moves:?}");
+        let forward = (start - view.eye).normalize();
+        let right = forward.cross(Vec3::Y).normalize();
+        let up = right.cross(forward);
+        for m in &moves {
+            assert!((*m - start).dot(forward).abs() < 1e-4, "{m} off the plane");
+        }
+        // The quarter turn's end: left and up by the radius, 0.5 of scale 3.
+        let end = moves[3] - start;
+        assert!((end - (-1.5 * right + 1.5 * up)).length() < 1e-4, "{end}");
+        assert!(right.y.abs() < 1e-6, "x is level");
+    }
+
+    #[test]
+    fn a_walk_presses_its_keys_evenly_the_first_at_once() {
+        use egui::Key::{A, B, C, D};
+        const STEPS: &[Step] = &[at(
+            1.0,
+            Act::Keys {
+                keys: &[A, B, C, D],
+                secs: 2.0,
+            },
+        )];
+        let mut p = Player::new(Script {
+            secs: 4.0,
+            steps: STEPS,
+        });
+        let view = View {
+            eye: Vec3::Z,
+            scale: 1.0,
+        };
+        let mut pressed = |dt| p.advance(dt, &[], view);
+        assert!(pressed(0.5).is_empty());
+        assert_eq!(pressed(0.5), [Cue::Key(A)]);
+        assert_eq!(pressed(0.6), [Cue::Key(B)], "B at 0.5 s of the walk");
+        assert_eq!(pressed(1.0), [Cue::Key(C), Cue::Key(D)]);
+        assert!(pressed(1.0).is_empty());
     }
 
     #[test]

@@ -6,7 +6,7 @@
 
 use super::viewer::{BOUNDS_SHARE, Viewer};
 use crate::demos::REGISTRY;
-use crate::demos::script::{Cue, Player};
+use crate::demos::script::{Cue, Player, View};
 use crate::render::Ray;
 use glam::Vec3;
 
@@ -71,9 +71,12 @@ impl Viewer {
             self.talk.autoplay = Some((entry, player));
             return;
         }
-        let scale = self.framed_radius();
+        let view = View {
+            eye: self.views.cameras[entry].eye(),
+            scale: self.framed_radius(),
+        };
         let handles = self.demos[entry].handles();
-        let cues = player.advance(dt, &handles, scale);
+        let cues = player.advance(dt, &handles, view);
         let done = player.done();
         self.talk.autoplay = Some((entry, player));
         for cue in cues {

@@ -638,6 +638,11 @@ impl Viewer {
         self.views.view_rect
     }
 
+    /// The current demo's camera.
+    pub fn camera(&self) -> OrbitCamera {
+        self.views.cameras[self.talk.current]
+    }
+
     /// The current demo's readouts.
     pub fn readouts(&self) -> Vec<crate::readout::Readout> {
         self.demos[self.talk.current].readouts()

@@ -74,6 +74,8 @@ pub const GRID_X_AXIS: [f32; 4] = [0.5, 0.08, 0.06, 1.0];
 pub const GRID_Z_AXIS: [f32; 4] = [0.06, 0.12, 0.5, 1.0];
 /// A drag handle (the IK targets).
 pub const HANDLE_GREEN: [f32; 4] = [0.2, 0.85, 0.35, 1.0];
+/// A target out of reach, and the reach drawn with it (brighter than Euler's red).
+pub const UNREACHABLE_RED: [f32; 4] = [1.0, 0.2, 0.4, 1.0];
 /// The translucent sphere nose paths and dots lie on.
 pub const NOSE_SPHERE: [f32; 4] = [0.35, 0.4, 0.5, 0.07];
 /// A walking character's trail on the ground.

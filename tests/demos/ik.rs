@@ -1,12 +1,12 @@
 //! The `ik` demo driven as a presenter would (keys, a grabbed and dragged handle), checked
 //! through its readouts and F-curve samples, and against `kaiten ik` run as a process. No GPU.
 
-use glam::{DQuat, DVec3, Vec3};
+use glam::{DQuat, DVec3, Vec2, Vec3};
 use kaiten::anim::ik::{Param, gimbal_trap, pose_ref};
 use kaiten::demos::ik::IkDemo;
 use kaiten::demos::{Demo, Shared};
 use kaiten::mocap::procedural;
-use kaiten::render::{DrawData, Ray};
+use kaiten::render::{DrawData, OrbitCamera, Ray};
 use kaiten::ui::palette::{AXIS_ANGLE_VIOLET, EULER_RED, EXPMAP_WHITE, INCREMENTAL_BLUE};
 use std::process::Command;
 
@@ -205,4 +205,144 @@ fn it_opens_with_the_white_and_red_skeletons_and_a_toggles_axis_angle() {
     assert!(draws_in(&demo, EXPMAP_WHITE) && draws_in(&demo, EULER_RED));
     assert!(demo.key(egui::Key::A));
     assert!(!draws_in(&demo, AXIS_ANGLE_VIOLET), "A again hides it");
+}
+
+/// The handle dragged as the window drags it: the viewer's camera framing the demo in a
+/// 1280×720 view, the handle grabbed where it is drawn, the pointer moved 200 px in steps of
+/// 10; after each step the handle is drawn under the pointer.
+#[test]
+fn a_200_px_drag_keeps_the_handle_under_the_cursor_on_screen() {
+    let mut demo = IkDemo::new();
+    let (w, h) = (1280.0, 720.0);
+    let aspect = w / h;
+    let (centre, radius) = demo.extent().expect("an extent");
+    let mut camera = OrbitCamera::default();
+    camera.frame(centre, radius, aspect);
+    let clip = camera.clip_from_world(aspect);
+    let to_px = |p: Vec3| {
+        let ndc = clip.project_point3(p);
+        Vec2::new((ndc.x + 1.0) * 0.5 * w, (1.0 - ndc.y) * 0.5 * h)
+    };
+    let ray = |px: Vec2| {
+        camera.ray(
+            Vec2::new(px.x / w * 2.0 - 1.0, 1.0 - px.y / h * 2.0),
+            aspect,
+        )
+    };
+    let grab = to_px(demo.handles()[0]);
+    assert!(
+        demo.pointer_pressed(ray(grab)),
+        "grabs the handle where it is drawn"
+    );
+    for step in 1..=20 {
+        let cursor = grab + Vec2::new(-8.0, -6.0) * step as f32;
+        demo.pointer_dragged(ray(cursor));
+        demo.update(1.0 / 60.0);
+        let drawn = to_px(demo.handles()[0]);
+        assert!(
+            (drawn - cursor).length() < 0.5,
+            "{} px: the handle is drawn at {drawn}, the cursor at {cursor}",
+            step * 10
+        );
+    }
+}
+
+/// The angle (degrees) of joint `j`'s rotation in expmap's last solve against the start pose.
+fn turned(demo: &IkDemo, start: &kaiten::mocap::Pose, j: usize) -> f64 {
+    let solved = demo
+        .solution(Param::ExpMap)
+        .expect("a solve")
+        .pose
+        .rotations[j];
+    f64::from(solved.angle_between(start.rotations[j]).to_degrees())
+}
+
+/// A target beyond the chain's reach is flagged (drawn red, the reach drawn, a readout) and
+/// the solvers aim at the nearest point they can reach: pulled three times as far, the spine
+/// turns as much as reaching that point needs (within a degree), not more.
+#[test]
+fn a_target_beyond_reach_is_flagged_and_the_spine_turns_no_more_than_reaching_needs() {
+    let mut demo = IkDemo::new();
+    let skel = skel_of_dance();
+    let start = procedural::dance().clip.frame(demo.frame_index()).to_pose();
+    let lower_back = skel.find("LowerBack").expect("LowerBack");
+    let base = kaiten::anim::fk::world_positions(&skel, pose_ref(&start))[lower_back].as_dvec3();
+    assert!(!demo.out_of_reach(0), "the default target is within reach");
+    assert!(
+        demo.number("out-of-reach").is_err(),
+        "no out-of-reach readout"
+    );
+    let (_, hand) = demo.targets()[0].clone();
+    let out = (hand - base).normalize();
+    let height = f64::from(skel.body_height());
+    let mut spine = Vec::new();
+    for far in [1.0, 3.0] {
+        demo.set_target(0, hand + out * far * height);
+        demo.update(1.0 / 60.0);
+        assert!(
+            demo.out_of_reach(0),
+            "{far} body heights out is beyond reach"
+        );
+        let gap = demo
+            .number("out-of-reach")
+            .expect("an out-of-reach readout");
+        assert!(gap > 500.0 * far, "{far} body heights out: {gap} mm beyond");
+        let mut draw = DrawData::default();
+        demo.scene(&mut draw, &Shared::default());
+        assert!(
+            draw.meshes
+                .iter()
+                .any(|m| m.color == kaiten::ui::palette::UNREACHABLE_RED),
+            "the target is drawn red"
+        );
+        assert!(
+            draw.lines
+                .iter()
+                .filter(|l| l.color == kaiten::ui::palette::UNREACHABLE_RED)
+                .count()
+                > 64,
+            "the reach is drawn"
+        );
+        spine.push(turned(&demo, &start, lower_back));
+    }
+    eprintln!(
+        "LowerBack turned {:.3}° (1 body height out), {:.3}° (3)",
+        spine[0], spine[1]
+    );
+    // Near the straight chain the elbow may settle a little either way: within a degree.
+    assert!(
+        (spine[0] - spine[1]).abs() < 1.0,
+        "pulling harder bent the spine: {spine:?}"
+    );
+    // Back within reach, the flag goes.
+    demo.set_target(0, hand);
+    demo.update(1.0 / 60.0);
+    assert!(!demo.out_of_reach(0));
+}
+
+/// The orange trap text is on while Euler is stuck and goes when the target is dragged where
+/// Euler reaches it (turned about an axis Euler still has); T brings it back.
+#[test]
+fn the_trap_text_goes_when_the_trap_is_gone() {
+    let mut demo = IkDemo::opening();
+    assert!(demo.trapped(), "the opening shows the trap");
+    let skel = skel_of_dance();
+    let trap = gimbal_trap(&skel).expect("CMU names");
+    let pivot = kaiten::anim::fk::world_positions(&skel, pose_ref(&trap.start))[trap.joint];
+    let arm = trap.effector.target - pivot.as_dvec3();
+    let kept = arm.cross(trap.lost_axis).normalize();
+    let hand = kaiten::anim::fk::world_positions(&skel, pose_ref(&trap.start))[trap.effector.joint];
+    let away = pivot.as_dvec3()
+        + DQuat::from_axis_angle(kept, 30f64.to_radians()) * (hand.as_dvec3() - pivot.as_dvec3());
+    demo.set_target(0, away);
+    demo.update(1.0 / 60.0);
+    let euler = demo.number("euler-residual").unwrap();
+    assert!(!demo.out_of_reach(0));
+    assert!(
+        euler < 1.0,
+        "Euler reaches a target off the trap: {euler} mm"
+    );
+    assert!(!demo.trapped(), "the trap text is gone");
+    demo.key(egui::Key::T);
+    assert!(demo.trapped(), "T is the trap again");
 }

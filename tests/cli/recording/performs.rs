@@ -84,3 +84,98 @@ fn every_demo_script_moves_through_visibly_different_states() {
     }
     assert!(failures.is_empty(), "{failures:#?}");
 }
+
+/// The rigid-body script flicks the bunny; explicit Euler gains energy until its ω overflows.
+/// Every readout a frame of the recording shows (320×180, 30 fps, card and script) is a number or says what
+/// happened, never NaN or ∞, and the explicit Euler body is said to have diverged.
+#[test]
+fn the_rigid_body_recording_says_diverged_where_explicit_euler_blows_up() {
+    let entry = REGISTRY
+        .iter()
+        .find(|e| e.id == "rigid-body")
+        .expect("rigid-body");
+    let mut headless = Headless::new([320, 180]).expect("a GPU adapter");
+    headless.set_deterministic(true);
+    // As `kaiten record` plays it: the title card first (4 s, the bodies spinning under it).
+    headless.viewer().set_title_cards(true);
+    headless.viewer().select("rigid-body").expect("a demo");
+    headless.viewer().play_script();
+    headless.frame(0.0);
+    let mut diverged = None;
+    for i in 1..=((4.0 + entry.script.secs) * 30.0).round() as usize {
+        headless.advance_drawn(1.0 / 30.0).expect("a frame");
+        let t = i as f32 / 30.0;
+        for r in headless.viewer().readouts() {
+            assert!(
+                r.value.is_finite(),
+                "{t:.2} s: {} shows {}",
+                r.id,
+                r.value.display()
+            );
+            if r.id.starts_with("explicit-euler") && r.value.number().is_none() {
+                diverged.get_or_insert((t, r.id.clone(), r.value.display()));
+            }
+        }
+    }
+    let (t, id, shown) = diverged.expect("explicit Euler diverges in the script");
+    eprintln!("explicit Euler diverged at {t:.2} s: {id} {shown}");
+    assert_eq!(shown, "diverged");
+}
+
+/// The ik script in numbers, as the recording plays it (480×270, frames drawn at 10 fps):
+/// through the trap part (1.5–8.5 s) the target stays within reach, expmap on it and Euler
+/// stuck hundreds of mm off, its gap changing as the target moves; after R, on the clip's frame,
+/// the stirred target stays within reach and both follow.
+#[test]
+fn the_ik_script_shows_white_following_and_red_stuck_in_the_trap_then_both_following() {
+    let entry = REGISTRY.iter().find(|e| e.id == "ik").expect("ik");
+    let mut headless = Headless::new([480, 270]).expect("a GPU adapter");
+    headless.set_deterministic(true);
+    headless.viewer().select("ik").expect("a demo");
+    headless.viewer().reset_current();
+    headless.viewer().play_script();
+    headless.frame(0.0);
+    let mut trap_euler = Vec::new();
+    let steps = (entry.script.secs * 10.0).round() as usize;
+    eprintln!("  t (s)  expmap (mm)  Euler (mm)  beyond reach (mm)");
+    for i in 1..=steps {
+        headless.advance_drawn(0.1).expect("a frame");
+        let t = i as f32 / 10.0;
+        let readouts = headless.viewer().readouts();
+        let number = |id: &str| kaiten::readout::number(&readouts, id);
+        let (expmap, euler) = (
+            number("expmap-residual").expect("expmap"),
+            number("euler-residual").expect("Euler"),
+        );
+        let beyond = number("out-of-reach").ok();
+        if i % 5 == 0 {
+            eprintln!("{t:7.1} {expmap:12.2} {euler:11.1} {beyond:>18?}");
+        }
+        let trap = (1.6..8.5).contains(&t);
+        let stir = (11.6..16.5).contains(&t);
+        if trap || stir {
+            assert!(
+                beyond.is_none(),
+                "{t} s: the target left the reach by {beyond:?} mm"
+            );
+            assert!(expmap < 1.0, "{t} s: white {expmap} mm off");
+        }
+        if trap {
+            assert!(euler > 100.0, "{t} s: red reached the target ({euler} mm)");
+            trap_euler.push(euler);
+        }
+        if stir {
+            assert!(euler < 1.0, "{t} s: red {euler} mm off on the clip frame");
+        }
+    }
+    let (lo, hi) = trap_euler
+        .iter()
+        .fold((f64::INFINITY, 0.0f64), |(lo, hi), &e| {
+            (lo.min(e), hi.max(e))
+        });
+    eprintln!("red in the trap: {lo:.1} to {hi:.1} mm");
+    assert!(
+        hi - lo > 100.0,
+        "the target hardly moved in the trap: {lo} to {hi} mm"
+    );
+}
