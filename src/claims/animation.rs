@@ -62,17 +62,17 @@ const KEPT_MAX_DEG: f64 = 0.01;
 const DRIFTS_MIN_DEG: f64 = 1.0;
 
 /// The rows of the second part, in the talk's order.
-pub fn rows(motion: &Motion, options: &Options) -> Vec<ClaimRow> {
+pub fn rows(motion: &Motion, options: &Options, each: &mut dyn FnMut(&ClaimRow)) -> Vec<ClaimRow> {
     vec![
-        fk_bytes(motion),
-        fk_speed(motion, options),
-        ik_trap(motion),
-        sequence_blend(),
-        skinning(),
-        smoothing(motion, options),
-        pca(motion, options),
-        codec(motion, options),
-        rigid_body(),
+        super::seen(each, fk_bytes(motion)),
+        super::seen(each, fk_speed(motion, options)),
+        super::seen(each, ik_trap(motion)),
+        super::seen(each, sequence_blend()),
+        super::seen(each, skinning()),
+        super::seen(each, smoothing(motion, options)),
+        super::seen(each, pca(motion, options)),
+        super::seen(each, codec(motion, options)),
+        super::seen(each, rigid_body()),
     ]
 }
 

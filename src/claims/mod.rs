@@ -338,9 +338,28 @@ pub struct Options {
 
 /// Every claim of the talk measured on `motion`, in the talk's order.
 pub fn check(motion: &Motion, options: &Options) -> Vec<ClaimRow> {
-    let mut rows = representations::rows(motion);
-    rows.extend(animation::rows(motion, options));
+    check_each(motion, options, &mut |_| {})
+}
+
+/// How many rows [`check`] gives: the total of a progress count.
+pub const ROWS: usize = 17;
+
+/// [`check`], calling `each` with every row as soon as it is measured (the CLI's progress bar).
+pub fn check_each(
+    motion: &Motion,
+    options: &Options,
+    each: &mut dyn FnMut(&ClaimRow),
+) -> Vec<ClaimRow> {
+    let mut rows = representations::rows(motion, each);
+    rows.extend(animation::rows(motion, options, each));
+    debug_assert_eq!(rows.len(), ROWS);
     rows
+}
+
+/// `row`, after telling `each` of it.
+fn seen(each: &mut dyn FnMut(&ClaimRow), row: ClaimRow) -> ClaimRow {
+    each(&row);
+    row
 }
 
 /// The first x at which `a` rises more than `margin` above `b` (linear between samples): where

@@ -63,16 +63,16 @@ const LOCKED_MAX_DEG: f64 = 1e-3;
 const FULL_RANK_MIN_SIGMA: f64 = 0.1;
 
 /// The rows of the first part, in the talk's order.
-pub fn rows(motion: &Motion) -> Vec<ClaimRow> {
+pub fn rows(motion: &Motion, each: &mut dyn FnMut(&ClaimRow)) -> Vec<ClaimRow> {
     vec![
-        composition(),
-        expmap_addition(),
-        slerp_speed(),
-        euler_arc(motion),
-        blend(motion, RoughBlend::Matrix),
-        blend(motion, RoughBlend::Quaternion),
-        blend(motion, RoughBlend::ExpmapAboutIdentity),
-        gimbal_lock(motion),
+        super::seen(each, composition()),
+        super::seen(each, expmap_addition()),
+        super::seen(each, slerp_speed()),
+        super::seen(each, euler_arc(motion)),
+        super::seen(each, blend(motion, RoughBlend::Matrix)),
+        super::seen(each, blend(motion, RoughBlend::Quaternion)),
+        super::seen(each, blend(motion, RoughBlend::ExpmapAboutIdentity)),
+        super::seen(each, gimbal_lock(motion)),
     ]
 }
 

@@ -39,7 +39,12 @@ pub fn run(args: Args) -> anyhow::Result<ExitCode> {
         cm_per_unit: args.clip.cm_per_unit,
         timings: !args.no_timing,
     };
-    let rows = claims::check(&motion, &options);
+    let bar = super::out::progress(claims::ROWS, "claims");
+    let rows = claims::check_each(&motion, &options, &mut |row| {
+        bar.set_message(row.id);
+        bar.inc(1);
+    });
+    bar.finish_and_clear();
     let mut out = super::out::stdout();
     if args.json {
         let doc = serde_json::json!({

@@ -89,7 +89,9 @@ pub fn run(args: Args) -> anyhow::Result<ExitCode> {
         spaces.len(),
     )?;
     let mut results = Vec::new();
+    let bar = super::out::progress(spaces.len(), "spaces");
     for &space in &spaces {
+        bar.set_message(space.name());
         let pca = Pca::fit(&motion.skeleton, &motion.clip, space, args.clip.cm_per_unit)?;
         let ks = match args.components {
             Some(k) if k > pca.dims() => bail!(
@@ -101,7 +103,9 @@ pub fn run(args: Args) -> anyhow::Result<ExitCode> {
             None => sweep_components(pca.dims()),
         };
         results.extend(pca.sweep(&ks, args.bits)?);
+        bar.inc(1);
     }
+    bar.finish_and_clear();
     let mut out = super::out::stdout();
     if args.json {
         let doc = JsonOut {

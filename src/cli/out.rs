@@ -63,6 +63,25 @@ pub fn line(args: std::fmt::Arguments<'_>) -> io::Result<()> {
         .map_err(wrap)
 }
 
+/// A progress bar of `total` steps counted in `unit`s on standard error, drawn only when that
+/// is a terminal: a long command shows it is working, and a pipe or a log gets nothing.
+pub fn progress(total: usize, unit: &str) -> indicatif::ProgressBar {
+    use indicatif::{ProgressBar, ProgressDrawTarget, ProgressStyle};
+    use std::io::IsTerminal as _;
+    let target = if io::stderr().is_terminal() {
+        ProgressDrawTarget::stderr()
+    } else {
+        ProgressDrawTarget::hidden()
+    };
+    let bar = ProgressBar::with_draw_target(Some(total as u64), target);
+    let template =
+        format!("{{msg:>14}} [{{bar:30}}] {{pos}}/{{len}} {unit}, {{elapsed}} (eta {{eta}})");
+    if let Ok(style) = ProgressStyle::with_template(&template) {
+        bar.set_style(style.progress_chars("=> "));
+    }
+    bar
+}
+
 /// A name from a file, as printed in a terminal or a message: control characters (ANSI escape
 /// sequences among them) and other invisible characters escaped as Rust does (`\u{1b}`), the
 /// rest as it is.

@@ -11,12 +11,12 @@
 
 use super::ViewerArgs;
 use anyhow::{Context, bail};
-use indicatif::{ProgressBar, ProgressDrawTarget, ProgressStyle};
+use indicatif::ProgressBar;
 use kaiten::demos::{Entry, REGISTRY};
 use kaiten::files::Replace;
 use kaiten::headless::Headless;
 use std::fs::File;
-use std::io::{BufWriter, IsTerminal};
+use std::io::BufWriter;
 use std::path::{Path, PathBuf};
 use std::process::ExitCode;
 use std::time::Instant;
@@ -263,7 +263,7 @@ pub fn run(args: Args) -> anyhow::Result<ExitCode> {
             .with_context(|| format!("{}: cannot create the directory", dir.display()))?;
     }
     let total: usize = jobs.iter().map(|(entry, _, _)| frames(entry)).sum();
-    let bar = progress_bar(total as u64);
+    let bar = super::out::progress(total, "frames");
     let settings = kaiten::settings::Settings::default();
     let run_start = Instant::now();
     // A recording is written beside its target and renamed over it when whole: a failed run
@@ -306,22 +306,6 @@ pub fn run(args: Args) -> anyhow::Result<ExitCode> {
         super::out::line(format_args!("{what}"))?;
     }
     Ok(ExitCode::SUCCESS)
-}
-
-/// A progress bar on stderr, drawn only when stderr is a terminal.
-fn progress_bar(total: u64) -> ProgressBar {
-    let target = if std::io::stderr().is_terminal() {
-        ProgressDrawTarget::stderr()
-    } else {
-        ProgressDrawTarget::hidden()
-    };
-    let bar = ProgressBar::with_draw_target(Some(total), target);
-    if let Ok(style) = ProgressStyle::with_template(
-        "{msg:>14} [{bar:30}] {pos}/{len} frames, {elapsed} (eta {eta})",
-    ) {
-        bar.set_style(style.progress_chars("=> "));
-    }
-    bar
 }
 
 /// Records `frames` frames of demo `id` into `out`, in a viewer of its own (so a recording

@@ -219,10 +219,17 @@ pub fn run(args: Args) -> anyhow::Result<ExitCode> {
     } else {
         args.space.iter().map(|s| s.space()).collect()
     };
+    let bar = super::out::progress(spaces.len(), "spaces");
     let results: Vec<_> = spaces
         .iter()
-        .map(|&s| session.run(s, filter).readout)
+        .map(|&s| {
+            bar.set_message(s.name());
+            let readout = session.run(s, filter).readout;
+            bar.inc(1);
+            readout
+        })
         .collect();
+    bar.finish_and_clear();
     let mut out = super::out::stdout();
     if args.json {
         let doc = JsonOut {

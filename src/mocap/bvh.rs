@@ -11,47 +11,243 @@
 
 use super::clip::{ChannelFrames, Clip};
 use super::limits::{
-    MAX_CHANNELS, MAX_DEPTH, MAX_FRAME_TIME_SECS, MAX_FRAMES, MAX_JOINTS, MAX_VALUES,
-    MIN_FRAME_TIME_SECS,
+    MAX_CHANNELS, MAX_DEPTH, MAX_FILE_BYTES, MAX_FRAME_TIME_SECS, MAX_FRAMES, MAX_JOINTS,
+    MAX_VALUES, MIN_FRAME_TIME_SECS,
 };
 use super::skeleton::{Channel, ChannelOrder, EndSite, Joint, Skeleton};
 use super::text::TEXT as T;
 use super::{
     Lexer, MocapError, Motion, SkeletonLines, check_skeleton, decode, expected, expected_token,
-    first_non_finite, parse_number, quoted, read_file,
+    first_non_finite, open_limited, parse_number, quoted,
 };
 use crate::rotation::euler::{EulerConvention, unwrap_sequence};
 use crate::text::Message;
 use glam::{DVec3, Vec3};
 use std::fmt::Write as _;
+use std::io::{BufRead, BufReader, Read};
 use std::path::Path;
 
 /// Most channels a BVH joint may declare (3 positions + 3 rotations).
 const MAX_CHANNELS_PER_JOINT: usize = 6;
 
-/// Reads a BVH file.
+/// Reads a BVH file: the HIERARCHY and the MOTION header from its first bytes, then the frames
+/// line by line through a buffer, so the file's text is never held beside the clip it becomes.
 pub fn load(path: &Path) -> Result<Motion, MocapError> {
-    parse(read_file(path)?, path)
+    let (file, _) = open_limited(path, MAX_FILE_BYTES).map_err(|reason| io(path, reason))?;
+    read(file, path)
 }
 
-/// Parses BVH bytes; `path` only labels errors. The bytes may be UTF-8 (with or without a
+/// Parses BVH bytes; `path` only labels errors. As [`load`] reads them: UTF-8 (with or without a
 /// byte-order mark) or UTF-16 with one, with LF, CRLF or CR line endings
-/// ([`super::decode_text`]: owned bytes are decoded in place); the file must stay within
-/// [`super::limits`].
-pub fn parse<'b>(
-    bytes: impl Into<std::borrow::Cow<'b, [u8]>>,
-    path: &Path,
-) -> Result<Motion, MocapError> {
-    let text = decode(bytes, path)?;
-    let mut p = Parser {
-        lex: Lexer::new(&text),
-        path,
-        lines: SkeletonLines::default(),
-        channels: 0,
+/// ([`super::decode_text`]), within [`super::limits`].
+pub fn parse(bytes: &[u8], path: &Path) -> Result<Motion, MocapError> {
+    read(bytes, path)
+}
+
+/// Bytes read at first for the header; doubled until the header fits.
+const HEAD_BYTES: usize = 64 << 10;
+
+fn io(path: &Path, reason: std::io::Error) -> MocapError {
+    MocapError::Io {
+        path: path.to_path_buf(),
+        reason,
+    }
+}
+
+/// Reads up to `n` more bytes of `input` onto `buf`; true at the end of the input.
+fn read_more(input: &mut impl Read, buf: &mut Vec<u8>, n: usize) -> std::io::Result<bool> {
+    let want = n as u64;
+    let got = input.by_ref().take(want).read_to_end(buf)?;
+    Ok((got as u64) < want)
+}
+
+/// Where the complete lines of `raw` end: after its last LF, or after its last CR that a next
+/// byte shows is no CRLF's.
+fn lines_end(raw: &[u8]) -> usize {
+    let lf = raw.iter().rposition(|&b| b == b'\n');
+    let cr = raw[..raw.len().saturating_sub(1)]
+        .iter()
+        .rposition(|&b| b == b'\r');
+    lf.max(cr).map_or(0, |i| i + 1)
+}
+
+fn read(mut input: impl Read, path: &Path) -> Result<Motion, MocapError> {
+    let mut raw = Vec::new();
+    let mut end = read_more(&mut input, &mut raw, HEAD_BYTES).map_err(|e| io(path, e))?;
+    if raw.starts_with(&[0xFF, 0xFE]) || raw.starts_with(&[0xFE, 0xFF]) {
+        // UTF-16 (rare: a few Windows exporters) is decoded whole, then read as UTF-8.
+        input.read_to_end(&mut raw).map_err(|e| io(path, e))?;
+        let text = decode(raw, path)?;
+        return read(&*text, path);
+    }
+    // The header is parsed from the complete lines read so far; where it runs past them, twice
+    // as many are read and it is parsed again.
+    let (skeleton, head, tail, line) = loop {
+        let cut = if end { raw.len() } else { lines_end(&raw) };
+        let parsed = {
+            let text = decode(&raw[..cut], path)?;
+            let mut p = Parser {
+                lex: Lexer::new(&text),
+                path,
+                lines: SkeletonLines::default(),
+                channels: 0,
+            };
+            match p
+                .hierarchy()
+                .and_then(|s| p.motion_head(&s).map(|h| (s, h)))
+            {
+                Ok((skeleton, head)) => {
+                    let mut tail = p.lex.rest().to_vec();
+                    tail.extend_from_slice(&raw[cut..]);
+                    Some((skeleton, head, tail, p.lex.line()))
+                }
+                Err(e) if end || !p.lex.at_end() => return Err(e),
+                Err(_) => None,
+            }
+        };
+        match parsed {
+            Some(parsed) => break parsed,
+            None => {
+                let n = raw.len();
+                end = read_more(&mut input, &mut raw, n).map_err(|e| io(path, e))?;
+            }
+        }
     };
-    let skeleton = p.hierarchy()?;
-    let clip = p.motion(&skeleton)?;
+    drop(raw);
+    let lines = Lines {
+        input: BufReader::with_capacity(HEAD_BYTES, std::io::Cursor::new(tail).chain(input)),
+        buf: Vec::new(),
+        line,
+        after_cr: false,
+    };
+    let clip = frames(&skeleton, &head, lines, path)?;
     Ok(Motion { skeleton, clip })
+}
+
+/// The lines of a byte stream, ended by LF, CRLF or a lone CR as [`super::decode_text`] ends
+/// them, each read into one reused buffer.
+struct Lines<R> {
+    input: R,
+    buf: Vec<u8>,
+    /// The 1-based number of the next line.
+    line: usize,
+    /// The last line ended at a CR: an LF first in the next is that CRLF's.
+    after_cr: bool,
+}
+
+impl<R: BufRead> Lines<R> {
+    /// The next line (without its ending) and its number, or `None` at the end.
+    fn next_line(&mut self) -> std::io::Result<Option<(&[u8], usize)>> {
+        self.buf.clear();
+        let mut started = false;
+        loop {
+            let chunk = self.input.fill_buf()?;
+            if chunk.is_empty() {
+                return Ok(started.then_some((&self.buf[..], self.line)));
+            }
+            let skip = usize::from(std::mem::take(&mut self.after_cr) && chunk[0] == b'\n');
+            let rest = &chunk[skip..];
+            match rest.iter().position(|&b| b == b'\n' || b == b'\r') {
+                Some(i) => {
+                    self.buf.extend_from_slice(&rest[..i]);
+                    self.after_cr = rest[i] == b'\r';
+                    self.input.consume(skip + i + 1);
+                    let line = self.line;
+                    self.line += 1;
+                    return Ok(Some((&self.buf[..], line)));
+                }
+                None => {
+                    started |= !rest.is_empty();
+                    self.buf.extend_from_slice(rest);
+                    let n = chunk.len();
+                    self.input.consume(n);
+                }
+            }
+        }
+    }
+}
+
+/// What the MOTION section declares before its frames.
+struct MotionHead {
+    frames: u64,
+    frame_time: f32,
+    /// The `Frame Time:` line.
+    line: usize,
+}
+
+/// Reads the frames after the MOTION header from `lines`, turning each into its poses as soon
+/// as it is read: the whole clip is never held as f64 nor as text.
+fn frames<R: BufRead>(
+    skeleton: &Skeleton,
+    head: &MotionHead,
+    mut lines: Lines<R>,
+    path: &Path,
+) -> Result<Clip, MocapError> {
+    let err = |line, message: Message| MocapError::parse(path, line, message);
+    let declared = head.frames;
+    let width = skeleton.channel_count();
+    let mut clip =
+        ChannelFrames::new(skeleton, declared as usize).map_err(|e| err(head.line, e.message()))?;
+    let mut values: Vec<f64> = Vec::with_capacity(width);
+    let mut frame_lines: Vec<usize> = Vec::new();
+    let mut frames: u64 = 0;
+    // The first of the blank lines since the last frame: where a short clip is said to end.
+    let mut blank_from: Option<usize> = None;
+    while frames < declared {
+        let Some((text, line)) = lines.next_line().map_err(|e| io(path, e))? else {
+            let line = blank_from.unwrap_or(lines.line);
+            let message = T.frames_short.msg().with("declared", declared);
+            return Err(err(line, message.with("frames", frames)));
+        };
+        values.clear();
+        for tok in text
+            .split(u8::is_ascii_whitespace)
+            .filter(|t| !t.is_empty())
+        {
+            if values.len() == width {
+                return Err(err(line, T.values_more.msg().with("width", width)));
+            }
+            let v =
+                parse_number(tok).ok_or_else(|| err(line, expected_token(T.frame_number, tok)))?;
+            values.push(v);
+        }
+        match values.len() {
+            0 => {
+                blank_from.get_or_insert(line);
+            }
+            n if n == width => {
+                clip.push(&values);
+                frames += 1;
+                frame_lines.push(line);
+                blank_from = None;
+            }
+            n => {
+                return Err(err(
+                    line,
+                    T.values_fewer.msg().with("width", width).with("n", n),
+                ));
+            }
+        }
+    }
+    while let Some((text, line)) = lines.next_line().map_err(|e| io(path, e))? {
+        if let Some(tok) = text.split(u8::is_ascii_whitespace).find(|t| !t.is_empty()) {
+            let what = T.after_frames.msg().with("declared", declared);
+            return Err(err(line, expected_token(what, tok)));
+        }
+    }
+    let clip = clip
+        .finish(head.frame_time)
+        .map_err(|e| err(lines.line, e.message()))?;
+    if let Some((f, point)) = first_non_finite(skeleton, &clip) {
+        return Err(err(
+            frame_lines.get(f).copied().unwrap_or(1),
+            T.fk_not_finite
+                .msg()
+                .with_msg("point", point)
+                .with("frame", f + 1),
+        ));
+    }
+    Ok(clip)
 }
 
 struct Parser<'a, 'p> {
@@ -287,7 +483,8 @@ impl<'a> Parser<'a, '_> {
         Ok(skeleton)
     }
 
-    fn motion(&mut self, skeleton: &Skeleton) -> Result<Clip, MocapError> {
+    /// `Frames: n` and `Frame Time: t`, checked against the limits before any frame is read.
+    fn motion_head(&mut self, skeleton: &Skeleton) -> Result<MotionHead, MocapError> {
         let (tok, line) = self.token(quoted("Frames:"))?;
         if !tok.eq_ignore_ascii_case(b"Frames:") {
             return Err(self.err(line, expected_token(quoted("Frames:"), tok)));
@@ -349,69 +546,11 @@ impl<'a> Parser<'a, '_> {
         if !rest.iter().all(u8::is_ascii_whitespace) {
             return Err(self.err(line, expected_token(T.frame_time_end, rest.trim_ascii())));
         }
-        // Each frame's values are turned into its poses as soon as its line is read; the
-        // whole clip is never held as f64.
-        let mut clip = ChannelFrames::new(skeleton, declared as usize)
-            .map_err(|e| self.err(line, e.message()))?;
-        let mut values: Vec<f64> = Vec::with_capacity(width);
-        let mut frame_lines: Vec<usize> = Vec::new();
-        let mut frames: u64 = 0;
-        while frames < declared {
-            if self.lex.at_end() {
-                return Err(self.err(
-                    self.lex.line(),
-                    T.frames_short
-                        .msg()
-                        .with("declared", declared)
-                        .with("frames", frames),
-                ));
-            }
-            let line = self.lex.line();
-            let text = self.lex.rest_of_line();
-            values.clear();
-            for tok in text
-                .split(u8::is_ascii_whitespace)
-                .filter(|t| !t.is_empty())
-            {
-                if values.len() == width {
-                    return Err(self.err(line, T.values_more.msg().with("width", width)));
-                }
-                let v = parse_number(tok)
-                    .ok_or_else(|| self.err(line, expected_token(T.frame_number, tok)))?;
-                values.push(v);
-            }
-            match values.len() {
-                0 => continue,
-                n if n == width => {
-                    clip.push(&values);
-                    frames += 1;
-                    frame_lines.push(line);
-                }
-                n => {
-                    return Err(
-                        self.err(line, T.values_fewer.msg().with("width", width).with("n", n))
-                    );
-                }
-            }
-        }
-        if !self.lex.at_end() {
-            let (tok, line) = self.token(T.end_of_file)?;
-            let what = T.after_frames.msg().with("declared", declared);
-            return Err(self.err(line, expected_token(what, tok)));
-        }
-        let clip = clip
-            .finish(frame_time)
-            .map_err(|e| self.err(self.lex.line(), e.message()))?;
-        if let Some((f, point)) = first_non_finite(skeleton, &clip) {
-            return Err(self.err(
-                frame_lines.get(f).copied().unwrap_or(1),
-                T.fk_not_finite
-                    .msg()
-                    .with_msg("point", point)
-                    .with("frame", f + 1),
-            ));
-        }
-        Ok(clip)
+        Ok(MotionHead {
+            frames: declared,
+            frame_time,
+            line,
+        })
     }
 }
 

@@ -256,16 +256,26 @@ pub(crate) fn read_file(path: &Path) -> Result<Vec<u8>, MocapError> {
     })
 }
 
-/// Reads at most `max_bytes` of a regular file: the one read function of the mocap, OBJ and
-/// settings readers and of `kaiten convert`. Anything that is not a regular file (a FIFO, which
-/// would block forever; `/dev/zero` or `/dev/urandom`, which never end; a directory; a symlink
-/// to any of them) is refused before reading, and a file longer than `max_bytes` is refused,
-/// both with an `io::Error` saying why. The check is on the opened file (`fstat`), so a path
-/// swapped between a check and the open cannot slip a device in; the open is non-blocking, so
-/// a FIFO does not wait for a writer. The read goes through [`std::io::Read::take`], so the
-/// bytes actually read are capped whatever size the file reports or grows to.
+/// Reads at most `max_bytes` of a regular file whole, through [`open_limited`]: what the OBJ,
+/// ASF/AMC, settings and `.kac` readers and `kaiten convert` read with.
 pub fn read_limited(path: &Path, max_bytes: u64) -> std::io::Result<Vec<u8>> {
     use std::io::Read as _;
+    let (mut file, len) = open_limited(path, max_bytes)?;
+    // The reported size is a hint for the first allocation only, never more than the cap.
+    let mut bytes = Vec::with_capacity(len.min(max_bytes) as usize);
+    file.read_to_end(&mut bytes)?;
+    Ok(bytes)
+}
+
+/// Opens a regular file for reading at most `max_bytes`, with the size it reports: the one open
+/// of the mocap, OBJ and settings readers and of `kaiten convert`. Anything that is not a
+/// regular file (a FIFO, which would block forever; `/dev/zero` or `/dev/urandom`, which never
+/// end; a directory; a symlink to any of them) is refused before reading, and a file longer than
+/// `max_bytes` is refused, both with an `io::Error` saying why. The check is on the opened file
+/// (`fstat`), so a path swapped between a check and the open cannot slip a device in; the open is
+/// non-blocking, so a FIFO does not wait for a writer. Reading past `max_bytes` fails whatever
+/// size the file reports or grows to.
+pub fn open_limited(path: &Path, max_bytes: u64) -> std::io::Result<(Capped<std::fs::File>, u64)> {
     use std::os::unix::fs::OpenOptionsExt as _;
     let file = std::fs::OpenOptions::new()
         .read(true)
@@ -279,23 +289,42 @@ pub fn read_limited(path: &Path, max_bytes: u64) -> std::io::Result<Vec<u8>> {
             T.not_regular.msg().with_msg("kind", kind.msg()),
         ));
     }
-    let too_big = || {
-        std::io::Error::new(
-            std::io::ErrorKind::InvalidData,
-            T.too_big.msg().with("max", max_bytes),
-        )
+    let capped = Capped {
+        inner: file,
+        max_bytes,
+        left: max_bytes,
     };
     if meta.len() > max_bytes {
-        return Err(too_big());
+        return Err(capped.too_big());
     }
-    // The reported size is a hint for the first allocation only, never more than the cap.
-    let mut bytes = Vec::with_capacity(meta.len().min(max_bytes) as usize);
-    file.take(max_bytes.saturating_add(1))
-        .read_to_end(&mut bytes)?;
-    if bytes.len() as u64 > max_bytes {
-        return Err(too_big());
+    Ok((capped, meta.len()))
+}
+
+/// A reader that fails once more than `max_bytes` have come through it.
+pub struct Capped<R> {
+    inner: R,
+    max_bytes: u64,
+    left: u64,
+}
+
+impl<R> Capped<R> {
+    fn too_big(&self) -> std::io::Error {
+        std::io::Error::new(
+            std::io::ErrorKind::InvalidData,
+            T.too_big.msg().with("max", self.max_bytes),
+        )
     }
-    Ok(bytes)
+}
+
+impl<R: std::io::Read> std::io::Read for Capped<R> {
+    fn read(&mut self, buf: &mut [u8]) -> std::io::Result<usize> {
+        let n = self.inner.read(buf)?;
+        self.left = self
+            .left
+            .checked_sub(n as u64)
+            .ok_or_else(|| self.too_big())?;
+        Ok(n)
+    }
 }
 
 /// What a file that is not a regular one is, for [`read_limited`]'s message.
@@ -642,6 +671,11 @@ impl<'a> Lexer<'a> {
             self.line += 1;
         }
         &self.bytes[start..end]
+    }
+
+    /// The bytes not yet read.
+    pub(crate) fn rest(&self) -> &'a [u8] {
+        &self.bytes[self.pos..]
     }
 
     /// True when only whitespace is left.

@@ -9,6 +9,7 @@ mod compress;
 mod convert;
 mod fk;
 mod ik;
+mod progress;
 mod record;
 mod recording;
 mod shot;

@@ -70,3 +70,49 @@ pub fn assert_fails(subcommand: &str, cases: &[(&[&str], &str)]) {
         assert!(!err.contains("panicked"), "{args:?}: {err}");
     }
 }
+
+/// Runs `kaiten SUBCOMMAND ARGS` with standard error on a pseudo-terminal of 100 columns, as in
+/// a shell, and standard output on a pipe: its exit status and what the terminal showed.
+pub fn kaiten_on_terminal(subcommand: &str, args: &[&str]) -> (std::process::ExitStatus, String) {
+    use std::io::Read as _;
+    use std::os::fd::{FromRawFd as _, OwnedFd};
+    let (mut master, mut slave) = (0, 0);
+    let size = libc::winsize {
+        ws_row: 24,
+        ws_col: 100,
+        ws_xpixel: 0,
+        ws_ypixel: 0,
+    };
+    // SAFETY: openpty writes two new descriptors into `master` and `slave` and reads `size`.
+    let rc = unsafe {
+        libc::openpty(
+            &mut master,
+            &mut slave,
+            std::ptr::null_mut(),
+            std::ptr::null(),
+            &size,
+        )
+    };
+    assert_eq!(rc, 0, "openpty: {}", std::io::Error::last_os_error());
+    // SAFETY: both descriptors are new, open and owned by nothing else.
+    let (mut master, slave) = unsafe {
+        (
+            std::fs::File::from_raw_fd(master),
+            OwnedFd::from_raw_fd(slave),
+        )
+    };
+    // The command (holding the terminal's other end) is dropped once spawned, so the read
+    // below ends when kaiten does.
+    let mut child = Command::new(env!("CARGO_BIN_EXE_kaiten"))
+        .arg(subcommand)
+        .args(args)
+        .stdout(std::process::Stdio::null())
+        .stderr(slave)
+        .spawn()
+        .expect("kaiten runs");
+    let mut shown = Vec::new();
+    // Reading a terminal whose other end has closed fails (EIO) after the last byte.
+    let _ = master.read_to_end(&mut shown);
+    let status = child.wait().expect("kaiten ends");
+    (status, text(&shown))
+}

@@ -772,12 +772,15 @@ fn encodings_and_line_endings_read_alike_and_keep_line_numbers() {
         .unwrap_or_else(|e| panic!("{e}"));
     let amc = asf_amc::parse_amc(&asf, GOOD_AMC.as_bytes(), Path::new("a.amc"))
         .unwrap_or_else(|e| panic!("{e}"));
-    // Borrowed bytes and owned ones (a file read whole, decoded in place) alike.
+    // Bytes in memory and a file streamed from disk alike.
+    let dir = scratch("encodings");
     for (how, bytes) in encodings(GOOD_BVH) {
         let got = bvh::parse(&bytes, Path::new("a.bvh")).unwrap_or_else(|e| panic!("{how}: {e}"));
         assert_eq!(got, want, "{how}");
-        let owned = bvh::parse(bytes, Path::new("a.bvh")).unwrap_or_else(|e| panic!("{how}: {e}"));
-        assert_eq!(owned, want, "{how}, owned");
+        let file = dir.join("a.bvh");
+        std::fs::write(&file, &bytes).unwrap_or_else(|e| panic!("{e}"));
+        let loaded = bvh::load(&file).unwrap_or_else(|e| panic!("{how}: {e}"));
+        assert_eq!(loaded, want, "{how}, from a file");
     }
     for (how, bytes) in encodings(GOOD_ASF) {
         let got =
@@ -805,10 +808,12 @@ fn encodings_and_line_endings_read_alike_and_keep_line_numbers() {
             20,
             "found `x`",
         );
+        let file = dir.join("e.bvh");
+        std::fs::write(&file, &bytes).unwrap_or_else(|e| panic!("{e}"));
         check(
             how,
-            bvh::parse(bytes, Path::new("e.bvh")),
-            "e.bvh",
+            bvh::load(&file),
+            &file.display().to_string(),
             20,
             "found `x`",
         );
@@ -915,4 +920,88 @@ fn non_regular_files_and_files_over_the_limit_are_refused() {
         "{err}"
     );
     let _ = std::fs::remove_dir_all(&dir);
+}
+
+/// A BVH of `joints` one-channel joints under a six-channel root, and `frames` frames: its
+/// header and its frames each span more than one of the reader's 64 KiB buffers.
+fn wide_bvh(joints: usize, frames: usize) -> String {
+    let mut s = String::from("HIERARCHY\nROOT Hips\n{\nOFFSET 0 0 0\n");
+    s += "CHANNELS 6 Xposition Yposition Zposition Zrotation Xrotation Yrotation\n";
+    for j in 0..joints {
+        s += &format!("JOINT J{j}\n{{\nOFFSET 0 1 0\nCHANNELS 1 Zrotation\n");
+        s += "End Site\n{\nOFFSET 0 1 0\n}\n}\n";
+    }
+    s += &format!("}}\nMOTION\nFrames: {frames}\nFrame Time: 0.04\n");
+    for f in 0..frames {
+        let row: Vec<String> = (0..joints + 6)
+            .map(|c| format!("{}.5", (f + c) % 90))
+            .collect();
+        s += &row.join(" ");
+        s += "\n";
+    }
+    s
+}
+
+#[test]
+fn a_file_read_in_buffers_reads_as_the_same_bytes_in_one_piece() {
+    let lf = wide_bvh(1500, 40);
+    assert!(
+        lf.find("MOTION").is_some_and(|i| i > 64 << 10),
+        "the header spans buffers"
+    );
+    let want = bvh::parse(lf.as_bytes(), Path::new("w.bvh")).unwrap_or_else(|e| panic!("{e}"));
+    assert_eq!(want.clip.frame_count(), 40);
+    let dir = scratch("buffers");
+    // A line ending on the edge of the third buffer after the header's: a CRLF split across two
+    // reads, and a lone CR last in one read.
+    let edge = (3 << 16) - 1;
+    for ending in ["\r\n", "\r"] {
+        let mut text = lf.replace('\n', ending);
+        let before = text[..edge]
+            .rfind(ending)
+            .unwrap_or_else(|| panic!("a line ends"));
+        text.insert_str(before, &" ".repeat(edge - before));
+        assert_eq!(&text[edge..edge + ending.len()], ending);
+        let file = dir.join("w.bvh");
+        std::fs::write(&file, &text).unwrap_or_else(|e| panic!("{e}"));
+        let got = bvh::load(&file).unwrap_or_else(|e| panic!("{ending:?}: {e}"));
+        assert_eq!(got, want, "{ending:?}");
+        // Lines are counted across the edge: text after the last frame is on the line after it.
+        text.push_str("junk");
+        std::fs::write(&file, &text).unwrap_or_else(|e| panic!("{e}"));
+        let lines = lf.lines().count();
+        let shown = file.display().to_string();
+        check(ending, bvh::load(&file), &shown, lines + 1, "`junk`");
+    }
+    // Errors past the first buffers keep their line: a bad value, a short clip whose file ends
+    // in blank lines, and text after the last frame.
+    let lines: Vec<&str> = lf.lines().collect();
+    let last = lines.len();
+    let mut bad = lines.clone();
+    let row = bad[last - 3].replacen(" 3.5 ", " x ", 1);
+    bad[last - 3] = &row;
+    let bad = bad.join("\r\n");
+    check(
+        "bad value",
+        bvh::parse(bad.as_bytes(), Path::new("w.bvh")),
+        "w.bvh",
+        last - 2,
+        "found `x`",
+    );
+    let short = lf.replace("Frames: 40", "Frames: 41") + "\n  \n\n";
+    check(
+        "short",
+        bvh::parse(short.as_bytes(), Path::new("w.bvh")),
+        "w.bvh",
+        last + 1,
+        "41",
+    );
+    let after = lf.clone() + "\n\nMOTION\n";
+    check(
+        "after",
+        bvh::parse(after.as_bytes(), Path::new("w.bvh")),
+        "w.bvh",
+        last + 3,
+        "MOTION",
+    );
 }
