@@ -267,6 +267,10 @@ impl Demo for ClaimsDemo {
         out
     }
 
+    fn cancel(&mut self) {
+        self.worker.cancel();
+    }
+
     fn busy(&self) -> bool {
         self.worker.busy()
     }

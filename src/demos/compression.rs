@@ -929,6 +929,13 @@ impl Demo for CompressionDemo {
         Some(&mut self.lineup.timeline)
     }
 
+    fn cancel(&mut self) {
+        self.fit_worker.cancel();
+        self.recon_worker.cancel();
+        self.sweep_worker.cancel();
+        self.codec_worker.cancel();
+    }
+
     fn busy(&self) -> bool {
         self.fit_worker.busy()
             || self.recon_worker.busy()

@@ -117,6 +117,10 @@ pub trait Demo {
         false
     }
 
+    /// Cancels the background work (the shell's X key): it stops at its next step and the demo
+    /// keeps showing what it had. Default: no work to cancel.
+    fn cancel(&mut self) {}
+
     /// A motion file was opened (command line or drag and drop); return true if this demo
     /// shows it. Every demo is offered the file; the shell stays on the current demo if it took
     /// it and otherwise switches to the last that did (the motion viewer closes the registry).

@@ -995,6 +995,10 @@ impl Demo for FkSpeed {
         self.clip_extent.filter(|_| !self.crowd_on)
     }
 
+    fn cancel(&mut self) {
+        self.bench.cancel();
+    }
+
     fn busy(&self) -> bool {
         self.benchmarking()
     }

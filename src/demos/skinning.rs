@@ -788,6 +788,11 @@ impl Demo for Skinning {
         true
     }
 
+    fn cancel(&mut self) {
+        self.figures_worker.cancel();
+        self.sweep_worker.cancel();
+    }
+
     fn busy(&self) -> bool {
         self.figures_worker.busy()
             || self.sweep_worker.busy()

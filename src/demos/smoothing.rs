@@ -522,6 +522,10 @@ impl Demo for SmoothingDemo {
         Some(&mut self.lineup.timeline)
     }
 
+    fn cancel(&mut self) {
+        self.worker.cancel();
+    }
+
     fn busy(&self) -> bool {
         self.worker.busy()
     }

@@ -28,6 +28,7 @@ pub const KEYS: &[(Tr, Tr)] = &[
     (Tr::new("F12", "F12"), T.key_status),
     (T.name_scale, T.key_scale),
     (Tr::new("S", "S"), T.key_save),
+    (Tr::new("X", "X"), T.key_cancel),
     (T.name_help, T.key_help),
     (T.name_mouse, T.key_mouse),
 ];
@@ -56,6 +57,7 @@ pub const SHELL_KEYS: &[Key] = &[
     Key::F12,
     Key::Escape,
     Key::S,
+    Key::X,
 ];
 
 /// The digit keys 1–9, which jump to the first nine demos (the screens not counted,
@@ -174,6 +176,7 @@ impl Viewer {
             Key::F11 => self.keys_out.toggle_fullscreen = true,
             Key::F12 => self.overlay.status_on_stage = !self.overlay.status_on_stage,
             Key::S => self.keys_out.save_png = true,
+            Key::X => self.demos[self.talk.current].cancel(),
             _ => {
                 if let Some(index) = digit(key).and_then(demo_index) {
                     self.talk.current = index;

@@ -50,6 +50,7 @@ crate::text::table! {
         key_autoplay: "play the demo by itself (any key or the mouse takes over)", "デモの自動実演 (他のキーやマウスで手動に戻る)";
         key_scale: "UI scale", "UI の拡大縮小";
         key_save: "save a PNG of the window", "ウィンドウを PNG で保存";
+        key_cancel: "cancel the computation in progress (what is shown stays)", "実行中の計算を中止 (表示中の結果は残る)";
         key_help: "this help", "このヘルプ";
         name_prev_next: "Left Right / PageUp PageDown", "← → / PageUp PageDown";
         name_jump: "1 - 9", "1 - 9";

@@ -9,15 +9,19 @@
 
 use crate::ui::palette;
 use std::sync::Arc;
-use std::sync::atomic::{AtomicUsize, Ordering};
+use std::sync::atomic::{AtomicBool, AtomicUsize, Ordering};
 use std::sync::mpsc::{Receiver, TryRecvError, channel};
 
-/// How far a background job has got: `done` of `total` steps.
+/// How far a background job has got: `done` of `total` steps, and whether it was cancelled.
 #[derive(Debug, Default)]
 pub struct Progress {
     done: AtomicUsize,
     total: AtomicUsize,
+    cancelled: AtomicBool,
 }
+
+/// What a cancelled job's thread unwinds with (quietly: no panic message).
+struct Cancelled;
 
 impl Progress {
     /// Sets the number of steps the job will take.
@@ -25,8 +29,12 @@ impl Progress {
         self.total.store(total, Ordering::Relaxed);
     }
 
-    /// One more step done.
+    /// One more step done. In a cancelled job it ends the job instead: the thread unwinds from
+    /// here, whatever library call it is inside, and its result is never made.
     pub fn step(&self) {
+        if self.cancelled.load(Ordering::Relaxed) {
+            std::panic::resume_unwind(Box::new(Cancelled));
+        }
         self.done.fetch_add(1, Ordering::Relaxed);
     }
 
@@ -112,6 +120,17 @@ impl<T: Send + 'static> Worker<T> {
             self.start(label, job);
         }
         result
+    }
+
+    /// Cancels the running job (it stops at its next step) and the waiting one; what the demo
+    /// shows stays as it was. True if there was a job.
+    pub fn cancel(&mut self) -> bool {
+        self.pending = None;
+        let Some((_, progress, _)) = self.running.take() else {
+            return false;
+        };
+        progress.cancelled.store(true, Ordering::Relaxed);
+        true
     }
 
     /// Whether a job is running (or waiting).

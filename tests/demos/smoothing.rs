@@ -328,3 +328,65 @@ fn compression_shows_raw_euler_unwrapped_euler_and_expmap_as_headlines() {
         assert_eq!(report.vertex_error.max_cm, value, "{}", space.name());
     }
 }
+
+#[test]
+fn cancel_stops_the_run_and_keeps_what_is_shown() {
+    let mut demo = SmoothingDemo::new();
+    settle(&mut demo);
+    let shown = demo.readout(Space::Expmap);
+    assert!(shown.is_some(), "a first run is shown");
+    demo.settings_mut().filter.sigma_frames += 3.0;
+    demo.update(0.0);
+    assert!(demo.busy(), "the new sigma starts a run");
+    demo.cancel();
+    assert!(!demo.busy(), "cancel ends it");
+    for _ in 0..20 {
+        demo.update(0.0);
+        assert!(
+            !demo.busy(),
+            "a cancelled run is not started again by itself"
+        );
+    }
+    // What was shown stays: back at its settings, it is on show again.
+    demo.settings_mut().filter.sigma_frames -= 3.0;
+    assert_eq!(demo.readout(Space::Expmap), shown);
+    // The next change of the settings computes again.
+    demo.settings_mut().filter.sigma_frames += 1.0;
+    settle(&mut demo);
+    assert_ne!(demo.readout(Space::Expmap), shown);
+}
+
+#[test]
+fn a_cancelled_job_stops_at_its_next_step() {
+    use kaiten::ui::worker::Worker;
+    use std::sync::Arc;
+    use std::sync::atomic::{AtomicBool, Ordering};
+    /// Set when the job's thread drops it: the job has ended.
+    struct Ended(Arc<AtomicBool>);
+    impl Drop for Ended {
+        fn drop(&mut self) {
+            self.0.store(true, Ordering::SeqCst);
+        }
+    }
+    let ended = Arc::new(AtomicBool::new(false));
+    let guard = Ended(ended.clone());
+    let mut worker: Worker<()> = Worker::default();
+    worker.request("spin", move |progress| {
+        let _guard = guard;
+        loop {
+            progress.step();
+            std::thread::sleep(Duration::from_millis(1));
+        }
+    });
+    assert!(worker.busy());
+    assert!(worker.cancel());
+    assert!(!worker.busy());
+    let start = Instant::now();
+    while !ended.load(Ordering::SeqCst) {
+        assert!(start.elapsed() < Duration::from_secs(10), "the job ends");
+        std::thread::sleep(Duration::from_millis(2));
+    }
+    assert!(worker.poll().is_none());
+    assert_eq!(worker.error(), None, "a cancel is no failure");
+    assert!(!worker.cancel(), "nothing left to cancel");
+}
