@@ -3,7 +3,7 @@
 //! Workloads: the built-in 31-joint skeleton's dance and, where the data dir exists, the CMU
 //! jumps file; both as 20-frame FK passes in each layout (the talk's table), SoA once per width
 //! (`soa_scalar`, `soa_sse2` (128-bit), `soa_avx2` (256-bit), `soa_avx512` (512-bit); a width
-//! this CPU lacks is skipped with a note on stderr), plus BVH and ASF/AMC parse throughput in
+//! this CPU lacks is skipped with a note on stderr), plus BVH, ASF/AMC and OBJ parse throughput in
 //! bytes per second. Run: `cargo bench --bench fk`.
 
 use criterion::{Criterion, Throughput, criterion_group, criterion_main};
@@ -72,6 +72,12 @@ fn parse_throughput(c: &mut Criterion) {
     g.throughput(Throughput::Bytes(amc.len() as u64));
     g.bench_function("amc_cmu_01_01", |b| {
         b.iter(|| asf_amc::parse_amc(&asf, black_box(&amc), Path::new("cmu_01_01.amc")))
+    });
+    let bunny = dir.join("../bunny/stanford-bunny.obj");
+    let obj = std::fs::read(&bunny).unwrap_or_else(|e| panic!("{}: {e}", bunny.display()));
+    g.throughput(Throughput::Bytes(obj.len() as u64));
+    g.bench_function("obj_stanford_bunny", |b| {
+        b.iter(|| kaiten::mesh::parse_obj_bytes(black_box(&obj), "stanford-bunny.obj"))
     });
     g.finish();
 }
