@@ -2,7 +2,7 @@
 //! joints a vertex where it bends), as the f64 reference and the f32 path on glam's SIMD types,
 //! and on 25,600 vertices with four joints each out of 32. Throughput is in vertices, so
 //! criterion's elements/s is the rate; time per vertex is the time over 25,666 (or 25,600).
-//! The GPU path (`render::skin`, LBS and DQS in a compute shader) is timed per whole mesh as
+//! The GPU path (`render::skin`, the four methods in a compute shader) is timed per whole mesh as
 //! one dispatch submitted and waited for, on whatever adapter `Gpu::headless` opens
 //! (`WGPU_BACKEND` picks one; llvmpipe on a machine without a GPU); with no adapter it is left out.
 //! Run: `cargo bench --bench skin`.
@@ -104,11 +104,11 @@ fn skin_per_vertex(c: &mut Criterion) {
         if let Some(gpu) = &gpu {
             let skin = GpuSkin::new(gpu, &rest32, &packed).unwrap();
             skin.set_pose(gpu, &pose).unwrap();
-            for method in GpuSkin::METHODS {
+            for method in Method::ALL {
                 g.bench_function(format!("{}_gpu", method.id()), |b| {
                     b.iter(|| {
                         let mut encoder = gpu.device.create_command_encoder(&Default::default());
-                        skin.record(gpu, &mut encoder, method).unwrap();
+                        skin.record(gpu, &mut encoder, method);
                         gpu.queue.submit([encoder.finish()]);
                         let _ = gpu.device.poll(wgpu::PollType::wait_indefinitely());
                     })

@@ -1,5 +1,6 @@
 // GPU skinning (src/render/skin.rs): each vertex blended from four joints by linear blend
-// skinning or dual quaternions, the same arithmetic as the f32 path (src/anim/skin/simd.rs).
+// skinning, dual quaternions, the talk's quaternion + expmap blend or Alexa's log-matrix
+// blend, the same arithmetic as the f32 path (src/anim/skin/simd.rs).
 
 struct Influence {
     weights: vec4f,
@@ -8,8 +9,9 @@ struct Influence {
     center: u32,
 }
 
-// A joint as both methods read it: the rotation matrix's columns and the translation, and the
-// unit dual quaternion (x, y, z, w).
+// A joint as the methods read it: the rotation matrix's columns and the translation, the unit
+// dual quaternion (x, y, z, w; its real half is the joint's rotation), the joint's rest centre,
+// and the se(3) logarithm (omega, v) of its transform, taken on the CPU once per pose.
 struct Joint {
     x: vec4f,
     y: vec4f,
@@ -17,11 +19,14 @@ struct Joint {
     t: vec4f,
     real: vec4f,
     dual: vec4f,
+    rest: vec4f,
+    omega: vec4f,
+    v: vec4f,
 }
 
 struct Params {
     count: u32,
-    // 0: linear blend skinning, 1: dual quaternions.
+    // 0: linear blend skinning, 1: dual quaternions, 2: the talk's blend, 3: Alexa's.
     method: u32,
     // Invocations per row of the dispatch grid (a mesh may need more than 65,535 workgroups).
     row: u32,
@@ -70,6 +75,91 @@ fn dqs(p: vec3f, inf: Influence) -> vec3f {
     return rotated + 2.0 * (r.w * d.xyz - d.w * r.xyz + cross(r.xyz, d.xyz));
 }
 
+// The Hamilton product of two quaternions (x, y, z, w).
+fn qmul(a: vec4f, b: vec4f) -> vec4f {
+    return vec4f(
+        a.w * b.x + a.x * b.w + a.y * b.z - a.z * b.y,
+        a.w * b.y - a.x * b.z + a.y * b.w + a.z * b.x,
+        a.w * b.z + a.x * b.y - a.y * b.x + a.z * b.w,
+        a.w * b.w - a.x * b.x - a.y * b.y - a.z * b.z,
+    );
+}
+
+// A unit quaternion applied to p.
+fn rotate(q: vec4f, p: vec3f) -> vec3f {
+    return p + 2.0 * cross(q.xyz, cross(q.xyz, p) + q.w * p);
+}
+
+// The talk's half-angle log of +-q on the canonical hemisphere (w >= 0).
+fn log_canonical(q_in: vec4f) -> vec3f {
+    var q = q_in;
+    if q.w < 0.0 {
+        q = -q;
+    }
+    let s = length(q.xyz);
+    var scale = 1.0 + s * s / 6.0;
+    if s >= 1e-4 {
+        scale = atan2(s, q.w) / s;
+    }
+    return q.xyz * scale;
+}
+
+// exp of a half-angle vector: (v/|v| sin|v|, cos|v|).
+fn exp_half(v: vec3f) -> vec4f {
+    let t = length(v);
+    var s = 1.0 - t * t / 6.0;
+    if t >= 1e-4 {
+        s = sin(t) / t;
+    }
+    return vec4f(v * s, cos(t));
+}
+
+fn qexp(p: vec3f, inf: Influence) -> vec3f {
+    let q1 = joints[inf.joints[inf.pivot]].real;
+    let q1c = vec4f(-q1.xyz, q1.w);
+    let c = joints[inf.joints[inf.center]].rest.xyz;
+    var v = vec3f(0.0);
+    var moved = vec3f(0.0);
+    for (var k = 0u; k < 4u; k++) {
+        let w = inf.weights[k];
+        if w == 0.0 {
+            continue;
+        }
+        let j = joints[inf.joints[k]];
+        v += log_canonical(qmul(q1c, j.real)) * w;
+        moved += (j.x.xyz * c.x + j.y.xyz * c.y + j.z.xyz * c.z + j.t.xyz) * w;
+    }
+    let r = qmul(q1, exp_half(v));
+    return moved + rotate(r, p - c);
+}
+
+fn alexa(p: vec3f, inf: Influence) -> vec3f {
+    var omega = vec3f(0.0);
+    var v = vec3f(0.0);
+    for (var k = 0u; k < 4u; k++) {
+        let j = joints[inf.joints[k]];
+        let w = inf.weights[k];
+        omega += j.omega.xyz * w;
+        v += j.v.xyz * w;
+    }
+    let t = length(omega);
+    let t2 = t * t;
+    // sin(t/2)/t and (t - sin t)/t^3 by series where they cancel or divide by ~0 in f32.
+    var s = 0.5 - t2 / 48.0;
+    var a = 0.5 - t2 / 24.0;
+    if t >= 1e-3 {
+        s = sin(0.5 * t) / t;
+        a = 2.0 * s * s;
+    }
+    var b = 1.0 / 6.0 - t2 / 120.0 + t2 * t2 / 5040.0 - t2 * t2 * t2 / 362880.0;
+    if t >= 0.5 {
+        b = (t - sin(t)) / (t2 * t);
+    }
+    let q = vec4f(omega * s, cos(0.5 * t));
+    let wv = cross(omega, v);
+    return rotate(q, p) + v + wv * a + cross(omega, wv) * b;
+}
+
 @compute @workgroup_size(64)
 fn main(@builtin(global_invocation_id) id: vec3u) {
     let i = id.x + id.y * params.row;
@@ -79,10 +169,19 @@ fn main(@builtin(global_invocation_id) id: vec3u) {
     let inf = influences[i];
     let p = rest[i].xyz;
     var out: vec3f;
-    if params.method == 0u {
-        out = lbs(p, inf);
-    } else {
-        out = dqs(p, inf);
+    switch params.method {
+        case 0u: {
+            out = lbs(p, inf);
+        }
+        case 1u: {
+            out = dqs(p, inf);
+        }
+        case 2u: {
+            out = qexp(p, inf);
+        }
+        default: {
+            out = alexa(p, inf);
+        }
     }
     skinned[i] = vec4f(out, 1.0);
 }

@@ -152,8 +152,13 @@ const LIMB_AT: [f32; 2] = [0.65, 0.05];
 const LIMB_SCALE: f32 = 0.3;
 const NAME_UP: f32 = 1.85;
 const FIGURES_UP: f32 = -0.3;
-/// The dancer's height in the view (units), standing on its cell's base.
-const DANCER_HEIGHT: f32 = 1.55;
+/// The dancers, two by two in the cells' order, framed on their own (D frames the view again):
+/// their height (units), the distance between their bases up and across, and the room above a
+/// head for its name.
+const DANCER_HEIGHT: f32 = 2.0;
+const DANCER_UP: f32 = 2.6;
+const DANCER_ACROSS: f32 = 1.8;
+const DANCER_NAME_UP: f32 = 2.2;
 /// The camera's default yaw (`OrbitCamera::default`): the cells are laid out across the view
 /// and turned to face it, so that none hides another.
 const FACING_YAW: f32 = 0.6;
@@ -401,6 +406,8 @@ pub struct Skinning {
     error: Option<String>,
     /// The dancer, while it is on show (D).
     dancer: Option<Dancer>,
+    /// The dancer came or went: the view frames its content again.
+    reframe: bool,
 }
 
 impl Default for Skinning {
@@ -437,6 +444,7 @@ impl Skinning {
             requested_bend: None,
             error: None,
             dancer: None,
+            reframe: false,
         };
         demo.pose_drawn();
         demo
@@ -528,6 +536,14 @@ impl Skinning {
         let column = (k % 2) as f32 - 0.5;
         let row = (1 - k / 2) as f32;
         across * (CELL_ACROSS * column + x) + Vec3::Y * (CELL_UP * row + y)
+    }
+
+    /// Where dancer `k` stands, two by two as the cells are.
+    fn dancer_at(k: usize) -> Vec3 {
+        let across = Quat::from_rotation_y(FACING_YAW) * Vec3::X;
+        let column = (k % 2) as f32 - 0.5;
+        let row = (1 - k / 2) as f32;
+        across * (DANCER_ACROSS * column) + Vec3::Y * (DANCER_UP * row)
     }
 
     fn plot_ui(&self, ui: &mut egui::Ui) {
@@ -659,19 +675,18 @@ impl Demo for Skinning {
                 limb_turn,
                 Self::in_cell(k, LIMB_AT),
             );
-            draw.label(Self::in_cell(k, [0.0, NAME_UP]), names(m).1, color);
             if let Some(d) = &self.dancer {
+                let base = Self::dancer_at(k);
                 let scale = DANCER_HEIGHT / d.body.height as f32;
-                let at = Mat4::from_scale_rotation_translation(
-                    Vec3::splat(scale),
-                    Quat::IDENTITY,
-                    Self::in_cell(k, [0.0, 0.0]),
-                );
+                let at =
+                    Mat4::from_scale_rotation_translation(Vec3::splat(scale), Quat::IDENTITY, base);
+                draw.label(base + Vec3::Y * DANCER_NAME_UP, names(m).1, color);
                 if let Some(mesh) = d.meshes.get(k) {
                     draw.deformed(mesh.clone(), at, color);
                 }
                 continue;
             }
+            draw.label(Self::in_cell(k, [0.0, NAME_UP]), names(m).1, color);
             if let Some(mesh) = self.drawn.bunnies.get(k) {
                 draw.deformed(mesh.clone(), bunny_at, color);
             }
@@ -772,6 +787,7 @@ impl Demo for Skinning {
             }
             egui::Key::B => self.set_pose(0.0, 90.0),
             egui::Key::D => {
+                self.reframe = true;
                 self.dancer = match self.dancer.take() {
                     Some(_) => None,
                     None => match Dancer::new() {
@@ -795,7 +811,17 @@ impl Demo for Skinning {
             || self.requested_bend != Some(self.bend_deg)
     }
 
+    fn take_reframe(&mut self) -> bool {
+        std::mem::take(&mut self.reframe)
+    }
+
     fn extent(&self) -> Option<(Vec3, f32)> {
+        if self.dancer.is_some() {
+            // The four dancers and their names, the body about a third as wide as it is tall.
+            let top = DANCER_UP + DANCER_NAME_UP + 0.2;
+            let half_across = DANCER_ACROSS * 0.5 + DANCER_HEIGHT * 0.4;
+            return Some((Vec3::Y * top * 0.5, (top * 0.5).max(half_across)));
+        }
         // The cells with their labels lie in a plane facing the view: across ±(CELL_ACROSS/2 +
         // 1.3), up from the lower figures to the upper names. The larger half of the two is
         // what must fit the view's narrower side.

@@ -1,16 +1,16 @@
-//! GPU skinning: linear blend skinning and dual quaternions in a compute shader
-//! (`shaders/skin.wgsl`), the joints in a storage buffer written once per pose, the skinned
-//! positions in another, read back here to check them against the CPU reference.
+//! GPU skinning: the four methods in a compute shader (`shaders/skin.wgsl`), the joints in a
+//! storage buffer written once per pose, the skinned positions in another, read back here to
+//! check them against the CPU reference.
 //!
 //! The shader is the f32 path's arithmetic ([`crate::anim::skin::simd`]) on the same packed
-//! influences; the talk's blend and Alexa's, which take a logarithm and an exponential per
-//! vertex, stay on the CPU. A compute pass rather than the vertex shader: the GL backend
+//! influences, Alexa's per-joint logarithms taken on the CPU with the pose as there. A compute
+//! pass rather than the vertex shader: the GL backend
 //! (llvmpipe, the software renderer the tests run on) has no storage buffers in vertex shaders,
 //! and a compute pass skins a mesh once however many passes draw it.
 
 use super::Gpu;
 use crate::anim::skin::simd::PackedSkin;
-use crate::anim::skin::{Method, SkinPose};
+use crate::anim::skin::{Method, SkinPose, rigid_log};
 use glam::{DMat3, DQuat, Vec3, Vec3A};
 
 /// Vertices per workgroup (`@workgroup_size` in the shader).
@@ -20,8 +20,9 @@ const MAX_GROUPS_PER_ROW: u32 = 65_535;
 /// Bytes per vertex of each buffer: its packed influences, and a `vec4f` position.
 const INFLUENCE_BYTES: u64 = 48;
 const POSITION_BYTES: u64 = 16;
-/// Bytes per joint: three matrix columns, the translation, the dual quaternion's two halves.
-const JOINT_BYTES: u64 = 96;
+/// Bytes per joint: three matrix columns, the translation, the dual quaternion's two halves,
+/// the rest centre and the se(3) logarithm's two halves, a `vec4f` each.
+const JOINT_BYTES: u64 = 144;
 
 /// Why the GPU cannot skin a mesh.
 #[derive(Debug, thiserror::Error)]
@@ -44,9 +45,6 @@ pub enum GpuSkinError {
     /// The pose has fewer joints than the influences name.
     #[error("the pose has {pose} joints; the mesh's influences name {needed}")]
     Joints { pose: usize, needed: usize },
-    /// Only LBS and DQS run on the GPU.
-    #[error("{0} runs on the CPU only (the GPU path skins by lbs and dqs)")]
-    Method(&'static str),
     /// The readback failed.
     #[error("reading the skinned positions back failed")]
     Readback,
@@ -68,9 +66,6 @@ fn words(values: &[u32]) -> &[u8] {
 }
 
 impl GpuSkin {
-    /// The methods the shader has.
-    pub const METHODS: [Method; 2] = [Method::Lbs, Method::Dqs];
-
     /// Uploads `rest` with its packed influences (one per vertex).
     pub fn new(gpu: &Gpu, rest: &[Vec3A], skin: &PackedSkin) -> Result<GpuSkin, GpuSkinError> {
         if !gpu
@@ -179,7 +174,8 @@ impl GpuSkin {
         })
     }
 
-    /// Writes the pose's joints (each as a matrix and a dual quaternion, from the f64 pose).
+    /// Writes the pose's joints (each as a matrix, a dual quaternion, its rest centre and its
+    /// logarithm, from the f64 pose).
     pub fn set_pose(&self, gpu: &Gpu, pose: &SkinPose) -> Result<(), GpuSkinError> {
         let joints = pose.joints();
         if joints.len() < self.joint_count {
@@ -195,6 +191,7 @@ impl GpuSkin {
                 let t = x.translation();
                 let q = x.rotation;
                 let d = DQuat::from_xyzw(t.x, t.y, t.z, 0.0) * q * 0.5;
+                let (omega, v) = rigid_log(q, t);
                 [
                     m.x_axis.extend(0.0),
                     m.y_axis.extend(0.0),
@@ -202,6 +199,9 @@ impl GpuSkin {
                     t.extend(0.0),
                     glam::DVec4::from(q),
                     glam::DVec4::from(d),
+                    x.rest_center.extend(0.0),
+                    omega.extend(0.0),
+                    v.extend(0.0),
                 ]
                 .into_iter()
                 .flat_map(|v| v.to_array().map(|c| (c as f32).to_bits()))
@@ -211,17 +211,13 @@ impl GpuSkin {
         Ok(())
     }
 
-    /// Records the skinning of every vertex by `method` (LBS or DQS) into `encoder`.
-    pub fn record(
-        &self,
-        gpu: &Gpu,
-        encoder: &mut wgpu::CommandEncoder,
-        method: Method,
-    ) -> Result<(), GpuSkinError> {
-        let code = match method {
+    /// Records the skinning of every vertex by `method` into `encoder`.
+    pub fn record(&self, gpu: &Gpu, encoder: &mut wgpu::CommandEncoder, method: Method) {
+        let code: u32 = match method {
             Method::Lbs => 0,
             Method::Dqs => 1,
-            other => return Err(GpuSkinError::Method(other.id())),
+            Method::QExp => 2,
+            Method::Alexa => 3,
         };
         let groups = self.vertices.div_ceil(WORKGROUP).max(1);
         let x = groups.min(MAX_GROUPS_PER_ROW);
@@ -238,7 +234,6 @@ impl GpuSkin {
         pass.set_pipeline(&self.pipeline);
         pass.set_bind_group(0, &self.bind_group, &[]);
         pass.dispatch_workgroups(x, y, 1);
-        Ok(())
     }
 
     /// Skins by `method` and reads the positions back (waits for the GPU).
@@ -255,7 +250,7 @@ impl GpuSkin {
             .create_command_encoder(&wgpu::CommandEncoderDescriptor {
                 label: Some("skin"),
             });
-        self.record(gpu, &mut encoder, method)?;
+        self.record(gpu, &mut encoder, method);
         encoder.copy_buffer_to_buffer(&self.skinned, 0, &readback, 0, size);
         gpu.queue.submit([encoder.finish()]);
         let (tx, rx) = std::sync::mpsc::channel();

@@ -943,7 +943,8 @@ impl Viewer {
 pub(super) const BOUNDS_SHARE: f32 = 0.8 / crate::render::camera::FRAME_MARGIN;
 
 /// The screen box (points) of what `draw` holds, seen by `camera` in the view at `rect`: every
-/// line end, crowd point and mesh box corner projected; `None` when nothing is in front of it.
+/// line end, crowd point, deformed mesh vertex and mesh box corner projected; `None` when
+/// nothing is in front of it.
 fn subject_rect(draw: &DrawData, camera: &OrbitCamera, rect: egui::Rect) -> Option<egui::Rect> {
     let clip = camera.clip_from_world(rect.width() / rect.height().max(1.0));
     let mut out = egui::Rect::NOTHING;
@@ -973,6 +974,11 @@ fn subject_rect(draw: &DrawData, camera: &OrbitCamera, rect: egui::Rect) -> Opti
                 if k & 4 == 0 { -r } else { r },
             );
             add(c + s);
+        }
+    }
+    for d in &draw.deformed {
+        for &p in &d.mesh.positions {
+            add(d.transform.transform_point3(glam::Vec3::from(p)));
         }
     }
     for l in &draw.lines {

@@ -1,7 +1,7 @@
 //! The subject large on screen: in every demo with a skeleton, at 1920×1080 on stage, what
 //! the 3D view frames (`kaiten shot --layout`'s `view.subject`) is at least two fifths of the
-//! view's height, for the built-in clips and for a CMU dance loaded from a file, at the start
-//! and after the clip has travelled.
+//! view's height, for the built-in clips, the skinning demo's dancers (D) and a CMU dance
+//! loaded from a file, at the start and after the clip has travelled.
 
 use crate::common::data::mocap_dir;
 use std::process::Command;
@@ -67,6 +67,17 @@ fn the_subject_fills_two_fifths_of_the_view_height() {
         }
     }
     let _ = std::fs::remove_dir_all(dir);
+    for time in ["1", "5"] {
+        for layout in layouts(&["--demo", "skinning", "--keys", "D", "--time", time]) {
+            checked += 1;
+            if share(&layout) < LEAST_SHARE {
+                problems.push(format!(
+                    "skinning's dancers at {time} s: {:.0} %",
+                    100.0 * share(&layout)
+                ));
+            }
+        }
+    }
     if let Some(mocap) = mocap_dir() {
         let dance = mocap.join("cmu_05_06_dance.bvh");
         let dance = dance.to_str().expect("a UTF-8 path");

@@ -46,7 +46,7 @@ fn the_gpu_path_matches_the_reference_on_the_twist_rig_and_the_dancer() {
     let r = twist_rig(64);
     for (twist, bend) in [(120.0f64, 45.0f64), (180.0, 0.0), (181.0, 30.0)] {
         let joints = twist_pose(twist.to_radians(), bend.to_radians());
-        for method in GpuSkin::METHODS {
+        for method in Method::ALL {
             let e = largest_error(&gpu, method, &joints, &r.rest, &r.influences, 4.0);
             eprintln!("twist rig {twist}°/{bend}°, {method:?}: {e:.2e} of the height");
             assert!(
@@ -60,7 +60,7 @@ fn the_gpu_path_matches_the_reference_on_the_twist_rig_and_the_dancer() {
     for t in [0.5f32, 2.0] {
         let pose = dance.clip.sample(t, Wrap::Loop);
         let joints = pose_transforms(&dance.skeleton, pose.view());
-        for method in GpuSkin::METHODS {
+        for method in Method::ALL {
             let e = largest_error(
                 &gpu,
                 method,
@@ -82,10 +82,6 @@ fn the_gpu_path_refuses_what_it_cannot_skin() {
     let packed = PackedSkin::new(&r.influences, 2).unwrap();
     let rest32: Vec<Vec3A> = r.rest.iter().map(|p| p.as_vec3a()).collect();
     let skin = GpuSkin::new(&gpu, &rest32, &packed).unwrap();
-    for method in [Method::QExp, Method::Alexa] {
-        let e = skin.skin_and_read(&gpu, method).unwrap_err();
-        assert!(matches!(e, GpuSkinError::Method(_)), "{e}");
-    }
     let one = SkinPose::new(&[JointXform::IDENTITY]).unwrap();
     assert!(matches!(
         skin.set_pose(&gpu, &one),
