@@ -78,6 +78,12 @@ crate::text::table! {
         key_jump: "across the half turn: 179° / 181° (Alexa's jump)", "半回転をまたぐ: 179° / 181° (Alexa の跳び)";
         key_bend: "bent 90°, no twist", "ねじらずに 90° 曲げる";
         key_dancer: "the built-in dance, skinned four ways (or the bunny and the cylinder again)", "内蔵のダンスを 4 通りにスキニング (もう一度押すとバニーと円柱に戻る)";
+        key_crowd: "a crowd of 1,000 dancers skinned by dual quaternions, with its frame time (or back)", "デュアルクォータニオンでスキニングした 1,000 人の群衆とそのフレーム時間 (もう一度押すと戻る)";
+        crowd: "dancers in the crowd", "群衆の人数";
+        crowd_skin: "crowd: skinning per frame (all cores)", "群衆: 1 フレームのスキニング時間 (全コア)";
+        crowd_frame: "crowd: frame time", "群衆: フレーム時間";
+        crowd_note: "{n} dancers, {vertices} vertices each, skinned by dual quaternions on the CPU every frame: {skin} ms of a {frame} ms frame.",
+            "{n} 人、1 人 {vertices} 頂点を毎フレーム CPU でデュアルクォータニオンでスキニング: フレーム {frame} ms のうち {skin} ms。";
         dancer: "The built-in dance on a body built round its skeleton (capsules per bone, meshed from their distance field), {vertices} vertices, skinned four ways every frame.",
             "内蔵のダンスを、スケルトンのボーンごとのカプセルの距離場から作った体 (頂点 {vertices} 個) で、毎フレーム 4 通りにスキニングして再生する。";
     }
@@ -126,6 +132,7 @@ const KEYS: &[DemoKey] = &[
     DemoKey::new(&[egui::Key::J], TEXT.key_jump),
     DemoKey::new(&[egui::Key::B], TEXT.key_bend),
     DemoKey::new(&[egui::Key::D], TEXT.key_dancer),
+    DemoKey::new(&[egui::Key::K], TEXT.key_crowd),
 ];
 
 /// The twist slider's range (degrees): past the half turn, where the rotation blends jump.
@@ -357,35 +364,99 @@ impl Dancer {
         Ok(dancer)
     }
 
-    /// Skins the body at `time_secs` by every method (the f32 path).
-    fn pose(&mut self) {
-        let pose = self.motion.clip.sample(self.time_secs, Wrap::Loop);
+    /// The body at `time_secs` into the clip skinned by `m` (the f32 path), moved so its root
+    /// stands over the origin; `None` if the pose cannot be used.
+    fn skinned(&self, time_secs: f32, m: Method) -> Option<Arc<MeshData>> {
+        let pose = self.motion.clip.sample(time_secs, Wrap::Loop);
         let xforms = body::pose_transforms(&self.motion.skeleton, pose.view());
-        let Ok(reference) = SkinPose::new(&xforms) else {
-            return;
-        };
-        let f32_pose = SkinPoseF32::new(&reference);
+        let reference = SkinPose::new(&xforms).ok()?;
         let root = xforms.first().map_or(DVec3::ZERO, |x| x.posed_center);
         let shift = glam::Vec3A::new(root.x as f32, 0.0, root.z as f32);
         let mut out = vec![glam::Vec3A::ZERO; self.rest.len()];
-        self.meshes.clear();
-        for m in Method::ALL {
-            if f32_pose
-                .skin(m, &self.packed, &self.rest, &mut out)
-                .is_err()
-            {
-                continue;
-            }
-            let mut mesh = MeshData {
-                positions: out.iter().map(|p| (*p - shift).to_array()).collect(),
-                normals: Vec::new(),
-                indices: self.indices.clone(),
-            };
-            mesh.compute_normals();
-            self.meshes.push(Arc::new(mesh));
-        }
+        SkinPoseF32::new(&reference)
+            .skin(m, &self.packed, &self.rest, &mut out)
+            .ok()?;
+        let mut mesh = MeshData {
+            positions: out.iter().map(|p| (*p - shift).to_array()).collect(),
+            normals: Vec::new(),
+            indices: self.indices.clone(),
+        };
+        mesh.compute_normals();
+        Some(Arc::new(mesh))
+    }
+
+    /// Skins the body at `time_secs` by every method.
+    fn pose(&mut self) {
+        self.meshes = Method::ALL
+            .into_iter()
+            .filter_map(|m| self.skinned(self.time_secs, m))
+            .collect();
     }
 }
+
+/// A crowd of [`CROWD_SIZE`] dancers, each at its own time in the clip, skinned every frame by
+/// dual quaternions (what an engine would pick: rigid, no candy wrapper, the cheapest after LBS)
+/// on every core, drawn on a square grid.
+struct Crowd {
+    dancer: Dancer,
+    /// Per dancer, the body this frame.
+    meshes: Vec<Arc<MeshData>>,
+    /// Seconds the last frame's skinning (and normals) took, and the whole frame (update to
+    /// update).
+    skin_secs: f64,
+    frame_secs: Option<f64>,
+    last_update: Option<std::time::Instant>,
+}
+
+impl Crowd {
+    fn new() -> Result<Crowd, String> {
+        let mut crowd = Crowd {
+            dancer: Dancer::new()?,
+            meshes: Vec::new(),
+            skin_secs: 0.0,
+            frame_secs: None,
+            last_update: None,
+        };
+        crowd.pose(0.0);
+        Ok(crowd)
+    }
+
+    /// Moves the clock on by `dt_secs` and skins every dancer, timing it.
+    fn pose(&mut self, dt_secs: f32) {
+        use rayon::prelude::*;
+        let now = std::time::Instant::now();
+        if let Some(before) = self.last_update {
+            self.frame_secs = Some((now - before).as_secs_f64());
+        }
+        self.last_update = Some(now);
+        let d = &mut self.dancer;
+        let duration = d.motion.clip.duration_secs().max(1e-3);
+        d.time_secs = (d.time_secs + dt_secs).rem_euclid(duration);
+        let (d, t) = (&self.dancer, self.dancer.time_secs);
+        self.meshes = (0..CROWD_SIZE)
+            .into_par_iter()
+            .filter_map(|i| {
+                // Phases spread by the golden ratio, so that neighbours do not move together.
+                let phase = (i as f32 * 0.618_034).fract() * duration;
+                d.skinned(t + phase, Method::Dqs)
+            })
+            .collect();
+        self.skin_secs = now.elapsed().as_secs_f64();
+    }
+
+    /// Where dancer `i` stands: a square grid on the ground, centred on the origin.
+    fn at(i: usize) -> Vec3 {
+        let side = (CROWD_SIZE as f32).sqrt().ceil() as usize;
+        let (row, column) = ((i / side) as f32, (i % side) as f32);
+        let middle = (side as f32 - 1.0) * 0.5;
+        Vec3::new(column - middle, 0.0, row - middle) * CROWD_SPACING
+    }
+}
+
+/// The crowd (K): how many dancers, their height and the distance between them (units).
+const CROWD_SIZE: usize = 1_000;
+const CROWD_HEIGHT: f32 = 1.0;
+const CROWD_SPACING: f32 = 0.8;
 
 /// The skinning demo.
 pub struct Skinning {
@@ -406,7 +477,9 @@ pub struct Skinning {
     error: Option<String>,
     /// The dancer, while it is on show (D).
     dancer: Option<Dancer>,
-    /// The dancer came or went: the view frames its content again.
+    /// The crowd, while it is on show (K).
+    crowd: Option<Crowd>,
+    /// The dancer or the crowd came or went: the view frames its content again.
     reframe: bool,
 }
 
@@ -444,6 +517,7 @@ impl Skinning {
             requested_bend: None,
             error: None,
             dancer: None,
+            crowd: None,
             reframe: false,
         };
         demo.pose_drawn();
@@ -613,6 +687,9 @@ impl Demo for Skinning {
             d.time_secs = (d.time_secs + dt_secs).rem_euclid(duration);
             d.pose();
         }
+        if let Some(c) = &mut self.crowd {
+            c.pose(dt_secs);
+        }
     }
 
     fn ui(&mut self, ui: &mut egui::Ui, _shared: &Shared) {
@@ -646,6 +723,19 @@ impl Demo for Skinning {
             let n = d.body.rest.len();
             crate::ui::wrap::rich(ui, TEXT.dancer.fill(&[("vertices", &n)]));
         }
+        if let Some(c) = &self.crowd {
+            let ms = |s: f64| crate::readout::format_number(s * 1e3);
+            let frame = c.frame_secs.map_or("–".to_string(), ms);
+            crate::ui::wrap::rich(
+                ui,
+                TEXT.crowd_note.fill(&[
+                    ("n", &c.meshes.len()),
+                    ("vertices", &c.dancer.body.rest.len()),
+                    ("skin", &ms(c.skin_secs)),
+                    ("frame", &frame),
+                ]),
+            );
+        }
         self.figures_worker.status_ui(ui);
         self.sweep_worker.status_ui(ui);
         if let Some(e) = &self.error {
@@ -663,6 +753,19 @@ impl Demo for Skinning {
         let facing = Quat::from_rotation_y(FACING_YAW);
         // The cylinder bends toward +Z; a quarter turn more puts the bend across the view.
         let limb_turn = facing * Quat::from_rotation_y(std::f32::consts::FRAC_PI_2);
+        if let Some(c) = &self.crowd {
+            let scale = CROWD_HEIGHT / c.dancer.body.height as f32;
+            let color = SKIN_METHOD_COLORS[slot(Method::Dqs)];
+            for (i, mesh) in c.meshes.iter().enumerate() {
+                let at = Mat4::from_scale_rotation_translation(
+                    Vec3::splat(scale),
+                    Quat::IDENTITY,
+                    Crowd::at(i),
+                );
+                draw.deformed(mesh.clone(), at, color);
+            }
+            return;
+        }
         for (k, m) in Method::ALL.into_iter().enumerate() {
             let color = SKIN_METHOD_COLORS[k];
             let bunny_at = Mat4::from_scale_rotation_translation(
@@ -759,6 +862,21 @@ impl Demo for Skinning {
                 ));
             }
         }
+        if let Some(c) = &self.crowd {
+            out.push(Readout::count("crowd", TEXT.crowd.get(), c.meshes.len()));
+            out.push(Readout::quantity(
+                "crowd-skin-ms",
+                TEXT.crowd_skin.get(),
+                c.skin_secs * 1e3,
+                "ms",
+            ));
+            if let Some(f) = c.frame_secs {
+                out.push(
+                    Readout::quantity("crowd-frame-ms", TEXT.crowd_frame.get(), f * 1e3, "ms")
+                        .headline(SKIN_METHOD_COLORS[slot(Method::Dqs)]),
+                );
+            }
+        }
         out.push(Readout::quantity(
             "twist",
             TEXT.twist.get(),
@@ -786,6 +904,19 @@ impl Demo for Skinning {
                 self.set_pose(next, 0.0);
             }
             egui::Key::B => self.set_pose(0.0, 90.0),
+            egui::Key::K => {
+                self.reframe = true;
+                self.crowd = match self.crowd.take() {
+                    Some(_) => None,
+                    None => match Crowd::new() {
+                        Ok(c) => Some(c),
+                        Err(e) => {
+                            self.error = Some(e);
+                            None
+                        }
+                    },
+                };
+            }
             egui::Key::D => {
                 self.reframe = true;
                 self.dancer = match self.dancer.take() {
@@ -816,6 +947,13 @@ impl Demo for Skinning {
     }
 
     fn extent(&self) -> Option<(Vec3, f32)> {
+        if self.crowd.is_some() {
+            let half = Crowd::at(0).abs().max_element() + CROWD_SPACING;
+            return Some((
+                Vec3::Y * CROWD_HEIGHT * 0.5,
+                half * std::f32::consts::SQRT_2,
+            ));
+        }
         if self.dancer.is_some() {
             // The four dancers and their names, the body about a third as wide as it is tall.
             let top = DANCER_UP + DANCER_NAME_UP + 0.2;
