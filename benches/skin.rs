@@ -119,5 +119,22 @@ fn skin_per_vertex(c: &mut Criterion) {
     }
 }
 
-criterion_group!(benches, skin_per_vertex);
+/// One frame of the skinning demo's crowd (K): 1,000 dancers of 8,598 vertices, each at its
+/// own time in the dance, skinned by dual quaternions (f32 path) with their normals, on every
+/// core; what the demo does per frame before it draws.
+fn crowd_frame(c: &mut Criterion) {
+    let mut crowd = kaiten::demos::skinning::Crowd::new().unwrap();
+    let mut g = c.benchmark_group("skin/crowd");
+    g.sample_size(10);
+    g.measurement_time(Duration::from_secs(10));
+    g.bench_function(format!("{}_dancers_dqs", crowd.dancers()), |b| {
+        b.iter(|| {
+            crowd.pose(1.0 / 60.0);
+            black_box(crowd.dancers());
+        })
+    });
+    g.finish();
+}
+
+criterion_group!(benches, skin_per_vertex, crowd_frame);
 criterion_main!(benches);

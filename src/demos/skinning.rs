@@ -396,8 +396,8 @@ impl Dancer {
 
 /// A crowd of [`CROWD_SIZE`] dancers, each at its own time in the clip, skinned every frame by
 /// dual quaternions (what an engine would pick: rigid, no candy wrapper, the cheapest after LBS)
-/// on every core, drawn on a square grid.
-struct Crowd {
+/// on every core, drawn on a square grid. `benches/skin.rs` times [`Crowd::pose`].
+pub struct Crowd {
     dancer: Dancer,
     /// Per dancer, the body this frame.
     meshes: Vec<Arc<MeshData>>,
@@ -409,7 +409,8 @@ struct Crowd {
 }
 
 impl Crowd {
-    fn new() -> Result<Crowd, String> {
+    /// The crowd at the start of the clip, skinned once.
+    pub fn new() -> Result<Crowd, String> {
         let mut crowd = Crowd {
             dancer: Dancer::new()?,
             meshes: Vec::new(),
@@ -421,8 +422,9 @@ impl Crowd {
         Ok(crowd)
     }
 
-    /// Moves the clock on by `dt_secs` and skins every dancer, timing it.
-    fn pose(&mut self, dt_secs: f32) {
+    /// Moves the clock on by `dt_secs` and skins every dancer (positions and normals), timing
+    /// it.
+    pub fn pose(&mut self, dt_secs: f32) {
         use rayon::prelude::*;
         let now = std::time::Instant::now();
         if let Some(before) = self.last_update {
@@ -444,6 +446,11 @@ impl Crowd {
         self.skin_secs = now.elapsed().as_secs_f64();
     }
 
+    /// How many dancers were skinned in the last frame.
+    pub fn dancers(&self) -> usize {
+        self.meshes.len()
+    }
+
     /// Where dancer `i` stands: a square grid on the ground, centred on the origin.
     fn at(i: usize) -> Vec3 {
         let side = (CROWD_SIZE as f32).sqrt().ceil() as usize;
@@ -454,7 +461,7 @@ impl Crowd {
 }
 
 /// The crowd (K): how many dancers, their height and the distance between them (units).
-const CROWD_SIZE: usize = 1_000;
+pub const CROWD_SIZE: usize = 1_000;
 const CROWD_HEIGHT: f32 = 1.0;
 const CROWD_SPACING: f32 = 0.8;
 
@@ -729,7 +736,7 @@ impl Demo for Skinning {
             crate::ui::wrap::rich(
                 ui,
                 TEXT.crowd_note.fill(&[
-                    ("n", &c.meshes.len()),
+                    ("n", &c.dancers()),
                     ("vertices", &c.dancer.body.rest.len()),
                     ("skin", &ms(c.skin_secs)),
                     ("frame", &frame),
@@ -863,7 +870,7 @@ impl Demo for Skinning {
             }
         }
         if let Some(c) = &self.crowd {
-            out.push(Readout::count("crowd", TEXT.crowd.get(), c.meshes.len()));
+            out.push(Readout::count("crowd", TEXT.crowd.get(), c.dancers()));
             out.push(Readout::quantity(
                 "crowd-skin-ms",
                 TEXT.crowd_skin.get(),
