@@ -871,7 +871,7 @@ impl Demo for Skinning {
         }
         if let Some(c) = &self.crowd {
             out.push(Readout::count("crowd", TEXT.crowd.get(), c.dancers()));
-            out.push(Readout::quantity(
+            out.push(Readout::timing(
                 "crowd-skin-ms",
                 TEXT.crowd_skin.get(),
                 c.skin_secs * 1e3,
@@ -879,7 +879,7 @@ impl Demo for Skinning {
             ));
             if let Some(f) = c.frame_secs {
                 out.push(
-                    Readout::quantity("crowd-frame-ms", TEXT.crowd_frame.get(), f * 1e3, "ms")
+                    Readout::timing("crowd-frame-ms", TEXT.crowd_frame.get(), f * 1e3, "ms")
                         .headline(SKIN_METHOD_COLORS[slot(Method::Dqs)]),
                 );
             }

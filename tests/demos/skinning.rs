@@ -186,3 +186,43 @@ fn the_dancer_key_plays_the_dance_skinned_four_ways() {
     assert_eq!(d.dancer_vertices(), None);
     assert_eq!(frame(&d).deformed.len(), 8);
 }
+
+/// K shows the crowd: every dancer skinned and drawn, dancers at different times in the clip,
+/// and the frame time as a headline once two frames have passed; K again brings the cells back.
+#[test]
+fn the_crowd_key_skins_every_dancer_and_times_the_frame() {
+    let mut d = Skinning::new();
+    assert!(d.key(egui::Key::K));
+    d.update(1.0 / 60.0);
+    let mut draw = DrawData::default();
+    d.scene(&mut draw, &Shared::default());
+    assert_eq!(draw.deformed.len(), kaiten::demos::skinning::CROWD_SIZE);
+    assert!(draw.is_finite());
+    // Two dancers in different poses: the same mesh moved would differ only by its place.
+    let (a, b) = (&draw.deformed[0].mesh, &draw.deformed[1].mesh);
+    let offset = Vec3::from(a.positions[0]) - Vec3::from(b.positions[0]);
+    let differ = a
+        .positions
+        .iter()
+        .zip(&b.positions)
+        .any(|(p, q)| (Vec3::from(*p) - Vec3::from(*q) - offset).length() > 1e-2);
+    assert!(differ, "every dancer plays its own time");
+    let readouts = d.readouts();
+    let value = |id: &str| {
+        readouts
+            .iter()
+            .find(|r| r.id == id)
+            .and_then(|r| r.value.number())
+    };
+    assert_eq!(
+        value("crowd"),
+        Some(kaiten::demos::skinning::CROWD_SIZE as f64)
+    );
+    let frame = readouts.iter().find(|r| r.id == "crowd-frame-ms");
+    assert!(frame.is_some_and(|r| r.headline.is_some() && r.value.number() > Some(0.0)));
+    assert!(value("crowd-skin-ms").is_some_and(|ms| ms > 0.0));
+    assert!(d.key(egui::Key::K));
+    let mut draw = DrawData::default();
+    d.scene(&mut draw, &Shared::default());
+    assert_eq!(draw.deformed.len(), 8);
+}
