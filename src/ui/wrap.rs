@@ -108,9 +108,7 @@ pub fn rich(ui: &mut Ui, text: impl Into<WidgetText>) -> Response {
 /// A label of `text` always wrapped to the width `ui` has left, at the break points of
 /// [`crate::text::breaks`] (`egui::Label::wrap`'s counterpart).
 pub fn wrapped(ui: &mut Ui, text: impl Into<WidgetText>) -> Response {
-    // What is left of the row: in a wrapping row (a swatch and its label) the full width would
-    // push the label onto a row of its own.
-    let width = ui.available_size_before_wrap().x.max(1.0);
+    let width = ui.available_width().max(1.0);
     let job = text
         .into()
         .into_layout_job(ui.style(), FontSelection::Default, ui.text_valign());
