@@ -78,6 +78,12 @@ crate::text::table! {
         key_jump: "across the half turn: 179° / 181° (Alexa's jump)", "半回転をまたぐ: 179° / 181° (Alexa の跳び)";
         key_bend: "bent 90°, no twist", "ねじらずに 90° 曲げる";
         key_dancer: "the built-in dance, skinned four ways (or the bunny and the cylinder again)", "内蔵のダンスを 4 通りにスキニング (もう一度押すとバニーと円柱に戻る)";
+        key_crowd: "a crowd of 1,000 dancers skinned by dual quaternions, with its frame time (or back)", "デュアルクォータニオンでスキニングした 1,000 人の群衆とそのフレーム時間 (もう一度押すと戻る)";
+        crowd: "dancers in the crowd", "群衆の人数";
+        crowd_skin: "crowd: skinning per frame (all cores)", "群衆: 1 フレームのスキニング時間 (全コア)";
+        crowd_frame: "crowd: frame time", "群衆: フレーム時間";
+        crowd_note: "{n} dancers, {vertices} vertices each, skinned by dual quaternions on the CPU every frame: {skin} ms of a {frame} ms frame.",
+            "{n} 人、1 人 {vertices} 頂点を毎フレーム CPU でデュアルクォータニオンでスキニング: フレーム {frame} ms のうち {skin} ms。";
         dancer: "The built-in dance on a body built round its skeleton (capsules per bone, meshed from their distance field), {vertices} vertices, skinned four ways every frame.",
             "内蔵のダンスを、スケルトンのボーンごとのカプセルの距離場から作った体 (頂点 {vertices} 個) で、毎フレーム 4 通りにスキニングして再生する。";
     }
@@ -126,6 +132,7 @@ const KEYS: &[DemoKey] = &[
     DemoKey::new(&[egui::Key::J], TEXT.key_jump),
     DemoKey::new(&[egui::Key::B], TEXT.key_bend),
     DemoKey::new(&[egui::Key::D], TEXT.key_dancer),
+    DemoKey::new(&[egui::Key::K], TEXT.key_crowd),
 ];
 
 /// The twist slider's range (degrees): past the half turn, where the rotation blends jump.
@@ -152,8 +159,13 @@ const LIMB_AT: [f32; 2] = [0.65, 0.05];
 const LIMB_SCALE: f32 = 0.3;
 const NAME_UP: f32 = 1.85;
 const FIGURES_UP: f32 = -0.3;
-/// The dancer's height in the view (units), standing on its cell's base.
-const DANCER_HEIGHT: f32 = 1.55;
+/// The dancers, two by two in the cells' order, framed on their own (D frames the view again):
+/// their height (units), the distance between their bases up and across, and the room above a
+/// head for its name.
+const DANCER_HEIGHT: f32 = 2.0;
+const DANCER_UP: f32 = 2.6;
+const DANCER_ACROSS: f32 = 1.8;
+const DANCER_NAME_UP: f32 = 2.2;
 /// The camera's default yaw (`OrbitCamera::default`): the cells are laid out across the view
 /// and turned to face it, so that none hides another.
 const FACING_YAW: f32 = 0.6;
@@ -166,6 +178,15 @@ fn names(m: Method) -> (&'static str, &'static str) {
         Method::QExp => (TEXT.qexp.get(), TEXT.short_qexp.get()),
         Method::Alexa => (TEXT.alexa.get(), TEXT.short_alexa.get()),
     }
+}
+
+/// A swatch and its label, the label wrapped in the width left beside the swatch (in a
+/// wrapping row a label wider than that would go onto a row of its own, away from its swatch).
+fn legend_row(ui: &mut egui::Ui, color: [f32; 4], text: &str) {
+    ui.horizontal_top(|ui| {
+        crate::ui::widgets::swatch(ui, color);
+        ui.vertical(|ui| crate::ui::wrap::wrapped(ui, text));
+    });
 }
 
 /// The slot of `m` in [`Method::ALL`] (and in the colours).
@@ -352,35 +373,106 @@ impl Dancer {
         Ok(dancer)
     }
 
-    /// Skins the body at `time_secs` by every method (the f32 path).
-    fn pose(&mut self) {
-        let pose = self.motion.clip.sample(self.time_secs, Wrap::Loop);
+    /// The body at `time_secs` into the clip skinned by `m` (the f32 path), moved so its root
+    /// stands over the origin; `None` if the pose cannot be used.
+    fn skinned(&self, time_secs: f32, m: Method) -> Option<Arc<MeshData>> {
+        let pose = self.motion.clip.sample(time_secs, Wrap::Loop);
         let xforms = body::pose_transforms(&self.motion.skeleton, pose.view());
-        let Ok(reference) = SkinPose::new(&xforms) else {
-            return;
-        };
-        let f32_pose = SkinPoseF32::new(&reference);
+        let reference = SkinPose::new(&xforms).ok()?;
         let root = xforms.first().map_or(DVec3::ZERO, |x| x.posed_center);
         let shift = glam::Vec3A::new(root.x as f32, 0.0, root.z as f32);
         let mut out = vec![glam::Vec3A::ZERO; self.rest.len()];
-        self.meshes.clear();
-        for m in Method::ALL {
-            if f32_pose
-                .skin(m, &self.packed, &self.rest, &mut out)
-                .is_err()
-            {
-                continue;
-            }
-            let mut mesh = MeshData {
-                positions: out.iter().map(|p| (*p - shift).to_array()).collect(),
-                normals: Vec::new(),
-                indices: self.indices.clone(),
-            };
-            mesh.compute_normals();
-            self.meshes.push(Arc::new(mesh));
-        }
+        SkinPoseF32::new(&reference)
+            .skin(m, &self.packed, &self.rest, &mut out)
+            .ok()?;
+        let mut mesh = MeshData {
+            positions: out.iter().map(|p| (*p - shift).to_array()).collect(),
+            normals: Vec::new(),
+            indices: self.indices.clone(),
+        };
+        mesh.compute_normals();
+        Some(Arc::new(mesh))
+    }
+
+    /// Skins the body at `time_secs` by every method.
+    fn pose(&mut self) {
+        self.meshes = Method::ALL
+            .into_iter()
+            .filter_map(|m| self.skinned(self.time_secs, m))
+            .collect();
     }
 }
+
+/// A crowd of [`CROWD_SIZE`] dancers, each at its own time in the clip, skinned every frame by
+/// dual quaternions (what an engine would pick: rigid, no candy wrapper, the cheapest after LBS)
+/// on every core, drawn on a square grid. `benches/skin.rs` times [`Crowd::pose`].
+pub struct Crowd {
+    dancer: Dancer,
+    /// Per dancer, the body this frame.
+    meshes: Vec<Arc<MeshData>>,
+    /// Seconds the last frame's skinning (and normals) took, and the whole frame (update to
+    /// update).
+    skin_secs: f64,
+    frame_secs: Option<f64>,
+    last_update: Option<std::time::Instant>,
+}
+
+impl Crowd {
+    /// The crowd at the start of the clip, skinned once.
+    pub fn new() -> Result<Crowd, String> {
+        let mut crowd = Crowd {
+            dancer: Dancer::new()?,
+            meshes: Vec::new(),
+            skin_secs: 0.0,
+            frame_secs: None,
+            last_update: None,
+        };
+        crowd.pose(0.0);
+        Ok(crowd)
+    }
+
+    /// Moves the clock on by `dt_secs` and skins every dancer (positions and normals), timing
+    /// it.
+    pub fn pose(&mut self, dt_secs: f32) {
+        use rayon::prelude::*;
+        let now = std::time::Instant::now();
+        if let Some(before) = self.last_update {
+            self.frame_secs = Some((now - before).as_secs_f64());
+        }
+        self.last_update = Some(now);
+        let d = &mut self.dancer;
+        let duration = d.motion.clip.duration_secs().max(1e-3);
+        d.time_secs = (d.time_secs + dt_secs).rem_euclid(duration);
+        let (d, t) = (&self.dancer, self.dancer.time_secs);
+        self.meshes = (0..CROWD_SIZE)
+            .into_par_iter()
+            .filter_map(|i| {
+                // Phases spread by the golden ratio, so that neighbours do not move together.
+                let phase = (i as f32 * 0.618_034).fract() * duration;
+                d.skinned(t + phase, Method::Dqs)
+            })
+            .collect();
+        self.skin_secs = now.elapsed().as_secs_f64();
+    }
+
+    /// How many dancers were skinned in the last frame.
+    pub fn dancers(&self) -> usize {
+        self.meshes.len()
+    }
+
+    /// Where dancer `i` stands: a square grid on the ground, centred on the origin.
+    fn at(i: usize) -> Vec3 {
+        let side = (CROWD_SIZE as f32).sqrt().ceil() as usize;
+        let (row, column) = ((i / side) as f32, (i % side) as f32);
+        let middle = (side as f32 - 1.0) * 0.5;
+        Vec3::new(column - middle, 0.0, row - middle) * CROWD_SPACING
+    }
+}
+
+/// The crowd (K): how many dancers, their height and the distance between them (units).
+pub const CROWD_SIZE: usize = 1_000;
+const CROWD_HEIGHT: f32 = 1.0;
+const CROWD_SPACING: f32 = 0.8;
 
 /// The skinning demo.
 pub struct Skinning {
@@ -401,6 +493,10 @@ pub struct Skinning {
     error: Option<String>,
     /// The dancer, while it is on show (D).
     dancer: Option<Dancer>,
+    /// The crowd, while it is on show (K).
+    crowd: Option<Crowd>,
+    /// The dancer or the crowd came or went: the view frames its content again.
+    reframe: bool,
 }
 
 impl Default for Skinning {
@@ -437,6 +533,8 @@ impl Skinning {
             requested_bend: None,
             error: None,
             dancer: None,
+            crowd: None,
+            reframe: false,
         };
         demo.pose_drawn();
         demo
@@ -530,6 +628,14 @@ impl Skinning {
         across * (CELL_ACROSS * column + x) + Vec3::Y * (CELL_UP * row + y)
     }
 
+    /// Where dancer `k` stands, two by two as the cells are.
+    fn dancer_at(k: usize) -> Vec3 {
+        let across = Quat::from_rotation_y(FACING_YAW) * Vec3::X;
+        let column = (k % 2) as f32 - 0.5;
+        let row = (1 - k / 2) as f32;
+        across * (DANCER_ACROSS * column) + Vec3::Y * (DANCER_UP * row)
+    }
+
     fn plot_ui(&self, ui: &mut egui::Ui) {
         let width = ui.available_width();
         let now_x = self.twist_deg;
@@ -597,6 +703,9 @@ impl Demo for Skinning {
             d.time_secs = (d.time_secs + dt_secs).rem_euclid(duration);
             d.pose();
         }
+        if let Some(c) = &mut self.crowd {
+            c.pose(dt_secs);
+        }
     }
 
     fn ui(&mut self, ui: &mut egui::Ui, _shared: &Shared) {
@@ -617,18 +726,25 @@ impl Demo for Skinning {
         );
         self.set_pose(twist, bend);
         for m in Method::ALL {
-            ui.horizontal_wrapped(|ui| {
-                crate::ui::widgets::swatch(ui, SKIN_METHOD_COLORS[slot(m)]);
-                crate::ui::wrap::rich(ui, names(m).0);
-            });
+            legend_row(ui, SKIN_METHOD_COLORS[slot(m)], names(m).0);
         }
-        ui.horizontal_wrapped(|ui| {
-            crate::ui::widgets::swatch(ui, palette::ORIGINAL_GREY);
-            crate::ui::wrap::rich(ui, TEXT.closed_form.get());
-        });
+        legend_row(ui, palette::ORIGINAL_GREY, TEXT.closed_form.get());
         if let Some(d) = &self.dancer {
             let n = d.body.rest.len();
             crate::ui::wrap::rich(ui, TEXT.dancer.fill(&[("vertices", &n)]));
+        }
+        if let Some(c) = &self.crowd {
+            let ms = |s: f64| crate::readout::format_number(s * 1e3);
+            let frame = c.frame_secs.map_or("–".to_string(), ms);
+            crate::ui::wrap::rich(
+                ui,
+                TEXT.crowd_note.fill(&[
+                    ("n", &c.dancers()),
+                    ("vertices", &c.dancer.body.rest.len()),
+                    ("skin", &ms(c.skin_secs)),
+                    ("frame", &frame),
+                ]),
+            );
         }
         self.figures_worker.status_ui(ui);
         self.sweep_worker.status_ui(ui);
@@ -647,6 +763,19 @@ impl Demo for Skinning {
         let facing = Quat::from_rotation_y(FACING_YAW);
         // The cylinder bends toward +Z; a quarter turn more puts the bend across the view.
         let limb_turn = facing * Quat::from_rotation_y(std::f32::consts::FRAC_PI_2);
+        if let Some(c) = &self.crowd {
+            let scale = CROWD_HEIGHT / c.dancer.body.height as f32;
+            let color = SKIN_METHOD_COLORS[slot(Method::Dqs)];
+            for (i, mesh) in c.meshes.iter().enumerate() {
+                let at = Mat4::from_scale_rotation_translation(
+                    Vec3::splat(scale),
+                    Quat::IDENTITY,
+                    Crowd::at(i),
+                );
+                draw.deformed(mesh.clone(), at, color);
+            }
+            return;
+        }
         for (k, m) in Method::ALL.into_iter().enumerate() {
             let color = SKIN_METHOD_COLORS[k];
             let bunny_at = Mat4::from_scale_rotation_translation(
@@ -659,19 +788,18 @@ impl Demo for Skinning {
                 limb_turn,
                 Self::in_cell(k, LIMB_AT),
             );
-            draw.label(Self::in_cell(k, [0.0, NAME_UP]), names(m).1, color);
             if let Some(d) = &self.dancer {
+                let base = Self::dancer_at(k);
                 let scale = DANCER_HEIGHT / d.body.height as f32;
-                let at = Mat4::from_scale_rotation_translation(
-                    Vec3::splat(scale),
-                    Quat::IDENTITY,
-                    Self::in_cell(k, [0.0, 0.0]),
-                );
+                let at =
+                    Mat4::from_scale_rotation_translation(Vec3::splat(scale), Quat::IDENTITY, base);
+                draw.label(base + Vec3::Y * DANCER_NAME_UP, names(m).1, color);
                 if let Some(mesh) = d.meshes.get(k) {
                     draw.deformed(mesh.clone(), at, color);
                 }
                 continue;
             }
+            draw.label(Self::in_cell(k, [0.0, NAME_UP]), names(m).1, color);
             if let Some(mesh) = self.drawn.bunnies.get(k) {
                 draw.deformed(mesh.clone(), bunny_at, color);
             }
@@ -744,6 +872,21 @@ impl Demo for Skinning {
                 ));
             }
         }
+        if let Some(c) = &self.crowd {
+            out.push(Readout::count("crowd", TEXT.crowd.get(), c.dancers()));
+            out.push(Readout::timing(
+                "crowd-skin-ms",
+                TEXT.crowd_skin.get(),
+                c.skin_secs * 1e3,
+                "ms",
+            ));
+            if let Some(f) = c.frame_secs {
+                out.push(
+                    Readout::timing("crowd-frame-ms", TEXT.crowd_frame.get(), f * 1e3, "ms")
+                        .headline(SKIN_METHOD_COLORS[slot(Method::Dqs)]),
+                );
+            }
+        }
         out.push(Readout::quantity(
             "twist",
             TEXT.twist.get(),
@@ -771,7 +914,21 @@ impl Demo for Skinning {
                 self.set_pose(next, 0.0);
             }
             egui::Key::B => self.set_pose(0.0, 90.0),
+            egui::Key::K => {
+                self.reframe = true;
+                self.crowd = match self.crowd.take() {
+                    Some(_) => None,
+                    None => match Crowd::new() {
+                        Ok(c) => Some(c),
+                        Err(e) => {
+                            self.error = Some(e);
+                            None
+                        }
+                    },
+                };
+            }
             egui::Key::D => {
+                self.reframe = true;
                 self.dancer = match self.dancer.take() {
                     Some(_) => None,
                     None => match Dancer::new() {
@@ -800,7 +957,24 @@ impl Demo for Skinning {
             || self.requested_bend != Some(self.bend_deg)
     }
 
+    fn take_reframe(&mut self) -> bool {
+        std::mem::take(&mut self.reframe)
+    }
+
     fn extent(&self) -> Option<(Vec3, f32)> {
+        if self.crowd.is_some() {
+            let half = Crowd::at(0).abs().max_element() + CROWD_SPACING;
+            return Some((
+                Vec3::Y * CROWD_HEIGHT * 0.5,
+                half * std::f32::consts::SQRT_2,
+            ));
+        }
+        if self.dancer.is_some() {
+            // The four dancers and their names, the body about a third as wide as it is tall.
+            let top = DANCER_UP + DANCER_NAME_UP + 0.2;
+            let half_across = DANCER_ACROSS * 0.5 + DANCER_HEIGHT * 0.4;
+            return Some((Vec3::Y * top * 0.5, (top * 0.5).max(half_across)));
+        }
         // The cells with their labels lie in a plane facing the view: across ±(CELL_ACROSS/2 +
         // 1.3), up from the lower figures to the upper names. The larger half of the two is
         // what must fit the view's narrower side.
