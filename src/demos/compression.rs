@@ -19,7 +19,7 @@
 //! run on a [`Worker`] thread with a progress line.
 
 use super::demo::{Demo, Entry, Kind, Shared};
-use super::lineup::{self, Lineup, WorkingClip, slider_row, space_color};
+use super::lineup::{self, Lineup, PlotStep, WorkingClip, slider_row, space_color};
 use super::script::{Act, Script, at};
 use crate::anim::compression::{
     ACL_CMU, Compressed, CompressionError, CompressionReport, DEMO_COMPONENTS, Pca,
@@ -114,7 +114,7 @@ pub const ENTRY: Entry = Entry {
     minutes: 3.0,
     claims: &[ids::PCA_EXPMAP_VS_EULER, ids::CODEC_EXPMAP_VS_EULER],
     clip: Builtin::Dance,
-    keys: &[],
+    keys: &[lineup::NEXT_PLOT],
     script: SCRIPT,
     build: || Box::new(CompressionDemo::new()),
     strings: || TEXT.entries(),
@@ -234,6 +234,7 @@ pub struct CompressionDemo {
     plot_p99: bool,
     lineup: Lineup,
     curves: TrackComparison,
+    plot: PlotStep,
 }
 
 impl Default for CompressionDemo {
@@ -306,6 +307,7 @@ impl CompressionDemo {
             codec_worker: Worker::default(),
             plot_p99: false,
             curves: TrackComparison::new(true),
+            plot: PlotStep::default(),
         }
     }
 
@@ -829,6 +831,15 @@ impl Demo for CompressionDemo {
     }
 
     fn bottom_ui(&mut self, ui: &mut egui::Ui, shared: &Shared) {
+        // On stage one plot at a time: the rate–distortion plot, then each F-curve.
+        let n = 1 + TrackComparison::count(shared.representation);
+        if let Some(i) = self.plot.shown(ui, shared, n) {
+            crate::ui::placed::vertical_scroll(ui, "compression bottom", |ui| match i {
+                0 => self.plot_ui(ui),
+                _ => self.curves_ui(ui, shared, Some(i - 1)),
+            });
+            return;
+        }
         // Two columns, the rate–distortion plot and the F-curves, each filling its height and
         // scrolling where a small window leaves less than its least size; one column, the
         // plot over the curves, where two would be too narrow to read (ten rows of text).
@@ -838,7 +849,7 @@ impl Demo for CompressionDemo {
         if width < 10.0 * ui.text_style_height(&egui::TextStyle::Body) {
             crate::ui::placed::vertical_scroll(ui, "compression bottom", |ui| {
                 self.plot_ui(ui);
-                self.curves_ui(ui, shared);
+                self.curves_ui(ui, shared, None);
             });
             return;
         }
@@ -849,7 +860,7 @@ impl Demo for CompressionDemo {
             });
             ui.allocate_ui_with_layout(egui::vec2(width, height), column, |ui| {
                 crate::ui::placed::vertical_scroll(ui, "compression curves", |ui| {
-                    self.curves_ui(ui, shared)
+                    self.curves_ui(ui, shared, None)
                 });
             });
         });
@@ -925,6 +936,14 @@ impl Demo for CompressionDemo {
         out
     }
 
+    fn key(&mut self, key: egui::Key) -> bool {
+        if key != egui::Key::P {
+            return false;
+        }
+        self.plot.step();
+        true
+    }
+
     fn timeline(&mut self) -> Option<&mut Timeline> {
         Some(&mut self.lineup.timeline)
     }
@@ -990,8 +1009,9 @@ impl CompressionDemo {
             .advance_and_pose(dt_secs, skeleton, &clips, original);
     }
 
-    /// F-curves of the chosen joint: original and each reconstruction.
-    fn curves_ui(&mut self, ui: &mut egui::Ui, shared: &Shared) {
+    /// F-curves of the chosen joint: original and each reconstruction (only plot `only` of them,
+    /// as [`TrackComparison::ui`]).
+    fn curves_ui(&mut self, ui: &mut egui::Ui, shared: &Shared, only: Option<usize>) {
         let skeleton = &self.source.motion.skeleton;
         let j = self.lineup.joint(skeleton);
         let title = lineup::TEXT
@@ -1028,6 +1048,7 @@ impl CompressionDemo {
             f64::from(source.motion.clip.frame_time_secs()),
             tracks,
             f64::from(self.lineup.timeline.time_secs),
+            only,
         );
     }
 }

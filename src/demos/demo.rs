@@ -53,6 +53,9 @@ pub struct Shared {
     /// Wall-clock figures (timings) are hidden, so that the same state always draws the same
     /// picture: the snapshot tests' mode.
     pub deterministic: bool,
+    /// Stage mode (F3): the window is seen from the back of a hall, so a panel of many small
+    /// plots shows one large one at a time instead.
+    pub stage: bool,
     /// The talk's claims measured on the clips its entries open with (empty until measured):
     /// what the title cards, the notes and the conclusion's verdicts read.
     pub claims: std::sync::Arc<crate::claims::measured::Measured>,

@@ -35,6 +35,40 @@ crate::text::table! {
             "F カーブを表示する関節: ここで選ぶか、3D でクリック";
         local_rotation: "{joint} · local rotation", "{joint} · ローカル回転";
         original: "original", "元の動き";
+        key_next_plot: "next plot (on stage, one at a time)", "次のグラフ (ステージでは 1 つずつ表示)";
+        plot_of: "plot {i} of {n} (P: next)", "グラフ {i}/{n} (P で次へ)";
+    }
+}
+
+/// The key that steps a [`PlotStep`].
+pub const NEXT_PLOT: super::demo::DemoKey =
+    super::demo::DemoKey::new(&[egui::Key::P], TEXT.key_next_plot);
+
+/// Which of a bottom panel's plots shows on stage, where the panel shows one at a time across
+/// its width: a row of small plots cannot be read from the back of a hall. [`NEXT_PLOT`]
+/// steps it; off stage every plot shows.
+#[derive(Clone, Copy, Debug, Default)]
+pub struct PlotStep(usize);
+
+impl PlotStep {
+    /// The next plot (after the last, the first).
+    pub fn step(&mut self) {
+        self.0 = self.0.wrapping_add(1);
+    }
+
+    /// On stage, which of `n` plots to show, its place written above it; off stage `None`.
+    pub fn shown(
+        &self,
+        ui: &mut egui::Ui,
+        shared: &super::demo::Shared,
+        n: usize,
+    ) -> Option<usize> {
+        if !shared.stage || n == 0 {
+            return None;
+        }
+        let i = self.0 % n;
+        crate::ui::wrap::small(ui, TEXT.plot_of.fill(&[("i", &(i + 1)), ("n", &n)]));
+        Some(i)
     }
 }
 

@@ -15,7 +15,7 @@
 //! original.
 
 use super::demo::{Demo, Entry, Kind, Shared};
-use super::lineup::{self, Lineup, WorkingClip, slider_row, space_color};
+use super::lineup::{self, Lineup, PlotStep, WorkingClip, slider_row, space_color};
 use super::script::{Act, Script, at};
 use crate::anim::curves::{Space, joint_rotations};
 use crate::anim::smoothing::{
@@ -90,7 +90,7 @@ pub const ENTRY: Entry = Entry {
     minutes: 3.0,
     claims: &[ids::SMOOTHING_WRAPS],
     clip: Builtin::Dance,
-    keys: &[],
+    keys: &[lineup::NEXT_PLOT],
     script: SCRIPT,
     build: || Box::new(SmoothingDemo::new()),
     strings: || TEXT.entries(),
@@ -184,6 +184,7 @@ pub struct SmoothingDemo {
     worker: Worker<Outcome>,
     lineup: Lineup,
     curves: TrackComparison,
+    plot: PlotStep,
 }
 
 impl Default for SmoothingDemo {
@@ -217,6 +218,7 @@ impl SmoothingDemo {
             shown_count: 0,
             worker: Worker::default(),
             curves: TrackComparison::new(false),
+            plot: PlotStep::default(),
         }
     }
 
@@ -430,6 +432,9 @@ impl Demo for SmoothingDemo {
         let key = self.shown_count << 16 | j as u64;
         let (source, shown) = (&self.source, self.shown.as_ref());
         let (curves, playhead_secs) = (&mut self.curves, self.lineup.timeline.time_secs);
+        let only = self
+            .plot
+            .shown(ui, shared, TrackComparison::count(shared.representation));
         crate::ui::placed::vertical_scroll(ui, "smoothing curves", |ui| {
             curves.ui(
                 ui,
@@ -440,8 +445,17 @@ impl Demo for SmoothingDemo {
                 f64::from(source.motion.clip.frame_time_secs()),
                 || Self::tracks(source, shown, j),
                 f64::from(playhead_secs),
+                only,
             );
         });
+    }
+
+    fn key(&mut self, key: egui::Key) -> bool {
+        if key != egui::Key::P {
+            return false;
+        }
+        self.plot.step();
+        true
     }
 
     fn scene(&self, draw: &mut DrawData, _shared: &Shared) {

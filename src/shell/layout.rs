@@ -34,6 +34,7 @@ impl Viewer {
     /// The egui layout of one frame.
     pub(super) fn ui(&mut self, ui: &mut egui::Ui) {
         self.report.visibility.clear();
+        self.shared.stage = self.look.stage;
         let screen = ui.max_rect();
         let slide = matches!(REGISTRY[self.talk.current].kind, Kind::Screen);
         let panel = unfilled(egui::Frame::side_top_panel(ui.style()));

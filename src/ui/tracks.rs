@@ -59,8 +59,9 @@ impl TrackComparison {
     }
 
     /// The settings row (title, legend, raw/unwrapped) and one row of three plots per
-    /// representation on show. `key` is any number that changes when the tracks do; `tracks()`
-    /// is only called then. Euler curves are in `convention`.
+    /// representation on show, or only plot `only` of them ([`TrackComparison::count`]) across
+    /// the width. `key` is any number that changes when the tracks do; `tracks()` is only
+    /// called then. Euler curves are in `convention`.
     #[allow(clippy::too_many_arguments)]
     pub fn ui(
         &mut self,
@@ -72,6 +73,7 @@ impl TrackComparison {
         dt_secs: f64,
         tracks: impl FnOnce() -> Vec<Track>,
         playhead_secs: f64,
+        only: Option<usize>,
     ) {
         let stale = self
             .cache
@@ -96,65 +98,86 @@ impl TrackComparison {
             }
             crate::ui::wrap::rich(ui, format!("· {} (E)", representation.label()));
         });
-        let [a, b, c] = convention.axes;
-        let rows: Vec<(bool, [String; 3])> = [
-            representation.shows_euler().then(|| {
-                (
-                    true,
-                    [(a, 1), (b, 2), (c, 3)].map(|(axis, k)| {
-                        TEXT.euler_channel.fill(&[
-                            ("conv", &convention),
-                            ("axis", &axis.letter()),
-                            ("k", &k),
-                        ])
-                    }),
-                )
-            }),
-            representation.shows_expmap().then(|| {
-                (
-                    false,
-                    ["x", "y", "z"].map(|s| TEXT.rotvec_channel.fill(&[("axis", &s)])),
-                )
-            }),
-        ]
-        .into_iter()
-        .flatten()
-        .collect();
-        let cell = super::fcurves::plot_cell(ui, 3, rows.len());
+        let plots = Self::plots(representation, convention);
         let group = ui.make_persistent_id("track comparison");
-        for (euler, names) in rows {
+        let plot_ui =
+            |ui: &mut egui::Ui, cell: egui::Vec2, (euler, k, name): &(bool, usize, String)| {
+                super::fcurves::plot_cell_ui(ui, cell, format!("plot: {name}"), |ui| {
+                    ui.set_width(cell.x);
+                    let extra = super::fcurves::caption(ui, name);
+                    Plot::new(group.with((euler, k)))
+                        .width(cell.x)
+                        .height(crate::ui::fcurves::plot_height(ui, cell.y - extra))
+                        .min_size(egui::Vec2::splat(16.0))
+                        .readable_axes(ui, "", "")
+                        // A flat curve (a joint that does not turn about this axis) keeps
+                        // labelled ticks: a degree either side at least.
+                        .include_y(-1.0)
+                        .include_y(1.0)
+                        .link_axis(group, [true, false])
+                        .link_cursor(group, [true, false])
+                        .allow_scroll(false)
+                        .show_as(ui, &format!("tracks {euler} {k}"), name, |plot| {
+                            let series: Vec<Series> = prepared
+                                .iter()
+                                .map(|p| Series {
+                                    label: &p.label,
+                                    color: p.color,
+                                    points: if *euler { &p.euler[*k] } else { &p.rotvec[*k] },
+                                })
+                                .collect();
+                            draw_series(plot, &series, 1.4, Some(playhead_secs));
+                        });
+                });
+            };
+        if let Some(i) = only {
+            let cell = super::fcurves::plot_cell(ui, 1, 1);
+            plot_ui(ui, cell, &plots[i % plots.len()]);
+            return;
+        }
+        let cell = super::fcurves::plot_cell(ui, 3, plots.len() / 3);
+        for row in plots.chunks(3) {
             ui.horizontal_wrapped(|ui| {
-                for (k, name) in names.iter().enumerate() {
-                    super::fcurves::plot_cell_ui(ui, cell, format!("plot: {name}"), |ui| {
-                        ui.set_width(cell.x);
-                        let extra = super::fcurves::caption(ui, name);
-                        Plot::new(group.with((euler, k)))
-                            .width(cell.x)
-                            .height(crate::ui::fcurves::plot_height(ui, cell.y - extra))
-                            .min_size(egui::Vec2::splat(16.0))
-                            .readable_axes(ui, "", "")
-                            // A flat curve (a joint that does not turn about this axis) keeps
-                            // labelled ticks: a degree either side at least.
-                            .include_y(-1.0)
-                            .include_y(1.0)
-                            .link_axis(group, [true, false])
-                            .link_cursor(group, [true, false])
-                            .allow_scroll(false)
-                            .show_as(ui, &format!("tracks {euler} {k}"), name, |plot| {
-                                let series: Vec<Series> = prepared
-                                    .iter()
-                                    .map(|p| Series {
-                                        label: &p.label,
-                                        color: p.color,
-                                        points: if euler { &p.euler[k] } else { &p.rotvec[k] },
-                                    })
-                                    .collect();
-                                draw_series(plot, &series, 1.4, Some(playhead_secs));
-                            });
-                    });
+                for plot in row {
+                    plot_ui(ui, cell, plot);
                 }
             });
         }
+    }
+
+    /// The plots [`TrackComparison::ui`] shows for `representation`, in order: per plot
+    /// whether it is an Euler channel (else a rotation-vector one), its component and caption.
+    fn plots(
+        representation: Representation,
+        convention: EulerConvention,
+    ) -> Vec<(bool, usize, String)> {
+        let [a, b, c] = convention.axes;
+        let mut out = Vec::new();
+        if representation.shows_euler() {
+            out.extend([a, b, c].iter().enumerate().map(|(k, axis)| {
+                let name = TEXT.euler_channel.fill(&[
+                    ("conv", &convention),
+                    ("axis", &axis.letter()),
+                    ("k", &(k + 1)),
+                ]);
+                (true, k, name)
+            }));
+        }
+        if representation.shows_expmap() {
+            out.extend(
+                ["x", "y", "z"]
+                    .iter()
+                    .enumerate()
+                    .map(|(k, s)| (false, k, TEXT.rotvec_channel.fill(&[("axis", s)]))),
+            );
+        }
+        out
+    }
+
+    /// How many plots [`TrackComparison::ui`] shows for `representation`: three per
+    /// representation on show.
+    pub fn count(representation: Representation) -> usize {
+        3 * (usize::from(representation.shows_euler()) + usize::from(representation.shows_expmap()))
     }
 }
 

@@ -3,6 +3,7 @@
 //! phrases, the developer's status line stays off the stage, and `kaiten shot --layout`
 //! prints that layout as JSON.
 
+mod bottom;
 #[path = "../common/mod.rs"]
 mod common;
 mod english;
