@@ -393,6 +393,7 @@ impl Headless {
             view: ViewBoxes {
                 rect: px(viewer.view_rect()),
                 subject: viewer.subject_rect().map(px),
+                figures: viewer.figure_rects().iter().map(|&r| px(r)).collect(),
             },
         }
     }
@@ -495,6 +496,8 @@ pub struct ViewBoxes {
     /// The screen box of what the view drew (the skeleton or mesh it frames); `None` where
     /// it drew nothing.
     pub subject: Option<[f32; 4]>,
+    /// The screen box of each skeleton it drew (a line-up's figures side by side).
+    pub figures: Vec<[f32; 4]>,
 }
 
 /// Writes RGBA8 rows as a PNG, compressed hard (screenshots are committed to docs/ and

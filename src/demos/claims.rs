@@ -136,12 +136,8 @@ impl ClaimsDemo {
             verdict_color(row.verdict),
             egui::RichText::new(row.verdict.text().get()).strong(),
         );
-        // The id (what `kaiten claims` and the cards name the claim by) in English; a Japanese
-        // screen titles the row with the claim itself, under it. A kebab-case id has no space
-        // to wrap at: broken anywhere where the panel is narrow.
-        if lang() == Lang::En {
-            crate::ui::wrap::wrapped(ui, egui::RichText::new(row.id).monospace());
-        }
+        // The row is titled with the claim itself in both languages: an id (what `kaiten
+        // claims` prints) is the CLI's name, not the audience's.
         crate::ui::wrap::rich(ui, row.claim.get());
         crate::ui::wrap::small(ui, &row.input);
         let thresholds: Vec<String> = row

@@ -959,6 +959,10 @@ impl Demo for CompressionDemo {
         self.lineup.extent()
     }
 
+    fn across(&self) -> f32 {
+        self.lineup.across()
+    }
+
     fn follow(&self) -> Option<glam::Vec3> {
         self.lineup.follow()
     }

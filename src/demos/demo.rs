@@ -140,6 +140,13 @@ pub trait Demo {
         None
     }
 
+    /// Half the width, about the [`Demo::extent`]'s centre, of a subject wider than tall (a
+    /// line-up of figures side by side), which framing fits across the view while the extent's
+    /// sphere (around one figure) fits its height; default 0: the sphere alone.
+    fn across(&self) -> f32 {
+        0.0
+    }
+
     /// A point the camera follows (a travelling clip's root, on the ground): the view keeps it
     /// where it was on screen as it moves, so the subject stays framed, not the path it
     /// travels; the [`Demo::extent`] of such a demo is around the subject where it is now.

@@ -8,7 +8,7 @@ use crate::anim::curves::Space;
 use crate::anim::fk;
 use crate::anim::measure::CM_PER_CMU_UNIT;
 use crate::mocap::{Clip, Motion, Skeleton, Wrap, procedural};
-use crate::render::{DrawData, Ray};
+use crate::render::{DrawData, OrbitCamera, Ray};
 use crate::ui::Timeline;
 use crate::ui::palette;
 use glam::Vec3;
@@ -181,6 +181,11 @@ pub enum Layout {
     Overlaid,
 }
 
+/// The width of each figure's share of a line-up side by side, in body heights: a dancer with
+/// arms out fits it, and four shares across a 16:9 view leave each figure over two fifths of
+/// the view's height.
+const SPACING: f32 = 0.8;
+
 /// Alpha of a result drawn over the original, and of a placeholder while computing.
 const OVERLAY_ALPHA: f32 = 0.5;
 const PLACEHOLDER_ALPHA: f32 = 0.18;
@@ -212,16 +217,17 @@ impl Lineup {
     pub fn new(motion: &Motion) -> Self {
         let skeleton = &motion.skeleton;
         let height = skeleton.body_height();
+        let clip_box = fk::clip_box(skeleton, &motion.clip, true);
         Self {
             timeline: Timeline::new(motion.clip.duration_secs()),
             selected: 0,
             parents: skeleton.point_parents(),
             joints: skeleton.joint_count(),
             joint_radius: height * palette::JOINT_RADIUS_FACTOR,
-            spacing: height * 0.9,
+            spacing: height * SPACING,
             layout: Layout::default(),
             figures: Vec::new(),
-            clip_box: fk::clip_box(skeleton, &motion.clip, true),
+            clip_box,
             root: Vec3::ZERO,
         }
     }
@@ -249,7 +255,9 @@ impl Lineup {
         let n = clips.len();
         let (layout, spacing) = (self.layout, self.spacing);
         let slot = move |i: usize| match layout {
-            Layout::SideBySide => Vec3::X * spacing * (i as f32 - (n as f32 - 1.0) / 2.0),
+            Layout::SideBySide => {
+                OrbitCamera::first_right() * spacing * (i as f32 - (n as f32 - 1.0) / 2.0)
+            }
             Layout::Overlaid => Vec3::ZERO,
         };
         self.figures = clips
@@ -305,19 +313,25 @@ impl Lineup {
         }
     }
 
-    /// [`crate::demos::Demo::extent`]: every skeleton of the line-up over every frame in place,
-    /// where the line-up is now (each slot is the original's box shifted to it).
+    /// [`crate::demos::Demo::extent`]: one skeleton over every frame in place, in the line-up's
+    /// middle where it is now; [`Lineup::across`] holds the rest of the line.
     pub fn extent(&self) -> Option<(Vec3, f32)> {
         let (lo, hi) = self.clip_box?;
-        let n = self.figures.len().max(1) as f32;
-        let reach = match self.layout {
-            Layout::SideBySide => Vec3::X * self.spacing * (n - 1.0) / 2.0,
-            Layout::Overlaid => Vec3::ZERO,
-        };
-        Some(super::scene::sphere_around(
-            (lo - reach + self.root, hi + reach + self.root),
+        Some(super::scene::sphere_within(
+            (lo + self.root, hi + self.root),
             self.joint_radius,
         ))
+    }
+
+    /// [`crate::demos::Demo::across`]: half the line-up's width, each figure given a share of
+    /// [`SPACING`] (overlaid, the sphere alone frames it).
+    pub fn across(&self) -> f32 {
+        match self.layout {
+            Layout::SideBySide if self.clip_box.is_some() => {
+                self.spacing * self.figures.len() as f32 / 2.0
+            }
+            _ => 0.0,
+        }
     }
 
     /// Selects the joint (of any skeleton) under `ray`, if there is one.

@@ -544,6 +544,10 @@ impl Demo for SmoothingDemo {
         self.lineup.extent()
     }
 
+    fn across(&self) -> f32 {
+        self.lineup.across()
+    }
+
     fn follow(&self) -> Option<glam::Vec3> {
         self.lineup.follow()
     }

@@ -83,12 +83,22 @@ impl OrbitCamera {
     }
 
     /// Aims at a sphere and backs off until it fits a view of `aspect` (width / height) with
-    /// [`FRAME_MARGIN`] to spare on its narrower side, so nothing inside the sphere is cut off.
-    pub fn frame(&mut self, centre: Vec3, radius: f32, aspect: f32) {
+    /// [`FRAME_MARGIN`] to spare on its narrower side, so nothing inside the sphere is cut off,
+    /// and until `across` either side of the centre fits the view's width with that margin (a
+    /// line-up side by side, wider than the sphere around one figure).
+    pub fn frame(&mut self, centre: Vec3, radius: f32, across: f32, aspect: f32) {
         let half_y = self.fov_y * 0.5;
         let half_x = (half_y.tan() * aspect.max(1e-3)).atan();
         self.target = centre;
-        self.distance = radius.max(1e-3) / half_y.min(half_x).sin() * FRAME_MARGIN;
+        let sphere = radius.max(1e-3) / half_y.min(half_x).sin();
+        self.distance = sphere.max(across / half_x.tan()) * FRAME_MARGIN;
+    }
+
+    /// The ground direction to the right of the view as a camera first looks ([`Default`]):
+    /// where a line-up stands side by side, each figure beside the next on screen.
+    pub fn first_right() -> Vec3 {
+        let yaw = Self::default().yaw;
+        Vec3::new(yaw.cos(), 0.0, -yaw.sin())
     }
 
     /// The ray from the eye through `ndc` (x right, y up, both in -1..1) of a view of `aspect`.

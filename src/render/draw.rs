@@ -109,6 +109,9 @@ pub struct DrawData {
     /// Text at points of the scene, which the shell paints over the 3D view after projecting
     /// them with the camera (the renderers draw no text). Not part of [`DrawData::bounds`].
     pub labels: Vec<Label>,
+    /// The meshes of each skeleton drawn, as ranges of [`DrawData::meshes`]: the layout
+    /// measures each figure of a line-up on screen.
+    pub figures: Vec<std::ops::Range<usize>>,
 }
 
 /// A text label at a point of the scene.
@@ -194,6 +197,7 @@ impl DrawData {
         joint_radius: f32,
         selected: Option<usize>,
     ) {
+        let first = self.meshes.len();
         for (i, (&pos, parent)) in positions.iter().zip(parents).enumerate() {
             let joint_color = if selected == Some(i) { SELECTED } else { color };
             self.mesh(
@@ -221,6 +225,7 @@ impl DrawData {
                 color,
             );
         }
+        self.figures.push(first..self.meshes.len());
     }
 
     /// The three gimbal rings of an intrinsic Euler rotation: ring k turns about `axes[k]` after

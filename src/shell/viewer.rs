@@ -167,6 +167,8 @@ pub(super) struct Views {
     pub(super) followed: Vec<Option<Vec3>>,
     /// Where the 3D view was laid out (points).
     pub(super) view_rect: egui::Rect,
+    /// Per entry: the view's aspect and the camera when it was last framed.
+    pub(super) framed: Vec<Option<(f32, OrbitCamera)>>,
     /// A drag on the view belongs to the demo (it picked something), not the camera.
     pub(super) drag_captured: bool,
     /// The last frame's bounds of what it drew.
@@ -212,6 +214,8 @@ pub(super) struct Report {
     pub(super) plots: Vec<crate::ui::placed::PlacedPlot>,
     /// The screen box (points) of what the 3D view drew in the last frame.
     pub(super) subject: Option<egui::Rect>,
+    /// The screen box (points) of each skeleton it drew, in drawing order.
+    pub(super) figures: Vec<egui::Rect>,
 }
 
 /// The talk's demos, each built the first time it is needed: building every one at start-up
@@ -379,6 +383,7 @@ impl Viewer {
                 needs_framing: vec![true; REGISTRY.len()],
                 followed: vec![None; REGISTRY.len()],
                 view_rect: egui::Rect::NOTHING,
+                framed: vec![None; REGISTRY.len()],
                 drag_captured: false,
                 bounds: None,
                 labels: Vec::new(),
@@ -525,6 +530,11 @@ impl Viewer {
     /// skeleton or mesh it frames); `None` when it drew nothing.
     pub fn subject_rect(&self) -> Option<egui::Rect> {
         self.report.subject
+    }
+
+    /// The screen box (points) of each skeleton the 3D view drew in the last frame rendered.
+    pub fn figure_rects(&self) -> &[egui::Rect] {
+        &self.report.figures
     }
 
     /// Whether the last frame showed the status line.
@@ -691,6 +701,7 @@ impl Viewer {
         }
         let camera = self.camera_for_frame();
         self.report.subject = subject_rect(&draw, &camera, self.views.view_rect);
+        self.report.figures = figure_rects(&draw, &camera, self.views.view_rect);
 
         let ppp = full.pixels_per_point;
         let mut encoder = gpu
@@ -878,7 +889,7 @@ impl Viewer {
             && let Some((centre, radius)) = sphere
         {
             let [w, h] = THUMBNAIL_PX;
-            camera.frame(centre, radius, w as f32 / h as f32);
+            camera.frame(centre, radius, self.demos[i].across(), w as f32 / h as f32);
         }
         let target = match self.views.thumbnails[i].take() {
             Some(thumbnail) => thumbnail,
@@ -923,12 +934,23 @@ impl Viewer {
             .bounds
             .map(|(centre, radius)| (centre, radius * BOUNDS_SHARE)));
         let follow = self.demos[self.talk.current].follow();
+        let across = self.demos[self.talk.current].across();
         let camera = &mut self.views.cameras[self.talk.current];
         let followed = &mut self.views.followed[self.talk.current];
-        if std::mem::take(&mut self.views.needs_framing[self.talk.current])
+        let framed = &mut self.views.framed[self.talk.current];
+        // A view that changed shape under a camera nobody has moved since it was framed is
+        // framed again: egui settles the panels over its first passes (framed on a 0.9:1 view
+        // that became 1.6:1, a line-up came out small), and a window goes full screen.
+        let reshaped = framed.is_some_and(|(was, framed)| {
+            (was - aspect).abs() > 0.01 * aspect
+                && (framed.distance, framed.yaw, framed.pitch)
+                    == (camera.distance, camera.yaw, camera.pitch)
+        });
+        if (std::mem::take(&mut self.views.needs_framing[self.talk.current]) || reshaped)
             && let Some((centre, radius)) = sphere
         {
-            camera.frame(centre, radius, aspect);
+            camera.frame(centre, radius, across, aspect);
+            *framed = Some((aspect, *camera));
         } else if let (Some(now), Some(before)) = (follow, *followed) {
             camera.target += now - before;
         }
@@ -945,9 +967,65 @@ pub(super) const BOUNDS_SHARE: f32 = 0.8 / crate::render::camera::FRAME_MARGIN;
 /// The screen box (points) of what `draw` holds, seen by `camera` in the view at `rect`: every
 /// line end, crowd point and mesh box corner projected; `None` when nothing is in front of it.
 fn subject_rect(draw: &DrawData, camera: &OrbitCamera, rect: egui::Rect) -> Option<egui::Rect> {
+    let points = draw
+        .meshes
+        .iter()
+        .flat_map(mesh_corners)
+        .chain(draw.lines.iter().flat_map(|l| [l.a, l.b]))
+        .chain(
+            draw.line_batch
+                .iter()
+                .flat_map(|b| b.points.iter().copied()),
+        );
+    screen_box(points, camera, rect)
+}
+
+/// The screen box (points) of each skeleton in `draw` ([`DrawData::figures`]): the cubes
+/// around its joints' spheres (its bones lie between them).
+fn figure_rects(draw: &DrawData, camera: &OrbitCamera, rect: egui::Rect) -> Vec<egui::Rect> {
+    let joints = |r: &std::ops::Range<usize>| {
+        let meshes = draw.meshes.get(r.clone()).unwrap_or_default();
+        meshes
+            .iter()
+            .filter(|m| m.mesh == crate::render::MeshKind::Joint)
+            .flat_map(mesh_corners)
+            .collect::<Vec<_>>()
+    };
+    draw.figures
+        .iter()
+        .filter_map(|r| screen_box(joints(r).into_iter(), camera, rect))
+        .collect()
+}
+
+/// The corners of the cube around a mesh instance's largest axis.
+fn mesh_corners(m: &crate::render::MeshInstance) -> [glam::Vec3; 8] {
+    let c = m.transform.w_axis.truncate();
+    let r = m
+        .transform
+        .x_axis
+        .truncate()
+        .length()
+        .max(m.transform.y_axis.truncate().length())
+        .max(m.transform.z_axis.truncate().length());
+    std::array::from_fn(|k| {
+        c + glam::Vec3::new(
+            if k & 1 == 0 { -r } else { r },
+            if k & 2 == 0 { -r } else { r },
+            if k & 4 == 0 { -r } else { r },
+        )
+    })
+}
+
+/// The screen box (points) of `points` seen by `camera` in the view at `rect`; `None` when
+/// none is in front of it.
+fn screen_box(
+    points: impl Iterator<Item = glam::Vec3>,
+    camera: &OrbitCamera,
+    rect: egui::Rect,
+) -> Option<egui::Rect> {
     let clip = camera.clip_from_world(rect.width() / rect.height().max(1.0));
     let mut out = egui::Rect::NOTHING;
-    let mut add = |p: glam::Vec3| {
+    for p in points {
         let c = clip * p.extend(1.0);
         if c.w > 1e-6 {
             let ndc = c.truncate() / c.w;
@@ -956,31 +1034,6 @@ fn subject_rect(draw: &DrawData, camera: &OrbitCamera, rect: egui::Rect) -> Opti
                 rect.min.y + (1.0 - ndc.y) * 0.5 * rect.height(),
             ));
         }
-    };
-    for m in &draw.meshes {
-        let c = m.transform.w_axis.truncate();
-        let r = m
-            .transform
-            .x_axis
-            .truncate()
-            .length()
-            .max(m.transform.y_axis.truncate().length())
-            .max(m.transform.z_axis.truncate().length());
-        for k in 0..8 {
-            let s = glam::Vec3::new(
-                if k & 1 == 0 { -r } else { r },
-                if k & 2 == 0 { -r } else { r },
-                if k & 4 == 0 { -r } else { r },
-            );
-            add(c + s);
-        }
-    }
-    for l in &draw.lines {
-        add(l.a);
-        add(l.b);
-    }
-    for &p in draw.line_batch.iter().flat_map(|b| b.points.iter()) {
-        add(p);
     }
     out.is_positive().then_some(out)
 }

@@ -108,3 +108,35 @@ fn a_japanese_screen_shows_no_english_words_but_names() {
         problems.join("\n")
     );
 }
+
+/// A claim on an English screen is named by its sentence, as on a Japanese one, never by the
+/// CLI's id (`composition-order`).
+#[test]
+fn an_english_screen_names_no_claim_by_its_id() {
+    let mut problems = Vec::new();
+    for shown in shown().iter().filter(|s| s.lang == Lang::En) {
+        for layout in &shown.layouts {
+            for text in &layout.texts {
+                for id in kaiten::claims::ids::ALL {
+                    if text
+                        .text
+                        .split(|c: char| c.is_whitespace() || c == '(' || c == ')' || c == ':')
+                        .any(|w| w == id)
+                    {
+                        problems.push(format!(
+                            "{} at {}: {id} in {:?}",
+                            layout.demo, shown.name, text.text
+                        ));
+                    }
+                }
+            }
+        }
+    }
+    problems.sort();
+    problems.dedup();
+    assert!(
+        problems.is_empty(),
+        "claim ids on English screens:\n{}",
+        problems.join("\n")
+    );
+}

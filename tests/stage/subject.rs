@@ -1,7 +1,8 @@
 //! The subject large on screen: in every demo with a skeleton, at 1920×1080 on stage, what
 //! the 3D view frames (`kaiten shot --layout`'s `view.subject`) is at least two fifths of the
 //! view's height, for the built-in clips and for a CMU dance loaded from a file, at the start
-//! and after the clip has travelled.
+//! and after the clip has travelled; in a line-up (`view.figures`) so is each figure, and each
+//! has its own share of the width (no two overlap).
 
 use crate::common::data::mocap_dir;
 use std::process::Command;
@@ -15,6 +16,9 @@ const SKELETON_DEMOS: [&str; 6] = [
     "compression",
     "motion",
 ];
+
+/// The demos that line up three or four skeletons side by side.
+const LINEUPS: [&str; 2] = ["smoothing", "compression"];
 
 /// The least share of the view's height the subject fills.
 const LEAST_SHARE: f64 = 0.4;
@@ -46,12 +50,37 @@ fn share(layout: &serde_json::Value) -> f64 {
     height(&view["subject"]) / height(&view["rect"]).max(1.0)
 }
 
+/// What is wrong with the figures of `layout` (its skeletons, [x, y, w, h] each): one under
+/// [`LEAST_SHARE`] of the view's height, or two overlapping across the width.
+fn figure_problems(layout: &serde_json::Value) -> Vec<String> {
+    let view = &layout["view"];
+    let rect = |r: &serde_json::Value| [0, 1, 2, 3].map(|k| r[k].as_f64().unwrap_or(0.0));
+    let height = rect(&view["rect"])[3].max(1.0);
+    let mut figures: Vec<[f64; 4]> = view["figures"]
+        .as_array()
+        .map(|a| a.iter().map(rect).collect())
+        .unwrap_or_default();
+    figures.sort_by(|a, b| a[0].total_cmp(&b[0]));
+    let mut out: Vec<String> = figures
+        .iter()
+        .enumerate()
+        .filter(|(_, f)| f[3] / height < LEAST_SHARE)
+        .map(|(i, f)| format!("figure {i}: {:.0} %", 100.0 * f[3] / height))
+        .collect();
+    for (i, pair) in figures.windows(2).enumerate() {
+        if pair[0][0] + pair[0][2] > pair[1][0] {
+            out.push(format!("figures {i} and {} overlap across", i + 1));
+        }
+    }
+    out
+}
+
 #[test]
 fn the_subject_fills_two_fifths_of_the_view_height() {
     let dir = std::env::temp_dir().join(format!("kaiten-stage-subject-{}", std::process::id()));
     let dir = dir.to_str().expect("a UTF-8 path");
     let mut problems = Vec::new();
-    let mut checked = 0;
+    let (mut checked, mut lineups) = (0, 0);
     for time in ["1", "5"] {
         for layout in layouts(&["--all", dir, "--time", time]) {
             let demo = layout["demo"].as_str().unwrap_or("?").to_string();
@@ -62,6 +91,16 @@ fn the_subject_fills_two_fifths_of_the_view_height() {
                         "{demo} at {time} s: {:.0} %",
                         100.0 * share(&layout)
                     ));
+                }
+                if LINEUPS.contains(&demo.as_str()) {
+                    lineups += 1;
+                    for p in figure_problems(&layout) {
+                        problems.push(format!("{demo} at {time} s: {p}"));
+                    }
+                    let figures = layout["view"]["figures"].as_array().map_or(0, Vec::len);
+                    if figures < 3 {
+                        problems.push(format!("{demo} at {time} s: {figures} figures"));
+                    }
                 }
             }
         }
@@ -83,6 +122,7 @@ fn the_subject_fills_two_fifths_of_the_view_height() {
         }
     }
     assert!(checked >= 2 * SKELETON_DEMOS.len(), "only {checked} views");
+    assert_eq!(lineups, 2 * LINEUPS.len(), "line-ups checked");
     assert!(
         problems.is_empty(),
         "subjects under {:.0} % of the view's height:\n{}",

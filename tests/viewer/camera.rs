@@ -11,7 +11,7 @@ use kaiten::render::{DrawData, OrbitCamera};
 #[test]
 fn the_centre_ray_hits_the_target_and_projects_to_the_centre() {
     let mut camera = OrbitCamera::default();
-    camera.frame(Vec3::new(1.0, 2.0, 3.0), 0.5, 16.0 / 9.0);
+    camera.frame(Vec3::new(1.0, 2.0, 3.0), 0.5, 0.0, 16.0 / 9.0);
     let ray = camera.ray(Vec2::ZERO, 16.0 / 9.0);
     let t = ray
         .hit_sphere(camera.target, 0.1)
@@ -70,7 +70,7 @@ fn assert_every_frame_in_view(demo: &mut dyn Demo, motion: &Motion, aspect: f32,
     demo.update(0.0);
     let (centre, radius) = demo.extent().expect("a clip demo has an extent");
     let mut camera = OrbitCamera::default();
-    camera.frame(centre, radius, aspect);
+    camera.frame(centre, radius, demo.across(), aspect);
     let mut followed = demo.follow();
     let frame_secs = motion.clip.frame_time_secs();
     let mut reach = 0.0f32;
