@@ -53,6 +53,9 @@ pub struct Shared {
     /// Wall-clock figures (timings) are hidden, so that the same state always draws the same
     /// picture: the snapshot tests' mode.
     pub deterministic: bool,
+    /// Stage mode (F3): the window is seen from the back of a hall, so a panel of many small
+    /// plots shows one large one at a time instead.
+    pub stage: bool,
     /// The talk's claims measured on the clips its entries open with (empty until measured):
     /// what the title cards, the notes and the conclusion's verdicts read.
     pub claims: std::sync::Arc<crate::claims::measured::Measured>,
@@ -139,6 +142,13 @@ pub trait Demo {
     /// `None`: the current frame's [`DrawData::bounds`].
     fn extent(&self) -> Option<(Vec3, f32)> {
         None
+    }
+
+    /// Half the width, about the [`Demo::extent`]'s centre, of a subject wider than tall (a
+    /// line-up of figures side by side), which framing fits across the view while the extent's
+    /// sphere (around one figure) fits its height; default 0: the sphere alone.
+    fn across(&self) -> f32 {
+        0.0
     }
 
     /// A point the camera follows (a travelling clip's root, on the ground): the view keeps it

@@ -8,7 +8,7 @@ use crate::anim::curves::Space;
 use crate::anim::fk;
 use crate::anim::measure::CM_PER_CMU_UNIT;
 use crate::mocap::{Clip, Motion, Skeleton, Wrap, procedural};
-use crate::render::{DrawData, Ray};
+use crate::render::{DrawData, OrbitCamera, Ray};
 use crate::ui::Timeline;
 use crate::ui::palette;
 use glam::Vec3;
@@ -35,6 +35,40 @@ crate::text::table! {
             "F カーブを表示する関節: ここで選ぶか、3D でクリック";
         local_rotation: "{joint} · local rotation", "{joint} · ローカル回転";
         original: "original", "元の動き";
+        key_next_plot: "next plot (on stage, one at a time)", "次のグラフ (ステージでは 1 つずつ表示)";
+        plot_of: "plot {i} of {n} (P: next)", "グラフ {i}/{n} (P で次へ)";
+    }
+}
+
+/// The key that steps a [`PlotStep`].
+pub const NEXT_PLOT: super::demo::DemoKey =
+    super::demo::DemoKey::new(&[egui::Key::P], TEXT.key_next_plot);
+
+/// Which of a bottom panel's plots shows on stage, where the panel shows one at a time across
+/// its width: a row of small plots cannot be read from the back of a hall. [`NEXT_PLOT`]
+/// steps it; off stage every plot shows.
+#[derive(Clone, Copy, Debug, Default)]
+pub struct PlotStep(usize);
+
+impl PlotStep {
+    /// The next plot (after the last, the first).
+    pub fn step(&mut self) {
+        self.0 = self.0.wrapping_add(1);
+    }
+
+    /// On stage, which of `n` plots to show, its place written above it; off stage `None`.
+    pub fn shown(
+        &self,
+        ui: &mut egui::Ui,
+        shared: &super::demo::Shared,
+        n: usize,
+    ) -> Option<usize> {
+        if !shared.stage || n == 0 {
+            return None;
+        }
+        let i = self.0 % n;
+        crate::ui::wrap::small(ui, TEXT.plot_of.fill(&[("i", &(i + 1)), ("n", &n)]));
+        Some(i)
     }
 }
 
@@ -147,6 +181,11 @@ pub enum Layout {
     Overlaid,
 }
 
+/// The width of each figure's share of a line-up side by side, in body heights: a dancer with
+/// arms out fits it, and four shares across a 16:9 view leave each figure over two fifths of
+/// the view's height.
+const SPACING: f32 = 0.8;
+
 /// Alpha of a result drawn over the original, and of a placeholder while computing.
 const OVERLAY_ALPHA: f32 = 0.5;
 const PLACEHOLDER_ALPHA: f32 = 0.18;
@@ -178,16 +217,17 @@ impl Lineup {
     pub fn new(motion: &Motion) -> Self {
         let skeleton = &motion.skeleton;
         let height = skeleton.body_height();
+        let clip_box = fk::clip_box(skeleton, &motion.clip, true);
         Self {
             timeline: Timeline::new(motion.clip.duration_secs()),
             selected: 0,
             parents: skeleton.point_parents(),
             joints: skeleton.joint_count(),
             joint_radius: height * palette::JOINT_RADIUS_FACTOR,
-            spacing: height * 0.9,
+            spacing: height * SPACING,
             layout: Layout::default(),
             figures: Vec::new(),
-            clip_box: fk::clip_box(skeleton, &motion.clip, true),
+            clip_box,
             root: Vec3::ZERO,
         }
     }
@@ -215,7 +255,9 @@ impl Lineup {
         let n = clips.len();
         let (layout, spacing) = (self.layout, self.spacing);
         let slot = move |i: usize| match layout {
-            Layout::SideBySide => Vec3::X * spacing * (i as f32 - (n as f32 - 1.0) / 2.0),
+            Layout::SideBySide => {
+                OrbitCamera::first_right() * spacing * (i as f32 - (n as f32 - 1.0) / 2.0)
+            }
             Layout::Overlaid => Vec3::ZERO,
         };
         self.figures = clips
@@ -271,19 +313,25 @@ impl Lineup {
         }
     }
 
-    /// [`crate::demos::Demo::extent`]: every skeleton of the line-up over every frame in place,
-    /// where the line-up is now (each slot is the original's box shifted to it).
+    /// [`crate::demos::Demo::extent`]: one skeleton over every frame in place, in the line-up's
+    /// middle where it is now; [`Lineup::across`] holds the rest of the line.
     pub fn extent(&self) -> Option<(Vec3, f32)> {
         let (lo, hi) = self.clip_box?;
-        let n = self.figures.len().max(1) as f32;
-        let reach = match self.layout {
-            Layout::SideBySide => Vec3::X * self.spacing * (n - 1.0) / 2.0,
-            Layout::Overlaid => Vec3::ZERO,
-        };
-        Some(super::scene::sphere_around(
-            (lo - reach + self.root, hi + reach + self.root),
+        Some(super::scene::sphere_within(
+            (lo + self.root, hi + self.root),
             self.joint_radius,
         ))
+    }
+
+    /// [`crate::demos::Demo::across`]: half the line-up's width, each figure given a share of
+    /// [`SPACING`] (overlaid, the sphere alone frames it).
+    pub fn across(&self) -> f32 {
+        match self.layout {
+            Layout::SideBySide if self.clip_box.is_some() => {
+                self.spacing * self.figures.len() as f32 / 2.0
+            }
+            _ => 0.0,
+        }
     }
 
     /// Selects the joint (of any skeleton) under `ray`, if there is one.
