@@ -217,7 +217,7 @@ fn a_200_px_drag_keeps_the_handle_under_the_cursor_on_screen() {
     let aspect = w / h;
     let (centre, radius) = demo.extent().expect("an extent");
     let mut camera = OrbitCamera::default();
-    camera.frame(centre, radius, aspect);
+    camera.frame(centre, radius, demo.across(), aspect);
     let clip = camera.clip_from_world(aspect);
     let to_px = |p: Vec3| {
         let ndc = clip.project_point3(p);
