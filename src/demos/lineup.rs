@@ -324,7 +324,7 @@ impl Lineup {
     }
 
     /// [`crate::demos::Demo::across`]: half the line-up's width, each figure given a share of
-    /// [`SPACING`] (overlaid, the sphere alone frames it).
+    /// `SPACING` (overlaid, the sphere alone frames it).
     pub fn across(&self) -> f32 {
         match self.layout {
             Layout::SideBySide if self.clip_box.is_some() => {

@@ -148,7 +148,7 @@ const LONE_MONITOR_SHARE: f32 = 0.4;
 /// window at `audience`: centred on another monitor where there is one (the laptop's screen
 /// beside the projector), else beside the audience window on its monitor, on the side with
 /// more room; where neither side has room, the audience window moves to the monitor's left
-/// edge and narrows to leave the presenter's window at least [`LONE_MONITOR_SHARE`] of the
+/// edge and narrows to leave the presenter's window at least `LONE_MONITOR_SHARE` of the
 /// width. The two never overlap; with no monitors known it goes to the audience window's
 /// right.
 pub fn placement(monitors: &[PxRect], audience: PxRect, want: [u32; 2]) -> Placement {
