@@ -18,6 +18,7 @@ use crate::readout::Readout;
 use crate::render::DrawData;
 use crate::rotation::{Axis, EulerConvention};
 use crate::text::Tr;
+use crate::ui::fcurves::Curves;
 use crate::ui::palette::BUNNY;
 use crate::ui::palette::{AXIS_COLORS, SELECTED, START_GHOST};
 use crate::ui::{FCurvePanel, Timeline, placed};
@@ -175,6 +176,22 @@ impl Quiz {
         self.update(0.0);
     }
 
+    /// The Euler angles (degrees) at the playhead as the curves plot them: unwrapped, the
+    /// unwrapped curve between its two samples around the playhead (an orientation's raw angles
+    /// stay within ±180°, the curve goes on past it); raw, the rotation's own angles.
+    fn euler_as_plotted(&self) -> DVec3 {
+        let conv = self.curves.convention;
+        if !self.curves.unwrap {
+            return conv.extract(self.rotation).angles * (180.0 / std::f64::consts::PI);
+        }
+        let curves = Curves::new(&self.samples(), 1.0 / SAMPLES_PER_SEC, conv, true);
+        let deg = &curves.euler_deg;
+        let u = (f64::from(self.timeline.time_secs) / PERIOD_SECS).rem_euclid(1.0);
+        let x = u * (deg.len() - 1) as f64;
+        let i = (x.floor() as usize).min(deg.len() - 2);
+        deg[i].lerp(deg[i + 1], x - i as f64)
+    }
+
     fn samples(&self) -> Vec<DQuat> {
         let n = (PERIOD_SECS * SAMPLES_PER_SEC) as usize;
         let at = MOTIONS[self.motion].at;
@@ -249,11 +266,11 @@ impl Demo for Quiz {
     }
 
     /// Headlines: the three Euler angles, in the colours of their axes (the curves' colours),
-    /// the numbers the audience is asked to read the motion from; then the time and the
-    /// expmap angle.
+    /// the numbers the audience is asked to read the motion from, as the plot shows them at the
+    /// playhead (unwrapped when the curves are); then the time and the expmap angle.
     fn readouts(&self) -> Vec<Readout> {
         let conv = self.curves.convention;
-        let angles = conv.extract(self.rotation).angles;
+        let angles = self.euler_as_plotted();
         let rotvec = crate::rotation::RotVec::from_quat(self.rotation);
         let mut out: Vec<Readout> = conv
             .axes
@@ -267,7 +284,7 @@ impl Demo for Quiz {
                         ("axis", &axis.letter()),
                         ("k", &(k + 1)),
                     ]),
-                    angles[k].to_degrees(),
+                    angles[k],
                     "°",
                 )
                 .headline(AXIS_COLORS[*axis as usize])
@@ -310,7 +327,7 @@ impl Demo for Quiz {
 #[cfg(test)]
 mod tests {
     use super::*;
-    use crate::ui::fcurves::Curves;
+    use crate::readout::Value;
 
     /// The largest step between neighbouring samples of any expmap curve (degrees).
     fn largest_expmap_step(quiz: &Quiz) -> f64 {
@@ -342,5 +359,58 @@ mod tests {
         assert!(step > 90.0, "raw: the half-turn jump, largest step {step}°");
         assert!(quiz.key(egui::Key::U));
         assert!(quiz.curves.unwrap);
+    }
+
+    /// The headline Euler angles are the plot's at the playhead: unwrapped, they go past ±180°
+    /// where the curve does (an orientation's raw angles stay within them), they stand for
+    /// the orientation shown (within a degree), and they lie on the curve's nearest sample.
+    #[test]
+    fn the_headline_angles_are_the_plotted_curves_at_the_playhead() {
+        let mut quiz = Quiz::new();
+        let mut past_180 = 0;
+        for motion in 0..MOTIONS.len() {
+            quiz.select(motion);
+            let conv = quiz.curves.convention;
+            let curves = Curves::new(&quiz.samples(), 1.0 / SAMPLES_PER_SEC, conv, true);
+            for step in 0..24 {
+                let t = 0.125 + step as f64 * 0.25;
+                quiz.timeline.time_secs = t as f32;
+                quiz.update(0.0);
+                let shown: Vec<f64> = quiz
+                    .readouts()
+                    .iter()
+                    .filter(|r| r.id.starts_with("euler-"))
+                    .map(|r| match r.value {
+                        Value::Quantity { value, .. } => value,
+                        _ => panic!("{} is not a quantity", r.id),
+                    })
+                    .collect();
+                let shown = DVec3::new(shown[0], shown[1], shown[2]);
+                let q = conv.to_quat(shown * (std::f64::consts::PI / 180.0));
+                let off = q.angle_between(quiz.rotation).to_degrees();
+                assert!(
+                    off < 1.0,
+                    "motion {motion} at {t} s: {shown} is {off}° off the pose"
+                );
+                let i = (t * SAMPLES_PER_SEC).round() as usize;
+                let gap = (shown - curves.euler_deg[i]).abs().max_element();
+                assert!(
+                    gap < 3.0,
+                    "motion {motion} at {t} s: {shown} vs the curve's {}",
+                    curves.euler_deg[i]
+                );
+                if shown.abs().max_element() > 180.5 {
+                    past_180 += 1;
+                }
+            }
+        }
+        assert!(
+            past_180 > 0,
+            "no headline went past ±180°: raw angles, not the plot's"
+        );
+        // Raw curves (U): the orientation's own angles, within ±180°.
+        quiz.key(egui::Key::U);
+        let raw = quiz.euler_as_plotted();
+        assert!(raw.abs().max_element() <= 180.0, "raw {raw}");
     }
 }
