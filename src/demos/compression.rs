@@ -37,7 +37,7 @@ use crate::ui::fcurves::ShowRecorded;
 use crate::ui::palette::egui_color;
 use crate::ui::palette::{self, ORIGINAL_GREY};
 use crate::ui::placed;
-use crate::ui::widgets::swatch;
+use crate::ui::widgets::{legend_row, swatch};
 use crate::ui::worker::Worker;
 use crate::ui::{Timeline, Track, TrackComparison};
 use egui_plot::{HoverPosition, Line, MarkerShape, Plot, PlotPoints, Points};
@@ -556,10 +556,7 @@ impl CompressionDemo {
 
     /// The legend: what each skeleton is, with its ratio; the quaternion one can be switched on.
     fn legend_ui(&mut self, ui: &mut egui::Ui) {
-        ui.horizontal_wrapped(|ui| {
-            swatch(ui, ORIGINAL_GREY);
-            crate::ui::wrap::rich(ui, lineup::TEXT.original.get());
-        });
+        legend_row(ui, ORIGINAL_GREY, lineup::TEXT.original.get());
         let joints = self.source.motion.skeleton.joint_count();
         for space in SPACES {
             let ratio = self
@@ -575,14 +572,14 @@ impl CompressionDemo {
                 ("d", &(space.dims() * joints)),
                 ("ratio", &ratio),
             ]);
-            ui.horizontal_wrapped(|ui| {
-                swatch(ui, space_color(space));
-                if space == Space::Quat {
+            if space == Space::Quat {
+                ui.horizontal_wrapped(|ui| {
+                    swatch(ui, space_color(space));
                     ui.checkbox(&mut self.settings.quat, text);
-                } else {
-                    crate::ui::wrap::rich(ui, text);
-                }
-            });
+                });
+            } else {
+                legend_row(ui, space_color(space), text);
+            }
         }
     }
 

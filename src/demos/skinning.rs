@@ -180,15 +180,6 @@ fn names(m: Method) -> (&'static str, &'static str) {
     }
 }
 
-/// A swatch and its label, the label wrapped in the width left beside the swatch (in a
-/// wrapping row a label wider than that would go onto a row of its own, away from its swatch).
-fn legend_row(ui: &mut egui::Ui, color: [f32; 4], text: &str) {
-    ui.horizontal_top(|ui| {
-        crate::ui::widgets::swatch(ui, color);
-        ui.vertical(|ui| crate::ui::wrap::wrapped(ui, text));
-    });
-}
-
 /// The slot of `m` in [`Method::ALL`] (and in the colours).
 fn slot(m: Method) -> usize {
     Method::ALL.iter().position(|&k| k == m).unwrap_or(0)
@@ -726,9 +717,9 @@ impl Demo for Skinning {
         );
         self.set_pose(twist, bend);
         for m in Method::ALL {
-            legend_row(ui, SKIN_METHOD_COLORS[slot(m)], names(m).0);
+            crate::ui::widgets::legend_row(ui, SKIN_METHOD_COLORS[slot(m)], names(m).0);
         }
-        legend_row(ui, palette::ORIGINAL_GREY, TEXT.closed_form.get());
+        crate::ui::widgets::legend_row(ui, palette::ORIGINAL_GREY, TEXT.closed_form.get());
         if let Some(d) = &self.dancer {
             let n = d.body.rest.len();
             crate::ui::wrap::rich(ui, TEXT.dancer.fill(&[("vertices", &n)]));

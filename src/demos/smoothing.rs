@@ -28,7 +28,7 @@ use crate::readout::Readout;
 use crate::render::{DrawData, Ray};
 use crate::ui::palette::egui_color;
 use crate::ui::palette::{EULER_RED, EXPMAP_FILTERED_BLUE, NOISY_AMBER, ORIGINAL_GREY, QUAT_GREEN};
-use crate::ui::widgets::swatch;
+use crate::ui::widgets::{legend_row, swatch};
 use crate::ui::worker::Worker;
 use crate::ui::{Timeline, Track, TrackComparison};
 use std::sync::Arc;
@@ -363,10 +363,7 @@ impl SmoothingDemo {
             ]),
         );
         ui.separator();
-        ui.horizontal_wrapped(|ui| {
-            swatch(ui, ORIGINAL_GREY);
-            crate::ui::wrap::rich(ui, TEXT.original_clean.get());
-        });
+        legend_row(ui, ORIGINAL_GREY, TEXT.original_clean.get());
         ui.horizontal_wrapped(|ui| {
             swatch(ui, EULER_RED);
             ui.selectable_value(&mut s.euler_space, Space::Euler, TEXT.raw_euler.get())
@@ -378,11 +375,8 @@ impl SmoothingDemo {
             )
             .on_hover_text(TEXT.unwrapped_euler_hover.get());
         });
-        ui.horizontal_wrapped(|ui| {
-            swatch(ui, EXPMAP_FILTERED_BLUE);
-            crate::ui::wrap::rich(ui, TEXT.expmap_lee_shin.get())
-                .on_hover_text(TEXT.expmap_hover.get());
-        });
+        legend_row(ui, EXPMAP_FILTERED_BLUE, TEXT.expmap_lee_shin.get())
+            .on_hover_text(TEXT.expmap_hover.get());
         ui.horizontal_wrapped(|ui| {
             swatch(ui, QUAT_GREEN);
             ui.checkbox(&mut s.quat, TEXT.quat_components.get());

@@ -159,6 +159,20 @@ pub fn swatch(ui: &mut egui::Ui, color: [f32; 4]) {
         .rect_filled(rect, 3.0, palette::egui_color(color));
 }
 
+/// A swatch and its label, the label wrapped in the width left beside the swatch (in a
+/// wrapping row a label wider than that would go onto a row of its own, away from its swatch).
+pub fn legend_row(
+    ui: &mut egui::Ui,
+    color: [f32; 4],
+    text: impl Into<egui::WidgetText>,
+) -> egui::Response {
+    ui.horizontal_top(|ui| {
+        swatch(ui, color);
+        ui.vertical(|ui| crate::ui::wrap::wrapped(ui, text)).inner
+    })
+    .inner
+}
+
 /// The text of a slider's or drag value's number: [`crate::readout::format_number`], the one
 /// formatter (at most four significant digits, never "-0"), for `custom_formatter`.
 pub fn typeset(value: f64, _decimals: std::ops::RangeInclusive<usize>) -> String {
