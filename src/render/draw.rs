@@ -47,6 +47,21 @@ pub struct MeshInstance {
     pub color: [f32; 4],
 }
 
+impl MeshInstance {
+    /// The centre and radius of the mesh's unit sphere under `transform` (the radius scaled by
+    /// its largest axis): what framing and the screen boxes count a mesh as.
+    pub fn bounding_sphere(&self) -> (Vec3, f32) {
+        let t = &self.transform;
+        let r = t
+            .x_axis
+            .truncate()
+            .length()
+            .max(t.y_axis.truncate().length())
+            .max(t.z_axis.truncate().length());
+        (t.w_axis.truncate(), r)
+    }
+}
+
 /// A thick line segment of constant width on screen.
 #[derive(Clone, Copy, Debug, PartialEq)]
 pub struct LineSegment {
@@ -276,14 +291,7 @@ impl DrawData {
         let mut lo = Vec3::splat(f32::INFINITY);
         let mut hi = Vec3::splat(f32::NEG_INFINITY);
         for m in &self.meshes {
-            let c = m.transform.w_axis.truncate();
-            let r = m
-                .transform
-                .x_axis
-                .truncate()
-                .length()
-                .max(m.transform.y_axis.truncate().length())
-                .max(m.transform.z_axis.truncate().length());
+            let (c, r) = m.bounding_sphere();
             lo = lo.min(c - Vec3::splat(r));
             hi = hi.max(c + Vec3::splat(r));
         }

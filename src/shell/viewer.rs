@@ -985,14 +985,7 @@ fn figure_rects(draw: &DrawData, camera: &OrbitCamera, rect: egui::Rect) -> Vec<
 
 /// The corners of the cube around a mesh instance's largest axis.
 fn mesh_corners(m: &crate::render::MeshInstance) -> [glam::Vec3; 8] {
-    let c = m.transform.w_axis.truncate();
-    let r = m
-        .transform
-        .x_axis
-        .truncate()
-        .length()
-        .max(m.transform.y_axis.truncate().length())
-        .max(m.transform.z_axis.truncate().length());
+    let (c, r) = m.bounding_sphere();
     std::array::from_fn(|k| {
         c + glam::Vec3::new(
             if k & 1 == 0 { -r } else { r },
