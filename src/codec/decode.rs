@@ -4,7 +4,7 @@
 
 use super::bits::{BitReader, read_bits_at};
 use super::settings::{CodecError, CodecSpace};
-use super::space::{LANES, coords_to_quat, coords_to_quats};
+use super::space::{EulerLayout, LANES, coords_to_quat, coords_to_quats};
 use super::stream::{
     MAX_BITS, MAX_STRIDE_CODE, TrackKind, component_bits, dequantize_params, key_count, key_span,
     lerp3, segment_range,
@@ -12,7 +12,6 @@ use super::stream::{
 use crate::anim::curves::clip_with_rotations;
 use crate::mocap::clip::{frame_span, interpolate_rotation, interpolate_translation};
 use crate::mocap::{Clip, Pose, Skeleton, Wrap};
-use crate::rotation::EulerConvention;
 use glam::{DQuat, Quat, Vec3};
 
 fn rd(r: &mut BitReader, bits: u32, what: &'static str) -> Result<u32, CodecError> {
@@ -59,14 +58,15 @@ struct RotationChunk {
     lanes: [(usize, usize); LANES],
     used: usize,
     /// The lanes' joints' Euler conventions.
-    convs: [EulerConvention; LANES],
+    layouts: [EulerLayout; LANES],
 }
 
 /// A compressed clip ready for random access.
 #[derive(Clone, Debug)]
 pub struct Decoder {
     space: CodecSpace,
-    convs: Vec<EulerConvention>,
+    /// Each joint's Euler convention.
+    layouts: Vec<EulerLayout>,
     frames: usize,
     frame_time: f32,
     seg_frames: usize,
@@ -133,13 +133,18 @@ impl Decoder {
                 _ => return corrupt("track kind code 3".into()),
             }
         }
-        let convs = skeleton.joint_conventions();
+        let layouts: Vec<EulerLayout> = skeleton
+            .joint_conventions()
+            .into_iter()
+            .map(EulerLayout::new)
+            .collect();
         let mut fixed_t: Vec<Vec3> = skeleton.joints.iter().map(|j| j.offset).collect();
         let mut fixed_q = vec![Quat::IDENTITY; joints];
         let mut tracks = Vec::new();
         for (j, &(rk, tk)) in kinds.iter().enumerate() {
             if rk == TrackKind::Constant {
-                fixed_q[j] = coords_to_quat(space, convs[j], read3(&mut r, "a constant rotation")?);
+                fixed_q[j] =
+                    coords_to_quat(space, layouts[j], read3(&mut r, "a constant rotation")?);
             }
             if tk == TrackKind::Constant {
                 fixed_t[j] = Vec3::from_array(read3(&mut r, "a constant translation")?);
@@ -237,7 +242,7 @@ impl Decoder {
                 RotationChunk {
                     lanes,
                     used: chunk.len(),
-                    convs: lanes.map(|(_, j)| convs[j]),
+                    layouts: lanes.map(|(_, j)| layouts[j]),
                 }
             })
             .collect();
@@ -245,7 +250,7 @@ impl Decoder {
             rotation_chunks,
             translation_tracks,
             space,
-            convs,
+            layouts,
             frames,
             frame_time,
             seg_frames,
@@ -356,7 +361,7 @@ impl Decoder {
         for (ti, &(j, rot)) in self.tracks.iter().enumerate() {
             let c = self.coords(at, ti);
             if rot {
-                rotations[j] = coords_to_quat(self.space, self.convs[j], c);
+                rotations[j] = coords_to_quat(self.space, self.layouts[j], c);
             } else {
                 translations[j] = Vec3::from_array(c);
             }
@@ -405,8 +410,8 @@ impl Decoder {
                 ca[i] = self.coords(at_a, ti);
                 cb[i] = self.coords(at_b, ti);
             }
-            let qa = coords_to_quats(self.space, &chunk.convs, &ca);
-            let qb = coords_to_quats(self.space, &chunk.convs, &cb);
+            let qa = coords_to_quats(self.space, &chunk.layouts, &ca);
+            let qb = coords_to_quats(self.space, &chunk.layouts, &cb);
             for (i, &(_, j)) in lanes.iter().enumerate() {
                 out.rotations[j] = interpolate_rotation(qa[i], qb[i], w);
             }

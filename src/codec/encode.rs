@@ -6,7 +6,7 @@
 
 use super::bits::BitWriter;
 use super::settings::{CodecError, CodecSpace, Settings};
-use super::space::{LANES, coords_to_quat, coords_to_quats, rotation_coords};
+use super::space::{EulerLayout, LANES, coords_to_quat, coords_to_quats, rotation_coords};
 use super::stream::{
     MAX_BITS, MAX_STRIDE_CODE, SEGMENT_HEADER_BITS, SEGMENT_RANGE_BITS, TrackKind, component_bits,
     dequantize, key_count, key_positions, key_span, lerp3, quantize, segment_range,
@@ -201,7 +201,7 @@ pub fn encode(
             TrackKind::Default => {}
             TrackKind::Constant => {
                 let c = rotation_coords(space, convs[j], &rotations[..1])[0];
-                local.rotation = coords_to_quat(space, convs[j], c);
+                local.rotation = coords_to_quat(space, EulerLayout::new(convs[j]), c);
                 constants.push(c);
             }
             TrackKind::Animated => {
@@ -524,12 +524,12 @@ impl Context<'_> {
             }
         };
         // Rotations LANES frames at a time, as the decoder converts them (the same bits).
-        let convs = [self.convs[t.joint]; LANES];
+        let layouts = [EulerLayout::new(self.convs[t.joint]); LANES];
         for chunk in (0..m).step_by(LANES) {
             let n = LANES.min(m - chunk);
             let c: [[f32; 3]; LANES] = std::array::from_fn(|i| coords(chunk + i.min(n - 1)));
             if t.rot {
-                let q = coords_to_quats(self.space, &convs, &c);
+                let q = coords_to_quats(self.space, &layouts, &c);
                 vals.extend(q[..n].iter().map(|q| q.to_array()));
             } else {
                 vals.extend(c[..n].iter().map(|c| [c[0], c[1], c[2], 0.0]));

@@ -11,7 +11,6 @@
 use super::settings::CodecSpace;
 use crate::anim::curves::{self, Space};
 use crate::rotation::EulerConvention;
-use crate::rotation::euler::Axis;
 use glam::{DQuat, Quat, Vec3};
 
 /// A joint's local rotations over a clip as 3 numbers per frame in `space`: rotation vectors
@@ -51,7 +50,7 @@ pub fn rotation_coords(
 
 /// The rotation that 3 stored numbers of `space` stand for, in f32.
 #[inline]
-pub fn coords_to_quat(space: CodecSpace, conv: EulerConvention, c: [f32; 3]) -> Quat {
+pub fn coords_to_quat(space: CodecSpace, layout: EulerLayout, c: [f32; 3]) -> Quat {
     match space {
         CodecSpace::Expmap => expmap_to_quat(Vec3::from_array(c)),
         CodecSpace::Quat => {
@@ -67,12 +66,14 @@ pub fn coords_to_quat(space: CodecSpace, conv: EulerConvention, c: [f32; 3]) -> 
             }
         }
         CodecSpace::Euler | CodecSpace::EulerRaw => {
-            let q = |i: usize| axis_quat(conv.axes[i], c[i]);
-            if conv.intrinsic {
-                q(0) * q(1) * q(2)
-            } else {
-                q(2) * q(1) * q(0)
-            }
+            let h = layout.angles.map(|k| 0.5 * c[k]);
+            let s = h.map(sin_cos);
+            layout.place(euler_parts(
+                layout.sigma,
+                layout.proper,
+                s.map(|p| p.0),
+                s.map(|p| p.1),
+            ))
         }
     }
 }
@@ -92,40 +93,91 @@ fn expmap_to_quat(v: Vec3) -> Quat {
     }
 }
 
-#[inline]
-fn axis_quat(axis: Axis, angle: f32) -> Quat {
-    axis_quat_sc(axis, sin_cos(0.5 * angle))
+/// An Euler convention as its closed-form quaternion needs it. The rotation is the product
+/// q_a q_b q_t of three axis rotations (in the angles' order for an intrinsic convention, the
+/// reverse for an extrinsic one); with P = q_a q_b, each component of P q_t is
+/// P's component × cos(θ_t/2) plus another of P's (signed) × sin(θ_t/2), which is what
+/// glam's general product computes once its products by zero are dropped: the same bits
+/// (but for the sign of a zero), in 16 products instead of 32 and no shuffles.
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub struct EulerLayout {
+    /// Indices of the angles of a, b and t (t is the third rotation's axis).
+    angles: [usize; 3],
+    /// Quaternion components (x, y, z = 0, 1, 2) of a, b and d, the axis neither a nor b.
+    comps: [usize; 3],
+    /// +1 where e_a × e_b = e_d, else −1.
+    sigma: f32,
+    /// t = a (a proper Euler convention, zyz) rather than t = d (Tait–Bryan, zyx).
+    proper: bool,
 }
 
-/// The rotation by an angle about `axis`, from the sine and cosine of half the angle.
-#[inline]
-fn axis_quat_sc(axis: Axis, (s, c): (f32, f32)) -> Quat {
-    match axis {
-        Axis::X => Quat::from_xyzw(s, 0.0, 0.0, c),
-        Axis::Y => Quat::from_xyzw(0.0, s, 0.0, c),
-        Axis::Z => Quat::from_xyzw(0.0, 0.0, s, c),
+impl EulerLayout {
+    /// The layout of `conv`.
+    pub fn new(conv: EulerConvention) -> EulerLayout {
+        let angles = if conv.intrinsic { [0, 1, 2] } else { [2, 1, 0] };
+        let axis = |k: usize| conv.axes[angles[k]].index();
+        let (a, b) = (axis(0), axis(1));
+        EulerLayout {
+            angles,
+            comps: [a, b, 3 - a - b],
+            sigma: if (b + 3 - a) % 3 == 1 { 1.0 } else { -1.0 },
+            proper: axis(2) == a,
+        }
     }
+
+    /// The quaternion whose a, b, d and w components are `r`.
+    #[inline(always)]
+    fn place(&self, r: [f32; 4]) -> Quat {
+        let mut v = [0.0f32; 4];
+        v[self.comps[0]] = r[0];
+        v[self.comps[1]] = r[1];
+        v[self.comps[2]] = r[2];
+        v[3] = r[3];
+        Quat::from_array(v)
+    }
+}
+
+/// The a, b, d and w components of q_a q_b q_t (see [`EulerLayout`]) from the sines and
+/// cosines of the half angles of a, b and t, grouped as glam's product rounds them.
+#[inline(always)]
+fn euler_parts(sigma: f32, proper: bool, s: [f32; 3], c: [f32; 3]) -> [f32; 4] {
+    // P = q_a q_b: (sin a cos b) e_a + (cos a sin b) e_b + σ (sin a sin b) e_d + cos a cos b.
+    let pa = s[0] * c[1];
+    let pb = c[0] * s[1];
+    let pd = sigma * (s[0] * s[1]);
+    let pw = c[0] * c[1];
+    // P q_t: each component is P's × cos t plus the partner below × sin t.
+    let ya = if proper { pw } else { sigma * pb };
+    let yb = if proper { sigma * pd } else { -(sigma * pa) };
+    let yd = if proper { -(sigma * pb) } else { pw };
+    let yw = if proper { -pa } else { -pd };
+    [
+        pa * c[2] + ya * s[2],
+        pb * c[2] + yb * s[2],
+        pd * c[2] + yd * s[2],
+        pw * c[2] + yw * s[2],
+    ]
 }
 
 /// Rotations converted together by [`coords_to_quats`].
 pub const LANES: usize = 16;
 
-/// [`coords_to_quat`] of `LANES` stored triples (of tracks with conventions `convs`), bit for
+/// [`coords_to_quat`] of `LANES` stored triples (of tracks with layouts `layouts`), bit for
 /// bit: the rotation vectors' and the Euler angles' square roots, sines and cosines, and the
 /// quaternions' w, are computed lane by lane without branches (both sides of a choice computed
 /// and one taken), which the compiler vectorises, 8 f32 or 4 f64 lanes wide where the CPU has
 /// AVX2 (chosen at run time; without FMA, so every operation rounds as in the scalar form).
 pub fn coords_to_quats(
     space: CodecSpace,
-    convs: &[EulerConvention; LANES],
+    layouts: &[EulerLayout; LANES],
     c: &[[f32; 3]; LANES],
 ) -> [Quat; LANES] {
     #[cfg(target_arch = "x86_64")]
     if std::arch::is_x86_feature_detected!("avx2") {
         // SAFETY: the CPU has AVX2, checked just above.
-        return unsafe { coords_to_quats_avx2(space, convs, c) };
+        return unsafe { coords_to_quats_avx2(space, layouts, c) };
     }
-    coords_to_quats_lanes(space, convs, c)
+    coords_to_quats_lanes(space, layouts, c)
 }
 
 /// [`coords_to_quats_lanes`] compiled for AVX2.
@@ -133,17 +185,17 @@ pub fn coords_to_quats(
 #[target_feature(enable = "avx2")]
 unsafe fn coords_to_quats_avx2(
     space: CodecSpace,
-    convs: &[EulerConvention; LANES],
+    layouts: &[EulerLayout; LANES],
     c: &[[f32; 3]; LANES],
 ) -> [Quat; LANES] {
-    coords_to_quats_lanes(space, convs, c)
+    coords_to_quats_lanes(space, layouts, c)
 }
 
 /// The lane-by-lane body of [`coords_to_quats`].
 #[inline(always)]
 fn coords_to_quats_lanes(
     space: CodecSpace,
-    convs: &[EulerConvention; LANES],
+    layouts: &[EulerLayout; LANES],
     c: &[[f32; 3]; LANES],
 ) -> [Quat; LANES] {
     // Plain loops into `out`, not `array::from_fn`, whose closures the compiler left as calls
@@ -197,20 +249,37 @@ fn coords_to_quats_lanes(
             }
         }
         CodecSpace::Euler | CodecSpace::EulerRaw => {
-            let mut sc = [[(0.0f32, 0.0f32); 3]; LANES];
+            // Half angles in each lane's product order, then sines, cosines and the closed
+            // form, each a loop over the lanes.
+            let mut h = [[0.0f32; LANES]; 3];
+            let mut sigma = [0.0f32; LANES];
+            let mut proper = [false; LANES];
             for i in 0..LANES {
-                for a in 0..3 {
-                    sc[i][a] = sin_cos(0.5 * c[i][a]);
+                let l = &layouts[i];
+                for k in 0..3 {
+                    h[k][i] = 0.5 * c[i][l.angles[k]];
+                }
+                sigma[i] = l.sigma;
+                proper[i] = l.proper;
+            }
+            let mut s = [[0.0f32; LANES]; 3];
+            let mut co = [[0.0f32; LANES]; 3];
+            for k in 0..3 {
+                for i in 0..LANES {
+                    (s[k][i], co[k][i]) = sin_cos(h[k][i]);
                 }
             }
+            let mut r = [[0.0f32; 4]; LANES];
             for i in 0..LANES {
-                let conv = convs[i];
-                let q = |a: usize| axis_quat_sc(conv.axes[a], sc[i][a]);
-                out[i] = if conv.intrinsic {
-                    q(0) * q(1) * q(2)
-                } else {
-                    q(2) * q(1) * q(0)
-                };
+                r[i] = euler_parts(
+                    sigma[i],
+                    proper[i],
+                    [s[0][i], s[1][i], s[2][i]],
+                    [co[0][i], co[1][i], co[2][i]],
+                );
+            }
+            for i in 0..LANES {
+                out[i] = layouts[i].place(r[i]);
             }
         }
     }

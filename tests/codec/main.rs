@@ -404,11 +404,11 @@ fn the_codecs_sine_and_cosine_are_within_1e_7_of_f64() {
 
 #[test]
 fn rotations_converted_in_lanes_are_those_converted_one_at_a_time_bit_for_bit() {
-    use kaiten::codec::space::{LANES, coords_to_quat, coords_to_quats};
+    use kaiten::codec::space::{EulerLayout, LANES, coords_to_quat, coords_to_quats};
     use kaiten::rotation::EulerConvention;
-    let conventions: Vec<EulerConvention> = ["XYZ", "zyx", "ZXY", "yxz", "XZY", "zyz"]
+    let conventions: Vec<EulerLayout> = ["XYZ", "zyx", "ZXY", "yxz", "XZY", "zyz"]
         .iter()
-        .map(|n| n.parse().expect("a convention"))
+        .map(|n| EulerLayout::new(n.parse::<EulerConvention>().expect("a convention")))
         .collect();
     let mut seed = 0x9e37_79b9_u32;
     let mut next = || {
@@ -430,7 +430,7 @@ fn rotations_converted_in_lanes_are_those_converted_one_at_a_time_bit_for_bit() 
                 }
                 c
             });
-            let convs: [EulerConvention; LANES] =
+            let convs: [EulerLayout; LANES] =
                 std::array::from_fn(|i| conventions[(i + round) % conventions.len()]);
             let lanes = coords_to_quats(space, &convs, &coords);
             for i in 0..LANES {
@@ -445,6 +445,55 @@ fn rotations_converted_in_lanes_are_those_converted_one_at_a_time_bit_for_bit() 
             }
         }
     }
+}
+
+#[test]
+fn an_euler_triples_closed_form_is_the_product_of_its_axis_rotations_bit_for_bit() {
+    // The closed form drops the general product's products by zero; the stored bytes (the
+    // encoder measures its error through this conversion) stay those of the product.
+    use kaiten::codec::space::{EulerLayout, coords_to_quat, sin_cos};
+    use kaiten::rotation::Axis;
+    use kaiten::rotation::EulerConvention;
+    let axis_quat = |axis: Axis, angle: f32| {
+        let (s, c) = sin_cos(0.5 * angle);
+        let mut v = [0.0, 0.0, 0.0, c];
+        v[axis.index()] = s;
+        glam::Quat::from_array(v)
+    };
+    let mut seed = 0x2545_f491_u32;
+    let mut next = || {
+        seed ^= seed << 13;
+        seed ^= seed >> 17;
+        seed ^= seed << 5;
+        (seed as f32 / u32::MAX as f32 * 2.0 - 1.0) * 7.0
+    };
+    let mut conventions = 0;
+    for a in "XYZ".chars() {
+        for b in "XYZ".chars() {
+            for c in "XYZ".chars() {
+                if a == b || b == c {
+                    continue;
+                }
+                for name in [format!("{a}{b}{c}"), format!("{a}{b}{c}").to_lowercase()] {
+                    let conv: EulerConvention = name.parse().expect("a convention");
+                    conventions += 1;
+                    for _ in 0..2000 {
+                        let t = [next(), next(), next()];
+                        let q = |i: usize| axis_quat(conv.axes[i], t[i]);
+                        let product = if conv.intrinsic {
+                            q(0) * q(1) * q(2)
+                        } else {
+                            q(2) * q(1) * q(0)
+                        };
+                        let closed = coords_to_quat(CodecSpace::Euler, EulerLayout::new(conv), t);
+                        // f32 equality: the same bits but for the sign of a zero.
+                        assert_eq!(closed.to_array(), product.to_array(), "{name} {t:?}");
+                    }
+                }
+            }
+        }
+    }
+    assert_eq!(conventions, 24);
 }
 
 #[test]
