@@ -72,7 +72,7 @@ fn write_output(
             let fields: Vec<_> = names.iter().map(|n| csv_field(n)).collect();
             writeln!(out, "frame,joint,x,y,z")?;
             for f in range {
-                let pos = world_positions(&motion.skeleton, motion.clip.frame(f));
+                let pos = world_positions(&motion.skeleton, motion.clip.pose(f).view());
                 for (name, p) in fields.iter().zip(pos) {
                     // `+ 0.0` turns -0 into 0 so the text does not vary with the sign of zero.
                     let p = p + 0.0;
@@ -84,7 +84,7 @@ fn write_output(
             let frames = range
                 .map(|f| JsonFrame {
                     frame: f,
-                    positions: world_positions(&motion.skeleton, motion.clip.frame(f))
+                    positions: world_positions(&motion.skeleton, motion.clip.pose(f).view())
                         .iter()
                         .map(|p| (*p + 0.0).to_array())
                         .collect(),

@@ -9,7 +9,7 @@
 //! allocates from a declared count (`Frames:`, `CHANNELS n`) before seeing the data, and refuses
 //! what goes past [`super::limits`].
 
-use super::clip::{ChannelFrames, Clip};
+use super::clip::Clip;
 use super::limits::{
     MAX_CHANNELS, MAX_DEPTH, MAX_FILE_BYTES, MAX_FRAME_TIME_SECS, MAX_FRAMES, MAX_JOINTS,
     MAX_VALUES, MIN_FRAME_TIME_SECS,
@@ -18,13 +18,13 @@ use super::skeleton::{Channel, ChannelOrder, EndSite, Joint, Skeleton};
 use super::text::TEXT as T;
 use super::{
     Lexer, MocapError, Motion, SkeletonLines, check_skeleton, decode, expected, expected_token,
-    first_non_finite, open_limited, parse_number, quoted,
+    first_non_finite, number_at, open_limited, parse_number, quoted,
 };
 use crate::rotation::euler::{EulerConvention, unwrap_sequence};
 use crate::text::Message;
 use glam::{DVec3, Vec3};
 use std::fmt::Write as _;
-use std::io::{BufRead, BufReader, Read};
+use std::io::Read;
 use std::path::Path;
 
 /// Most channels a BVH joint may declare (3 positions + 3 rotations).
@@ -114,131 +114,114 @@ fn read(mut input: impl Read, path: &Path) -> Result<Motion, MocapError> {
         }
     };
     drop(raw);
-    let lines = Lines {
-        input: BufReader::with_capacity(HEAD_BYTES, std::io::Cursor::new(tail).chain(input)),
-        buf: Vec::new(),
-        line,
-        after_cr: false,
-    };
-    let clip = frames(&skeleton, &head, lines, path)?;
+    let clip = frames(&skeleton, &head, tail, input, line, path)?;
     Ok(Motion { skeleton, clip })
 }
 
-/// The lines of a byte stream, ended by LF, CRLF or a lone CR as [`super::decode_text`] ends
-/// them, each read into one reused buffer.
-struct Lines<R> {
-    input: R,
-    buf: Vec<u8>,
-    /// The 1-based number of the next line.
-    line: usize,
-    /// The last line ended at a CR: an LF first in the next is that CRLF's.
-    after_cr: bool,
-}
-
-impl<R: BufRead> Lines<R> {
-    /// The next line (without its ending) and its number, or `None` at the end.
-    fn next_line(&mut self) -> std::io::Result<Option<(&[u8], usize)>> {
-        self.buf.clear();
-        let mut started = false;
-        loop {
-            let chunk = self.input.fill_buf()?;
-            if chunk.is_empty() {
-                return Ok(started.then_some((&self.buf[..], self.line)));
-            }
-            let skip = usize::from(std::mem::take(&mut self.after_cr) && chunk[0] == b'\n');
-            let rest = &chunk[skip..];
-            match rest.iter().position(|&b| b == b'\n' || b == b'\r') {
-                Some(i) => {
-                    self.buf.extend_from_slice(&rest[..i]);
-                    self.after_cr = rest[i] == b'\r';
-                    self.input.consume(skip + i + 1);
-                    let line = self.line;
-                    self.line += 1;
-                    return Ok(Some((&self.buf[..], line)));
-                }
-                None => {
-                    started |= !rest.is_empty();
-                    self.buf.extend_from_slice(rest);
-                    let n = chunk.len();
-                    self.input.consume(n);
-                }
-            }
-        }
-    }
-}
+/// Bytes read at a time for the frames (more while one line is longer).
+const CHUNK_BYTES: usize = 1 << 20;
 
 /// What the MOTION section declares before its frames.
 struct MotionHead {
     frames: u64,
     frame_time: f32,
-    /// The `Frame Time:` line.
-    line: usize,
 }
 
-/// Reads the frames after the MOTION header from `lines`, turning each into its poses as soon
-/// as it is read: the whole clip is never held as f64 nor as text.
-fn frames<R: BufRead>(
+/// Reads the frames after the MOTION header: `buf` (read with the header; its first line is
+/// line `line`), then the rest of `input` a chunk at a time. Each chunk's complete lines are
+/// scanned where they lie, every number parsed as its token is found, straight into the clip's
+/// f32 channel values: the text is never held whole nor copied line by line, and no pose is
+/// built ([`Clip::frame`] builds them when a consumer asks).
+fn frames(
     skeleton: &Skeleton,
     head: &MotionHead,
-    mut lines: Lines<R>,
+    mut buf: Vec<u8>,
+    mut input: impl Read,
+    mut line: usize,
     path: &Path,
 ) -> Result<Clip, MocapError> {
     let err = |line, message: Message| MocapError::parse(path, line, message);
     let declared = head.frames;
     let width = skeleton.channel_count();
-    let mut clip =
-        ChannelFrames::new(skeleton, declared as usize).map_err(|e| err(head.line, e.message()))?;
-    let mut values: Vec<f64> = Vec::with_capacity(width);
+    // The declared count is bounded by the limits (motion_head), so it sizes the values.
+    let mut channels: Vec<f32> = Vec::with_capacity(declared as usize * width);
     let mut frame_lines: Vec<usize> = Vec::new();
     let mut frames: u64 = 0;
     // The first of the blank lines since the last frame: where a short clip is said to end.
     let mut blank_from: Option<usize> = None;
-    while frames < declared {
-        let Some((text, line)) = lines.next_line().map_err(|e| io(path, e))? else {
-            let line = blank_from.unwrap_or(lines.line);
-            let message = T.frames_short.msg().with("declared", declared);
-            return Err(err(line, message.with("frames", frames)));
+    // The largest magnitude of any value, for fk_surely_finite.
+    let mut largest = 0.0f32;
+    let mut end_of_input = false;
+    loop {
+        let end = if end_of_input {
+            buf.len()
+        } else {
+            lines_end(&buf)
         };
-        values.clear();
-        for tok in text
-            .split(u8::is_ascii_whitespace)
-            .filter(|t| !t.is_empty())
-        {
-            if values.len() == width {
-                return Err(err(line, T.values_more.msg().with("width", width)));
+        let text = &buf[..end];
+        let mut i = 0;
+        while i < text.len() {
+            let this = line;
+            line += 1;
+            let first = channels.len();
+            loop {
+                while i < text.len() && matches!(text[i], b' ' | b'\t' | b'\x0C') {
+                    i += 1;
+                }
+                let Some(&b) = text.get(i) else { break };
+                if b == b'\n' || b == b'\r' {
+                    i += 1 + usize::from(b == b'\r' && text.get(i + 1) == Some(&b'\n'));
+                    break;
+                }
+                let start = i;
+                if frames == declared {
+                    let what = T.after_frames.msg().with("declared", declared);
+                    number_at(text, &mut i);
+                    return Err(err(this, expected_token(what, &text[start..i])));
+                }
+                if channels.len() - first == width {
+                    return Err(err(this, T.values_more.msg().with("width", width)));
+                }
+                let v = number_at(text, &mut i)
+                    .ok_or_else(|| err(this, expected_token(T.frame_number, &text[start..i])))?;
+                largest = largest.max(v.abs());
+                channels.push(v);
             }
-            let v =
-                parse_number(tok).ok_or_else(|| err(line, expected_token(T.frame_number, tok)))?;
-            values.push(v);
+            match channels.len() - first {
+                0 => {
+                    blank_from.get_or_insert(this);
+                }
+                n if n == width => {
+                    frames += 1;
+                    frame_lines.push(this);
+                    blank_from = None;
+                }
+                n => {
+                    return Err(err(
+                        this,
+                        T.values_fewer.msg().with("width", width).with("n", n),
+                    ));
+                }
+            }
         }
-        match values.len() {
-            0 => {
-                blank_from.get_or_insert(line);
-            }
-            n if n == width => {
-                clip.push(&values);
-                frames += 1;
-                frame_lines.push(line);
-                blank_from = None;
-            }
-            n => {
-                return Err(err(
-                    line,
-                    T.values_fewer.msg().with("width", width).with("n", n),
-                ));
-            }
+        if end_of_input {
+            break;
         }
+        buf.drain(..end);
+        // At least as much again as is held, so one long line is read in linear time.
+        let more = CHUNK_BYTES.max(buf.len());
+        end_of_input = read_more(&mut input, &mut buf, more).map_err(|e| io(path, e))?;
     }
-    while let Some((text, line)) = lines.next_line().map_err(|e| io(path, e))? {
-        if let Some(tok) = text.split(u8::is_ascii_whitespace).find(|t| !t.is_empty()) {
-            let what = T.after_frames.msg().with("declared", declared);
-            return Err(err(line, expected_token(what, tok)));
-        }
+    if frames < declared {
+        let message = T.frames_short.msg().with("declared", declared);
+        let at = blank_from.unwrap_or(line);
+        return Err(err(at, message.with("frames", frames)));
     }
-    let clip = clip
-        .finish(head.frame_time)
-        .map_err(|e| err(lines.line, e.message()))?;
-    if let Some((f, point)) = first_non_finite(skeleton, &clip) {
+    let clip = Clip::from_f32_channels(skeleton, head.frame_time, channels)
+        .map_err(|e| err(line, e.message()))?;
+    if !fk_surely_finite(skeleton, largest)
+        && let Some((f, point)) = first_non_finite(skeleton, &clip)
+    {
         return Err(err(
             frame_lines.get(f).copied().unwrap_or(1),
             T.fk_not_finite
@@ -248,6 +231,29 @@ fn frames<R: BufRead>(
         ));
     }
     Ok(clip)
+}
+
+/// True when no frame's forward kinematics can leave f32's range: rotations keep lengths, so a
+/// world position is at most the sum of every translation's length, and a translation at most
+/// its OFFSET's plus √3 × `largest` (the largest magnitude of any channel value) where position
+/// channels replace components. Only where that sum is not far inside the range is FK run on
+/// every frame ([`first_non_finite`]).
+fn fk_surely_finite(skeleton: &Skeleton, largest: f32) -> bool {
+    let joints: f32 = skeleton
+        .joints
+        .iter()
+        .map(|j| {
+            let positions = j.channels.iter().any(|c| matches!(c, Channel::Position(_)));
+            j.offset.length()
+                + if positions {
+                    3f32.sqrt() * largest
+                } else {
+                    0.0
+                }
+        })
+        .sum();
+    let ends: f32 = skeleton.end_sites.iter().map(|e| e.offset.length()).sum();
+    joints + ends < 1e30
 }
 
 struct Parser<'a, 'p> {
@@ -549,7 +555,6 @@ impl<'a> Parser<'a, '_> {
         Ok(MotionHead {
             frames: declared,
             frame_time,
-            line,
         })
     }
 }

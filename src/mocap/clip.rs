@@ -5,6 +5,7 @@ use super::skeleton::{Channel, ChannelOrder, Skeleton};
 use super::text::TEXT as T;
 use crate::text::{Message, Tr};
 use glam::{DQuat, Quat, Vec3};
+use std::sync::OnceLock;
 
 /// What sampling does outside the clip's time range.
 #[derive(Clone, Copy, Debug, PartialEq, Eq)]
@@ -121,15 +122,41 @@ impl ClipError {
 
 crate::text::error!(ClipError);
 
-/// Frames of local poses of one skeleton (frames × joints, row-major by frame).
-#[derive(Clone, Debug, PartialEq)]
+/// Frames of local poses of one skeleton (frames × joints, row-major by frame), and the raw
+/// channel values they came from. A clip read from a file keeps only the channel values
+/// (f32) until a consumer asks for poses: [`Clip::frame`] then builds every frame's pose once,
+/// [`Clip::pose`] builds one; so reading a file never pays for rotations it does not use.
+#[derive(Clone, Debug)]
 pub struct Clip {
     frame_time_secs: f32,
+    frame_count: usize,
     joint_count: usize,
     channel_count: usize,
+    channels: Vec<f32>,
+    /// Per joint, its OFFSET and channels: what turns a frame's channel values into its pose.
+    /// Empty where the poses were given ([`Clip::from_parts`]).
+    layout: Vec<(Vec3, Vec<Channel>)>,
+    /// frames × joints local poses: given, or built from the channels on first use.
+    poses: OnceLock<Poses>,
+}
+
+/// A clip's local poses, frames × joints.
+#[derive(Clone, Debug, PartialEq)]
+struct Poses {
     translations: Vec<Vec3>,
     rotations: Vec<Quat>,
-    channels: Vec<f32>,
+}
+
+impl PartialEq for Clip {
+    /// Same frame time, channels and poses (however each clip came by its poses).
+    fn eq(&self, other: &Clip) -> bool {
+        self.frame_time_secs == other.frame_time_secs
+            && self.frame_count == other.frame_count
+            && self.joint_count == other.joint_count
+            && self.channel_count == other.channel_count
+            && self.channels == other.channels
+            && self.poses() == other.poses()
+    }
 }
 
 impl Clip {
@@ -150,23 +177,27 @@ impl Clip {
         if joint_count == 0 || !translations.len().is_multiple_of(joint_count) {
             return Err(ClipError::Shape(T.translations_shape));
         }
-        let frames = translations.len() / joint_count;
-        if frames == 0 {
+        let frame_count = translations.len() / joint_count;
+        if frame_count == 0 {
             return Err(ClipError::NoFrames);
         }
         if rotations.len() != translations.len() {
             return Err(ClipError::Shape(T.rotations_shape));
         }
-        if channels.len() != frames * channel_count {
+        if channels.len() != frame_count * channel_count {
             return Err(ClipError::Shape(T.channels_shape));
         }
         Ok(Clip {
             frame_time_secs,
+            frame_count,
             joint_count,
             channel_count,
-            translations,
-            rotations,
             channels,
+            layout: Vec::new(),
+            poses: OnceLock::from(Poses {
+                translations,
+                rotations,
+            }),
         })
     }
 
@@ -178,18 +209,83 @@ impl Clip {
         frame_time_secs: f32,
         channels: &[f64],
     ) -> Result<Clip, ClipError> {
-        let width = skeleton.channel_count();
-        if width == 0 {
-            return Err(ClipError::Shape(T.no_channel));
+        let width = intrinsic_width(skeleton)?;
+        if !channels.len().is_multiple_of(width) {
+            return Err(ClipError::Shape(T.channels_shape));
+        }
+        let joints = skeleton.joint_count();
+        let frames = channels.len() / width;
+        let mut translations = Vec::with_capacity(frames * joints);
+        let mut rotations = Vec::with_capacity(frames * joints);
+        for frame in channels.chunks_exact(width) {
+            let mut values = frame.iter().copied();
+            for joint in &skeleton.joints {
+                let (t, q) = local_from_channels(joint.offset, &joint.channels, &mut values);
+                translations.push(t);
+                rotations.push(q);
+            }
+        }
+        let channels = channels.iter().map(|&v| v as f32).collect();
+        Clip::from_parts(skeleton, frame_time_secs, translations, rotations, channels)
+    }
+
+    /// A clip that keeps `channels` (frames × channels, degrees for rotations, BVH-style
+    /// channels as in [`Clip::from_channels`]) and builds poses from them only when asked:
+    /// what the BVH reader returns.
+    pub(crate) fn from_f32_channels(
+        skeleton: &Skeleton,
+        frame_time_secs: f32,
+        channels: Vec<f32>,
+    ) -> Result<Clip, ClipError> {
+        let width = intrinsic_width(skeleton)?;
+        if !(frame_time_secs.is_finite() && frame_time_secs > 0.0) {
+            return Err(ClipError::BadFrameTime);
         }
         if !channels.len().is_multiple_of(width) {
             return Err(ClipError::Shape(T.channels_shape));
         }
-        let mut builder = ChannelFrames::new(skeleton, channels.len() / width)?;
-        for frame in channels.chunks_exact(width) {
-            builder.push(frame);
+        let frame_count = channels.len() / width;
+        if frame_count == 0 {
+            return Err(ClipError::NoFrames);
         }
-        builder.finish(frame_time_secs)
+        Ok(Clip {
+            frame_time_secs,
+            frame_count,
+            joint_count: skeleton.joint_count(),
+            channel_count: width,
+            channels,
+            layout: skeleton
+                .joints
+                .iter()
+                .map(|j| (j.offset, j.channels.clone()))
+                .collect(),
+            poses: OnceLock::new(),
+        })
+    }
+
+    /// Every frame's pose, built from the channels on the first call.
+    fn poses(&self) -> &Poses {
+        self.poses.get_or_init(|| {
+            let n = self.frame_count * self.joint_count;
+            let mut poses = Poses {
+                translations: Vec::with_capacity(n),
+                rotations: Vec::with_capacity(n),
+            };
+            for f in 0..self.frame_count {
+                self.build_pose(f, &mut poses.translations, &mut poses.rotations);
+            }
+            poses
+        })
+    }
+
+    /// Appends frame `frame`'s local poses, built from its channel values through `layout`.
+    fn build_pose(&self, frame: usize, translations: &mut Vec<Vec3>, rotations: &mut Vec<Quat>) {
+        let mut values = self.channels(frame).iter().map(|&v| f64::from(v));
+        for (offset, channels) in &self.layout {
+            let (t, q) = local_from_channels(*offset, channels, &mut values);
+            translations.push(t);
+            rotations.push(q);
+        }
     }
 
     /// Seconds between frames.
@@ -199,7 +295,7 @@ impl Clip {
 
     /// Number of frames (at least 1).
     pub fn frame_count(&self) -> usize {
-        self.translations.len() / self.joint_count
+        self.frame_count
     }
 
     /// Number of joints per frame.
@@ -213,17 +309,38 @@ impl Clip {
     }
 
     /// Stored frame `frame` (panics if `frame >= frame_count()`, like slice indexing).
+    /// Builds every frame's pose on the first call ([`Clip::pose`] builds one).
     pub fn frame(&self, frame: usize) -> PoseRef<'_> {
         let r = frame * self.joint_count..(frame + 1) * self.joint_count;
+        let poses = self.poses();
         PoseRef {
-            translations: &self.translations[r.clone()],
-            rotations: &self.rotations[r],
+            translations: &poses.translations[r.clone()],
+            rotations: &poses.rotations[r],
         }
+    }
+
+    /// Stored frame `frame` as an owned pose, built alone where the clip has not built every
+    /// frame's ([`Clip::frame`]): for one pass over the frames, as `kaiten fk` makes, without
+    /// holding all of them. The same numbers as [`Clip::frame`] (panics likewise).
+    pub fn pose(&self, frame: usize) -> Pose {
+        if let Some(poses) = self.poses.get() {
+            let r = frame * self.joint_count..(frame + 1) * self.joint_count;
+            return Pose {
+                translations: poses.translations[r.clone()].to_vec(),
+                rotations: poses.rotations[r].to_vec(),
+            };
+        }
+        let mut pose = Pose {
+            translations: Vec::with_capacity(self.joint_count),
+            rotations: Vec::with_capacity(self.joint_count),
+        };
+        self.build_pose(frame, &mut pose.translations, &mut pose.rotations);
+        pose
     }
 
     /// Local translation of joint 0 (the root) at `frame`.
     pub fn root_translation(&self, frame: usize) -> Vec3 {
-        self.translations[frame * self.joint_count]
+        self.frame(frame).translations[0]
     }
 
     /// Raw channel values of `frame` as read from the file (degrees for rotations), in the
@@ -269,75 +386,29 @@ impl Clip {
     }
 }
 
-/// A clip built one frame of raw channel values at a time, as a reader parses them: each
-/// frame's local poses are built from its f64 values at once and the values kept as f32, so
-/// no copy of the whole clip in f64 is held. [`Clip::from_channels`] in steps.
-pub(crate) struct ChannelFrames<'s> {
-    skeleton: &'s Skeleton,
-    translations: Vec<Vec3>,
-    rotations: Vec<Quat>,
-    channels: Vec<f32>,
-}
-
-impl<'s> ChannelFrames<'s> {
-    /// A builder for a clip of `skeleton` with room for `frames` frames (a hint: the reader's
-    /// declared count, which its limits have bounded).
-    pub(crate) fn new(skeleton: &'s Skeleton, frames: usize) -> Result<Self, ClipError> {
-        if skeleton.channel_order != ChannelOrder::Intrinsic {
-            return Err(ClipError::Shape(T.intrinsic_channels));
+/// The channel count of `skeleton`, whose rotation channels must compose BVH-style.
+fn intrinsic_width(skeleton: &Skeleton) -> Result<usize, ClipError> {
+    match skeleton.channel_count() {
+        0 => Err(ClipError::Shape(T.no_channel)),
+        _ if skeleton.channel_order != ChannelOrder::Intrinsic => {
+            Err(ClipError::Shape(T.intrinsic_channels))
         }
-        let joints = skeleton.joint_count();
-        Ok(ChannelFrames {
-            skeleton,
-            translations: Vec::with_capacity(frames * joints),
-            rotations: Vec::with_capacity(frames * joints),
-            channels: Vec::with_capacity(frames * skeleton.channel_count()),
-        })
-    }
-
-    /// Adds one frame: its values, one per channel in the skeleton's order (missing ones read
-    /// as 0, extra ones are ignored).
-    pub(crate) fn push(&mut self, frame: &[f64]) {
-        let mut values = frame.iter();
-        for joint in &self.skeleton.joints {
-            let (t, q) = local_from_channels(joint.offset, &joint.channels, &mut values);
-            self.translations.push(t);
-            self.rotations.push(q);
-        }
-        let width = self.skeleton.channel_count();
-        self.channels.extend(
-            frame
-                .iter()
-                .map(|&v| v as f32)
-                .chain(std::iter::repeat(0.0))
-                .take(width),
-        );
-    }
-
-    /// The clip of the frames added.
-    pub(crate) fn finish(self, frame_time_secs: f32) -> Result<Clip, ClipError> {
-        Clip::from_parts(
-            self.skeleton,
-            frame_time_secs,
-            self.translations,
-            self.rotations,
-            self.channels,
-        )
+        width => Ok(width),
     }
 }
 
 /// One joint's local translation and rotation from its BVH-style channels: position channels
 /// replace the OFFSET components they name; rotation channels (degrees) compose intrinsically in
 /// channel order, in f64. Consumes exactly `channels.len()` values; missing values read as 0.
-fn local_from_channels<'a>(
+fn local_from_channels(
     offset: Vec3,
     channels: &[Channel],
-    values: &mut impl Iterator<Item = &'a f64>,
+    values: &mut impl Iterator<Item = f64>,
 ) -> (Vec3, Quat) {
     let mut t = offset;
     let mut q = DQuat::IDENTITY;
     for ch in channels {
-        let v = values.next().copied().unwrap_or(0.0);
+        let v = values.next().unwrap_or(0.0);
         match *ch {
             Channel::Position(axis) => t[axis.index()] = v as f32,
             Channel::Rotation(axis) => q *= DQuat::from_axis_angle(axis.unit(), v.to_radians()),

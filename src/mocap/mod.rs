@@ -566,7 +566,7 @@ pub(crate) fn first_non_finite(skel: &Skeleton, clip: &Clip) -> Option<(usize, M
     let mut pos = vec![glam::Vec3::ZERO; n];
     let mut rot = vec![glam::Quat::IDENTITY; n];
     for f in 0..clip.frame_count() {
-        let pose = clip.frame(f);
+        let pose = clip.pose(f);
         for (j, joint) in skel.joints.iter().enumerate() {
             let (t, r) = (pose.translations[j], pose.rotations[j]);
             (pos[j], rot[j]) = match joint.parent {
@@ -705,31 +705,63 @@ const POW10: [f64; 23] = [
 
 /// `[+-]digits[.digits]` with 1 to 15 digits in all, else `None`.
 fn simple_decimal(tok: &[u8]) -> Option<f64> {
-    let (negative, body) = match tok.split_first() {
-        Some((b'-', rest)) => (true, rest),
-        Some((b'+', rest)) => (false, rest),
-        _ => (false, tok),
-    };
+    match decimal_prefix(tok) {
+        (Some(v), n) if n == tok.len() => Some(v),
+        _ => None,
+    }
+}
+
+/// The fast path's scan: the value of the `[+-]digits[.digits]` that `text` starts with (1 to
+/// 15 digits in all, else `None`) and where the scan stopped (the first byte that is none of
+/// these, or the 16th digit).
+#[inline]
+fn decimal_prefix(text: &[u8]) -> (Option<f64>, usize) {
+    let negative = text.first() == Some(&b'-');
+    let mut i = usize::from(negative || text.first() == Some(&b'+'));
     let (mut mantissa, mut digits, mut fraction, mut dot) = (0u64, 0usize, 0usize, false);
-    for &b in body {
-        match b {
-            b'0'..=b'9' => {
-                mantissa = mantissa * 10 + u64::from(b - b'0');
-                digits += 1;
-                fraction += usize::from(dot);
-                if digits > 15 {
-                    return None;
-                }
+    while let Some(&b) = text.get(i) {
+        let d = b.wrapping_sub(b'0');
+        if d < 10 {
+            if digits == 15 {
+                return (None, i);
             }
-            b'.' if !dot => dot = true,
-            _ => return None,
+            mantissa = mantissa * 10 + u64::from(d);
+            digits += 1;
+            fraction += usize::from(dot);
+        } else if b == b'.' && !dot {
+            dot = true;
+        } else {
+            break;
         }
+        i += 1;
     }
     if digits == 0 {
-        return None;
+        return (None, i);
     }
     let v = mantissa as f64 / POW10[fraction];
-    Some(if negative { -v } else { v })
+    (Some(if negative { -v } else { v }), i)
+}
+
+/// The number whose token starts at `text[*i]`, as the f32 a clip keeps ([`parse_number`]
+/// rounded), moving `*i` to the token's end (the next ASCII whitespace or the end of `text`);
+/// `None` if the token is no number. The BVH frames' parser: one scan finds the token's end
+/// and, for plain decimals, its value.
+#[inline]
+pub(crate) fn number_at(text: &[u8], i: &mut usize) -> Option<f32> {
+    let start = *i;
+    let (fast, n) = decimal_prefix(&text[start..]);
+    let stop = start + n;
+    if let Some(v) = fast
+        && text.get(stop).is_none_or(u8::is_ascii_whitespace)
+    {
+        *i = stop;
+        return Some(v as f32);
+    }
+    *i = text[stop..]
+        .iter()
+        .position(u8::is_ascii_whitespace)
+        .map_or(text.len(), |k| stop + k);
+    parse_number(&text[start..*i]).map(|v| v as f32)
 }
 
 #[cfg(test)]
