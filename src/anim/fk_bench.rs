@@ -123,6 +123,16 @@ pub fn cpu_clock() -> Option<(f64, &'static str)> {
 /// drift hits all layouts alike; each sample runs enough passes to last ≥ 20 µs. Reports the
 /// median and the quartiles (the spread) of each layout's samples.
 pub fn bench_layouts(workload: &Workload, samples: usize) -> FkBenchReport {
+    bench_layouts_each(workload, samples, &mut || {})
+}
+
+/// [`bench_layouts`], calling `each` after every round of samples (the window's worker counts
+/// its progress there, and a cancelled run ends there).
+pub fn bench_layouts_each(
+    workload: &Workload,
+    samples: usize,
+    each: &mut dyn FnMut(),
+) -> FkBenchReport {
     let (mut m, mut v, mut s) = workload.buffers();
     let mut run = |layout: Layout| match layout {
         Layout::Mat4 => {
@@ -160,6 +170,7 @@ pub fn bench_layouts(workload: &Workload, samples: usize) -> FkBenchReport {
             }
             t.push(start.elapsed().as_secs_f64() * 1e6 / runs_per_sample as f64);
         }
+        each();
     }
     let joint_frames = (workload.joints() * workload.frames) as f64;
     // (q1, median, q3) of each layout's samples.

@@ -175,14 +175,16 @@ impl Demo for ClaimsDemo {
                 timings: false,
             };
             let (generation, language) = want;
-            self.worker.request(TEXT.screen_running.get(), move |_| {
-                set_lang(language);
-                Checked {
-                    generation,
-                    lang: language,
-                    rows: claims::check(&motion, &options),
-                }
-            });
+            self.worker
+                .request(TEXT.screen_running.get(), move |progress| {
+                    set_lang(language);
+                    progress.set_total(claims::ROWS);
+                    Checked {
+                        generation,
+                        lang: language,
+                        rows: claims::check_each(&motion, &options, &mut |_| progress.step()),
+                    }
+                });
         }
     }
 
@@ -265,6 +267,10 @@ impl Demo for ClaimsDemo {
 
     fn cancel(&mut self) {
         self.worker.cancel();
+    }
+
+    fn stopping(&self) -> bool {
+        self.worker.stopping()
     }
 
     fn busy(&self) -> bool {

@@ -952,6 +952,13 @@ impl Demo for CompressionDemo {
         self.codec_worker.cancel();
     }
 
+    fn stopping(&self) -> bool {
+        self.fit_worker.stopping()
+            || self.recon_worker.stopping()
+            || self.sweep_worker.stopping()
+            || self.codec_worker.stopping()
+    }
+
     fn busy(&self) -> bool {
         self.fit_worker.busy()
             || self.recon_worker.busy()

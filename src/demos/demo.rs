@@ -124,6 +124,12 @@ pub trait Demo {
     /// keeps showing what it had. Default: no work to cancel.
     fn cancel(&mut self) {}
 
+    /// True while cancelled background work has not ended yet (it ends at its next step).
+    /// Default: never.
+    fn stopping(&self) -> bool {
+        false
+    }
+
     /// A motion file was opened (command line or drag and drop); return true if this demo
     /// shows it. Every demo is offered the file; the shell stays on the current demo if it took
     /// it and otherwise switches to the last that did (the motion viewer closes the registry).

@@ -23,7 +23,7 @@ use super::demo::{Demo, DemoKey, Entry, Kind, Shared};
 use super::script::{Act, Script, at};
 use crate::anim::crowd::{Crowd, CrowdTiming};
 use crate::anim::fk::{self, Layout, Workload};
-use crate::anim::fk_bench::{DEFAULT_FRAMES, DEFAULT_SAMPLES, FkBenchReport, bench_layouts};
+use crate::anim::fk_bench::{DEFAULT_FRAMES, DEFAULT_SAMPLES, FkBenchReport, bench_layouts_each};
 use crate::claims::ids;
 use crate::mocap::procedural::Builtin;
 use crate::mocap::{Motion, procedural};
@@ -293,8 +293,9 @@ impl FkSpeed {
             return;
         }
         let work = Workload::new(&self.motion.skeleton, &self.motion.clip, 0, DEFAULT_FRAMES);
-        self.bench.request(TEXT.running.get(), move |_| {
-            bench_layouts(&work, DEFAULT_SAMPLES)
+        self.bench.request(TEXT.running.get(), move |progress| {
+            progress.set_total(DEFAULT_SAMPLES);
+            bench_layouts_each(&work, DEFAULT_SAMPLES, &mut || progress.step())
         });
     }
 
@@ -997,6 +998,10 @@ impl Demo for FkSpeed {
 
     fn cancel(&mut self) {
         self.bench.cancel();
+    }
+
+    fn stopping(&self) -> bool {
+        self.bench.stopping()
     }
 
     fn busy(&self) -> bool {

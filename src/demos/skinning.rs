@@ -941,6 +941,10 @@ impl Demo for Skinning {
         self.sweep_worker.cancel();
     }
 
+    fn stopping(&self) -> bool {
+        self.figures_worker.stopping() || self.sweep_worker.stopping()
+    }
+
     fn busy(&self) -> bool {
         self.figures_worker.busy()
             || self.sweep_worker.busy()

@@ -534,6 +534,10 @@ impl Demo for SmoothingDemo {
         self.worker.cancel();
     }
 
+    fn stopping(&self) -> bool {
+        self.worker.stopping()
+    }
+
     fn busy(&self) -> bool {
         self.worker.busy()
     }

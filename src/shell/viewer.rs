@@ -581,6 +581,11 @@ impl Viewer {
         self.demos[self.talk.current].busy() || (shows_claims && self.shared.claims.is_empty())
     }
 
+    /// True while the current demo's cancelled work has not ended yet ([`Demo::stopping`]).
+    pub fn stopping(&self) -> bool {
+        self.demos[self.talk.current].stopping()
+    }
+
     /// Starts the claims check on first use and takes its result when it is in: the untimed
     /// rows, then (unless deterministic) the timed ones.
     pub(super) fn measure_claims(&mut self) {

@@ -11,6 +11,7 @@ use crate::ui::palette;
 use std::sync::Arc;
 use std::sync::atomic::{AtomicBool, AtomicUsize, Ordering};
 use std::sync::mpsc::{Receiver, TryRecvError, channel};
+use std::thread::JoinHandle;
 
 /// How far a background job has got: `done` of `total` steps, and whether it was cancelled.
 #[derive(Debug, Default)]
@@ -29,13 +30,19 @@ impl Progress {
         self.total.store(total, Ordering::Relaxed);
     }
 
-    /// One more step done. In a cancelled job it ends the job instead: the thread unwinds from
-    /// here, whatever library call it is inside, and its result is never made.
+    /// One more step done. In a cancelled job it ends the job instead, as [`Progress::check`].
     pub fn step(&self) {
+        self.check();
+        self.done.fetch_add(1, Ordering::Relaxed);
+    }
+
+    /// Ends a cancelled job: the thread unwinds from here, whatever library call it is inside,
+    /// and its result is never made. For the loops of jobs that count no steps (the FK
+    /// benchmark's samples).
+    pub fn check(&self) {
         if self.cancelled.load(Ordering::Relaxed) {
             std::panic::resume_unwind(Box::new(Cancelled));
         }
-        self.done.fetch_add(1, Ordering::Relaxed);
     }
 
     /// (done, total).
@@ -50,12 +57,18 @@ impl Progress {
 /// A job for a [`Worker`]: what it computes, reporting progress.
 type Job<T> = Box<dyn FnOnce(&Progress) -> T + Send>;
 
-/// One background job at a time, latest request wins: a request while a job runs waits as the
-/// pending one (replacing any older pending one), so dragging a slider never piles up threads on
-/// a two-core machine. Results come back through [`Worker::poll`], called from `update`.
+/// A running job: where its result comes, its progress, its label and its thread.
+type Running<T> = (Receiver<T>, Arc<Progress>, String, JoinHandle<()>);
+
+/// One background job at a time, latest request wins: a request while a job runs (or while a
+/// cancelled one is still stopping) waits as the pending one (replacing any older pending one),
+/// so dragging a slider never piles up threads on a two-core machine. Results come back through
+/// [`Worker::poll`], called from `update`.
 pub struct Worker<T> {
-    running: Option<(Receiver<T>, Arc<Progress>, String)>,
+    running: Option<Running<T>>,
     pending: Option<(String, Job<T>)>,
+    /// The thread of a cancelled job, until it has ended.
+    stopping: Option<JoinHandle<()>>,
     error: Option<String>,
 }
 
@@ -64,6 +77,7 @@ impl<T: Send + 'static> Default for Worker<T> {
         Self {
             running: None,
             pending: None,
+            stopping: None,
             error: None,
         }
     }
@@ -78,7 +92,7 @@ impl<T: Send + 'static> Worker<T> {
         job: impl FnOnce(&Progress) -> T + Send + 'static,
     ) {
         let (label, job): (String, Job<T>) = (label.into(), Box::new(job));
-        if self.running.is_some() {
+        if self.running.is_some() || self.stopping() {
             self.pending = Some((label, job));
         } else {
             self.start(label, job);
@@ -94,7 +108,7 @@ impl<T: Send + 'static> Worker<T> {
             // A failed send means the demo is gone; nobody wants the result.
             .spawn(move || drop(tx.send(job(&shared))));
         match spawned {
-            Ok(_) => self.running = Some((rx, progress, label)),
+            Ok(thread) => self.running = Some((rx, progress, label, thread)),
             Err(e) => {
                 let text = super::widgets::TEXT.worker_no_thread;
                 self.error = Some(text.fill(&[("label", &label), ("error", &e)]));
@@ -102,10 +116,17 @@ impl<T: Send + 'static> Worker<T> {
         }
     }
 
-    /// The finished job's result, if one finished since the last call; starts the pending job.
-    /// A job that panicked gives `None` and leaves its message in [`Worker::error`].
+    /// The finished job's result, if one finished since the last call; starts the pending job
+    /// (once a cancelled one has stopped). A job that panicked gives `None` and leaves its
+    /// message in [`Worker::error`].
     pub fn poll(&mut self) -> Option<T> {
-        let (rx, _, label) = self.running.as_ref()?;
+        if self.running.is_none() && !self.stopping() {
+            if let Some((label, job)) = self.pending.take() {
+                self.start(label, job);
+            }
+            return None;
+        }
+        let (rx, _, label, _) = self.running.as_ref()?;
         let result = match rx.try_recv() {
             Ok(value) => Some(value),
             Err(TryRecvError::Empty) => return None,
@@ -122,20 +143,27 @@ impl<T: Send + 'static> Worker<T> {
         result
     }
 
+    /// Whether the thread of a cancelled job still runs: it ends at the job's next step (or
+    /// [`Progress::check`]), and a new job waits for it.
+    pub fn stopping(&self) -> bool {
+        self.stopping.as_ref().is_some_and(|t| !t.is_finished())
+    }
+
     /// Cancels the running job (it stops at its next step) and the waiting one; what the demo
     /// shows stays as it was. True if there was a job.
     pub fn cancel(&mut self) -> bool {
         self.pending = None;
-        let Some((_, progress, _)) = self.running.take() else {
+        let Some((_, progress, _, thread)) = self.running.take() else {
             return false;
         };
         progress.cancelled.store(true, Ordering::Relaxed);
+        self.stopping = Some(thread);
         true
     }
 
     /// Whether a job is running (or waiting).
     pub fn busy(&self) -> bool {
-        self.running.is_some()
+        self.running.is_some() || self.pending.is_some()
     }
 
     /// Why the last job gave no result, if it did not.
@@ -147,7 +175,7 @@ impl<T: Send + 'static> Worker<T> {
     /// in a narrow panel (a long label in a row of its own would widen the panel past the
     /// window while the job runs).
     pub fn status_ui(&self, ui: &mut egui::Ui) {
-        if let Some((_, progress, label)) = &self.running {
+        if let Some((_, progress, label, _)) = &self.running {
             ui.horizontal_wrapped(|ui| {
                 ui.spinner();
                 match progress.get() {

@@ -316,3 +316,86 @@ fn closed_scans_are_far_inside_the_overdraw_limit() {
         square.overdraw()
     );
 }
+
+#[test]
+fn ik_iterations_times_targets_times_joints_is_refused_up_front() {
+    // 10,000 joints (a root and 9,999 children, 30,000 channels: every limit kept), 256
+    // targets, 10,000 iterations: 2.56·10¹⁰ joint-iterations of Jacobians.
+    let dir = scratch("ik-wide");
+    let wide = dir.join("wide.bvh");
+    let mut text = String::from(
+        "HIERARCHY\nROOT Hips\n{\nOFFSET 0 0 0\nCHANNELS 3 Zrotation Xrotation Yrotation\n",
+    );
+    for j in 0..9_999 {
+        let _ = writeln!(
+            text,
+            "JOINT J{j}\n{{\nOFFSET 0 1 0\nCHANNELS 3 Zrotation Xrotation Yrotation\n}}"
+        );
+    }
+    text.push_str("}\nMOTION\nFrames: 1\nFrame Time: 0.01\n");
+    text.push_str(&"0 ".repeat(30_000));
+    text.push('\n');
+    std::fs::write(&wide, text).expect("writes");
+    let targets: Vec<String> = (0..256).map(|j| format!("J{j}=1,2,3")).collect();
+    let mut args = vec!["ik", arg(&wide), "--max-iterations", "10000"];
+    for t in &targets {
+        args.extend(["--target", t.as_str()]);
+    }
+    let start = Instant::now();
+    let mut child = Command::new(env!("CARGO_BIN_EXE_kaiten"))
+        .args(&args)
+        .stdout(Stdio::null())
+        .stderr(Stdio::piped())
+        .spawn()
+        .expect("kaiten runs");
+    let status = loop {
+        if let Some(status) = child.try_wait().expect("waits") {
+            break status;
+        }
+        if start.elapsed() > Duration::from_secs(60) {
+            let _ = child.kill();
+            panic!("kaiten ik still solving after 60 s: the budget was not checked first");
+        }
+        std::thread::sleep(Duration::from_millis(20));
+    };
+    let mut err = String::new();
+    std::io::Read::read_to_string(&mut child.stderr.take().expect("piped"), &mut err)
+        .expect("reads");
+    assert_eq!(status.code(), Some(1), "{status:?} {err}");
+    assert!(
+        err.contains("10000 iterations x 256 targets x") && err.contains("limit"),
+        "{err}"
+    );
+}
+
+#[test]
+fn a_file_of_exactly_the_value_limit_is_refused_by_the_clip_limit_at_its_frames_line() {
+    // 6 joints of 6 channels × 932,067 frames: 33,554,412 values, just inside the 32 Mi value
+    // limit and the frame limit, but 290.8 MB of clip (6 × 28 + 36 × 4 bytes a frame) past the
+    // 256 MiB clip limit. The frames are never written: the refusal comes at `Frames:`, before
+    // any frame is read.
+    let channels = "CHANNELS 6 Xposition Yposition Zposition Zrotation Xrotation Yrotation";
+    let mut text = format!("HIERARCHY\nROOT Hips\n{{\nOFFSET 0 0 0\n{channels}\n");
+    for j in 0..5 {
+        let _ = write!(text, "JOINT J{j}\n{{\nOFFSET 0 1 0\n{channels}\n");
+    }
+    text.push_str("End Site\n{\nOFFSET 0 1 0\n}\n");
+    text.push_str(&"}\n".repeat(6));
+    text.push_str("MOTION\nFrames: 932067\n");
+    let frames_line = text.lines().count();
+    text.push_str("Frame Time: 0.01\n");
+    text.push_str(&"0 ".repeat(36));
+    text.push('\n');
+    let dir = scratch("value-limit");
+    let file = dir.join("values.bvh");
+    std::fs::write(&file, text).expect("writes");
+    for tool in ["claims", "smooth", "compress", "fk"] {
+        let out = kaiten_capped(&[tool, arg(&file)]);
+        let err = stderr(&out);
+        assert_eq!(out.status.code(), Some(1), "{tool}: {:?} {err}", out.status);
+        assert!(
+            err.contains(&format!("values.bvh:{frames_line}:")) && err.contains("clip limit"),
+            "{tool}: {err}"
+        );
+    }
+}

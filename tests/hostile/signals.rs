@@ -57,3 +57,45 @@ fn sigterm_ends_a_recording_and_leaves_no_partial_file() {
         assert_eq!(std::fs::read_to_string(&gif).expect("reads"), "keep");
     }
 }
+
+#[test]
+fn sigterm_ends_a_long_benchmark_at_once_with_nothing_printed() {
+    // 1,000 frames × 31 joints × 100,000 samples: inside the budget, minutes of timing.
+    for signal in [libc::SIGTERM, libc::SIGINT] {
+        let mut child = Command::new(env!("CARGO_BIN_EXE_kaiten"))
+            .args([
+                "bench",
+                "fk",
+                "--builtin",
+                "dance",
+                "--frames",
+                "1000",
+                "--samples",
+                "100000",
+            ])
+            .stdout(Stdio::piped())
+            .stderr(Stdio::null())
+            .spawn()
+            .expect("kaiten runs");
+        std::thread::sleep(Duration::from_secs(1));
+        assert_eq!(child.try_wait().expect("waits"), None, "still timing");
+        // SAFETY: a signal to our own child.
+        assert_eq!(unsafe { libc::kill(child.id() as i32, signal) }, 0);
+        let stopped = Instant::now();
+        let status = loop {
+            if let Some(status) = child.try_wait().expect("waits") {
+                break status;
+            }
+            assert!(
+                stopped.elapsed() < Duration::from_secs(10),
+                "still running after the signal"
+            );
+            std::thread::sleep(Duration::from_millis(20));
+        };
+        assert_eq!(status.code(), Some(130), "signal {signal}");
+        let mut out = String::new();
+        std::io::Read::read_to_string(&mut child.stdout.take().expect("piped"), &mut out)
+            .expect("reads");
+        assert_eq!(out, "", "no partial report");
+    }
+}

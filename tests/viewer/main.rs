@@ -7,6 +7,7 @@
 mod common;
 
 mod camera;
+mod cancel;
 mod mesh;
 mod settings;
 mod smoke;
