@@ -2,9 +2,11 @@
 //! joints a vertex where it bends), as the f64 reference and the f32 path on glam's SIMD types,
 //! and on 25,600 vertices with four joints each out of 32. Throughput is in vertices, so
 //! criterion's elements/s is the rate; time per vertex is the time over 25,666 (or 25,600).
-//! The GPU path (`render::skin`, the four methods in a compute shader) is timed per whole mesh as
-//! one dispatch submitted and waited for, on whatever adapter `Gpu::headless` opens
-//! (`WGPU_BACKEND` picks one; llvmpipe on a machine without a GPU); with no adapter it is left out.
+//! The GPU path (`render::skin`: the four methods in a compute pass, then the normals from the
+//! skinned triangles, into the vertex buffer that is drawn) is timed per whole mesh as the
+//! mesh renderer runs it: the pose's joints written, both passes recorded, submitted and
+//! waited for, on whatever adapter `Gpu::headless` opens (`WGPU_BACKEND` picks one; llvmpipe on
+//! a machine without a GPU); with no adapter it is left out.
 //! Run: `cargo bench --bench skin`.
 
 use criterion::{Criterion, Throughput, criterion_group, criterion_main};
@@ -13,7 +15,7 @@ use kaiten::anim::skin::rig::{twist_pose, twist_rig};
 use kaiten::anim::skin::simd::{PackedSkin, SkinPoseF32};
 use kaiten::anim::skin::{Influences, JointXform, Method, SkinPose};
 use kaiten::render::Gpu;
-use kaiten::render::skin::GpuSkin;
+use kaiten::render::skin::{SkinPass, SkinnedMesh, SkinnedPose};
 use std::hint::black_box;
 use std::time::Duration;
 
@@ -22,6 +24,7 @@ struct Case {
     name: &'static str,
     rest: Vec<DVec3>,
     influences: Vec<Influences>,
+    triangles: Vec<[u32; 3]>,
     joints: Vec<JointXform>,
 }
 
@@ -52,10 +55,13 @@ fn four_joint_case() -> Case {
             Influences::strongest(&pairs).unwrap()
         })
         .collect();
+    // Triangles only for the GPU's normals pass: a strip over consecutive vertices.
+    let triangles = (0..n as u32 - 2).map(|i| [i, i + 1, i + 2]).collect();
     Case {
         name: "four_joints",
         rest,
         influences,
+        triangles,
         joints,
     }
 }
@@ -67,6 +73,7 @@ fn skin_per_vertex(c: &mut Criterion) {
             name: "twist_rig",
             rest: rig.rest.clone(),
             influences: rig.influences.clone(),
+            triangles: rig.triangles.clone(),
             joints: twist_pose(120f64.to_radians(), 45f64.to_radians()).to_vec(),
         },
         four_joint_case(),
@@ -102,13 +109,22 @@ fn skin_per_vertex(c: &mut Criterion) {
             });
         }
         if let Some(gpu) = &gpu {
-            let skin = GpuSkin::new(gpu, &rest32, &packed).unwrap();
-            skin.set_pose(gpu, &pose).unwrap();
+            let mesh = SkinnedMesh::new(
+                &case.rest,
+                &case.influences,
+                case.joints.len(),
+                &case.triangles,
+            )
+            .map(std::sync::Arc::new)
+            .unwrap();
+            let mut pass = SkinPass::new(gpu).unwrap();
             for method in Method::ALL {
+                let posed = SkinnedPose::new(mesh.clone(), &pose, method).unwrap();
                 g.bench_function(format!("{}_gpu", method.id()), |b| {
                     b.iter(|| {
+                        pass.prepare(gpu, &[&posed]);
                         let mut encoder = gpu.device.create_command_encoder(&Default::default());
-                        skin.record(gpu, &mut encoder, method);
+                        pass.record(&mut encoder);
                         gpu.queue.submit([encoder.finish()]);
                         let _ = gpu.device.poll(wgpu::PollType::wait_indefinitely());
                     })
@@ -119,9 +135,10 @@ fn skin_per_vertex(c: &mut Criterion) {
     }
 }
 
-/// One frame of the skinning demo's crowd (K): 1,000 dancers of 8,598 vertices, each at its
-/// own time in the dance, skinned by dual quaternions (f32 path) with their normals, on every
-/// core; what the demo does per frame before it draws.
+/// One frame of the skinning demo's crowd (K) on the CPU: 1,000 dancers of 8,598 vertices,
+/// each at its own time in the dance, posed (the clip sampled, the skinning transforms, the
+/// joints for the GPU and the outline skinned), on every core; what the demo does per frame
+/// before the GPU skins and draws them.
 fn crowd_frame(c: &mut Criterion) {
     let mut crowd = kaiten::demos::skinning::Crowd::new().unwrap();
     let mut g = c.benchmark_group("skin/crowd");

@@ -1,12 +1,19 @@
 // GPU skinning (src/render/skin.rs): each vertex blended from four joints by linear blend
 // skinning, dual quaternions, the talk's quaternion + expmap blend or Alexa's log-matrix
-// blend, the same arithmetic as the f32 path (src/anim/skin/simd.rs).
+// blend, the same arithmetic as the f32 path (src/anim/skin/simd.rs), written into the vertex
+// buffer the mesh pipeline draws (shaders/mesh.wgsl's VertexIn: position, normal); then each
+// vertex's normal from the skinned triangles around it, as MeshData::compute_normals does.
+// One row of workgroups (global_invocation_id.y) per pose of the mesh.
 
-struct Influence {
+// A vertex of the bound mesh: its rest position and its packed influences.
+struct SkinVertex {
+    rest: vec4f,
     weights: vec4f,
     joints: vec4u,
     pivot: u32,
     center: u32,
+    pad0: u32,
+    pad1: u32,
 }
 
 // A joint as the methods read it: the rotation matrix's columns and the translation, the unit
@@ -25,27 +32,38 @@ struct Joint {
 }
 
 struct Params {
+    // Vertices of the mesh, and joints of each pose.
     count: u32,
-    // 0: linear blend skinning, 1: dual quaternions, 2: the talk's blend, 3: Alexa's.
-    method: u32,
-    // Invocations per row of the dispatch grid (a mesh may need more than 65,535 workgroups).
-    row: u32,
-    pad: u32,
+    joints: u32,
+    pad0: u32,
+    pad1: u32,
 }
 
 @group(0) @binding(0) var<uniform> params: Params;
-@group(0) @binding(1) var<storage, read> rest: array<vec4f>;
-@group(0) @binding(2) var<storage, read> influences: array<Influence>;
-@group(0) @binding(3) var<storage, read> joints: array<Joint>;
-@group(0) @binding(4) var<storage, read_write> skinned: array<vec4f>;
+@group(0) @binding(1) var<storage, read> vertices: array<SkinVertex>;
+// The poses' joints, `params.joints` a pose, one pose after another.
+@group(0) @binding(2) var<storage, read> joints: array<Joint>;
+// Per pose: 0 linear blend skinning, 1 dual quaternions, 2 the talk's blend, 3 Alexa's.
+@group(0) @binding(3) var<storage, read> methods: array<u32>;
+// The skinned vertices, `params.count` a pose: position (3 floats) then normal (3 floats).
+@group(0) @binding(4) var<storage, read_write> out: array<f32>;
+// Vertex i's triangles: corners[offsets[i]..offsets[i + 1]], the other two corners of each in
+// winding order.
+@group(0) @binding(5) var<storage, read> offsets: array<u32>;
+@group(0) @binding(6) var<storage, read> corners: array<vec2u>;
 
-fn lbs(p: vec3f, inf: Influence) -> vec3f {
+// Joint k of vertex inf in the pose whose joints start at base.
+fn joint(base: u32, inf: SkinVertex, k: u32) -> Joint {
+    return joints[base + inf.joints[k]];
+}
+
+fn lbs(p: vec3f, inf: SkinVertex, base: u32) -> vec3f {
     var x = vec3f(0.0);
     var y = vec3f(0.0);
     var z = vec3f(0.0);
     var t = vec3f(0.0);
     for (var k = 0u; k < 4u; k++) {
-        let j = joints[inf.joints[k]];
+        let j = joint(base, inf, k);
         let w = inf.weights[k];
         x += j.x.xyz * w;
         y += j.y.xyz * w;
@@ -55,12 +73,12 @@ fn lbs(p: vec3f, inf: Influence) -> vec3f {
     return x * p.x + y * p.y + z * p.z + t;
 }
 
-fn dqs(p: vec3f, inf: Influence) -> vec3f {
-    let pivot = joints[inf.joints[inf.pivot]].real;
+fn dqs(p: vec3f, inf: SkinVertex, base: u32) -> vec3f {
+    let pivot = joint(base, inf, inf.pivot).real;
     var real = vec4f(0.0);
     var dual = vec4f(0.0);
     for (var k = 0u; k < 4u; k++) {
-        let j = joints[inf.joints[k]];
+        let j = joint(base, inf, k);
         var w = inf.weights[k];
         if dot(j.real, pivot) < 0.0 {
             w = -w;
@@ -114,10 +132,10 @@ fn exp_half(v: vec3f) -> vec4f {
     return vec4f(v * s, cos(t));
 }
 
-fn qexp(p: vec3f, inf: Influence) -> vec3f {
-    let q1 = joints[inf.joints[inf.pivot]].real;
+fn qexp(p: vec3f, inf: SkinVertex, base: u32) -> vec3f {
+    let q1 = joint(base, inf, inf.pivot).real;
     let q1c = vec4f(-q1.xyz, q1.w);
-    let c = joints[inf.joints[inf.center]].rest.xyz;
+    let c = joint(base, inf, inf.center).rest.xyz;
     var v = vec3f(0.0);
     var moved = vec3f(0.0);
     for (var k = 0u; k < 4u; k++) {
@@ -125,7 +143,7 @@ fn qexp(p: vec3f, inf: Influence) -> vec3f {
         if w == 0.0 {
             continue;
         }
-        let j = joints[inf.joints[k]];
+        let j = joint(base, inf, k);
         v += log_canonical(qmul(q1c, j.real)) * w;
         moved += (j.x.xyz * c.x + j.y.xyz * c.y + j.z.xyz * c.z + j.t.xyz) * w;
     }
@@ -133,11 +151,11 @@ fn qexp(p: vec3f, inf: Influence) -> vec3f {
     return moved + rotate(r, p - c);
 }
 
-fn alexa(p: vec3f, inf: Influence) -> vec3f {
+fn alexa(p: vec3f, inf: SkinVertex, base: u32) -> vec3f {
     var omega = vec3f(0.0);
     var v = vec3f(0.0);
     for (var k = 0u; k < 4u; k++) {
-        let j = joints[inf.joints[k]];
+        let j = joint(base, inf, k);
         let w = inf.weights[k];
         omega += j.omega.xyz * w;
         v += j.v.xyz * w;
@@ -161,27 +179,62 @@ fn alexa(p: vec3f, inf: Influence) -> vec3f {
 }
 
 @compute @workgroup_size(64)
-fn main(@builtin(global_invocation_id) id: vec3u) {
-    let i = id.x + id.y * params.row;
+fn skin(@builtin(global_invocation_id) id: vec3u) {
+    let i = id.x;
     if i >= params.count {
         return;
     }
-    let inf = influences[i];
-    let p = rest[i].xyz;
-    var out: vec3f;
-    switch params.method {
+    let inf = vertices[i];
+    let p = inf.rest.xyz;
+    let base = id.y * params.joints;
+    var moved: vec3f;
+    switch methods[id.y] {
         case 0u: {
-            out = lbs(p, inf);
+            moved = lbs(p, inf, base);
         }
         case 1u: {
-            out = dqs(p, inf);
+            moved = dqs(p, inf, base);
         }
         case 2u: {
-            out = qexp(p, inf);
+            moved = qexp(p, inf, base);
         }
         default: {
-            out = alexa(p, inf);
+            moved = alexa(p, inf, base);
         }
     }
-    skinned[i] = vec4f(out, 1.0);
+    let o = (id.y * params.count + i) * 6u;
+    out[o] = moved.x;
+    out[o + 1u] = moved.y;
+    out[o + 2u] = moved.z;
+}
+
+// Skinned vertex i of the pose whose vertices start at first.
+fn position(first: u32, i: u32) -> vec3f {
+    let o = (first + i) * 6u;
+    return vec3f(out[o], out[o + 1u], out[o + 2u]);
+}
+
+@compute @workgroup_size(64)
+fn normals(@builtin(global_invocation_id) id: vec3u) {
+    let i = id.x;
+    if i >= params.count {
+        return;
+    }
+    let first = id.y * params.count;
+    let p = position(first, i);
+    var sum = vec3f(0.0);
+    for (var k = offsets[i]; k < offsets[i + 1u]; k++) {
+        let c = corners[k];
+        sum += cross(position(first, c.x) - p, position(first, c.y) - p);
+    }
+    // Unit, or +Y where the triangles have no area (as glam's try_normalize falls back).
+    let len = length(sum);
+    var n = vec3f(0.0, 1.0, 0.0);
+    if len > 0.0 {
+        n = sum / len;
+    }
+    let o = (first + i) * 6u + 3u;
+    out[o] = n.x;
+    out[o + 1u] = n.y;
+    out[o + 2u] = n.z;
 }

@@ -536,7 +536,8 @@ pub struct ViewBoxes {
     /// The screen box of what the view drew (the skeleton or mesh it frames); `None` where
     /// it drew nothing.
     pub subject: Option<[f32; 4]>,
-    /// The screen box of each skeleton it drew (a line-up's figures side by side).
+    /// The screen box of each skeleton or skinned body it drew as a figure (a line-up's
+    /// figures side by side).
     pub figures: Vec<[f32; 4]>,
 }
 

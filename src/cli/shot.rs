@@ -47,7 +47,7 @@ pub struct Args {
     /// [{text, lines}], plots: [{id, title, title_shown, x_ticks, y_ticks}], status_line:
     /// {visible}, view: {rect, subject, figures}}` (rectangles as [x, y, w, h] in pixels;
     /// `subject` is the screen box of what the 3D view draws, or null; `figures` that of each
-    /// skeleton it draws). An object with --demo, an array with
+    /// skeleton or skinned body of a line-up it draws). An object with --demo, an array with
     /// --all; the PNG paths then go to stderr, and --out may be left out.
     #[arg(long, conflicts_with = "readouts")]
     layout: bool,

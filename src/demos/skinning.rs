@@ -15,15 +15,15 @@
 //! method, with LBS's closed form (11 + cos θ)/12 where the bend is 0. The bunny is not a
 //! closed surface (the scan has holes), so its volume is not measured.
 //!
-//! The measurements run on a [`Worker`]; the drawn meshes are skinned on the UI thread when
-//! the pose changes (about 26,000 vertices for the four methods).
+//! The measurements run on a [`Worker`] (the f64 reference on the measured rig); the drawn
+//! meshes are skinned on the GPU ([`crate::render::skin`]) when the pose changes, the stripe on
+//! the CPU (its vertices and their neighbours, the f64 reference).
 
 use super::demo::{Demo, DemoKey, Entry, Kind, Shared};
 use super::script::{Act, Script, at};
 use crate::anim::skin::bind;
 use crate::anim::skin::body::{self, Body};
 use crate::anim::skin::rig::{self, Rig, TwistMeasure};
-use crate::anim::skin::simd::{PackedSkin, SkinPoseF32};
 use crate::anim::skin::{Influences, JointXform, Method, SkinPose};
 use crate::claims::ids;
 use crate::mesh::MeshData;
@@ -32,6 +32,7 @@ use crate::mocap::clip::Wrap;
 use crate::mocap::procedural::Builtin;
 use crate::readout::Readout;
 use crate::render::DrawData;
+use crate::render::skin::{SkinnedMesh, SkinnedPose};
 use crate::ui::fcurves::ShowRecorded;
 use crate::ui::palette::{self, SKIN_METHOD_COLORS, egui_color};
 use crate::ui::placed;
@@ -80,12 +81,12 @@ crate::text::table! {
         key_dancer: "the built-in dance, skinned four ways (or the bunny and the cylinder again)", "内蔵のダンスを 4 通りにスキニング (もう一度押すとバニーと円柱に戻る)";
         key_crowd: "a crowd of 1,000 dancers skinned by dual quaternions, with its frame time (or back)", "デュアルクォータニオンでスキニングした 1,000 人の群衆とそのフレーム時間 (もう一度押すと戻る)";
         crowd: "dancers in the crowd", "群衆の人数";
-        crowd_skin: "crowd: skinning per frame (all cores)", "群衆: 1 フレームのスキニング時間 (全コア)";
+        crowd_pose: "crowd: posing per frame on the CPU (all cores)", "群衆: 1 フレームの CPU でのポーズ準備 (全コア)";
         crowd_frame: "crowd: frame time", "群衆: フレーム時間";
-        crowd_note: "{n} dancers, {vertices} vertices each, skinned by dual quaternions on the CPU every frame: {skin} ms of a {frame} ms frame.",
-            "{n} 人、1 人 {vertices} 頂点を毎フレーム CPU でデュアルクォータニオンでスキニング: フレーム {frame} ms のうち {skin} ms。";
-        dancer: "The built-in dance on a body built round its skeleton (capsules per bone, meshed from their distance field), {vertices} vertices, skinned four ways every frame.",
-            "内蔵のダンスを、スケルトンのボーンごとのカプセルの距離場から作った体 (頂点 {vertices} 個) で、毎フレーム 4 通りにスキニングして再生する。";
+        crowd_note: "{n} dancers, {vertices} vertices each, skinned by dual quaternions on the GPU every frame; posing them takes {pose} ms of a {frame} ms frame on the CPU.",
+            "{n} 人、1 人 {vertices} 頂点を毎フレーム GPU でデュアルクォータニオンでスキニング。ポーズの準備は CPU でフレーム {frame} ms のうち {pose} ms。";
+        dancer: "The built-in dance on a body built round its skeleton (capsules per bone, meshed from their distance field), {vertices} vertices, skinned four ways on the GPU every frame.",
+            "内蔵のダンスを、スケルトンのボーンごとのカプセルの距離場から作った体 (頂点 {vertices} 個) で、毎フレーム GPU で 4 通りにスキニングして再生する。";
     }
 }
 
@@ -159,13 +160,13 @@ const LIMB_AT: [f32; 2] = [0.65, 0.05];
 const LIMB_SCALE: f32 = 0.3;
 const NAME_UP: f32 = 1.85;
 const FIGURES_UP: f32 = -0.3;
-/// The dancers, two by two in the cells' order, framed on their own (D frames the view again):
-/// their height (units), the distance between their bases up and across, and the room above a
-/// head for its name.
+/// The dancers, in one row in the cells' order, framed on their own (D frames the view again):
+/// their height (units), each one's share of the row's width (a line-up's, in body heights:
+/// a dancer with arms out fits it), and the room above the highest head for the names, in
+/// body heights.
 const DANCER_HEIGHT: f32 = 2.0;
-const DANCER_UP: f32 = 2.6;
-const DANCER_ACROSS: f32 = 1.8;
-const DANCER_NAME_UP: f32 = 2.2;
+const DANCER_SPACING: f32 = DANCER_HEIGHT * crate::demos::lineup::SPACING;
+const DANCER_NAME_ROOM: f32 = 0.05;
 /// The camera's default yaw (`OrbitCamera::default`): the cells are laid out across the view
 /// and turned to face it, so that none hides another.
 const FACING_YAW: f32 = 0.6;
@@ -278,143 +279,210 @@ pub fn bunny_pose(twist: f64, bend: f64) -> Vec<JointXform> {
     bind::chain_pose(&bind::BUNNY_PARENTS, &bones.map(|b| b.head), &local)
 }
 
-/// A mesh with its rest positions and influences, skinned into drawable meshes.
+/// A mesh bound for the GPU, posed by each method.
 struct Skinned {
-    rest: Vec<DVec3>,
-    influences: Vec<Influences>,
-    indices: Vec<u32>,
+    mesh: Arc<SkinnedMesh>,
 }
 
 impl Skinned {
-    fn bunny() -> Skinned {
+    fn new(
+        rest: &[DVec3],
+        influences: &[Influences],
+        joints: usize,
+        triangles: &[[u32; 3]],
+    ) -> Result<Skinned, String> {
+        let mesh =
+            SkinnedMesh::new(rest, influences, joints, triangles).map_err(|e| e.to_string())?;
+        Ok(Skinned {
+            mesh: Arc::new(mesh),
+        })
+    }
+
+    fn bunny() -> Result<Skinned, String> {
         let mesh = MeshData::bunny();
         let rest: Vec<DVec3> = mesh
             .positions
             .iter()
             .map(|p| glam::Vec3::from(*p).as_dvec3())
             .collect();
-        let influences = bind::bone_weights(&rest, &bind::bunny_bones(), bind::BUNNY_SIGMA);
-        Skinned {
-            rest,
-            influences,
-            indices: mesh.indices,
+        let bones = bind::bunny_bones();
+        let influences = bind::bone_weights(&rest, &bones, bind::BUNNY_SIGMA);
+        let triangles: Vec<[u32; 3]> = mesh
+            .indices
+            .chunks_exact(3)
+            .map(|t| [t[0], t[1], t[2]])
+            .collect();
+        Skinned::new(&rest, &influences, bones.len(), &triangles)
+    }
+
+    /// The mesh in `pose` by `m`, for the GPU; `None` if the pose cannot be used.
+    fn pose(&self, pose: &[JointXform], m: Method) -> Option<Arc<SkinnedPose>> {
+        let pose = SkinPose::new(pose).ok()?;
+        SkinnedPose::new(self.mesh.clone(), &pose, m)
+            .ok()
+            .map(Arc::new)
+    }
+}
+
+/// The dark stripe along one line of the drawn cylinder's surface: its vertices and their
+/// neighbours, skinned on the CPU (the f64 reference) with the normals of the triangles round
+/// them, so that the stripe lies just off the surface the GPU draws.
+struct Stripe {
+    /// The vertices the stripe's normals need (its own and their neighbours), rest and
+    /// influences.
+    rest: Vec<DVec3>,
+    influences: Vec<Influences>,
+    /// The triangles round the stripe's vertices, in indices into `rest`.
+    triangles: Vec<[usize; 3]>,
+    /// The stripe's vertices, in indices into `rest`, in order along the cylinder.
+    line: Vec<usize>,
+}
+
+impl Stripe {
+    /// The line through `line` (vertex indices of `rig`, in order).
+    fn new(rig: &Rig, line: &[usize]) -> Stripe {
+        let on_line = |i: u32| line.contains(&(i as usize));
+        let around: Vec<[u32; 3]> = rig
+            .triangles
+            .iter()
+            .filter(|t| t.iter().any(|&i| on_line(i)))
+            .copied()
+            .collect();
+        let mut used: Vec<u32> = around.iter().flatten().copied().collect();
+        used.extend(line.iter().map(|&i| i as u32));
+        used.sort_unstable();
+        used.dedup();
+        let local = |i: u32| used.binary_search(&i).unwrap_or(0);
+        Stripe {
+            rest: used.iter().map(|&i| rig.rest[i as usize]).collect(),
+            influences: used.iter().map(|&i| rig.influences[i as usize]).collect(),
+            triangles: around.iter().map(|t| t.map(local)).collect(),
+            line: line.iter().map(|&i| local(i as u32)).collect(),
         }
     }
 
-    fn limb(rig: &Rig) -> Skinned {
-        Skinned {
-            rest: rig.rest.clone(),
-            influences: rig.influences.clone(),
-            indices: rig.triangles.iter().flatten().copied().collect(),
-        }
-    }
-
-    /// The mesh skinned by `m` in `pose` (the rest mesh if the pose cannot be used).
-    fn pose(&self, pose: &[JointXform], m: Method) -> (Vec<DVec3>, Arc<MeshData>) {
-        let moved = SkinPose::new(pose)
-            .and_then(|p| p.skin(m, &self.rest, &self.influences))
-            .unwrap_or_else(|_| self.rest.clone());
-        let mut mesh = MeshData {
-            positions: moved.iter().map(|p| p.as_vec3().to_array()).collect(),
-            normals: Vec::new(),
-            indices: self.indices.clone(),
+    /// The stripe in `pose` by `m`: each point a little off the surface along its normal, so
+    /// that the depth test keeps it on top.
+    fn pose(&self, pose: &[JointXform], m: Method) -> Vec<Vec3> {
+        let Ok(moved) = SkinPose::new(pose).and_then(|p| p.skin(m, &self.rest, &self.influences))
+        else {
+            return Vec::new();
         };
-        mesh.compute_normals();
-        (moved, Arc::new(mesh))
+        let mut normals = vec![DVec3::ZERO; moved.len()];
+        for &[a, b, c] in &self.triangles {
+            let n = (moved[b] - moved[a]).cross(moved[c] - moved[a]);
+            for i in [a, b, c] {
+                normals[i] += n;
+            }
+        }
+        self.line
+            .iter()
+            .map(|&i| (moved[i] + normals[i].try_normalize().unwrap_or(DVec3::Y) * 0.04).as_vec3())
+            .collect()
     }
 }
 
 /// What is drawn for one pose: per method, the bunny, the cylinder and its stripe.
 struct Drawn {
     pose_deg: (f64, f64),
-    bunnies: Vec<Arc<MeshData>>,
-    limbs: Vec<Arc<MeshData>>,
+    bunnies: Vec<Arc<SkinnedPose>>,
+    limbs: Vec<Arc<SkinnedPose>>,
     stripes: Vec<Vec<Vec3>>,
 }
 
-/// The built-in dance on its body, skinned by every method at the demo's clock.
+/// The built-in dance on its body, posed by every method at the demo's clock.
 struct Dancer {
     motion: Motion,
     body: Arc<Body>,
-    packed: PackedSkin,
-    rest: Vec<glam::Vec3A>,
-    indices: Vec<u32>,
+    skinned: Skinned,
+    /// The box one dancer stays in over the clip, its root over the origin (body units).
+    clip_box: (Vec3, Vec3),
     /// Seconds into the clip.
     time_secs: f32,
-    /// Per method, the body at `time_secs`, moved so its root stands over the origin.
-    meshes: Vec<Arc<MeshData>>,
+    /// Per method, the body at `time_secs`, and how far its root is from over the origin.
+    poses: Vec<(Arc<SkinnedPose>, Vec3)>,
 }
 
 impl Dancer {
     fn new() -> Result<Dancer, String> {
         let motion = crate::mocap::procedural::dance();
         let body = Body::cached(&motion.skeleton);
-        let packed = PackedSkin::new(&body.influences, motion.skeleton.joint_count())
-            .map_err(|e| e.to_string())?;
+        let skinned = Skinned::new(
+            &body.rest,
+            &body.influences,
+            motion.skeleton.joint_count(),
+            &body.triangles,
+        )?;
+        let clip_box = crate::anim::fk::clip_box(&motion.skeleton, &motion.clip, true)
+            .ok_or("the built-in dance has no frames")?;
         let mut dancer = Dancer {
-            rest: body.rest.iter().map(|p| p.as_vec3a()).collect(),
-            indices: body.triangles.iter().flatten().copied().collect(),
             motion,
             body,
-            packed,
+            skinned,
+            clip_box,
             time_secs: 0.0,
-            meshes: Vec::new(),
+            poses: Vec::new(),
         };
         dancer.pose();
         Ok(dancer)
     }
 
-    /// The body at `time_secs` into the clip skinned by `m` (the f32 path), moved so its root
-    /// stands over the origin; `None` if the pose cannot be used.
-    fn skinned(&self, time_secs: f32, m: Method) -> Option<Arc<MeshData>> {
+    /// The body at `time_secs` into the clip posed for `m`, and its root's place on the
+    /// ground (what moves it back over the origin); `None` if the pose cannot be used.
+    fn posed(&self, time_secs: f32, m: Method) -> Option<(Arc<SkinnedPose>, Vec3)> {
         let pose = self.motion.clip.sample(time_secs, Wrap::Loop);
         let xforms = body::pose_transforms(&self.motion.skeleton, pose.view());
-        let reference = SkinPose::new(&xforms).ok()?;
         let root = xforms.first().map_or(DVec3::ZERO, |x| x.posed_center);
-        let shift = glam::Vec3A::new(root.x as f32, 0.0, root.z as f32);
-        let mut out = vec![glam::Vec3A::ZERO; self.rest.len()];
-        SkinPoseF32::new(&reference)
-            .skin(m, &self.packed, &self.rest, &mut out)
-            .ok()?;
-        let mut mesh = MeshData {
-            positions: out.iter().map(|p| (*p - shift).to_array()).collect(),
-            normals: Vec::new(),
-            indices: self.indices.clone(),
-        };
-        mesh.compute_normals();
-        Some(Arc::new(mesh))
+        let pose = self.skinned.pose(&xforms, m)?;
+        Some((pose, Vec3::new(root.x as f32, 0.0, root.z as f32)))
     }
 
-    /// Skins the body at `time_secs` by every method.
+    /// Poses the body at `time_secs` for every method.
     fn pose(&mut self) {
-        self.meshes = Method::ALL
+        self.poses = Method::ALL
             .into_iter()
-            .filter_map(|m| self.skinned(self.time_secs, m))
+            .filter_map(|m| self.posed(self.time_secs, m))
             .collect();
+    }
+
+    /// The box one dancer stays in over the clip, at [`DANCER_HEIGHT`], standing over the
+    /// origin.
+    fn clip_box(&self) -> (Vec3, Vec3) {
+        let scale = DANCER_HEIGHT / self.body.height as f32;
+        (self.clip_box.0 * scale, self.clip_box.1 * scale)
+    }
+
+    /// The transform that stands a body posed by [`Dancer::posed`] at `base`, scaled to
+    /// `height`.
+    fn place(&self, shift: Vec3, base: Vec3, height: f32) -> Mat4 {
+        let scale = height / self.body.height as f32;
+        Mat4::from_scale_rotation_translation(Vec3::splat(scale), Quat::IDENTITY, base)
+            * Mat4::from_translation(-shift)
     }
 }
 
 /// A crowd of [`CROWD_SIZE`] dancers, each at its own time in the clip, skinned every frame by
 /// dual quaternions (what an engine would pick: rigid, no candy wrapper, the cheapest after LBS)
-/// on every core, drawn on a square grid. `benches/skin.rs` times [`Crowd::pose`].
+/// on the GPU, drawn on a square grid. `benches/skin.rs` times [`Crowd::pose`], the CPU's part
+/// of a frame (sampling the clip and preparing each pose).
 pub struct Crowd {
     dancer: Dancer,
-    /// Per dancer, the body this frame.
-    meshes: Vec<Arc<MeshData>>,
-    /// Seconds the last frame's skinning (and normals) took, and the whole frame (update to
+    /// Per dancer, the body this frame and its root's place on the ground.
+    poses: Vec<(Arc<SkinnedPose>, Vec3)>,
+    /// Seconds the last frame's posing took on the CPU, and the whole frame (update to
     /// update).
-    skin_secs: f64,
+    pose_secs: f64,
     frame_secs: Option<f64>,
     last_update: Option<std::time::Instant>,
 }
 
 impl Crowd {
-    /// The crowd at the start of the clip, skinned once.
+    /// The crowd at the start of the clip, posed once.
     pub fn new() -> Result<Crowd, String> {
         let mut crowd = Crowd {
             dancer: Dancer::new()?,
-            meshes: Vec::new(),
-            skin_secs: 0.0,
+            poses: Vec::new(),
+            pose_secs: 0.0,
             frame_secs: None,
             last_update: None,
         };
@@ -422,8 +490,8 @@ impl Crowd {
         Ok(crowd)
     }
 
-    /// Moves the clock on by `dt_secs` and skins every dancer (positions and normals), timing
-    /// it.
+    /// Moves the clock on by `dt_secs` and poses every dancer (its joints for the GPU and its
+    /// outline), timing it.
     pub fn pose(&mut self, dt_secs: f32) {
         use rayon::prelude::*;
         let now = std::time::Instant::now();
@@ -435,20 +503,20 @@ impl Crowd {
         let duration = d.motion.clip.duration_secs().max(1e-3);
         d.time_secs = (d.time_secs + dt_secs).rem_euclid(duration);
         let (d, t) = (&self.dancer, self.dancer.time_secs);
-        self.meshes = (0..CROWD_SIZE)
+        self.poses = (0..CROWD_SIZE)
             .into_par_iter()
             .filter_map(|i| {
                 // Phases spread by the golden ratio, so that neighbours do not move together.
                 let phase = (i as f32 * 0.618_034).fract() * duration;
-                d.skinned(t + phase, Method::Dqs)
+                d.posed(t + phase, Method::Dqs)
             })
             .collect();
-        self.skin_secs = now.elapsed().as_secs_f64();
+        self.pose_secs = now.elapsed().as_secs_f64();
     }
 
-    /// How many dancers were skinned in the last frame.
+    /// How many dancers were posed in the last frame.
     pub fn dancers(&self) -> usize {
-        self.meshes.len()
+        self.poses.len()
     }
 
     /// Where dancer `i` stands: a square grid on the ground, centred on the origin.
@@ -471,8 +539,8 @@ pub struct Skinning {
     bend_deg: f64,
     bunny: Skinned,
     limb: Skinned,
-    /// The drawn cylinder's vertices along one line of its surface (segment 0 of each ring).
-    stripe: Vec<usize>,
+    /// The drawn cylinder's stripe, along segment 0 of each ring.
+    stripe: Stripe,
     drawn: Drawn,
     figures: Option<Figures>,
     sweep: Option<Sweep>,
@@ -501,9 +569,18 @@ impl Skinning {
     pub fn new() -> Self {
         let drawn_rig = rig::twist_rig_with(DRAWN_SEGMENTS, DRAWN_RINGS_PER_UNIT);
         let rings = drawn_rig.ring_vertices.len() / DRAWN_SEGMENTS;
-        let bunny = Skinned::bunny();
-        let limb = Skinned::limb(&drawn_rig);
-        let stripe = (0..rings).map(|k| k * DRAWN_SEGMENTS).collect();
+        // The bundled bunny and the rig are tested (tests/anim/skin): failing here would be a
+        // build defect.
+        let bunny = Skinned::bunny().expect("the bundled bunny binds");
+        let limb = Skinned::new(
+            &drawn_rig.rest,
+            &drawn_rig.influences,
+            2,
+            &drawn_rig.triangles,
+        )
+        .expect("the twist rig binds");
+        let line: Vec<usize> = (0..rings).map(|k| k * DRAWN_SEGMENTS).collect();
+        let stripe = Stripe::new(&drawn_rig, &line);
         let mut demo = Self {
             twist_deg: OPENING_TWIST_DEG,
             bend_deg: 0.0,
@@ -547,12 +624,17 @@ impl Skinning {
         self.dancer.as_ref().map(|d| d.body.rest.len())
     }
 
+    /// The crowd's dancers posed in the last frame, while it is on show.
+    pub fn crowd_dancers(&self) -> Option<usize> {
+        self.crowd.as_ref().map(Crowd::dancers)
+    }
+
     /// The volume-against-twist curves last measured, if any.
     pub fn sweep(&self) -> Option<&Sweep> {
         self.sweep.as_ref()
     }
 
-    /// Skins the drawn meshes again if the pose changed.
+    /// Poses the drawn meshes again if the pose changed.
     fn pose_drawn(&mut self) {
         let pose_deg = (self.twist_deg, self.bend_deg);
         if self.drawn.pose_deg == pose_deg {
@@ -568,16 +650,9 @@ impl Skinning {
             stripes: Vec::new(),
         };
         for m in Method::ALL {
-            drawn.bunnies.push(self.bunny.pose(&bunny_pose, m).1);
-            let (moved, mesh) = self.limb.pose(&limb_pose, m);
-            // Just off the surface, along the normal, so that the depth test keeps it on top.
-            let stripe = self
-                .stripe
-                .iter()
-                .map(|&i| moved[i].as_vec3() + Vec3::from(mesh.normals[i]) * 0.04)
-                .collect();
-            drawn.stripes.push(stripe);
-            drawn.limbs.push(mesh);
+            drawn.bunnies.extend(self.bunny.pose(&bunny_pose, m));
+            drawn.limbs.extend(self.limb.pose(&limb_pose, m));
+            drawn.stripes.push(self.stripe.pose(&limb_pose, m));
         }
         self.drawn = drawn;
     }
@@ -619,12 +694,11 @@ impl Skinning {
         across * (CELL_ACROSS * column + x) + Vec3::Y * (CELL_UP * row + y)
     }
 
-    /// Where dancer `k` stands, two by two as the cells are.
+    /// Where dancer `k` stands: in one row across the view as a camera first looks, each in
+    /// its share of the width.
     fn dancer_at(k: usize) -> Vec3 {
-        let across = Quat::from_rotation_y(FACING_YAW) * Vec3::X;
-        let column = (k % 2) as f32 - 0.5;
-        let row = (1 - k / 2) as f32;
-        across * (DANCER_ACROSS * column) + Vec3::Y * (DANCER_UP * row)
+        let middle = (Method::ALL.len() as f32 - 1.0) * 0.5;
+        crate::render::OrbitCamera::first_right() * DANCER_SPACING * (k as f32 - middle)
     }
 
     fn plot_ui(&self, ui: &mut egui::Ui) {
@@ -732,7 +806,7 @@ impl Demo for Skinning {
                 TEXT.crowd_note.fill(&[
                     ("n", &c.dancers()),
                     ("vertices", &c.dancer.body.rest.len()),
-                    ("skin", &ms(c.skin_secs)),
+                    ("pose", &ms(c.pose_secs)),
                     ("frame", &frame),
                 ]),
             );
@@ -755,15 +829,20 @@ impl Demo for Skinning {
         // The cylinder bends toward +Z; a quarter turn more puts the bend across the view.
         let limb_turn = facing * Quat::from_rotation_y(std::f32::consts::FRAC_PI_2);
         if let Some(c) = &self.crowd {
-            let scale = CROWD_HEIGHT / c.dancer.body.height as f32;
             let color = SKIN_METHOD_COLORS[slot(Method::Dqs)];
-            for (i, mesh) in c.meshes.iter().enumerate() {
-                let at = Mat4::from_scale_rotation_translation(
-                    Vec3::splat(scale),
-                    Quat::IDENTITY,
-                    Crowd::at(i),
-                );
-                draw.deformed(mesh.clone(), at, color);
+            for (i, (pose, shift)) in c.poses.iter().enumerate() {
+                let at = c.dancer.place(*shift, Crowd::at(i), CROWD_HEIGHT);
+                draw.skinned(pose.clone(), at, color);
+            }
+            return;
+        }
+        if let Some(d) = &self.dancer {
+            for (k, (pose, shift)) in d.poses.iter().enumerate() {
+                let color = SKIN_METHOD_COLORS[k];
+                let base = Self::dancer_at(k);
+                let name_up = d.clip_box().1.y + DANCER_NAME_ROOM * DANCER_HEIGHT;
+                draw.label(base + Vec3::Y * name_up, names(Method::ALL[k]).1, color);
+                draw.skinned_figure(pose.clone(), d.place(*shift, base, DANCER_HEIGHT), color);
             }
             return;
         }
@@ -779,23 +858,12 @@ impl Demo for Skinning {
                 limb_turn,
                 Self::in_cell(k, LIMB_AT),
             );
-            if let Some(d) = &self.dancer {
-                let base = Self::dancer_at(k);
-                let scale = DANCER_HEIGHT / d.body.height as f32;
-                let at =
-                    Mat4::from_scale_rotation_translation(Vec3::splat(scale), Quat::IDENTITY, base);
-                draw.label(base + Vec3::Y * DANCER_NAME_UP, names(m).1, color);
-                if let Some(mesh) = d.meshes.get(k) {
-                    draw.deformed(mesh.clone(), at, color);
-                }
-                continue;
-            }
             draw.label(Self::in_cell(k, [0.0, NAME_UP]), names(m).1, color);
-            if let Some(mesh) = self.drawn.bunnies.get(k) {
-                draw.deformed(mesh.clone(), bunny_at, color);
+            if let Some(pose) = self.drawn.bunnies.get(k) {
+                draw.skinned(pose.clone(), bunny_at, color);
             }
-            if let Some(mesh) = self.drawn.limbs.get(k) {
-                draw.deformed(mesh.clone(), limb_at, color);
+            if let Some(pose) = self.drawn.limbs.get(k) {
+                draw.skinned(pose.clone(), limb_at, color);
             }
             if let Some(stripe) = self.drawn.stripes.get(k) {
                 let points: Vec<Vec3> = stripe
@@ -866,9 +934,9 @@ impl Demo for Skinning {
         if let Some(c) = &self.crowd {
             out.push(Readout::count("crowd", TEXT.crowd.get(), c.dancers()));
             out.push(Readout::timing(
-                "crowd-skin-ms",
-                TEXT.crowd_skin.get(),
-                c.skin_secs * 1e3,
+                "crowd-pose-ms",
+                TEXT.crowd_pose.get(),
+                c.pose_secs * 1e3,
                 "ms",
             ));
             if let Some(f) = c.frame_secs {
@@ -960,11 +1028,11 @@ impl Demo for Skinning {
                 half * std::f32::consts::SQRT_2,
             ));
         }
-        if self.dancer.is_some() {
-            // The four dancers and their names, the body about a third as wide as it is tall.
-            let top = DANCER_UP + DANCER_NAME_UP + 0.2;
-            let half_across = DANCER_ACROSS * 0.5 + DANCER_HEIGHT * 0.4;
-            return Some((Vec3::Y * top * 0.5, (top * 0.5).max(half_across)));
+        if let Some(d) = &self.dancer {
+            // One dancer over the clip, in the row's middle; `across` holds the rest of it.
+            let (lo, hi) = d.clip_box();
+            let pad = (body::RADIUS_PER_HEIGHT as f32 + DANCER_NAME_ROOM) * DANCER_HEIGHT;
+            return Some(super::scene::sphere_within((lo, hi), pad));
         }
         // The cells with their labels lie in a plane facing the view: across ±(CELL_ACROSS/2 +
         // 1.3), up from the lower figures to the upper names. The larger half of the two is
@@ -973,6 +1041,13 @@ impl Demo for Skinning {
         let half_across = CELL_ACROSS * 0.5 + 1.3;
         let half_up = (hi - lo) * 0.5;
         Some((Vec3::Y * (lo + hi) * 0.5, half_across.max(half_up)))
+    }
+
+    fn across(&self) -> f32 {
+        match self.dancer {
+            Some(_) => DANCER_SPACING * Method::ALL.len() as f32 * 0.5,
+            None => 0.0,
+        }
     }
 
     fn set_control(&mut self, id: &str, value: f64) -> bool {

@@ -1,6 +1,7 @@
 //! Per-frame draw data: what demos push for the renderers, with builders for skeletons, the
 //! ground grid, axes and the gimbal gizmo.
 
+use super::skin::SkinnedPose;
 use crate::ui::palette;
 use glam::{Mat4, Quat, Vec2, Vec3};
 use std::sync::Arc;
@@ -90,17 +91,56 @@ pub struct LineBatch {
     pub color: [f32; 4],
 }
 
-/// A mesh whose vertices the demo moves (a skinned mesh), drawn lit and opaque like a
-/// [`MeshInstance`]. The mesh is shared, so a demo keeps it between frames and makes a new one
-/// only when its pose changes: the renderer uploads it again only when it is another `Arc`.
-#[derive(Clone, Debug, PartialEq)]
-pub struct DeformedMesh {
-    /// The vertices (positions, unit normals) and triangles, in model space.
-    pub mesh: Arc<crate::mesh::MeshData>,
+/// A skinned mesh in one pose, drawn lit and opaque like a [`MeshInstance`]: the GPU skins it
+/// ([`super::skin`]). The pose is shared, so a demo keeps it between frames and makes a new one
+/// only when the pose changes: the renderer skins again only when it is another `Arc`.
+#[derive(Clone)]
+pub struct SkinnedDraw {
+    /// The mesh, its pose and method, and its outline skinned (in model space).
+    pub pose: Arc<SkinnedPose>,
     /// World from model.
     pub transform: Mat4,
     /// Linear RGBA, drawn opaque (give alpha 1).
     pub color: [f32; 4],
+}
+
+impl SkinnedDraw {
+    /// The outline of the skinned mesh in the world: what framing and the screen boxes count
+    /// it as.
+    pub fn outline(&self) -> impl Iterator<Item = Vec3> + '_ {
+        self.pose
+            .outline()
+            .iter()
+            .map(|&p| self.transform.transform_point3(p))
+    }
+}
+
+impl std::fmt::Debug for SkinnedDraw {
+    fn fmt(&self, f: &mut std::fmt::Formatter<'_>) -> std::fmt::Result {
+        f.debug_struct("SkinnedDraw")
+            .field("method", &self.pose.method())
+            .field("vertices", &self.pose.mesh().vertices())
+            .field("transform", &self.transform)
+            .field("color", &self.color)
+            .finish()
+    }
+}
+
+impl PartialEq for SkinnedDraw {
+    fn eq(&self, other: &Self) -> bool {
+        Arc::ptr_eq(&self.pose, &other.pose)
+            && self.transform == other.transform
+            && self.color == other.color
+    }
+}
+
+/// One figure of a line-up, which the layout measures on screen.
+#[derive(Clone, Debug, PartialEq)]
+pub enum Figure {
+    /// A skeleton: its meshes, a range of [`DrawData::meshes`].
+    Skeleton(std::ops::Range<usize>),
+    /// A skinned body: one of [`DrawData::skinned`].
+    Skinned(usize),
 }
 
 /// Everything one frame of the 3D view shows; rebuilt every frame.
@@ -108,8 +148,8 @@ pub struct DeformedMesh {
 pub struct DrawData {
     /// Mesh instances.
     pub meshes: Vec<MeshInstance>,
-    /// Meshes whose vertices the demo moves (skinned meshes).
-    pub deformed: Vec<DeformedMesh>,
+    /// Skinned meshes, each in its pose.
+    pub skinned: Vec<SkinnedDraw>,
     /// Line segments.
     pub lines: Vec<LineSegment>,
     /// A batch of thin lines between shared points (the crowd), if any.
@@ -124,9 +164,9 @@ pub struct DrawData {
     /// Text at points of the scene, which the shell paints over the 3D view after projecting
     /// them with the camera (the renderers draw no text). Not part of [`DrawData::bounds`].
     pub labels: Vec<Label>,
-    /// The meshes of each skeleton drawn, as ranges of [`DrawData::meshes`]: the layout
-    /// measures each figure of a line-up on screen.
-    pub figures: Vec<std::ops::Range<usize>>,
+    /// Each skeleton and skinned body drawn as a figure: the layout measures each figure of a
+    /// line-up on screen.
+    pub figures: Vec<Figure>,
 }
 
 /// A text label at a point of the scene.
@@ -154,13 +194,19 @@ impl DrawData {
         });
     }
 
-    /// Adds a mesh whose vertices the demo moves, placed by `transform`.
-    pub fn deformed(&mut self, mesh: Arc<crate::mesh::MeshData>, transform: Mat4, color: [f32; 4]) {
-        self.deformed.push(DeformedMesh {
-            mesh,
+    /// Adds a skinned mesh in its pose, placed by `transform`.
+    pub fn skinned(&mut self, pose: Arc<SkinnedPose>, transform: Mat4, color: [f32; 4]) {
+        self.skinned.push(SkinnedDraw {
+            pose,
             transform,
             color,
         });
+    }
+
+    /// Adds a skinned mesh as [`DrawData::skinned`] does, as a figure of a line-up.
+    pub fn skinned_figure(&mut self, pose: Arc<SkinnedPose>, transform: Mat4, color: [f32; 4]) {
+        self.figures.push(Figure::Skinned(self.skinned.len()));
+        self.skinned(pose, transform, color);
     }
 
     /// Adds a label: `text` centred on where `pos` projects, painted over the 3D view.
@@ -240,7 +286,8 @@ impl DrawData {
                 color,
             );
         }
-        self.figures.push(first..self.meshes.len());
+        self.figures
+            .push(Figure::Skeleton(first..self.meshes.len()));
     }
 
     /// The three gimbal rings of an intrinsic Euler rotation: ring k turns about `axes[k]` after
@@ -286,7 +333,8 @@ impl DrawData {
     }
 
     /// A bounding sphere of everything drawn (meshes count as their unit sphere scaled by the
-    /// largest axis of their transform); `None` when empty. Used to frame the camera.
+    /// largest axis of their transform, skinned meshes as their outline); `None` when empty.
+    /// Used to frame the camera.
     pub fn bounds(&self) -> Option<(Vec3, f32)> {
         let mut lo = Vec3::splat(f32::INFINITY);
         let mut hi = Vec3::splat(f32::NEG_INFINITY);
@@ -295,12 +343,9 @@ impl DrawData {
             lo = lo.min(c - Vec3::splat(r));
             hi = hi.max(c + Vec3::splat(r));
         }
-        for d in &self.deformed {
-            for &p in &d.mesh.positions {
-                let p = d.transform.transform_point3(Vec3::from(p));
-                lo = lo.min(p);
-                hi = hi.max(p);
-            }
+        for p in self.skinned.iter().flat_map(SkinnedDraw::outline) {
+            lo = lo.min(p);
+            hi = hi.max(p);
         }
         for l in &self.lines {
             lo = lo.min(l.a).min(l.b);
@@ -318,10 +363,10 @@ impl DrawData {
         self.meshes
             .iter()
             .all(|m| m.transform.is_finite() && m.color.iter().all(|c| c.is_finite()))
-            && self.deformed.iter().all(|d| {
+            && self.skinned.iter().all(|d| {
                 d.transform.is_finite()
-                    && d.mesh.positions.iter().flatten().all(|c| c.is_finite())
-                    && d.mesh.normals.iter().flatten().all(|c| c.is_finite())
+                    && d.color.iter().all(|c| c.is_finite())
+                    && d.pose.outline().iter().all(|p| p.is_finite())
             })
             && self
                 .lines

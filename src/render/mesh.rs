@@ -1,17 +1,19 @@
 //! The lit mesh renderer: instanced triangle meshes with a transform and a colour (alpha < 1 for
-//! ghost poses) per instance, and the meshes a demo deforms (skinned meshes), whose vertices
-//! and triangles go in buffers of their own, uploaded when the demo hands over new ones.
+//! ghost poses) per instance, and skinned meshes, drawn from the vertex buffers the GPU skins
+//! them into ([`super::skin::SkinPass`]), skinned again only when a pose changes.
 //! Shader: shaders/mesh.wgsl.
 
+use super::skin::SkinPass;
 use super::{
-    ColorTarget, DeformedMesh, DynamicBuffer, Gpu, MeshInstance, MeshKind, PipelineSpec,
+    ColorTarget, DynamicBuffer, Gpu, MeshInstance, MeshKind, PipelineSpec, SkinnedDraw,
     scene_pipeline, shapes,
 };
 use crate::mesh::MeshData;
 use std::sync::Arc;
 use wgpu::util::DeviceExt;
 
-/// Keep in sync with `VertexIn` in shaders/mesh.wgsl.
+/// Keep in sync with `VertexIn` in shaders/mesh.wgsl and the skinned vertices of
+/// shaders/skin.wgsl ([`super::skin::SKINNED_BYTES`]).
 #[repr(C)]
 #[derive(Clone, Copy, bytemuck::Pod, bytemuck::Zeroable)]
 struct Vertex {
@@ -87,16 +89,6 @@ struct Batch {
     instances: std::ops::Range<u32>,
 }
 
-/// One deformed mesh in the deformed vertex and index buffers.
-struct DeformedRun {
-    /// Its triangles' indices in the index buffer.
-    indices: std::ops::Range<u32>,
-    /// Where its vertices start in the vertex buffer (added to its indices on upload).
-    base_vertex: i32,
-    /// Its instance (transform and colour) in the instance buffer.
-    instance: u32,
-}
-
 /// Owns the two mesh pipelines (opaque, ghost), the meshes and the per-frame instances.
 pub(super) struct MeshRenderer {
     opaque: wgpu::RenderPipeline,
@@ -105,20 +97,23 @@ pub(super) struct MeshRenderer {
     instances: DynamicBuffer,
     opaque_batches: Vec<Batch>,
     transparent_batches: Vec<Batch>,
-    deformed_vertices: DynamicBuffer,
-    deformed_indices: DynamicBuffer,
-    deformed_runs: Vec<DeformedRun>,
-    /// The deformed meshes last uploaded: a frame with the same `Arc`s skips the upload.
-    uploaded: Vec<Arc<MeshData>>,
+    /// The skinning passes (`None` on an adapter without compute shaders, which then draws
+    /// no skinned meshes).
+    skin: Option<SkinPass>,
+    /// The instance (transform and colour) of each skinned draw of this frame.
+    skinned_instances: Vec<u32>,
+    /// The poses last skinned: a frame with the same `Arc`s draws what they left.
+    skinned: Vec<Arc<super::skin::SkinnedPose>>,
 }
 
 impl MeshRenderer {
     pub(super) fn new(
-        device: &wgpu::Device,
+        gpu: &Gpu,
         layout: &wgpu::PipelineLayout,
         target: ColorTarget,
         subject: &MeshData,
     ) -> Self {
+        let device = &gpu.device;
         let module = device.create_shader_module(wgpu::ShaderModuleDescriptor {
             label: Some("mesh.wgsl"),
             source: wgpu::ShaderSource::Wgsl(include_str!("../../shaders/mesh.wgsl").into()),
@@ -171,14 +166,11 @@ impl MeshRenderer {
             instances: DynamicBuffer::new(device, "mesh instances"),
             opaque_batches: Vec::new(),
             transparent_batches: Vec::new(),
-            deformed_vertices: DynamicBuffer::new(device, "deformed vertices"),
-            deformed_indices: DynamicBuffer::with_usage(
-                device,
-                "deformed indices",
-                wgpu::BufferUsages::INDEX,
-            ),
-            deformed_runs: Vec::new(),
-            uploaded: Vec::new(),
+            skin: SkinPass::new(gpu)
+                .inspect_err(|e| eprintln!("skinned meshes are not drawn: {e}"))
+                .ok(),
+            skinned_instances: Vec::new(),
+            skinned: Vec::new(),
         }
     }
 
@@ -187,16 +179,18 @@ impl MeshRenderer {
     }
 
     /// Sorts this frame's instances into opaque and ghost runs per mesh and uploads them, with
-    /// the deformed meshes' instances after them (and their vertices when they are new).
+    /// the skinned meshes' instances after them; records the skinning of the skinned meshes
+    /// into `encoder` when their poses changed.
     pub(super) fn prepare(
         &mut self,
         gpu: &Gpu,
+        encoder: &mut wgpu::CommandEncoder,
         instances: &[MeshInstance],
-        deformed: &[DeformedMesh],
+        skinned: &[SkinnedDraw],
     ) {
         self.opaque_batches.clear();
         self.transparent_batches.clear();
-        let mut data = Vec::with_capacity(instances.len());
+        let mut data = Vec::with_capacity(instances.len() + skinned.len());
         for transparent in [false, true] {
             for kind in MeshKind::ALL {
                 let start = data.len() as u32;
@@ -220,65 +214,50 @@ impl MeshRenderer {
                 }
             }
         }
-        self.deformed_runs.clear();
-        let (mut index, mut vertex) = (0u32, 0i32);
-        for d in deformed {
-            let count = d.mesh.indices.len() as u32;
-            self.deformed_runs.push(DeformedRun {
-                indices: index..index + count,
-                base_vertex: vertex,
-                instance: data.len() as u32,
-            });
+        self.skinned_instances.clear();
+        for d in skinned {
+            self.skinned_instances.push(data.len() as u32);
             data.push(MeshInstanceGpu::new(&MeshInstance {
                 mesh: MeshKind::Subject,
                 transform: d.transform,
                 color: d.color,
             }));
-            index += count;
-            vertex += d.mesh.positions.len() as i32;
         }
         self.instances.write(gpu, bytemuck::cast_slice(&data));
-        let same = self.uploaded.len() == deformed.len()
+        let Some(skin) = &mut self.skin else {
+            self.skinned_instances.clear();
+            return;
+        };
+        // A frame without skinned meshes (another demo's thumbnail) leaves the last ones.
+        let same = self.skinned.len() == skinned.len()
             && self
-                .uploaded
+                .skinned
                 .iter()
-                .zip(deformed)
-                .all(|(a, b)| Arc::ptr_eq(a, &b.mesh));
-        if !same {
-            let vertices: Vec<Vertex> = deformed
-                .iter()
-                .flat_map(|d| d.mesh.positions.iter().zip(&d.mesh.normals))
-                .map(|(&pos, &normal)| Vertex { pos, normal })
-                .collect();
-            // Offset by hand rather than by a base vertex, which wgpu's GL backend may lack
-            // (`DownlevelFlags::BASE_VERTEX`).
-            let mut indices = Vec::with_capacity(index as usize);
-            for (d, run) in deformed.iter().zip(&self.deformed_runs) {
-                let base = run.base_vertex as u32;
-                indices.extend(d.mesh.indices.iter().map(|i| i + base));
-            }
-            self.deformed_vertices
-                .write(gpu, bytemuck::cast_slice(&vertices));
-            self.deformed_indices
-                .write(gpu, bytemuck::cast_slice(&indices));
-            self.uploaded = deformed.iter().map(|d| d.mesh.clone()).collect();
+                .zip(skinned)
+                .all(|(a, b)| Arc::ptr_eq(a, &b.pose));
+        if !skinned.is_empty() && !same {
+            let poses: Vec<&super::skin::SkinnedPose> = skinned.iter().map(|d| &*d.pose).collect();
+            skin.prepare(gpu, &poses);
+            skin.record(encoder);
+            self.skinned = skinned.iter().map(|d| d.pose.clone()).collect();
         }
     }
 
     pub(super) fn draw_opaque(&self, pass: &mut wgpu::RenderPass<'_>) {
         self.draw(pass, &self.opaque, &self.opaque_batches);
-        if self.deformed_runs.is_empty() {
+        let Some(skin) = &self.skin else {
+            return;
+        };
+        if self.skinned_instances.is_empty() {
             return;
         }
         pass.set_pipeline(&self.opaque);
         pass.set_vertex_buffer(1, self.instances.buffer.slice(..));
-        pass.set_vertex_buffer(0, self.deformed_vertices.buffer.slice(..));
-        pass.set_index_buffer(
-            self.deformed_indices.buffer.slice(..),
-            wgpu::IndexFormat::Uint32,
-        );
-        for run in &self.deformed_runs {
-            pass.draw_indexed(run.indices.clone(), 0, run.instance..run.instance + 1);
+        for (k, &instance) in self.skinned_instances.iter().enumerate() {
+            let (vertices, indices, count) = skin.buffers(k);
+            pass.set_vertex_buffer(0, vertices);
+            pass.set_index_buffer(indices.slice(..), wgpu::IndexFormat::Uint32);
+            pass.draw_indexed(0..count, 0, instance..instance + 1);
         }
     }
 

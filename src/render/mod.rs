@@ -29,7 +29,9 @@ pub mod shapes;
 pub mod skin;
 
 pub use camera::{OrbitCamera, Ray};
-pub use draw::{DeformedMesh, DrawData, Label, LineBatch, LineSegment, MeshInstance, MeshKind};
+pub use draw::{
+    DrawData, Figure, Label, LineBatch, LineSegment, MeshInstance, MeshKind, SkinnedDraw,
+};
 
 use crate::mesh::MeshData;
 
@@ -346,7 +348,7 @@ impl Renderers {
             camera_buffer,
             camera_bind_group,
             background: scene_pipeline(device, &layout, target, background),
-            meshes: mesh::MeshRenderer::new(device, &layout, target, subject),
+            meshes: mesh::MeshRenderer::new(gpu, &layout, target, subject),
             lines: lines::LineRenderer::new(device, &layout, target),
             line_batch: lines::LineBatchRenderer::new(device, &layout, target),
             direct: None,
@@ -453,7 +455,8 @@ impl Renderers {
         };
         gpu.queue
             .write_buffer(&self.camera_buffer, 0, bytemuck::bytes_of(&uniform));
-        self.meshes.prepare(gpu, &draw.meshes, &draw.deformed);
+        self.meshes
+            .prepare(gpu, encoder, &draw.meshes, &draw.skinned);
         match draw.grid_spacing {
             Some(spacing) => {
                 let mut lines = draw::grid_segments(10, spacing, draw.grid_offset);

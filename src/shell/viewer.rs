@@ -6,7 +6,7 @@ use super::text::TEXT;
 use crate::demos::{Demo, REGISTRY, Shared};
 use crate::mesh;
 use crate::painter::UiRenderer;
-use crate::render::{DrawData, Gpu, Label, Msaa, OrbitCamera, Renderers};
+use crate::render::{DrawData, Figure, Gpu, Label, Msaa, OrbitCamera, Renderers};
 use crate::text::Lang;
 use crate::ui::placed::{self, Placed};
 use glam::Vec3;
@@ -944,19 +944,18 @@ impl Viewer {
 pub(super) const BOUNDS_SHARE: f32 = 0.8 / crate::render::camera::FRAME_MARGIN;
 
 /// The screen box (points) of what `draw` holds, seen by `camera` in the view at `rect`: every
-/// line end, crowd point, deformed mesh vertex and mesh box corner projected; `None` when
-/// nothing is in front of it.
+/// line end, crowd point, skinned mesh's outline vertex and mesh box corner projected; `None`
+/// when nothing is in front of it.
 fn subject_rect(draw: &DrawData, camera: &OrbitCamera, rect: egui::Rect) -> Option<egui::Rect> {
     let points = draw
         .meshes
         .iter()
         .flat_map(mesh_corners)
-        .chain(draw.deformed.iter().flat_map(|d| {
-            d.mesh
-                .positions
+        .chain(
+            draw.skinned
                 .iter()
-                .map(|&p| d.transform.transform_point3(glam::Vec3::from(p)))
-        }))
+                .flat_map(crate::render::SkinnedDraw::outline),
+        )
         .chain(draw.lines.iter().flat_map(|l| [l.a, l.b]))
         .chain(
             draw.line_batch
@@ -966,20 +965,28 @@ fn subject_rect(draw: &DrawData, camera: &OrbitCamera, rect: egui::Rect) -> Opti
     screen_box(points, camera, rect)
 }
 
-/// The screen box (points) of each skeleton in `draw` ([`DrawData::figures`]): the cubes
-/// around its joints' spheres (its bones lie between them).
+/// The screen box (points) of each figure in `draw` ([`DrawData::figures`]): a skeleton's the
+/// cubes around its joints' spheres (its bones lie between them), a skinned body's its outline.
 fn figure_rects(draw: &DrawData, camera: &OrbitCamera, rect: egui::Rect) -> Vec<egui::Rect> {
-    let joints = |r: &std::ops::Range<usize>| {
-        let meshes = draw.meshes.get(r.clone()).unwrap_or_default();
-        meshes
-            .iter()
-            .filter(|m| m.mesh == crate::render::MeshKind::Joint)
-            .flat_map(mesh_corners)
-            .collect::<Vec<_>>()
+    let points = |f: &Figure| -> Vec<glam::Vec3> {
+        match f {
+            Figure::Skeleton(r) => draw
+                .meshes
+                .get(r.clone())
+                .unwrap_or_default()
+                .iter()
+                .filter(|m| m.mesh == crate::render::MeshKind::Joint)
+                .flat_map(mesh_corners)
+                .collect(),
+            Figure::Skinned(k) => draw
+                .skinned
+                .get(*k)
+                .map_or(Vec::new(), |d| d.outline().collect()),
+        }
     };
     draw.figures
         .iter()
-        .filter_map(|r| screen_box(joints(r).into_iter(), camera, rect))
+        .filter_map(|f| screen_box(points(f).into_iter(), camera, rect))
         .collect()
 }
 

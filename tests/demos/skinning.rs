@@ -2,10 +2,10 @@
 //! readouts against the closed forms of the twist rig, and through what it draws. No GPU.
 
 use glam::Vec3;
-use kaiten::anim::skin::rig;
+use kaiten::anim::skin::{Method, SkinPose, rig};
 use kaiten::demos::skinning::Skinning;
 use kaiten::demos::{Demo, Shared};
-use kaiten::render::DrawData;
+use kaiten::render::{DrawData, Figure};
 use std::time::{Duration, Instant};
 
 /// Steps the demo until its measurements are in.
@@ -118,8 +118,8 @@ fn the_plotted_sweep_follows_the_closed_form_for_lbs_and_stays_flat_for_the_othe
 }
 
 /// What is drawn is what is measured: four skinned bunnies and four cylinders, one cell per
-/// method, named above; at 180° of twist the drawn LBS cylinder's middle ring lies on its axis
-/// and the dual-quaternion one keeps its radius.
+/// method, named above (`tests/anim/skin/gpu.rs` skins them on the GPU against the
+/// reference); the view's bounds hold every vertex of the drawn meshes, by the reference.
 #[test]
 fn the_cells_draw_each_method_skinned() {
     let mut d = Skinning::new();
@@ -127,8 +127,11 @@ fn the_cells_draw_each_method_skinned() {
     settle(&mut d);
     let mut draw = DrawData::default();
     d.scene(&mut draw, &Shared::default());
-    assert_eq!(draw.deformed.len(), 8, "a bunny and a cylinder per method");
+    assert_eq!(draw.skinned.len(), 8, "a bunny and a cylinder per method");
     assert!(draw.is_finite());
+    let methods: Vec<Method> = draw.skinned.iter().map(|s| s.pose.method()).collect();
+    let pairs: Vec<Method> = Method::ALL.iter().flat_map(|&m| [m, m]).collect();
+    assert_eq!(methods, pairs);
     let names: Vec<&str> = draw
         .labels
         .iter()
@@ -136,23 +139,26 @@ fn the_cells_draw_each_method_skinned() {
         .map(|l| l.text.as_str())
         .collect();
     assert_eq!(names, ["LBS", "DQS", "talk's blend", "Alexa"]);
-    // The cylinders are the second mesh of each cell; the drawn rig has 48 vertices around
-    // a ring and 20 rings per unit, so its ring at y = 2 (w = ½) starts at vertex 40·48.
-    let middle = 40 * 48..41 * 48;
-    let radius = |mesh: &kaiten::mesh::MeshData| {
-        mesh.positions[middle.clone()]
+    // The drawn cylinders (48 segments, 20 rings a unit) at 180°, by the reference.
+    let limb = rig::twist_rig_with(48, 20);
+    let pose = SkinPose::new(&rig::twist_pose(std::f64::consts::PI, 0.0)).unwrap();
+    let (centre, radius) = draw.bounds().expect("something is drawn");
+    for (k, m) in Method::ALL.into_iter().enumerate() {
+        let drawn = &draw.skinned[2 * k + 1];
+        let moved = pose.skin(m, &limb.rest, &limb.influences).unwrap();
+        let far = moved
             .iter()
-            .map(|p| (Vec3::from(*p) - Vec3::new(0.0, 2.0, 0.0)).length())
-            .fold(0.0f32, f32::max)
-    };
-    let lbs = radius(&draw.deformed[1].mesh);
-    let dqs = radius(&draw.deformed[3].mesh);
-    assert!(lbs < 1e-5, "LBS's middle ring: {lbs}");
-    assert!((dqs - 1.0).abs() < 1e-5, "DQS's middle ring: {dqs}");
+            .map(|p| (drawn.transform.transform_point3(p.as_vec3()) - centre).length())
+            .fold(0.0f32, f32::max);
+        assert!(
+            far <= radius,
+            "{m:?}: a vertex {far} from the bounds' centre, radius {radius}"
+        );
+    }
 }
 
-/// D puts the built-in dance, on its body, in every cell and plays it; D again brings the
-/// bunny and the cylinder back.
+/// D puts the built-in dance, on its body, in one row of four, one per method, each a figure
+/// of the line-up, and plays it; D again brings the bunny and the cylinder back.
 #[test]
 fn the_dancer_key_plays_the_dance_skinned_four_ways() {
     let mut d = Skinning::new();
@@ -165,47 +171,66 @@ fn the_dancer_key_plays_the_dance_skinned_four_ways() {
         draw
     };
     let first = frame(&d);
-    assert_eq!(first.deformed.len(), 4, "one dancer per method");
-    for m in &first.deformed {
-        assert_eq!(m.mesh.positions.len(), vertices);
+    assert_eq!(first.skinned.len(), 4, "one dancer per method");
+    assert_eq!(
+        first.figures,
+        (0..4).map(Figure::Skinned).collect::<Vec<_>>()
+    );
+    for (m, s) in Method::ALL.iter().zip(&first.skinned) {
+        assert_eq!(s.pose.mesh().vertices(), vertices);
+        assert_eq!(s.pose.method(), *m);
+    }
+    // One row: each dancer's outline to the right of the one before, as the camera first looks.
+    let right = kaiten::render::OrbitCamera::first_right();
+    let spans: Vec<(f32, f32)> = first
+        .skinned
+        .iter()
+        .map(|s| {
+            s.outline()
+                .fold((f32::INFINITY, f32::NEG_INFINITY), |(lo, hi), p| {
+                    (lo.min(p.dot(right)), hi.max(p.dot(right)))
+                })
+        })
+        .collect();
+    for w in spans.windows(2) {
+        assert!(w[0].1 < w[1].0, "dancers side by side: {spans:?}");
     }
     for _ in 0..30 {
         d.update(1.0 / 60.0);
     }
     let later = frame(&d);
     assert!(later.is_finite());
-    let moved = first.deformed[0]
-        .mesh
-        .positions
-        .iter()
-        .zip(&later.deformed[0].mesh.positions)
-        .map(|(a, b)| (Vec3::from(*a) - Vec3::from(*b)).length())
+    let moved = first.skinned[0]
+        .outline()
+        .zip(later.skinned[0].outline())
+        .map(|(a, b)| (a - b).length())
         .fold(0.0f32, f32::max);
     assert!(moved > 1e-3, "the dance moves the body: {moved}");
     assert!(d.key(egui::Key::D));
     assert_eq!(d.dancer_vertices(), None);
-    assert_eq!(frame(&d).deformed.len(), 8);
+    assert_eq!(frame(&d).skinned.len(), 8);
 }
 
-/// K shows the crowd: every dancer skinned and drawn, dancers at different times in the clip,
+/// K shows the crowd: every dancer posed and drawn, dancers at different times in the clip,
 /// and the frame time as a headline once two frames have passed; K again brings the cells back.
 #[test]
-fn the_crowd_key_skins_every_dancer_and_times_the_frame() {
+fn the_crowd_key_poses_every_dancer_and_times_the_frame() {
     let mut d = Skinning::new();
     assert!(d.key(egui::Key::K));
     d.update(1.0 / 60.0);
     let mut draw = DrawData::default();
     d.scene(&mut draw, &Shared::default());
-    assert_eq!(draw.deformed.len(), kaiten::demos::skinning::CROWD_SIZE);
+    assert_eq!(draw.skinned.len(), kaiten::demos::skinning::CROWD_SIZE);
+    assert_eq!(d.crowd_dancers(), Some(kaiten::demos::skinning::CROWD_SIZE));
     assert!(draw.is_finite());
-    // Two dancers in different poses: the same mesh moved would differ only by its place.
-    let (a, b) = (&draw.deformed[0].mesh, &draw.deformed[1].mesh);
-    let offset = Vec3::from(a.positions[0]) - Vec3::from(b.positions[0]);
+    // Two dancers in different poses: the same body moved would differ only by its place.
+    let (a, b) = (&draw.skinned[0], &draw.skinned[1]);
+    let (a, b): (Vec<Vec3>, Vec<Vec3>) = (a.outline().collect(), b.outline().collect());
+    let offset = a[0] - b[0];
     let differ = a
-        .positions
         .iter()
-        .zip(&b.positions)
-        .any(|(p, q)| (Vec3::from(*p) - Vec3::from(*q) - offset).length() > 1e-2);
+        .zip(&b)
+        .any(|(p, q)| (*p - *q - offset).length() > 1e-2);
     assert!(differ, "every dancer plays its own time");
     let readouts = d.readouts();
     let value = |id: &str| {
@@ -220,9 +245,9 @@ fn the_crowd_key_skins_every_dancer_and_times_the_frame() {
     );
     let frame = readouts.iter().find(|r| r.id == "crowd-frame-ms");
     assert!(frame.is_some_and(|r| r.headline.is_some() && r.value.number() > Some(0.0)));
-    assert!(value("crowd-skin-ms").is_some_and(|ms| ms > 0.0));
+    assert!(value("crowd-pose-ms").is_some_and(|ms| ms > 0.0));
     assert!(d.key(egui::Key::K));
     let mut draw = DrawData::default();
     d.scene(&mut draw, &Shared::default());
-    assert_eq!(draw.deformed.len(), 8);
+    assert_eq!(draw.skinned.len(), 8);
 }

@@ -2,7 +2,8 @@
 //! the 3D view frames (`kaiten shot --layout`'s `view.subject`) is at least two fifths of the
 //! view's height, for the built-in clips, the skinning demo's dancers (D) and a CMU dance
 //! loaded from a file, at the start and after the clip has travelled; in a line-up
-//! (`view.figures`) so is each figure, and each has its own share of the width (no two overlap).
+//! (`view.figures`: smoothing's and compression's skeletons, skinning's four dancers) so is
+//! each figure, and each has its own share of the width (no two overlap).
 
 use crate::common::data::mocap_dir;
 use std::process::Command;
@@ -109,11 +110,19 @@ fn the_subject_fills_two_fifths_of_the_view_height() {
     for time in ["1", "5"] {
         for layout in layouts(&["--demo", "skinning", "--keys", "D", "--time", time]) {
             checked += 1;
+            lineups += 1;
             if share(&layout) < LEAST_SHARE {
                 problems.push(format!(
                     "skinning's dancers at {time} s: {:.0} %",
                     100.0 * share(&layout)
                 ));
+            }
+            for p in figure_problems(&layout) {
+                problems.push(format!("skinning's dancers at {time} s: {p}"));
+            }
+            let figures = layout["view"]["figures"].as_array().map_or(0, Vec::len);
+            if figures != 4 {
+                problems.push(format!("skinning's dancers at {time} s: {figures} figures"));
             }
         }
     }
@@ -133,7 +142,7 @@ fn the_subject_fills_two_fifths_of_the_view_height() {
         }
     }
     assert!(checked >= 2 * SKELETON_DEMOS.len(), "only {checked} views");
-    assert_eq!(lineups, 2 * LINEUPS.len(), "line-ups checked");
+    assert_eq!(lineups, 2 * (LINEUPS.len() + 1), "line-ups checked");
     assert!(
         problems.is_empty(),
         "subjects under {:.0} % of the view's height:\n{}",
