@@ -184,7 +184,7 @@ pub enum Layout {
 /// The width of each figure's share of a line-up side by side, in body heights: a dancer with
 /// arms out fits it, and four shares across a 16:9 view leave each figure over two fifths of
 /// the view's height.
-pub(crate) const SPACING: f32 = 0.8;
+const SPACING: f32 = 0.8;
 
 /// Alpha of a result drawn over the original, and of a placeholder while computing.
 const OVERLAY_ALPHA: f32 = 0.5;

@@ -161,12 +161,16 @@ const LIMB_SCALE: f32 = 0.3;
 const NAME_UP: f32 = 1.85;
 const FIGURES_UP: f32 = -0.3;
 /// The dancers, in one row in the cells' order, framed on their own (D frames the view again):
-/// their height (units), each one's share of the row's width (a line-up's, in body heights:
-/// a dancer with arms out fits it), and the room above the highest head for the names, in
-/// body heights.
+/// their height (units), each one's share of the row's width, and the room above the highest
+/// head for the names, in body heights. The share is narrower than a line-up's
+/// (`lineup::SPACING`, 0.8 body heights): this demo's view on stage is about as tall as it is
+/// wide (its plot is in the side panel, not under the view), and four shares of 0.55 leave each
+/// dancer over two fifths of its height; the dance is wider than that in some frames (its
+/// skeleton up to 0.63 body heights across the row, arms out), where hands reach into the
+/// neighbour's share.
 const DANCER_HEIGHT: f32 = 2.0;
-const DANCER_SPACING: f32 = DANCER_HEIGHT * crate::demos::lineup::SPACING;
-const DANCER_NAME_ROOM: f32 = 0.05;
+const DANCER_SPACING: f32 = DANCER_HEIGHT * 0.55;
+const DANCER_NAME_ROOM: f32 = 0.08;
 /// The camera's default yaw (`OrbitCamera::default`): the cells are laid out across the view
 /// and turned to face it, so that none hides another.
 const FACING_YAW: f32 = 0.6;

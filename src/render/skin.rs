@@ -571,7 +571,9 @@ impl SkinPass {
             members[g].push(k);
         }
         let limits = device.limits();
-        let limit = limits.max_storage_buffer_binding_size.min(limits.max_buffer_size);
+        let limit = limits
+            .max_storage_buffer_binding_size
+            .min(limits.max_buffer_size);
         let most = u64::from(limits.max_compute_workgroups_per_dimension);
         let pipelines = Pipelines {
             skin: &self.skin,

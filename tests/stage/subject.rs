@@ -3,7 +3,8 @@
 //! view's height, for the built-in clips, the skinning demo's dancers (D) and a CMU dance
 //! loaded from a file, at the start and after the clip has travelled; in a line-up
 //! (`view.figures`: smoothing's and compression's skeletons, skinning's four dancers) so is
-//! each figure, and each has its own share of the width (no two overlap).
+//! each figure, and each has its own share of the width (no two overlap; skinning's dancers,
+//! in a view about as tall as wide, may reach into the next share, but not past its middle).
 
 use crate::common::data::mocap_dir;
 use std::process::Command;
@@ -76,6 +77,39 @@ fn figure_problems(layout: &serde_json::Value) -> Vec<String> {
     out
 }
 
+/// What is wrong with the skinning demo's dancers in `layout`: one under [`LEAST_SHARE`] of
+/// the view's height, or one whose middle lies in a neighbour's box (out of its own share of
+/// the width). Their boxes may overlap at the edges: that view is about as tall as it is wide,
+/// so four shares leaving each dancer two fifths of its height are 0.55 body heights wide, and
+/// the dance is wider than that in some frames (hands reach into the next share).
+fn dancer_problems(layout: &serde_json::Value) -> Vec<String> {
+    let view = &layout["view"];
+    let rect = |r: &serde_json::Value| [0, 1, 2, 3].map(|k| r[k].as_f64().unwrap_or(0.0));
+    let height = rect(&view["rect"])[3].max(1.0);
+    let mut figures: Vec<[f64; 4]> = view["figures"]
+        .as_array()
+        .map(|a| a.iter().map(rect).collect())
+        .unwrap_or_default();
+    figures.sort_by(|a, b| (a[0] + a[2] / 2.0).total_cmp(&(b[0] + b[2] / 2.0)));
+    let mut out: Vec<String> = figures
+        .iter()
+        .enumerate()
+        .filter(|(_, f)| f[3] / height < LEAST_SHARE)
+        .map(|(i, f)| format!("dancer {i}: {:.0} %", 100.0 * f[3] / height))
+        .collect();
+    let middle = |f: &[f64; 4]| f[0] + f[2] / 2.0;
+    for (i, pair) in figures.windows(2).enumerate() {
+        let [a, b] = [pair[0], pair[1]];
+        if middle(&a) >= b[0] || middle(&b) <= a[0] + a[2] {
+            out.push(format!(
+                "dancer {i} or {} has its middle in the other's box",
+                i + 1
+            ));
+        }
+    }
+    out
+}
+
 #[test]
 fn the_subject_fills_two_fifths_of_the_view_height() {
     let dir = std::env::temp_dir().join(format!("kaiten-stage-subject-{}", std::process::id()));
@@ -117,7 +151,7 @@ fn the_subject_fills_two_fifths_of_the_view_height() {
                     100.0 * share(&layout)
                 ));
             }
-            for p in figure_problems(&layout) {
+            for p in dancer_problems(&layout) {
                 problems.push(format!("skinning's dancers at {time} s: {p}"));
             }
             let figures = layout["view"]["figures"].as_array().map_or(0, Vec::len);
