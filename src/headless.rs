@@ -408,6 +408,7 @@ impl Headless {
                     text: t.text.clone(),
                     lines: t.lines.clone(),
                     rect: px(t.rect),
+                    cut: t.cut,
                 })
                 .collect(),
             plots: viewer
@@ -498,6 +499,8 @@ pub struct LaidOutText {
     pub lines: Vec<String>,
     /// Where it was drawn, [x, y, w, h] in pixels.
     pub rect: [f32; 4],
+    /// Drawn partly outside its panel or scroll area: a row cut through, or rows cut off.
+    pub cut: bool,
 }
 
 /// A plot: its title and the tick labels drawn on its axes.

@@ -117,13 +117,14 @@ const SCIENTIFIC_SIGNIFICANT: usize = 2;
 /// from 1e-3 to below 1e6 (379.2, 41.03, 0.05123, 12345), scientific outside it with two
 /// significant digits and the power of ten as a superscript (3×10⁻¹¹, 9.4×10⁻⁵, 1.2×10⁷), no
 /// trailing zeros (60, not 60.00; 2.5, not 2.500), "0" for zero and for anything that rounds
-/// to it, never "-0"; "NaN", "∞" and "-∞" as themselves.
+/// to it, never "−0"; a negative with the minus sign U+2212 (−21.17, not the hyphen of
+/// "-21.17"); "NaN", "∞" and "−∞" as themselves.
 pub fn format_number(value: f64) -> String {
     if value.is_nan() {
         return "NaN".into();
     }
     if value.is_infinite() {
-        return if value > 0.0 { "∞" } else { "-∞" }.into();
+        return if value > 0.0 { "∞" } else { "−∞" }.into();
     }
     if value == 0.0 {
         return "0".into();
@@ -133,18 +134,42 @@ pub fn format_number(value: f64) -> String {
         let s = format!("{:.*e}", SCIENTIFIC_SIGNIFICANT - 1, value);
         let (mantissa, exponent) = s.split_once('e').unwrap_or((&s, "0"));
         let exponent: i32 = exponent.parse().unwrap_or(0);
-        return format!("{}×10{}", trim_zeros(mantissa), superscript(exponent));
+        return minus(&format!(
+            "{}×10{}",
+            trim_zeros(mantissa),
+            superscript(exponent)
+        ));
     }
     let decimals = (SIGNIFICANT - 1 - magnitude).max(0) as usize;
-    let s = trim_zeros(&format!("{value:.decimals$}")).to_string();
-    // Rounding can leave "-0.000" for tiny negatives in range: show it as 0.
+    fixed(value, decimals, true)
+}
+
+/// `value` with exactly `decimals` decimals (a plot's tick, whose step sets them: 1.0, 1.5,
+/// 2.0), its minus typeset as [`format_number`]'s, never "−0".
+pub fn format_fixed(value: f64, decimals: usize) -> String {
+    fixed(value, decimals, false)
+}
+
+/// `value` at `decimals` decimals, without its trailing zeros where `trim`; "0" where it
+/// rounds to zero (no "−0.000"), else a typeset minus.
+fn fixed(value: f64, decimals: usize, trim: bool) -> String {
+    let s = format!("{value:.decimals$}");
+    let s = if trim { trim_zeros(&s) } else { &s };
     if s.trim_start_matches('-')
         .chars()
         .all(|c| c == '0' || c == '.')
     {
         "0".into()
     } else {
-        s
+        minus(s)
+    }
+}
+
+/// `s` with a leading ASCII hyphen-minus as the minus sign U+2212, the one type sets.
+fn minus(s: &str) -> String {
+    match s.strip_prefix('-') {
+        Some(rest) => format!("−{rest}"),
+        None => s.to_string(),
     }
 }
 
@@ -297,12 +322,19 @@ mod tests {
         assert_eq!(format_number(3.0e-11), "3×10⁻¹¹");
         assert_eq!(format_number(9.353e-5), "9.4×10⁻⁵");
         assert_eq!(format_number(-0.0), "0");
-        assert_eq!(format_number(-0.00000001), "-1×10⁻⁸");
-        assert_eq!(format_number(-0.00099999), "-1×10⁻³");
-        assert_eq!(format_number(-0.0012344), "-0.001234");
+        assert_eq!(format_number(-0.00000001), "−1×10⁻⁸");
+        assert_eq!(format_number(-0.00099999), "−1×10⁻³");
+        assert_eq!(format_number(-0.0012344), "−0.001234");
+        assert_eq!(format_number(-0.00001), "−1×10⁻⁵");
+        assert_eq!(format_number(-0.00004), "−4×10⁻⁵");
         assert_eq!(format_number(0.0), "0");
-        assert_eq!(format_number(-2.5), "-2.5");
+        assert_eq!(format_number(-2.5), "−2.5");
+        assert_eq!(format_number(-21.1749), "−21.17");
         assert_eq!(format_number(f64::INFINITY), "∞");
+        assert_eq!(format_number(f64::NEG_INFINITY), "−∞");
+        assert_eq!(format_fixed(-20.0, 0), "−20");
+        assert_eq!(format_fixed(1.0, 1), "1.0");
+        assert_eq!(format_fixed(-0.04, 1), "0");
         assert_eq!(format_number(60.0), "60");
         assert_eq!(format_number(100.0), "100");
         assert_eq!(format_number(1.2e7), "1.2×10⁷");

@@ -410,7 +410,7 @@ impl BlendSpaceDemo {
     /// current language for the built-in ones).
     fn short_label(name: &str) -> String {
         match name.strip_prefix("walk ") {
-            Some(rest) => rest.replace(" m/s", "").replace("°/s", "°"),
+            Some(rest) => walk_features(rest).replace(" m/s", "").replace("°/s", "°"),
             None => sequence_label(name),
         }
     }
@@ -427,13 +427,16 @@ impl BlendSpaceDemo {
                 label: TEXT.x_axis.get(),
                 lo: f_lo.mean_speed_mps,
                 hi: f_hi.mean_speed_mps,
-                format: |v| format!("{v:.1}"),
+                format: |v| crate::readout::format_fixed(v, 1),
             })
             .y_axis(AxisTicks {
                 label: TEXT.y_axis.get(),
                 lo: f_lo.turn_rate_deg_per_sec,
                 hi: f_hi.turn_rate_deg_per_sec,
-                format: |v| format!("{v:+.0}"),
+                format: |v| match crate::readout::format_number(v.round()) {
+                    s if v.round() > 0.0 => format!("+{s}"),
+                    s => s,
+                },
             })
             .show(ui);
 
@@ -893,10 +896,16 @@ fn sequence_label(name: &str) -> String {
         "dance" => TEXT.dance.get().to_string(),
         "jump" => TEXT.jump.get().to_string(),
         _ => match name.strip_prefix("walk ") {
-            Some(features) => TEXT.walk.fill(&[("features", &features)]),
+            Some(features) => TEXT.walk.fill(&[("features", &walk_features(features))]),
             None => name.to_string(),
         },
     }
+}
+
+/// The features of a built-in walk's name ("0.7 m/s -60°/s", an id that stays ASCII) as a
+/// screen sets them: the turn's minus the minus sign U+2212.
+fn walk_features(features: &str) -> String {
+    features.replace('-', "−")
 }
 
 /// Menu label of a pose-blend method.
@@ -948,7 +957,12 @@ mod tests {
             "1.4 +60°"
         );
         assert_eq!(sequence_label("my clip"), "my clip");
+        assert_eq!(
+            BlendSpaceDemo::short_label("walk 0.7 m/s -60°/s"),
+            "0.7 −60°"
+        );
         crate::text::set_lang(crate::text::Lang::En);
+        assert_eq!(sequence_label("walk 0.7 m/s -60°/s"), "walk 0.7 m/s −60°/s");
         assert_eq!(sequence_label("walk 1.4 m/s +60°/s"), "walk 1.4 m/s +60°/s");
     }
 }

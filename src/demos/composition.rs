@@ -206,7 +206,7 @@ impl Composition {
                 .custom_formatter(crate::ui::widgets::typeset)
                 .suffix("°"),
             TEXT.angle.get(),
-            "-180.0°",
+            "−180.0°",
         );
     }
 

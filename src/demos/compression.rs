@@ -564,7 +564,7 @@ impl CompressionDemo {
                 .filter(|_| self.settings.spaces().contains(&space))
                 .map_or(String::new(), |c| {
                     TEXT.legend_ratio
-                        .fill(&[("ratio", &format!("{:.2}", c.report.ratio))])
+                        .fill(&[("ratio", &crate::readout::format_number(c.report.ratio))])
                 });
             let text = TEXT.legend.fill(&[
                 ("space", &space_label(space)),
@@ -615,12 +615,52 @@ impl CompressionDemo {
         let title = TEXT.rd_title.get();
         let cell = crate::ui::fcurves::plot_cell(ui, 1, 1);
         let cm = crate::readout::format_number(COMPARED_PRECISION_CM);
+        let acl_color = palette::REFERENCE_GOLD;
+        let (acl, acl_name, acl_note) = match self.acl_measured() {
+            Some(a) => (
+                [
+                    log_error(if p99 { a.p99_error_cm } else { a.max_error_cm }),
+                    (a.compressed_bytes as f64).log10(),
+                ],
+                TEXT.acl_measured_name.get(),
+                TEXT.acl_measured_note.fill(&[
+                    ("bytes", &a.compressed_bytes),
+                    (
+                        "cm",
+                        &crate::readout::format_number(if p99 {
+                            a.p99_error_cm
+                        } else {
+                            a.max_error_cm
+                        }),
+                    ),
+                ]),
+            ),
+            None => {
+                let clip = &self.source.motion.clip;
+                let raw = codec::acl_raw_bytes(clip.frame_count(), clip.joint_count());
+                (
+                    [
+                        log_error(if p99 {
+                            ACL_CMU.p99_error_cm
+                        } else {
+                            ACL_CMU.max_error_cm
+                        }),
+                        (raw as f64 / ACL_CMU.ratio).log10(),
+                    ],
+                    TEXT.acl_name.get(),
+                    TEXT.acl_note
+                        .fill(&[("ratio", &crate::readout::format_number(ACL_CMU.ratio))]),
+                )
+            }
+        };
         placed::scope(ui, "plot: rate-distortion", |ui| {
             ui.set_width(cell.x);
             let extra = crate::ui::fcurves::caption(ui, title);
-            // ACL's note goes under the plot, outside the curves: a row less for the plot.
+            // ACL's note goes under the plot, outside the curves: the plot gives up the rows it
+            // wraps to.
             let row = ui.text_style_height(&egui::TextStyle::Body);
-            let note = row + ui.spacing().item_spacing.y;
+            let note = crate::ui::wrap::height(ui, acl_note.as_str(), cell.x)
+                + ui.spacing().item_spacing.y;
             let plot = Plot::new("rate-distortion")
                 .width(cell.x)
                 .height(crate::ui::fcurves::plot_height(ui, cell.y - extra - note))
@@ -649,9 +689,9 @@ impl CompressionDemo {
                         position,
                         ..
                     } => Some(format!(
-                        "{plot_name}\n{:.4} cm, {:.0} B",
-                        10f64.powf(position.x),
-                        10f64.powf(position.y)
+                        "{plot_name}\n{} cm, {} B",
+                        crate::readout::format_number(10f64.powf(position.x)),
+                        crate::readout::format_number(10f64.powf(position.y).round())
                     )),
                     HoverPosition::Elsewhere { .. } => None,
                 });
@@ -663,44 +703,6 @@ impl CompressionDemo {
                 plot.y_axis_label(TEXT.y_axis.get())
             } else {
                 plot
-            };
-            let acl_color = palette::REFERENCE_GOLD;
-            let (acl, acl_name, acl_note) = match self.acl_measured() {
-                Some(a) => (
-                    [
-                        log_error(if p99 { a.p99_error_cm } else { a.max_error_cm }),
-                        (a.compressed_bytes as f64).log10(),
-                    ],
-                    TEXT.acl_measured_name.get(),
-                    TEXT.acl_measured_note.fill(&[
-                        ("bytes", &a.compressed_bytes),
-                        (
-                            "cm",
-                            &crate::readout::format_number(if p99 {
-                                a.p99_error_cm
-                            } else {
-                                a.max_error_cm
-                            }),
-                        ),
-                    ]),
-                ),
-                None => {
-                    let clip = &self.source.motion.clip;
-                    let raw = codec::acl_raw_bytes(clip.frame_count(), clip.joint_count());
-                    (
-                        [
-                            log_error(if p99 {
-                                ACL_CMU.p99_error_cm
-                            } else {
-                                ACL_CMU.max_error_cm
-                            }),
-                            (raw as f64 / ACL_CMU.ratio).log10(),
-                        ],
-                        TEXT.acl_name.get(),
-                        TEXT.acl_note
-                            .fill(&[("ratio", &format!("{:.2}", ACL_CMU.ratio))]),
-                    )
-                }
             };
             plot.show_as(ui, "rate-distortion", title, |plot| {
                 for &space in &SPACES {
@@ -861,6 +863,12 @@ impl Demo for CompressionDemo {
                 });
             });
         });
+    }
+
+    /// On stage the rate–distortion plot, what the headline errors are read against, shows
+    /// large.
+    fn large_bottom(&self, shared: &Shared) -> bool {
+        shared.stage
     }
 
     fn scene(&self, draw: &mut DrawData, _shared: &Shared) {

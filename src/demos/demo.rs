@@ -75,6 +75,13 @@ pub trait Demo {
     /// `Some`. Default: nothing.
     fn bottom_ui(&mut self, _ui: &mut egui::Ui, _shared: &Shared) {}
 
+    /// The bottom panel holds the plot the headlines are about, large (on stage, where it
+    /// shows one plot): it takes as much of the height as the 3D view can give up, not the
+    /// usual share. Default: never.
+    fn large_bottom(&self, _shared: &Shared) -> bool {
+        false
+    }
+
     /// Pushes this frame's 3D content.
     fn scene(&self, draw: &mut DrawData, shared: &Shared);
 

@@ -554,11 +554,18 @@ impl FkSpeed {
                                     ui.monospace(format!("{:>5}", l.floats_per_joint));
                                     ui.monospace(format!("{:>6}", l.bytes_per_pose));
                                     ui.monospace(format!(
-                                        "{:.2} ({:.2}–{:.2})",
-                                        l.median_us, l.q1_us, l.q3_us
+                                        "{} ({}–{})",
+                                        crate::readout::format_number(l.median_us),
+                                        crate::readout::format_number(l.q1_us),
+                                        crate::readout::format_number(l.q3_us)
                                     ));
-                                    ui.monospace(format!("{:.2}", l.ns_per_joint_frame));
-                                    ui.monospace(format!("{:.2}×", l.speedup_vs_mat4));
+                                    ui.monospace(crate::readout::format_number(
+                                        l.ns_per_joint_frame,
+                                    ));
+                                    ui.monospace(format!(
+                                        "{}×",
+                                        crate::readout::format_number(l.speedup_vs_mat4)
+                                    ));
                                     ui.end_row();
                                 }
                             });
@@ -579,14 +586,17 @@ impl FkSpeed {
                 ("joints", &self.motion.skeleton.joint_count()),
                 ("layout", &self.layout.name()),
                 ("threads", &self.threads_text()),
-                ("fk", &format!("{:.2}", self.recent_ms(|t| t.pose.fk_secs))),
+                (
+                    "fk",
+                    &crate::readout::format_number(self.recent_ms(|t| t.pose.fk_secs)),
+                ),
                 (
                     "gather",
-                    &format!("{:.2}", self.recent_ms(|t| t.pose.gather_secs)),
+                    &crate::readout::format_number(self.recent_ms(|t| t.pose.gather_secs)),
                 ),
                 (
                     "prep",
-                    &format!("{:.2}", self.recent_ms(|t| t.draw_prep_secs)),
+                    &crate::readout::format_number(self.recent_ms(|t| t.draw_prep_secs)),
                 ),
                 ("frames", &READOUT_FRAMES),
             ]),
@@ -673,16 +683,22 @@ fn soa_isa_line(report: &FkBenchReport) -> String {
     let Some(soa) = report.layouts.last() else {
         return String::new();
     };
-    let gflops = format!("{:.1}", soa.gflops);
+    let gflops = crate::readout::format_number(soa.gflops);
     let (isa, lanes) = (report.soa_isa, soa.lanes);
     match (soa.share_of_peak, report.soa_peak_gflops, report.clock_mhz) {
         (Some(share), Some(peak), Some(mhz)) => TEXT.report_isa.fill(&[
             ("isa", &isa),
             ("lanes", &lanes),
             ("gflops", &gflops),
-            ("share", &format!("{:.0} %", share * 100.0)),
-            ("peak", &format!("{peak:.1}")),
-            ("mhz", &format!("{mhz:.0}")),
+            (
+                "share",
+                &format!(
+                    "{} %",
+                    crate::readout::format_number((share * 100.0).round())
+                ),
+            ),
+            ("peak", &crate::readout::format_number(peak)),
+            ("mhz", &crate::readout::format_number(mhz.round())),
         ]),
         _ => {
             TEXT.report_isa_no_clock

@@ -774,7 +774,7 @@ impl Demo for IkDemo {
         crate::ui::wrap::rich(
             ui,
             TEXT.units
-                .fill(&[("mm", &format!("{:.1}", 1.0 / millimetre(skel)))]),
+                .fill(&[("mm", &crate::readout::format_number(1.0 / millimetre(skel)))]),
         );
         self.residual_plot(ui);
         // Beside the label where the rest of the row holds it, else under it; never wider than the

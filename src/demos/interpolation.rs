@@ -356,9 +356,8 @@ impl Demo for Interpolation {
             ui,
             TEXT.keys_apart.fill(&[(
                 "deg",
-                &format!(
-                    "{:.1}",
-                    angle_between(self.keys[0], self.keys[1]).to_degrees()
+                &crate::readout::format_number(
+                    angle_between(self.keys[0], self.keys[1]).to_degrees(),
                 ),
             )]),
         );

@@ -124,7 +124,10 @@ impl WorkingClip {
                 ("name", &self.display_name()),
                 ("joints", &self.motion.skeleton.joint_count()),
                 ("frames", &clip.frame_count()),
-                ("hz", &format!("{:.0}", 1.0 / clip.frame_time_secs())),
+                (
+                    "hz",
+                    &crate::readout::format_number(f64::from(1.0 / clip.frame_time_secs())),
+                ),
             ]),
         );
         ui.horizontal_wrapped(|ui| {

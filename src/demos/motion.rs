@@ -188,7 +188,9 @@ impl Demo for MotionViewer {
                 ("frames", &self.motion.clip.frame_count()),
                 (
                     "hz",
-                    &format!("{:.0}", 1.0 / self.motion.clip.frame_time_secs()),
+                    &crate::readout::format_number(f64::from(
+                        1.0 / self.motion.clip.frame_time_secs(),
+                    )),
                 ),
             ]),
         );

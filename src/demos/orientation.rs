@@ -270,7 +270,7 @@ impl OrientationDemo {
             painter.text(
                 dot + egui::vec2(10.0, if name == "A" { -10.0 } else { 10.0 }),
                 egui::Align2::LEFT_CENTER,
-                format!("{name} = {deg:.0}°"),
+                format!("{name} = {}°", crate::readout::format_number(deg.round())),
                 egui::TextStyle::Body.resolve(ui.style()),
                 color,
             );
@@ -395,7 +395,7 @@ impl Demo for OrientationDemo {
                     .custom_formatter(crate::ui::widgets::typeset)
                     .suffix("°"),
                 name,
-                "-720.0°",
+                "−720.0°",
             );
         }
         placed::scope(ui, "figure: circle", |ui| self.circle_ui(ui));

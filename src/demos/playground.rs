@@ -447,7 +447,7 @@ impl Playground {
                     .suffix(suffix)
                     .max_decimals(2),
                 &format!("{} ({})", axis.letter(), k + 1),
-                &format!("-{range:.2}{suffix}"),
+                &format!("−{range:.2}{suffix}"),
             );
             if r.changed() {
                 self.euler[k] = value / scale;
@@ -561,7 +561,7 @@ impl Playground {
                 ),
                 ("rounds", &TIMING_ROUNDS),
                 ("inputs", &TIMING_INPUTS),
-                ("ms", &format!("{:.1}", self.measured.total_ms)),
+                ("ms", &crate::readout::format_number(self.measured.total_ms)),
             ]),
         );
         for (name, how) in ROW_NAMES.iter().zip(ROW_INTERPOLATION) {
@@ -603,9 +603,9 @@ impl Playground {
                     );
                     crate::ui::wrap::rich(ui, row.floats.to_string());
                     crate::ui::wrap::rich(ui, cost_text(row.compose));
-                    ui.monospace(format!("{:.1}", self.measured.compose_ns[k]));
+                    ui.monospace(crate::readout::format_number(self.measured.compose_ns[k]));
                     crate::ui::wrap::rich(ui, cost_text(row.rotate_vector));
-                    ui.monospace(format!("{:.1}", self.measured.rotate_ns[k]));
+                    ui.monospace(crate::readout::format_number(self.measured.rotate_ns[k]));
                     ui.end_row();
                 }
             });

@@ -358,7 +358,7 @@ impl SmoothingDemo {
         crate::ui::wrap::rich(
             ui,
             TEXT.taps.fill(&[
-                ("ms", &format!("{ms:.1}")),
+                ("ms", &crate::readout::format_number(ms)),
                 ("n", &s.filter.weights().len()),
             ]),
         );

@@ -19,8 +19,10 @@ const LIST_MIN: f32 = 110.0;
 /// Share of the window's width for the controls panel, and its least width in points.
 const CONTROLS_SHARE: f32 = 0.28;
 const CONTROLS_MIN: f32 = 150.0;
-/// Share of the height left under the status line for the timeline and F-curves.
+/// Share of the height left under the status line for the timeline and F-curves, and for
+/// a demo's [`crate::demos::Demo::large_bottom`] (the 3D view keeps more than half).
 const CURVES_SHARE: f32 = 0.4;
+const LARGE_CURVES_SHARE: f32 = 0.48;
 /// The help window's widest (points; it is narrower where the screen is) and the share of its
 /// width for the keys' names, the descriptions taking the rest.
 const HELP_MAX_WIDTH: f32 = 720.0;
@@ -122,7 +124,12 @@ impl Viewer {
             if demo.timeline().is_some() {
                 // A set share of the height: the plots fill what they are given, and a
                 // content-sized panel would shrink by a rounding step every frame.
-                let height = (ui.available_height() * CURVES_SHARE).max(60.0);
+                let share = if demo.large_bottom(&self.shared) {
+                    LARGE_CURVES_SHARE
+                } else {
+                    CURVES_SHARE
+                };
+                let height = (ui.available_height() * share).max(60.0);
                 let curves = egui::Panel::bottom("curves")
                     .frame(panel)
                     .exact_size(height)
@@ -229,7 +236,7 @@ impl Viewer {
                     ui.add_space(12.0);
                     self.card_verdicts_ui(ui, &REGISTRY[entry]);
                     ui.add_space(12.0);
-                    let secs = format!("{:.0}", secs_left.ceil());
+                    let secs = crate::readout::format_number(f64::from(secs_left.ceil()));
                     crate::ui::wrap::rich(
                         ui,
                         egui::RichText::new(T.card_hint.fill(&[("secs", &secs)]))

@@ -86,7 +86,8 @@ pub fn steps(lo: f64, hi: f64, step: f64) -> Vec<GridMark> {
 
 /// A tick's label: as many decimals as its step needs (0.5 → "0.5", 20 → "20"; an odd
 /// multiple of half the step, as [`marks`] gives, those of the half: 0.5 at a step of 1), with
-/// [`crate::readout::format_number`] for steps below 0.001 or from a million up.
+/// [`crate::readout::format_number`] for steps below 0.001 or from a million up; a negative's
+/// minus typeset (U+2212) either way.
 pub fn tick_label(mark: GridMark) -> String {
     let step = mark.step_size.abs();
     if mark.value == 0.0 {
@@ -99,7 +100,7 @@ pub fn tick_label(mark: GridMark) -> String {
     let halves = mark.value / (0.5 * step);
     let odd_half = (halves - halves.round()).abs() < 1e-6 && halves.round().rem_euclid(2.0) == 1.0;
     let shown = if odd_half { 0.5 * step } else { step };
-    format!("{:.*}", decimals(shown), mark.value)
+    crate::readout::format_fixed(mark.value, decimals(shown))
 }
 
 /// The marks of a log₁₀ axis showing `lo..=hi` (exponents): every decade, and where fewer than
@@ -304,13 +305,13 @@ mod tests {
             .into_iter()
             .map(tick_label)
             .collect();
-        assert_eq!(labels, ["-100", "100"]);
+        assert_eq!(labels, ["−100", "100"]);
         // Half steps keep their decimal.
         let labels: Vec<String> = marks(-0.7, 0.7, 20.0, 30.0, 16.0)
             .into_iter()
             .map(tick_label)
             .collect();
-        assert_eq!(labels, ["-0.5", "0.5"]);
+        assert_eq!(labels, ["−0.5", "0.5"]);
     }
 
     #[test]
@@ -327,7 +328,7 @@ mod tests {
         let m = |value, step_size| tick_label(GridMark { value, step_size });
         assert_eq!(m(0.5, 0.5), "0.5");
         assert_eq!(m(1.0, 0.5), "1.0");
-        assert_eq!(m(-20.0, 20.0), "-20");
+        assert_eq!(m(-20.0, 20.0), "−20");
         assert_eq!(m(-0.0, 0.2), "0");
         assert_eq!(m(0.0003, 0.0001), "3×10⁻⁴");
     }

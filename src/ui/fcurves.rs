@@ -471,7 +471,7 @@ impl FCurvePanel {
                 ui,
                 palette::WARNING_AMBER,
                 TEXT.expmap_break.fill(&[
-                    ("t", &format!("{t:.2}")),
+                    ("t", &crate::readout::format_number(t)),
                     (
                         "more",
                         &match curves.expmap_breaks_secs.len() {

@@ -138,26 +138,33 @@ pub struct LaidText {
     pub elided: bool,
     /// Drawn upright (not turned, as a vertical axis's title is).
     pub upright: bool,
+    /// It was drawn partly outside the rectangle it is clipped to (its panel or scroll area):
+    /// a row cut through, or rows cut off.
+    pub cut: bool,
 }
 
 /// Every text among `shapes` (the shapes of a frame's output), in paint order.
 pub fn texts(shapes: &[egui::epaint::ClippedShape]) -> Vec<LaidText> {
-    fn walk(shape: &egui::Shape, out: &mut Vec<LaidText>) {
+    fn walk(shape: &egui::Shape, clip: Rect, out: &mut Vec<LaidText>) {
         match shape {
-            egui::Shape::Vec(shapes) => shapes.iter().for_each(|s| walk(s, out)),
-            egui::Shape::Text(t) if !t.galley.is_empty() => out.push(LaidText {
-                text: t.galley.text().to_string(),
-                lines: t.galley.rows.iter().map(|r| r.row.text()).collect(),
-                rect: t.visual_bounding_rect(),
-                elided: t.galley.elided,
-                upright: t.angle == 0.0,
-            }),
+            egui::Shape::Vec(shapes) => shapes.iter().for_each(|s| walk(s, clip, out)),
+            egui::Shape::Text(t) if !t.galley.is_empty() => {
+                let rect = t.visual_bounding_rect();
+                out.push(LaidText {
+                    text: t.galley.text().to_string(),
+                    lines: t.galley.rows.iter().map(|r| r.row.text()).collect(),
+                    rect,
+                    elided: t.galley.elided,
+                    upright: t.angle == 0.0,
+                    cut: rect.intersects(clip) && !clip.expand(SLACK).contains_rect(rect),
+                })
+            }
             _ => {}
         }
     }
     let mut out = Vec::new();
     for s in shapes {
-        walk(&s.shape, &mut out);
+        walk(&s.shape, s.clip_rect, &mut out);
     }
     out
 }

@@ -44,9 +44,10 @@ impl Timeline {
         }
     }
 
-    /// One row of controls.
+    /// One row of controls: play/pause at the left, speed and loop at the right, the scrub bar
+    /// taking the width between them (a row that wrapped would cost the plots under it a row).
     pub fn ui(&mut self, ui: &mut egui::Ui) {
-        ui.horizontal_wrapped(|ui| {
+        ui.horizontal(|ui| {
             let text = &super::widgets::TEXT;
             let label = if self.playing { text.pause } else { text.play }.get();
             if ui
@@ -56,23 +57,45 @@ impl Timeline {
             {
                 self.playing = !self.playing;
             }
-            // The scrub bar takes the width the other controls leave.
-            ui.spacing_mut().slider_width = (ui.available_width() - 260.0).max(80.0);
-            ui.add(
-                egui::Slider::new(&mut self.time_secs, 0.0..=self.duration_secs)
-                    .custom_formatter(crate::ui::widgets::typeset)
-                    .suffix(" s")
-                    .fixed_decimals(2),
-            );
-            crate::ui::wrap::rich(ui, text.speed.get());
-            ui.add(
-                egui::DragValue::new(&mut self.speed)
-                    .custom_formatter(crate::ui::widgets::typeset)
-                    .range(-4.0..=4.0)
-                    .speed(0.01)
-                    .suffix("×"),
-            );
-            ui.checkbox(&mut self.looping, text.looping.get());
+            let right = egui::Layout::right_to_left(egui::Align::Center);
+            ui.with_layout(right, |ui| {
+                ui.checkbox(&mut self.looping, text.looping.get());
+                ui.add(
+                    egui::DragValue::new(&mut self.speed)
+                        .custom_formatter(crate::ui::widgets::typeset)
+                        .range(-4.0..=4.0)
+                        .speed(0.01)
+                        .suffix("×"),
+                );
+                crate::ui::wrap::rich(ui, text.speed.get());
+                // The scrub bar and its value box, left to right, in what is left.
+                let rest = egui::vec2(ui.available_width(), ui.spacing().interact_size.y);
+                let left = egui::Layout::left_to_right(egui::Align::Center);
+                ui.allocate_ui_with_layout(rest, left, |ui| {
+                    let value = self.value_width(ui);
+                    ui.spacing_mut().slider_width =
+                        (rest.x - value - ui.spacing().item_spacing.x).max(40.0);
+                    ui.add(
+                        egui::Slider::new(&mut self.time_secs, 0.0..=self.duration_secs)
+                            .custom_formatter(crate::ui::widgets::typeset)
+                            .suffix(" s")
+                            .fixed_decimals(2),
+                    );
+                });
+            });
         });
+    }
+
+    /// The width of the scrub bar's value box at its widest: a time with the duration's
+    /// whole seconds and three decimals (four significant digits at most are shown).
+    fn value_width(&self, ui: &egui::Ui) -> f32 {
+        let widest = format!("{}.000 s", self.duration_secs.floor());
+        let text = egui::WidgetText::from(widest).into_galley(
+            ui,
+            Some(egui::TextWrapMode::Extend),
+            f32::INFINITY,
+            egui::TextStyle::Button,
+        );
+        (text.size().x + 2.0 * ui.spacing().button_padding.x).max(ui.spacing().interact_size.x)
     }
 }

@@ -145,6 +145,13 @@ pub fn job(ui: &Ui, text: impl Into<WidgetText>, width: f32) -> LayoutJob {
     rewrap(ui, (*job).clone(), width.max(1.0))
 }
 
+/// The height `text` takes as a [`wrapped`] label `width` points wide: what a plot leaves
+/// under it for a note that may wrap.
+pub fn height(ui: &Ui, text: impl Into<WidgetText>, width: f32) -> f32 {
+    let job = job(ui, text, width);
+    ui.fonts_mut(|f| f.layout_job(job)).size().y
+}
+
 /// `Ui::colored_label` through [`rich`].
 pub fn colored(ui: &mut Ui, color: Color32, text: impl Into<RichText>) -> Response {
     rich(ui, text.into().color(color))

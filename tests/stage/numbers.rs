@@ -1,12 +1,15 @@
 //! Numbers typeset for an audience on every screen: no computer notation ("9.353e-5"), never
-//! "-0" or "-0.0", at most four significant digits after a decimal point, and the superscripts
+//! "−0" or "−0.0", a negative's minus the minus sign U+2212 (−21.17°, not the ASCII hyphen of
+//! "-21.17°"), at most four significant digits after a decimal point, and the superscripts
 //! they use drawn from the bundled fonts.
 
 use super::shown;
 
 /// What is wrong with the numbers in `text`: each number (a run of digits with at most one
-/// point, after an optional minus) that is written in e-notation, is a negative zero, or has
-/// more than four significant digits with a fractional part.
+/// point, after an optional minus) that is written in e-notation, is a negative zero, has
+/// more than four significant digits with a fractional part, or is negative with an ASCII
+/// hyphen for its minus (a hyphen after a letter or digit joins words or ranges: "Mat4-",
+/// "02-01").
 pub fn bad_numbers(text: &str) -> Vec<String> {
     let chars: Vec<char> = text.chars().collect();
     let mut out = Vec::new();
@@ -19,6 +22,9 @@ pub fn bad_numbers(text: &str) -> Vec<String> {
             continue;
         }
         let negative = i > 0 && (chars[i - 1] == '-' || chars[i - 1] == '−');
+        let hyphen = i > 0
+            && chars[i - 1] == '-'
+            && (i == 1 || !(chars[i - 2].is_alphanumeric() || chars[i - 2] == '.'));
         let mut j = i;
         while j < chars.len() && (chars[j].is_ascii_digit() || chars[j] == '.') {
             j += 1;
@@ -32,6 +38,9 @@ pub fn bad_numbers(text: &str) -> Vec<String> {
                     && chars.get(j + 2).is_some_and(char::is_ascii_digit)));
         // A version or a date ("0.10.1") is not a quantity.
         let quantity = token.matches('.').count() <= 1;
+        if hyphen {
+            out.push(format!("-{token} (an ASCII hyphen for its minus)"));
+        }
         if scientific {
             out.push(format!("{token}e… (e-notation)"));
         } else if quantity && negative && token.chars().all(|c| c == '0' || c == '.') {
@@ -54,11 +63,14 @@ pub fn bad_numbers(text: &str) -> Vec<String> {
 #[test]
 fn bad_numbers_are_found_and_good_ones_pass() {
     assert_eq!(bad_numbers("error 9.353e-5°").len(), 1);
-    assert_eq!(bad_numbers("angle -0.0°").len(), 1);
+    assert_eq!(bad_numbers("angle −0.0°").len(), 1);
     assert_eq!(bad_numbers("t = 0.12345").len(), 1);
     assert_eq!(bad_numbers("12.345 s").len(), 1);
-    assert!(bad_numbers("9.4×10⁻⁵°, 379.2 mm, 0.05123, -2.5, 12345 frames").is_empty());
-    assert!(bad_numbers("budoux 0.10.1, Mat4, 60 Hz, -0.5").is_empty());
+    assert_eq!(bad_numbers("X -21.17°").len(), 1);
+    assert_eq!(bad_numbers("-100").len(), 1);
+    assert_eq!(bad_numbers("B = -180°, (-0.5)").len(), 2);
+    assert!(bad_numbers("9.4×10⁻⁵°, 379.2 mm, 0.05123, −2.5, 12345 frames").is_empty());
+    assert!(bad_numbers("budoux 0.10.1, Mat4, 60 Hz, −0.5, 02-01, Mat4-16").is_empty());
 }
 
 #[test]
