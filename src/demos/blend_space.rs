@@ -903,9 +903,9 @@ fn sequence_label(name: &str) -> String {
 }
 
 /// The features of a built-in walk's name ("0.7 m/s -60°/s", an id that stays ASCII) as a
-/// screen sets them: the turn's minus the minus sign U+2212.
+/// screen sets them: the turn's minus the minus sign U+2212, and no sign on a zero turn.
 fn walk_features(features: &str) -> String {
-    features.replace('-', "−")
+    features.replace('-', "−").replace("+0°", "0°")
 }
 
 /// Menu label of a pose-blend method.
@@ -963,6 +963,7 @@ mod tests {
         );
         crate::text::set_lang(crate::text::Lang::En);
         assert_eq!(sequence_label("walk 0.7 m/s -60°/s"), "walk 0.7 m/s −60°/s");
+        assert_eq!(BlendSpaceDemo::short_label("walk 1.4 m/s +0°/s"), "1.4 0°");
         assert_eq!(sequence_label("walk 1.4 m/s +60°/s"), "walk 1.4 m/s +60°/s");
     }
 }

@@ -241,7 +241,7 @@ impl OrientationDemo {
             c + egui::vec2(r * 1.05, -8.0),
             egui::Align2::RIGHT_BOTTOM,
             "0°",
-            egui::TextStyle::Small.resolve(ui.style()),
+            egui::TextStyle::Body.resolve(ui.style()),
             palette::FIGURE_STROKE,
         );
         for (deg, color, name) in [(self.a_deg, A_COLOR, "A"), (self.b_deg, B_COLOR, "B")] {

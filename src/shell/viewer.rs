@@ -303,6 +303,12 @@ impl Default for Look {
     }
 }
 
+/// Points of the small text style (notes under a panel, a plot's place in its series):
+/// egui's 9 off stage; on stage 11, 17.6 px at 1920×1080, which the back of a hall still
+/// reads (9 was 14.4 px).
+const SMALL_PT: f32 = 9.0;
+const STAGE_SMALL_PT: f32 = 11.0;
+
 /// The UI scale of stage mode for a window of `w`×`h` points at scale 1: 1.6 at 1920×1080
 /// (body text 13 pt → 20.8 px, headlines 20 pt → 32 px), in proportion to the window's
 /// smaller side ratio, never below 1.
@@ -552,6 +558,23 @@ impl Viewer {
             self.look.ui_scale = zoom;
         }
         self.gfx.was_stage = self.look.stage;
+        let small = if self.look.stage {
+            STAGE_SMALL_PT
+        } else {
+            SMALL_PT
+        };
+        let style = self.gfx.ctx.global_style();
+        if style
+            .text_styles
+            .get(&egui::TextStyle::Small)
+            .map(|f| f.size)
+            != Some(small)
+        {
+            self.gfx.ctx.all_styles_mut(|s| {
+                s.text_styles
+                    .insert(egui::TextStyle::Small, egui::FontId::proportional(small));
+            });
+        }
     }
 
     /// Switches to demo `id`; an unknown id is an error listing the known ones.

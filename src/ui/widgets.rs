@@ -65,7 +65,9 @@ pub fn euler_deg_editor(
     conv: EulerConvention,
     q: &mut DQuat,
 ) -> bool {
-    let mut deg = conv.extract(*q).angles * (180.0 / std::f64::consts::PI);
+    // The decomposition's rounding noise (1.3×10⁻¹⁴° where an angle is 0) shows as 0.
+    let mut deg = (conv.extract(*q).angles * (180.0 / std::f64::consts::PI))
+        .map(|d| if d.abs() < 1e-9 { 0.0 } else { d });
     let mut changed = false;
     // Wrapped: three value boxes do not fit beside each other in a narrow panel.
     ui.horizontal_wrapped(|ui| {
