@@ -269,7 +269,7 @@ impl Headless {
 
     /// Draws frames until the current demo's background work ([`Viewer::busy`]) is done, for
     /// at most [`BUSY_TIMEOUT_SECS`]; returns whether there was any.
-    fn finish_background_work(&mut self) -> bool {
+    pub fn finish_background_work(&mut self) -> bool {
         let busy = self.viewer.busy();
         let start = std::time::Instant::now();
         while self.viewer.busy() && start.elapsed().as_secs_f32() < BUSY_TIMEOUT_SECS {

@@ -214,6 +214,9 @@ fn time_frames(
     frames: usize,
     print: bool,
 ) -> std::io::Result<()> {
+    // The frames of the talk, not of start-up: the claims measured in the background and the
+    // demo's own work (a PCA fit, a benchmark) take a core while they run.
+    headless.finish_background_work();
     // (CPU ms, CPU + GPU wait ms) of each frame, and its passes when profiled.
     let mut passes: Vec<[f64; 2]> = Vec::new();
     let (mut cpu_ms, mut total_ms): (Vec<f64>, Vec<f64>) = (0..frames)

@@ -573,12 +573,16 @@ impl Viewer {
         REGISTRY[self.talk.current].id
     }
 
-    /// True while the current demo waits for background work ([`Demo::busy`]), or while the
-    /// claims its title card or screen shows are still being measured.
+    /// True while the current demo waits for background work ([`Demo::busy`]), while the
+    /// claims its title card or screen shows are still being measured, or while the talk's
+    /// claims are measured in the background at all (it takes a core for about a second after
+    /// start-up: frames timed then are not the frames of the talk).
     pub fn busy(&self) -> bool {
         let entry = &REGISTRY[self.talk.current];
         let shows_claims = !entry.claims.is_empty();
-        self.demos[self.talk.current].busy() || (shows_claims && self.shared.claims.is_empty())
+        self.demos[self.talk.current].busy()
+            || (shows_claims && self.shared.claims.is_empty())
+            || self.measuring.worker.busy()
     }
 
     /// Starts the claims check on first use and takes its result when it is in: the untimed
