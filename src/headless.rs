@@ -238,9 +238,13 @@ impl Headless {
 
     /// Where the presenter window's last frame put its pictures ([`Presenter::placed`]).
     pub fn presenter_placed(&self) -> Vec<placed::Placed> {
-        self.presenter
-            .as_ref()
-            .map_or_else(Vec::new, |(p, _)| p.placed().to_vec())
+        self.presenter()
+            .map_or_else(Vec::new, |p| p.placed().to_vec())
+    }
+
+    /// The presenter's window, if it is open.
+    pub fn presenter(&self) -> Option<&Presenter> {
+        self.presenter.as_ref().map(|(p, _)| p)
     }
 
     /// The presenter window's size in pixels, if it is open.

@@ -20,7 +20,7 @@ crate::text::table! {
     /// The words the talk's data adds around the claims engine's (crate::text).
     pub TEXT: Strings {
         measuring: "measuring…", "測定中…";
-        note_verdict: "{verdict} ({claim}): {why}", "{verdict}（{claim}）: {why}";
+        note_verdict: "{verdict}: “{claim}” — {why}", "{verdict}：「{claim}」— {why}";
     }
 }
 
@@ -150,18 +150,20 @@ pub fn shown(entry: &Entry, measured: &Measured) -> Vec<ClaimShown> {
 }
 
 /// The lines the speaker notes of `entry` lead with, in `lang`: each of its claims that is
-/// conditional or does not hold, its verdict and the engine's line with the figure and the
-/// condition. Empty when they all hold (or are still being measured).
+/// conditional or does not hold, its verdict, the claim as the talk states it (not its id: the
+/// presenter reads it out) and the engine's line with the figure and the condition. Empty when
+/// they all hold (or are still being measured).
 pub fn warnings(entry: &Entry, measured: &Measured, lang: Lang) -> Vec<String> {
     shown(entry, measured)
         .iter()
         .filter_map(|c| {
             let why = c.condition(lang)?;
+            let claim = measured.row(entry.clip, c.id)?.claim;
             Some(
                 TEXT.note_verdict
                     .msg()
                     .with("verdict", c.verdict_text(lang))
-                    .with("claim", c.id)
+                    .with("claim", claim.of(lang))
                     .with("why", why)
                     .of(lang),
             )

@@ -61,6 +61,9 @@ pub(super) struct Files {
 pub(super) struct Opened {
     pub(super) mesh: Option<crate::mesh::MeshData>,
     pub(super) motion: Option<(crate::mocap::Motion, String)>,
+    /// How many files have been opened: another viewer showing the same files
+    /// ([`super::viewer::Viewer::follow_opened`]) compares it with its own.
+    pub(super) count: u64,
 }
 
 /// The file dialog on show: for any file kaiten opens, or for the skeleton of an AMC whose ASF

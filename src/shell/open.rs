@@ -65,6 +65,25 @@ impl Viewer {
             demo.open_mesh(mesh);
         }
         self.files.opened.mesh = Some(mesh.clone());
+        self.files.opened.count += 1;
+    }
+
+    /// Opens what `other` has opened (its last mesh and motion) where this viewer has not
+    /// yet: the presenter's picture of the next screen shows the files the audience window
+    /// shows. True if it opened anything.
+    pub(super) fn follow_opened(&mut self, gpu: &Gpu, other: &Viewer) -> bool {
+        let theirs = &other.files.opened;
+        if self.files.opened.count == theirs.count {
+            return false;
+        }
+        if let Some(mesh) = &theirs.mesh {
+            self.set_mesh(gpu, mesh);
+        }
+        if let Some((motion, name)) = &theirs.motion {
+            self.offer_motion(motion, name.clone());
+        }
+        self.files.opened.count = theirs.count;
+        true
     }
 
     fn try_open(&mut self, gpu: &Gpu, paths: &[PathBuf]) -> Result<(), OpenError> {
@@ -94,6 +113,12 @@ impl Viewer {
             || path.display().to_string(),
             |n| n.to_string_lossy().into_owned(),
         );
+        self.offer_motion(motion, name);
+        self.files.opened.count += 1;
+    }
+
+    /// `motion`, called `name`, to every demo that shows motions.
+    fn offer_motion(&mut self, motion: &Motion, name: String) {
         // Every demo that shows motions gets it. The view stays on the current demo if it is
         // one of them, else goes to the last one (the motion viewer closes the registry).
         self.files.opened.motion = Some((motion.clone(), name.clone()));

@@ -252,6 +252,12 @@ impl Presenter {
         &self.placed
     }
 
+    /// The multisample count of the next screen's picture (the audience window's), once it
+    /// has been drawn.
+    pub fn next_msaa_samples(&self) -> Option<u32> {
+        self.next.as_ref().map(|next| next.viewer.msaa_samples())
+    }
+
     /// The egui context (the presenter window's egui-winit state feeds it).
     pub fn egui_ctx(&self) -> &egui::Context {
         &self.ctx
@@ -302,7 +308,8 @@ impl Presenter {
 
     /// The picture of the screen after the one `viewer` shows, as the audience window of
     /// `size` pixels will show it; `None` on the last screen. It is drawn again only when
-    /// what it shows changes (the screen on show, the language, stage mode, the size).
+    /// what it shows changes (the screen on show, the language, stage mode, the size, a file
+    /// opened in the audience window).
     fn next_picture(&mut self, gpu: &Gpu, viewer: &Viewer, size: [u32; 2]) -> Option<Picture> {
         let entry = viewer.current_index() + 1;
         if entry >= REGISTRY.len() {
@@ -318,7 +325,8 @@ impl Presenter {
                 self.next.insert(NextScreen { id, ..next })
             }
         };
-        if next.shows != Some(shows) {
+        let opened = next.viewer.follow_opened(gpu, viewer);
+        if opened || next.shows != Some(shows) {
             next.draw(gpu, viewer, shows);
             self.renderer
                 .replace_view(&gpu.device, next.id, next.target.view());
@@ -355,7 +363,8 @@ impl Presenter {
 const NEXT_SCALE: f32 = 0.5;
 
 /// The next screen's picture: a viewer of its own (its demos in their opening state, no title
-/// cards, the audience viewer's measured claims) drawn into a texture.
+/// cards, the audience viewer's measured claims, multisampling and opened files) drawn into a
+/// texture.
 struct NextScreen {
     viewer: Viewer,
     target: Offscreen,
@@ -366,7 +375,11 @@ struct NextScreen {
 
 impl NextScreen {
     fn new(gpu: &Gpu, format: wgpu::TextureFormat, audience: &Viewer) -> Self {
-        let mut viewer = Viewer::new(gpu, format, crate::render::Msaa::Auto);
+        let msaa = match audience.msaa_samples() {
+            1 => crate::render::Msaa::X1,
+            _ => crate::render::Msaa::X4,
+        };
+        let mut viewer = Viewer::new(gpu, format, msaa);
         viewer.set_title_cards(false);
         viewer.set_deterministic(audience.deterministic());
         Self {
@@ -549,29 +562,34 @@ fn draw(ui: &mut egui::Ui, viewer: &Viewer, audience: Picture, next_picture: Opt
                 right,
                 egui::RichText::new(TEXT.notes.get()).size(body).weak(),
             );
-            if let Some(claim) = entry.claim() {
-                crate::ui::wrap::wrapped(
-                    right,
-                    egui::RichText::new(claim.get()).size(body).italics(),
-                );
-            }
-            // The verdicts that do not simply hold come first, from the claims rows, in amber:
-            // what to say before the demo's own point.
-            let lang = crate::text::lang();
-            for warning in crate::demos::talk::warnings(entry, viewer.claims(), lang) {
-                crate::ui::wrap::wrapped(
-                    right,
-                    egui::RichText::new(warning)
-                        .size(body)
-                        .color(crate::ui::palette::WARNING_AMBER),
-                );
-            }
-            crate::ui::wrap::wrapped(
-                right,
-                egui::RichText::new(entry.notes.get()).size(big * 0.9),
-            );
+            // The notes scroll where they are longer than the column (the conclusion's), each
+            // screen's from its top.
+            let scroll = format!("presenter notes {}", entry.id);
+            crate::ui::placed::vertical_scroll(right, &scroll, |right| {
+                crate::ui::placed::scope(right, "presenter: notes", |right| {
+                    notes(right, viewer, entry, body, big * 0.9);
+                });
+            });
         });
     });
+}
+
+/// The speaker notes of `entry`: its claim, then the verdicts that do not simply hold, from
+/// the claims rows, in amber (what to say before the demo's own point), then the notes.
+fn notes(ui: &mut egui::Ui, viewer: &Viewer, entry: &crate::demos::Entry, body: f32, big: f32) {
+    if let Some(claim) = entry.claim() {
+        crate::ui::wrap::wrapped(ui, egui::RichText::new(claim.get()).size(body).italics());
+    }
+    let lang = crate::text::lang();
+    for warning in crate::demos::talk::warnings(entry, viewer.claims(), lang) {
+        crate::ui::wrap::wrapped(
+            ui,
+            egui::RichText::new(warning)
+                .size(body)
+                .color(crate::ui::palette::WARNING_AMBER),
+        );
+    }
+    crate::ui::wrap::wrapped(ui, egui::RichText::new(entry.notes.get()).size(big));
 }
 
 #[cfg(test)]

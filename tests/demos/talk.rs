@@ -214,10 +214,13 @@ fn the_notes_lead_with_every_verdict_that_does_not_hold_then_the_presenters_own(
                     continue;
                 }
                 let why = want.why.of(lang);
+                // Named by the claim as the talk states it, in the notes' language, not by id.
+                let claim = want.claim.of(lang);
                 let line = warnings
                     .iter()
-                    .find(|w| w.contains(id) && w.contains(&why))
+                    .find(|w| w.contains(claim) && w.contains(&why))
                     .unwrap_or_else(|| panic!("{}: no warning for {id} in {lang:?}", entry.id));
+                assert!(!line.contains(id), "{line}");
                 assert!(line.starts_with(want.verdict.text().of(lang)), "{line}");
                 let found = notes.find(line.as_str()).expect("in the notes");
                 assert!(found >= at, "{}: warnings in the claims' order", entry.id);

@@ -427,3 +427,116 @@ fn the_presenter_window_shows_the_audience_picture_and_the_next_screen_as_pictur
     let black = cells(&presenter, [1280, 800], now, grid);
     assert!(black.iter().flatten().all(|&v| v < 2.0), "{black:?}");
 }
+
+#[test]
+fn the_next_screen_picture_shows_the_files_opened_and_the_multisampling_of_the_audience_window() {
+    // A plate far wider than the bunny, so the picture of part 1 (the subject turning) changes.
+    let obj = std::path::PathBuf::from(env!("CARGO_TARGET_TMPDIR")).join("next-plate.obj");
+    std::fs::write(
+        &obj,
+        "v -3 -0.1 -1\nv 3 -0.1 -1\nv 3 0.1 -1\nv -3 0.1 -1\n\
+         v -3 -0.1 1\nv 3 -0.1 1\nv 3 0.1 1\nv -3 0.1 1\n\
+         f 1 2 3 4\nf 5 8 7 6\nf 1 5 6 2\nf 2 6 7 3\nf 3 7 8 4\nf 4 8 5 1\n",
+    )
+    .expect("write the OBJ");
+    let mut h = Headless::with_msaa(SIZE, kaiten::render::Msaa::X4).expect("a GPU adapter");
+    h.set_deterministic(true);
+    let whole = egui::Rect::from_min_size(egui::Pos2::ZERO, egui::vec2(640.0, 360.0));
+    let grid = 12;
+    let part1_bunny = cells(&h.shot("part1", 0.0).expect("shot"), SIZE, whole, grid);
+    h.viewer().select("title").expect("title");
+    h.open_presenter([1280, 800]);
+    let next = |h: &mut Headless| {
+        let presenter = h.presenter_shot().expect("presenter shot");
+        let placed = h.presenter_placed();
+        let rect = placed
+            .iter()
+            .find(|p| p.what == "presenter: next")
+            .expect("the next picture")
+            .rect;
+        cells(&presenter, [1280, 800], rect, grid)
+    };
+    let before = next(&mut h);
+    assert!(
+        worst_cell(&before, &part1_bunny) < 24.0,
+        "the built-in bunny"
+    );
+    assert_eq!(
+        h.presenter().and_then(|p| p.next_msaa_samples()),
+        Some(h.viewer().msaa_samples()),
+        "multisampled as the audience window is"
+    );
+    assert_eq!(h.viewer().msaa_samples(), 4);
+
+    h.open_as(&[kaiten::shell::Intended::Mesh(obj)])
+        .expect("open the plate");
+    assert_eq!(h.viewer().current_id(), "title");
+    let after = next(&mut h);
+    let part1_plate = cells(&h.shot("part1", 0.0).expect("shot"), SIZE, whole, grid);
+    assert!(
+        worst_cell(&part1_bunny, &part1_plate) > 40.0,
+        "the plate changes part 1's picture (the check can fail)"
+    );
+    let off = worst_cell(&after, &part1_plate);
+    assert!(off < 24.0, "the next picture shows the plate opened: {off}");
+}
+
+#[test]
+fn the_readme_gives_the_plan_the_presenter_window_counts() {
+    use kaiten::shell::presenter::planned_secs;
+    let readme = std::fs::read_to_string(concat!(env!("CARGO_MANIFEST_DIR"), "/README.md"))
+        .expect("README.md");
+    let tail = " minutes after the title";
+    let at = readme.find(tail).expect("README gives the plan's length");
+    let minutes: f64 = readme[..at]
+        .rsplit(|c: char| !(c.is_ascii_digit() || c == '.'))
+        .next()
+        .and_then(|n| n.parse().ok())
+        .expect("a number of minutes before it");
+    // The presenter's window shows the plan as minutes and seconds of the registry's entries.
+    assert_eq!(
+        minutes * 60.0,
+        planned_secs(),
+        "README says {minutes} minutes; the registry's entries after the title sum to {} s",
+        planned_secs()
+    );
+    let from_registry: f64 = REGISTRY[1..]
+        .iter()
+        .map(|e| f64::from(e.minutes) * 60.0)
+        .sum();
+    assert_eq!(planned_secs(), from_registry);
+}
+
+#[test]
+fn the_presenters_notes_fit_the_window_or_scroll_on_the_conclusion() {
+    use kaiten::text::Lang;
+    let size = [1280, 800];
+    let window = egui::Rect::from_min_size(egui::Pos2::ZERO, egui::vec2(1280.0, 800.0));
+    let mut h = headless();
+    for lang in [Lang::Ja, Lang::En] {
+        let look = h.viewer().look();
+        h.viewer().set_look(kaiten::shell::Look { lang, ..look });
+        h.viewer().select("conclusion").expect("conclusion");
+        h.open_presenter(size);
+        h.presenter_shot().expect("presenter shot");
+        let placed = h.presenter_placed();
+        let notes = placed
+            .iter()
+            .find(|p| p.what == "presenter: notes")
+            .unwrap_or_else(|| panic!("no notes in {placed:?}"));
+        // Shown inside the window: where the notes are longer than their column, the rest is
+        // reached with the scroll bar, never cut off by the window's edge.
+        assert!(
+            window.contains_rect(notes.clip),
+            "{lang:?}: the notes' column {:?} leaves the window",
+            notes.clip
+        );
+        assert!(
+            notes.clip.contains_rect(notes.rect) || notes.scrolled[1],
+            "{lang:?}: notes at {:?} run past their column {:?} with no scroll",
+            notes.rect,
+            notes.clip
+        );
+        assert!(notes.rect.height() > 100.0, "{lang:?}: {notes:?}");
+    }
+}
