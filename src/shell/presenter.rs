@@ -252,10 +252,9 @@ impl Presenter {
         &self.placed
     }
 
-    /// The multisample count of the next screen's picture (the audience window's), once it
-    /// has been drawn.
-    pub fn next_msaa_samples(&self) -> Option<u32> {
-        self.next.as_ref().map(|next| next.viewer.msaa_samples())
+    /// The viewer that draws the next screen's picture, once it has drawn one.
+    pub fn next_viewer(&self) -> Option<&Viewer> {
+        self.next.as_ref().map(|next| &next.viewer)
     }
 
     /// The egui context (the presenter window's egui-winit state feeds it).
@@ -431,6 +430,10 @@ impl NextScreen {
             };
             self.viewer.frame(gpu, input, self.target.view());
         }
+        // The picture is drawn once, before any background work its demo started (a PCA fit,
+        // a sweep) could finish: that work would only take a core from the audience window
+        // (compression's after smoothing, skinning's after blend-space).
+        self.viewer.cancel_background_work();
     }
 }
 

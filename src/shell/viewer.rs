@@ -237,6 +237,11 @@ impl Demos {
         self.0[i].get().map(|d| d.as_ref())
     }
 
+    /// Every demo built so far.
+    pub(super) fn built_mut(&mut self) -> impl Iterator<Item = &mut Box<dyn Demo>> {
+        self.0.iter_mut().filter_map(std::cell::OnceCell::get_mut)
+    }
+
     /// Puts `demo` in place of entry `i` (a reset).
     pub(super) fn replace(&mut self, i: usize, demo: Box<dyn Demo>) {
         self.0[i] = std::cell::OnceCell::from(demo);
@@ -247,7 +252,7 @@ impl Demos {
         for i in 0..self.len() {
             let _ = &self[i];
         }
-        self.0.iter_mut().filter_map(std::cell::OnceCell::get_mut)
+        self.built_mut()
     }
 }
 
@@ -618,6 +623,14 @@ impl Viewer {
     /// conclusion's verdicts).
     pub fn claims(&self) -> &crate::claims::measured::Measured {
         &self.shared.claims
+    }
+
+    /// Cancels the background work of every demo built ([`Demo::cancel`]: what each shows
+    /// stays).
+    pub(super) fn cancel_background_work(&mut self) {
+        for demo in self.demos.built_mut() {
+            demo.cancel();
+        }
     }
 
     /// Shows the claims `other` has measured, and measures none of its own (the presenter's

@@ -462,7 +462,9 @@ fn the_next_screen_picture_shows_the_files_opened_and_the_multisampling_of_the_a
         "the built-in bunny"
     );
     assert_eq!(
-        h.presenter().and_then(|p| p.next_msaa_samples()),
+        h.presenter()
+            .and_then(|p| p.next_viewer())
+            .map(|v| v.msaa_samples()),
         Some(h.viewer().msaa_samples()),
         "multisampled as the audience window is"
     );
@@ -539,4 +541,23 @@ fn the_presenters_notes_fit_the_window_or_scroll_on_the_conclusion() {
         );
         assert!(notes.rect.height() > 100.0, "{lang:?}: {notes:?}");
     }
+}
+
+#[test]
+fn the_next_screen_picture_leaves_no_background_work_running() {
+    // Compression fits its PCA and sweeps its codec in the background when it is built; its
+    // picture, next after smoothing, is drawn before that is done and must not keep it going.
+    let mut h = headless();
+    h.viewer().select("smoothing").expect("smoothing");
+    h.open_presenter([1280, 800]);
+    h.presenter_shot().expect("presenter shot");
+    let next = h
+        .presenter()
+        .and_then(|p| p.next_viewer())
+        .expect("the next screen's viewer");
+    assert_eq!(next.current_id(), "compression");
+    assert!(
+        !next.busy(),
+        "compression's work still runs for the picture"
+    );
 }
