@@ -238,9 +238,13 @@ impl Headless {
 
     /// Where the presenter window's last frame put its pictures ([`Presenter::placed`]).
     pub fn presenter_placed(&self) -> Vec<placed::Placed> {
-        self.presenter
-            .as_ref()
-            .map_or_else(Vec::new, |(p, _)| p.placed().to_vec())
+        self.presenter()
+            .map_or_else(Vec::new, |p| p.placed().to_vec())
+    }
+
+    /// The presenter's window, if it is open.
+    pub fn presenter(&self) -> Option<&Presenter> {
+        self.presenter.as_ref().map(|(p, _)| p)
     }
 
     /// The presenter window's size in pixels, if it is open.
@@ -269,7 +273,7 @@ impl Headless {
 
     /// Draws frames until the current demo's background work ([`Viewer::busy`]) is done, for
     /// at most [`BUSY_TIMEOUT_SECS`]; returns whether there was any.
-    fn finish_background_work(&mut self) -> bool {
+    pub fn finish_background_work(&mut self) -> bool {
         let busy = self.viewer.busy();
         let start = std::time::Instant::now();
         while self.viewer.busy() && start.elapsed().as_secs_f32() < BUSY_TIMEOUT_SECS {

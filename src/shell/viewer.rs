@@ -237,6 +237,11 @@ impl Demos {
         self.0[i].get().map(|d| d.as_ref())
     }
 
+    /// Every demo built so far.
+    pub(super) fn built_mut(&mut self) -> impl Iterator<Item = &mut Box<dyn Demo>> {
+        self.0.iter_mut().filter_map(std::cell::OnceCell::get_mut)
+    }
+
     /// Puts `demo` in place of entry `i` (a reset).
     pub(super) fn replace(&mut self, i: usize, demo: Box<dyn Demo>) {
         self.0[i] = std::cell::OnceCell::from(demo);
@@ -247,7 +252,7 @@ impl Demos {
         for i in 0..self.len() {
             let _ = &self[i];
         }
-        self.0.iter_mut().filter_map(std::cell::OnceCell::get_mut)
+        self.built_mut()
     }
 }
 
@@ -596,12 +601,16 @@ impl Viewer {
         REGISTRY[self.talk.current].id
     }
 
-    /// True while the current demo waits for background work ([`Demo::busy`]), or while the
-    /// claims its title card or screen shows are still being measured.
+    /// True while the current demo waits for background work ([`Demo::busy`]), while the
+    /// claims its title card or screen shows are still being measured, or while the talk's
+    /// claims are measured in the background at all (it takes a core for about a second after
+    /// start-up: frames timed then are not the frames of the talk).
     pub fn busy(&self) -> bool {
         let entry = &REGISTRY[self.talk.current];
         let shows_claims = !entry.claims.is_empty();
-        self.demos[self.talk.current].busy() || (shows_claims && self.shared.claims.is_empty())
+        self.demos[self.talk.current].busy()
+            || (shows_claims && self.shared.claims.is_empty())
+            || self.measuring.worker.busy()
     }
 
     /// True while the current demo's cancelled work has not ended yet ([`Demo::stopping`]).
@@ -642,6 +651,14 @@ impl Viewer {
     /// conclusion's verdicts).
     pub fn claims(&self) -> &crate::claims::measured::Measured {
         &self.shared.claims
+    }
+
+    /// Cancels the background work of every demo built ([`Demo::cancel`]: what each shows
+    /// stays).
+    pub(super) fn cancel_background_work(&mut self) {
+        for demo in self.demos.built_mut() {
+            demo.cancel();
+        }
     }
 
     /// Shows the claims `other` has measured, and measures none of its own (the presenter's
