@@ -31,7 +31,7 @@ use std::path::Path;
 const MAX_CHANNELS_PER_JOINT: usize = 6;
 
 /// Reads a BVH file: the HIERARCHY and the MOTION header from its first bytes, then the frames
-/// line by line through a buffer, so the file's text is never held beside the clip it becomes.
+/// a chunk at a time, so the file's text is never held beside the clip it becomes.
 pub fn load(path: &Path) -> Result<Motion, MocapError> {
     let (file, _) = open_limited(path, MAX_FILE_BYTES).map_err(|reason| io(path, reason))?;
     read(file, path)
