@@ -389,8 +389,14 @@ fn a_file_of_exactly_the_value_limit_is_refused_by_the_clip_limit_at_its_frames_
     let dir = scratch("value-limit");
     let file = dir.join("values.bvh");
     std::fs::write(&file, text).expect("writes");
-    for tool in ["claims", "smooth", "compress", "fk"] {
-        let out = kaiten_capped(&[tool, arg(&file)]);
+    for args in [
+        &["claims"][..],
+        &["smooth"],
+        &["compress", "--components", "2"],
+        &["fk"],
+    ] {
+        let tool = args[0];
+        let out = kaiten_capped(&[args, &[arg(&file)]].concat());
         let err = stderr(&out);
         assert_eq!(out.status.code(), Some(1), "{tool}: {:?} {err}", out.status);
         assert!(

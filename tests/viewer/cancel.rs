@@ -44,7 +44,20 @@ fn cancel_and_check(h: &mut Headless, full: Duration, shown: &[kaiten::readout::
         h.frame(1.0 / 30.0);
         assert!(!h.viewer().busy(), "a cancelled run is not started again");
     }
-    assert_eq!(h.viewer().readouts(), shown, "what was shown stays");
+    assert_eq!(report(h), report_of(shown), "what was shown stays");
+}
+
+/// The readouts on show but the playback clock's.
+fn report(h: &mut Headless) -> Vec<kaiten::readout::Readout> {
+    report_of(&h.viewer().readouts())
+}
+
+fn report_of(readouts: &[kaiten::readout::Readout]) -> Vec<kaiten::readout::Readout> {
+    readouts
+        .iter()
+        .filter(|r| r.id != "time")
+        .cloned()
+        .collect()
 }
 
 #[test]
