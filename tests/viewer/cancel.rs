@@ -4,6 +4,7 @@
 
 use egui::Key;
 use kaiten::headless::Headless;
+use std::path::Path;
 use std::time::{Duration, Instant};
 
 fn headless(id: &str) -> Headless {
@@ -25,8 +26,8 @@ fn settle(h: &mut Headless, limit: Duration) -> Duration {
     start.elapsed()
 }
 
-/// Presses X and checks the work's thread ends (well before the `full` time a whole run
-/// took) with nothing new shown.
+/// Presses X and checks the work's thread ends within a quarter of the `full` time a whole
+/// run took (a run left to finish takes nearly all of it), with nothing new shown.
 fn cancel_and_check(h: &mut Headless, full: Duration, shown: &[kaiten::readout::Readout]) {
     assert!(h.viewer().busy(), "the work runs");
     h.press(Key::X);
@@ -35,7 +36,7 @@ fn cancel_and_check(h: &mut Headless, full: Duration, shown: &[kaiten::readout::
     let start = Instant::now();
     while h.viewer().stopping() {
         assert!(
-            start.elapsed() < full,
+            start.elapsed() < full / 4,
             "the cancelled work's thread ends (a whole run took {full:?})"
         );
         std::thread::sleep(Duration::from_millis(2));
@@ -47,7 +48,8 @@ fn cancel_and_check(h: &mut Headless, full: Duration, shown: &[kaiten::readout::
     assert_eq!(report(h), report_of(shown), "what was shown stays");
 }
 
-/// The readouts on show but the playback clock's.
+/// The readouts on show but those that follow playback (its clock, and the FK-speed demo's
+/// gap between layouts on the frame on show).
 fn report(h: &mut Headless) -> Vec<kaiten::readout::Readout> {
     report_of(&h.viewer().readouts())
 }
@@ -55,14 +57,39 @@ fn report(h: &mut Headless) -> Vec<kaiten::readout::Readout> {
 fn report_of(readouts: &[kaiten::readout::Readout]) -> Vec<kaiten::readout::Readout> {
     readouts
         .iter()
-        .filter(|r| r.id != "time")
+        .filter(|r| !["time", "layouts-max-gap"].contains(&r.id.as_str()))
         .cloned()
         .collect()
+}
+
+/// A BVH of `joints` joints in a row under the root, 3 rotation channels each, `frames`
+/// frames: work on it takes far longer than the frames drawn meanwhile.
+fn wide_bvh(joints: usize, frames: usize) -> std::path::PathBuf {
+    use std::fmt::Write as _;
+    let mut text = String::from("HIERARCHY\nROOT Hips\n{\nOFFSET 0 0 0\n");
+    text.push_str("CHANNELS 3 Zrotation Xrotation Yrotation\n");
+    for j in 1..joints {
+        let _ = writeln!(
+            text,
+            "JOINT J{j}\n{{\nOFFSET 0 1 0\nCHANNELS 3 Zrotation Xrotation Yrotation"
+        );
+    }
+    text.push_str("End Site\n{\nOFFSET 0 1 0\n}\n");
+    text.push_str(&"}\n".repeat(joints));
+    let _ = writeln!(text, "MOTION\nFrames: {frames}\nFrame Time: 0.05");
+    for f in 0..frames {
+        let _ = writeln!(text, "{}", format!("{f} 0 0 ").repeat(joints).trim_end());
+    }
+    let path = Path::new(env!("CARGO_TARGET_TMPDIR")).join(format!("cancel-{joints}x{frames}.bvh"));
+    std::fs::write(&path, text).expect("writes");
+    path
 }
 
 #[test]
 fn x_stops_the_fk_benchmark_and_keeps_its_last_report() {
     let mut h = headless("fk-speed");
+    h.open(&[wide_bvh(500, 20)]).expect("opens");
+    assert_eq!(h.viewer().current_id(), "fk-speed");
     h.press(Key::R);
     let full = settle(&mut h, Duration::from_secs(300));
     let shown = h.viewer().readouts();
@@ -76,8 +103,19 @@ fn x_stops_the_fk_benchmark_and_keeps_its_last_report() {
 
 #[test]
 fn x_stops_the_claims_check_and_it_is_not_restarted() {
-    let full = settle(&mut headless("claims"), Duration::from_secs(300));
+    // A clip of 200 joints × 40 frames, whose claims take far longer than the frames drawn meanwhile;
+    // each open of it is a new clip to check.
+    let open = |h: &mut Headless| {
+        h.open(&[wide_bvh(200, 40)]).expect("opens");
+        h.viewer().select("claims").expect("claims");
+    };
     let mut h = headless("claims");
+    // The first frames also measure the talk's own claims: the check is timed on a second open.
+    open(&mut h);
+    settle(&mut h, Duration::from_secs(300));
+    open(&mut h);
+    let full = settle(&mut h, Duration::from_secs(300));
+    open(&mut h);
     h.frame(1.0 / 30.0);
     let shown = h.viewer().readouts();
     cancel_and_check(&mut h, full, &shown);
