@@ -52,9 +52,11 @@ struct Params {
 @group(0) @binding(5) var<storage, read> offsets: array<u32>;
 @group(0) @binding(6) var<storage, read> corners: array<vec2u>;
 
-// Joint k of vertex inf in the pose whose joints start at base.
-fn joint(base: u32, inf: SkinVertex, k: u32) -> Joint {
-    return joints[base + inf.joints[k]];
+// The index of joint k of vertex inf in the pose whose joints start at base. The methods read
+// the fields they need from `joints` by it: copying a whole Joint (36 floats) costs a software
+// rasteriser every load.
+fn joint(base: u32, inf: SkinVertex, k: u32) -> u32 {
+    return base + inf.joints[k];
 }
 
 fn lbs(p: vec3f, inf: SkinVertex, base: u32) -> vec3f {
@@ -65,26 +67,26 @@ fn lbs(p: vec3f, inf: SkinVertex, base: u32) -> vec3f {
     for (var k = 0u; k < 4u; k++) {
         let j = joint(base, inf, k);
         let w = inf.weights[k];
-        x += j.x.xyz * w;
-        y += j.y.xyz * w;
-        z += j.z.xyz * w;
-        t += j.t.xyz * w;
+        x += joints[j].x.xyz * w;
+        y += joints[j].y.xyz * w;
+        z += joints[j].z.xyz * w;
+        t += joints[j].t.xyz * w;
     }
     return x * p.x + y * p.y + z * p.z + t;
 }
 
 fn dqs(p: vec3f, inf: SkinVertex, base: u32) -> vec3f {
-    let pivot = joint(base, inf, inf.pivot).real;
+    let pivot = joints[joint(base, inf, inf.pivot)].real;
     var real = vec4f(0.0);
     var dual = vec4f(0.0);
     for (var k = 0u; k < 4u; k++) {
         let j = joint(base, inf, k);
         var w = inf.weights[k];
-        if dot(j.real, pivot) < 0.0 {
+        if dot(joints[j].real, pivot) < 0.0 {
             w = -w;
         }
-        real += j.real * w;
-        dual += j.dual * w;
+        real += joints[j].real * w;
+        dual += joints[j].dual * w;
     }
     let inv = inverseSqrt(dot(real, real));
     let r = real * inv;
@@ -133,9 +135,9 @@ fn exp_half(v: vec3f) -> vec4f {
 }
 
 fn qexp(p: vec3f, inf: SkinVertex, base: u32) -> vec3f {
-    let q1 = joint(base, inf, inf.pivot).real;
+    let q1 = joints[joint(base, inf, inf.pivot)].real;
     let q1c = vec4f(-q1.xyz, q1.w);
-    let c = joint(base, inf, inf.center).rest.xyz;
+    let c = joints[joint(base, inf, inf.center)].rest.xyz;
     var v = vec3f(0.0);
     var moved = vec3f(0.0);
     for (var k = 0u; k < 4u; k++) {
@@ -144,8 +146,8 @@ fn qexp(p: vec3f, inf: SkinVertex, base: u32) -> vec3f {
             continue;
         }
         let j = joint(base, inf, k);
-        v += log_canonical(qmul(q1c, j.real)) * w;
-        moved += (j.x.xyz * c.x + j.y.xyz * c.y + j.z.xyz * c.z + j.t.xyz) * w;
+        v += log_canonical(qmul(q1c, joints[j].real)) * w;
+        moved += (joints[j].x.xyz * c.x + joints[j].y.xyz * c.y + joints[j].z.xyz * c.z + joints[j].t.xyz) * w;
     }
     let r = qmul(q1, exp_half(v));
     return moved + rotate(r, p - c);
@@ -157,8 +159,8 @@ fn alexa(p: vec3f, inf: SkinVertex, base: u32) -> vec3f {
     for (var k = 0u; k < 4u; k++) {
         let j = joint(base, inf, k);
         let w = inf.weights[k];
-        omega += j.omega.xyz * w;
-        v += j.v.xyz * w;
+        omega += joints[j].omega.xyz * w;
+        v += joints[j].v.xyz * w;
     }
     let t = length(omega);
     let t2 = t * t;
