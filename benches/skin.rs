@@ -15,7 +15,8 @@ use kaiten::anim::skin::rig::{twist_pose, twist_rig};
 use kaiten::anim::skin::simd::{PackedSkin, SkinPoseF32};
 use kaiten::anim::skin::{Influences, JointXform, Method, SkinPose};
 use kaiten::render::Gpu;
-use kaiten::render::skin::{SkinPass, SkinnedMesh, SkinnedPose};
+use kaiten::render::skin::SkinPass;
+use kaiten::render::skinned::{SkinnedMesh, SkinnedPose};
 use std::hint::black_box;
 use std::time::Duration;
 

@@ -32,7 +32,7 @@ use crate::mocap::clip::Wrap;
 use crate::mocap::procedural::Builtin;
 use crate::readout::Readout;
 use crate::render::DrawData;
-use crate::render::skin::{SkinnedMesh, SkinnedPose};
+use crate::render::skinned::{SkinnedMesh, SkinnedPose};
 use crate::ui::fcurves::ShowRecorded;
 use crate::ui::palette::{self, SKIN_METHOD_COLORS, egui_color};
 use crate::ui::placed;

@@ -1,7 +1,7 @@
 //! Per-frame draw data: what demos push for the renderers, with builders for skeletons, the
 //! ground grid, axes and the gimbal gizmo.
 
-use super::skin::SkinnedPose;
+use super::skinned::SkinnedPose;
 use crate::ui::palette;
 use glam::{Mat4, Quat, Vec2, Vec3};
 use std::sync::Arc;

@@ -13,7 +13,7 @@ use std::sync::Arc;
 use wgpu::util::DeviceExt;
 
 /// Keep in sync with `VertexIn` in shaders/mesh.wgsl and the skinned vertices of
-/// shaders/skin.wgsl ([`super::skin::SKINNED_BYTES`]).
+/// shaders/skin.wgsl ([`super::skinned::SKINNED_BYTES`]).
 #[repr(C)]
 #[derive(Clone, Copy, bytemuck::Pod, bytemuck::Zeroable)]
 struct Vertex {
@@ -103,7 +103,7 @@ pub(super) struct MeshRenderer {
     /// The instance (transform and colour) of each skinned draw of this frame.
     skinned_instances: Vec<u32>,
     /// The poses last skinned: a frame with the same `Arc`s draws what they left.
-    skinned: Vec<Arc<super::skin::SkinnedPose>>,
+    skinned: Vec<Arc<super::skinned::SkinnedPose>>,
 }
 
 impl MeshRenderer {
@@ -236,7 +236,8 @@ impl MeshRenderer {
                 .zip(skinned)
                 .all(|(a, b)| Arc::ptr_eq(a, &b.pose));
         if !skinned.is_empty() && !same {
-            let poses: Vec<&super::skin::SkinnedPose> = skinned.iter().map(|d| &*d.pose).collect();
+            let poses: Vec<&super::skinned::SkinnedPose> =
+                skinned.iter().map(|d| &*d.pose).collect();
             skin.prepare(gpu, &poses);
             skin.record(encoder);
             self.skinned = skinned.iter().map(|d| d.pose.clone()).collect();

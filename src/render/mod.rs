@@ -27,6 +27,7 @@ mod mesh;
 pub mod offscreen;
 pub mod shapes;
 pub mod skin;
+pub mod skinned;
 
 pub use camera::{OrbitCamera, Ray};
 pub use draw::{

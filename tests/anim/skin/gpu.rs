@@ -12,7 +12,8 @@ use kaiten::demos::skinning::{Skinning, bunny_pose};
 use kaiten::demos::{Demo, Shared};
 use kaiten::mesh::MeshData;
 use kaiten::mocap::clip::Wrap;
-use kaiten::render::skin::{GpuSkinError, SkinPass, SkinnedMesh, SkinnedPose, SkinnedVertex};
+use kaiten::render::skin::{SkinPass, SkinnedVertex};
+use kaiten::render::skinned::{GpuSkinError, SkinnedMesh, SkinnedPose};
 use kaiten::render::{DrawData, Gpu};
 use std::sync::Arc;
 
@@ -213,7 +214,7 @@ fn a_crowd_of_poses_over_several_buffers_is_skinned_as_the_reference() {
     let bound = mesh.bind(dance.skeleton.joint_count());
     let n = kaiten::demos::skinning::CROWD_SIZE;
     let limit = wgpu::Limits::downlevel_defaults().max_storage_buffer_binding_size as usize;
-    assert!(n * body.rest.len() * kaiten::render::skin::SKINNED_BYTES as usize > limit);
+    assert!(n * body.rest.len() * kaiten::render::skinned::SKINNED_BYTES as usize > limit);
     let time = |i: usize| 0.037 * i as f32;
     let joints: Vec<Vec<JointXform>> = (0..n)
         .map(|i| {
