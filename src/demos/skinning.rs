@@ -170,7 +170,7 @@ const FIGURES_UP: f32 = -0.3;
 /// neighbour's share.
 const DANCER_HEIGHT: f32 = 2.0;
 const DANCER_SPACING: f32 = DANCER_HEIGHT * 0.55;
-const DANCER_NAME_ROOM: f32 = 0.08;
+const DANCER_NAME_ROOM: f32 = 0.12;
 /// The camera's default yaw (`OrbitCamera::default`): the cells are laid out across the view
 /// and turned to face it, so that none hides another.
 const FACING_YAW: f32 = 0.6;
@@ -1035,7 +1035,8 @@ impl Demo for Skinning {
         if let Some(d) = &self.dancer {
             // One dancer over the clip, in the row's middle; `across` holds the rest of it.
             let (lo, hi) = d.clip_box();
-            let pad = (body::RADIUS_PER_HEIGHT as f32 + DANCER_NAME_ROOM) * DANCER_HEIGHT;
+            // The names above the heads fit in the room the view has above the row.
+            let pad = body::RADIUS_PER_HEIGHT as f32 * DANCER_HEIGHT;
             return Some(super::scene::sphere_within((lo, hi), pad));
         }
         // The cells with their labels lie in a plane facing the view: across ±(CELL_ACROSS/2 +
