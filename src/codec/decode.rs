@@ -4,7 +4,7 @@
 
 use super::bits::{BitReader, read_bits_at};
 use super::settings::{CodecError, CodecSpace};
-use super::space::{EulerLayout, LANES, coords_to_quat, coords_to_quats};
+use super::space::{EulerLanes, EulerLayout, LANES, coords_to_quat, coords_to_quats};
 use super::stream::{
     MAX_BITS, MAX_STRIDE_CODE, TrackKind, component_bits, dequantize_params, key_count, key_span,
     lerp3, segment_range,
@@ -58,7 +58,7 @@ struct RotationChunk {
     lanes: [(usize, usize); LANES],
     used: usize,
     /// The lanes' joints' Euler conventions.
-    layouts: [EulerLayout; LANES],
+    layouts: EulerLanes,
 }
 
 /// A compressed clip ready for random access.
@@ -242,7 +242,7 @@ impl Decoder {
                 RotationChunk {
                     lanes,
                     used: chunk.len(),
-                    layouts: lanes.map(|(_, j)| layouts[j]),
+                    layouts: EulerLanes::new(&lanes.map(|(_, j)| layouts[j])),
                 }
             })
             .collect();

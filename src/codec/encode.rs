@@ -6,7 +6,9 @@
 
 use super::bits::BitWriter;
 use super::settings::{CodecError, CodecSpace, Settings};
-use super::space::{EulerLayout, LANES, coords_to_quat, coords_to_quats, rotation_coords};
+use super::space::{
+    EulerLanes, EulerLayout, LANES, coords_to_quat, coords_to_quats, rotation_coords,
+};
 use super::stream::{
     MAX_BITS, MAX_STRIDE_CODE, SEGMENT_HEADER_BITS, SEGMENT_RANGE_BITS, TrackKind, component_bits,
     dequantize, key_count, key_positions, key_span, lerp3, quantize, segment_range,
@@ -524,12 +526,12 @@ impl Context<'_> {
             }
         };
         // Rotations LANES frames at a time, as the decoder converts them (the same bits).
-        let layouts = [EulerLayout::new(self.convs[t.joint]); LANES];
+        let lanes = EulerLanes::new(&[EulerLayout::new(self.convs[t.joint]); LANES]);
         for chunk in (0..m).step_by(LANES) {
             let n = LANES.min(m - chunk);
             let c: [[f32; 3]; LANES] = std::array::from_fn(|i| coords(chunk + i.min(n - 1)));
             if t.rot {
-                let q = coords_to_quats(self.space, &layouts, &c);
+                let q = coords_to_quats(self.space, &lanes, &c);
                 vals.extend(q[..n].iter().map(|q| q.to_array()));
             } else {
                 vals.extend(c[..n].iter().map(|c| [c[0], c[1], c[2], 0.0]));

@@ -66,8 +66,12 @@ pub fn coords_to_quat(space: CodecSpace, layout: EulerLayout, c: [f32; 3]) -> Qu
             }
         }
         CodecSpace::Euler | CodecSpace::EulerRaw => {
-            let h = layout.angles.map(|k| 0.5 * c[k]);
-            let s = h.map(sin_cos);
+            let [a, b, t] = if layout.intrinsic {
+                c
+            } else {
+                [c[2], c[1], c[0]]
+            };
+            let s = [0.5 * a, 0.5 * b, 0.5 * t].map(sin_cos);
             layout.place(euler_parts(
                 layout.sigma,
                 layout.proper,
@@ -101,10 +105,11 @@ fn expmap_to_quat(v: Vec3) -> Quat {
 /// (but for the sign of a zero), in 16 products instead of 32 and no shuffles.
 #[derive(Clone, Copy, Debug, PartialEq)]
 pub struct EulerLayout {
-    /// Indices of the angles of a, b and t (t is the third rotation's axis).
-    angles: [usize; 3],
-    /// Quaternion components (x, y, z = 0, 1, 2) of a, b and d, the axis neither a nor b.
-    comps: [usize; 3],
+    /// The angles are a, b, t (t the third rotation's axis) in their own order, not reversed.
+    intrinsic: bool,
+    /// For the quaternion's x, y and z, which of the a, b and d parts (0, 1, 2) it is; d is
+    /// the axis neither a nor b.
+    parts: [u32; 3],
     /// +1 where e_a × e_b = e_d, else −1.
     sigma: f32,
     /// t = a (a proper Euler convention, zyz) rather than t = d (Tait–Bryan, zyx).
@@ -114,12 +119,14 @@ pub struct EulerLayout {
 impl EulerLayout {
     /// The layout of `conv`.
     pub fn new(conv: EulerConvention) -> EulerLayout {
-        let angles = if conv.intrinsic { [0, 1, 2] } else { [2, 1, 0] };
-        let axis = |k: usize| conv.axes[angles[k]].index();
+        let axis = |k: usize| conv.axes[if conv.intrinsic { k } else { 2 - k }].index();
         let (a, b) = (axis(0), axis(1));
+        let mut parts = [2; 3];
+        parts[a] = 0;
+        parts[b] = 1;
         EulerLayout {
-            angles,
-            comps: [a, b, 3 - a - b],
+            intrinsic: conv.intrinsic,
+            parts,
             sigma: if (b + 3 - a) % 3 == 1 { 1.0 } else { -1.0 },
             proper: axis(2) == a,
         }
@@ -128,12 +135,35 @@ impl EulerLayout {
     /// The quaternion whose a, b, d and w components are `r`.
     #[inline(always)]
     fn place(&self, r: [f32; 4]) -> Quat {
-        let mut v = [0.0f32; 4];
-        v[self.comps[0]] = r[0];
-        v[self.comps[1]] = r[1];
-        v[self.comps[2]] = r[2];
-        v[3] = r[3];
-        Quat::from_array(v)
+        let [x, y, z] = self.parts.map(|p| r[p as usize]);
+        Quat::from_xyzw(x, y, z, r[3])
+    }
+}
+
+/// The layouts of [`LANES`] tracks, field by field, as [`coords_to_quats`] reads them (a
+/// register's worth of lanes per load).
+#[derive(Clone, Copy, Debug)]
+pub struct EulerLanes {
+    intrinsic: [bool; LANES],
+    /// For the quaternion's x, y and z, all ones where that lane takes the a, b or d part.
+    masks: [[[u32; LANES]; 3]; 3],
+    sigma: [f32; LANES],
+    proper: [bool; LANES],
+}
+
+impl EulerLanes {
+    /// The lanes of `layouts`.
+    pub fn new(layouts: &[EulerLayout; LANES]) -> EulerLanes {
+        EulerLanes {
+            intrinsic: layouts.map(|l| l.intrinsic),
+            masks: std::array::from_fn(|k| {
+                std::array::from_fn(|p| {
+                    layouts.map(|l| if l.parts[k] == p as u32 { !0 } else { 0 })
+                })
+            }),
+            sigma: layouts.map(|l| l.sigma),
+            proper: layouts.map(|l| l.proper),
+        }
     }
 }
 
@@ -162,22 +192,22 @@ fn euler_parts(sigma: f32, proper: bool, s: [f32; 3], c: [f32; 3]) -> [f32; 4] {
 /// Rotations converted together by [`coords_to_quats`].
 pub const LANES: usize = 16;
 
-/// [`coords_to_quat`] of `LANES` stored triples (of tracks with layouts `layouts`), bit for
+/// [`coords_to_quat`] of `LANES` stored triples (of tracks with layouts `lanes`), bit for
 /// bit: the rotation vectors' and the Euler angles' square roots, sines and cosines, and the
 /// quaternions' w, are computed lane by lane without branches (both sides of a choice computed
 /// and one taken), which the compiler vectorises, 8 f32 or 4 f64 lanes wide where the CPU has
 /// AVX2 (chosen at run time; without FMA, so every operation rounds as in the scalar form).
 pub fn coords_to_quats(
     space: CodecSpace,
-    layouts: &[EulerLayout; LANES],
+    lanes: &EulerLanes,
     c: &[[f32; 3]; LANES],
 ) -> [Quat; LANES] {
     #[cfg(target_arch = "x86_64")]
     if std::arch::is_x86_feature_detected!("avx2") {
         // SAFETY: the CPU has AVX2, checked just above.
-        return unsafe { coords_to_quats_avx2(space, layouts, c) };
+        return unsafe { coords_to_quats_avx2(space, lanes, c) };
     }
-    coords_to_quats_lanes(space, layouts, c)
+    coords_to_quats_lanes(space, lanes, c)
 }
 
 /// [`coords_to_quats_lanes`] compiled for AVX2.
@@ -185,17 +215,17 @@ pub fn coords_to_quats(
 #[target_feature(enable = "avx2")]
 unsafe fn coords_to_quats_avx2(
     space: CodecSpace,
-    layouts: &[EulerLayout; LANES],
+    lanes: &EulerLanes,
     c: &[[f32; 3]; LANES],
 ) -> [Quat; LANES] {
-    coords_to_quats_lanes(space, layouts, c)
+    coords_to_quats_lanes(space, lanes, c)
 }
 
 /// The lane-by-lane body of [`coords_to_quats`].
 #[inline(always)]
 fn coords_to_quats_lanes(
     space: CodecSpace,
-    layouts: &[EulerLayout; LANES],
+    lanes: &EulerLanes,
     c: &[[f32; 3]; LANES],
 ) -> [Quat; LANES] {
     // Plain loops into `out`, not `array::from_fn`, whose closures the compiler left as calls
@@ -252,15 +282,12 @@ fn coords_to_quats_lanes(
             // Half angles in each lane's product order, then sines, cosines and the closed
             // form, each a loop over the lanes.
             let mut h = [[0.0f32; LANES]; 3];
-            let mut sigma = [0.0f32; LANES];
-            let mut proper = [false; LANES];
             for i in 0..LANES {
-                let l = &layouts[i];
-                for k in 0..3 {
-                    h[k][i] = 0.5 * c[i][l.angles[k]];
-                }
-                sigma[i] = l.sigma;
-                proper[i] = l.proper;
+                let [x, y, z] = c[i];
+                let intrinsic = lanes.intrinsic[i];
+                h[0][i] = 0.5 * if intrinsic { x } else { z };
+                h[1][i] = 0.5 * y;
+                h[2][i] = 0.5 * if intrinsic { z } else { x };
             }
             let mut s = [[0.0f32; LANES]; 3];
             let mut co = [[0.0f32; LANES]; 3];
@@ -269,17 +296,33 @@ fn coords_to_quats_lanes(
                     (s[k][i], co[k][i]) = sin_cos(h[k][i]);
                 }
             }
-            let mut r = [[0.0f32; 4]; LANES];
+            let mut r = [[0.0f32; LANES]; 4];
             for i in 0..LANES {
-                r[i] = euler_parts(
-                    sigma[i],
-                    proper[i],
+                let p = euler_parts(
+                    lanes.sigma[i],
+                    lanes.proper[i],
                     [s[0][i], s[1][i], s[2][i]],
                     [co[0][i], co[1][i], co[2][i]],
                 );
+                for k in 0..4 {
+                    r[k][i] = p[k];
+                }
+            }
+            // Each lane's parts into x, y and z by bit masks over whole lanes (AND, OR), not
+            // by stores at a lane's own indices (whose narrow stores and wide reload stalled:
+            // a third of the time) nor by selects (which the compiler made per-lane loads).
+            let mut xyz = [[0.0f32; LANES]; 3];
+            for k in 0..3 {
+                let m = &lanes.masks[k];
+                for i in 0..LANES {
+                    let bits = (r[0][i].to_bits() & m[0][i])
+                        | (r[1][i].to_bits() & m[1][i])
+                        | (r[2][i].to_bits() & m[2][i]);
+                    xyz[k][i] = f32::from_bits(bits);
+                }
             }
             for i in 0..LANES {
-                out[i] = layouts[i].place(r[i]);
+                out[i] = Quat::from_xyzw(xyz[0][i], xyz[1][i], xyz[2][i], r[3][i]);
             }
         }
     }
@@ -300,7 +343,9 @@ pub fn sin_cos(x: f32) -> (f32, f32) {
     const DP3: f32 = 3.774_895e-8;
     let ax = x.abs().min(1.0e6);
     // The even octant nearest |x| / (π/4), so that z lies in [−π/4, π/4].
-    let j = ((ax * FOUR_OVER_PI) as i32 + 1) & !1;
+    // SAFETY: `ax` is in [0, 10⁶] (`min` of a NaN is 10⁶), so the product is finite and within
+    // i32. Not `as i32`, whose saturation the compiler does lane by lane, outside SIMD.
+    let j = (unsafe { (ax * FOUR_OVER_PI).to_int_unchecked::<i32>() } + 1) & !1;
     let y = j as f32;
     let z = ((ax - y * DP1) - y * DP2) - y * DP3;
     let zz = z * z;

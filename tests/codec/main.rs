@@ -404,7 +404,7 @@ fn the_codecs_sine_and_cosine_are_within_1e_7_of_f64() {
 
 #[test]
 fn rotations_converted_in_lanes_are_those_converted_one_at_a_time_bit_for_bit() {
-    use kaiten::codec::space::{EulerLayout, LANES, coords_to_quat, coords_to_quats};
+    use kaiten::codec::space::{EulerLanes, EulerLayout, LANES, coords_to_quat, coords_to_quats};
     use kaiten::rotation::EulerConvention;
     let conventions: Vec<EulerLayout> = ["XYZ", "zyx", "ZXY", "yxz", "XZY", "zyz"]
         .iter()
@@ -432,7 +432,7 @@ fn rotations_converted_in_lanes_are_those_converted_one_at_a_time_bit_for_bit() 
             });
             let convs: [EulerLayout; LANES] =
                 std::array::from_fn(|i| conventions[(i + round) % conventions.len()]);
-            let lanes = coords_to_quats(space, &convs, &coords);
+            let lanes = coords_to_quats(space, &EulerLanes::new(&convs), &coords);
             for i in 0..LANES {
                 let one = coords_to_quat(space, convs[i], coords[i]);
                 assert_eq!(
