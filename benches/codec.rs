@@ -4,7 +4,12 @@
 //!
 //! The clip is CMU 05_06 (885 frames, 31 joints) from `KAITEN_DATA_DIR`; without the data, the
 //! built-in dance (480 frames, 31 joints).
+//!
+//! The pose decodes are timed in the thread's CPU time, not the wall clock: on a machine that
+//! other builds share, the time slices given to them would count against whichever of the raw
+//! sample and the decodes (measured one after another) ran while the load was higher.
 
+use criterion::measurement::{Measurement, ValueFormatter};
 use criterion::{Criterion, Throughput, criterion_group, criterion_main};
 use kaiten::anim::measure::CM_PER_CMU_UNIT;
 use kaiten::codec::{CodecSpace, Decoder, Settings, acl_raw_bytes, encode};
@@ -24,6 +29,77 @@ fn motion() -> Motion {
     })
 }
 
+/// The time the calling thread has run (CLOCK_THREAD_CPUTIME_ID), in nanoseconds.
+struct ThreadCpuTime;
+
+fn thread_cpu_ns() -> u64 {
+    let mut t = libc::timespec {
+        tv_sec: 0,
+        tv_nsec: 0,
+    };
+    // SAFETY: `t` is a valid timespec to write; the clock exists on every Linux.
+    let rc = unsafe { libc::clock_gettime(libc::CLOCK_THREAD_CPUTIME_ID, &mut t) };
+    assert_eq!(rc, 0, "CLOCK_THREAD_CPUTIME_ID");
+    t.tv_sec as u64 * 1_000_000_000 + t.tv_nsec as u64
+}
+
+impl Measurement for ThreadCpuTime {
+    type Intermediate = u64;
+    type Value = u64;
+    fn start(&self) -> u64 {
+        thread_cpu_ns()
+    }
+    fn end(&self, start: u64) -> u64 {
+        thread_cpu_ns() - start
+    }
+    fn add(&self, a: &u64, b: &u64) -> u64 {
+        a + b
+    }
+    fn zero(&self) -> u64 {
+        0
+    }
+    fn to_f64(&self, ns: &u64) -> f64 {
+        *ns as f64
+    }
+    fn formatter(&self) -> &dyn ValueFormatter {
+        &CpuTimeFormatter
+    }
+}
+
+/// Nanoseconds shown in ns, µs or ms, as criterion shows wall time.
+struct CpuTimeFormatter;
+
+impl ValueFormatter for CpuTimeFormatter {
+    fn scale_values(&self, typical_ns: f64, values: &mut [f64]) -> &'static str {
+        let (factor, unit) = match typical_ns {
+            t if t < 1e3 => (1.0, "ns"),
+            t if t < 1e6 => (1e-3, "µs"),
+            _ => (1e-6, "ms"),
+        };
+        values.iter_mut().for_each(|v| *v *= factor);
+        unit
+    }
+    fn scale_throughputs(
+        &self,
+        _: f64,
+        throughput: &Throughput,
+        values: &mut [f64],
+    ) -> &'static str {
+        let (count, unit) = match *throughput {
+            Throughput::Bits(n) => (n, "bit/s"),
+            Throughput::Bytes(n) | Throughput::BytesDecimal(n) => (n, "B/s"),
+            Throughput::Elements(n) | Throughput::ElementsAndBytes { elements: n, .. } => {
+                (n, "elem/s")
+            }
+        };
+        values.iter_mut().for_each(|v| *v = count as f64 * 1e9 / *v);
+        unit
+    }
+    fn scale_for_machines(&self, _: &mut [f64]) -> &'static str {
+        "ns"
+    }
+}
+
 /// 1024 times over the clip, none on a frame (golden-ratio steps).
 fn times(duration: f32) -> Vec<f32> {
     (0..1024)
@@ -31,7 +107,7 @@ fn times(duration: f32) -> Vec<f32> {
         .collect()
 }
 
-fn pose_decode(c: &mut Criterion) {
+fn pose_decode(c: &mut Criterion<ThreadCpuTime>) {
     let m = motion();
     let ts = times(m.clip.duration_secs());
     let mut g = c.benchmark_group("pose_31_joints");
@@ -87,5 +163,10 @@ fn clip_encode(c: &mut Criterion) {
     g.finish();
 }
 
-criterion_group!(benches, pose_decode, clip_encode);
-criterion_main!(benches);
+criterion_group! {
+    name = poses;
+    config = Criterion::default().with_measurement(ThreadCpuTime);
+    targets = pose_decode
+}
+criterion_group!(encodes, clip_encode);
+criterion_main!(poses, encodes);

@@ -358,3 +358,38 @@ fn msaa_is_off_by_default_on_a_software_renderer_and_four_when_asked() {
     four.shot("quiz", 0.0).expect("renders");
     one.shot("quiz", 0.0).expect("renders");
 }
+
+#[test]
+fn a_shot_after_background_work_does_not_depend_on_the_frames_drawn_while_it_ran() {
+    // The compression demo fits and encodes in the background; how many frames are drawn
+    // meanwhile depends on the machine's speed. Its shot after one working frame must be its
+    // shot after every working frame the shot draws itself.
+    let viewer = || {
+        let mut h = Headless::on_backends(SIZE, wgpu::Backends::GL)
+            .expect("a GPU adapter on GL (llvmpipe is enough)");
+        h.set_deterministic(true);
+        h
+    };
+    let mut many = viewer();
+    let expected = many.shot("compression", 1.0).expect("shot renders");
+    let mut one = viewer();
+    one.viewer().select("compression").expect("the demo");
+    one.frame(0.0);
+    let mut waited = 0;
+    while one.viewer().busy() {
+        // The work goes on (its results taken, the next job started) with no frame drawn.
+        one.viewer().step(0.0);
+        std::thread::sleep(std::time::Duration::from_millis(20));
+        waited += 1;
+    }
+    assert!(
+        waited > 0,
+        "the shot's work was done before it could be waited for"
+    );
+    let actual = one.shot("compression", 1.0).expect("shot renders");
+    let out = PathBuf::from(env!("CARGO_TARGET_TMPDIR"));
+    let reference = out.join("compression-after-working-frames.png");
+    save_png(&reference, SIZE, &expected).expect("writes the reference");
+    compare("compression-after-one-working-frame", &actual, &reference)
+        .unwrap_or_else(|e| panic!("{e}"));
+}
