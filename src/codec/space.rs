@@ -312,13 +312,12 @@ fn coords_to_quats_lanes(
             // by stores at a lane's own indices (whose narrow stores and wide reload stalled:
             // a third of the time) nor by selects (which the compiler made per-lane loads).
             let mut xyz = [[0.0f32; LANES]; 3];
-            for k in 0..3 {
-                let m = &lanes.masks[k];
+            for (axis, m) in xyz.iter_mut().zip(&lanes.masks) {
                 for i in 0..LANES {
                     let bits = (r[0][i].to_bits() & m[0][i])
                         | (r[1][i].to_bits() & m[1][i])
                         | (r[2][i].to_bits() & m[2][i]);
-                    xyz[k][i] = f32::from_bits(bits);
+                    axis[i] = f32::from_bits(bits);
                 }
             }
             for i in 0..LANES {
