@@ -527,23 +527,9 @@ impl DynamicBuffer {
         Self {
             label,
             usage,
-            buffer: Self::create(device, label, usage, capacity),
+            buffer: skin::buffer(device, label, capacity, usage),
             capacity,
         }
-    }
-
-    fn create(
-        device: &wgpu::Device,
-        label: &str,
-        usage: wgpu::BufferUsages,
-        size: u64,
-    ) -> wgpu::Buffer {
-        device.create_buffer(&wgpu::BufferDescriptor {
-            label: Some(label),
-            size,
-            usage,
-            mapped_at_creation: false,
-        })
     }
 
     /// Uploads `bytes`, growing (doubling) the buffer when it is too small.
@@ -551,7 +537,7 @@ impl DynamicBuffer {
         let needed = bytes.len() as u64;
         if needed > self.capacity {
             self.capacity = needed.next_power_of_two();
-            self.buffer = Self::create(&gpu.device, self.label, self.usage, self.capacity);
+            self.buffer = skin::buffer(&gpu.device, self.label, self.capacity, self.usage);
         }
         if !bytes.is_empty() {
             gpu.queue.write_buffer(&self.buffer, 0, bytes);

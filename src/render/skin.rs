@@ -72,7 +72,8 @@ pub struct SkinPass {
     slots: Vec<Slot>,
 }
 
-fn buffer(
+/// An unmapped buffer of `size` bytes: the renderer's growing buffers and the skinning pass's.
+pub(super) fn buffer(
     device: &wgpu::Device,
     label: &str,
     size: u64,

@@ -35,19 +35,7 @@ fn sigterm_ends_a_recording_and_leaves_no_partial_file() {
             );
             std::thread::sleep(Duration::from_millis(50));
         }
-        // SAFETY: a signal to our own child.
-        assert_eq!(unsafe { libc::kill(child.id() as i32, signal) }, 0);
-        let stopped = Instant::now();
-        let status = loop {
-            if let Some(status) = child.try_wait().expect("waits") {
-                break status;
-            }
-            assert!(
-                stopped.elapsed() < Duration::from_secs(30),
-                "still running after the signal"
-            );
-            std::thread::sleep(Duration::from_millis(20));
-        };
+        let status = signal_and_wait(&mut child, signal, Duration::from_secs(30));
         assert_eq!(status.code(), Some(130), "signal {signal}");
         let left: Vec<_> = std::fs::read_dir(&dir)
             .expect("lists")
@@ -79,23 +67,29 @@ fn sigterm_ends_a_long_benchmark_at_once_with_nothing_printed() {
             .expect("kaiten runs");
         std::thread::sleep(Duration::from_secs(1));
         assert_eq!(child.try_wait().expect("waits"), None, "still timing");
-        // SAFETY: a signal to our own child.
-        assert_eq!(unsafe { libc::kill(child.id() as i32, signal) }, 0);
-        let stopped = Instant::now();
-        let status = loop {
-            if let Some(status) = child.try_wait().expect("waits") {
-                break status;
-            }
-            assert!(
-                stopped.elapsed() < Duration::from_secs(10),
-                "still running after the signal"
-            );
-            std::thread::sleep(Duration::from_millis(20));
-        };
+        let status = signal_and_wait(&mut child, signal, Duration::from_secs(10));
         assert_eq!(status.code(), Some(130), "signal {signal}");
         let mut out = String::new();
         std::io::Read::read_to_string(&mut child.stdout.take().expect("piped"), &mut out)
             .expect("reads");
         assert_eq!(out, "", "no partial report");
+    }
+}
+
+/// Sends `signal` to `child` and waits for it to end, at most `limit`.
+fn signal_and_wait(
+    child: &mut std::process::Child,
+    signal: i32,
+    limit: Duration,
+) -> std::process::ExitStatus {
+    // SAFETY: a signal to our own child.
+    assert_eq!(unsafe { libc::kill(child.id() as i32, signal) }, 0);
+    let stopped = Instant::now();
+    loop {
+        if let Some(status) = child.try_wait().expect("waits") {
+            return status;
+        }
+        assert!(stopped.elapsed() < limit, "still running after the signal");
+        std::thread::sleep(Duration::from_millis(20));
     }
 }

@@ -52,16 +52,22 @@ fn share(layout: &serde_json::Value) -> f64 {
     height(&view["subject"]) / height(&view["rect"]).max(1.0)
 }
 
-/// What is wrong with the figures of `layout` (its skeletons, [x, y, w, h] each): one under
-/// [`LEAST_SHARE`] of the view's height, or two overlapping across the width.
-fn figure_problems(layout: &serde_json::Value) -> Vec<String> {
+/// The view's height and the figures' boxes ([x, y, w, h] each) of `layout`.
+fn figures(layout: &serde_json::Value) -> (f64, Vec<[f64; 4]>) {
     let view = &layout["view"];
     let rect = |r: &serde_json::Value| [0, 1, 2, 3].map(|k| r[k].as_f64().unwrap_or(0.0));
     let height = rect(&view["rect"])[3].max(1.0);
-    let mut figures: Vec<[f64; 4]> = view["figures"]
+    let figures = view["figures"]
         .as_array()
         .map(|a| a.iter().map(rect).collect())
         .unwrap_or_default();
+    (height, figures)
+}
+
+/// What is wrong with the figures of `layout` (its skeletons, [x, y, w, h] each): one under
+/// [`LEAST_SHARE`] of the view's height, or two overlapping across the width.
+fn figure_problems(layout: &serde_json::Value) -> Vec<String> {
+    let (height, mut figures) = figures(layout);
     figures.sort_by(|a, b| a[0].total_cmp(&b[0]));
     let mut out: Vec<String> = figures
         .iter()
@@ -83,13 +89,7 @@ fn figure_problems(layout: &serde_json::Value) -> Vec<String> {
 /// so four shares leaving each dancer two fifths of its height are 0.55 body heights wide, and
 /// the dance is wider than that in some frames (hands reach into the next share).
 fn dancer_problems(layout: &serde_json::Value) -> Vec<String> {
-    let view = &layout["view"];
-    let rect = |r: &serde_json::Value| [0, 1, 2, 3].map(|k| r[k].as_f64().unwrap_or(0.0));
-    let height = rect(&view["rect"])[3].max(1.0);
-    let mut figures: Vec<[f64; 4]> = view["figures"]
-        .as_array()
-        .map(|a| a.iter().map(rect).collect())
-        .unwrap_or_default();
+    let (height, mut figures) = figures(layout);
     figures.sort_by(|a, b| (a[0] + a[2] / 2.0).total_cmp(&(b[0] + b[2] / 2.0)));
     let mut out: Vec<String> = figures
         .iter()
